@@ -1,0 +1,10 @@
+//! gaitlab: a lab for the walking of a five-link lower-limb exoskeleton.
+//!
+//! The model, gait and controllers come from Kumar & Hote, "Modeling, Simulation and
+//! Control of Lower Limb Exoskeleton for Walking on a Flat Surface" (the paper).
+//!
+//! - [`sim`] is the simulation core: no GUI or GPU types, driven by the CLI, the tests,
+//!   the benchmarks and (later) the desktop app alike.
+//! - [`export`] writes what a run produced (CSV, JSON summary) atomically.
+pub mod export;
+pub mod sim;

@@ -1,0 +1,239 @@
+//! `gaitlab`: the headless command line.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::{Context, Result, bail};
+use clap::{Parser, Subcommand};
+use nalgebra::{Matrix5, Vector5};
+use serde::Serialize;
+
+use gaitlab::export::{self, Summary};
+use gaitlab::sim::{self, Config, JOINT_NAMES, N, coords};
+
+/// A lab for the walking of a five-link lower-limb exoskeleton (Kumar & Hote).
+#[derive(Parser, Debug)]
+#[command(name = "gaitlab", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Simulate a configuration and print per-joint metrics.
+    Run(RunArgs),
+    /// Print D, C, G (absolute angles) and D_q, C_q, G_q (relative) at one state, as JSON.
+    Model(ModelArgs),
+    /// Print a built-in preset (TOML) to copy and edit; without a name, list them.
+    Preset {
+        /// case1, case2-ctc, case2-smc or case2-smc-sign.
+        name: Option<String>,
+    },
+}
+
+#[derive(clap::Args, Debug)]
+struct RunArgs {
+    /// A built-in preset: case1, case2-ctc, case2-smc, case2-smc-sign.
+    #[arg(long, conflicts_with = "config")]
+    preset: Option<String>,
+    /// A TOML configuration file (see `gaitlab preset case1`).
+    #[arg(long)]
+    config: Option<PathBuf>,
+    /// Number of steps to walk (overrides the configuration).
+    #[arg(long)]
+    steps: Option<usize>,
+    /// RK4 time step in seconds (overrides the configuration).
+    #[arg(long)]
+    dt: Option<f64>,
+    /// Write one row per time step to this CSV file.
+    #[arg(long)]
+    csv: Option<PathBuf>,
+    /// Write the metrics and the parameters used to this JSON file.
+    #[arg(long)]
+    summary: Option<PathBuf>,
+}
+
+#[derive(clap::Args, Debug)]
+struct ModelArgs {
+    /// Absolute angles θ1..θ5 in rad, comma-separated (use --theta=-0.1,... for negatives).
+    #[arg(long, value_delimiter = ',', num_args = 1, allow_hyphen_values = true, required = true)]
+    theta: Vec<f64>,
+    /// Absolute rates θ̇1..θ̇5 in rad/s (default zero).
+    #[arg(long = "theta-dot", value_delimiter = ',', num_args = 1, allow_hyphen_values = true)]
+    theta_dot: Option<Vec<f64>>,
+    /// Torques τ_θ1..τ_θ5 in N·m; when given, θ̈ is printed too.
+    #[arg(long = "tau-theta", value_delimiter = ',', num_args = 1, allow_hyphen_values = true)]
+    tau_theta: Option<Vec<f64>>,
+    /// A TOML configuration whose [model] to use (default Table II).
+    #[arg(long)]
+    config: Option<PathBuf>,
+}
+
+fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Run(args) => run(args),
+        Command::Model(args) => model(args),
+        Command::Preset { name } => preset(name),
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            ExitCode::FAILURE
+        }
+    }
+}
+
+fn load_config(preset: Option<&str>, path: Option<&PathBuf>) -> Result<Config> {
+    match (preset, path) {
+        (Some(name), _) => Ok(Config::preset(name)?),
+        (None, Some(path)) => {
+            let src = std::fs::read_to_string(path)
+                .with_context(|| format!("cannot read {}", path.display()))?;
+            Config::from_toml_str(&src).with_context(|| format!("in {}", path.display()))
+        }
+        (None, None) => Ok(Config::preset("case1")?),
+    }
+}
+
+fn run(args: RunArgs) -> Result<ExitCode> {
+    let mut config = load_config(args.preset.as_deref(), args.config.as_ref())?;
+    if let Some(steps) = args.steps {
+        config.simulation.steps = steps;
+    }
+    if let Some(dt) = args.dt {
+        config.simulation.dt_s = dt;
+    }
+    config.validate().context("invalid parameters")?;
+    let out = sim::run(&config)?;
+    let summary = Summary::new(&config, &out);
+    if let Some(path) = &args.csv {
+        export::write_csv(path, &out.samples)?;
+    }
+    if let Some(path) = &args.summary {
+        export::write_atomically(path, summary.to_json().as_bytes())
+            .with_context(|| format!("writing summary {}", path.display()))?;
+    }
+    print_table(&config, &summary);
+    if let Some(e) = &out.error {
+        eprintln!("error: {e}");
+        return Ok(ExitCode::from(2));
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn print_table(config: &Config, s: &Summary) {
+    println!(
+        "{} | disturbance {} | {} step(s), dt = {} s, {} samples, t = {:.3} s | {}",
+        config.controller.kind.label(),
+        if config.disturbance.enabled { "on" } else { "off" },
+        s.steps,
+        s.dt_s,
+        s.metrics.samples,
+        s.duration_s,
+        s.outcome
+    );
+    println!(
+        "{:<12} {:>12} {:>12} {:>14} {:>12}",
+        "joint", "max|e| deg", "RMS e deg", "max|tau| N·m", "final e deg"
+    );
+    let m = &s.metrics;
+    for i in 0..N {
+        println!(
+            "{:<12} {:>12.4} {:>12.4} {:>14.2} {:>12.4}",
+            JOINT_NAMES[i],
+            m.max_abs_error_rad[i].to_degrees(),
+            m.rms_error_rad[i].to_degrees(),
+            m.max_abs_torque_nm[i],
+            m.final_error_rad[i].to_degrees()
+        );
+    }
+    println!(
+        "hip x: {:.4} -> {:.4} m (walked {:.4} m)",
+        s.hip_x_start_m,
+        s.hip_x_end_m,
+        s.hip_x_end_m - s.hip_x_start_m
+    );
+}
+
+fn five(name: &str, v: Option<&Vec<f64>>) -> Result<[f64; N]> {
+    match v {
+        None => Ok([0.0; N]),
+        Some(v) if v.len() == N && v.iter().all(|x| x.is_finite()) => {
+            Ok([v[0], v[1], v[2], v[3], v[4]])
+        }
+        Some(v) => bail!(
+            "--{name} needs {N} finite comma-separated numbers, got {}",
+            v.len()
+        ),
+    }
+}
+
+#[derive(Serialize)]
+#[allow(non_snake_case)]
+struct ModelReport {
+    D: Vec<Vec<f64>>,
+    C: Vec<Vec<f64>>,
+    G: Vec<f64>,
+    Dq: Vec<Vec<f64>>,
+    Cq: Vec<Vec<f64>>,
+    Gq: Vec<f64>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    theta_ddot: Option<Vec<f64>>,
+}
+
+fn rows(m: &Matrix5<f64>) -> Vec<Vec<f64>> {
+    (0..N).map(|i| (0..N).map(|j| m[(i, j)]).collect()).collect()
+}
+
+fn vec5(v: &Vector5<f64>) -> Vec<f64> {
+    v.iter().copied().collect()
+}
+
+fn model(args: ModelArgs) -> Result<ExitCode> {
+    let theta = five("theta", Some(&args.theta))?;
+    let theta_dot = five("theta-dot", args.theta_dot.as_ref())?;
+    let config = match &args.config {
+        Some(p) => load_config(None, Some(p))?,
+        None => Config::default(),
+    };
+    let model = config.model.build().context("invalid model")?;
+    let abs = model.dynamics_theta(&theta, &theta_dot);
+    let rel = coords::to_relative(&abs);
+    let theta_ddot = match &args.tau_theta {
+        Some(_) => {
+            let tau = five("tau-theta", args.tau_theta.as_ref())?;
+            Some(model.forward_dynamics_theta(&theta, &theta_dot, &tau)?.to_vec())
+        }
+        None => None,
+    };
+    let report = ModelReport {
+        D: rows(&abs.mass_matrix),
+        C: rows(&abs.coriolis_matrix),
+        G: vec5(&abs.gravity),
+        Dq: rows(&rel.mass_matrix),
+        Cq: rows(&rel.coriolis_matrix),
+        Gq: vec5(&rel.gravity),
+        theta_ddot,
+    };
+    println!("{}", serde_json::to_string(&report)?);
+    Ok(ExitCode::SUCCESS)
+}
+
+fn preset(name: Option<String>) -> Result<ExitCode> {
+    match name {
+        None => {
+            for (name, _) in sim::config::PRESETS {
+                println!("{name}");
+            }
+        }
+        Some(name) => {
+            let src = sim::config::preset_source(&name)
+                .ok_or_else(|| sim::ConfigError::UnknownPreset(name.clone()))?;
+            print!("{src}");
+        }
+    }
+    Ok(ExitCode::SUCCESS)
+}

@@ -1,0 +1,196 @@
+//! Controllers of Section IV, in relative coordinates, all five joints actuated.
+//!
+//! Error convention: e = q − q_d (so ė = q̇ − q̇_d). The paper writes its CTC servo
+//! law (eq. 32, 37) with E = q_d − q and plus signs; with e = q − q_d the same law reads
+//! τ′ = q̈_d − K_d ė − K_p e. The SMC equations (42)-(44) already use e = q − q_d.
+
+use serde::{Deserialize, Serialize};
+
+use super::dynamics::Dynamics;
+use super::error::ParamError;
+use super::gait::Reference;
+use super::model::N;
+
+/// Which control law drives the joints.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum ControllerKind {
+    /// Computed torque control, eq. (34)-(40).
+    #[default]
+    Ctc,
+    /// Sliding mode control with sign(s), eq. (42)-(45).
+    SmcSign,
+    /// Sliding mode control with a boundary layer, sat(s/φ), eq. (47)-(48).
+    SmcBoundaryLayer,
+}
+
+impl ControllerKind {
+    /// All kinds, for menus.
+    pub const ALL: [ControllerKind; 3] = [Self::Ctc, Self::SmcSign, Self::SmcBoundaryLayer];
+
+    /// Short label.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Ctc => "CTC",
+            Self::SmcSign => "SMC sign",
+            Self::SmcBoundaryLayer => "SMC boundary layer",
+        }
+    }
+}
+
+/// Controller parameters, per joint q0..q4. Defaults: the paper's Case 1 / Case 2.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct ControllerParams {
+    /// Control law (default `ctc`).
+    pub kind: ControllerKind,
+    /// CTC proportional gains K_p in 1/s² (default 100, eq. 49; typical 10-1000).
+    pub kp: [f64; N],
+    /// CTC derivative gains K_d in 1/s (default 20, eq. 49; 2√K_p is critical damping).
+    pub kd: [f64; N],
+    /// SMC surface slope λ in 1/s (default 10), eq. (42).
+    pub lambda: [f64; N],
+    /// SMC switching gain k in N·m (default 20), eq. (45), (48).
+    pub k: [f64; N],
+    /// SMC boundary-layer thickness φ (default 1, units of s: rad/s), eq. (47)-(48).
+    pub phi: [f64; N],
+    /// Whether the ankle q0 is actuated (default true, as in the paper). When false,
+    /// τ_q0 = 0 whatever the law asks for.
+    pub ankle_actuated: bool,
+}
+
+impl Default for ControllerParams {
+    fn default() -> Self {
+        Self {
+            kind: ControllerKind::Ctc,
+            kp: [100.0; N],
+            kd: [20.0; N],
+            lambda: [10.0; N],
+            k: [20.0; N],
+            phi: [1.0; N],
+            ankle_actuated: true,
+        }
+    }
+}
+
+impl ControllerParams {
+    /// Checks the gains.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        let groups: [(&str, &[f64; N], bool); 5] = [
+            ("kp", &self.kp, false),
+            ("kd", &self.kd, false),
+            ("lambda", &self.lambda, false),
+            ("k", &self.k, false),
+            ("phi", &self.phi, true),
+        ];
+        for (name, values, strictly_positive) in groups {
+            for (i, &v) in values.iter().enumerate() {
+                let ok = v.is_finite() && if strictly_positive { v > 0.0 } else { v >= 0.0 };
+                if !ok {
+                    let bound = if strictly_positive { "> 0" } else { ">= 0" };
+                    return Err(ParamError::new(
+                        format!("controller.{name}[{i}]"),
+                        format!("must be a finite number {bound} (got {v})"),
+                    ));
+                }
+            }
+        }
+        Ok(())
+    }
+}
+
+/// sgn(x) of eq. (45) with sgn(0) = 0.
+pub fn sign(x: f64) -> f64 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        0.0
+    }
+}
+
+/// sat(x) of eq. (48): x for |x| ≤ 1, sgn(x) otherwise. The paper prints the
+/// condition as |x| ≤ 0, a typo: with it sat would equal sgn everywhere.
+pub fn sat(x: f64) -> f64 {
+    x.clamp(-1.0, 1.0)
+}
+
+/// What the controller computes at one instant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ControlOutput {
+    /// Joint torques τ_q in N·m (index 0 = ankle).
+    pub tau: [f64; N],
+    /// Sliding surface s = ė + 2λe + λ²∫e (eq. 42), reported for every law.
+    pub sliding_surface: [f64; N],
+}
+
+/// Tracking error e = q − q_d and its rate.
+pub fn tracking_error(q: &[f64; N], q_dot: &[f64; N], r: &Reference) -> ([f64; N], [f64; N]) {
+    (
+        std::array::from_fn(|i| q[i] - r.q[i]),
+        std::array::from_fn(|i| q_dot[i] - r.q_dot[i]),
+    )
+}
+
+/// Sliding surface of eq. (42): s = ė + 2λe + λ²∫₀ᵗ e.
+pub fn sliding_surface(
+    lambda: &[f64; N],
+    e: &[f64; N],
+    e_dot: &[f64; N],
+    e_int: &[f64; N],
+) -> [f64; N] {
+    std::array::from_fn(|i| e_dot[i] + 2.0 * lambda[i] * e[i] + lambda[i] * lambda[i] * e_int[i])
+}
+
+impl ControllerParams {
+    /// The control law on the controller's model `dyn_q` (D_q, C_q, G_q at q, q̇).
+    // (state, ref) => τ
+    pub fn torque(
+        &self,
+        dyn_q: &Dynamics,
+        q: &[f64; N],
+        q_dot: &[f64; N],
+        e_int: &[f64; N],
+        r: &Reference,
+    ) -> ControlOutput {
+        let (e, e_dot) = tracking_error(q, q_dot, r);
+        let s = sliding_surface(&self.lambda, &e, &e_dot, e_int);
+        // Commanded acceleration and the switching term.
+        let (accel, switching): ([f64; N], [f64; N]) = match self.kind {
+            // eq. (34)-(37): τ = D_q (q̈_d − K_d ė − K_p e) + C_q q̇ + G_q
+            ControllerKind::Ctc => (
+                std::array::from_fn(|i| r.q_ddot[i] - self.kd[i] * e_dot[i] - self.kp[i] * e[i]),
+                [0.0; N],
+            ),
+            // eq. (44)-(45): τ = D_q (q̈_d − 2λė − λ²e) + C_q q̇ + G_q − k sgn(s)
+            // eq. (48):      τ = D_q (q̈_d − 2λė − λ²e) + C_q q̇ + G_q − k sat(s/φ)
+            ControllerKind::SmcSign | ControllerKind::SmcBoundaryLayer => {
+                let accel = std::array::from_fn(|i| {
+                    let l = self.lambda[i];
+                    r.q_ddot[i] - 2.0 * l * e_dot[i] - l * l * e[i]
+                });
+                let switching = std::array::from_fn(|i| {
+                    let u = if self.kind == ControllerKind::SmcSign {
+                        sign(s[i])
+                    } else {
+                        sat(s[i] / self.phi[i])
+                    };
+                    self.k[i] * u
+                });
+                (accel, switching)
+            }
+        };
+        let a = nalgebra::Vector5::from_column_slice(&accel);
+        let v = nalgebra::Vector5::from_column_slice(q_dot);
+        let tau_vec = dyn_q.mass_matrix * a + dyn_q.coriolis_matrix * v + dyn_q.gravity;
+        let mut tau: [f64; N] = std::array::from_fn(|i| tau_vec[i] - switching[i]);
+        if !self.ankle_actuated {
+            tau[0] = 0.0;
+        }
+        ControlOutput {
+            tau,
+            sliding_surface: s,
+        }
+    }
+}

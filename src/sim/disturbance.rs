@@ -1,0 +1,77 @@
+//! The external disturbance of eq. (50), applied on the plant side only.
+
+use serde::{Deserialize, Serialize};
+
+use super::controller::sign;
+use super::error::ParamError;
+use super::model::N;
+
+/// τ_dist,i = A sin(ω t) sgn(q̇ᵢ) (eq. 50), ω = 2π f, t the global time, q̇ᵢ the
+/// actual velocity of the same joint, sgn(0) = 0. Defaults: A = 10 N·m, f = 3 Hz
+/// (ω = 6π rad/s), every joint enabled, the disturbance itself off (Case 1).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct DisturbanceParams {
+    /// Whether the disturbance acts at all (default false; Case 2 turns it on).
+    pub enabled: bool,
+    /// Amplitude A in N·m (default 10).
+    pub amplitude_nm: f64,
+    /// Frequency f in Hz (default 3, i.e. ω = 6π rad/s).
+    pub frequency_hz: f64,
+    /// Which joints q0..q4 it acts on (default all).
+    pub joints: [bool; N],
+}
+
+impl Default for DisturbanceParams {
+    fn default() -> Self {
+        Self {
+            enabled: false,
+            amplitude_nm: 10.0,
+            frequency_hz: 3.0,
+            joints: [true; N],
+        }
+    }
+}
+
+impl DisturbanceParams {
+    /// The paper's Case 2 disturbance, switched on.
+    pub fn paper_case2() -> Self {
+        Self {
+            enabled: true,
+            ..Self::default()
+        }
+    }
+
+    /// Checks the values.
+    pub fn validate(&self) -> Result<(), ParamError> {
+        if !self.amplitude_nm.is_finite() || self.amplitude_nm < 0.0 {
+            return Err(ParamError::new(
+                "disturbance.amplitude_nm",
+                format!("must be a finite number >= 0 (got {})", self.amplitude_nm),
+            ));
+        }
+        if !self.frequency_hz.is_finite() || self.frequency_hz < 0.0 {
+            return Err(ParamError::new(
+                "disturbance.frequency_hz",
+                format!("must be a finite number >= 0 (got {})", self.frequency_hz),
+            ));
+        }
+        Ok(())
+    }
+
+    /// The disturbance torques at global time `t_s` and actual joint rates `q_dot`.
+    // (t, q̇) => τ_dist
+    pub fn torque(&self, t_s: f64, q_dot: &[f64; N]) -> [f64; N] {
+        if !self.enabled {
+            return [0.0; N];
+        }
+        let wave = self.amplitude_nm * (std::f64::consts::TAU * self.frequency_hz * t_s).sin();
+        std::array::from_fn(|i| {
+            if self.joints[i] {
+                wave * sign(q_dot[i])
+            } else {
+                0.0
+            }
+        })
+    }
+}

@@ -1,0 +1,61 @@
+//! Typed errors of the simulation core.
+
+use thiserror::Error;
+
+/// A parameter that cannot be used, with the field to change and why.
+#[derive(Clone, Debug, PartialEq, Error)]
+#[error("{field}: {message}")]
+pub struct ParamError {
+    /// Dotted path of the field as it appears in a preset file, e.g. `gait.hip_height_m`.
+    pub field: String,
+    /// What is wrong and what to change.
+    pub message: String,
+}
+
+impl ParamError {
+    /// A new error for `field`.
+    pub fn new(field: impl Into<String>, message: impl Into<String>) -> Self {
+        Self {
+            field: field.into(),
+            message: message.into(),
+        }
+    }
+}
+
+/// A simulation that cannot go on.
+#[derive(Clone, Debug, PartialEq, Error)]
+pub enum SimError {
+    /// The inertia matrix lost positive definiteness (non-finite state).
+    #[error("the inertia matrix is not positive definite (the state is no longer finite)")]
+    SingularInertia,
+    /// A state component became NaN/inf or a joint speed passed the bound.
+    #[error(
+        "the simulation diverged at t = {t_s:.4} s (step {step}): {joint} (q{index}) {what}; \
+         lower the gains, the disturbance amplitude or dt, or raise simulation.max_joint_speed_radps"
+    )]
+    Diverged {
+        /// Global time of the first bad state, in s.
+        t_s: f64,
+        /// Step index (0-based).
+        step: usize,
+        /// Joint index 0..4.
+        index: usize,
+        /// Joint name.
+        joint: &'static str,
+        /// What went wrong, e.g. "speed 512.3 rad/s exceeds 100 rad/s".
+        what: String,
+    },
+    /// The hip went below the ground: the biped fell.
+    #[error(
+        "the biped fell at t = {t_s:.4} s (step {step}): the hip is {hip_height_m:.3} m above the ground; \
+         actuate the ankle, raise the gains or lower the disturbance"
+    )]
+    Fell {
+        /// Global time, s.
+        t_s: f64,
+        /// Step index.
+        step: usize,
+        /// Hip height in the stance frame, m.
+        hip_height_m: f64,
+    },
+}

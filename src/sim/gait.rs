@@ -1,0 +1,418 @@
+//! Reference gait (Section III): swing-tip and hip paths, inverse kinematics, and the
+//! desired joint trajectory q_d(t), q̇_d(t), q̈_d(t).
+//!
+//! All positions are in the stance frame (origin at the stance foot, y up).
+//!
+//! - Swing tip X_SL(t): cubic (eq. 14a) through X(0) = −L_SL/2, X(T_c) = L_SL/2 with
+//!   zero velocity at both ends (eq. 15, 17, 19). Eq. (14a) lists a fifth condition,
+//!   X(T_F) = X_F (eq. 18), which a cubic cannot honour in general: gaitlab keeps the
+//!   four end conditions (they make the gait periodic and let the velocities be reset
+//!   to zero at each step) and *checks* X_F: a gait whose X_F differs from the cubic's
+//!   X_SL(T_F) by more than 1 mm is refused, with the value X_F would need. For the
+//!   defaults (T_F = T_c/2, X_F = 0) the cubic meets X_F exactly.
+//! - Swing tip Y_SL(t): quintic (eq. 14b), the six conditions of eq. (16)-(19).
+//! - Hip X_hip(t): cubic (eq. 20, 21); Y_hip = H_hip (eq. 22).
+//! - Torso erect: θ₃ = 0 (eq. 28).
+//! - Inverse kinematics (eq. 23-29), with eq. (25) corrected: the printed
+//!   α = sin⁻¹(L₀ / (X_hip − X_tip)) is upside down; the angle of the tip-to-hip line
+//!   from the vertical is α = sin⁻¹((X_hip − X_tip) / L₀), computed here as
+//!   atan2(X_hip − X_tip, Y_hip − Y_tip). β (eq. 24) is computed with the cosine rule,
+//!   which stays right when β passes 90° where sin⁻¹ would not. The knees bend
+//!   forward (the knee lies on the +x side of the foot-hip line) on both legs.
+//! - Velocities and accelerations are analytic: J φ̇ = ṙ, J φ̈ = r̈ − J̇ φ̇ for each leg,
+//!   with J the 2×2 Jacobian of the leg, never finite differences.
+
+use serde::{Deserialize, Serialize};
+
+use super::coords;
+use super::error::ParamError;
+use super::model::{BipedModel, N};
+use super::poly::{Condition, Polynomial};
+
+/// Smallest knee flexion accepted anywhere on the gait, in rad (1°). A straight knee
+/// makes the leg Jacobian singular and is where a knee would reverse (condition 2).
+pub const MIN_KNEE_FLEXION_RAD: f64 = std::f64::consts::PI / 180.0;
+
+/// How far X_F may be from the cubic's X_SL(T_F), in m.
+pub const X_F_TOLERANCE_M: f64 = 1e-3;
+
+/// Samples per step used to check conditions 1 and 2 along the gait.
+const CHECK_SAMPLES: usize = 2000;
+
+/// Gait parameters of Section III. Defaults: the paper's stance posture at t = 0
+/// (q₀ = −10°, q₁ = 15°) and a gait that is periodic under the relabeling.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct GaitParams {
+    /// Step length L_SL in m (default 1.136045 = 4 x_hip): the swing tip goes from
+    /// −L_SL/2 to +L_SL/2 (eq. 15).
+    pub step_length_m: f64,
+    /// Single-support period T_c in s (default 1.0).
+    pub step_period_s: f64,
+    /// Maximum clearance H_F of the swing tip in m (default 0.05), eq. (18).
+    pub max_clearance_m: f64,
+    /// Time T_F of the maximum clearance in s (default 0.5), 0 < T_F < T_c.
+    pub max_clearance_time_s: f64,
+    /// Position X_F of the maximum clearance in m (default 0), eq. (18). It must agree
+    /// with the cubic X_SL(T_F) (see the module docs).
+    pub max_clearance_x_m: f64,
+    /// Hip half-travel x_hip in m (default 0.284011): X_hip goes from −x_hip to x_hip.
+    pub hip_half_travel_m: f64,
+    /// Hip height H_hip in m (default 0.835659), eq. (22).
+    pub hip_height_m: f64,
+}
+
+impl Default for GaitParams {
+    fn default() -> Self {
+        Self {
+            step_length_m: 1.136045,
+            step_period_s: 1.0,
+            max_clearance_m: 0.05,
+            max_clearance_time_s: 0.5,
+            max_clearance_x_m: 0.0,
+            hip_half_travel_m: 0.284011,
+            hip_height_m: 0.835659,
+        }
+    }
+}
+
+/// Angles of one leg from the inverse kinematics, in the stance-like form: a chain
+/// from a ground point up to the hip, lower link then upper link, both pointing up
+/// along (sin φ, cos φ).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LegAngles {
+    /// φ of the lower link and of the upper link, in rad.
+    pub angle: [f64; 2],
+    /// φ̇, in rad/s.
+    pub rate: [f64; 2],
+    /// φ̈, in rad/s².
+    pub accel: [f64; 2],
+    /// Knee flexion θ_k = φ_lower − φ_upper, in rad (eq. 23).
+    pub knee_flexion: f64,
+    /// Distance L₀ from the ground point to the hip, in m.
+    pub reach: f64,
+}
+
+/// Why a leg cannot reach.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum IkFailure {
+    /// L₀ ≥ L_lower + L_upper − margin: the leg would have to straighten or more.
+    TooFar,
+    /// L₀ ≤ |L_upper − L_lower|: the hip is too close to the tip.
+    TooClose,
+}
+
+/// Geometric inverse kinematics of one leg (eq. 23-27, corrected), with analytic
+/// rates. `r` is the vector from the ground point (foot or swing tip) to the hip.
+// (r, ṙ, r̈) => φ, φ̇, φ̈
+pub fn leg_ik(
+    r: [f64; 2],
+    r_dot: [f64; 2],
+    r_ddot: [f64; 2],
+    lower: f64,
+    upper: f64,
+) -> Result<LegAngles, IkFailure> {
+    let reach = r[0].hypot(r[1]);
+    let max_reach = (lower * lower + upper * upper + 2.0 * lower * upper * MIN_KNEE_FLEXION_RAD.cos())
+        .sqrt();
+    if !(reach < max_reach) {
+        return Err(IkFailure::TooFar);
+    }
+    if reach <= (upper - lower).abs() + 1e-9 {
+        return Err(IkFailure::TooClose);
+    }
+    // eq. (25), corrected: angle of the ground-to-hip line from the vertical.
+    let alpha = r[0].atan2(r[1]);
+    // eq. (23): knee flexion from the cosine rule.
+    let cos_k = ((reach * reach - lower * lower - upper * upper) / (2.0 * lower * upper))
+        .clamp(-1.0, 1.0);
+    let knee = cos_k.acos();
+    // eq. (24): angle at the ground point between the lower link and the line.
+    let cos_b =
+        ((lower * lower + reach * reach - upper * upper) / (2.0 * lower * reach)).clamp(-1.0, 1.0);
+    let beta = cos_b.acos();
+    // eq. (26)-(27): φ_lower = α + β (knee forward), φ_upper = φ_lower − θ_k.
+    let p1 = alpha + beta;
+    let p2 = p1 - knee;
+    let (s1, c1) = p1.sin_cos();
+    let (s2, c2) = p2.sin_cos();
+    // r = a (sin φ₁, cos φ₁) + b (sin φ₂, cos φ₂); J = ∂r/∂φ.
+    let j = [[lower * c1, upper * c2], [-lower * s1, -upper * s2]];
+    let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
+    let solve = |v: [f64; 2]| {
+        [
+            (j[1][1] * v[0] - j[0][1] * v[1]) / det,
+            (-j[1][0] * v[0] + j[0][0] * v[1]) / det,
+        ]
+    };
+    let rate = solve(r_dot);
+    // J̇ φ̇ = ∂²r/∂φ² terms.
+    let jdot_rate = [
+        -lower * s1 * rate[0] * rate[0] - upper * s2 * rate[1] * rate[1],
+        -lower * c1 * rate[0] * rate[0] - upper * c2 * rate[1] * rate[1],
+    ];
+    let accel = solve([r_ddot[0] - jdot_rate[0], r_ddot[1] - jdot_rate[1]]);
+    Ok(LegAngles {
+        angle: [p1, p2],
+        rate,
+        accel,
+        knee_flexion: knee,
+        reach,
+    })
+}
+
+/// The desired motion at one instant.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Reference {
+    /// q_d in rad.
+    pub q: [f64; N],
+    /// q̇_d in rad/s.
+    pub q_dot: [f64; N],
+    /// q̈_d in rad/s².
+    pub q_ddot: [f64; N],
+    /// Hip position (X_hip, Y_hip) in the stance frame, m.
+    pub hip: [f64; 2],
+    /// Swing-tip position (X_SL, Y_SL) in the stance frame, m.
+    pub swing_tip: [f64; 2],
+    /// Knee flexion of the stance and swing legs, rad.
+    pub knee_flexion: [f64; 2],
+}
+
+/// A validated gait: the polynomials and the leg lengths.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Gait {
+    /// The parameters it was built from.
+    pub params: GaitParams,
+    /// X_SL(t), eq. (14a).
+    pub swing_x: Polynomial,
+    /// Y_SL(t), eq. (14b).
+    pub swing_y: Polynomial,
+    /// X_hip(t), eq. (20).
+    pub hip_x: Polynomial,
+    /// L₁..L₅ in m.
+    lengths: [f64; N],
+}
+
+impl GaitParams {
+    /// Checks the parameters against the model and builds the gait.
+    pub fn build(&self, model: &BipedModel) -> Result<Gait, ParamError> {
+        Gait::new(*self, model)
+    }
+}
+
+impl Gait {
+    /// Fits the polynomials and checks conditions 1 and 2 of Section III along the gait.
+    pub fn new(params: GaitParams, model: &BipedModel) -> Result<Self, ParamError> {
+        let p = params;
+        let finite = [
+            ("step_length_m", p.step_length_m),
+            ("step_period_s", p.step_period_s),
+            ("max_clearance_m", p.max_clearance_m),
+            ("max_clearance_time_s", p.max_clearance_time_s),
+            ("max_clearance_x_m", p.max_clearance_x_m),
+            ("hip_half_travel_m", p.hip_half_travel_m),
+            ("hip_height_m", p.hip_height_m),
+        ];
+        for (name, v) in finite {
+            if !v.is_finite() {
+                return Err(ParamError::new(format!("gait.{name}"), "must be a finite number"));
+            }
+        }
+        let positive = [
+            ("step_length_m", p.step_length_m),
+            ("step_period_s", p.step_period_s),
+            ("max_clearance_m", p.max_clearance_m),
+            ("hip_height_m", p.hip_height_m),
+        ];
+        for (name, v) in positive {
+            if v <= 0.0 {
+                return Err(ParamError::new(format!("gait.{name}"), format!("must be > 0 (got {v})")));
+            }
+        }
+        if p.hip_half_travel_m < 0.0 {
+            return Err(ParamError::new(
+                "gait.hip_half_travel_m",
+                format!("must be >= 0 (got {})", p.hip_half_travel_m),
+            ));
+        }
+        let tc = p.step_period_s;
+        let tf = p.max_clearance_time_s;
+        if !(tf > 0.0 && tf < tc) {
+            return Err(ParamError::new(
+                "gait.max_clearance_time_s",
+                format!("T_F must lie strictly between 0 and T_c = {tc} s (got {tf})"),
+            ));
+        }
+        let half = p.step_length_m / 2.0;
+        let swing_x = Polynomial::fit(&[
+            Condition::new(0.0, 0, -half),
+            Condition::new(tc, 0, half),
+            Condition::new(0.0, 1, 0.0),
+            Condition::new(tc, 1, 0.0),
+        ])
+        .expect("the cubic end conditions always determine the cubic");
+        let swing_y = Polynomial::fit(&[
+            Condition::new(0.0, 0, 0.0),
+            Condition::new(tc, 0, 0.0),
+            Condition::new(0.0, 1, 0.0),
+            Condition::new(tc, 1, 0.0),
+            Condition::new(tf, 0, p.max_clearance_m),
+            Condition::new(tf, 1, 0.0),
+        ])
+        .ok_or_else(|| {
+            ParamError::new("gait.max_clearance_time_s", "the quintic Y_SL cannot be fitted; move T_F towards T_c/2")
+        })?;
+        let hip_x = Polynomial::fit(&[
+            Condition::new(0.0, 0, -p.hip_half_travel_m),
+            Condition::new(tc, 0, p.hip_half_travel_m),
+            Condition::new(0.0, 1, 0.0),
+            Condition::new(tc, 1, 0.0),
+        ])
+        .expect("the cubic end conditions always determine the cubic");
+
+        let x_at_tf = swing_x.eval(tf, 0);
+        if (x_at_tf - p.max_clearance_x_m).abs() > X_F_TOLERANCE_M {
+            return Err(ParamError::new(
+                "gait.max_clearance_x_m",
+                format!(
+                    "the cubic swing path X_SL of eq. (14a) passes x = {x_at_tf:.6} m at T_F = {tf} s, \
+                     so X_F = {} m cannot be met; set max_clearance_x_m = {x_at_tf:.6} (or move \
+                     max_clearance_time_s)",
+                    p.max_clearance_x_m
+                ),
+            ));
+        }
+        let lengths = model.links.map(|k| k.length_m);
+        let gait = Self {
+            params,
+            swing_x,
+            swing_y,
+            hip_x,
+            lengths,
+        };
+        gait.check_along_path()?;
+        Ok(gait)
+    }
+
+    fn check_along_path(&self) -> Result<(), ParamError> {
+        let tc = self.params.step_period_s;
+        for i in 0..=CHECK_SAMPLES {
+            let t = tc * i as f64 / CHECK_SAMPLES as f64;
+            let y = self.swing_y.eval(t, 0);
+            if y < -1e-12 {
+                return Err(ParamError::new(
+                    "gait.max_clearance_time_s",
+                    format!(
+                        "the swing tip would go {:.1} mm below the ground at t = {t:.3} s; move T_F \
+                         (max_clearance_time_s) closer to T_c/2 = {} s",
+                        -y * 1e3,
+                        tc / 2.0
+                    ),
+                ));
+            }
+            if let Err((leg, failure, reach)) = self.try_reference(t) {
+                let (lower, upper) = match leg {
+                    Leg::Stance => (self.lengths[0], self.lengths[1]),
+                    Leg::Swing => (self.lengths[4], self.lengths[3]),
+                };
+                let leg_name = match leg {
+                    Leg::Stance => "stance",
+                    Leg::Swing => "swing",
+                };
+                let message = match failure {
+                    IkFailure::TooFar => format!(
+                        "unreachable at t = {t:.3} s: the {leg_name} leg would need to span {reach:.4} m \
+                         but it is {:.4} m long with the knee bent at least 1° (conditions 1 and 2 of \
+                         Section III); lower hip_height_m or shorten step_length_m / hip_half_travel_m",
+                        lower + upper
+                    ),
+                    IkFailure::TooClose => format!(
+                        "unreachable at t = {t:.3} s: the {leg_name} hip-to-tip distance {reach:.4} m is \
+                         below |L_thigh − L_shank| = {:.4} m (condition 1 of Section III); raise hip_height_m",
+                        (upper - lower).abs()
+                    ),
+                };
+                let field = match failure {
+                    IkFailure::TooClose => "gait.hip_height_m",
+                    IkFailure::TooFar if self.hip_can_fix(t, leg) => "gait.hip_height_m",
+                    IkFailure::TooFar => "gait.step_length_m",
+                };
+                return Err(ParamError::new(field, message));
+            }
+        }
+        Ok(())
+    }
+
+    /// Whether lowering the hip alone would help at time t (the horizontal span fits).
+    fn hip_can_fix(&self, t: f64, leg: Leg) -> bool {
+        let (dx, lower, upper) = match leg {
+            Leg::Stance => (self.hip_x.eval(t, 0), self.lengths[0], self.lengths[1]),
+            Leg::Swing => (
+                self.hip_x.eval(t, 0) - self.swing_x.eval(t, 0),
+                self.lengths[4],
+                self.lengths[3],
+            ),
+        };
+        dx.abs() < 0.95 * (lower + upper)
+    }
+
+    /// Step period T_c in s.
+    pub fn period(&self) -> f64 {
+        self.params.step_period_s
+    }
+
+    /// Hip and swing-tip paths at time t: ([x, y], [ẋ, ẏ], [ẍ, ÿ]) each.
+    pub fn cartesian(&self, t: f64) -> ([[f64; 2]; 3], [[f64; 2]; 3]) {
+        let hx = self.hip_x.eval3(t);
+        let sx = self.swing_x.eval3(t);
+        let sy = self.swing_y.eval3(t);
+        let hip = [
+            [hx[0], self.params.hip_height_m],
+            [hx[1], 0.0],
+            [hx[2], 0.0],
+        ];
+        let tip = [[sx[0], sy[0]], [sx[1], sy[1]], [sx[2], sy[2]]];
+        (hip, tip)
+    }
+
+    /// The desired joint motion at local step time t ∈ [0, T_c].
+    ///
+    /// # Panics
+    /// Never for t in [0, T_c] (checked when the gait was built); outside it the
+    /// polynomials are extrapolated and the IK may fail, which panics.
+    // (t) => q_d, q̇_d, q̈_d
+    pub fn reference(&self, t: f64) -> Reference {
+        self.try_reference(t)
+            .unwrap_or_else(|(_, failure, _)| panic!("gait IK failed at t = {t}: {failure:?}"))
+    }
+
+    fn try_reference(&self, t: f64) -> Result<Reference, (Leg, IkFailure, f64)> {
+        let (hip, tip) = self.cartesian(t);
+        let l = self.lengths;
+        // Stance leg: foot (0, 0) to hip; shank L₁ then thigh L₂; θ₁ = φ₁, θ₂ = φ₂.
+        let stance = leg_ik(hip[0], hip[1], hip[2], l[0], l[1])
+            .map_err(|f| (Leg::Stance, f, hip[0][0].hypot(hip[0][1])))?;
+        // Swing leg: tip to hip; shank L₅ then thigh L₄, pointing up; θ₅ = −φ₁, θ₄ = −φ₂.
+        let rel = |k: usize| [hip[k][0] - tip[k][0], hip[k][1] - tip[k][1]];
+        let swing = leg_ik(rel(0), rel(1), rel(2), l[4], l[3])
+            .map_err(|f| (Leg::Swing, f, rel(0)[0].hypot(rel(0)[1])))?;
+        let theta_of = |s: [f64; 2], w: [f64; 2]| [s[0], s[1], 0.0, -w[1], -w[0]];
+        let theta = theta_of(stance.angle, swing.angle);
+        let theta_dot = theta_of(stance.rate, swing.rate);
+        let theta_ddot = theta_of(stance.accel, swing.accel);
+        Ok(Reference {
+            q: coords::q_from_theta(&theta),
+            q_dot: coords::q_from_theta(&theta_dot),
+            q_ddot: coords::q_from_theta(&theta_ddot),
+            hip: hip[0],
+            swing_tip: tip[0],
+            knee_flexion: [stance.knee_flexion, swing.knee_flexion],
+        })
+    }
+}
+
+#[derive(Clone, Copy, Debug)]
+enum Leg {
+    Stance,
+    Swing,
+}

@@ -1,0 +1,477 @@
+//! Closed-loop simulation and multi-step walking.
+//!
+//! Fixed-step classic RK4 on the plant; the controller and the disturbance are
+//! evaluated inside every RK4 stage. The state is (q, q̇, ∫e): the SMC error integral
+//! is integrated with the same scheme. At the end of each step (local t = T_c):
+//! the legs are relabeled with eq. (13), the velocities reset to zero (as the paper
+//! does: no impact model, Section II-C), the step clock and the error integral
+//! restart (the sliding surface of eq. 42 is defined over one step's reference, and
+//! after relabeling the error of joint i belongs to another physical joint), and the
+//! stance foot moves forward in the world to where the old swing tip was.
+
+use serde::{Deserialize, Serialize};
+
+use super::config::Config;
+use super::controller::{ControlOutput, ControllerParams, tracking_error};
+use super::coords;
+use super::disturbance::DisturbanceParams;
+use super::dynamics::solve_equations_of_motion;
+use super::error::{ParamError, SimError};
+use super::gait::{Gait, Reference};
+use super::model::{BipedModel, JOINT_NAMES, N, Pose};
+
+/// Integration and run parameters.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SimParams {
+    /// RK4 time step in s (default 0.001). If it does not divide T_c, it is rounded
+    /// down so that a whole number of steps fills T_c (the summary reports the one used).
+    pub dt_s: f64,
+    /// Number of walking steps (default 1).
+    pub steps: usize,
+    /// Initial relative angles q0..q4 in degrees (default the paper's −10, 15, −25, −10, 15).
+    pub initial_q_deg: [f64; N],
+    /// Initial relative rates in rad/s (default 0).
+    pub initial_q_dot_radps: [f64; N],
+    /// A joint faster than this (rad/s) stops the run as diverged (default 100).
+    pub max_joint_speed_radps: f64,
+}
+
+impl Default for SimParams {
+    fn default() -> Self {
+        Self {
+            dt_s: 0.001,
+            steps: 1,
+            initial_q_deg: [-10.0, 15.0, -25.0, -10.0, 15.0],
+            initial_q_dot_radps: [0.0; N],
+            max_joint_speed_radps: 100.0,
+        }
+    }
+}
+
+impl SimParams {
+    /// Checks the values against the step period T_c.
+    pub fn validate(&self, step_period_s: f64) -> Result<(), ParamError> {
+        if !self.dt_s.is_finite() || self.dt_s <= 0.0 || self.dt_s > step_period_s {
+            return Err(ParamError::new(
+                "simulation.dt_s",
+                format!(
+                    "must be > 0 and at most T_c = {step_period_s} s (got {}); 0.001 is the default",
+                    self.dt_s
+                ),
+            ));
+        }
+        if step_period_s / self.dt_s > 1e8 {
+            return Err(ParamError::new(
+                "simulation.dt_s",
+                format!("{} s is too small: more than 1e8 steps per walking step", self.dt_s),
+            ));
+        }
+        if self.steps == 0 {
+            return Err(ParamError::new("simulation.steps", "must be at least 1"));
+        }
+        for i in 0..N {
+            if !self.initial_q_deg[i].is_finite() {
+                return Err(ParamError::new(format!("simulation.initial_q_deg[{i}]"), "must be finite"));
+            }
+            if !self.initial_q_dot_radps[i].is_finite() {
+                return Err(ParamError::new(
+                    format!("simulation.initial_q_dot_radps[{i}]"),
+                    "must be finite",
+                ));
+            }
+        }
+        if !(self.max_joint_speed_radps > 0.0) {
+            return Err(ParamError::new(
+                "simulation.max_joint_speed_radps",
+                format!("must be > 0 (got {})", self.max_joint_speed_radps),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// The mutable state of a run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SimState {
+    /// Step index, 0-based.
+    pub step: usize,
+    /// RK4 steps taken within the current step; local time = `substep` · dt.
+    pub substep: usize,
+    /// Relative angles q in rad.
+    pub q: [f64; N],
+    /// Relative rates q̇ in rad/s.
+    pub q_dot: [f64; N],
+    /// ∫e over the current step, rad·s.
+    pub error_integral: [f64; N],
+    /// World x of the stance foot in m.
+    pub stance_x_m: f64,
+    /// Which physical leg (0 or 1) is the stance leg; it flips at each relabeling.
+    pub stance_leg: usize,
+}
+
+/// Everything recorded at one time step: one CSV row.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample {
+    /// Global time in s.
+    pub t_s: f64,
+    /// Step index, 0-based.
+    pub step: usize,
+    /// Which physical leg is the stance leg (0 or 1).
+    pub stance_leg: usize,
+    /// q in rad.
+    pub q: [f64; N],
+    /// q_d in rad.
+    pub q_des: [f64; N],
+    /// q̇ in rad/s.
+    pub q_dot: [f64; N],
+    /// e = q − q_d in rad.
+    pub error: [f64; N],
+    /// Controller joint torques τ_q in N·m.
+    pub tau: [f64; N],
+    /// Disturbance torques in N·m (plant side).
+    pub disturbance: [f64; N],
+    /// Sliding surface s (eq. 42).
+    pub sliding_surface: [f64; N],
+    /// Hip in the world frame, m.
+    pub hip_world: [f64; 2],
+    /// Swing tip in the world frame, m.
+    pub swing_tip_world: [f64; 2],
+    /// World x of the stance foot, m.
+    pub stance_x_m: f64,
+    /// Desired hip and swing tip in the world frame, m.
+    pub hip_des_world: [f64; 2],
+    /// Desired swing tip in the world frame, m.
+    pub swing_tip_des_world: [f64; 2],
+    /// Total mechanical energy K + P of the plant, J.
+    pub energy_j: f64,
+}
+
+/// State at the end of one step, before relabeling.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct StepEnd {
+    /// Step index.
+    pub step: usize,
+    /// Global time, s.
+    pub t_s: f64,
+    /// e = q − q_d at local t = T_c, rad.
+    pub error: [f64; N],
+    /// Swing tip in the stance frame at T_c, m.
+    pub swing_tip: [f64; 2],
+}
+
+/// A closed-loop simulation of the walking biped.
+#[derive(Clone, Debug)]
+pub struct Simulation {
+    /// The plant (the real biped).
+    pub plant: BipedModel,
+    /// The model the controller uses (equal to the plant unless mismatched on purpose).
+    pub controller_model: BipedModel,
+    /// The gait.
+    pub gait: Gait,
+    /// The control law.
+    pub controller: ControllerParams,
+    /// The disturbance.
+    pub disturbance: DisturbanceParams,
+    /// Run parameters.
+    pub params: SimParams,
+    /// The state.
+    pub state: SimState,
+    dt_s: f64,
+    substeps_per_step: usize,
+    step_ends: Vec<StepEnd>,
+}
+
+/// Time derivative of (q, q̇, ∫e) and what produced it.
+struct Derivative {
+    q_ddot: [f64; N],
+    error: [f64; N],
+}
+
+impl Simulation {
+    /// Validates the configuration and sets up the initial state.
+    pub fn new(config: &Config) -> Result<Self, ParamError> {
+        let plant = config.model.build()?;
+        let gait = config.gait.build(&plant)?;
+        config.controller.validate()?;
+        config.disturbance.validate()?;
+        config.simulation.validate(gait.period())?;
+        let tc = gait.period();
+        let substeps_per_step = ((tc / config.simulation.dt_s) - 1e-9).ceil().max(1.0) as usize;
+        let dt_s = tc / substeps_per_step as f64;
+        let state = SimState {
+            step: 0,
+            substep: 0,
+            q: config.simulation.initial_q_deg.map(f64::to_radians),
+            q_dot: config.simulation.initial_q_dot_radps,
+            error_integral: [0.0; N],
+            stance_x_m: 0.0,
+            stance_leg: 0,
+        };
+        Ok(Self {
+            controller_model: plant.clone(),
+            plant,
+            gait,
+            controller: config.controller,
+            disturbance: config.disturbance,
+            params: config.simulation,
+            state,
+            dt_s,
+            substeps_per_step,
+            step_ends: Vec::new(),
+        })
+    }
+
+    /// The RK4 step actually used, s.
+    pub fn dt_s(&self) -> f64 {
+        self.dt_s
+    }
+
+    /// RK4 steps per walking step.
+    pub fn substeps_per_step(&self) -> usize {
+        self.substeps_per_step
+    }
+
+    /// Local time within the current step, s.
+    pub fn local_time(&self) -> f64 {
+        self.state.substep as f64 * self.dt_s
+    }
+
+    /// Global time, s.
+    pub fn time(&self) -> f64 {
+        self.state.step as f64 * self.gait.period() + self.local_time()
+    }
+
+    /// Whether the requested number of steps has been walked.
+    pub fn finished(&self) -> bool {
+        self.state.step + 1 >= self.params.steps && self.state.substep >= self.substeps_per_step
+    }
+
+    /// The states at the end of each completed step.
+    pub fn step_ends(&self) -> &[StepEnd] {
+        &self.step_ends
+    }
+
+    // (t_local, q, q̇, ∫e) => q̈, e   (controller and disturbance inside)
+    fn derivative(
+        &self,
+        t_local: f64,
+        q: &[f64; N],
+        q_dot: &[f64; N],
+        e_int: &[f64; N],
+    ) -> Result<Derivative, SimError> {
+        let r = self.gait.reference(t_local);
+        let (out, dyn_c) = self.control(&r, q, q_dot, e_int);
+        let t_global = self.state.step as f64 * self.gait.period() + t_local;
+        let dist = self.disturbance.torque(t_global, q_dot);
+        let applied: [f64; N] = std::array::from_fn(|i| out.tau[i] + dist[i]);
+        let q_ddot = if self.plant == self.controller_model {
+            solve_equations_of_motion(&dyn_c, q_dot, &applied)?
+        } else {
+            self.plant.forward_dynamics_q(q, q_dot, &applied)?
+        };
+        let (error, _) = tracking_error(q, q_dot, &r);
+        Ok(Derivative { q_ddot, error })
+    }
+
+    fn control(
+        &self,
+        r: &Reference,
+        q: &[f64; N],
+        q_dot: &[f64; N],
+        e_int: &[f64; N],
+    ) -> (ControlOutput, super::dynamics::Dynamics) {
+        let dyn_c = self.controller_model.dynamics_q(q, q_dot);
+        (self.controller.torque(&dyn_c, q, q_dot, e_int, r), dyn_c)
+    }
+
+    /// What the CSV records at the current state.
+    pub fn sample(&self) -> Sample {
+        let s = &self.state;
+        let t_local = self.local_time();
+        let r = self.gait.reference(t_local);
+        let (out, _) = self.control(&r, &s.q, &s.q_dot, &s.error_integral);
+        let t_s = self.time();
+        let (error, _) = tracking_error(&s.q, &s.q_dot, &r);
+        let pose = self.pose();
+        let world = |p: [f64; 2]| [s.stance_x_m + p[0], p[1]];
+        Sample {
+            t_s,
+            step: s.step,
+            stance_leg: s.stance_leg,
+            q: s.q,
+            q_des: r.q,
+            q_dot: s.q_dot,
+            error,
+            tau: out.tau,
+            disturbance: self.disturbance.torque(t_s, &s.q_dot),
+            sliding_surface: out.sliding_surface,
+            hip_world: world(pose.hip),
+            swing_tip_world: world(pose.swing_tip),
+            stance_x_m: s.stance_x_m,
+            hip_des_world: world(r.hip),
+            swing_tip_des_world: world(r.swing_tip),
+            energy_j: self.plant.total_energy_q(&s.q, &s.q_dot),
+        }
+    }
+
+    /// The plant's joint positions in the stance frame.
+    pub fn pose(&self) -> Pose {
+        self.plant.pose(&coords::theta_from_q(&self.state.q))
+    }
+
+    /// The desired posture at the current time, in the stance frame.
+    pub fn desired_pose(&self) -> Pose {
+        let r = self.gait.reference(self.local_time());
+        self.plant.pose(&coords::theta_from_q(&r.q))
+    }
+
+    /// Advances by one RK4 step; relabels the legs when a step ends and more remain.
+    /// Does nothing once [`Self::finished`].
+    pub fn advance(&mut self) -> Result<(), SimError> {
+        if self.finished() {
+            return Ok(());
+        }
+        if self.state.substep >= self.substeps_per_step {
+            self.relabel();
+        }
+        let h = self.dt_s;
+        let t0 = self.local_time();
+        let s = self.state;
+        let pack = |q: &[f64; N], qd: &[f64; N], ei: &[f64; N]| -> [f64; 3 * N] {
+            std::array::from_fn(|i| match i / N {
+                0 => q[i],
+                1 => qd[i - N],
+                _ => ei[i - 2 * N],
+            })
+        };
+        let x0 = pack(&s.q, &s.q_dot, &s.error_integral);
+        let f = |t: f64, x: &[f64; 3 * N]| -> Result<[f64; 3 * N], SimError> {
+            let q: [f64; N] = std::array::from_fn(|i| x[i]);
+            let qd: [f64; N] = std::array::from_fn(|i| x[N + i]);
+            let ei: [f64; N] = std::array::from_fn(|i| x[2 * N + i]);
+            let d = self.derivative(t, &q, &qd, &ei)?;
+            Ok(pack(&qd, &d.q_ddot, &d.error))
+        };
+        let axpy = |x: &[f64; 3 * N], k: &[f64; 3 * N], a: f64| -> [f64; 3 * N] {
+            std::array::from_fn(|i| x[i] + a * k[i])
+        };
+        let k1 = f(t0, &x0).map_err(|e| self.located(e))?;
+        let k2 = f(t0 + 0.5 * h, &axpy(&x0, &k1, 0.5 * h)).map_err(|e| self.located(e))?;
+        let k3 = f(t0 + 0.5 * h, &axpy(&x0, &k2, 0.5 * h)).map_err(|e| self.located(e))?;
+        let k4 = f(t0 + h, &axpy(&x0, &k3, h)).map_err(|e| self.located(e))?;
+        let x1: [f64; 3 * N] =
+            std::array::from_fn(|i| x0[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
+        self.state.q = std::array::from_fn(|i| x1[i]);
+        self.state.q_dot = std::array::from_fn(|i| x1[N + i]);
+        self.state.error_integral = std::array::from_fn(|i| x1[2 * N + i]);
+        self.state.substep += 1;
+        self.check_divergence()?;
+        if self.state.substep == self.substeps_per_step {
+            let r = self.gait.reference(self.local_time());
+            let (error, _) = tracking_error(&self.state.q, &self.state.q_dot, &r);
+            self.step_ends.push(StepEnd {
+                step: self.state.step,
+                t_s: self.time(),
+                error,
+                swing_tip: self.pose().swing_tip,
+            });
+        }
+        Ok(())
+    }
+
+    fn located(&self, e: SimError) -> SimError {
+        match e {
+            SimError::SingularInertia => SimError::Diverged {
+                t_s: self.time(),
+                step: self.state.step,
+                index: 0,
+                joint: JOINT_NAMES[0],
+                what: "left the model: the inertia matrix is no longer positive definite".into(),
+            },
+            other => other,
+        }
+    }
+
+    fn check_divergence(&self) -> Result<(), SimError> {
+        let s = &self.state;
+        let bound = self.params.max_joint_speed_radps;
+        for i in 0..N {
+            let what = if !s.q[i].is_finite() || !s.error_integral[i].is_finite() {
+                Some(format!("angle became {}", s.q[i]))
+            } else if !s.q_dot[i].is_finite() {
+                Some(format!("speed became {}", s.q_dot[i]))
+            } else if s.q_dot[i].abs() > bound {
+                Some(format!("speed {:.1} rad/s exceeds {bound} rad/s", s.q_dot[i].abs()))
+            } else {
+                None
+            };
+            if let Some(what) = what {
+                return Err(SimError::Diverged {
+                    t_s: self.time(),
+                    step: s.step,
+                    index: i,
+                    joint: JOINT_NAMES[i],
+                    what,
+                });
+            }
+        }
+        let hip = self.pose().hip;
+        if hip[1] < 0.0 {
+            return Err(SimError::Fell {
+                t_s: self.time(),
+                step: s.step,
+                hip_height_m: hip[1],
+            });
+        }
+        Ok(())
+    }
+
+    /// End of step: eq. (13) on q, q̇ = 0, ∫e = 0, clock restarted, stance foot moved.
+    fn relabel(&mut self) {
+        let tip = self.pose().swing_tip;
+        let s = &mut self.state;
+        s.stance_x_m += tip[0];
+        s.q = coords::relabel(&s.q);
+        s.q_dot = [0.0; N];
+        s.error_integral = [0.0; N];
+        s.step += 1;
+        s.substep = 0;
+        s.stance_leg = 1 - s.stance_leg;
+    }
+}
+
+/// What a whole run produced.
+#[derive(Clone, Debug)]
+pub struct RunOutput {
+    /// One sample per time step, from t = 0 to the end (or to the divergence).
+    pub samples: Vec<Sample>,
+    /// The state at the end of each completed step.
+    pub step_ends: Vec<StepEnd>,
+    /// Why the run stopped early, if it did.
+    pub error: Option<SimError>,
+    /// The RK4 step used, s.
+    pub dt_s: f64,
+}
+
+/// Runs a configuration for `config.simulation.steps` steps.
+pub fn run(config: &Config) -> Result<RunOutput, ParamError> {
+    let mut sim = Simulation::new(config)?;
+    let total = sim.substeps_per_step() * sim.params.steps;
+    let mut samples = Vec::with_capacity(total + 1);
+    samples.push(sim.sample());
+    let mut error = None;
+    while !sim.finished() {
+        if let Err(e) = sim.advance() {
+            error = Some(e);
+            break;
+        }
+        samples.push(sim.sample());
+    }
+    Ok(RunOutput {
+        samples,
+        step_ends: sim.step_ends().to_vec(),
+        error,
+        dt_s: sim.dt_s(),
+    })
+}
