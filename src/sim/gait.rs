@@ -335,7 +335,10 @@ impl Gait {
                 let field = match failure {
                     IkFailure::TooClose => "gait.hip_height_m",
                     IkFailure::TooFar if self.hip_can_fix(t, leg) => "gait.hip_height_m",
-                    IkFailure::TooFar => "gait.step_length_m",
+                    IkFailure::TooFar => match leg {
+                        Leg::Stance => "gait.hip_half_travel_m",
+                        Leg::Swing => "gait.step_length_m",
+                    },
                 };
                 return Err(ParamError::new(field, message));
             }

@@ -1,0 +1,241 @@
+//! The reference gait of Section III against its own constraints.
+
+use approx::assert_relative_eq;
+
+use gaitlab::sim::coords;
+use gaitlab::sim::gait::{Gait, GaitParams, leg_ik};
+use gaitlab::sim::model::{BipedModel, ModelParams, N};
+use gaitlab::sim::poly::{Condition, Polynomial};
+
+fn paper_gait() -> Gait {
+    GaitParams::default().build(&BipedModel::paper()).unwrap()
+}
+
+fn times(tc: f64, n: usize) -> impl Iterator<Item = f64> {
+    (0..=n).map(move |i| tc * i as f64 / n as f64)
+}
+
+/// Every polynomial meets each boundary condition it claims (eq. 15-22), and X_SL
+/// meets X(T_F) = X_F (eq. 18a) for the defaults.
+#[test]
+fn polynomials_meet_their_boundary_conditions() {
+    let g = paper_gait();
+    let p = GaitParams::default();
+    let tc = p.step_period_s;
+    let eps = 1e-12;
+    // eq. (15), (17), (19): X_SL
+    assert_relative_eq!(g.swing_x.eval(0.0, 0), -p.step_length_m / 2.0, epsilon = eps);
+    assert_relative_eq!(g.swing_x.eval(tc, 0), p.step_length_m / 2.0, epsilon = eps);
+    assert_relative_eq!(g.swing_x.eval(0.0, 1), 0.0, epsilon = eps);
+    assert_relative_eq!(g.swing_x.eval(tc, 1), 0.0, epsilon = eps);
+    assert_eq!(g.swing_x.coeffs.len(), 4, "X_SL is a cubic (eq. 14a)");
+    // eq. (18a), met by the cubic for T_F = T_c/2, X_F = 0
+    assert_relative_eq!(g.swing_x.eval(p.max_clearance_time_s, 0), p.max_clearance_x_m, epsilon = eps);
+    // eq. (16)-(19): Y_SL
+    assert_eq!(g.swing_y.coeffs.len(), 6, "Y_SL is a quintic (eq. 14b)");
+    for (t, d, v) in [
+        (0.0, 0, 0.0),
+        (tc, 0, 0.0),
+        (0.0, 1, 0.0),
+        (tc, 1, 0.0),
+        (p.max_clearance_time_s, 0, p.max_clearance_m),
+        (p.max_clearance_time_s, 1, 0.0),
+    ] {
+        assert_relative_eq!(g.swing_y.eval(t, d), v, epsilon = eps);
+    }
+    // H_F is the maximum clearance
+    let max_y = times(tc, 1000).map(|t| g.swing_y.eval(t, 0)).fold(f64::MIN, f64::max);
+    assert_relative_eq!(max_y, p.max_clearance_m, epsilon = 1e-9);
+    // eq. (21): X_hip; eq. (22): Y_hip constant
+    assert_relative_eq!(g.hip_x.eval(0.0, 0), -p.hip_half_travel_m, epsilon = eps);
+    assert_relative_eq!(g.hip_x.eval(tc, 0), p.hip_half_travel_m, epsilon = eps);
+    assert_relative_eq!(g.hip_x.eval(0.0, 1), 0.0, epsilon = eps);
+    assert_relative_eq!(g.hip_x.eval(tc, 1), 0.0, epsilon = eps);
+    for t in times(tc, 50) {
+        let (hip, _) = g.cartesian(t);
+        assert_eq!(hip[0][1], p.hip_height_m);
+        assert_eq!(hip[1][1], 0.0);
+    }
+}
+
+/// A quintic through asymmetric conditions still meets them (the fit is general).
+#[test]
+fn polynomial_fit_is_exact_for_other_conditions() {
+    let conds = [
+        Condition::new(0.0, 0, 0.0),
+        Condition::new(0.8, 0, 0.0),
+        Condition::new(0.0, 1, 0.0),
+        Condition::new(0.8, 1, 0.0),
+        Condition::new(0.3, 0, 0.07),
+        Condition::new(0.3, 1, 0.0),
+    ];
+    let p = Polynomial::fit(&conds).unwrap();
+    for c in conds {
+        assert_relative_eq!(p.eval(c.t, c.derivative), c.value, epsilon = 1e-12);
+    }
+    // the derivative of the evaluation is the evaluation of the derivative
+    let h = 1e-6;
+    let fd = (p.eval(0.5 + h, 0) - p.eval(0.5 - h, 0)) / (2.0 * h);
+    assert_relative_eq!(fd, p.eval(0.5, 1), epsilon = 1e-8);
+}
+
+/// IK then forward kinematics returns the hip and the swing tip; the torso stays at
+/// 0; both knees bend forward (positive flexion, knee ahead of the foot-hip line).
+#[test]
+fn inverse_kinematics_round_trips_and_keeps_posture_rules() {
+    let model = BipedModel::paper();
+    let g = paper_gait();
+    for t in times(1.0, 200) {
+        let r = g.reference(t);
+        let theta = coords::theta_from_q(&r.q);
+        assert!(theta[2].abs() < 1e-15, "torso θ₃ = {} at t = {t}", theta[2]);
+        let pose = model.pose(&theta);
+        assert_relative_eq!(pose.hip[0], r.hip[0], epsilon = 1e-12);
+        assert_relative_eq!(pose.hip[1], r.hip[1], epsilon = 1e-12);
+        assert_relative_eq!(pose.swing_tip[0], r.swing_tip[0], epsilon = 1e-12);
+        assert_relative_eq!(pose.swing_tip[1], r.swing_tip[1], epsilon = 1e-12);
+        // knees bend one way: q₁ (stance knee) and q₄ (swing knee) stay positive
+        assert!(r.q[1] > 0.0 && r.q[4] > 0.0, "knee flexion {} {} at {t}", r.q[1], r.q[4]);
+        // the knee lies on the +x side of the line from the ground point to the hip
+        let side = |a: [f64; 2], b: [f64; 2], k: [f64; 2]| {
+            // sign of the cross product (b − a) × (k − a); negative = to the right (+x)
+            (b[0] - a[0]) * (k[1] - a[1]) - (b[1] - a[1]) * (k[0] - a[0])
+        };
+        assert!(side(pose.stance_foot, pose.hip, pose.stance_knee) < 0.0);
+        assert!(side(pose.swing_tip, pose.hip, pose.swing_knee) < 0.0);
+    }
+}
+
+/// q̇_d and q̈_d are the derivatives of q_d (checked against central differences).
+#[test]
+fn desired_rates_are_the_derivatives_of_the_desired_angles() {
+    let g = paper_gait();
+    let h = 1e-5;
+    for t in [0.05, 0.2, 0.37, 0.5, 0.81, 0.95] {
+        let (a, r, b) = (g.reference(t - h), g.reference(t), g.reference(t + h));
+        for i in 0..N {
+            let v = (b.q[i] - a.q[i]) / (2.0 * h);
+            let acc = (b.q_dot[i] - a.q_dot[i]) / (2.0 * h);
+            assert_relative_eq!(r.q_dot[i], v, epsilon = 1e-7, max_relative = 1e-6);
+            assert_relative_eq!(r.q_ddot[i], acc, epsilon = 1e-6, max_relative = 1e-6);
+        }
+    }
+}
+
+/// The default gait starts at the paper's stance posture and is periodic under the
+/// relabeling: eq. (13) maps q_d(T_c) to q_d(0), and the desired rates vanish at both
+/// ends so the velocity reset loses nothing.
+#[test]
+fn relabeling_maps_the_end_of_a_step_to_its_start() {
+    let g = paper_gait();
+    let start = g.reference(0.0);
+    let end = g.reference(g.period());
+    // q0 = −10°, q1 = 15°, q2 = −25° (the stance leg and torso of the paper's posture)
+    for (i, deg) in [(0, -10.0), (1, 15.0), (2, -25.0)] {
+        assert_relative_eq!(start.q[i].to_degrees(), deg, epsilon = 1e-4);
+    }
+    // the knee-forward swing leg mirrors the stance triangle: q4 = q1
+    assert_relative_eq!(start.q[4], start.q[1], epsilon = 1e-5);
+    let mapped = coords::relabel(&end.q);
+    for i in 0..N {
+        // 1e-5: the defaults are 6-digit roundings, L_SL = 1.136045 vs 4 x_hip = 1.136044
+        assert_relative_eq!(mapped[i], start.q[i], epsilon = 1e-5);
+        assert!(start.q_dot[i].abs() < 1e-12 && end.q_dot[i].abs() < 1e-12);
+    }
+    // with L_SL exactly 4 x_hip the map is exact to rounding
+    let exact = GaitParams {
+        step_length_m: 4.0 * 0.284011,
+        ..GaitParams::default()
+    }
+    .build(&BipedModel::paper())
+    .unwrap();
+    let mapped = coords::relabel(&exact.reference(1.0).q);
+    for i in 0..N {
+        assert_relative_eq!(mapped[i], exact.reference(0.0).q[i], epsilon = 1e-13);
+    }
+}
+
+/// The leg IK solves the leg's geometry for a triangle with β > 90°, where the
+/// printed sin⁻¹ of eq. (24) would pick the wrong angle.
+#[test]
+fn leg_ik_handles_obtuse_angle_at_the_foot() {
+    // lower 0.37, upper 0.52, reach 0.3: β > 90° since 0.52² > 0.37² + 0.3²
+    let r = [0.1, 0.3f64.hypot(0.1).min(0.3)];
+    let reach = r[0].hypot(r[1]);
+    let ik = leg_ik(r, [0.0; 2], [0.0; 2], 0.37, 0.52).unwrap();
+    let p = [
+        0.37 * ik.angle[0].sin() + 0.52 * ik.angle[1].sin(),
+        0.37 * ik.angle[0].cos() + 0.52 * ik.angle[1].cos(),
+    ];
+    assert!(0.52f64.powi(2) > 0.37f64.powi(2) + reach * reach);
+    assert_relative_eq!(p[0], r[0], epsilon = 1e-12);
+    assert_relative_eq!(p[1], r[1], epsilon = 1e-12);
+}
+
+fn refused_field(p: GaitParams) -> String {
+    let err = p.build(&BipedModel::paper()).unwrap_err();
+    assert!(!err.message.is_empty());
+    err.field
+}
+
+/// Unreachable, knee-straightening or inconsistent gaits are refused and the error
+/// names the parameter to change.
+#[test]
+fn bad_gaits_are_refused_with_the_parameter_to_change() {
+    let d = GaitParams::default();
+    // hip too high: the stance leg cannot reach (condition 1)
+    assert_eq!(refused_field(GaitParams { hip_height_m: 0.95, ..d }), "gait.hip_height_m");
+    // a hip travel longer than the stance leg, whatever the hip height
+    assert_eq!(
+        refused_field(GaitParams {
+            step_length_m: 3.6,
+            hip_half_travel_m: 0.9,
+            ..d
+        }),
+        "gait.hip_half_travel_m"
+    );
+    // a step longer than the swing leg can span
+    assert_eq!(refused_field(GaitParams { step_length_m: 2.4, ..d }), "gait.step_length_m");
+    // hip lower than |thigh − shank| above the tip
+    assert_eq!(refused_field(GaitParams { hip_height_m: 0.1, hip_half_travel_m: 0.0, step_length_m: 0.01, ..d }), "gait.hip_height_m");
+    // X_F the cubic cannot meet
+    let e = GaitParams { max_clearance_x_m: 0.2, ..d }.build(&BipedModel::paper()).unwrap_err();
+    assert_eq!(e.field, "gait.max_clearance_x_m");
+    assert!(e.message.contains("0.000000"), "{}", e.message);
+    // T_F outside (0, T_c)
+    assert_eq!(refused_field(GaitParams { max_clearance_time_s: 1.2, ..d }), "gait.max_clearance_time_s");
+    // a T_F so early that the quintic dips below the ground (X_F moved to match)
+    let early = GaitParams { max_clearance_time_s: 0.15, ..d };
+    let x_at = early.build(&BipedModel::paper()).err().map(|e| e.field);
+    assert_eq!(x_at.as_deref(), Some("gait.max_clearance_x_m"));
+    let model = BipedModel::paper();
+    let xf = {
+        let probe = GaitParams { max_clearance_time_s: 0.5, ..d }.build(&model).unwrap();
+        probe.swing_x.eval(0.15, 0)
+    };
+    assert_eq!(
+        refused_field(GaitParams { max_clearance_time_s: 0.15, max_clearance_x_m: xf, ..d }),
+        "gait.max_clearance_time_s"
+    );
+    // non-positive and non-finite values
+    assert_eq!(refused_field(GaitParams { step_period_s: 0.0, ..d }), "gait.step_period_s");
+    assert_eq!(refused_field(GaitParams { max_clearance_m: -0.01, ..d }), "gait.max_clearance_m");
+    assert_eq!(refused_field(GaitParams { hip_height_m: f64::NAN, ..d }), "gait.hip_height_m");
+}
+
+/// Bad model parameters are refused by name.
+#[test]
+fn bad_models_are_refused_with_the_parameter_to_change() {
+    let mut p = ModelParams::default();
+    p.thigh.mass_kg = 0.0;
+    assert_eq!(p.build().unwrap_err().field, "model.thigh.mass_kg");
+    let mut p = ModelParams::default();
+    p.torso.inertia_kgm2 = -1.0;
+    assert_eq!(p.build().unwrap_err().field, "model.torso.inertia_kgm2");
+    let mut p = ModelParams::default();
+    p.shank.com_m = 0.5;
+    assert_eq!(p.build().unwrap_err().field, "model.shank.com_m");
+    let mut p = ModelParams::default();
+    p.gravity_mps2 = f64::INFINITY;
+    assert_eq!(p.build().unwrap_err().field, "model.gravity_mps2");
+}

@@ -1,0 +1,189 @@
+//! Closed-loop walking: the controllers' laws, the disturbance, multi-step walking.
+
+use approx::assert_relative_eq;
+
+use gaitlab::export;
+use gaitlab::sim::{self, Config, ControllerKind, N, SimError};
+
+fn preset(name: &str) -> Config {
+    Config::preset(name).unwrap()
+}
+
+/// CTC on the exact model without disturbance: e'' + K_d e' + K_p e = 0, so with
+/// K_p = 100, K_d = 20 every joint follows e(t) = (e₀ + (ė₀ + 10 e₀) t) e^(−10t).
+#[test]
+fn ctc_error_follows_the_critically_damped_law() {
+    let out = sim::run(&preset("case1")).unwrap();
+    assert!(out.error.is_none());
+    let first = out.samples[0];
+    let e0 = first.error;
+    let edot0: [f64; N] = std::array::from_fn(|i| first.q_dot[i] - 0.0);
+    // the paper's start differs from q_d(0) on the swing hip by 2.54°
+    assert_relative_eq!(e0[3].to_degrees(), 2.5422, epsilon = 1e-3);
+    let mut worst = 0.0f64;
+    for s in &out.samples {
+        for i in 0..N {
+            let t = s.t_s;
+            let expected = (e0[i] + (edot0[i] + 10.0 * e0[i]) * t) * (-10.0 * t).exp();
+            worst = worst.max((s.error[i] - expected).abs());
+        }
+    }
+    println!("max deviation from the closed form: {worst:e} rad");
+    assert!(worst < 1e-9, "CTC error deviates from the closed form by {worst:e} rad");
+}
+
+/// Under the eq. (50) disturbance, SMC with a boundary layer tracks clearly better
+/// than CTC: RMS error below half of CTC's on every joint (the paper's claim).
+#[test]
+fn smc_tracks_better_than_ctc_under_disturbance() {
+    let ctc = sim::metrics::Metrics::from_samples(&sim::run(&preset("case2-ctc")).unwrap().samples);
+    let smc = sim::metrics::Metrics::from_samples(&sim::run(&preset("case2-smc")).unwrap().samples);
+    for i in 0..N {
+        println!(
+            "{}: RMS e CTC {:.4}°, SMC {:.4}°",
+            sim::JOINT_NAMES[i],
+            ctc.rms_error_rad[i].to_degrees(),
+            smc.rms_error_rad[i].to_degrees()
+        );
+        assert!(
+            smc.rms_error_rad[i] < 0.5 * ctc.rms_error_rad[i],
+            "joint {i}: SMC {} vs CTC {}",
+            smc.rms_error_rad[i],
+            ctc.rms_error_rad[i]
+        );
+    }
+    // and the disturbance really hurt CTC compared with Case 1
+    let case1 = sim::metrics::Metrics::from_samples(&sim::run(&preset("case1")).unwrap().samples);
+    assert!(ctc.rms_error_rad[4] > 10.0 * case1.rms_error_rad[4]);
+}
+
+/// The disturbance column is A sin(ω t) sgn(q̇ᵢ) with the recorded q̇ (eq. 50).
+#[test]
+fn disturbance_follows_eq_50() {
+    let out = sim::run(&preset("case2-ctc")).unwrap();
+    assert_eq!(out.samples[0].disturbance, [0.0; N], "q̇ = 0 at t = 0 gives sgn = 0");
+    let mut nonzero = 0;
+    for s in &out.samples {
+        for i in 0..N {
+            let expected = 10.0 * (6.0 * std::f64::consts::PI * s.t_s).sin() * s.q_dot[i].signum();
+            let expected = if s.q_dot[i] == 0.0 { 0.0 } else { expected };
+            assert_relative_eq!(s.disturbance[i], expected, epsilon = 1e-9);
+            if s.disturbance[i].abs() > 5.0 {
+                nonzero += 1;
+            }
+        }
+    }
+    assert!(nonzero > 1000);
+}
+
+/// Four steps walk forward about 2 L_SL in the world frame, without divergence,
+/// with the CTC and the disturbed SMC; the stance foot advances L_SL/2 per step.
+#[test]
+fn four_steps_walk_forward_two_step_lengths() {
+    for name in ["case1", "case2-smc"] {
+        let mut config = preset(name);
+        config.simulation.steps = 4;
+        let out = sim::run(&config).unwrap();
+        assert!(out.error.is_none(), "{name}: {:?}", out.error);
+        assert_eq!(out.samples.len(), 4 * 1000 + 1);
+        assert_eq!(out.step_ends.len(), 4);
+        let l = config.gait.step_length_m;
+        let first = out.samples.first().unwrap();
+        let last = out.samples.last().unwrap();
+        let walked = last.hip_world[0] - first.hip_world[0];
+        println!("{name}: hip walked {walked:.4} m (2 L_SL = {:.4} m)", 2.0 * l);
+        assert!((walked - 2.0 * l).abs() < 0.01 * l, "{name}: walked {walked}");
+        assert!((last.stance_x_m - 1.5 * l).abs() < 0.01 * l);
+        // time stamps and step numbers
+        for (k, s) in out.samples.iter().enumerate() {
+            assert_relative_eq!(s.t_s, k as f64 * 1e-3, epsilon = 1e-12);
+            assert_eq!(s.step, (k.saturating_sub(1)) / 1000);
+        }
+        // after each relabeling the walker restarts at rest near q_d(0)
+        for s in out.samples.iter().filter(|s| s.step > 0 && (s.t_s - s.step as f64).abs() < 1e-9) {
+            assert_eq!(s.q_dot, [0.0; N]);
+            assert!(s.error.iter().all(|e| e.abs() < 0.05), "{:?}", s.error);
+        }
+    }
+}
+
+/// Same inputs give a bit-identical CSV; a different controller gives another one.
+#[test]
+fn same_inputs_give_a_bit_identical_csv() {
+    let mut config = preset("case2-smc-sign");
+    config.simulation.steps = 2;
+    let a = export::csv_bytes(&sim::run(&config).unwrap().samples).unwrap();
+    let b = export::csv_bytes(&sim::run(&config).unwrap().samples).unwrap();
+    assert_eq!(a, b);
+    config.controller.kind = ControllerKind::SmcBoundaryLayer;
+    let c = export::csv_bytes(&sim::run(&config).unwrap().samples).unwrap();
+    assert_ne!(a, c);
+    let text = String::from_utf8(a).unwrap();
+    let header = text.lines().next().unwrap();
+    assert!(header.starts_with("t,step,q0,q1,q2,q3,q4,qdes0"));
+    assert!(header.ends_with("s4,hip_x,hip_y,swing_x,swing_y,stance_x"));
+    assert_eq!(header.split(',').count(), 2 + 7 * N + 5);
+    assert_eq!(text.lines().count(), 1 + 2001);
+}
+
+/// The sliding surface column is s = ė + 2λe + λ²∫e; at t = 0 it is 2λe₀.
+#[test]
+fn sliding_surface_is_reported() {
+    let out = sim::run(&preset("case2-smc")).unwrap();
+    let s0 = out.samples[0];
+    for i in 0..N {
+        assert_relative_eq!(s0.sliding_surface[i], 20.0 * s0.error[i], epsilon = 1e-12);
+    }
+    // the boundary layer keeps |s| within reach of φ after the initial transient
+    let late = &out.samples[500..];
+    let max_s = late.iter().flat_map(|s| s.sliding_surface).fold(0.0f64, |a, b| a.max(b.abs()));
+    assert!(max_s < 1.0, "max |s| {max_s}");
+}
+
+/// A diverging simulation stops with a message that says when, which joint and what
+/// to change; the samples up to that point are kept.
+#[test]
+fn divergence_is_reported_with_time_and_joint() {
+    let mut config = preset("case1");
+    config.controller.kp = [4.0e6; N];
+    config.controller.kd = [0.0; N];
+    config.simulation.dt_s = 0.01;
+    let out = sim::run(&config).unwrap();
+    let err = out.error.clone().expect("must diverge");
+    match &err {
+        SimError::Diverged { t_s, joint, .. } => {
+            assert!(*t_s > 0.0 && *t_s < 1.0);
+            assert!(sim::JOINT_NAMES.contains(joint));
+        }
+        other => panic!("expected divergence, got {other:?}"),
+    }
+    let msg = err.to_string();
+    assert!(msg.contains("diverged at t =") && msg.contains("lower the gains"), "{msg}");
+    assert!(!out.samples.is_empty() && out.samples.len() < 101);
+    assert!(out.samples.iter().all(|s| s.q.iter().all(|q| q.is_finite())));
+}
+
+/// Without ankle torque (τ_q0 = 0) the biped cannot follow the gait: it falls or
+/// drifts far off, and τ_q0 stays zero in the record.
+#[test]
+fn unactuated_ankle_forces_zero_ankle_torque_and_loses_the_gait() {
+    let mut config = preset("case1");
+    config.controller.ankle_actuated = false;
+    config.simulation.steps = 2;
+    let out = sim::run(&config).unwrap();
+    assert!(out.samples.iter().all(|s| s.tau[0] == 0.0));
+    let worst = out.samples.iter().map(|s| s.error[0].abs()).fold(0.0, f64::max);
+    println!("unactuated ankle: {:?}, max |e0| {:.1}°", out.error, worst.to_degrees());
+    assert!(out.error.is_some() || worst > 0.2);
+}
+
+/// A dt that does not divide T_c is rounded down to one that does.
+#[test]
+fn dt_is_rounded_to_fill_the_step() {
+    let mut config = preset("case1");
+    config.simulation.dt_s = 0.0007;
+    let out = sim::run(&config).unwrap();
+    assert_relative_eq!(out.dt_s, 1.0 / 1429.0, epsilon = 1e-15);
+    assert_eq!(out.samples.len(), 1430);
+    assert_relative_eq!(out.samples.last().unwrap().t_s, 1.0, epsilon = 1e-12);
+}
