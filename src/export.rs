@@ -6,10 +6,10 @@ use std::path::Path;
 use anyhow::{Context, Result};
 use serde::Serialize;
 
+use crate::sim::Config;
 use crate::sim::metrics::Metrics;
 use crate::sim::model::N;
 use crate::sim::simulate::{RunOutput, Sample, StepEnd};
-use crate::sim::Config;
 
 /// Writes `bytes` to `path` through a temporary file in the same folder and a rename,
 /// so a failed write never leaves a half-written file or clobbers the old one.
@@ -89,7 +89,7 @@ pub fn csv_bytes(samples: &[Sample]) -> Result<Vec<u8>> {
     for s in samples {
         w.write_record(csv_row(s))?;
     }
-    Ok(w.into_inner().context("flushing the CSV")?)
+    w.into_inner().context("flushing the CSV")
 }
 
 /// Writes the CSV of a run to `path`, atomically.

@@ -15,8 +15,9 @@ use gaitlab::sim::{self, Config, JOINT_NAMES, N, coords};
 #[derive(Parser, Debug)]
 #[command(name = "gaitlab", version, about)]
 struct Cli {
+    /// Without a command: run the paper's Case 1 and print its table.
     #[command(subcommand)]
-    command: Command,
+    command: Option<Command>,
 }
 
 #[derive(Subcommand, Debug)]
@@ -57,13 +58,29 @@ struct RunArgs {
 #[derive(clap::Args, Debug)]
 struct ModelArgs {
     /// Absolute angles θ1..θ5 in rad, comma-separated (use --theta=-0.1,... for negatives).
-    #[arg(long, value_delimiter = ',', num_args = 1, allow_hyphen_values = true, required = true)]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        num_args = 1,
+        allow_hyphen_values = true,
+        required = true
+    )]
     theta: Vec<f64>,
     /// Absolute rates θ̇1..θ̇5 in rad/s (default zero).
-    #[arg(long = "theta-dot", value_delimiter = ',', num_args = 1, allow_hyphen_values = true)]
+    #[arg(
+        long = "theta-dot",
+        value_delimiter = ',',
+        num_args = 1,
+        allow_hyphen_values = true
+    )]
     theta_dot: Option<Vec<f64>>,
     /// Torques τ_θ1..τ_θ5 in N·m; when given, θ̈ is printed too.
-    #[arg(long = "tau-theta", value_delimiter = ',', num_args = 1, allow_hyphen_values = true)]
+    #[arg(
+        long = "tau-theta",
+        value_delimiter = ',',
+        num_args = 1,
+        allow_hyphen_values = true
+    )]
     tau_theta: Option<Vec<f64>>,
     /// A TOML configuration whose [model] to use (default Table II).
     #[arg(long)]
@@ -73,9 +90,17 @@ struct ModelArgs {
 fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Run(args) => run(args),
-        Command::Model(args) => model(args),
-        Command::Preset { name } => preset(name),
+        Some(Command::Run(args)) => run(args),
+        Some(Command::Model(args)) => model(args),
+        Some(Command::Preset { name }) => preset(name),
+        None => run(RunArgs {
+            preset: Some("case1".into()),
+            config: None,
+            steps: None,
+            dt: None,
+            csv: None,
+            summary: None,
+        }),
     };
     match result {
         Ok(code) => code,
@@ -128,7 +153,11 @@ fn print_table(config: &Config, s: &Summary) {
     println!(
         "{} | disturbance {} | {} step(s), dt = {} s, {} samples, t = {:.3} s | {}",
         config.controller.kind.label(),
-        if config.disturbance.enabled { "on" } else { "off" },
+        if config.disturbance.enabled {
+            "on"
+        } else {
+            "off"
+        },
         s.steps,
         s.dt_s,
         s.metrics.samples,
@@ -185,7 +214,9 @@ struct ModelReport {
 }
 
 fn rows(m: &Matrix5<f64>) -> Vec<Vec<f64>> {
-    (0..N).map(|i| (0..N).map(|j| m[(i, j)]).collect()).collect()
+    (0..N)
+        .map(|i| (0..N).map(|j| m[(i, j)]).collect())
+        .collect()
 }
 
 fn vec5(v: &Vector5<f64>) -> Vec<f64> {
@@ -205,7 +236,11 @@ fn model(args: ModelArgs) -> Result<ExitCode> {
     let theta_ddot = match &args.tau_theta {
         Some(_) => {
             let tau = five("tau-theta", args.tau_theta.as_ref())?;
-            Some(model.forward_dynamics_theta(&theta, &theta_dot, &tau)?.to_vec())
+            Some(
+                model
+                    .forward_dynamics_theta(&theta, &theta_dot, &tau)?
+                    .to_vec(),
+            )
         }
         None => None,
     };

@@ -45,7 +45,10 @@ fn com_jacobian(m: &BipedModel, t: &[f64; N]) -> [[[f64; 2]; N]; N] {
         b[j] -= h;
         let (pa, pb) = (com_eq2(m, &a), com_eq2(m, &b));
         for i in 0..N {
-            jac[i][j] = [(pa[i][0] - pb[i][0]) / (2.0 * h), (pa[i][1] - pb[i][1]) / (2.0 * h)];
+            jac[i][j] = [
+                (pa[i][0] - pb[i][0]) / (2.0 * h),
+                (pa[i][1] - pb[i][1]) / (2.0 * h),
+            ];
         }
     }
     jac
@@ -241,8 +244,16 @@ fn kinematics_follow_eq_2_and_4() {
     }
     let (s, c) = (theta.map(f64::sin), theta.map(f64::cos));
     let tip = model.swing_tip(&theta);
-    assert_relative_eq!(tip[0], 0.37 * s[0] + 0.52 * s[1] + 0.52 * s[3] + 0.37 * s[4], epsilon = 1e-15);
-    assert_relative_eq!(tip[1], 0.37 * c[0] + 0.52 * c[1] - 0.52 * c[3] - 0.37 * c[4], epsilon = 1e-15);
+    assert_relative_eq!(
+        tip[0],
+        0.37 * s[0] + 0.52 * s[1] + 0.52 * s[3] + 0.37 * s[4],
+        epsilon = 1e-15
+    );
+    assert_relative_eq!(
+        tip[1],
+        0.37 * c[0] + 0.52 * c[1] - 0.52 * c[3] - 0.37 * c[4],
+        epsilon = 1e-15
+    );
 }
 
 /// The printed D (eq. 70-74) is right; the printed G (eq. 80) and C₁₃ (eq. 75) are not.
@@ -281,7 +292,13 @@ fn printed_appendix_b_entries_where_they_hold_and_where_they_do_not() {
             i4 + l4 * l4 * m4 + l4 * l4 * m5 + d4 * d4 * m4 - 2.0 * l4 * d4 * m4,
             l4 * m5 * (t4 - t5).cos() * (l5 - d5),
         ],
-        [0.0, 0.0, 0.0, 0.0, m5 * l5 * l5 - 2.0 * m5 * l5 * d5 + m5 * d5 * d5 + i5],
+        [
+            0.0,
+            0.0,
+            0.0,
+            0.0,
+            m5 * l5 * l5 - 2.0 * m5 * l5 * d5 + m5 * d5 * d5 + i5,
+        ],
     ];
     for i in 0..N {
         for j in i..N {
@@ -297,9 +314,21 @@ fn printed_appendix_b_entries_where_they_hold_and_where_they_do_not() {
     // G₃ as printed has m₂; the derivation has m₃.
     assert_relative_eq!(dy.gravity[2], -d3 * g * m3 * t3.sin(), epsilon = 1e-12);
     assert!((dy.gravity[2] - (-d3 * g * m2 * t3.sin())).abs() > 1.0);
-    assert_relative_eq!(dy.gravity[1], -g * t2.sin() * (l2 * (m3 + m4 + m5) + d2 * m2), epsilon = 1e-12);
-    assert_relative_eq!(dy.gravity[3], g * t4.sin() * (l4 * m4 + l4 * m5 - d4 * m4), epsilon = 1e-12);
-    assert_relative_eq!(dy.gravity[4], g * m5 * t5.sin() * (l5 - d5), epsilon = 1e-12);
+    assert_relative_eq!(
+        dy.gravity[1],
+        -g * t2.sin() * (l2 * (m3 + m4 + m5) + d2 * m2),
+        epsilon = 1e-12
+    );
+    assert_relative_eq!(
+        dy.gravity[3],
+        g * t4.sin() * (l4 * m4 + l4 * m5 - d4 * m4),
+        epsilon = 1e-12
+    );
+    assert_relative_eq!(
+        dy.gravity[4],
+        g * m5 * t5.sin() * (l5 - d5),
+        epsilon = 1e-12
+    );
     // C₁₂ as printed holds; C₁₃ holds with m₃, not the printed m₂.
     let c12 = l1 * w[1] * (t1 - t2).sin() * (l2 * (m3 + m4 + m5) + d2 * m2);
     assert_relative_eq!(dy.coriolis_matrix[(0, 1)], c12, epsilon = 1e-12);
@@ -356,7 +385,10 @@ fn passive_theta(model: &BipedModel) -> impl Fn(&State) -> State + '_ {
 fn max_energy_drift(model: &BipedModel, x0: State, h: f64, t_end: f64) -> f64 {
     let f = passive_theta(model);
     let energy = |x: &State| {
-        model.total_energy_theta(&std::array::from_fn(|i| x[i]), &std::array::from_fn(|i| x[N + i]))
+        model.total_energy_theta(
+            &std::array::from_fn(|i| x[i]),
+            &std::array::from_fn(|i| x[N + i]),
+        )
     };
     let e0 = energy(&x0);
     let mut x = x0;
@@ -380,7 +412,10 @@ fn passive_motion_conserves_energy_with_fourth_order_drift() {
     let half = max_energy_drift(&model, x0, 5e-4, 0.5);
     let ratio = fine / half;
     println!("energy drift over 0.5 s: dt=1ms {fine:e} J, dt=0.5ms {half:e} J, ratio {ratio:.1}");
-    assert!((12.0..20.0).contains(&ratio), "drift ratio {ratio} is not about 16");
+    assert!(
+        (12.0..20.0).contains(&ratio),
+        "drift ratio {ratio} is not about 16"
+    );
 }
 
 /// Simulating in θ and in q gives the same motion (same torques, mapped by eq. 10).

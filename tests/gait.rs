@@ -24,13 +24,21 @@ fn polynomials_meet_their_boundary_conditions() {
     let tc = p.step_period_s;
     let eps = 1e-12;
     // eq. (15), (17), (19): X_SL
-    assert_relative_eq!(g.swing_x.eval(0.0, 0), -p.step_length_m / 2.0, epsilon = eps);
+    assert_relative_eq!(
+        g.swing_x.eval(0.0, 0),
+        -p.step_length_m / 2.0,
+        epsilon = eps
+    );
     assert_relative_eq!(g.swing_x.eval(tc, 0), p.step_length_m / 2.0, epsilon = eps);
     assert_relative_eq!(g.swing_x.eval(0.0, 1), 0.0, epsilon = eps);
     assert_relative_eq!(g.swing_x.eval(tc, 1), 0.0, epsilon = eps);
     assert_eq!(g.swing_x.coeffs.len(), 4, "X_SL is a cubic (eq. 14a)");
     // eq. (18a), met by the cubic for T_F = T_c/2, X_F = 0
-    assert_relative_eq!(g.swing_x.eval(p.max_clearance_time_s, 0), p.max_clearance_x_m, epsilon = eps);
+    assert_relative_eq!(
+        g.swing_x.eval(p.max_clearance_time_s, 0),
+        p.max_clearance_x_m,
+        epsilon = eps
+    );
     // eq. (16)-(19): Y_SL
     assert_eq!(g.swing_y.coeffs.len(), 6, "Y_SL is a quintic (eq. 14b)");
     for (t, d, v) in [
@@ -44,7 +52,9 @@ fn polynomials_meet_their_boundary_conditions() {
         assert_relative_eq!(g.swing_y.eval(t, d), v, epsilon = eps);
     }
     // H_F is the maximum clearance
-    let max_y = times(tc, 1000).map(|t| g.swing_y.eval(t, 0)).fold(f64::MIN, f64::max);
+    let max_y = times(tc, 1000)
+        .map(|t| g.swing_y.eval(t, 0))
+        .fold(f64::MIN, f64::max);
     assert_relative_eq!(max_y, p.max_clearance_m, epsilon = 1e-9);
     // eq. (21): X_hip; eq. (22): Y_hip constant
     assert_relative_eq!(g.hip_x.eval(0.0, 0), -p.hip_half_travel_m, epsilon = eps);
@@ -95,7 +105,12 @@ fn inverse_kinematics_round_trips_and_keeps_posture_rules() {
         assert_relative_eq!(pose.swing_tip[0], r.swing_tip[0], epsilon = 1e-12);
         assert_relative_eq!(pose.swing_tip[1], r.swing_tip[1], epsilon = 1e-12);
         // knees bend one way: q₁ (stance knee) and q₄ (swing knee) stay positive
-        assert!(r.q[1] > 0.0 && r.q[4] > 0.0, "knee flexion {} {} at {t}", r.q[1], r.q[4]);
+        assert!(
+            r.q[1] > 0.0 && r.q[4] > 0.0,
+            "knee flexion {} {} at {t}",
+            r.q[1],
+            r.q[4]
+        );
         // the knee lies on the +x side of the line from the ground point to the hip
         let side = |a: [f64; 2], b: [f64; 2], k: [f64; 2]| {
             // sign of the cross product (b − a) × (k − a); negative = to the right (+x)
@@ -184,7 +199,13 @@ fn refused_field(p: GaitParams) -> String {
 fn bad_gaits_are_refused_with_the_parameter_to_change() {
     let d = GaitParams::default();
     // hip too high: the stance leg cannot reach (condition 1)
-    assert_eq!(refused_field(GaitParams { hip_height_m: 0.95, ..d }), "gait.hip_height_m");
+    assert_eq!(
+        refused_field(GaitParams {
+            hip_height_m: 0.95,
+            ..d
+        }),
+        "gait.hip_height_m"
+    );
     // a hip travel longer than the stance leg, whatever the hip height
     assert_eq!(
         refused_field(GaitParams {
@@ -195,32 +216,87 @@ fn bad_gaits_are_refused_with_the_parameter_to_change() {
         "gait.hip_half_travel_m"
     );
     // a step longer than the swing leg can span
-    assert_eq!(refused_field(GaitParams { step_length_m: 2.4, ..d }), "gait.step_length_m");
+    assert_eq!(
+        refused_field(GaitParams {
+            step_length_m: 2.4,
+            ..d
+        }),
+        "gait.step_length_m"
+    );
     // hip lower than |thigh − shank| above the tip
-    assert_eq!(refused_field(GaitParams { hip_height_m: 0.1, hip_half_travel_m: 0.0, step_length_m: 0.01, ..d }), "gait.hip_height_m");
+    assert_eq!(
+        refused_field(GaitParams {
+            hip_height_m: 0.1,
+            hip_half_travel_m: 0.0,
+            step_length_m: 0.01,
+            ..d
+        }),
+        "gait.hip_height_m"
+    );
     // X_F the cubic cannot meet
-    let e = GaitParams { max_clearance_x_m: 0.2, ..d }.build(&BipedModel::paper()).unwrap_err();
+    let e = GaitParams {
+        max_clearance_x_m: 0.2,
+        ..d
+    }
+    .build(&BipedModel::paper())
+    .unwrap_err();
     assert_eq!(e.field, "gait.max_clearance_x_m");
     assert!(e.message.contains("0.000000"), "{}", e.message);
     // T_F outside (0, T_c)
-    assert_eq!(refused_field(GaitParams { max_clearance_time_s: 1.2, ..d }), "gait.max_clearance_time_s");
+    assert_eq!(
+        refused_field(GaitParams {
+            max_clearance_time_s: 1.2,
+            ..d
+        }),
+        "gait.max_clearance_time_s"
+    );
     // a T_F so early that the quintic dips below the ground (X_F moved to match)
-    let early = GaitParams { max_clearance_time_s: 0.15, ..d };
+    let early = GaitParams {
+        max_clearance_time_s: 0.15,
+        ..d
+    };
     let x_at = early.build(&BipedModel::paper()).err().map(|e| e.field);
     assert_eq!(x_at.as_deref(), Some("gait.max_clearance_x_m"));
     let model = BipedModel::paper();
     let xf = {
-        let probe = GaitParams { max_clearance_time_s: 0.5, ..d }.build(&model).unwrap();
+        let probe = GaitParams {
+            max_clearance_time_s: 0.5,
+            ..d
+        }
+        .build(&model)
+        .unwrap();
         probe.swing_x.eval(0.15, 0)
     };
     assert_eq!(
-        refused_field(GaitParams { max_clearance_time_s: 0.15, max_clearance_x_m: xf, ..d }),
+        refused_field(GaitParams {
+            max_clearance_time_s: 0.15,
+            max_clearance_x_m: xf,
+            ..d
+        }),
         "gait.max_clearance_time_s"
     );
     // non-positive and non-finite values
-    assert_eq!(refused_field(GaitParams { step_period_s: 0.0, ..d }), "gait.step_period_s");
-    assert_eq!(refused_field(GaitParams { max_clearance_m: -0.01, ..d }), "gait.max_clearance_m");
-    assert_eq!(refused_field(GaitParams { hip_height_m: f64::NAN, ..d }), "gait.hip_height_m");
+    assert_eq!(
+        refused_field(GaitParams {
+            step_period_s: 0.0,
+            ..d
+        }),
+        "gait.step_period_s"
+    );
+    assert_eq!(
+        refused_field(GaitParams {
+            max_clearance_m: -0.01,
+            ..d
+        }),
+        "gait.max_clearance_m"
+    );
+    assert_eq!(
+        refused_field(GaitParams {
+            hip_height_m: f64::NAN,
+            ..d
+        }),
+        "gait.hip_height_m"
+    );
 }
 
 /// Bad model parameters are refused by name.
@@ -235,7 +311,9 @@ fn bad_models_are_refused_with_the_parameter_to_change() {
     let mut p = ModelParams::default();
     p.shank.com_m = 0.5;
     assert_eq!(p.build().unwrap_err().field, "model.shank.com_m");
-    let mut p = ModelParams::default();
-    p.gravity_mps2 = f64::INFINITY;
+    let p = ModelParams {
+        gravity_mps2: f64::INFINITY,
+        ..Default::default()
+    };
     assert_eq!(p.build().unwrap_err().field, "model.gravity_mps2");
 }

@@ -29,7 +29,10 @@ fn ctc_error_follows_the_critically_damped_law() {
         }
     }
     println!("max deviation from the closed form: {worst:e} rad");
-    assert!(worst < 1e-9, "CTC error deviates from the closed form by {worst:e} rad");
+    assert!(
+        worst < 1e-9,
+        "CTC error deviates from the closed form by {worst:e} rad"
+    );
 }
 
 /// Under the eq. (50) disturbance, SMC with a boundary layer tracks clearly better
@@ -61,7 +64,10 @@ fn smc_tracks_better_than_ctc_under_disturbance() {
 #[test]
 fn disturbance_follows_eq_50() {
     let out = sim::run(&preset("case2-ctc")).unwrap();
-    assert_eq!(out.samples[0].disturbance, [0.0; N], "q̇ = 0 at t = 0 gives sgn = 0");
+    assert_eq!(
+        out.samples[0].disturbance, [0.0; N],
+        "q̇ = 0 at t = 0 gives sgn = 0"
+    );
     let mut nonzero = 0;
     for s in &out.samples {
         for i in 0..N {
@@ -91,8 +97,14 @@ fn four_steps_walk_forward_two_step_lengths() {
         let first = out.samples.first().unwrap();
         let last = out.samples.last().unwrap();
         let walked = last.hip_world[0] - first.hip_world[0];
-        println!("{name}: hip walked {walked:.4} m (2 L_SL = {:.4} m)", 2.0 * l);
-        assert!((walked - 2.0 * l).abs() < 0.01 * l, "{name}: walked {walked}");
+        println!(
+            "{name}: hip walked {walked:.4} m (2 L_SL = {:.4} m)",
+            2.0 * l
+        );
+        assert!(
+            (walked - 2.0 * l).abs() < 0.01 * l,
+            "{name}: walked {walked}"
+        );
         assert!((last.stance_x_m - 1.5 * l).abs() < 0.01 * l);
         // time stamps and step numbers
         for (k, s) in out.samples.iter().enumerate() {
@@ -100,7 +112,11 @@ fn four_steps_walk_forward_two_step_lengths() {
             assert_eq!(s.step, (k.saturating_sub(1)) / 1000);
         }
         // after each relabeling the walker restarts at rest near q_d(0)
-        for s in out.samples.iter().filter(|s| s.step > 0 && (s.t_s - s.step as f64).abs() < 1e-9) {
+        for s in out
+            .samples
+            .iter()
+            .filter(|s| s.step > 0 && (s.t_s - s.step as f64).abs() < 1e-9)
+        {
             assert_eq!(s.q_dot, [0.0; N]);
             assert!(s.error.iter().all(|e| e.abs() < 0.05), "{:?}", s.error);
         }
@@ -136,7 +152,10 @@ fn sliding_surface_is_reported() {
     }
     // the boundary layer keeps |s| within reach of φ after the initial transient
     let late = &out.samples[500..];
-    let max_s = late.iter().flat_map(|s| s.sliding_surface).fold(0.0f64, |a, b| a.max(b.abs()));
+    let max_s = late
+        .iter()
+        .flat_map(|s| s.sliding_surface)
+        .fold(0.0f64, |a, b| a.max(b.abs()));
     assert!(max_s < 1.0, "max |s| {max_s}");
 }
 
@@ -158,9 +177,16 @@ fn divergence_is_reported_with_time_and_joint() {
         other => panic!("expected divergence, got {other:?}"),
     }
     let msg = err.to_string();
-    assert!(msg.contains("diverged at t =") && msg.contains("lower the gains"), "{msg}");
+    assert!(
+        msg.contains("diverged at t =") && msg.contains("lower the gains"),
+        "{msg}"
+    );
     assert!(!out.samples.is_empty() && out.samples.len() < 101);
-    assert!(out.samples.iter().all(|s| s.q.iter().all(|q| q.is_finite())));
+    assert!(
+        out.samples
+            .iter()
+            .all(|s| s.q.iter().all(|q| q.is_finite()))
+    );
 }
 
 /// Without ankle torque (τ_q0 = 0) the biped cannot follow the gait: it falls or
@@ -172,8 +198,16 @@ fn unactuated_ankle_forces_zero_ankle_torque_and_loses_the_gait() {
     config.simulation.steps = 2;
     let out = sim::run(&config).unwrap();
     assert!(out.samples.iter().all(|s| s.tau[0] == 0.0));
-    let worst = out.samples.iter().map(|s| s.error[0].abs()).fold(0.0, f64::max);
-    println!("unactuated ankle: {:?}, max |e0| {:.1}°", out.error, worst.to_degrees());
+    let worst = out
+        .samples
+        .iter()
+        .map(|s| s.error[0].abs())
+        .fold(0.0, f64::max);
+    println!(
+        "unactuated ankle: {:?}, max |e0| {:.1}°",
+        out.error,
+        worst.to_degrees()
+    );
     assert!(out.error.is_some() || worst > 0.2);
 }
 

@@ -32,8 +32,14 @@ pub struct Config {
 /// The presets shipped in `assets/presets/`, by name.
 pub const PRESETS: [(&str, &str); 4] = [
     ("case1", include_str!("../../assets/presets/case1.toml")),
-    ("case2-ctc", include_str!("../../assets/presets/case2-ctc.toml")),
-    ("case2-smc", include_str!("../../assets/presets/case2-smc.toml")),
+    (
+        "case2-ctc",
+        include_str!("../../assets/presets/case2-ctc.toml"),
+    ),
+    (
+        "case2-smc",
+        include_str!("../../assets/presets/case2-smc.toml"),
+    ),
     (
         "case2-smc-sign",
         include_str!("../../assets/presets/case2-smc-sign.toml"),

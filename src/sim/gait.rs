@@ -113,9 +113,9 @@ pub fn leg_ik(
     upper: f64,
 ) -> Result<LegAngles, IkFailure> {
     let reach = r[0].hypot(r[1]);
-    let max_reach = (lower * lower + upper * upper + 2.0 * lower * upper * MIN_KNEE_FLEXION_RAD.cos())
-        .sqrt();
-    if !(reach < max_reach) {
+    let max_reach =
+        (lower * lower + upper * upper + 2.0 * lower * upper * MIN_KNEE_FLEXION_RAD.cos()).sqrt();
+    if reach.is_nan() || reach >= max_reach {
         return Err(IkFailure::TooFar);
     }
     if reach <= (upper - lower).abs() + 1e-9 {
@@ -124,8 +124,8 @@ pub fn leg_ik(
     // eq. (25), corrected: angle of the ground-to-hip line from the vertical.
     let alpha = r[0].atan2(r[1]);
     // eq. (23): knee flexion from the cosine rule.
-    let cos_k = ((reach * reach - lower * lower - upper * upper) / (2.0 * lower * upper))
-        .clamp(-1.0, 1.0);
+    let cos_k =
+        ((reach * reach - lower * lower - upper * upper) / (2.0 * lower * upper)).clamp(-1.0, 1.0);
     let knee = cos_k.acos();
     // eq. (24): angle at the ground point between the lower link and the line.
     let cos_b =
@@ -215,7 +215,10 @@ impl Gait {
         ];
         for (name, v) in finite {
             if !v.is_finite() {
-                return Err(ParamError::new(format!("gait.{name}"), "must be a finite number"));
+                return Err(ParamError::new(
+                    format!("gait.{name}"),
+                    "must be a finite number",
+                ));
             }
         }
         let positive = [
@@ -226,7 +229,10 @@ impl Gait {
         ];
         for (name, v) in positive {
             if v <= 0.0 {
-                return Err(ParamError::new(format!("gait.{name}"), format!("must be > 0 (got {v})")));
+                return Err(ParamError::new(
+                    format!("gait.{name}"),
+                    format!("must be > 0 (got {v})"),
+                ));
             }
         }
         if p.hip_half_travel_m < 0.0 {
@@ -260,7 +266,10 @@ impl Gait {
             Condition::new(tf, 1, 0.0),
         ])
         .ok_or_else(|| {
-            ParamError::new("gait.max_clearance_time_s", "the quintic Y_SL cannot be fitted; move T_F towards T_c/2")
+            ParamError::new(
+                "gait.max_clearance_time_s",
+                "the quintic Y_SL cannot be fitted; move T_F towards T_c/2",
+            )
         })?;
         let hip_x = Polynomial::fit(&[
             Condition::new(0.0, 0, -p.hip_half_travel_m),

@@ -64,7 +64,10 @@ impl SimParams {
         if step_period_s / self.dt_s > 1e8 {
             return Err(ParamError::new(
                 "simulation.dt_s",
-                format!("{} s is too small: more than 1e8 steps per walking step", self.dt_s),
+                format!(
+                    "{} s is too small: more than 1e8 steps per walking step",
+                    self.dt_s
+                ),
             ));
         }
         if self.steps == 0 {
@@ -72,7 +75,10 @@ impl SimParams {
         }
         for i in 0..N {
             if !self.initial_q_deg[i].is_finite() {
-                return Err(ParamError::new(format!("simulation.initial_q_deg[{i}]"), "must be finite"));
+                return Err(ParamError::new(
+                    format!("simulation.initial_q_deg[{i}]"),
+                    "must be finite",
+                ));
             }
             if !self.initial_q_dot_radps[i].is_finite() {
                 return Err(ParamError::new(
@@ -81,7 +87,7 @@ impl SimParams {
                 ));
             }
         }
-        if !(self.max_joint_speed_radps > 0.0) {
+        if self.max_joint_speed_radps.is_nan() || self.max_joint_speed_radps <= 0.0 {
             return Err(ParamError::new(
                 "simulation.max_joint_speed_radps",
                 format!("must be > 0 (got {})", self.max_joint_speed_radps),
@@ -402,7 +408,10 @@ impl Simulation {
             } else if !s.q_dot[i].is_finite() {
                 Some(format!("speed became {}", s.q_dot[i]))
             } else if s.q_dot[i].abs() > bound {
-                Some(format!("speed {:.1} rad/s exceeds {bound} rad/s", s.q_dot[i].abs()))
+                Some(format!(
+                    "speed {:.1} rad/s exceeds {bound} rad/s",
+                    s.q_dot[i].abs()
+                ))
             } else {
                 None
             };

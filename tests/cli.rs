@@ -1,0 +1,119 @@
+//! The headless command line, run as a user would.
+
+use std::process::Command;
+
+use serde_json::Value;
+
+fn gaitlab(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_gaitlab"))
+        .args(args)
+        .output()
+        .expect("gaitlab runs")
+}
+
+#[test]
+fn run_writes_csv_and_summary_and_prints_a_table() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("run.csv");
+    let summary = dir.path().join("summary.json");
+    let out = gaitlab(&[
+        "run",
+        "--preset",
+        "case2-smc",
+        "--steps",
+        "2",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--summary",
+        summary.to_str().unwrap(),
+    ]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{stdout} {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        stdout.contains("SMC boundary layer") && stdout.contains("swing knee"),
+        "{stdout}"
+    );
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert_eq!(text.lines().count(), 1 + 2001);
+    let s: Value = serde_json::from_str(&std::fs::read_to_string(&summary).unwrap()).unwrap();
+    assert_eq!(s["completed"], true);
+    assert_eq!(s["steps"], 2);
+    assert_eq!(s["config"]["controller"]["kind"], "smc-boundary-layer");
+    let rms = s["metrics"]["rms_error_rad"].as_array().unwrap();
+    assert_eq!(rms.len(), 5);
+    assert!(rms.iter().all(|v| v.as_f64().unwrap() > 0.0));
+    // no temporary files left behind
+    assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 2);
+}
+
+#[test]
+fn run_refuses_bad_input_with_a_message() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("bad.toml");
+    std::fs::write(&path, "[gait]\nhip_height_m = 0.95\n").unwrap();
+    let out = gaitlab(&["run", "--config", path.to_str().unwrap()]);
+    assert!(!out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("line 2") && err.contains("hip_height_m"),
+        "{err}"
+    );
+    let out = gaitlab(&["run", "--dt", "0"]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("simulation.dt_s"));
+    let out = gaitlab(&["run", "--preset", "nope"]);
+    assert!(String::from_utf8_lossy(&out.stderr).contains("case2-smc-sign"));
+}
+
+#[test]
+fn model_prints_full_precision_json_with_negative_angles() {
+    let out = gaitlab(&[
+        "model",
+        "--theta=-0.1,0.2,0.05,-0.3,0.4",
+        "--theta-dot=0.5,-1,0.2,1.5,-2",
+        "--tau-theta=1,2,3,4,5",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    for key in ["D", "C", "Dq", "Cq"] {
+        let m = v[key].as_array().unwrap();
+        assert_eq!(m.len(), 5);
+        assert!(m.iter().all(|r| r.as_array().unwrap().len() == 5));
+    }
+    assert_eq!(v["G"].as_array().unwrap().len(), 5);
+    assert_eq!(v["theta_ddot"].as_array().unwrap().len(), 5);
+    // D11 = I1 + L1²(m2+m3+m4+m5) + d1² m1, exactly as f64 arithmetic gives it
+    let d11 = 0.28 + 0.37f64 * 0.37 * (6.5 + 44.07 + 6.5 + 3.02) + 0.19 * 0.19 * 3.02;
+    assert!((v["D"][0][0].as_f64().unwrap() - d11).abs() < 1e-13);
+    // the space-separated form works too, and theta_ddot is left out without torque
+    let out = gaitlab(&["model", "--theta", "-0.1,0.2,0.05,-0.3,0.4"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(v.get("theta_ddot").is_none());
+    let out = gaitlab(&["model", "--theta=1,2,3"]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("5 finite"));
+}
+
+#[test]
+fn preset_prints_an_editable_file() {
+    let out = gaitlab(&["preset", "case2-smc-sign"]);
+    assert!(out.status.success());
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("kind = \"smc-sign\""));
+    assert!(gaitlab::sim::Config::from_toml_str(&text).is_ok());
+    let out = gaitlab(&["preset"]);
+    assert_eq!(String::from_utf8(out.stdout).unwrap().lines().count(), 4);
+}
