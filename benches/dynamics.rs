@@ -22,7 +22,35 @@ fn benches(c: &mut Criterion) {
     c.bench_function("gait reference (IK + rates)", |b| {
         b.iter(|| gait.reference(black_box(0.37)))
     });
-    let mut group = c.benchmark_group("one walking step (1000 RK4 steps)");
+    c.bench_function("eom_terms (D, C q' + G)", |b| {
+        b.iter(|| model.eom_terms(black_box(&theta), black_box(&theta_dot)))
+    });
+    for preset in ["case1", "case2-smc"] {
+        let config = Config::preset(preset).unwrap();
+        let fresh = sim::Simulation::new(&config).unwrap();
+        c.bench_function(&format!("one RK4 step with controller ({preset})"), |b| {
+            b.iter_batched_ref(
+                || fresh.clone(),
+                |s| s.advance().unwrap(),
+                criterion::BatchSize::SmallInput,
+            )
+        });
+        c.bench_function(
+            &format!("one simulated second, no recording ({preset})"),
+            |b| {
+                b.iter_batched_ref(
+                    || fresh.clone(),
+                    |s| {
+                        while !s.finished() {
+                            s.advance().unwrap();
+                        }
+                    },
+                    criterion::BatchSize::SmallInput,
+                )
+            },
+        );
+    }
+    let mut group = c.benchmark_group("one walking step recorded (1000 RK4 steps + samples)");
     group.sample_size(20);
     for preset in ["case1", "case2-smc"] {
         let config = Config::preset(preset).unwrap();

@@ -214,6 +214,18 @@ proptest! {
         }
     }
 
+    /// The integrator's fast path (D and C θ̇ + G without forming C) equals the
+    /// full matrices.
+    #[test]
+    fn fast_equation_terms_equal_the_full_matrices(theta in angles(), w in rates()) {
+        let model = BipedModel::paper();
+        let full = model.dynamics_theta(&theta, &w);
+        let fast = model.eom_terms(&theta, &w);
+        prop_assert!((full.mass_matrix - fast.mass_matrix).abs().max() < 1e-12);
+        let bias = full.coriolis_matrix * Vector5::from(w) + full.gravity;
+        prop_assert!((bias - fast.bias).abs().max() < 1e-10, "{} vs {}", bias, fast.bias);
+    }
+
     /// Forward dynamics in θ and in q agree: q̈ = T θ̈ under τ_θ = Tᵀ τ_q.
     #[test]
     fn forward_dynamics_agree_in_both_coordinates(theta in angles(), w in rates(), tau in prop::array::uniform5(-50.0f64..50.0)) {

@@ -317,3 +317,29 @@ fn bad_models_are_refused_with_the_parameter_to_change() {
     };
     assert_eq!(p.build().unwrap_err().field, "model.gravity_mps2");
 }
+
+/// Lengths must be positive, for every link.
+#[test]
+fn non_positive_lengths_are_refused() {
+    for (name, set) in [
+        (
+            "model.shank.length_m",
+            (|p: &mut ModelParams| p.shank.length_m = 0.0) as fn(&mut ModelParams),
+        ),
+        ("model.thigh.length_m", |p: &mut ModelParams| {
+            p.thigh.length_m = -0.5
+        }),
+        ("model.torso.length_m", |p: &mut ModelParams| {
+            p.torso.length_m = 0.0
+        }),
+        ("model.shank.mass_kg", |p: &mut ModelParams| {
+            p.shank.mass_kg = -3.0
+        }),
+    ] {
+        let mut p = ModelParams::default();
+        set(&mut p);
+        let e = p.build().unwrap_err();
+        assert_eq!(e.field, name, "{e}");
+        assert!(e.message.contains("must be"), "{e}");
+    }
+}

@@ -221,3 +221,76 @@ fn dt_is_rounded_to_fill_the_step() {
     assert_eq!(out.samples.len(), 1430);
     assert_relative_eq!(out.samples.last().unwrap().t_s, 1.0, epsilon = 1e-12);
 }
+
+/// The integrator's fast path (θ-space inverse dynamics, D and C θ̇ + G without forming
+/// C, unrolled Cholesky) gives the same closed loop as the textbook path written with
+/// the full matrices D_q, C_q, G_q (eq. 11) — with a plant that differs from the
+/// controller's model, so nothing cancels.
+#[test]
+fn fast_closed_loop_equals_the_full_matrix_closed_loop() {
+    use gaitlab::sim::model::ModelParams;
+    let mut config = preset("case2-smc");
+    config.simulation.dt_s = 0.002;
+    let mut sim = sim::Simulation::new(&config).unwrap();
+    let mut heavy = ModelParams::default();
+    heavy.torso.mass_kg *= 1.3;
+    heavy.thigh.inertia_kgm2 *= 1.2;
+    sim.plant = heavy.build().unwrap();
+    let gait = sim.gait().clone();
+    let (ctl, dist) = (sim.controller, sim.disturbance);
+    let model = sim.controller_model.clone();
+    let plant = sim.plant.clone();
+    type X = [f64; 3 * N];
+    let f = |t: f64, x: &X| -> X {
+        let q: [f64; N] = std::array::from_fn(|i| x[i]);
+        let qd: [f64; N] = std::array::from_fn(|i| x[N + i]);
+        let ei: [f64; N] = std::array::from_fn(|i| x[2 * N + i]);
+        let r = gait.reference(t);
+        let out = ctl.torque(&model.dynamics_q(&q, &qd), &q, &qd, &ei, &r);
+        let d = dist.torque(t, &qd);
+        let applied: [f64; N] = std::array::from_fn(|i| out.tau[i] + d[i]);
+        let a = plant.forward_dynamics_q(&q, &qd, &applied).unwrap();
+        std::array::from_fn(|i| match i / N {
+            0 => qd[i],
+            1 => a[i - N],
+            _ => q[i - 2 * N] - r.q[i - 2 * N],
+        })
+    };
+    let h = sim.dt_s();
+    let mut x: X = std::array::from_fn(|i| if i < N { sim.state.q[i] } else { 0.0 });
+    let axpy = |x: &X, k: &X, a: f64| -> X { std::array::from_fn(|i| x[i] + a * k[i]) };
+    for k in 0..sim.substeps_per_step() {
+        let t = k as f64 * h;
+        let k1 = f(t, &x);
+        let k2 = f(t + h / 2.0, &axpy(&x, &k1, h / 2.0));
+        let k3 = f(t + h / 2.0, &axpy(&x, &k2, h / 2.0));
+        let k4 = f(t + h, &axpy(&x, &k3, h));
+        x = std::array::from_fn(|i| x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
+        sim.advance().unwrap();
+    }
+    for i in 0..N {
+        assert_relative_eq!(sim.state.q[i], x[i], epsilon = 1e-9);
+        assert_relative_eq!(sim.state.q_dot[i], x[N + i], epsilon = 1e-8);
+    }
+    // the mismatch matters: the heavier plant ends elsewhere than the exact one
+    let exact = sim::run(&config).unwrap().samples.last().unwrap().q;
+    let gap = (0..N).map(|i| (x[i] - exact[i]).abs()).fold(0.0, f64::max);
+    assert!(
+        gap > 1e-4,
+        "mismatched plant ended only {gap} rad from the exact one"
+    );
+}
+
+/// Kp = 1e9 with dt = 0.01 diverges: the run stops with a message, never a panic,
+/// and no NaN reaches the CSV.
+#[test]
+fn huge_gains_stop_cleanly_without_nan_in_the_csv() {
+    let mut config = preset("case1");
+    config.controller.kp = [1e9; N];
+    config.simulation.dt_s = 0.01;
+    let out = sim::run(&config).unwrap();
+    let err = out.error.expect("Kp = 1e9 at dt = 0.01 must diverge");
+    assert!(err.to_string().contains("diverged"), "{err}");
+    let csv = String::from_utf8(export::csv_bytes(&out.samples).unwrap()).unwrap();
+    assert!(!csv.to_lowercase().contains("nan") && !csv.contains("inf"));
+}

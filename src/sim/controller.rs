@@ -143,7 +143,71 @@ pub fn sliding_surface(
     std::array::from_fn(|i| e_dot[i] + 2.0 * lambda[i] * e[i] + lambda[i] * lambda[i] * e_int[i])
 }
 
+/// What a control law asks for before the model turns it into torques:
+/// τ = D_q(q) · accel + C_q q̇ + G_q − switching.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Command {
+    /// Commanded joint acceleration, rad/s².
+    pub accel: [f64; N],
+    /// Switching term k sgn(s) or k sat(s/φ), N·m (zero for CTC).
+    pub switching: [f64; N],
+    /// Sliding surface s (eq. 42).
+    pub sliding_surface: [f64; N],
+}
+
 impl ControllerParams {
+    /// The law's commanded acceleration and switching term.
+    // (state, ref) => q̈_cmd, switching, s
+    #[inline]
+    pub fn command(
+        &self,
+        q: &[f64; N],
+        q_dot: &[f64; N],
+        e_int: &[f64; N],
+        r: &Reference,
+    ) -> Command {
+        let (e, e_dot) = tracking_error(q, q_dot, r);
+        let s = sliding_surface(&self.lambda, &e, &e_dot, e_int);
+        match self.kind {
+            // eq. (34)-(37): τ = D_q (q̈_d − K_d ė − K_p e) + C_q q̇ + G_q
+            ControllerKind::Ctc => Command {
+                accel: std::array::from_fn(|i| {
+                    r.q_ddot[i] - self.kd[i] * e_dot[i] - self.kp[i] * e[i]
+                }),
+                switching: [0.0; N],
+                sliding_surface: s,
+            },
+            // eq. (44)-(45): τ = D_q (q̈_d − 2λė − λ²e) + C_q q̇ + G_q − k sgn(s)
+            // eq. (48):      τ = D_q (q̈_d − 2λė − λ²e) + C_q q̇ + G_q − k sat(s/φ)
+            ControllerKind::SmcSign | ControllerKind::SmcBoundaryLayer => Command {
+                accel: std::array::from_fn(|i| {
+                    let l = self.lambda[i];
+                    r.q_ddot[i] - 2.0 * l * e_dot[i] - l * l * e[i]
+                }),
+                switching: std::array::from_fn(|i| {
+                    let u = if self.kind == ControllerKind::SmcSign {
+                        sign(s[i])
+                    } else {
+                        sat(s[i] / self.phi[i])
+                    };
+                    self.k[i] * u
+                }),
+                sliding_surface: s,
+            },
+        }
+    }
+
+    /// τ = inverse dynamics of the command − switching, with τ_q0 = 0 for an
+    /// unactuated ankle.
+    #[inline]
+    pub fn finish(&self, inverse_dynamics: &[f64; N], cmd: &Command) -> [f64; N] {
+        let mut tau: [f64; N] = std::array::from_fn(|i| inverse_dynamics[i] - cmd.switching[i]);
+        if !self.ankle_actuated {
+            tau[0] = 0.0;
+        }
+        tau
+    }
+
     /// The control law on the controller's model `dyn_q` (D_q, C_q, G_q at q, q̇).
     // (state, ref) => τ
     pub fn torque(
@@ -154,43 +218,13 @@ impl ControllerParams {
         e_int: &[f64; N],
         r: &Reference,
     ) -> ControlOutput {
-        let (e, e_dot) = tracking_error(q, q_dot, r);
-        let s = sliding_surface(&self.lambda, &e, &e_dot, e_int);
-        // Commanded acceleration and the switching term.
-        let (accel, switching): ([f64; N], [f64; N]) = match self.kind {
-            // eq. (34)-(37): τ = D_q (q̈_d − K_d ė − K_p e) + C_q q̇ + G_q
-            ControllerKind::Ctc => (
-                std::array::from_fn(|i| r.q_ddot[i] - self.kd[i] * e_dot[i] - self.kp[i] * e[i]),
-                [0.0; N],
-            ),
-            // eq. (44)-(45): τ = D_q (q̈_d − 2λė − λ²e) + C_q q̇ + G_q − k sgn(s)
-            // eq. (48):      τ = D_q (q̈_d − 2λė − λ²e) + C_q q̇ + G_q − k sat(s/φ)
-            ControllerKind::SmcSign | ControllerKind::SmcBoundaryLayer => {
-                let accel = std::array::from_fn(|i| {
-                    let l = self.lambda[i];
-                    r.q_ddot[i] - 2.0 * l * e_dot[i] - l * l * e[i]
-                });
-                let switching = std::array::from_fn(|i| {
-                    let u = if self.kind == ControllerKind::SmcSign {
-                        sign(s[i])
-                    } else {
-                        sat(s[i] / self.phi[i])
-                    };
-                    self.k[i] * u
-                });
-                (accel, switching)
-            }
-        };
-        let a = nalgebra::Vector5::from_column_slice(&accel);
+        let cmd = self.command(q, q_dot, e_int, r);
+        let a = nalgebra::Vector5::from_column_slice(&cmd.accel);
         let v = nalgebra::Vector5::from_column_slice(q_dot);
-        let tau_vec = dyn_q.mass_matrix * a + dyn_q.coriolis_matrix * v + dyn_q.gravity;
-        let mut tau: [f64; N] = std::array::from_fn(|i| tau_vec[i] - switching[i]);
-        if !self.ankle_actuated {
-            tau[0] = 0.0;
-        }
+        let id = dyn_q.mass_matrix * a + dyn_q.coriolis_matrix * v + dyn_q.gravity;
         ControlOutput {
-            tau,
-            sliding_surface: s,
+            tau: self.finish(&[id[0], id[1], id[2], id[3], id[4]], &cmd),
+            sliding_surface: cmd.sliding_surface,
         }
     }
 }

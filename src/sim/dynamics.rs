@@ -24,6 +24,16 @@ use super::coords;
 use super::error::SimError;
 use super::model::{BipedModel, N, UP};
 
+/// The terms the integrator needs at one state, in absolute angles: D and the bias
+/// forces C θ̇ + G (without forming C), the fast path of [`BipedModel::dynamics_theta`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct EomTerms {
+    /// Inertia matrix D.
+    pub mass_matrix: Matrix5<f64>,
+    /// C(θ, θ̇) θ̇ + G(θ).
+    pub bias: Vector5<f64>,
+}
+
 /// D, C and G at one state.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Dynamics {
@@ -64,6 +74,45 @@ impl BipedModel {
             mass_matrix: d,
             coriolis_matrix: c,
             gravity: g,
+        }
+    }
+
+    /// D and C θ̇ + G in closed form, with C θ̇ summed directly:
+    /// (C θ̇)ⱼ = −Σₖ Mⱼₖ (eₖ·e′ⱼ) θ̇ₖ². Equal to [`Self::dynamics_theta`] (tested).
+    // (θ, θ̇) => D, C θ̇ + G
+    #[inline]
+    pub fn eom_terms(&self, theta: &[f64; N], theta_dot: &[f64; N]) -> EomTerms {
+        let mut sin = [0.0; N];
+        let mut cos = [0.0; N];
+        for j in 0..N {
+            (sin[j], cos[j]) = theta[j].sin_cos();
+        }
+        let w2 = theta_dot.map(|w| w * w);
+        let mut d = Matrix5::zeros();
+        let mut bias = Vector5::zeros();
+        for j in 0..N {
+            d[(j, j)] = self.coupling[j][j] + self.links[j].inertia_kgm2;
+            bias[j] = -self.gravity_mps2 * UP[j] * self.gravity_moment[j] * sin[j];
+        }
+        for j in 0..N {
+            for k in (j + 1)..N {
+                let m = self.coupling[j][k];
+                if m == 0.0 {
+                    continue;
+                }
+                let sigma = UP[j] * UP[k];
+                let dot_dd = cos[j] * cos[k] + sigma * sin[j] * sin[k];
+                // eₖ·e′ⱼ; and eⱼ·e′ₖ = −σ (eₖ·e′ⱼ), σ = sⱼsₖ
+                let dot_ed = sin[k] * cos[j] - sigma * cos[k] * sin[j];
+                d[(j, k)] = m * dot_dd;
+                d[(k, j)] = m * dot_dd;
+                bias[j] -= m * dot_ed * w2[k];
+                bias[k] += sigma * m * dot_ed * w2[j];
+            }
+        }
+        EomTerms {
+            mass_matrix: d,
+            bias,
         }
     }
 
@@ -110,8 +159,9 @@ impl BipedModel {
         theta_dot: &[f64; N],
         tau_theta: &[f64; N],
     ) -> Result<[f64; N], SimError> {
-        let dyn_ = self.dynamics_theta(theta, theta_dot);
-        solve_equations_of_motion(&dyn_, theta_dot, tau_theta)
+        let terms = self.eom_terms(theta, theta_dot);
+        let rhs = Vector5::from_column_slice(tau_theta) - terms.bias;
+        solve_spd(&terms.mass_matrix, &rhs)
     }
 
     /// Forward dynamics in relative angles: q̈ = D_q⁻¹(τ_q − C_q q̇ − G_q), by Cholesky.
@@ -127,6 +177,52 @@ impl BipedModel {
     }
 }
 
+/// Solves D x = b for a symmetric positive definite 5×5 D by Cholesky (D = L Lᵀ),
+/// unrolled on the stack.
+#[inline]
+pub fn solve_spd(d: &Matrix5<f64>, b: &Vector5<f64>) -> Result<[f64; N], SimError> {
+    // column-major storage: d[(i, j)] = a[j][i]; D is symmetric, so a[i][j] = D_ij too
+    let a: [[f64; N]; N] = (*d).into();
+    let mut l = [[0.0f64; N]; N];
+    let mut inv_diag = [0.0f64; N];
+    for j in 0..N {
+        let mut diag = a[j][j];
+        for k in 0..j {
+            diag -= l[j][k] * l[j][k];
+        }
+        if diag.is_nan() || diag <= 0.0 || diag.is_infinite() {
+            return Err(SimError::SingularInertia);
+        }
+        let inv = 1.0 / diag.sqrt();
+        inv_diag[j] = inv;
+        l[j][j] = diag * inv;
+        for i in (j + 1)..N {
+            let mut v = a[j][i];
+            for k in 0..j {
+                v -= l[i][k] * l[j][k];
+            }
+            l[i][j] = v * inv;
+        }
+    }
+    let mut y = [0.0f64; N];
+    for i in 0..N {
+        let mut v = b[i];
+        for k in 0..i {
+            v -= l[i][k] * y[k];
+        }
+        y[i] = v * inv_diag[i];
+    }
+    let mut x = [0.0f64; N];
+    for i in (0..N).rev() {
+        let mut v = y[i];
+        for k in (i + 1)..N {
+            v -= l[k][i] * x[k];
+        }
+        x[i] = v * inv_diag[i];
+    }
+    Ok(x)
+}
+
 /// Solves D x = τ − C v − G with a Cholesky factorisation of D.
 pub fn solve_equations_of_motion(
     dyn_: &Dynamics,
@@ -135,10 +231,5 @@ pub fn solve_equations_of_motion(
 ) -> Result<[f64; N], SimError> {
     let v = Vector5::from_column_slice(velocity);
     let rhs = Vector5::from_column_slice(tau) - dyn_.coriolis_matrix * v - dyn_.gravity;
-    let chol = dyn_
-        .mass_matrix
-        .cholesky()
-        .ok_or(SimError::SingularInertia)?;
-    let x = chol.solve(&rhs);
-    Ok([x[0], x[1], x[2], x[3], x[4]])
+    solve_spd(&dyn_.mass_matrix, &rhs)
 }

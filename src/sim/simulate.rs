@@ -12,10 +12,12 @@
 use serde::{Deserialize, Serialize};
 
 use super::config::Config;
-use super::controller::{ControlOutput, ControllerParams, tracking_error};
+use nalgebra::Vector5;
+
+use super::controller::{Command, ControllerParams, tracking_error};
 use super::coords;
 use super::disturbance::DisturbanceParams;
-use super::dynamics::solve_equations_of_motion;
+use super::dynamics::{EomTerms, solve_spd};
 use super::error::{ParamError, SimError};
 use super::gait::{Gait, Reference};
 use super::model::{BipedModel, JOINT_NAMES, N, Pose};
@@ -173,8 +175,10 @@ pub struct Simulation {
     pub plant: BipedModel,
     /// The model the controller uses (equal to the plant unless mismatched on purpose).
     pub controller_model: BipedModel,
-    /// The gait.
-    pub gait: Gait,
+    /// The gait (change it with [`Simulation::set_gait`]).
+    gait: Gait,
+    /// q_d, q̇_d, q̈_d at every half step of the step clock: RK4 needs t, t + h/2, t + h.
+    reference_table: Vec<Reference>,
     /// The control law.
     pub controller: ControllerParams,
     /// The disturbance.
@@ -192,6 +196,16 @@ pub struct Simulation {
 struct Derivative {
     q_ddot: [f64; N],
     error: [f64; N],
+}
+
+/// Torques at one state: the controller's τ_q, the disturbance, and the plant's D
+/// and C θ̇ + G (for the energy and the solve).
+struct Evaluation {
+    command: Command,
+    tau: [f64; N],
+    disturbance: [f64; N],
+    plant: EomTerms,
+    theta_dot: [f64; N],
 }
 
 impl Simulation {
@@ -214,9 +228,10 @@ impl Simulation {
             stance_x_m: 0.0,
             stance_leg: 0,
         };
-        Ok(Self {
+        let mut sim = Self {
             controller_model: plant.clone(),
             plant,
+            reference_table: Vec::new(),
             gait,
             controller: config.controller,
             disturbance: config.disturbance,
@@ -225,7 +240,36 @@ impl Simulation {
             dt_s,
             substeps_per_step,
             step_ends: Vec::new(),
-        })
+        };
+        sim.fill_reference_table();
+        Ok(sim)
+    }
+
+    fn fill_reference_table(&mut self) {
+        let n = 2 * self.substeps_per_step;
+        let half = self.dt_s / 2.0;
+        self.reference_table = (0..=n)
+            .map(|i| self.gait.reference(i as f64 * half))
+            .collect();
+    }
+
+    /// The gait.
+    pub fn gait(&self) -> &Gait {
+        &self.gait
+    }
+
+    /// Replaces the gait; the step period must stay the same (the step clock and dt
+    /// depend on it), otherwise the gait is refused.
+    pub fn set_gait(&mut self, gait: Gait) -> Result<(), ParamError> {
+        if gait.period() != self.gait.period() {
+            return Err(ParamError::new(
+                "gait.step_period_s",
+                "a new step period takes effect on reset, not during a run",
+            ));
+        }
+        self.gait = gait;
+        self.fill_reference_table();
+        Ok(())
     }
 
     /// The RK4 step actually used, s.
@@ -258,49 +302,88 @@ impl Simulation {
         &self.step_ends
     }
 
-    // (t_local, q, q̇, ∫e) => q̈, e   (controller and disturbance inside)
+    /// The reference at half-step index `half_index` (local time = index · dt/2).
+    fn reference_at(&self, half_index: usize) -> &Reference {
+        &self.reference_table[half_index.min(self.reference_table.len() - 1)]
+    }
+
+    /// Controller, disturbance and plant terms at one state.
+    ///
+    /// The controller's inverse dynamics τ_q = D_q a + C_q q̇ + G_q is evaluated as
+    /// T⁻ᵀ (D T⁻¹a + C θ̇ + G), which is eq. (11) without forming the 5×5 products.
+    // (t, q, q̇, ∫e) => τ_q, τ_dist, D, Cθ̇ + G
+    #[inline]
+    fn evaluate(
+        &self,
+        half_index: usize,
+        q: &[f64; N],
+        q_dot: &[f64; N],
+        e_int: &[f64; N],
+    ) -> Evaluation {
+        let r = self.reference_at(half_index);
+        let theta = coords::theta_from_q(q);
+        let theta_dot = coords::theta_from_q(q_dot);
+        let model_terms = self.controller_model.eom_terms(&theta, &theta_dot);
+        let command = self.controller.command(q, q_dot, e_int, r);
+        let accel_theta = Vector5::from(coords::theta_from_q(&command.accel));
+        let id_theta = model_terms.mass_matrix * accel_theta + model_terms.bias;
+        let id_q = coords::tau_q_from_theta(&[
+            id_theta[0],
+            id_theta[1],
+            id_theta[2],
+            id_theta[3],
+            id_theta[4],
+        ]);
+        let tau = self.controller.finish(&id_q, &command);
+        let t_global =
+            self.state.step as f64 * self.gait.period() + half_index as f64 * 0.5 * self.dt_s;
+        let disturbance = self.disturbance.torque(t_global, q_dot);
+        let plant = if self.plant == self.controller_model {
+            model_terms
+        } else {
+            self.plant.eom_terms(&theta, &theta_dot)
+        };
+        Evaluation {
+            command,
+            tau,
+            disturbance,
+            plant,
+            theta_dot,
+        }
+    }
+
+    // (t, q, q̇, ∫e) => q̈, e   (controller and disturbance inside)
+    #[inline]
     fn derivative(
         &self,
-        t_local: f64,
+        half_index: usize,
         q: &[f64; N],
         q_dot: &[f64; N],
         e_int: &[f64; N],
     ) -> Result<Derivative, SimError> {
-        let r = self.gait.reference(t_local);
-        let (out, dyn_c) = self.control(&r, q, q_dot, e_int);
-        let t_global = self.state.step as f64 * self.gait.period() + t_local;
-        let dist = self.disturbance.torque(t_global, q_dot);
-        let applied: [f64; N] = std::array::from_fn(|i| out.tau[i] + dist[i]);
-        let q_ddot = if self.plant == self.controller_model {
-            solve_equations_of_motion(&dyn_c, q_dot, &applied)?
-        } else {
-            self.plant.forward_dynamics_q(q, q_dot, &applied)?
-        };
-        let (error, _) = tracking_error(q, q_dot, &r);
-        Ok(Derivative { q_ddot, error })
-    }
-
-    fn control(
-        &self,
-        r: &Reference,
-        q: &[f64; N],
-        q_dot: &[f64; N],
-        e_int: &[f64; N],
-    ) -> (ControlOutput, super::dynamics::Dynamics) {
-        let dyn_c = self.controller_model.dynamics_q(q, q_dot);
-        (self.controller.torque(&dyn_c, q, q_dot, e_int, r), dyn_c)
+        let ev = self.evaluate(half_index, q, q_dot, e_int);
+        let applied: [f64; N] = std::array::from_fn(|i| ev.tau[i] + ev.disturbance[i]);
+        let rhs = Vector5::from(coords::tau_theta_from_q(&applied)) - ev.plant.bias;
+        let theta_ddot = solve_spd(&ev.plant.mass_matrix, &rhs)?;
+        let r = self.reference_at(half_index);
+        Ok(Derivative {
+            q_ddot: coords::q_from_theta(&theta_ddot),
+            error: std::array::from_fn(|i| q[i] - r.q[i]),
+        })
     }
 
     /// What the CSV records at the current state.
     pub fn sample(&self) -> Sample {
         let s = &self.state;
-        let t_local = self.local_time();
-        let r = self.gait.reference(t_local);
-        let (out, _) = self.control(&r, &s.q, &s.q_dot, &s.error_integral);
+        let half_index = 2 * s.substep;
+        let r = *self.reference_at(half_index);
+        let ev = self.evaluate(half_index, &s.q, &s.q_dot, &s.error_integral);
         let t_s = self.time();
         let (error, _) = tracking_error(&s.q, &s.q_dot, &r);
         let pose = self.pose();
         let world = |p: [f64; 2]| [s.stance_x_m + p[0], p[1]];
+        let w = Vector5::from(ev.theta_dot);
+        let kinetic = 0.5 * w.dot(&(ev.plant.mass_matrix * w));
         Sample {
             t_s,
             step: s.step,
@@ -309,15 +392,15 @@ impl Simulation {
             q_des: r.q,
             q_dot: s.q_dot,
             error,
-            tau: out.tau,
-            disturbance: self.disturbance.torque(t_s, &s.q_dot),
-            sliding_surface: out.sliding_surface,
+            tau: ev.tau,
+            disturbance: ev.disturbance,
+            sliding_surface: ev.command.sliding_surface,
             hip_world: world(pose.hip),
             swing_tip_world: world(pose.swing_tip),
             stance_x_m: s.stance_x_m,
             hip_des_world: world(r.hip),
             swing_tip_des_world: world(r.swing_tip),
-            energy_j: self.plant.total_energy_q(&s.q, &s.q_dot),
+            energy_j: kinetic + self.plant.potential_energy(&coords::theta_from_q(&s.q)),
         }
     }
 
@@ -342,7 +425,7 @@ impl Simulation {
             self.relabel();
         }
         let h = self.dt_s;
-        let t0 = self.local_time();
+        let i0 = 2 * self.state.substep;
         let s = self.state;
         let pack = |q: &[f64; N], qd: &[f64; N], ei: &[f64; N]| -> [f64; 3 * N] {
             std::array::from_fn(|i| match i / N {
@@ -352,7 +435,7 @@ impl Simulation {
             })
         };
         let x0 = pack(&s.q, &s.q_dot, &s.error_integral);
-        let f = |t: f64, x: &[f64; 3 * N]| -> Result<[f64; 3 * N], SimError> {
+        let f = |t: usize, x: &[f64; 3 * N]| -> Result<[f64; 3 * N], SimError> {
             let q: [f64; N] = std::array::from_fn(|i| x[i]);
             let qd: [f64; N] = std::array::from_fn(|i| x[N + i]);
             let ei: [f64; N] = std::array::from_fn(|i| x[2 * N + i]);
@@ -362,10 +445,10 @@ impl Simulation {
         let axpy = |x: &[f64; 3 * N], k: &[f64; 3 * N], a: f64| -> [f64; 3 * N] {
             std::array::from_fn(|i| x[i] + a * k[i])
         };
-        let k1 = f(t0, &x0).map_err(|e| self.located(e))?;
-        let k2 = f(t0 + 0.5 * h, &axpy(&x0, &k1, 0.5 * h)).map_err(|e| self.located(e))?;
-        let k3 = f(t0 + 0.5 * h, &axpy(&x0, &k2, 0.5 * h)).map_err(|e| self.located(e))?;
-        let k4 = f(t0 + h, &axpy(&x0, &k3, h)).map_err(|e| self.located(e))?;
+        let k1 = f(i0, &x0).map_err(|e| self.located(e))?;
+        let k2 = f(i0 + 1, &axpy(&x0, &k1, 0.5 * h)).map_err(|e| self.located(e))?;
+        let k3 = f(i0 + 1, &axpy(&x0, &k2, 0.5 * h)).map_err(|e| self.located(e))?;
+        let k4 = f(i0 + 2, &axpy(&x0, &k3, h)).map_err(|e| self.located(e))?;
         let x1: [f64; 3 * N] =
             std::array::from_fn(|i| x0[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]));
         self.state.q = std::array::from_fn(|i| x1[i]);
@@ -374,7 +457,7 @@ impl Simulation {
         self.state.substep += 1;
         self.check_divergence()?;
         if self.state.substep == self.substeps_per_step {
-            let r = self.gait.reference(self.local_time());
+            let r = *self.reference_at(2 * self.state.substep);
             let (error, _) = tracking_error(&self.state.q, &self.state.q_dot, &r);
             self.step_ends.push(StepEnd {
                 step: self.state.step,
@@ -425,12 +508,14 @@ impl Simulation {
                 });
             }
         }
-        let hip = self.pose().hip;
-        if hip[1] < 0.0 {
+        // hip height: L₁ cos θ₁ + L₂ cos θ₂ (eq. 2), θ₁ = q₀, θ₂ = q₀ − q₁
+        let links = &self.plant.links;
+        let hip_y = links[0].length_m * s.q[0].cos() + links[1].length_m * (s.q[0] - s.q[1]).cos();
+        if hip_y < 0.0 {
             return Err(SimError::Fell {
                 t_s: self.time(),
                 step: s.step,
-                hip_height_m: hip[1],
+                hip_height_m: hip_y,
             });
         }
         Ok(())
