@@ -6,5 +6,11 @@
 //! - [`sim`] is the simulation core: no GUI or GPU types, driven by the CLI, the tests,
 //!   the benchmarks and (later) the desktop app alike.
 //! - [`export`] writes what a run produced (CSV, JSON summary) atomically.
+//! - [`render`] (feature `gui`) draws the stick figure with wgpu, in the window and
+//!   offscreen; [`app`] (feature `gui`) is the desktop app.
+#[cfg(feature = "gui")]
+pub mod app;
 pub mod export;
+#[cfg(feature = "gui")]
+pub mod render;
 pub mod sim;

@@ -31,6 +31,70 @@ enum Command {
         /// case1, case2-ctc, case2-smc or case2-smc-sign.
         name: Option<String>,
     },
+    /// Open the desktop app (the default with no command).
+    #[cfg(feature = "gui")]
+    App(AppArgs),
+    /// Render a frame, or a stick diagram, offscreen to a PNG (no window).
+    #[cfg(feature = "gui")]
+    Render(RenderArgs),
+}
+
+#[cfg(feature = "gui")]
+#[derive(clap::Args, Debug, Default)]
+struct AppArgs {
+    /// Start from a built-in preset instead of the last-used parameters.
+    #[arg(long)]
+    preset: Option<String>,
+    /// Scripted run (for tests): walk this many simulated seconds, then save and exit.
+    #[arg(long)]
+    script_seconds: Option<f64>,
+    /// With --script-seconds: save a window screenshot here.
+    #[arg(long)]
+    screenshot: Option<PathBuf>,
+    /// With --script-seconds: export the recorded run as CSV here.
+    #[arg(long)]
+    export_csv: Option<PathBuf>,
+    /// Render this many frames, print the median and 95th-percentile frame times, exit.
+    #[arg(long)]
+    bench_frames: Option<usize>,
+    /// Run the simulation as fast as possible.
+    #[arg(long)]
+    max_speed: bool,
+}
+
+#[cfg(feature = "gui")]
+#[derive(clap::Args, Debug)]
+struct RenderArgs {
+    /// A built-in preset.
+    #[arg(long, conflicts_with = "config")]
+    preset: Option<String>,
+    /// A TOML configuration file.
+    #[arg(long)]
+    config: Option<PathBuf>,
+    /// Time of the frame, s.
+    #[arg(long, default_value_t = 0.5)]
+    time: f64,
+    /// Draw a stick diagram of the whole run instead of one frame.
+    #[arg(long)]
+    stick_diagram: bool,
+    /// Stick diagram: a posture every this many seconds.
+    #[arg(long, default_value_t = 0.1)]
+    every: f64,
+    /// Steps to simulate (default: the configuration's).
+    #[arg(long)]
+    steps: Option<usize>,
+    /// Output PNG.
+    #[arg(long)]
+    png: PathBuf,
+    /// Width in pixels.
+    #[arg(long, default_value_t = 1280)]
+    width: u32,
+    /// Height in pixels.
+    #[arg(long, default_value_t = 720)]
+    height: u32,
+    /// Light theme.
+    #[arg(long)]
+    light: bool,
 }
 
 #[derive(clap::Args, Debug)]
@@ -93,6 +157,13 @@ fn main() -> ExitCode {
         Some(Command::Run(args)) => run(args),
         Some(Command::Model(args)) => model(args),
         Some(Command::Preset { name }) => preset(name),
+        #[cfg(feature = "gui")]
+        Some(Command::App(args)) => app(args),
+        #[cfg(feature = "gui")]
+        Some(Command::Render(args)) => render(args),
+        #[cfg(feature = "gui")]
+        None => app(AppArgs::default()),
+        #[cfg(not(feature = "gui"))]
         None => run(RunArgs {
             preset: Some("case1".into()),
             config: None,
@@ -270,5 +341,80 @@ fn preset(name: Option<String>) -> Result<ExitCode> {
             print!("{src}");
         }
     }
+    Ok(ExitCode::SUCCESS)
+}
+
+#[cfg(feature = "gui")]
+fn app(args: AppArgs) -> Result<ExitCode> {
+    if std::env::var_os("RUST_LOG").is_none() {
+        // SAFETY: single-threaded at this point, before any thread is spawned.
+        unsafe { std::env::set_var("RUST_LOG", "warn,gaitlab=info") };
+    }
+    let _ = env_logger_init();
+    gaitlab::app::run_app(gaitlab::app::AppOptions {
+        preset: args.preset,
+        script_seconds: args.script_seconds,
+        screenshot: args.screenshot,
+        csv: args.export_csv,
+        bench_frames: args.bench_frames,
+        max_speed: args.max_speed,
+    })?;
+    Ok(ExitCode::SUCCESS)
+}
+
+#[cfg(feature = "gui")]
+fn env_logger_init() -> Result<()> {
+    struct Stderr;
+    impl log::Log for Stderr {
+        fn enabled(&self, m: &log::Metadata) -> bool {
+            m.level() <= log::Level::Warn || (m.target().starts_with("gaitlab") && m.level() <= log::Level::Info)
+        }
+        fn log(&self, r: &log::Record) {
+            if self.enabled(r.metadata()) {
+                eprintln!("[{}] {}", r.level(), r.args());
+            }
+        }
+        fn flush(&self) {}
+    }
+    static LOGGER: Stderr = Stderr;
+    log::set_logger(&LOGGER).map_err(|e| anyhow::anyhow!("{e}"))?;
+    log::set_max_level(log::LevelFilter::Info);
+    Ok(())
+}
+
+#[cfg(feature = "gui")]
+fn render(args: RenderArgs) -> Result<ExitCode> {
+    use gaitlab::render::{Palette, headless::Headless, stick};
+    let mut config = load_config(args.preset.as_deref(), args.config.as_ref())?;
+    if let Some(steps) = args.steps {
+        config.simulation.steps = steps;
+    }
+    if !args.stick_diagram {
+        let needed = (args.time / config.gait.step_period_s).floor() as usize + 1;
+        config.simulation.steps = config.simulation.steps.max(needed);
+    }
+    config.validate().context("invalid parameters")?;
+    let palette = if args.light { Palette::LIGHT } else { Palette::DARK };
+    let size = [args.width as f64, args.height as f64];
+    let (scene, note) = if args.stick_diagram {
+        let model = config.model.build()?;
+        let out = sim::run(&config)?;
+        if let Some(e) = &out.error {
+            eprintln!("warning: {e}");
+        }
+        let (scene, poses) = stick::stick_diagram_scene(&model, &out.samples, args.every, size, &palette)?;
+        (scene, format!("stick diagram, {poses} poses"))
+    } else {
+        (
+            stick::frame_at_time(&config, args.time, size, &palette)?,
+            format!("frame at t = {} s", args.time),
+        )
+    };
+    let mut gpu = Headless::new()?;
+    let img = gpu.render(&scene, args.width, args.height)?;
+    let bytes = gaitlab::render::headless::png_bytes(&img)?;
+    export::write_atomically(&args.png, &bytes)
+        .with_context(|| format!("writing {}", args.png.display()))?;
+    println!("{}: {} ({}x{}, {})", args.png.display(), note, args.width, args.height, gpu.adapter_info);
     Ok(ExitCode::SUCCESS)
 }

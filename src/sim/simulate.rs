@@ -116,6 +116,8 @@ pub struct SimState {
     pub stance_x_m: f64,
     /// Which physical leg (0 or 1) is the stance leg; it flips at each relabeling.
     pub stance_leg: usize,
+    /// Global time at which the current step started, s.
+    pub step_start_s: f64,
 }
 
 /// Everything recorded at one time step: one CSV row.
@@ -190,6 +192,8 @@ pub struct Simulation {
     dt_s: f64,
     substeps_per_step: usize,
     step_ends: Vec<StepEnd>,
+    /// Model and gait that take over at the next relabeling.
+    pending: Option<(BipedModel, Gait)>,
 }
 
 /// Time derivative of (q, q̇, ∫e) and what produced it.
@@ -227,6 +231,7 @@ impl Simulation {
             error_integral: [0.0; N],
             stance_x_m: 0.0,
             stance_leg: 0,
+            step_start_s: 0.0,
         };
         let mut sim = Self {
             controller_model: plant.clone(),
@@ -240,6 +245,7 @@ impl Simulation {
             dt_s,
             substeps_per_step,
             step_ends: Vec::new(),
+            pending: None,
         };
         sim.fill_reference_table();
         Ok(sim)
@@ -272,6 +278,17 @@ impl Simulation {
         Ok(())
     }
 
+    /// Schedules a new model (plant and controller model) and gait for the start of
+    /// the next step; a step in progress keeps the ones it started with.
+    pub fn schedule_next_step(&mut self, model: BipedModel, gait: Gait) {
+        self.pending = Some((model, gait));
+    }
+
+    /// Whether a model or gait change waits for the next step.
+    pub fn has_pending_change(&self) -> bool {
+        self.pending.is_some()
+    }
+
     /// The RK4 step actually used, s.
     pub fn dt_s(&self) -> f64 {
         self.dt_s
@@ -289,7 +306,7 @@ impl Simulation {
 
     /// Global time, s.
     pub fn time(&self) -> f64 {
-        self.state.step as f64 * self.gait.period() + self.local_time()
+        self.state.step_start_s + self.local_time()
     }
 
     /// Whether the requested number of steps has been walked.
@@ -335,8 +352,7 @@ impl Simulation {
             id_theta[4],
         ]);
         let tau = self.controller.finish(&id_q, &command);
-        let t_global =
-            self.state.step as f64 * self.gait.period() + half_index as f64 * 0.5 * self.dt_s;
+        let t_global = self.state.step_start_s + half_index as f64 * 0.5 * self.dt_s;
         let disturbance = self.disturbance.torque(t_global, q_dot);
         let plant = if self.plant == self.controller_model {
             model_terms
@@ -524,6 +540,16 @@ impl Simulation {
     /// End of step: eq. (13) on q, q̇ = 0, ∫e = 0, clock restarted, stance foot moved.
     fn relabel(&mut self) {
         let tip = self.pose().swing_tip;
+        self.state.step_start_s += self.gait.period();
+        if let Some((model, gait)) = self.pending.take() {
+            self.plant = model.clone();
+            self.controller_model = model;
+            self.substeps_per_step =
+                ((gait.period() / self.params.dt_s) - 1e-9).ceil().max(1.0) as usize;
+            self.dt_s = gait.period() / self.substeps_per_step as f64;
+            self.gait = gait;
+            self.fill_reference_table();
+        }
         let s = &mut self.state;
         s.stance_x_m += tip[0];
         s.q = coords::relabel(&s.q);

@@ -1,0 +1,228 @@
+//! The control panels: sliders with units and a text field for exact values, and
+//! tooltips that quote the paper's symbol and equation.
+
+use egui::{RichText, Ui};
+
+use crate::sim::{Config, ControllerKind, GaitParams, JOINT_NAMES, LinkParams, ModelParams, N};
+
+/// Settings of the UI itself (remembered between runs).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct UiSettings {
+    /// Dark theme (true) or light.
+    pub dark: bool,
+    /// UI scale (zoom factor), for projectors.
+    pub ui_scale: f32,
+    /// Overlays in the viewport.
+    pub overlays: crate::render::Overlays,
+    /// Camera follows the hip (true) or stays where it was put.
+    pub follow: bool,
+    /// Plot window in seconds.
+    pub plot_window_s: f64,
+    /// Joints shown in the error and torque plots.
+    pub joints_shown: [bool; N],
+    /// Joint of the q vs q_d plot.
+    pub tracking_joint: usize,
+    /// Which third plot: 0 q vs q_d, 1 sliding surface, 2 disturbance.
+    pub third_plot: usize,
+    /// Walk without end (true) or `config.simulation.steps` steps.
+    pub endless: bool,
+    /// One value for all joints in the gains panel.
+    pub same_gains: bool,
+    /// Speed factor (ignored when `max_speed`).
+    pub speed: f64,
+    /// As fast as possible.
+    pub max_speed: bool,
+    /// Trail: a posture every this many ms.
+    pub trail_every_ms: f64,
+}
+
+impl Default for UiSettings {
+    fn default() -> Self {
+        Self {
+            dark: true,
+            ui_scale: 1.0,
+            overlays: Default::default(),
+            follow: true,
+            plot_window_s: 5.0,
+            joints_shown: [true; N],
+            tracking_joint: 3,
+            third_plot: 0,
+            endless: true,
+            same_gains: true,
+            speed: 1.0,
+            max_speed: false,
+            trail_every_ms: 100.0,
+        }
+    }
+}
+
+/// A slider plus an exact-value field, with a unit and a tooltip.
+pub fn number(
+    ui: &mut Ui,
+    label: &str,
+    value: &mut f64,
+    range: std::ops::RangeInclusive<f64>,
+    unit: &str,
+    tip: &str,
+) -> bool {
+    let mut changed = false;
+    ui.horizontal(|ui| {
+        let r = ui
+            .add(
+                egui::Slider::new(value, range)
+                    .text(format!("{label} [{unit}]"))
+                    .clamping(egui::SliderClamping::Never),
+            )
+            .on_hover_text(tip);
+        changed |= r.changed();
+    });
+    changed
+}
+
+/// Degrees on the slider, radians in the value.
+pub fn angle_deg(ui: &mut Ui, label: &str, value_deg: &mut f64, tip: &str) -> bool {
+    number(ui, label, value_deg, -90.0..=90.0, "deg", tip)
+}
+
+fn per_joint(
+    ui: &mut Ui,
+    name: &str,
+    values: &mut [f64; N],
+    range: std::ops::RangeInclusive<f64>,
+    unit: &str,
+    tip: &str,
+    same: bool,
+) -> bool {
+    let mut changed = false;
+    if same {
+        let mut v = values[0];
+        if number(ui, name, &mut v, range, unit, tip) {
+            *values = [v; N];
+            changed = true;
+        }
+    } else {
+        for (i, v) in values.iter_mut().enumerate() {
+            changed |= number(
+                ui,
+                &format!("{name} {i} ({})", JOINT_NAMES[i]),
+                v,
+                range.clone(),
+                unit,
+                tip,
+            );
+        }
+    }
+    changed
+}
+
+/// Controller choice, ankle actuation and gains. Returns true on a change.
+pub fn gains_ui(ui: &mut Ui, config: &mut Config, same: &mut bool) -> bool {
+    let c = &mut config.controller;
+    let mut changed = false;
+    ui.horizontal(|ui| {
+        ui.label("Controller");
+        egui::ComboBox::from_id_salt("controller kind")
+            .selected_text(c.kind.label())
+            .show_ui(ui, |ui| {
+                for kind in ControllerKind::ALL {
+                    changed |= ui.selectable_value(&mut c.kind, kind, kind.label()).changed();
+                }
+            })
+            .response
+            .on_hover_text(
+                "CTC: computed torque control, eq. (34)-(40). SMC sign: sliding mode, eq. (45). \
+                 SMC boundary layer: sat(s/φ), eq. (48).",
+            );
+    });
+    changed |= ui
+        .checkbox(&mut c.ankle_actuated, "Ankle actuated (τ_q0)")
+        .on_hover_text("The paper actuates all five joints. Off forces τ_q0 = 0: watch it fall.")
+        .changed();
+    changed |= ui
+        .checkbox(same, "Same gains for all joints")
+        .on_hover_text("Edit one value for the five joints at once")
+        .changed();
+    ui.separator();
+    match c.kind {
+        ControllerKind::Ctc => {
+            changed |= per_joint(ui, "Kp", &mut c.kp, 0.0..=1000.0, "1/s²", "Proportional gain K_p, eq. (37), (49); paper: 100", *same);
+            changed |= per_joint(ui, "Kd", &mut c.kd, 0.0..=200.0, "1/s", "Derivative gain K_d, eq. (37), (49); paper: 20 (2√K_p: critical damping)", *same);
+        }
+        ControllerKind::SmcSign | ControllerKind::SmcBoundaryLayer => {
+            changed |= per_joint(ui, "λ", &mut c.lambda, 0.0..=50.0, "1/s", "Sliding surface slope λ, eq. (42); paper: 10", *same);
+            changed |= per_joint(ui, "k", &mut c.k, 0.0..=100.0, "N·m", "Switching gain k, eq. (45), (48); paper: 20", *same);
+            if c.kind == ControllerKind::SmcBoundaryLayer {
+                changed |= per_joint(ui, "φ", &mut c.phi, 0.01..=10.0, "rad/s", "Boundary layer thickness φ, eq. (47)-(48); paper: 1", *same);
+            }
+        }
+    }
+    changed
+}
+
+/// The disturbance of eq. (50). Returns true on a change.
+pub fn disturbance_ui(ui: &mut Ui, config: &mut Config) -> bool {
+    let d = &mut config.disturbance;
+    let mut changed = ui
+        .checkbox(&mut d.enabled, "Disturbance on")
+        .on_hover_text("τ_dist,i = A sin(ωt) sgn(q̇_i), eq. (50), plant side only")
+        .changed();
+    changed |= number(ui, "A", &mut d.amplitude_nm, 0.0..=50.0, "N·m", "Amplitude A of eq. (50); paper: 10 N·m");
+    changed |= number(ui, "f", &mut d.frequency_hz, 0.0..=10.0, "Hz", "Frequency f = ω/2π of eq. (50); paper: 3 Hz (ω = 6π rad/s)");
+    ui.horizontal_wrapped(|ui| {
+        for i in 0..N {
+            changed |= ui
+                .checkbox(&mut d.joints[i], format!("q{i}"))
+                .on_hover_text(format!("Disturb the {} (q{i})", JOINT_NAMES[i]))
+                .changed();
+        }
+    });
+    changed
+}
+
+/// Gait parameters (Section III); shows why an invalid gait is refused.
+pub fn gait_ui(ui: &mut Ui, gait: &mut GaitParams, error: Option<&str>) -> bool {
+    let mut changed = false;
+    changed |= number(ui, "L_SL", &mut gait.step_length_m, 0.05..=1.6, "m", "Step length L_SL, eq. (15); paper default 1.136045 m = 4 x_hip");
+    changed |= number(ui, "T_c", &mut gait.step_period_s, 0.3..=3.0, "s", "Single-support period T_c, eq. (14)");
+    changed |= number(ui, "H_F", &mut gait.max_clearance_m, 0.005..=0.3, "m", "Maximum swing-tip clearance H_F, eq. (18)");
+    changed |= number(ui, "T_F", &mut gait.max_clearance_time_s, 0.01..=2.9, "s", "Time of maximum clearance T_F, eq. (18), 0 < T_F < T_c");
+    changed |= number(ui, "X_F", &mut gait.max_clearance_x_m, -0.8..=0.8, "m", "Position of maximum clearance X_F, eq. (18); must equal the cubic X_SL(T_F)");
+    changed |= number(ui, "x_hip", &mut gait.hip_half_travel_m, 0.0..=0.6, "m", "Hip half-travel x_hip, eq. (21); paper default 0.284011 m");
+    changed |= number(ui, "H_hip", &mut gait.hip_height_m, 0.3..=0.95, "m", "Hip height H_hip, eq. (22); paper default 0.835659 m");
+    if ui.button("Paper gait").on_hover_text("Reset the gait to the defaults of Section III").clicked() {
+        *gait = GaitParams::default();
+        changed = true;
+    }
+    if let Some(e) = error {
+        ui.label(RichText::new(format!("Not applied: {e}")).color(egui::Color32::from_rgb(235, 80, 80)));
+    }
+    changed
+}
+
+fn link_ui(ui: &mut Ui, name: &str, link: &mut LinkParams) -> bool {
+    let mut changed = false;
+    ui.label(RichText::new(name).strong());
+    changed |= number(ui, "m", &mut link.mass_kg, 0.1..=100.0, "kg", "Link mass m_i, Table II");
+    changed |= number(ui, "L", &mut link.length_m, 0.05..=1.5, "m", "Link length L_i, Table II");
+    changed |= number(ui, "d", &mut link.com_m, 0.0..=1.5, "m", "COM distance d_i from the lower end, eq. (2)");
+    changed |= number(ui, "I", &mut link.inertia_kgm2, 0.001..=30.0, "kg·m²", "Moment of inertia about the COM, Table II");
+    changed
+}
+
+/// Table II parameters. Returns true on a change.
+pub fn model_ui(ui: &mut Ui, model: &mut ModelParams, error: Option<&str>) -> bool {
+    let mut changed = false;
+    changed |= link_ui(ui, "Shank (links 1, 5)", &mut model.shank);
+    changed |= link_ui(ui, "Thigh (links 2, 4)", &mut model.thigh);
+    changed |= link_ui(ui, "Torso (link 3)", &mut model.torso);
+    changed |= number(ui, "g", &mut model.gravity_mps2, 0.0..=20.0, "m/s²", "Gravity, Table II: 9.8");
+    if ui.button("Reset to paper values").on_hover_text("Table II").clicked() {
+        *model = ModelParams::default();
+        changed = true;
+    }
+    if let Some(e) = error {
+        ui.label(RichText::new(format!("Not applied: {e}")).color(egui::Color32::from_rgb(235, 80, 80)));
+    }
+    changed
+}

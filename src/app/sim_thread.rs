@@ -1,0 +1,442 @@
+//! The background simulation thread: it owns the [`Simulation`], takes commands on a
+//! channel, steps in real time × a speed factor, and publishes what it recorded into a
+//! shared slot that the UI reads without waiting on the simulation.
+
+use std::collections::VecDeque;
+use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender};
+use std::sync::{Arc, Mutex};
+use std::thread::JoinHandle;
+use std::time::{Duration, Instant};
+
+use crate::sim::simulate::Sample;
+use crate::sim::{Config, Simulation};
+
+/// How fast simulated time runs.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub enum Speed {
+    /// Simulated time = wall time × factor (0.05 to 10).
+    Factor(f64),
+    /// As fast as the CPU allows.
+    AsFastAsPossible,
+}
+
+/// Commands to the simulation thread, drained once per loop.
+#[derive(Clone, Debug)]
+pub enum SimCommand {
+    /// New parameters: controller and disturbance at once; model and gait from the
+    /// next step; integration settings and the initial state on the next reset.
+    SetConfig(Box<Config>),
+    /// Restart from the initial state with the latest parameters.
+    Reset,
+    /// Play (true) or pause (false).
+    Play(bool),
+    /// Advance one RK4 step while paused.
+    Step,
+    /// Change the speed.
+    SetSpeed(Speed),
+}
+
+/// What the simulation is doing.
+#[derive(Clone, Debug, PartialEq)]
+pub enum RunStatus {
+    /// Stepping.
+    Playing,
+    /// Waiting for play or step.
+    Paused,
+    /// All requested steps walked.
+    Finished,
+    /// Stopped by a divergence or fall; the message says what to change.
+    Failed(String),
+}
+
+/// Samples kept for plots and CSV export: the last 120 s at dt = 1 ms.
+pub const MAX_RECORDED: usize = 120_000;
+
+/// What the thread publishes.
+#[derive(Clone, Debug)]
+pub struct Shared {
+    /// The latest sample (the state now).
+    pub latest: Option<Sample>,
+    /// Recorded samples since the last reset, oldest first, at most [`MAX_RECORDED`].
+    pub recorded: VecDeque<Sample>,
+    /// Sequence number of `recorded[0]`; it grows as old samples are dropped.
+    pub first_seq: u64,
+    /// Run status.
+    pub status: RunStatus,
+    /// Simulated seconds per wall second over the last second.
+    pub real_time_factor: f64,
+    /// Configuration the simulation runs with (after pending changes apply).
+    pub applied: Config,
+    /// A note about changes waiting for the next step or reset.
+    pub pending_note: Option<String>,
+    /// Resets so far (the UI clears its buffers when this changes).
+    pub generation: u64,
+    /// RK4 step in use, s.
+    pub dt_s: f64,
+}
+
+/// Handle owned by the UI: send commands, read the shared slot. Dropping it stops and
+/// joins the thread.
+pub struct SimHandle {
+    tx: Option<Sender<SimCommand>>,
+    /// The published state.
+    pub shared: Arc<Mutex<Shared>>,
+    thread: Option<JoinHandle<()>>,
+}
+
+impl SimHandle {
+    /// Starts the thread on `config` (which must be valid), paused or playing.
+    /// `repaint` is called whenever new data is published.
+    pub fn spawn(
+        config: Config,
+        playing: bool,
+        repaint: impl Fn() + Send + 'static,
+    ) -> Result<Self, crate::sim::ParamError> {
+        let sim = Simulation::new(&config)?;
+        let first = sim.sample();
+        let shared = Arc::new(Mutex::new(Shared {
+            latest: Some(first),
+            recorded: VecDeque::from([first]),
+            first_seq: 0,
+            status: if playing {
+                RunStatus::Playing
+            } else {
+                RunStatus::Paused
+            },
+            real_time_factor: 0.0,
+            applied: config,
+            pending_note: None,
+            generation: 0,
+            dt_s: sim.dt_s(),
+        }));
+        let (tx, rx) = mpsc::channel();
+        let worker = Worker {
+            sim,
+            config,
+            rx,
+            shared: shared.clone(),
+            repaint: Box::new(repaint),
+            playing,
+            speed: Speed::Factor(1.0),
+            outbox: Vec::new(),
+            generation: 0,
+            sync: None,
+            rtf_window: VecDeque::new(),
+            status: if playing {
+                RunStatus::Playing
+            } else {
+                RunStatus::Paused
+            },
+        };
+        let thread = std::thread::Builder::new()
+            .name("sim".into())
+            .spawn(move || worker.run())
+            .expect("spawning the simulation thread");
+        Ok(Self {
+            tx: Some(tx),
+            shared,
+            thread: Some(thread),
+        })
+    }
+
+    /// Sends a command (ignored if the thread has stopped).
+    pub fn send(&self, cmd: SimCommand) {
+        if let Some(tx) = &self.tx {
+            let _ = tx.send(cmd);
+        }
+    }
+
+    /// A copy of the shared state's small fields and the samples from `seq` on.
+    pub fn read_since(&self, seq: u64) -> (Shared, Vec<Sample>) {
+        let guard = match self.shared.lock() {
+            Ok(g) => g,
+            Err(poisoned) => poisoned.into_inner(),
+        };
+        let skip = seq.saturating_sub(guard.first_seq) as usize;
+        let new: Vec<Sample> = guard.recorded.iter().skip(skip).copied().collect();
+        let small = Shared {
+            latest: guard.latest,
+            recorded: VecDeque::new(),
+            first_seq: guard.first_seq,
+            status: guard.status.clone(),
+            real_time_factor: guard.real_time_factor,
+            applied: guard.applied,
+            pending_note: guard.pending_note.clone(),
+            generation: guard.generation,
+            dt_s: guard.dt_s,
+        };
+        (small, new)
+    }
+
+    /// Every recorded sample (for CSV export).
+    pub fn recorded(&self) -> Vec<Sample> {
+        let guard = match self.shared.lock() {
+            Ok(g) => g,
+            Err(poisoned) => poisoned.into_inner(),
+        };
+        guard.recorded.iter().copied().collect()
+    }
+}
+
+impl Drop for SimHandle {
+    fn drop(&mut self) {
+        self.tx = None; // closes the channel: the thread sees Disconnected and exits
+        if let Some(t) = self.thread.take() {
+            let _ = t.join();
+        }
+    }
+}
+
+struct Worker {
+    sim: Simulation,
+    config: Config,
+    rx: Receiver<SimCommand>,
+    shared: Arc<Mutex<Shared>>,
+    repaint: Box<dyn Fn() + Send>,
+    playing: bool,
+    speed: Speed,
+    outbox: Vec<Sample>,
+    generation: u64,
+    /// (sim time, wall time) at the last re-sync.
+    sync: Option<(f64, Instant)>,
+    rtf_window: VecDeque<(Instant, f64)>,
+    status: RunStatus,
+}
+
+/// Work per loop iteration before publishing, so the UI sees fresh data.
+const BUDGET: Duration = Duration::from_millis(8);
+
+impl Worker {
+    fn run(mut self) {
+        loop {
+            let wait = if self.playing {
+                Duration::from_millis(1)
+            } else {
+                Duration::from_millis(50)
+            };
+            match self.rx.recv_timeout(wait) {
+                Ok(cmd) => self.handle(cmd),
+                Err(RecvTimeoutError::Timeout) => {}
+                Err(RecvTimeoutError::Disconnected) => return,
+            }
+            loop {
+                match self.rx.try_recv() {
+                    Ok(cmd) => self.handle(cmd),
+                    Err(mpsc::TryRecvError::Empty) => break,
+                    Err(mpsc::TryRecvError::Disconnected) => return,
+                }
+            }
+            if self.playing {
+                self.step_in_real_time();
+            }
+            self.publish();
+        }
+    }
+
+    fn handle(&mut self, cmd: SimCommand) {
+        match cmd {
+            SimCommand::SetConfig(new) => self.apply_config(*new),
+            SimCommand::Reset => self.reset(),
+            SimCommand::Play(on) => {
+                if on && matches!(self.status, RunStatus::Finished | RunStatus::Failed(_)) {
+                    self.reset();
+                }
+                self.playing = on;
+                self.sync = None;
+                self.status = if on {
+                    RunStatus::Playing
+                } else {
+                    RunStatus::Paused
+                };
+            }
+            SimCommand::Step => {
+                self.playing = false;
+                if matches!(self.status, RunStatus::Playing | RunStatus::Paused) {
+                    self.status = RunStatus::Paused;
+                    self.advance_one();
+                }
+            }
+            SimCommand::SetSpeed(speed) => {
+                self.speed = speed;
+                self.sync = None;
+            }
+        }
+    }
+
+    fn apply_config(&mut self, new: Config) {
+        // controller and disturbance: at once
+        self.sim.controller = new.controller;
+        self.sim.disturbance = new.disturbance;
+        self.sim.params.steps = new.simulation.steps;
+        self.sim.params.max_joint_speed_radps = new.simulation.max_joint_speed_radps;
+        let mut notes = Vec::new();
+        if new.model != self.config.model || new.gait != self.config.gait {
+            match new.model.build().and_then(|m| new.gait.build(&m).map(|g| (m, g))) {
+                Ok((model, gait)) => {
+                    self.sim.schedule_next_step(model, gait);
+                    notes.push("model/gait changes apply from the next step");
+                }
+                Err(_) => notes.push("model/gait invalid: not applied"),
+            }
+        }
+        if new.simulation.dt_s != self.config.simulation.dt_s
+            || new.simulation.initial_q_deg != self.config.simulation.initial_q_deg
+            || new.simulation.initial_q_dot_radps != self.config.simulation.initial_q_dot_radps
+        {
+            notes.push("dt and the initial state apply on reset");
+        }
+        self.config = new;
+        self.set_note(notes);
+        if matches!(self.status, RunStatus::Finished) && !self.sim.finished() {
+            self.status = if self.playing {
+                RunStatus::Playing
+            } else {
+                RunStatus::Paused
+            };
+        }
+    }
+
+    fn set_note(&mut self, notes: Vec<&str>) {
+        let mut guard = match self.shared.lock() {
+            Ok(g) => g,
+            Err(p) => p.into_inner(),
+        };
+        guard.pending_note = if notes.is_empty() {
+            None
+        } else {
+            Some(notes.join("; "))
+        };
+    }
+
+    fn reset(&mut self) {
+        match Simulation::new(&self.config) {
+            Ok(sim) => {
+                self.sim = sim;
+                self.generation += 1;
+                self.outbox.clear();
+                self.sync = None;
+                self.rtf_window.clear();
+                self.status = if self.playing {
+                    RunStatus::Playing
+                } else {
+                    RunStatus::Paused
+                };
+                let first = self.sim.sample();
+                let mut guard = match self.shared.lock() {
+                    Ok(g) => g,
+                    Err(p) => p.into_inner(),
+                };
+                guard.recorded.clear();
+                guard.recorded.push_back(first);
+                guard.first_seq = 0;
+                guard.latest = Some(first);
+                guard.generation = self.generation;
+                guard.pending_note = None;
+                guard.applied = self.config;
+                guard.dt_s = self.sim.dt_s();
+            }
+            Err(e) => {
+                self.playing = false;
+                self.status = RunStatus::Failed(format!("cannot reset: {e}"));
+            }
+        }
+    }
+
+    /// One RK4 step; false when the run cannot go on.
+    fn advance_one(&mut self) -> bool {
+        if self.sim.finished() {
+            self.playing = false;
+            self.status = RunStatus::Finished;
+            return false;
+        }
+        match self.sim.advance() {
+            Ok(()) => {
+                self.outbox.push(self.sim.sample());
+                true
+            }
+            Err(e) => {
+                self.playing = false;
+                self.status = RunStatus::Failed(format!("paused: {e}"));
+                false
+            }
+        }
+    }
+
+    fn step_in_real_time(&mut self) {
+        let start = Instant::now();
+        let (sim0, wall0) = *self.sync.get_or_insert((self.sim.time(), start));
+        let target = match self.speed {
+            Speed::Factor(f) => sim0 + (start - wall0).as_secs_f64() * f.clamp(0.01, 100.0),
+            Speed::AsFastAsPossible => f64::INFINITY,
+        };
+        // too far behind (a slow machine or a debugger): re-sync instead of racing
+        if let Speed::Factor(f) = self.speed
+            && target - self.sim.time() > 0.25 * f.max(1.0)
+        {
+            self.sync = Some((self.sim.time(), start));
+            return;
+        }
+        let half_dt = 0.5 * self.sim.dt_s();
+        while self.sim.time() + half_dt < target && start.elapsed() < BUDGET {
+            if !self.advance_one() {
+                break;
+            }
+        }
+        let now = Instant::now();
+        self.rtf_window.push_back((now, self.sim.time()));
+        while let Some(&(t, _)) = self.rtf_window.front() {
+            if now.duration_since(t) > Duration::from_secs(1) && self.rtf_window.len() > 2 {
+                self.rtf_window.pop_front();
+            } else {
+                break;
+            }
+        }
+    }
+
+    fn real_time_factor(&self) -> f64 {
+        match (self.rtf_window.front(), self.rtf_window.back()) {
+            (Some(a), Some(b)) if b.0 > a.0 => (b.1 - a.1) / (b.0 - a.0).as_secs_f64(),
+            _ => 0.0,
+        }
+    }
+
+    fn publish(&mut self) {
+        let rtf = if self.playing {
+            self.real_time_factor()
+        } else {
+            0.0
+        };
+        let changed = !self.outbox.is_empty();
+        {
+            let mut guard = match self.shared.lock() {
+                Ok(g) => g,
+                Err(p) => p.into_inner(),
+            };
+            for s in self.outbox.drain(..) {
+                guard.recorded.push_back(s);
+            }
+            while guard.recorded.len() > MAX_RECORDED {
+                guard.recorded.pop_front();
+                guard.first_seq += 1;
+            }
+            guard.latest = guard.recorded.back().copied();
+            if guard.status != self.status {
+                guard.status = self.status.clone();
+            }
+            guard.real_time_factor = rtf;
+            if !self.sim.has_pending_change()
+                && guard
+                    .pending_note
+                    .as_deref()
+                    .is_some_and(|n| n.starts_with("model/gait changes"))
+            {
+                guard.pending_note = None;
+                guard.applied = self.config;
+            }
+            guard.dt_s = self.sim.dt_s();
+        }
+        if changed || !self.playing {
+            (self.repaint)();
+        }
+    }
+}

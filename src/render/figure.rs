@@ -1,0 +1,237 @@
+//! Builds the [`Scene`] of the walking biped from simulation data: links, joints,
+//! ground with distance ticks, stance-foot marker, and the overlays.
+
+use crate::sim::model::Pose;
+
+use super::scene::{Camera, Rgba, Scene};
+
+/// Colours of one theme.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Palette {
+    /// Viewport background.
+    pub background: Rgba,
+    /// Ground line and ticks.
+    pub ground: Rgba,
+    /// Torso and joint discs.
+    pub torso: Rgba,
+    /// The two physical legs (they keep their colour across relabeling).
+    pub legs: [Rgba; 2],
+    /// Stance-foot marker.
+    pub stance_marker: Rgba,
+    /// Desired swing-tip path.
+    pub desired_path: Rgba,
+    /// Actual swing-tip path.
+    pub actual_path: Rgba,
+    /// Hip path.
+    pub hip_path: Rgba,
+    /// Centre of mass.
+    pub com: Rgba,
+}
+
+impl Palette {
+    /// Dark theme (the default, good on projectors).
+    pub const DARK: Palette = Palette {
+        background: [0.08, 0.09, 0.12, 1.0],
+        ground: [0.62, 0.64, 0.68, 1.0],
+        torso: [0.93, 0.93, 0.93, 1.0],
+        legs: [[0.97, 0.55, 0.13, 1.0], [0.18, 0.62, 0.98, 1.0]],
+        stance_marker: [0.92, 0.25, 0.25, 1.0],
+        desired_path: [0.30, 0.85, 0.40, 1.0],
+        actual_path: [0.95, 0.30, 0.80, 1.0],
+        hip_path: [0.95, 0.85, 0.25, 1.0],
+        com: [0.95, 0.20, 0.20, 1.0],
+    };
+
+    /// Light theme.
+    pub const LIGHT: Palette = Palette {
+        background: [0.97, 0.97, 0.98, 1.0],
+        ground: [0.35, 0.36, 0.40, 1.0],
+        torso: [0.15, 0.16, 0.20, 1.0],
+        legs: [[0.90, 0.45, 0.05, 1.0], [0.08, 0.42, 0.85, 1.0]],
+        stance_marker: [0.80, 0.10, 0.10, 1.0],
+        desired_path: [0.10, 0.60, 0.20, 1.0],
+        actual_path: [0.75, 0.10, 0.60, 1.0],
+        hip_path: [0.70, 0.55, 0.00, 1.0],
+        com: [0.85, 0.10, 0.10, 1.0],
+    };
+}
+
+/// Which overlays to draw.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct Overlays {
+    /// The desired posture as a translucent ghost.
+    pub ghost: bool,
+    /// The desired and actual swing-tip paths.
+    pub swing_paths: bool,
+    /// The hip path.
+    pub hip_path: bool,
+    /// A stick-diagram trail of past postures.
+    pub trail: bool,
+    /// The whole-body centre of mass.
+    pub com: bool,
+}
+
+impl Default for Overlays {
+    fn default() -> Self {
+        Self {
+            ghost: true,
+            swing_paths: true,
+            hip_path: false,
+            trail: false,
+            com: false,
+        }
+    }
+}
+
+/// One posture in the world frame, with which physical leg is the stance leg.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WorldPose {
+    /// Joint positions in the world, m.
+    pub pose: Pose,
+    /// Physical leg (0 or 1) on the ground.
+    pub stance_leg: usize,
+}
+
+impl WorldPose {
+    /// Shifts a stance-frame pose by the stance foot's world x.
+    pub fn from_stance_frame(pose: &Pose, stance_x_m: f64, stance_leg: usize) -> Self {
+        let s = |p: [f64; 2]| [p[0] + stance_x_m, p[1]];
+        Self {
+            pose: Pose {
+                stance_foot: s(pose.stance_foot),
+                stance_knee: s(pose.stance_knee),
+                hip: s(pose.hip),
+                head: s(pose.head),
+                swing_knee: s(pose.swing_knee),
+                swing_tip: s(pose.swing_tip),
+            },
+            stance_leg,
+        }
+    }
+}
+
+/// What one frame shows.
+#[derive(Clone, Debug, Default)]
+pub struct FigureInput {
+    /// The actual posture.
+    pub actual: Option<WorldPose>,
+    /// The desired posture (ghost).
+    pub desired: Option<WorldPose>,
+    /// Desired swing-tip path of the current step, world.
+    pub desired_swing_path: Vec<[f64; 2]>,
+    /// Actual swing-tip path of the current step, world.
+    pub actual_swing_path: Vec<[f64; 2]>,
+    /// Hip path so far, world.
+    pub hip_path: Vec<[f64; 2]>,
+    /// Past postures for the stick diagram.
+    pub trail: Vec<WorldPose>,
+    /// Whole-body centre of mass, world.
+    pub com: Option<[f64; 2]>,
+}
+
+/// Link width in pixels.
+pub const LINK_RADIUS_PX: f32 = 5.0;
+/// Joint disc radius in pixels.
+pub const JOINT_RADIUS_PX: f32 = 6.5;
+
+fn faded(c: Rgba, alpha: f32) -> Rgba {
+    [c[0], c[1], c[2], c[3] * alpha]
+}
+
+fn add_figure(scene: &mut Scene, p: &WorldPose, palette: &Palette, radius: f32, alpha: f32, joints: bool) {
+    let stance = faded(palette.legs[p.stance_leg.min(1)], alpha);
+    let swing = faded(palette.legs[1 - p.stance_leg.min(1)], alpha);
+    let torso = faded(palette.torso, alpha);
+    let q = &p.pose;
+    // swing leg first (behind), then torso, then stance leg
+    scene.line(q.hip, q.swing_knee, radius, swing);
+    scene.line(q.swing_knee, q.swing_tip, radius, swing);
+    scene.line(q.hip, q.head, radius * 1.4, torso);
+    scene.line(q.stance_foot, q.stance_knee, radius, stance);
+    scene.line(q.stance_knee, q.hip, radius, stance);
+    if joints {
+        for (c, col) in [
+            (q.swing_knee, swing),
+            (q.swing_tip, swing),
+            (q.stance_knee, stance),
+            (q.stance_foot, stance),
+            (q.hip, torso),
+            (q.head, torso),
+        ] {
+            scene.disc(c, JOINT_RADIUS_PX, col);
+        }
+    }
+}
+
+/// Builds the scene for a viewport of `size_px` pixels.
+pub fn build_scene(
+    input: &FigureInput,
+    overlays: &Overlays,
+    camera: Camera,
+    size_px: [f64; 2],
+    palette: &Palette,
+) -> Scene {
+    let mut scene = Scene::new(palette.background, camera);
+    // ground across the visible range, with ticks every 0.1 m, 0.5 m and 1 m
+    let left = camera.to_world([0.0, 0.0], size_px)[0];
+    let right = camera.to_world([size_px[0], 0.0], size_px)[0];
+    scene.line([left - 1.0, 0.0], [right + 1.0, 0.0], 1.5, palette.ground);
+    let px = 1.0 / camera.scale_px_per_m;
+    let step = if camera.scale_px_per_m > 120.0 { 0.1 } else { 0.5 };
+    let first = (left / step).floor() as i64;
+    let last = (right / step).ceil() as i64;
+    if last - first < 2000 {
+        for i in first..=last {
+            let x = i as f64 * step;
+            let major = (x / 1.0).round() * 1.0;
+            let len_px = if (x - major).abs() < 1e-9 {
+                14.0
+            } else if ((x * 2.0).round() - x * 2.0).abs() < 1e-9 {
+                9.0
+            } else {
+                5.0
+            };
+            scene.line([x, 0.0], [x, -len_px * px], 1.0, palette.ground);
+        }
+    }
+    if overlays.trail {
+        for p in &input.trail {
+            add_figure(&mut scene, p, palette, 2.0, 0.45, false);
+        }
+    }
+    if overlays.hip_path && input.hip_path.len() > 1 {
+        scene.polyline(&input.hip_path, 1.5, palette.hip_path);
+    }
+    if overlays.swing_paths {
+        if input.desired_swing_path.len() > 1 {
+            scene.dashed(&input.desired_swing_path, 0.02, 1.5, palette.desired_path);
+        }
+        if input.actual_swing_path.len() > 1 {
+            scene.polyline(&input.actual_swing_path, 1.5, palette.actual_path);
+        }
+    }
+    if overlays.ghost
+        && let Some(d) = &input.desired
+    {
+        add_figure(&mut scene, d, palette, LINK_RADIUS_PX * 0.8, 0.35, false);
+    }
+    if let Some(a) = &input.actual {
+        // stance-foot marker: a bar under the foot
+        let f = a.pose.stance_foot;
+        scene.line(
+            [f[0] - 12.0 * px, -4.0 * px],
+            [f[0] + 12.0 * px, -4.0 * px],
+            3.0,
+            palette.stance_marker,
+        );
+        add_figure(&mut scene, a, palette, LINK_RADIUS_PX, 1.0, true);
+    }
+    if overlays.com
+        && let Some(c) = input.com
+    {
+        scene.disc(c, 7.0, palette.com);
+        scene.disc(c, 3.0, palette.background);
+    }
+    scene
+}

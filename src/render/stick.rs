@@ -1,0 +1,155 @@
+//! Scenes of whole runs: a frame at a given time, and stick diagrams (the paper's
+//! Fig. 7, 15, 17), used by `gaitlab render` and the report.
+
+use anyhow::{Result, bail};
+
+use crate::sim::coords;
+use crate::sim::model::BipedModel;
+use crate::sim::simulate::Sample;
+use crate::sim::{self, Config};
+
+use super::figure::{FigureInput, Overlays, Palette, WorldPose, build_scene};
+use super::scene::{Camera, Scene};
+
+/// The world posture of a recorded sample (actual, or desired with `desired`).
+pub fn world_pose(model: &BipedModel, s: &Sample, desired: bool) -> WorldPose {
+    let q = if desired { &s.q_des } else { &s.q };
+    let pose = model.pose(&coords::theta_from_q(q));
+    WorldPose::from_stance_frame(&pose, s.stance_x_m, s.stance_leg)
+}
+
+/// The figure input at sample `index` of a run: the postures, this step's swing paths
+/// so far (actual) and whole (desired), the hip path so far and the COM.
+pub fn figure_at(model: &BipedModel, samples: &[Sample], index: usize) -> FigureInput {
+    let s = &samples[index];
+    let step_start = samples[..=index]
+        .iter()
+        .rposition(|x| x.step != s.step)
+        .map(|i| i + 1)
+        .unwrap_or(0);
+    let step_end = samples[index..]
+        .iter()
+        .position(|x| x.step != s.step)
+        .map(|i| index + i)
+        .unwrap_or(samples.len());
+    let com_stance = model.center_of_mass(&coords::theta_from_q(&s.q));
+    FigureInput {
+        actual: Some(world_pose(model, s, false)),
+        desired: Some(world_pose(model, s, true)),
+        desired_swing_path: samples[step_start..step_end]
+            .iter()
+            .map(|x| x.swing_tip_des_world)
+            .collect(),
+        actual_swing_path: samples[step_start..=index]
+            .iter()
+            .map(|x| x.swing_tip_world)
+            .collect(),
+        hip_path: samples[..=index].iter().map(|x| x.hip_world).collect(),
+        trail: Vec::new(),
+        com: Some([com_stance[0] + s.stance_x_m, com_stance[1]]),
+    }
+}
+
+/// Visible height of the default view, m.
+pub const VIEW_HEIGHT_M: f64 = 1.9;
+/// World height at the centre of the default view, m.
+pub const VIEW_CENTER_Y_M: f64 = 0.78;
+
+/// A camera that follows the hip: the hip centred horizontally, the ground near the
+/// bottom, the whole body visible.
+pub fn follow_camera(hip_x_m: f64, size_px: [f64; 2]) -> Camera {
+    Camera {
+        center_m: [hip_x_m, VIEW_CENTER_Y_M],
+        scale_px_per_m: size_px[1] / VIEW_HEIGHT_M,
+    }
+}
+
+/// The frame of `config`'s run at `time_s`.
+pub fn frame_at_time(config: &Config, time_s: f64, size_px: [f64; 2], palette: &Palette) -> Result<Scene> {
+    let model = config.model.build()?;
+    let out = sim::run(config)?;
+    if let Some(e) = &out.error
+        && out.samples.last().map(|s| s.t_s).unwrap_or(0.0) < time_s
+    {
+        bail!("the run stopped before t = {time_s} s: {e}");
+    }
+    let last = out.samples.last().map(|s| s.t_s).unwrap_or(0.0);
+    if time_s < 0.0 || time_s > last + 1e-9 {
+        bail!("--time {time_s} is outside the run (0 to {last:.3} s); raise --steps or lower --time");
+    }
+    let index = ((time_s / out.dt_s).round() as usize).min(out.samples.len() - 1);
+    let input = figure_at(&model, &out.samples, index);
+    let overlays = Overlays {
+        ghost: true,
+        swing_paths: true,
+        hip_path: false,
+        trail: false,
+        com: false,
+    };
+    let camera = follow_camera(out.samples[index].hip_world[0], size_px);
+    Ok(build_scene(&input, &overlays, camera, size_px, palette))
+}
+
+/// A stick diagram: postures every `every_s` seconds over the recorded samples, with the
+/// desired swing-tip path dashed and the actual one solid, framed to fit.
+pub fn stick_diagram_scene(
+    model: &BipedModel,
+    samples: &[Sample],
+    every_s: f64,
+    size_px: [f64; 2],
+    palette: &Palette,
+) -> Result<(Scene, usize)> {
+    if samples.len() < 2 {
+        bail!("nothing to draw: the run has no samples");
+    }
+    if every_s.is_nan() || every_s <= 0.0 {
+        bail!("--every must be > 0 seconds");
+    }
+    let dt = samples[1].t_s - samples[0].t_s;
+    let stride = ((every_s / dt).round() as usize).max(1);
+    let trail: Vec<WorldPose> = samples
+        .iter()
+        .step_by(stride)
+        .map(|s| world_pose(model, s, false))
+        .collect();
+    let poses = trail.len();
+    let mut min = [f64::MAX; 2];
+    let mut max = [f64::MIN; 2];
+    for p in &trail {
+        let q = &p.pose;
+        for c in [q.stance_foot, q.stance_knee, q.hip, q.head, q.swing_knee, q.swing_tip] {
+            min = [min[0].min(c[0]), min[1].min(c[1])];
+            max = [max[0].max(c[0]), max[1].max(c[1])];
+        }
+    }
+    min[1] = min[1].min(-0.05);
+    let camera = Camera::fit(min, max, size_px, 0.12);
+    // one path piece per step: a NaN point breaks the polyline at each relabeling
+    let split = |f: &dyn Fn(&Sample) -> [f64; 2]| -> Vec<[f64; 2]> {
+        let mut out = Vec::with_capacity(samples.len() + 8);
+        for (i, s) in samples.iter().enumerate() {
+            if i > 0 && samples[i - 1].step != s.step {
+                out.push([f64::NAN; 2]);
+            }
+            out.push(f(s));
+        }
+        out
+    };
+    let input = FigureInput {
+        actual: None,
+        desired: None,
+        desired_swing_path: split(&|s| s.swing_tip_des_world),
+        actual_swing_path: split(&|s| s.swing_tip_world),
+        hip_path: Vec::new(),
+        trail,
+        com: None,
+    };
+    let overlays = Overlays {
+        ghost: false,
+        swing_paths: true,
+        hip_path: false,
+        trail: true,
+        com: false,
+    };
+    Ok((build_scene(&input, &overlays, camera, size_px, palette), poses))
+}
