@@ -367,7 +367,8 @@ fn env_logger_init() -> Result<()> {
     struct Stderr;
     impl log::Log for Stderr {
         fn enabled(&self, m: &log::Metadata) -> bool {
-            m.level() <= log::Level::Warn || (m.target().starts_with("gaitlab") && m.level() <= log::Level::Info)
+            m.level() <= log::Level::Warn
+                || (m.target().starts_with("gaitlab") && m.level() <= log::Level::Info)
         }
         fn log(&self, r: &log::Record) {
             if self.enabled(r.metadata()) {
@@ -394,7 +395,11 @@ fn render(args: RenderArgs) -> Result<ExitCode> {
         config.simulation.steps = config.simulation.steps.max(needed);
     }
     config.validate().context("invalid parameters")?;
-    let palette = if args.light { Palette::LIGHT } else { Palette::DARK };
+    let palette = if args.light {
+        Palette::LIGHT
+    } else {
+        Palette::DARK
+    };
     let size = [args.width as f64, args.height as f64];
     let (scene, note) = if args.stick_diagram {
         let model = config.model.build()?;
@@ -402,7 +407,8 @@ fn render(args: RenderArgs) -> Result<ExitCode> {
         if let Some(e) = &out.error {
             eprintln!("warning: {e}");
         }
-        let (scene, poses) = stick::stick_diagram_scene(&model, &out.samples, args.every, size, &palette)?;
+        let (scene, poses) =
+            stick::stick_diagram_scene(&model, &out.samples, args.every, size, &palette)?;
         (scene, format!("stick diagram, {poses} poses"))
     } else {
         (
@@ -415,6 +421,13 @@ fn render(args: RenderArgs) -> Result<ExitCode> {
     let bytes = gaitlab::render::headless::png_bytes(&img)?;
     export::write_atomically(&args.png, &bytes)
         .with_context(|| format!("writing {}", args.png.display()))?;
-    println!("{}: {} ({}x{}, {})", args.png.display(), note, args.width, args.height, gpu.adapter_info);
+    println!(
+        "{}: {} ({}x{}, {})",
+        args.png.display(),
+        note,
+        args.width,
+        args.height,
+        gpu.adapter_info
+    );
     Ok(ExitCode::SUCCESS)
 }

@@ -131,9 +131,17 @@ impl GaitlabApp {
             .renderer
             .write()
             .callback_resources
-            .insert(StickRenderer::new(&render_state.device, render_state.target_format));
+            .insert(StickRenderer::new(
+                &render_state.device,
+                render_state.target_format,
+            ));
         let info = render_state.adapter.get_info();
-        log::info!("wgpu adapter: {:?} {} ({:?})", info.backend, info.name, info.device_type);
+        log::info!(
+            "wgpu adapter: {:?} {} ({:?})",
+            info.backend,
+            info.name,
+            info.device_type
+        );
         let ctx = cc.egui_ctx.clone();
         let sim = SimHandle::spawn(config, true, move || ctx.request_repaint())?;
         let speed = if settings.max_speed {
@@ -210,7 +218,8 @@ impl GaitlabApp {
             if s.t_s - self.trail_last_t >= self.settings.trail_every_ms / 1000.0 - 1e-9
                 && let Some(m) = &model
             {
-                self.trail.push(crate::render::stick::world_pose(m, s, false));
+                self.trail
+                    .push(crate::render::stick::world_pose(m, s, false));
                 self.trail_last_t = s.t_s;
                 if self.trail.len() > 400 {
                     self.trail.remove(0);
@@ -229,22 +238,13 @@ impl GaitlabApp {
             self.config.simulation.steps.max(1)
         };
         self.config.simulation.steps = c.simulation.steps;
-        self.model_error = None;
-        self.gait_error = None;
-        match c.model.build() {
-            Err(e) => {
-                self.model_error = Some(e.to_string());
-                return;
-            }
-            Ok(m) => {
-                if let Err(e) = c.gait.build(&m) {
-                    self.gait_error = Some(e.to_string());
-                    return;
-                }
-            }
-        }
-        if let Err(e) = c.validate() {
+        let check = panels::check_edit(&c);
+        self.model_error = check.model_error.clone();
+        self.gait_error = check.gait_error.clone();
+        if let Some(e) = &check.other_error {
             self.say(format!("not applied: {e}"), true);
+        }
+        if !check.ok() {
             return;
         }
         if c != self.last_sent {
@@ -294,7 +294,11 @@ impl GaitlabApp {
             actual: Some(actual),
             desired: Some(desired),
             desired_swing_path,
-            actual_swing_path: self.buffer.current_step().map(|s| s.swing_tip_world).collect(),
+            actual_swing_path: self
+                .buffer
+                .current_step()
+                .map(|s| s.swing_tip_world)
+                .collect(),
             hip_path: self.buffer.iter().map(|s| s.hip_world).collect(),
             trail: self.trail.clone(),
             com: Some([com[0] + latest.stance_x_m, com[1]]),
@@ -465,14 +469,19 @@ impl GaitlabApp {
                 ui.checkbox(&mut ov.hip_path, "Hip path");
                 ui.checkbox(&mut ov.trail, "Stick-diagram trail");
                 ui.checkbox(&mut ov.com, "Centre of mass");
-                ui.add(egui::Slider::new(&mut self.settings.trail_every_ms, 20.0..=500.0).text("trail every [ms]"));
+                ui.add(
+                    egui::Slider::new(&mut self.settings.trail_every_ms, 20.0..=500.0)
+                        .text("trail every [ms]"),
+                );
                 ui.separator();
                 ui.checkbox(&mut self.settings.follow, "Camera follows the hip");
                 if ui.checkbox(&mut self.settings.dark, "Dark theme").changed() {
                     apply_theme(ui.ctx(), self.settings.dark);
                 }
                 if ui
-                    .add(egui::Slider::new(&mut self.settings.ui_scale, 0.75..=2.5).text("UI scale"))
+                    .add(
+                        egui::Slider::new(&mut self.settings.ui_scale, 0.75..=2.5).text("UI scale"),
+                    )
                     .on_hover_text("Larger for projectors")
                     .changed()
                 {
@@ -492,11 +501,19 @@ impl GaitlabApp {
                     if ui.button(label).on_hover_text("Space").clicked() {
                         self.set_playing(!self.playing);
                     }
-                    if ui.button("Step").on_hover_text("One RK4 step (Right arrow)").clicked() {
+                    if ui
+                        .button("Step")
+                        .on_hover_text("One RK4 step (Right arrow)")
+                        .clicked()
+                    {
                         self.playing = false;
                         self.sim.send(SimCommand::Step);
                     }
-                    if ui.button("Reset").on_hover_text("Back to the initial state (R)").clicked() {
+                    if ui
+                        .button("Reset")
+                        .on_hover_text("Back to the initial state (R)")
+                        .clicked()
+                    {
                         self.sim.send(SimCommand::Reset);
                     }
                 });
@@ -510,27 +527,46 @@ impl GaitlabApp {
                         )
                         .on_hover_text("Simulated time per wall time: 0.05× slow motion to 10×")
                         .changed();
-                    speed_changed |= ui.checkbox(&mut self.settings.max_speed, "max").on_hover_text("As fast as possible").changed();
+                    speed_changed |= ui
+                        .checkbox(&mut self.settings.max_speed, "max")
+                        .on_hover_text("As fast as possible")
+                        .changed();
                     if speed_changed {
-                        self.sim.send(SimCommand::SetSpeed(if self.settings.max_speed {
-                            Speed::AsFastAsPossible
-                        } else {
-                            Speed::Factor(self.settings.speed)
-                        }));
+                        self.sim
+                            .send(SimCommand::SetSpeed(if self.settings.max_speed {
+                                Speed::AsFastAsPossible
+                            } else {
+                                Speed::Factor(self.settings.speed)
+                            }));
                     }
                 });
                 ui.horizontal(|ui| {
                     changed |= ui.checkbox(&mut self.settings.endless, "Endless").changed();
                     if !self.settings.endless {
                         let mut steps = self.config.simulation.steps.min(10_000) as u32;
-                        if ui.add(egui::DragValue::new(&mut steps).range(1..=10_000).suffix(" steps")).on_hover_text("Steps to walk").changed() {
+                        if ui
+                            .add(
+                                egui::DragValue::new(&mut steps)
+                                    .range(1..=10_000)
+                                    .suffix(" steps"),
+                            )
+                            .on_hover_text("Steps to walk")
+                            .changed()
+                        {
                             self.config.simulation.steps = steps as usize;
                             changed = true;
                         }
                     }
                 });
                 let mut dt_ms = self.config.simulation.dt_s * 1000.0;
-                if panels::number(ui, "dt", &mut dt_ms, 0.1..=10.0, "ms", "RK4 time step; applies on reset (default 1 ms)") {
+                if panels::number(
+                    ui,
+                    "dt",
+                    &mut dt_ms,
+                    0.1..=10.0,
+                    "ms",
+                    "RK4 time step; applies on reset (default 1 ms)",
+                ) {
                     self.config.simulation.dt_s = dt_ms / 1000.0;
                     changed = true;
                 }
@@ -556,14 +592,19 @@ impl GaitlabApp {
             .default_open(false)
             .show(ui, |ui| {
                 ui.small("Applies from the next step.");
-                changed |= panels::model_ui(ui, &mut self.config.model, self.model_error.as_deref());
+                changed |=
+                    panels::model_ui(ui, &mut self.config.model, self.model_error.as_deref());
             });
         egui::CollapsingHeader::new(RichText::new("Presets").strong())
             .default_open(true)
             .show(ui, |ui| {
                 ui.horizontal_wrapped(|ui| {
                     for (name, _) in crate::sim::config::PRESETS {
-                        if ui.button(name).on_hover_text("Load this preset and reset").clicked() {
+                        if ui
+                            .button(name)
+                            .on_hover_text("Load this preset and reset")
+                            .clicked()
+                        {
                             match Config::preset(name) {
                                 Ok(c) => self.load_config(c, name),
                                 Err(e) => self.say(e.to_string(), true),
@@ -573,7 +614,10 @@ impl GaitlabApp {
                 });
                 ui.horizontal(|ui| {
                     if ui.button("Open…").clicked() {
-                        if let Some(p) = rfd::FileDialog::new().add_filter("gaitlab preset", &["toml"]).pick_file() {
+                        if let Some(p) = rfd::FileDialog::new()
+                            .add_filter("gaitlab preset", &["toml"])
+                            .pick_file()
+                        {
                             self.open_preset_file(&p);
                         } else {
                             self.show_paths_window = true;
@@ -621,8 +665,16 @@ impl GaitlabApp {
             });
         self.show_paths_window = open;
         match action {
-            Some(0) => self.request_screenshot(ctx, ShotKind::Window, self.default_path("gaitlab-window.png")),
-            Some(1) => self.request_screenshot(ctx, ShotKind::Viewport, self.default_path("gaitlab-viewport.png")),
+            Some(0) => self.request_screenshot(
+                ctx,
+                ShotKind::Window,
+                self.default_path("gaitlab-window.png"),
+            ),
+            Some(1) => self.request_screenshot(
+                ctx,
+                ShotKind::Viewport,
+                self.default_path("gaitlab-viewport.png"),
+            ),
             Some(2) => {
                 let p = self.default_path("gaitlab-run.csv");
                 self.csv_to(&p);
@@ -795,7 +847,8 @@ impl eframe::App for GaitlabApp {
         let ctx = ui.ctx().clone();
         let now = Instant::now();
         if let Some(last) = self.last_frame {
-            self.frame_times.push(now.duration_since(last).as_secs_f64());
+            self.frame_times
+                .push(now.duration_since(last).as_secs_f64());
             if self.frame_times.len() > 10_000 {
                 self.frame_times.drain(..5000);
             }
@@ -830,7 +883,9 @@ impl eframe::App for GaitlabApp {
             .default_size(300.0)
             .min_size(220.0)
             .resizable(true)
-            .show(ui, |ui| plots::plots_ui(ui, &self.buffer, &mut self.settings));
+            .show(ui, |ui| {
+                plots::plots_ui(ui, &self.buffer, &mut self.settings)
+            });
         let input = self.figure_input();
         let (hud, warning) = match &self.latest {
             Some(l) => {
@@ -842,7 +897,11 @@ impl eframe::App for GaitlabApp {
                 )];
                 if let Some(s) = s {
                     for i in 0..N {
-                        hud.push(format!("e{i} {:+7.3}°  {}", s.error[i].to_degrees(), JOINT_NAMES[i]));
+                        hud.push(format!(
+                            "e{i} {:+7.3}°  {}",
+                            s.error[i].to_degrees(),
+                            JOINT_NAMES[i]
+                        ));
                     }
                 }
                 let warning = match &l.status {
@@ -854,8 +913,14 @@ impl eframe::App for GaitlabApp {
             None => (Vec::new(), None),
         };
         egui::CentralPanel::default().show(ui, |ui| {
-            self.viewport_rect =
-                viewport::viewport_ui(ui, &input, &self.settings, &mut self.camera, &hud, warning.as_deref());
+            self.viewport_rect = viewport::viewport_ui(
+                ui,
+                &input,
+                &self.settings,
+                &mut self.camera,
+                &hud,
+                warning.as_deref(),
+            );
         });
         self.paths_window(&ctx);
         self.run_script(&ctx);
@@ -912,7 +977,8 @@ pub fn run_app(options: AppOptions) -> Result<()> {
         native,
         Box::new(move |cc| {
             apply_theme(&cc.egui_ctx, true);
-            let app = GaitlabApp::new(cc, options).map_err(|e| -> Box<dyn std::error::Error + Send + Sync> { e.into() })?;
+            let app = GaitlabApp::new(cc, options)
+                .map_err(|e| -> Box<dyn std::error::Error + Send + Sync> { e.into() })?;
             apply_theme(&cc.egui_ctx, app.settings.dark);
             Ok(Box::new(app))
         }),

@@ -57,6 +57,40 @@ impl Default for UiSettings {
     }
 }
 
+/// Why an edited configuration cannot be applied, per section.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct EditCheck {
+    /// The model is invalid (Table II values).
+    pub model_error: Option<String>,
+    /// The gait is invalid for this model (Section III conditions).
+    pub gait_error: Option<String>,
+    /// Anything else (gains, disturbance, integration).
+    pub other_error: Option<String>,
+}
+
+impl EditCheck {
+    /// Whether the configuration can be sent to the simulation.
+    pub fn ok(&self) -> bool {
+        self.model_error.is_none() && self.gait_error.is_none() && self.other_error.is_none()
+    }
+}
+
+/// Checks an edited configuration the way the app does before sending it.
+pub fn check_edit(config: &Config) -> EditCheck {
+    let mut check = EditCheck::default();
+    match config.model.build() {
+        Err(e) => check.model_error = Some(e.to_string()),
+        Ok(m) => {
+            if let Err(e) = config.gait.build(&m) {
+                check.gait_error = Some(e.to_string());
+            } else if let Err(e) = config.validate() {
+                check.other_error = Some(e.to_string());
+            }
+        }
+    }
+    check
+}
+
 /// A slider plus an exact-value field, with a unit and a tooltip.
 pub fn number(
     ui: &mut Ui,
@@ -121,12 +155,13 @@ pub fn gains_ui(ui: &mut Ui, config: &mut Config, same: &mut bool) -> bool {
     let c = &mut config.controller;
     let mut changed = false;
     ui.horizontal(|ui| {
-        ui.label("Controller");
-        egui::ComboBox::from_id_salt("controller kind")
+        egui::ComboBox::from_label("Controller")
             .selected_text(c.kind.label())
             .show_ui(ui, |ui| {
                 for kind in ControllerKind::ALL {
-                    changed |= ui.selectable_value(&mut c.kind, kind, kind.label()).changed();
+                    changed |= ui
+                        .selectable_value(&mut c.kind, kind, kind.label())
+                        .changed();
                 }
             })
             .response
@@ -146,14 +181,54 @@ pub fn gains_ui(ui: &mut Ui, config: &mut Config, same: &mut bool) -> bool {
     ui.separator();
     match c.kind {
         ControllerKind::Ctc => {
-            changed |= per_joint(ui, "Kp", &mut c.kp, 0.0..=1000.0, "1/s²", "Proportional gain K_p, eq. (37), (49); paper: 100", *same);
-            changed |= per_joint(ui, "Kd", &mut c.kd, 0.0..=200.0, "1/s", "Derivative gain K_d, eq. (37), (49); paper: 20 (2√K_p: critical damping)", *same);
+            changed |= per_joint(
+                ui,
+                "Kp",
+                &mut c.kp,
+                0.0..=1000.0,
+                "1/s²",
+                "Proportional gain K_p, eq. (37), (49); paper: 100",
+                *same,
+            );
+            changed |= per_joint(
+                ui,
+                "Kd",
+                &mut c.kd,
+                0.0..=200.0,
+                "1/s",
+                "Derivative gain K_d, eq. (37), (49); paper: 20 (2√K_p: critical damping)",
+                *same,
+            );
         }
         ControllerKind::SmcSign | ControllerKind::SmcBoundaryLayer => {
-            changed |= per_joint(ui, "λ", &mut c.lambda, 0.0..=50.0, "1/s", "Sliding surface slope λ, eq. (42); paper: 10", *same);
-            changed |= per_joint(ui, "k", &mut c.k, 0.0..=100.0, "N·m", "Switching gain k, eq. (45), (48); paper: 20", *same);
+            changed |= per_joint(
+                ui,
+                "λ",
+                &mut c.lambda,
+                0.0..=50.0,
+                "1/s",
+                "Sliding surface slope λ, eq. (42); paper: 10",
+                *same,
+            );
+            changed |= per_joint(
+                ui,
+                "k",
+                &mut c.k,
+                0.0..=100.0,
+                "N·m",
+                "Switching gain k, eq. (45), (48); paper: 20",
+                *same,
+            );
             if c.kind == ControllerKind::SmcBoundaryLayer {
-                changed |= per_joint(ui, "φ", &mut c.phi, 0.01..=10.0, "rad/s", "Boundary layer thickness φ, eq. (47)-(48); paper: 1", *same);
+                changed |= per_joint(
+                    ui,
+                    "φ",
+                    &mut c.phi,
+                    0.01..=10.0,
+                    "rad/s",
+                    "Boundary layer thickness φ, eq. (47)-(48); paper: 1",
+                    *same,
+                );
             }
         }
     }
@@ -167,8 +242,22 @@ pub fn disturbance_ui(ui: &mut Ui, config: &mut Config) -> bool {
         .checkbox(&mut d.enabled, "Disturbance on")
         .on_hover_text("τ_dist,i = A sin(ωt) sgn(q̇_i), eq. (50), plant side only")
         .changed();
-    changed |= number(ui, "A", &mut d.amplitude_nm, 0.0..=50.0, "N·m", "Amplitude A of eq. (50); paper: 10 N·m");
-    changed |= number(ui, "f", &mut d.frequency_hz, 0.0..=10.0, "Hz", "Frequency f = ω/2π of eq. (50); paper: 3 Hz (ω = 6π rad/s)");
+    changed |= number(
+        ui,
+        "A",
+        &mut d.amplitude_nm,
+        0.0..=50.0,
+        "N·m",
+        "Amplitude A of eq. (50); paper: 10 N·m",
+    );
+    changed |= number(
+        ui,
+        "f",
+        &mut d.frequency_hz,
+        0.0..=10.0,
+        "Hz",
+        "Frequency f = ω/2π of eq. (50); paper: 3 Hz (ω = 6π rad/s)",
+    );
     ui.horizontal_wrapped(|ui| {
         for i in 0..N {
             changed |= ui
@@ -183,19 +272,74 @@ pub fn disturbance_ui(ui: &mut Ui, config: &mut Config) -> bool {
 /// Gait parameters (Section III); shows why an invalid gait is refused.
 pub fn gait_ui(ui: &mut Ui, gait: &mut GaitParams, error: Option<&str>) -> bool {
     let mut changed = false;
-    changed |= number(ui, "L_SL", &mut gait.step_length_m, 0.05..=1.6, "m", "Step length L_SL, eq. (15); paper default 1.136045 m = 4 x_hip");
-    changed |= number(ui, "T_c", &mut gait.step_period_s, 0.3..=3.0, "s", "Single-support period T_c, eq. (14)");
-    changed |= number(ui, "H_F", &mut gait.max_clearance_m, 0.005..=0.3, "m", "Maximum swing-tip clearance H_F, eq. (18)");
-    changed |= number(ui, "T_F", &mut gait.max_clearance_time_s, 0.01..=2.9, "s", "Time of maximum clearance T_F, eq. (18), 0 < T_F < T_c");
-    changed |= number(ui, "X_F", &mut gait.max_clearance_x_m, -0.8..=0.8, "m", "Position of maximum clearance X_F, eq. (18); must equal the cubic X_SL(T_F)");
-    changed |= number(ui, "x_hip", &mut gait.hip_half_travel_m, 0.0..=0.6, "m", "Hip half-travel x_hip, eq. (21); paper default 0.284011 m");
-    changed |= number(ui, "H_hip", &mut gait.hip_height_m, 0.3..=0.95, "m", "Hip height H_hip, eq. (22); paper default 0.835659 m");
-    if ui.button("Paper gait").on_hover_text("Reset the gait to the defaults of Section III").clicked() {
+    changed |= number(
+        ui,
+        "L_SL",
+        &mut gait.step_length_m,
+        0.05..=1.6,
+        "m",
+        "Step length L_SL, eq. (15); paper default 1.136045 m = 4 x_hip",
+    );
+    changed |= number(
+        ui,
+        "T_c",
+        &mut gait.step_period_s,
+        0.3..=3.0,
+        "s",
+        "Single-support period T_c, eq. (14)",
+    );
+    changed |= number(
+        ui,
+        "H_F",
+        &mut gait.max_clearance_m,
+        0.005..=0.3,
+        "m",
+        "Maximum swing-tip clearance H_F, eq. (18)",
+    );
+    changed |= number(
+        ui,
+        "T_F",
+        &mut gait.max_clearance_time_s,
+        0.01..=2.9,
+        "s",
+        "Time of maximum clearance T_F, eq. (18), 0 < T_F < T_c",
+    );
+    changed |= number(
+        ui,
+        "X_F",
+        &mut gait.max_clearance_x_m,
+        -0.8..=0.8,
+        "m",
+        "Position of maximum clearance X_F, eq. (18); must equal the cubic X_SL(T_F)",
+    );
+    changed |= number(
+        ui,
+        "x_hip",
+        &mut gait.hip_half_travel_m,
+        0.0..=0.6,
+        "m",
+        "Hip half-travel x_hip, eq. (21); paper default 0.284011 m",
+    );
+    changed |= number(
+        ui,
+        "H_hip",
+        &mut gait.hip_height_m,
+        0.3..=0.95,
+        "m",
+        "Hip height H_hip, eq. (22); paper default 0.835659 m",
+    );
+    if ui
+        .button("Paper gait")
+        .on_hover_text("Reset the gait to the defaults of Section III")
+        .clicked()
+    {
         *gait = GaitParams::default();
         changed = true;
     }
     if let Some(e) = error {
-        ui.label(RichText::new(format!("Not applied: {e}")).color(egui::Color32::from_rgb(235, 80, 80)));
+        ui.label(
+            RichText::new(format!("Not applied: {e}")).color(egui::Color32::from_rgb(235, 80, 80)),
+        );
     }
     changed
 }
@@ -203,10 +347,38 @@ pub fn gait_ui(ui: &mut Ui, gait: &mut GaitParams, error: Option<&str>) -> bool 
 fn link_ui(ui: &mut Ui, name: &str, link: &mut LinkParams) -> bool {
     let mut changed = false;
     ui.label(RichText::new(name).strong());
-    changed |= number(ui, "m", &mut link.mass_kg, 0.1..=100.0, "kg", "Link mass m_i, Table II");
-    changed |= number(ui, "L", &mut link.length_m, 0.05..=1.5, "m", "Link length L_i, Table II");
-    changed |= number(ui, "d", &mut link.com_m, 0.0..=1.5, "m", "COM distance d_i from the lower end, eq. (2)");
-    changed |= number(ui, "I", &mut link.inertia_kgm2, 0.001..=30.0, "kg·m²", "Moment of inertia about the COM, Table II");
+    changed |= number(
+        ui,
+        "m",
+        &mut link.mass_kg,
+        0.1..=100.0,
+        "kg",
+        "Link mass m_i, Table II",
+    );
+    changed |= number(
+        ui,
+        "L",
+        &mut link.length_m,
+        0.05..=1.5,
+        "m",
+        "Link length L_i, Table II",
+    );
+    changed |= number(
+        ui,
+        "d",
+        &mut link.com_m,
+        0.0..=1.5,
+        "m",
+        "COM distance d_i from the lower end, eq. (2)",
+    );
+    changed |= number(
+        ui,
+        "I",
+        &mut link.inertia_kgm2,
+        0.001..=30.0,
+        "kg·m²",
+        "Moment of inertia about the COM, Table II",
+    );
     changed
 }
 
@@ -216,13 +388,26 @@ pub fn model_ui(ui: &mut Ui, model: &mut ModelParams, error: Option<&str>) -> bo
     changed |= link_ui(ui, "Shank (links 1, 5)", &mut model.shank);
     changed |= link_ui(ui, "Thigh (links 2, 4)", &mut model.thigh);
     changed |= link_ui(ui, "Torso (link 3)", &mut model.torso);
-    changed |= number(ui, "g", &mut model.gravity_mps2, 0.0..=20.0, "m/s²", "Gravity, Table II: 9.8");
-    if ui.button("Reset to paper values").on_hover_text("Table II").clicked() {
+    changed |= number(
+        ui,
+        "g",
+        &mut model.gravity_mps2,
+        0.0..=20.0,
+        "m/s²",
+        "Gravity, Table II: 9.8",
+    );
+    if ui
+        .button("Reset to paper values")
+        .on_hover_text("Table II")
+        .clicked()
+    {
         *model = ModelParams::default();
         changed = true;
     }
     if let Some(e) = error {
-        ui.label(RichText::new(format!("Not applied: {e}")).color(egui::Color32::from_rgb(235, 80, 80)));
+        ui.label(
+            RichText::new(format!("Not applied: {e}")).color(egui::Color32::from_rgb(235, 80, 80)),
+        );
     }
     changed
 }

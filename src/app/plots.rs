@@ -113,9 +113,12 @@ fn joint_plot(
             for i in 0..N {
                 if shown[i] {
                     p.line(
-                        Line::new(format!("q{i} {}", JOINT_NAMES[i]), series(points, |s| value(s, i)))
-                            .color(JOINT_COLORS[i])
-                            .width(1.5),
+                        Line::new(
+                            format!("q{i} {}", JOINT_NAMES[i]),
+                            series(points, |s| value(s, i)),
+                        )
+                        .color(JOINT_COLORS[i])
+                        .width(1.5),
                     );
                 }
             }
@@ -141,19 +144,29 @@ pub fn plots_ui(ui: &mut Ui, buffer: &PlotBuffer, settings: &mut UiSettings) {
         )
         .on_hover_text("How many seconds the plots show");
         ui.separator();
-        egui::ComboBox::from_id_salt("third plot")
-            .selected_text(["q vs q_d", "sliding surface s", "disturbance τ_dist"][settings.third_plot.min(2)])
+        egui::ComboBox::from_label("third plot")
+            .selected_text(
+                ["q vs q_d", "sliding surface s", "disturbance τ_dist"][settings.third_plot.min(2)],
+            )
             .show_ui(ui, |ui| {
                 ui.selectable_value(&mut settings.third_plot, 0, "q vs q_d");
                 ui.selectable_value(&mut settings.third_plot, 1, "sliding surface s");
                 ui.selectable_value(&mut settings.third_plot, 2, "disturbance τ_dist");
             });
         if settings.third_plot == 0 {
-            egui::ComboBox::from_id_salt("tracking joint")
-                .selected_text(format!("q{} {}", settings.tracking_joint, JOINT_NAMES[settings.tracking_joint.min(N - 1)]))
+            egui::ComboBox::from_label("joint")
+                .selected_text(format!(
+                    "q{} {}",
+                    settings.tracking_joint,
+                    JOINT_NAMES[settings.tracking_joint.min(N - 1)]
+                ))
                 .show_ui(ui, |ui| {
                     for i in 0..N {
-                        ui.selectable_value(&mut settings.tracking_joint, i, format!("q{i} {}", JOINT_NAMES[i]));
+                        ui.selectable_value(
+                            &mut settings.tracking_joint,
+                            i,
+                            format!("q{i} {}", JOINT_NAMES[i]),
+                        );
                     }
                 });
         }
@@ -165,12 +178,28 @@ pub fn plots_ui(ui: &mut Ui, buffer: &PlotBuffer, settings: &mut UiSettings) {
         ui.vertical(|ui| {
             ui.set_width(width);
             ui.label("Tracking error e = q − q_d");
-            joint_plot(ui, "error plot", "e [deg]", &points, &settings.joints_shown, |s, i| s.error[i].to_degrees(), height - 18.0);
+            joint_plot(
+                ui,
+                "error plot",
+                "e [deg]",
+                &points,
+                &settings.joints_shown,
+                |s, i| s.error[i].to_degrees(),
+                height - 18.0,
+            );
         });
         ui.vertical(|ui| {
             ui.set_width(width);
             ui.label("Joint torque τ");
-            joint_plot(ui, "torque plot", "τ [N·m]", &points, &settings.joints_shown, |s, i| s.tau[i], height - 18.0);
+            joint_plot(
+                ui,
+                "torque plot",
+                "τ [N·m]",
+                &points,
+                &settings.joints_shown,
+                |s, i| s.tau[i],
+                height - 18.0,
+            );
         });
         ui.vertical(|ui| {
             ui.set_width(width);
@@ -185,17 +214,41 @@ pub fn plots_ui(ui: &mut Ui, buffer: &PlotBuffer, settings: &mut UiSettings) {
                         .y_axis_label("angle [deg]")
                         .allow_scroll(false)
                         .show(ui, |p| {
-                            p.line(Line::new("q_d", series(&points, |s| s.q_des[j].to_degrees())).color(Color32::from_gray(170)).width(2.5));
-                            p.line(Line::new("q", series(&points, |s| s.q[j].to_degrees())).color(JOINT_COLORS[j]).width(1.5));
+                            p.line(
+                                Line::new("q_d", series(&points, |s| s.q_des[j].to_degrees()))
+                                    .color(Color32::from_gray(170))
+                                    .width(2.5),
+                            );
+                            p.line(
+                                Line::new("q", series(&points, |s| s.q[j].to_degrees()))
+                                    .color(JOINT_COLORS[j])
+                                    .width(1.5),
+                            );
                         });
                 }
                 1 => {
                     ui.label("Sliding surface s = ė + 2λe + λ²∫e (eq. 42)");
-                    joint_plot(ui, "surface plot", "s [rad/s]", &points, &settings.joints_shown, |s, i| s.sliding_surface[i], height - 18.0);
+                    joint_plot(
+                        ui,
+                        "surface plot",
+                        "s [rad/s]",
+                        &points,
+                        &settings.joints_shown,
+                        |s, i| s.sliding_surface[i],
+                        height - 18.0,
+                    );
                 }
                 _ => {
                     ui.label("Disturbance τ_dist (eq. 50)");
-                    joint_plot(ui, "disturbance plot", "τ_dist [N·m]", &points, &settings.joints_shown, |s, i| s.disturbance[i], height - 18.0);
+                    joint_plot(
+                        ui,
+                        "disturbance plot",
+                        "τ_dist [N·m]",
+                        &points,
+                        &settings.joints_shown,
+                        |s, i| s.disturbance[i],
+                        height - 18.0,
+                    );
                 }
             }
         });

@@ -67,6 +67,8 @@ pub struct Shared {
     pub real_time_factor: f64,
     /// Configuration the simulation runs with (after pending changes apply).
     pub applied: Config,
+    /// The last configuration the thread accepted (some parts wait for a step or reset).
+    pub requested: Config,
     /// A note about changes waiting for the next step or reset.
     pub pending_note: Option<String>,
     /// Resets so far (the UI clears its buffers when this changes).
@@ -105,6 +107,7 @@ impl SimHandle {
             },
             real_time_factor: 0.0,
             applied: config,
+            requested: config,
             pending_note: None,
             generation: 0,
             dt_s: sim.dt_s(),
@@ -127,6 +130,7 @@ impl SimHandle {
             } else {
                 RunStatus::Paused
             },
+            dirty: true,
         };
         let thread = std::thread::Builder::new()
             .name("sim".into())
@@ -161,6 +165,7 @@ impl SimHandle {
             status: guard.status.clone(),
             real_time_factor: guard.real_time_factor,
             applied: guard.applied,
+            requested: guard.requested,
             pending_note: guard.pending_note.clone(),
             generation: guard.generation,
             dt_s: guard.dt_s,
@@ -201,6 +206,7 @@ struct Worker {
     sync: Option<(f64, Instant)>,
     rtf_window: VecDeque<(Instant, f64)>,
     status: RunStatus,
+    dirty: bool,
 }
 
 /// Work per loop iteration before publishing, so the UI sees fresh data.
@@ -234,6 +240,7 @@ impl Worker {
     }
 
     fn handle(&mut self, cmd: SimCommand) {
+        self.dirty = true;
         match cmd {
             SimCommand::SetConfig(new) => self.apply_config(*new),
             SimCommand::Reset => self.reset(),
@@ -271,7 +278,11 @@ impl Worker {
         self.sim.params.max_joint_speed_radps = new.simulation.max_joint_speed_radps;
         let mut notes = Vec::new();
         if new.model != self.config.model || new.gait != self.config.gait {
-            match new.model.build().and_then(|m| new.gait.build(&m).map(|g| (m, g))) {
+            match new
+                .model
+                .build()
+                .and_then(|m| new.gait.build(&m).map(|g| (m, g)))
+            {
                 Ok((model, gait)) => {
                     self.sim.schedule_next_step(model, gait);
                     notes.push("model/gait changes apply from the next step");
@@ -301,6 +312,9 @@ impl Worker {
             Ok(g) => g,
             Err(p) => p.into_inner(),
         };
+        guard.requested = self.config;
+        guard.applied.controller = self.config.controller;
+        guard.applied.disturbance = self.config.disturbance;
         guard.pending_note = if notes.is_empty() {
             None
         } else {
@@ -435,7 +449,8 @@ impl Worker {
             }
             guard.dt_s = self.sim.dt_s();
         }
-        if changed || !self.playing {
+        if changed || self.dirty {
+            self.dirty = false;
             (self.repaint)();
         }
     }

@@ -101,7 +101,8 @@ pub fn viewport_ui(
     if response.hovered() {
         let scroll = ui.input(|i| i.smooth_scroll_delta.y);
         if scroll != 0.0 {
-            camera_state.zoom = (camera_state.zoom * (1.0 + scroll as f64 * 0.002)).clamp(0.1, 20.0);
+            camera_state.zoom =
+                (camera_state.zoom * (1.0 + scroll as f64 * 0.002)).clamp(0.1, 20.0);
         }
     }
     let base_scale = size[1] / crate::render::stick::VIEW_HEIGHT_M * camera_state.zoom;

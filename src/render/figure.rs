@@ -139,7 +139,14 @@ fn faded(c: Rgba, alpha: f32) -> Rgba {
     [c[0], c[1], c[2], c[3] * alpha]
 }
 
-fn add_figure(scene: &mut Scene, p: &WorldPose, palette: &Palette, radius: f32, alpha: f32, joints: bool) {
+fn add_figure(
+    scene: &mut Scene,
+    p: &WorldPose,
+    palette: &Palette,
+    radius: f32,
+    alpha: f32,
+    joints: bool,
+) {
     let stance = faded(palette.legs[p.stance_leg.min(1)], alpha);
     let swing = faded(palette.legs[1 - p.stance_leg.min(1)], alpha);
     let torso = faded(palette.torso, alpha);
@@ -178,7 +185,11 @@ pub fn build_scene(
     let right = camera.to_world([size_px[0], 0.0], size_px)[0];
     scene.line([left - 1.0, 0.0], [right + 1.0, 0.0], 1.5, palette.ground);
     let px = 1.0 / camera.scale_px_per_m;
-    let step = if camera.scale_px_per_m > 120.0 { 0.1 } else { 0.5 };
+    let step = if camera.scale_px_per_m > 120.0 {
+        0.1
+    } else {
+        0.5
+    };
     let first = (left / step).floor() as i64;
     let last = (right / step).ceil() as i64;
     if last - first < 2000 {

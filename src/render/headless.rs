@@ -36,14 +36,13 @@ impl Headless {
         })?;
         let info = adapter.get_info();
         let adapter_info = format!("{:?}: {} ({:?})", info.backend, info.name, info.device_type);
-        let (device, queue) =
-            pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
-                label: Some("gaitlab headless"),
-                required_limits: wgpu::Limits::downlevel_webgl2_defaults()
-                    .using_resolution(adapter.limits()),
-                ..Default::default()
-            }))
-            .context("requesting a wgpu device")?;
+        let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+            label: Some("gaitlab headless"),
+            required_limits:
+                wgpu::Limits::downlevel_webgl2_defaults().using_resolution(adapter.limits()),
+            ..Default::default()
+        }))
+        .context("requesting a wgpu device")?;
         let renderer = StickRenderer::new(&device, FORMAT);
         Ok(Self {
             device,
@@ -56,7 +55,9 @@ impl Headless {
     /// Renders the scene at `width` × `height` pixels.
     pub fn render(&mut self, scene: &Scene, width: u32, height: u32) -> Result<image::RgbaImage> {
         if width == 0 || height == 0 || width > 8192 || height > 8192 {
-            return Err(anyhow!("image size {width}x{height} must be within 1..=8192"));
+            return Err(anyhow!(
+                "image size {width}x{height} must be within 1..=8192"
+            ));
         }
         let texture = self.device.create_texture(&wgpu::TextureDescriptor {
             label: Some("offscreen"),
@@ -91,7 +92,9 @@ impl Headless {
         );
         let mut enc = self
             .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor { label: Some("offscreen") });
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("offscreen"),
+            });
         {
             let bg = scene.background;
             let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {

@@ -65,7 +65,12 @@ pub fn follow_camera(hip_x_m: f64, size_px: [f64; 2]) -> Camera {
 }
 
 /// The frame of `config`'s run at `time_s`.
-pub fn frame_at_time(config: &Config, time_s: f64, size_px: [f64; 2], palette: &Palette) -> Result<Scene> {
+pub fn frame_at_time(
+    config: &Config,
+    time_s: f64,
+    size_px: [f64; 2],
+    palette: &Palette,
+) -> Result<Scene> {
     let model = config.model.build()?;
     let out = sim::run(config)?;
     if let Some(e) = &out.error
@@ -75,7 +80,9 @@ pub fn frame_at_time(config: &Config, time_s: f64, size_px: [f64; 2], palette: &
     }
     let last = out.samples.last().map(|s| s.t_s).unwrap_or(0.0);
     if time_s < 0.0 || time_s > last + 1e-9 {
-        bail!("--time {time_s} is outside the run (0 to {last:.3} s); raise --steps or lower --time");
+        bail!(
+            "--time {time_s} is outside the run (0 to {last:.3} s); raise --steps or lower --time"
+        );
     }
     let index = ((time_s / out.dt_s).round() as usize).min(out.samples.len() - 1);
     let input = figure_at(&model, &out.samples, index);
@@ -117,7 +124,14 @@ pub fn stick_diagram_scene(
     let mut max = [f64::MIN; 2];
     for p in &trail {
         let q = &p.pose;
-        for c in [q.stance_foot, q.stance_knee, q.hip, q.head, q.swing_knee, q.swing_tip] {
+        for c in [
+            q.stance_foot,
+            q.stance_knee,
+            q.hip,
+            q.head,
+            q.swing_knee,
+            q.swing_tip,
+        ] {
             min = [min[0].min(c[0]), min[1].min(c[1])];
             max = [max[0].max(c[0]), max[1].max(c[1])];
         }
@@ -151,5 +165,8 @@ pub fn stick_diagram_scene(
         trail: true,
         com: false,
     };
-    Ok((build_scene(&input, &overlays, camera, size_px, palette), poses))
+    Ok((
+        build_scene(&input, &overlays, camera, size_px, palette),
+        poses,
+    ))
 }

@@ -1,0 +1,116 @@
+//! Headless rendering: the PNG shows the figure where forward kinematics puts it.
+//!
+//! Needs a wgpu adapter (Mesa's lavapipe will do). Without one these tests skip with a
+//! loud message, unless GAITLAB_REQUIRE_GPU=1 (set by CI), where they fail.
+#![cfg(feature = "gui")]
+
+use gaitlab::render::headless::Headless;
+use gaitlab::render::{Palette, stick};
+use gaitlab::sim::{self, Config};
+
+fn gpu() -> Option<Headless> {
+    match Headless::new() {
+        Ok(h) => Some(h),
+        Err(e) => {
+            if std::env::var("GAITLAB_REQUIRE_GPU").as_deref() == Ok("1") {
+                panic!("GAITLAB_REQUIRE_GPU=1 but no adapter: {e:#}");
+            }
+            eprintln!("\n*** SKIPPED: no wgpu adapter ({e:#}); install mesa-vulkan-drivers ***\n");
+            None
+        }
+    }
+}
+
+fn close(px: &image::Rgba<u8>, c: [f32; 4], tol: i32) -> bool {
+    (0..3).all(|k| (px[k] as i32 - (c[k] * 255.0).round() as i32).abs() <= tol)
+}
+
+#[test]
+fn frame_shows_the_links_where_forward_kinematics_puts_them() {
+    let Some(mut gpu) = gpu() else { return };
+    let config = Config::preset("case1").unwrap();
+    let (w, h) = (800u32, 600u32);
+    let size = [w as f64, h as f64];
+    let palette = Palette::DARK;
+    let scene = stick::frame_at_time(&config, 0.3, size, &palette).unwrap();
+    let img = gpu.render(&scene, w, h).unwrap();
+    assert_eq!(img.dimensions(), (w, h));
+    // the posture at t = 0.3 s from the same run, projected with the scene's camera
+    let model = config.model.build().unwrap();
+    let out = sim::run(&config).unwrap();
+    let s = &out.samples[300];
+    let pose = stick::world_pose(&model, s, false);
+    let cam = scene.camera;
+    let at = |p: [f64; 2]| {
+        let q = cam.to_pixels(p, size);
+        *img.get_pixel(q[0].round() as u32, q[1].round() as u32)
+    };
+    let mid = |a: [f64; 2], b: [f64; 2]| [(a[0] + b[0]) / 2.0, (a[1] + b[1]) / 2.0];
+    let p = &pose.pose;
+    // stance leg in leg A's colour (stance_leg = 0 in the first step), swing leg in B's
+    let stance = at(mid(p.stance_foot, p.stance_knee));
+    let swing = at(mid(p.swing_knee, p.swing_tip));
+    let torso = at(mid(p.hip, p.head));
+    assert!(
+        close(&stance, palette.legs[0], 3),
+        "stance shank pixel {stance:?}"
+    );
+    assert!(
+        close(&swing, palette.legs[1], 3),
+        "swing shank pixel {swing:?}"
+    );
+    assert!(close(&torso, palette.torso, 3), "torso pixel {torso:?}");
+    // joints are discs of the link colours
+    assert!(close(&at(p.hip), palette.torso, 3));
+    // background far from the figure (upper corners)
+    for (x, y) in [(5, 5), (w - 5, 5), (w / 8, h / 4)] {
+        let px = img.get_pixel(x, y);
+        assert!(
+            close(px, palette.background, 2),
+            "background at ({x}, {y}) is {px:?}"
+        );
+    }
+    // the ground line crosses the image at y = 0
+    let g = cam.to_pixels([pose.pose.hip[0] - 0.7, 0.0], size);
+    assert!(close(
+        img.get_pixel(g[0] as u32, g[1].round() as u32),
+        palette.ground,
+        30
+    ));
+}
+
+#[test]
+fn stick_diagram_holds_the_requested_number_of_poses() {
+    let Some(mut gpu) = gpu() else { return };
+    let config = Config::preset("case2-smc").unwrap();
+    let model = config.model.build().unwrap();
+    let out = sim::run(&config).unwrap();
+    let (w, h) = (1000u32, 500u32);
+    let palette = Palette::LIGHT;
+    let (scene, poses) =
+        stick::stick_diagram_scene(&model, &out.samples, 0.1, [w as f64, h as f64], &palette)
+            .unwrap();
+    // 1001 samples every 100 samples: t = 0, 0.1, ..., 1.0
+    assert_eq!(poses, 11);
+    let img = gpu.render(&scene, w, h).unwrap();
+    // every pose's torso is drawn: check a pixel near the top of each torso
+    let size = [w as f64, h as f64];
+    let mut seen = 0;
+    for s in out.samples.iter().step_by(100) {
+        let p = stick::world_pose(&model, s, false).pose;
+        let top = [
+            p.hip[0] + 0.9 * (p.head[0] - p.hip[0]),
+            p.hip[1] + 0.9 * (p.head[1] - p.hip[1]),
+        ];
+        let q = scene.camera.to_pixels(top, size);
+        let px = img.get_pixel(q[0].round() as u32, q[1].round() as u32);
+        if !close(px, palette.background, 8) {
+            seen += 1;
+        }
+    }
+    assert_eq!(seen, 11, "torsos drawn: {seen} of 11");
+    // both the dashed desired and the solid actual swing paths are in the picture
+    let count = |c: [f32; 4]| img.pixels().filter(|p| close(p, c, 40)).count();
+    assert!(count(palette.desired_path) > 50, "desired path pixels");
+    assert!(count(palette.actual_path) > 50, "actual path pixels");
+}
