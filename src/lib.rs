@@ -7,10 +7,13 @@
 //!   the benchmarks and (later) the desktop app alike.
 //! - [`export`] writes what a run produced (CSV, JSON summary) atomically.
 //! - [`render`] (feature `gui`) draws the stick figure with wgpu, in the window and
-//!   offscreen; [`app`] (feature `gui`) is the desktop app.
+//!   offscreen; [`app`] (feature `gui`) is the desktop app; [`report`] (feature `gui`)
+//!   reproduces the paper's figures and writes a lab handout.
 #[cfg(feature = "gui")]
 pub mod app;
 pub mod export;
 #[cfg(feature = "gui")]
 pub mod render;
+#[cfg(feature = "gui")]
+pub mod report;
 pub mod sim;

@@ -37,6 +37,13 @@ enum Command {
     /// Render a frame, or a stick diagram, offscreen to a PNG (no window).
     #[cfg(feature = "gui")]
     Render(RenderArgs),
+    /// Run the paper's cases and write figures, CSVs and a report (report.md, report.html).
+    #[cfg(feature = "gui")]
+    Reproduce {
+        /// Output folder (created if missing).
+        #[arg(long)]
+        out: PathBuf,
+    },
 }
 
 #[cfg(feature = "gui")]
@@ -161,6 +168,8 @@ fn main() -> ExitCode {
         Some(Command::App(args)) => app(args),
         #[cfg(feature = "gui")]
         Some(Command::Render(args)) => render(args),
+        #[cfg(feature = "gui")]
+        Some(Command::Reproduce { out }) => reproduce(&out),
         #[cfg(feature = "gui")]
         None => app(AppArgs::default()),
         #[cfg(not(feature = "gui"))]
@@ -429,5 +438,24 @@ fn render(args: RenderArgs) -> Result<ExitCode> {
         args.height,
         gpu.adapter_info
     );
+    Ok(ExitCode::SUCCESS)
+}
+
+#[cfg(feature = "gui")]
+fn reproduce(out: &std::path::Path) -> Result<ExitCode> {
+    let r = gaitlab::report::reproduce(out, &|f, what| eprintln!("[{:3.0}%] {what}", f * 100.0))?;
+    println!("wrote {} files into {}:", r.files.len(), out.display());
+    for f in &r.files {
+        println!("  {}", f.display());
+    }
+    println!(
+        "claim (SMC RMS error below CTC's on every joint under disturbance): {}",
+        if r.claim_holds {
+            "holds"
+        } else {
+            "does not hold"
+        }
+    );
+    println!("open {}", out.join("report.html").display());
     Ok(ExitCode::SUCCESS)
 }

@@ -60,6 +60,13 @@ struct PendingShot {
     viewport_px: egui::Rect,
 }
 
+/// A report being generated on its own thread.
+struct ReportJob {
+    out: PathBuf,
+    progress: Arc<Mutex<(f32, String)>>,
+    result: Arc<Mutex<Option<std::result::Result<usize, String>>>>,
+}
+
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize, Default)]
 #[serde(default)]
 struct Persisted {
@@ -93,6 +100,7 @@ pub struct GaitlabApp {
     trail: Vec<WorldPose>,
     trail_last_t: f64,
     persist: bool,
+    report_job: Option<ReportJob>,
 }
 
 impl GaitlabApp {
@@ -179,6 +187,7 @@ impl GaitlabApp {
             trail: Vec::new(),
             trail_last_t: f64::NEG_INFINITY,
             persist: !scripted,
+            report_job: None,
         })
     }
 
@@ -414,6 +423,79 @@ impl GaitlabApp {
         }
     }
 
+    /// Starts `gaitlab reproduce` into `out` on a background thread.
+    pub fn start_report(&mut self, ctx: &egui::Context, out: PathBuf) {
+        if self.report_job.is_some() {
+            self.say("a report is already being generated", true);
+            return;
+        }
+        let progress = Arc::new(Mutex::new((0.0, "starting".to_string())));
+        let result = Arc::new(Mutex::new(None));
+        let (p, r, dir, repaint) = (progress.clone(), result.clone(), out.clone(), ctx.clone());
+        let spawned = std::thread::Builder::new()
+            .name("report".into())
+            .spawn(move || {
+                let outcome = crate::report::reproduce(&dir, &|f, what| {
+                    if let Ok(mut g) = p.lock() {
+                        *g = (f, what.to_string());
+                    }
+                    repaint.request_repaint();
+                });
+                if let Ok(mut g) = r.lock() {
+                    *g = Some(
+                        outcome
+                            .map(|rep| rep.files.len())
+                            .map_err(|e| format!("{e:#}")),
+                    );
+                }
+                repaint.request_repaint();
+            });
+        match spawned {
+            Ok(_) => {
+                self.report_job = Some(ReportJob {
+                    out,
+                    progress,
+                    result,
+                })
+            }
+            Err(e) => self.say(format!("cannot start the report: {e}"), true),
+        }
+    }
+
+    fn report_window(&mut self, ctx: &egui::Context) {
+        let Some(job) = &self.report_job else { return };
+        let done = job.result.lock().ok().and_then(|mut g| g.take());
+        if let Some(done) = done {
+            let out = job.out.clone();
+            self.report_job = None;
+            match done {
+                Ok(n) => self.say(
+                    format!("report: {n} files in {} (open report.html)", out.display()),
+                    false,
+                ),
+                Err(e) => self.say(format!("report failed: {e}"), true),
+            }
+            return;
+        }
+        let (fraction, what) = job
+            .progress
+            .lock()
+            .map(|g| g.clone())
+            .unwrap_or((0.0, String::new()));
+        egui::Window::new("Generating the report")
+            .collapsible(false)
+            .resizable(false)
+            .show(ctx, |ui| {
+                ui.label(format!("into {}", job.out.display()));
+                ui.add(
+                    egui::ProgressBar::new(fraction)
+                        .show_percentage()
+                        .desired_width(360.0),
+                );
+                ui.label(what);
+            });
+    }
+
     // ----- UI pieces -----
 
     fn menu_bar(&mut self, ui: &mut egui::Ui) {
@@ -460,6 +542,20 @@ impl GaitlabApp {
                             Err(e) => self.say(e.to_string(), true),
                         }
                     }
+                }
+                ui.separator();
+                if ui
+                    .button("Generate report…")
+                    .on_hover_text(
+                        "Run every case and write the figures, CSVs and report.html into a folder",
+                    )
+                    .clicked()
+                {
+                    let picked = rfd::FileDialog::new()
+                        .set_directory(&self.export_dir)
+                        .pick_folder();
+                    let out = picked.unwrap_or_else(|| self.default_path("gaitlab-report"));
+                    self.start_report(ui.ctx(), out);
                 }
             });
             ui.menu_button("View", |ui| {
@@ -923,6 +1019,7 @@ impl eframe::App for GaitlabApp {
             );
         });
         self.paths_window(&ctx);
+        self.report_window(&ctx);
         self.run_script(&ctx);
         if let Some(n) = self.options.bench_frames {
             if self.frame_times.len() >= n {

@@ -9,6 +9,7 @@
 pub mod config;
 pub mod controller;
 pub mod coords;
+pub mod departures;
 pub mod disturbance;
 pub mod dynamics;
 pub mod error;
