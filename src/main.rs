@@ -15,9 +15,18 @@ use gaitlab::sim::{self, Config, JOINT_NAMES, N, coords};
 #[derive(Parser, Debug)]
 #[command(name = "gaitlab", version, about)]
 struct Cli {
-    /// Without a command: run the paper's Case 1 and print its table.
+    /// Without a command: open the app (with the `gui` feature) or print Case 1's table.
     #[command(subcommand)]
     command: Option<Command>,
+    /// Without a command: render this many frames in the app, print the median and
+    /// 95th-percentile frame times, and exit.
+    #[cfg(feature = "gui")]
+    #[arg(long)]
+    bench_frames: Option<usize>,
+    /// Without a command: run the app's simulation as fast as possible.
+    #[cfg(feature = "gui")]
+    #[arg(long)]
+    max_speed: bool,
 }
 
 #[derive(Subcommand, Debug)]
@@ -171,7 +180,11 @@ fn main() -> ExitCode {
         #[cfg(feature = "gui")]
         Some(Command::Reproduce { out }) => reproduce(&out),
         #[cfg(feature = "gui")]
-        None => app(AppArgs::default()),
+        None => app(AppArgs {
+            bench_frames: cli.bench_frames,
+            max_speed: cli.max_speed,
+            ..AppArgs::default()
+        }),
         #[cfg(not(feature = "gui"))]
         None => run(RunArgs {
             preset: Some("case1".into()),

@@ -383,9 +383,9 @@ impl Worker {
             Speed::Factor(f) => sim0 + (start - wall0).as_secs_f64() * f.clamp(0.01, 100.0),
             Speed::AsFastAsPossible => f64::INFINITY,
         };
-        // too far behind (a slow machine or a debugger): re-sync instead of racing
+        // too far behind (a slow machine, a debugger): re-sync instead of racing on
         if let Speed::Factor(f) = self.speed
-            && target - self.sim.time() > 0.25 * f.max(1.0)
+            && target - self.sim.time() > 1.0 * f.max(1.0)
         {
             self.sync = Some((self.sim.time(), start));
             return;
