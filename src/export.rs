@@ -111,7 +111,7 @@ pub struct Summary {
     pub steps: usize,
     /// Simulated time covered, s.
     pub duration_s: f64,
-    /// Per-joint metrics over every sample.
+    /// Per-joint metrics (tracking and effort) over every sample.
     pub metrics: Metrics,
     /// The state at the end of each completed step.
     pub step_ends: Vec<StepEnd>,

@@ -2,7 +2,10 @@
 //! plot buffer, and the background simulation thread.
 #![cfg(feature = "gui")]
 
-use std::time::{Duration, Instant};
+mod common;
+use common::wait_until;
+
+use std::time::Duration;
 
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
@@ -141,14 +144,6 @@ fn the_plots_receive_data_and_stay_bounded() {
     harness.set_size(egui::vec2(1200.0, 320.0));
     harness.run();
     assert!(harness.query_by_label_contains("Tracking error").is_some());
-}
-
-fn wait_until(what: &str, timeout: Duration, mut f: impl FnMut() -> bool) {
-    let start = Instant::now();
-    while !f() {
-        assert!(start.elapsed() < timeout, "timed out waiting for {what}");
-        std::thread::sleep(Duration::from_millis(5));
-    }
 }
 
 #[test]

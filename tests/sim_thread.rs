@@ -2,18 +2,13 @@
 //! (Its own test binary, so that no other test of this suite competes for the CPU.)
 #![cfg(feature = "gui")]
 
+mod common;
+use common::wait_until;
+
 use std::time::{Duration, Instant};
 
 use gaitlab::app::sim_thread::{SimCommand, SimHandle, Speed};
 use gaitlab::sim::Config;
-
-fn wait_until(what: &str, timeout: Duration, mut f: impl FnMut() -> bool) {
-    let start = Instant::now();
-    while !f() {
-        assert!(start.elapsed() < timeout, "timed out waiting for {what}");
-        std::thread::sleep(Duration::from_millis(5));
-    }
-}
 
 /// At 1× the simulated time tracks the wall clock within 2%, and dropping the handle
 /// stops and joins the thread.
@@ -34,9 +29,33 @@ fn sim_thread_keeps_real_time_and_stops_cleanly() {
     wait_until("the first steps", Duration::from_secs(5), || {
         t_of(&handle) > 0.05
     });
+    // meanwhile the UI works: egui frames of the plot panel fed from the thread
+    let shared = std::sync::Arc::new(std::sync::Mutex::new(
+        gaitlab::app::plots::PlotBuffer::default(),
+    ));
+    let buffer = shared.clone();
+    let mut harness = egui_kittest::Harness::new_ui_state(
+        move |ui, settings: &mut gaitlab::app::panels::UiSettings| {
+            let b = buffer.lock().unwrap();
+            gaitlab::app::plots::plots_ui(ui, &b, settings);
+        },
+        gaitlab::app::panels::UiSettings::default(),
+    );
+    harness.set_size(egui::vec2(1200.0, 320.0));
     let (sim0, wall0) = (t_of(&handle), Instant::now());
-    std::thread::sleep(Duration::from_millis(1500));
+    let mut cursor = 0;
+    let mut frames = 0;
+    while wall0.elapsed() < Duration::from_millis(1500) {
+        let (info, new) = handle.read_since(cursor);
+        cursor = info.first_seq.max(cursor) + new.len() as u64;
+        shared.lock().unwrap().extend(new);
+        harness.step();
+        frames += 1;
+        std::thread::sleep(Duration::from_millis(10));
+    }
     let (sim1, wall1) = (t_of(&handle), Instant::now());
+    assert!(frames > 20, "only {frames} UI frames");
+    assert!(!shared.lock().unwrap().is_empty());
     let factor = (sim1 - sim0) / (wall1 - wall0).as_secs_f64();
     println!("real-time factor at 1x: {factor:.4}");
     assert!((factor - 1.0).abs() < 0.02, "real-time factor {factor}");
@@ -49,4 +68,3 @@ fn sim_thread_keeps_real_time_and_stops_cleanly() {
         "the thread did not stop promptly"
     );
 }
-

@@ -328,20 +328,28 @@ pub fn gait_ui(ui: &mut Ui, gait: &mut GaitParams, error: Option<&str>) -> bool 
         "m",
         "Hip height H_hip, eq. (22); paper default 0.835659 m",
     );
-    if ui
-        .button("Paper gait")
-        .on_hover_text("Reset the gait to the defaults of Section III")
-        .clicked()
-    {
+    if reset_and_error(
+        ui,
+        "Paper gait",
+        "Reset the gait to the defaults of Section III",
+        error,
+    ) {
         *gait = GaitParams::default();
         changed = true;
     }
+    changed
+}
+
+/// A reset button, then the reason the section is not applied (in red), if any.
+/// Returns whether the button was clicked.
+fn reset_and_error(ui: &mut Ui, label: &str, tip: &str, error: Option<&str>) -> bool {
+    let clicked = ui.button(label).on_hover_text(tip).clicked();
     if let Some(e) = error {
         ui.label(
             RichText::new(format!("Not applied: {e}")).color(egui::Color32::from_rgb(235, 80, 80)),
         );
     }
-    changed
+    clicked
 }
 
 fn link_ui(ui: &mut Ui, name: &str, link: &mut LinkParams) -> bool {
@@ -396,18 +404,9 @@ pub fn model_ui(ui: &mut Ui, model: &mut ModelParams, error: Option<&str>) -> bo
         "m/s²",
         "Gravity, Table II: 9.8",
     );
-    if ui
-        .button("Reset to paper values")
-        .on_hover_text("Table II")
-        .clicked()
-    {
+    if reset_and_error(ui, "Reset to paper values", "Table II", error) {
         *model = ModelParams::default();
         changed = true;
-    }
-    if let Some(e) = error {
-        ui.label(
-            RichText::new(format!("Not applied: {e}")).color(egui::Color32::from_rgb(235, 80, 80)),
-        );
     }
     changed
 }

@@ -277,16 +277,18 @@ impl Worker {
         self.sim.params.steps = new.simulation.steps;
         self.sim.params.max_joint_speed_radps = new.simulation.max_joint_speed_radps;
         let mut notes = Vec::new();
-        if new.model != self.config.model || new.gait != self.config.gait {
-            match new
+        self.sim.actuators = new.actuators;
+        if new.model != self.config.model
+            || new.gait != self.config.gait
+            || new.plant != self.config.plant
+        {
+            let scheduled = new
                 .model
                 .build()
-                .and_then(|m| new.gait.build(&m).map(|g| (m, g)))
-            {
-                Ok((model, gait)) => {
-                    self.sim.schedule_next_step(model, gait);
-                    notes.push("model/gait changes apply from the next step");
-                }
+                .and_then(|m| new.gait.build(&m))
+                .and_then(|g| self.sim.schedule_next_step(new.model, new.plant, g));
+            match scheduled {
+                Ok(()) => notes.push("model/gait changes apply from the next step"),
                 Err(_) => notes.push("model/gait invalid: not applied"),
             }
         }

@@ -11,6 +11,7 @@ use super::disturbance::DisturbanceParams;
 use super::error::ParamError;
 use super::gait::GaitParams;
 use super::model::ModelParams;
+use super::plant::{ActuatorParams, PlantParams};
 use super::simulate::SimParams;
 
 /// One parameter struct per concern.
@@ -27,6 +28,10 @@ pub struct Config {
     pub disturbance: DisturbanceParams,
     /// Integration and run.
     pub simulation: SimParams,
+    /// What the real biped has that the model does not (default: nothing).
+    pub plant: PlantParams,
+    /// Actuator limits (default: none).
+    pub actuators: ActuatorParams,
 }
 
 /// The presets shipped in `assets/presets/`, by name.

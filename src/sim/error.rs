@@ -58,4 +58,24 @@ pub enum SimError {
         /// Hip height in the stance frame, m.
         hip_height_m: f64,
     },
+    /// A failure right after a joint's torque hit its actuator limit.
+    #[error(
+        "the {joint} (q{index}) torque was saturated at its {limit_nm} N·m limit when the run failed \
+         at t = {t_s:.4} s (step {step}): {failure}; raise actuators.torque_limit_nm[{index}] or ask for \
+         less (lower gains, a gentler gait)"
+    )]
+    Saturated {
+        /// Global time, s.
+        t_s: f64,
+        /// Step index.
+        step: usize,
+        /// Joint index.
+        index: usize,
+        /// Joint name.
+        joint: &'static str,
+        /// Its limit, N·m.
+        limit_nm: f64,
+        /// The failure itself.
+        failure: String,
+    },
 }

@@ -6,6 +6,7 @@
 //! `(state, ref) => τ` ([`controller`]) → `(t, q̇) => τ_dist` ([`disturbance`]) →
 //! `(τ + τ_dist) => q̈` ([`dynamics`]) inside [`simulate`].
 
+pub mod compare;
 pub mod config;
 pub mod controller;
 pub mod coords;
@@ -16,6 +17,7 @@ pub mod error;
 pub mod gait;
 pub mod metrics;
 pub mod model;
+pub mod plant;
 pub mod poly;
 pub mod simulate;
 
@@ -27,4 +29,5 @@ pub use error::{ParamError, SimError};
 pub use gait::{Gait, GaitParams, Reference};
 pub use metrics::Metrics;
 pub use model::{BipedModel, JOINT_NAMES, LinkParams, ModelParams, N};
+pub use plant::{ActuatorParams, PlantParams};
 pub use simulate::{RunOutput, Sample, SimParams, SimState, Simulation, run};

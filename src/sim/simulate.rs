@@ -20,7 +20,8 @@ use super::disturbance::DisturbanceParams;
 use super::dynamics::{EomTerms, solve_spd};
 use super::error::{ParamError, SimError};
 use super::gait::{Gait, Reference};
-use super::model::{BipedModel, JOINT_NAMES, N, Pose};
+use super::model::{BipedModel, JOINT_NAMES, ModelParams, N, Pose};
+use super::plant::{ActuatorParams, PlantParams};
 
 /// Integration and run parameters.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -118,6 +119,8 @@ pub struct SimState {
     pub stance_leg: usize,
     /// Global time at which the current step started, s.
     pub step_start_s: f64,
+    /// Last time each joint's torque was at its limit, s (−∞: never).
+    pub last_saturation_s: [f64; N],
 }
 
 /// Everything recorded at one time step: one CSV row.
@@ -137,8 +140,13 @@ pub struct Sample {
     pub q_dot: [f64; N],
     /// e = q − q_d in rad.
     pub error: [f64; N],
-    /// Controller joint torques τ_q in N·m.
+    /// Joint torques τ_q applied by the actuators (the controller's, clamped to the
+    /// actuator limits), N·m.
     pub tau: [f64; N],
+    /// Which joints are at their torque limit.
+    pub saturated: [bool; N],
+    /// Joint friction torques (plant side), N·m.
+    pub friction: [f64; N],
     /// Disturbance torques in N·m (plant side).
     pub disturbance: [f64; N],
     /// Sliding surface s (eq. 42).
@@ -185,6 +193,11 @@ pub struct Simulation {
     pub controller: ControllerParams,
     /// The disturbance.
     pub disturbance: DisturbanceParams,
+    /// Plant mismatch and friction (relabeled with the legs).
+    pub plant_params: PlantParams,
+    /// Actuator limits.
+    pub actuators: ActuatorParams,
+    model_params: ModelParams,
     /// Run parameters.
     pub params: SimParams,
     /// The state.
@@ -192,14 +205,15 @@ pub struct Simulation {
     dt_s: f64,
     substeps_per_step: usize,
     step_ends: Vec<StepEnd>,
-    /// Model and gait that take over at the next relabeling.
-    pending: Option<(BipedModel, Gait)>,
+    /// Model, plant and gait that take over at the next relabeling.
+    pending: Option<(ModelParams, PlantParams, Gait)>,
 }
 
 /// Time derivative of (q, q̇, ∫e) and what produced it.
 struct Derivative {
     q_ddot: [f64; N],
     error: [f64; N],
+    saturated: [bool; N],
 }
 
 /// Torques at one state: the controller's τ_q, the disturbance, and the plant's D
@@ -207,6 +221,8 @@ struct Derivative {
 struct Evaluation {
     command: Command,
     tau: [f64; N],
+    saturated: [bool; N],
+    friction: [f64; N],
     disturbance: [f64; N],
     plant: EomTerms,
     theta_dot: [f64; N],
@@ -215,8 +231,10 @@ struct Evaluation {
 impl Simulation {
     /// Validates the configuration and sets up the initial state.
     pub fn new(config: &Config) -> Result<Self, ParamError> {
-        let plant = config.model.build()?;
-        let gait = config.gait.build(&plant)?;
+        let model = config.model.build()?;
+        let gait = config.gait.build(&model)?;
+        let plant = config.plant.build(&config.model)?;
+        config.actuators.validate()?;
         config.controller.validate()?;
         config.disturbance.validate()?;
         config.simulation.validate(gait.period())?;
@@ -232,10 +250,14 @@ impl Simulation {
             stance_x_m: 0.0,
             stance_leg: 0,
             step_start_s: 0.0,
+            last_saturation_s: [f64::NEG_INFINITY; N],
         };
         let mut sim = Self {
-            controller_model: plant.clone(),
+            controller_model: model,
             plant,
+            plant_params: config.plant,
+            actuators: config.actuators,
+            model_params: config.model,
             reference_table: Vec::new(),
             gait,
             controller: config.controller,
@@ -278,10 +300,18 @@ impl Simulation {
         Ok(())
     }
 
-    /// Schedules a new model (plant and controller model) and gait for the start of
-    /// the next step; a step in progress keeps the ones it started with.
-    pub fn schedule_next_step(&mut self, model: BipedModel, gait: Gait) {
-        self.pending = Some((model, gait));
+    /// Schedules a new model (the controller's), plant and gait for the start of the
+    /// next step; a step in progress keeps the ones it started with.
+    pub fn schedule_next_step(
+        &mut self,
+        model: ModelParams,
+        plant: PlantParams,
+        gait: Gait,
+    ) -> Result<(), ParamError> {
+        model.build()?;
+        plant.build(&model)?;
+        self.pending = Some((model, plant, gait));
+        Ok(())
     }
 
     /// Whether a model or gait change waits for the next step.
@@ -351,9 +381,11 @@ impl Simulation {
             id_theta[3],
             id_theta[4],
         ]);
-        let tau = self.controller.finish(&id_q, &command);
+        let mut tau = self.controller.finish(&id_q, &command);
+        let saturated = self.actuators.apply(&mut tau);
         let t_global = self.state.step_start_s + half_index as f64 * 0.5 * self.dt_s;
         let disturbance = self.disturbance.torque(t_global, q_dot);
+        let friction = self.plant_params.friction(q_dot);
         let plant = if self.plant == self.controller_model {
             model_terms
         } else {
@@ -362,6 +394,8 @@ impl Simulation {
         Evaluation {
             command,
             tau,
+            saturated,
+            friction,
             disturbance,
             plant,
             theta_dot,
@@ -378,13 +412,15 @@ impl Simulation {
         e_int: &[f64; N],
     ) -> Result<Derivative, SimError> {
         let ev = self.evaluate(half_index, q, q_dot, e_int);
-        let applied: [f64; N] = std::array::from_fn(|i| ev.tau[i] + ev.disturbance[i]);
+        let applied: [f64; N] =
+            std::array::from_fn(|i| ev.tau[i] + ev.disturbance[i] + ev.friction[i]);
         let rhs = Vector5::from(coords::tau_theta_from_q(&applied)) - ev.plant.bias;
         let theta_ddot = solve_spd(&ev.plant.mass_matrix, &rhs)?;
         let r = self.reference_at(half_index);
         Ok(Derivative {
             q_ddot: coords::q_from_theta(&theta_ddot),
             error: std::array::from_fn(|i| q[i] - r.q[i]),
+            saturated: ev.saturated,
         })
     }
 
@@ -409,6 +445,8 @@ impl Simulation {
             q_dot: s.q_dot,
             error,
             tau: ev.tau,
+            saturated: ev.saturated,
+            friction: ev.friction,
             disturbance: ev.disturbance,
             sliding_surface: ev.command.sliding_surface,
             hip_world: world(pose.hip),
@@ -451,11 +489,14 @@ impl Simulation {
             })
         };
         let x0 = pack(&s.q, &s.q_dot, &s.error_integral);
+        let saturated = std::cell::Cell::new([false; N]);
         let f = |t: usize, x: &[f64; 3 * N]| -> Result<[f64; 3 * N], SimError> {
             let q: [f64; N] = std::array::from_fn(|i| x[i]);
             let qd: [f64; N] = std::array::from_fn(|i| x[N + i]);
             let ei: [f64; N] = std::array::from_fn(|i| x[2 * N + i]);
             let d = self.derivative(t, &q, &qd, &ei)?;
+            let prev = saturated.get();
+            saturated.set(std::array::from_fn(|i| prev[i] || d.saturated[i]));
             Ok(pack(&qd, &d.q_ddot, &d.error))
         };
         let axpy = |x: &[f64; 3 * N], k: &[f64; 3 * N], a: f64| -> [f64; 3 * N] {
@@ -470,8 +511,15 @@ impl Simulation {
         self.state.q = std::array::from_fn(|i| x1[i]);
         self.state.q_dot = std::array::from_fn(|i| x1[N + i]);
         self.state.error_integral = std::array::from_fn(|i| x1[2 * N + i]);
+        let now = self.state.step_start_s + (self.state.substep as f64) * h;
+        for (i, sat) in saturated.get().into_iter().enumerate() {
+            if sat {
+                self.state.last_saturation_s[i] = now;
+            }
+        }
         self.state.substep += 1;
-        self.check_divergence()?;
+        self.check_divergence()
+            .map_err(|e| self.blame_saturation(e))?;
         if self.state.substep == self.substeps_per_step {
             let r = *self.reference_at(2 * self.state.substep);
             let (error, _) = tracking_error(&self.state.q, &self.state.q_dot, &r);
@@ -483,6 +531,28 @@ impl Simulation {
             });
         }
         Ok(())
+    }
+
+    /// A failure within 0.3 s of a joint's torque hitting its limit is reported as
+    /// caused by the saturation.
+    fn blame_saturation(&self, e: SimError) -> SimError {
+        let now = self.time();
+        let recent = (0..N)
+            .filter(|&i| now - self.state.last_saturation_s[i] <= 0.3)
+            .max_by(|&a, &b| {
+                self.state.last_saturation_s[a].total_cmp(&self.state.last_saturation_s[b])
+            });
+        match recent {
+            Some(i) if !matches!(e, SimError::Saturated { .. }) => SimError::Saturated {
+                t_s: now,
+                step: self.state.step,
+                index: i,
+                joint: JOINT_NAMES[i],
+                limit_nm: self.actuators.torque_limit_nm[i],
+                failure: e.to_string(),
+            },
+            _ => e,
+        }
     }
 
     fn located(&self, e: SimError) -> SimError {
@@ -541,9 +611,22 @@ impl Simulation {
     fn relabel(&mut self) {
         let tip = self.pose().swing_tip;
         self.state.step_start_s += self.gait.period();
-        if let Some((model, gait)) = self.pending.take() {
-            self.plant = model.clone();
-            self.controller_model = model;
+        // the legs swap roles: per-leg plant parameters follow the physical leg
+        let swapped = self.plant_params.relabeled();
+        if swapped != self.plant_params {
+            self.plant_params = swapped;
+            if let Ok(plant) = self.plant_params.build(&self.model_params) {
+                self.plant = plant;
+            }
+        }
+        if let Some((model, plant, gait)) = self.pending.take() {
+            let (Ok(m), Ok(p)) = (model.build(), plant.build(&model)) else {
+                unreachable!("checked by schedule_next_step")
+            };
+            self.controller_model = m;
+            self.plant = p;
+            self.model_params = model;
+            self.plant_params = plant;
             self.substeps_per_step =
                 ((gait.period() / self.params.dt_s) - 1e-9).ceil().max(1.0) as usize;
             self.dt_s = gait.period() / self.substeps_per_step as f64;

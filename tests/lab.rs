@@ -1,0 +1,248 @@
+//! The robustness lab: side-by-side runs, plant mismatch and payload, actuator limits,
+//! effort and chattering, energy bookkeeping.
+
+use approx::assert_relative_eq;
+
+use gaitlab::export;
+use gaitlab::sim::{self, Config, ControllerKind, N, SimError, Simulation, compare};
+
+fn preset(name: &str) -> Config {
+    Config::preset(name).unwrap()
+}
+
+fn total_rms(out: &sim::RunOutput) -> f64 {
+    let m = sim::Metrics::from_samples(&out.samples);
+    m.rms_error_rad.iter().map(|e| e * e).sum::<f64>().sqrt()
+}
+
+/// With no mismatch, running side by side gives exactly the single-run results.
+#[test]
+fn lock_step_comparison_equals_single_runs() {
+    let mut configs = vec![
+        preset("case2-ctc"),
+        preset("case2-smc"),
+        preset("case2-smc-sign"),
+    ];
+    for c in &mut configs {
+        c.simulation.steps = 2;
+    }
+    configs[2].gait.max_clearance_m = 0.07;
+    let together = compare::run_in_lock_step(&configs).unwrap();
+    for (c, t) in configs.iter().zip(&together) {
+        let alone = sim::run(c).unwrap();
+        assert_eq!(
+            export::csv_bytes(&alone.samples).unwrap(),
+            export::csv_bytes(&t.samples).unwrap()
+        );
+        assert_eq!(alone.step_ends, t.step_ends);
+    }
+}
+
+/// A torso payload the controller does not know: CTC's tracking error grows with the
+/// payload mass (0, 10, 20, 30 kg), and SMC's grows less.
+#[test]
+fn payload_hurts_ctc_more_than_smc() {
+    let mut previous = -1.0;
+    let mut ctc = Vec::new();
+    let mut smc = Vec::new();
+    for kg in [0.0, 10.0, 20.0, 30.0] {
+        for (kind, out) in [
+            (ControllerKind::Ctc, &mut ctc),
+            (ControllerKind::SmcBoundaryLayer, &mut smc),
+        ] {
+            let mut c = preset("case1");
+            c.controller.kind = kind;
+            c.plant.payload_kg = kg;
+            c.plant.payload_height_m = 0.5;
+            let run = sim::run(&c).unwrap();
+            assert!(
+                run.error.is_none(),
+                "{kind:?} with {kg} kg: {:?}",
+                run.error
+            );
+            out.push(total_rms(&run));
+        }
+        println!(
+            "payload {kg:4} kg: CTC {:.5} rad, SMC {:.5} rad",
+            ctc.last().unwrap(),
+            smc.last().unwrap()
+        );
+        assert!(
+            *ctc.last().unwrap() > previous,
+            "CTC error not monotone in the payload"
+        );
+        previous = *ctc.last().unwrap();
+    }
+    assert!(
+        smc[3] - smc[0] < ctc[3] - ctc[0],
+        "SMC grew {} vs CTC {}",
+        smc[3] - smc[0],
+        ctc[3] - ctc[0]
+    );
+    assert!(smc[3] < ctc[3]);
+}
+
+/// No applied torque exceeds its limit; the CSV says so too.
+#[test]
+fn torque_limits_are_never_exceeded() {
+    let mut c = preset("case1");
+    c.actuators.torque_limit_nm = [300.0, 200.0, f64::INFINITY, f64::INFINITY, f64::INFINITY];
+    let out = sim::run(&c).unwrap();
+    let mut saturated = 0;
+    for s in &out.samples {
+        for i in 0..N {
+            assert!(
+                s.tau[i].abs() <= c.actuators.torque_limit_nm[i],
+                "{}: {}",
+                i,
+                s.tau[i]
+            );
+            saturated += s.saturated[i] as usize;
+        }
+    }
+    assert!(
+        saturated > 10,
+        "the limits should bind (case 1 needs ~390 N·m at the ankle)"
+    );
+    let csv = String::from_utf8(export::csv_bytes(&out.samples).unwrap()).unwrap();
+    for row in csv.lines().skip(1) {
+        let tau0: f64 = row.split(',').nth(2 + 4 * N).unwrap().parse().unwrap();
+        assert!(tau0.abs() <= 300.0);
+    }
+    let m = sim::Metrics::from_samples(&out.samples);
+    assert!(m.effort.saturated_fraction[0] > 0.0 && m.effort.saturated_fraction[2] == 0.0);
+}
+
+/// A very low limit makes the walker fail, and the failure is blamed on saturation.
+#[test]
+fn saturation_caused_failure_is_reported_as_such() {
+    let mut c = preset("case1");
+    c.actuators.torque_limit_nm = [5.0; N];
+    c.simulation.steps = 2;
+    let out = sim::run(&c).unwrap();
+    let err = out.error.expect("5 N·m cannot hold a 65 kg biped");
+    assert!(matches!(err, SimError::Saturated { .. }), "{err:?}");
+    let msg = err.to_string();
+    assert!(
+        msg.contains("saturated") && msg.contains("actuators.torque_limit_nm"),
+        "{msg}"
+    );
+}
+
+/// Energy bookkeeping: ∫ τ·q̇ dt = ΔE − ∫ τ_friction·q̇ dt (− ∫ τ_dist·q̇ dt), to
+/// integration accuracy, over one step (no relabeling inside).
+#[test]
+fn actuator_work_balances_energy_and_friction() {
+    for (viscous, coulomb, disturbed) in [(0.0, 0.0, false), (3.0, 1.5, false), (3.0, 1.5, true)] {
+        let mut c = preset("case1");
+        c.plant.viscous_friction_nms = [viscous; N];
+        c.plant.coulomb_friction_nm = [coulomb; N];
+        c.disturbance.enabled = disturbed;
+        let out = sim::run(&c).unwrap();
+        let m = sim::Metrics::from_samples(&out.samples);
+        let work: f64 = m.effort.net_work_j.iter().sum();
+        let de = out.samples.last().unwrap().energy_j - out.samples[0].energy_j;
+        let balance = de - m.effort.friction_work_j - m.effort.disturbance_work_j;
+        println!(
+            "friction ({viscous}, {coulomb}), disturbance {disturbed}: work {work:.6} J, ΔE {de:.6} J, \
+             friction {:.6} J, disturbance {:.6} J",
+            m.effort.friction_work_j, m.effort.disturbance_work_j
+        );
+        assert!(
+            (work - balance).abs() < 2e-3 * (1.0 + work.abs()),
+            "{work} vs {balance}"
+        );
+        if viscous > 0.0 {
+            assert!(m.effort.friction_work_j < -0.1, "friction must dissipate");
+        }
+    }
+}
+
+/// SMC with sign() chatters far more than SMC with the boundary layer.
+#[test]
+fn sign_chatters_more_than_the_boundary_layer() {
+    let sign = sim::Metrics::from_samples(&sim::run(&preset("case2-smc-sign")).unwrap().samples);
+    let sat = sim::Metrics::from_samples(&sim::run(&preset("case2-smc")).unwrap().samples);
+    println!(
+        "chattering: sign {:.0} N·m/s, boundary layer {:.0} N·m/s",
+        sign.effort.chattering_total_nm_per_s, sat.effort.chattering_total_nm_per_s
+    );
+    assert!(sign.effort.chattering_total_nm_per_s > 5.0 * sat.effort.chattering_total_nm_per_s);
+    // effort figures are in the summary JSON
+    let json = export::Summary::new(
+        &preset("case2-smc"),
+        &sim::run(&preset("case2-smc")).unwrap(),
+    )
+    .to_json();
+    for key in [
+        "rms_torque_nm",
+        "peak_power_w",
+        "energy_per_step_j",
+        "chattering_nm_per_s",
+    ] {
+        assert!(json.contains(key), "{key} missing from the summary");
+    }
+}
+
+/// Per-leg plant errors follow the physical leg across the relabeling.
+#[test]
+fn asymmetric_plant_swaps_with_the_legs() {
+    let mut c = preset("case1");
+    c.plant.mass_error_pct = [50.0, 0.0, 0.0, 0.0, 0.0];
+    c.plant.viscous_friction_nms = [0.0, 2.0, 0.0, 0.0, 0.0];
+    c.simulation.steps = 2;
+    let mut sim = Simulation::new(&c).unwrap();
+    assert_relative_eq!(sim.plant.links[0].mass_kg, 3.02 * 1.5, epsilon = 1e-12);
+    assert_relative_eq!(sim.plant.links[4].mass_kg, 3.02, epsilon = 1e-12);
+    for _ in 0..1001 {
+        sim.advance().unwrap();
+    }
+    assert_eq!(sim.state.step, 1);
+    assert_relative_eq!(sim.plant.links[4].mass_kg, 3.02 * 1.5, epsilon = 1e-12);
+    assert_relative_eq!(sim.plant.links[0].mass_kg, 3.02, epsilon = 1e-12);
+    assert_eq!(
+        sim.plant_params.viscous_friction_nms,
+        [0.0, 0.0, 0.0, 0.0, 2.0]
+    );
+    // and the controller's model stays the nominal one
+    assert_relative_eq!(sim.controller_model.links[0].mass_kg, 3.02, epsilon = 1e-12);
+}
+
+/// Bad lab input is refused by name, with the line.
+#[test]
+fn bad_lab_input_is_refused() {
+    for (src, field) in [
+        ("[plant]\npayload_kg = -5\n", "plant.payload_kg"),
+        (
+            "[plant]\npayload_height_m = 2.0\n",
+            "plant.payload_height_m",
+        ),
+        (
+            "[plant]\nviscous_friction_nms = [0, 0, -1, 0, 0]\n",
+            "plant.viscous_friction_nms[2]",
+        ),
+        (
+            "[plant]\ncoulomb_friction_nm = [0, 0, 0, 0, -0.5]\n",
+            "plant.coulomb_friction_nm[4]",
+        ),
+        (
+            "[plant]\nmass_error_pct = [0, -100, 0, 0, 0]\n",
+            "plant.mass_error_pct[1]",
+        ),
+        (
+            "[plant]\ninertia_error_pct = [0, 0, 900, 0, 0]\n",
+            "plant.inertia_error_pct[2]",
+        ),
+        (
+            "[actuators]\ntorque_limit_nm = [100, -1, 100, 100, 100]\n",
+            "actuators.torque_limit_nm[1]",
+        ),
+    ] {
+        let e = Config::from_toml_str(src).unwrap_err().to_string();
+        assert!(e.contains(field) && e.contains("line 2"), "{src}: {e}");
+    }
+    // inf means no limit
+    let c = Config::from_toml_str("[actuators]\ntorque_limit_nm = [inf, 300, inf, inf, inf]\n")
+        .unwrap();
+    assert_eq!(c.actuators.torque_limit_nm[1], 300.0);
+}
