@@ -1022,8 +1022,16 @@ impl eframe::App for GaitlabApp {
         self.report_window(&ctx);
         self.run_script(&ctx);
         if let Some(n) = self.options.bench_frames {
-            if self.frame_times.len() >= n {
+            if self.frame_times.len() >= n && self.script_stage < 3 {
+                self.script_stage = 3;
                 print_frame_stats(&self.frame_times[self.frame_times.len() - n..]);
+                if let Some(l) = &self.latest {
+                    println!(
+                        "simulation: real-time factor {:.1} (t = {:.2} s simulated)",
+                        l.real_time_factor,
+                        l.latest.map(|s| s.t_s).unwrap_or(0.0)
+                    );
+                }
                 ctx.send_viewport_cmd(egui::ViewportCommand::Close);
             }
             ctx.request_repaint();
