@@ -61,8 +61,17 @@ enum Command {
 #[derive(clap::Args, Debug, Default)]
 struct AppArgs {
     /// Start from a built-in preset instead of the last-used parameters.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "config")]
     preset: Option<String>,
+    /// Start from a TOML configuration file.
+    #[arg(long)]
+    config: Option<PathBuf>,
+    /// Run these controllers beside the main one (ctc, smc-sign, smc-boundary-layer).
+    #[arg(long = "compare", value_delimiter = ',')]
+    compare: Vec<String>,
+    /// Draw compared bipeds in lanes instead of overlaid.
+    #[arg(long)]
+    lanes: bool,
     /// Scripted run (for tests): walk this many simulated seconds, then save and exit.
     #[arg(long)]
     script_seconds: Option<f64>,
@@ -395,8 +404,23 @@ fn app(args: AppArgs) -> Result<ExitCode> {
         unsafe { std::env::set_var("RUST_LOG", "warn,gaitlab=info") };
     }
     let _ = env_logger_init();
+    let config = match &args.config {
+        Some(p) => Some(load_config(None, Some(p))?),
+        None => None,
+    };
+    let mut compare = Vec::new();
+    for k in &args.compare {
+        let kind: sim::ControllerKind =
+            serde_json::from_value(serde_json::Value::String(k.clone())).map_err(|_| {
+                anyhow::anyhow!("--compare {k}: use ctc, smc-sign or smc-boundary-layer")
+            })?;
+        compare.push(kind);
+    }
     gaitlab::app::run_app(gaitlab::app::AppOptions {
         preset: args.preset,
+        config,
+        compare,
+        lanes: args.lanes,
         script_seconds: args.script_seconds,
         screenshot: args.screenshot,
         csv: args.export_csv,

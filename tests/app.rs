@@ -137,7 +137,7 @@ fn the_plots_receive_data_and_stay_bounded() {
     // and the plot panel draws them
     let mut harness = Harness::new_ui_state(
         move |ui, settings: &mut panels::UiSettings| {
-            gaitlab::app::plots::plots_ui(ui, &buffer, settings);
+            gaitlab::app::plots::plots_ui(ui, &buffer, None, &[], settings);
         },
         panels::UiSettings::default(),
     );
@@ -199,4 +199,101 @@ fn sim_thread_applies_gains_at_once_steps_and_pauses_on_divergence() {
             .iter()
             .all(|s| s.q.iter().all(|q| q.is_finite()))
     );
+}
+
+/// "CTC vs SMC" with a 20 kg pack: the thread runs both in lock step, and the live
+/// figures show which controller copes.
+#[test]
+fn comparison_runs_in_lock_step_and_shows_who_copes() {
+    let mut config = Config::default();
+    config.plant.payload_kg = 20.0;
+    config.plant.payload_height_m = 0.5;
+    config.simulation.steps = 2;
+    let handle = SimHandle::spawn(config, false, || {}).unwrap();
+    let mut smc = config.controller;
+    smc.kind = ControllerKind::SmcBoundaryLayer;
+    handle.send(SimCommand::SetComparisons(vec![("SMC".into(), smc)]));
+    wait_until("the comparison track", Duration::from_secs(5), || {
+        handle.read_since(u64::MAX).0.tracks.len() == 1
+    });
+    handle.send(SimCommand::SetSpeed(Speed::AsFastAsPossible));
+    handle.send(SimCommand::Play(true));
+    wait_until("the end of the run", Duration::from_secs(30), || {
+        matches!(handle.read_since(u64::MAX).0.status, RunStatus::Finished)
+    });
+    let (shared, _) = handle.read_since(u64::MAX);
+    let main_t = shared.latest.unwrap().t_s;
+    let track = &shared.tracks[0];
+    assert_eq!(track.latest.unwrap().t_s, main_t, "lock step");
+    assert!(track.failed.is_none());
+    // the comparison's samples equal a headless run of the same configuration
+    let mut c2 = config;
+    c2.controller = smc;
+    let alone = sim::run(&c2).unwrap();
+    let samples = handle.read_tracks_since(&[0]).remove(0);
+    assert_eq!(samples.len(), alone.samples.len());
+    assert_eq!(samples.last().unwrap().q, alone.samples.last().unwrap().q);
+    // who copes: SMC's RMS error is below CTC's on every joint
+    let (ctc_rms, smc_rms) = (
+        shared.running.rms_error_rad(),
+        track.running.rms_error_rad(),
+    );
+    for i in 0..5 {
+        assert!(
+            smc_rms[i] < ctc_rms[i],
+            "joint {i}: SMC {} CTC {}",
+            smc_rms[i],
+            ctc_rms[i]
+        );
+    }
+    // the live table shows both runs
+    let (b1, b2) = (PlotBuffer::default(), PlotBuffer::default());
+    let views = [
+        gaitlab::app::plots::TrackView {
+            label: "CTC".into(),
+            buffer: &b1,
+            running: shared.running,
+            failed: None,
+            color: [1.0; 4],
+        },
+        gaitlab::app::plots::TrackView {
+            label: "SMC".into(),
+            buffer: &b2,
+            running: track.running,
+            failed: None,
+            color: [0.3, 0.8, 0.4, 1.0],
+        },
+    ];
+    let mut harness = Harness::new_ui(|ui| {
+        gaitlab::app::plots::comparison_table_ui(ui, &[&views[0], &views[1]]);
+    });
+    harness.run();
+    assert!(harness.query_by_label("SMC").is_some() && harness.query_by_label("CTC").is_some());
+    let ctc_cell = format!("{:.3}", ctc_rms[4].to_degrees());
+    assert!(
+        harness.query_by_label(&ctc_cell).is_some(),
+        "table shows {ctc_cell}"
+    );
+}
+
+#[test]
+fn plant_panel_sets_the_payload_and_shows_model_and_plant() {
+    let mut harness = Harness::new_ui_state(
+        |ui, config: &mut Config| {
+            panels::plant_ui(ui, config);
+        },
+        Config::default(),
+    );
+    harness.run();
+    harness
+        .get_all_by_label("payload [kg]")
+        .next()
+        .unwrap()
+        .set_value_accesskit(20.0);
+    harness.run();
+    assert_eq!(harness.state().plant.payload_kg, 20.0);
+    // the torso's plant mass is shown next to the model's: 44.07 and 64.07 kg
+    assert!(harness.query_by_label("44.07").is_some());
+    assert!(harness.query_by_label("64.07").is_some());
+    assert!(check_edit(harness.state()).ok());
 }

@@ -24,6 +24,9 @@ use plots::PlotBuffer;
 use sim_thread::{RunStatus, SimCommand, SimHandle, Speed};
 use viewport::ViewportCamera;
 
+/// Lane spacing when the compared bipeds are drawn in lanes, m.
+pub const LANE_M: f64 = 2.1;
+
 /// Steps used when "endless" is on.
 const ENDLESS_STEPS: usize = 1_000_000;
 
@@ -42,6 +45,12 @@ pub struct AppOptions {
     pub bench_frames: Option<usize>,
     /// Simulation speed for benchmarks: as fast as possible.
     pub max_speed: bool,
+    /// Start from this configuration (before `preset`).
+    pub config: Option<Config>,
+    /// Controllers to run beside the main one from the start.
+    pub compare: Vec<crate::sim::ControllerKind>,
+    /// Compared bipeds in lanes.
+    pub lanes: bool,
 }
 
 /// What a screenshot covers.
@@ -101,7 +110,19 @@ pub struct GaitlabApp {
     trail_last_t: f64,
     persist: bool,
     report_job: Option<ReportJob>,
+    /// Controllers running beside the main one.
+    comparisons: Vec<(String, crate::sim::ControllerParams)>,
+    track_cursors: Vec<u64>,
+    track_buffers: Vec<PlotBuffer>,
 }
+
+/// Colours of the compared runs (main first): torso tint, plot lines, labels.
+pub const TRACK_COLORS: [[f32; 4]; 4] = [
+    [0.93, 0.93, 0.93, 1.0],
+    [0.30, 0.85, 0.40, 1.0],
+    [0.95, 0.35, 0.85, 1.0],
+    [0.95, 0.85, 0.25, 1.0],
+];
 
 impl GaitlabApp {
     /// Creates the app (the renderer goes into egui-wgpu's callback resources).
@@ -114,9 +135,10 @@ impl GaitlabApp {
                 .and_then(|s| eframe::get_value(s, "gaitlab"))
                 .unwrap_or_default()
         };
-        let mut config = match &options.preset {
-            Some(name) => Config::preset(name)?,
-            None => persisted
+        let mut config = match (&options.config, &options.preset) {
+            (Some(c), _) => *c,
+            (None, Some(name)) => Config::preset(name)?,
+            (None, None) => persisted
                 .config
                 .filter(|c| c.validate().is_ok())
                 .unwrap_or_default(),
@@ -127,6 +149,9 @@ impl GaitlabApp {
         }
         if options.max_speed {
             settings.max_speed = true;
+        }
+        if options.lanes {
+            settings.lanes = true;
         }
         if settings.endless {
             config.simulation.steps = ENDLESS_STEPS;
@@ -158,6 +183,18 @@ impl GaitlabApp {
             Speed::Factor(settings.speed)
         };
         sim.send(SimCommand::SetSpeed(speed));
+        let comparisons: Vec<(String, crate::sim::ControllerParams)> = options
+            .compare
+            .iter()
+            .map(|&kind| {
+                let mut c = config.controller;
+                c.kind = kind;
+                (kind.label().to_string(), c)
+            })
+            .collect();
+        if !comparisons.is_empty() {
+            sim.send(SimCommand::SetComparisons(comparisons.clone()));
+        }
         cc.egui_ctx.set_zoom_factor(settings.ui_scale);
         let export_dir = std::env::current_dir()
             .map(|p| p.display().to_string())
@@ -188,6 +225,9 @@ impl GaitlabApp {
             trail_last_t: f64::NEG_INFINITY,
             persist: !scripted,
             report_job: None,
+            comparisons,
+            track_cursors: Vec::new(),
+            track_buffers: Vec::new(),
         })
     }
 
@@ -204,6 +244,23 @@ impl GaitlabApp {
     /// Pulls what the simulation published since the last frame.
     fn sync_from_sim(&mut self) {
         let (shared, new) = self.sim.read_since(self.cursor);
+        if shared.generation != self.generation || self.track_buffers.len() != shared.tracks.len() {
+            self.track_cursors = vec![0; shared.tracks.len()];
+            self.track_buffers = (0..shared.tracks.len())
+                .map(|_| PlotBuffer::default())
+                .collect();
+        }
+        let tracks = self.sim.read_tracks_since(&self.track_cursors);
+        for (k, new_t) in tracks.into_iter().enumerate() {
+            if let (Some(cursor), Some(buf), Some(t)) = (
+                self.track_cursors.get_mut(k),
+                self.track_buffers.get_mut(k),
+                shared.tracks.get(k),
+            ) {
+                *cursor = (*cursor).max(t.first_seq) + new_t.len() as u64;
+                buf.extend(new_t);
+            }
+        }
         if shared.generation != self.generation {
             self.generation = shared.generation;
             self.buffer.clear();
@@ -311,7 +368,76 @@ impl GaitlabApp {
             hip_path: self.buffer.iter().map(|s| s.hip_world).collect(),
             trail: self.trail.clone(),
             com: Some([com[0] + latest.stance_x_m, com[1]]),
+            companions: self.companions(&model),
         }
+    }
+
+    fn companions(&self, model: &crate::sim::BipedModel) -> Vec<crate::render::Companion> {
+        let Some(l) = &self.latest else {
+            return Vec::new();
+        };
+        l.tracks
+            .iter()
+            .enumerate()
+            .filter_map(|(k, t)| {
+                let s = t.latest?;
+                Some(crate::render::Companion {
+                    pose: crate::render::stick::world_pose(model, &s, false),
+                    tint: TRACK_COLORS[(k + 1) % TRACK_COLORS.len()],
+                    lane_offset_m: if self.settings.lanes {
+                        (k + 1) as f64 * LANE_M
+                    } else {
+                        0.0
+                    },
+                    alpha: if self.settings.lanes { 1.0 } else { 0.6 },
+                })
+            })
+            .collect()
+    }
+
+    /// Sets the controllers that run beside the main one (resets every run).
+    pub fn set_comparisons(&mut self, list: Vec<(String, crate::sim::ControllerParams)>) {
+        self.comparisons = list.clone();
+        self.sim.send(SimCommand::SetComparisons(list));
+    }
+
+    fn compare_ui(&mut self, ui: &mut egui::Ui) {
+        use crate::sim::ControllerKind;
+        ui.small("Run other controllers beside this one, in lock step, on the same gait, disturbance and plant.");
+        ui.horizontal_wrapped(|ui| {
+            for kind in ControllerKind::ALL {
+                if ui
+                    .button(format!("+ {}", kind.label()))
+                    .on_hover_text("Add this law (with the gains above) to the comparison")
+                    .clicked()
+                    && self.comparisons.len() < TRACK_COLORS.len() - 1
+                {
+                    let mut c = self.config.controller;
+                    c.kind = kind;
+                    let mut list = self.comparisons.clone();
+                    list.push((kind.label().to_string(), c));
+                    self.set_comparisons(list);
+                }
+            }
+        });
+        ui.horizontal(|ui| {
+            if ui
+                .button("CTC vs SMC")
+                .on_hover_text("Main: CTC; beside it: SMC with boundary layer")
+                .clicked()
+            {
+                self.config.controller.kind = ControllerKind::Ctc;
+                self.send_config_if_valid();
+                let mut smc = self.config.controller;
+                smc.kind = ControllerKind::SmcBoundaryLayer;
+                self.set_comparisons(vec![("SMC boundary layer".into(), smc)]);
+            }
+            if !self.comparisons.is_empty() && ui.button("Clear").clicked() {
+                self.set_comparisons(Vec::new());
+            }
+            ui.checkbox(&mut self.settings.lanes, "lanes")
+                .on_hover_text("One lane per biped instead of overlaying them");
+        });
     }
 
     // ----- exports, all through these functions (menus, shortcuts, script) -----
@@ -673,10 +799,19 @@ impl GaitlabApp {
                 changed |= panels::gains_ui(ui, &mut self.config, &mut self.settings.same_gains);
                 ui.small("Gains, controller and disturbance apply at once.");
             });
+        egui::CollapsingHeader::new(RichText::new("Compare").strong())
+            .default_open(false)
+            .show(ui, |ui| self.compare_ui(ui));
         egui::CollapsingHeader::new(RichText::new("Disturbance (eq. 50)").strong())
             .default_open(true)
             .show(ui, |ui| {
                 changed |= panels::disturbance_ui(ui, &mut self.config);
+            });
+        egui::CollapsingHeader::new(RichText::new("Plant and actuators").strong())
+            .default_open(false)
+            .show(ui, |ui| {
+                ui.small("What the real biped has that the controller's model does not. Plant: from the next step; limits: at once.");
+                changed |= panels::plant_ui(ui, &mut self.config);
             });
         egui::CollapsingHeader::new(RichText::new("Gait (Section III)").strong())
             .default_open(false)
@@ -980,7 +1115,29 @@ impl eframe::App for GaitlabApp {
             .min_size(220.0)
             .resizable(true)
             .show(ui, |ui| {
-                plots::plots_ui(ui, &self.buffer, &mut self.settings)
+                let mut others: Vec<plots::TrackView<'_>> = Vec::new();
+                if let Some(l) = &self.latest {
+                    for (k, (t, b)) in l.tracks.iter().zip(&self.track_buffers).enumerate() {
+                        others.push(plots::TrackView {
+                            label: t.label.clone(),
+                            buffer: b,
+                            running: t.running,
+                            failed: t.failed.clone(),
+                            color: TRACK_COLORS[(k + 1) % TRACK_COLORS.len()],
+                        });
+                    }
+                }
+                let main = self.latest.as_ref().map(|l| plots::TrackView {
+                    label: l.applied.controller.kind.label().to_string(),
+                    buffer: &self.buffer,
+                    running: l.running,
+                    failed: match &l.status {
+                        RunStatus::Failed(m) => Some(m.clone()),
+                        _ => None,
+                    },
+                    color: TRACK_COLORS[0],
+                });
+                plots::plots_ui(ui, &self.buffer, main.as_ref(), &others, &mut self.settings)
             });
         let input = self.figure_input();
         let (hud, warning) = match &self.latest {
@@ -1008,6 +1165,23 @@ impl eframe::App for GaitlabApp {
             }
             None => (Vec::new(), None),
         };
+        let labels: Vec<(String, [f32; 4])> = self
+            .latest
+            .as_ref()
+            .map(|l| {
+                let mut v = Vec::new();
+                if !l.tracks.is_empty() {
+                    v.push((
+                        l.applied.controller.kind.label().to_string(),
+                        TRACK_COLORS[0],
+                    ));
+                    for (k, t) in l.tracks.iter().enumerate() {
+                        v.push((t.label.clone(), TRACK_COLORS[(k + 1) % TRACK_COLORS.len()]));
+                    }
+                }
+                v
+            })
+            .unwrap_or_default();
         egui::CentralPanel::default().show(ui, |ui| {
             self.viewport_rect = viewport::viewport_ui(
                 ui,
@@ -1016,6 +1190,7 @@ impl eframe::App for GaitlabApp {
                 &mut self.camera,
                 &hud,
                 warning.as_deref(),
+                &labels,
             );
         });
         self.paths_window(&ctx);

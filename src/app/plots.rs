@@ -10,6 +10,72 @@ use crate::sim::simulate::Sample;
 use crate::sim::{JOINT_NAMES, N};
 
 use super::panels::UiSettings;
+use crate::sim::metrics::Running;
+
+/// One run as the plots see it (the main run or a compared one).
+pub struct TrackView<'a> {
+    /// Label.
+    pub label: String,
+    /// Its recent samples.
+    pub buffer: &'a PlotBuffer,
+    /// Its metrics so far.
+    pub running: Running,
+    /// Why it stopped, if it did.
+    pub failed: Option<String>,
+    /// Its colour.
+    pub color: [f32; 4],
+}
+
+fn color32(c: [f32; 4]) -> Color32 {
+    Color32::from_rgb(
+        (c[0] * 255.0) as u8,
+        (c[1] * 255.0) as u8,
+        (c[2] * 255.0) as u8,
+    )
+}
+
+/// The live comparison table: max and RMS error per joint and effort so far.
+pub fn comparison_table_ui(ui: &mut Ui, tracks: &[&TrackView<'_>]) {
+    egui::Grid::new("comparison table")
+        .striped(true)
+        .spacing([12.0, 2.0])
+        .show(ui, |ui| {
+            ui.strong("run");
+            for i in 0..N {
+                ui.strong(format!("RMS e{i} °"));
+            }
+            ui.strong("max |e| °");
+            ui.strong("RMS τ N·m");
+            ui.strong("chatter N·m/s");
+            ui.strong("status");
+            ui.end_row();
+            for t in tracks {
+                ui.label(
+                    egui::RichText::new(&t.label)
+                        .color(color32(t.color))
+                        .strong(),
+                );
+                for r in t.running.rms_error_rad() {
+                    ui.monospace(format!("{:.3}", r.to_degrees()));
+                }
+                let max = t
+                    .running
+                    .max_abs_error_rad()
+                    .iter()
+                    .fold(0.0f64, |a, b| a.max(*b));
+                ui.monospace(format!("{:.3}", max.to_degrees()));
+                ui.monospace(format!("{:.1}", t.running.rms_torque_total_nm()));
+                ui.monospace(format!("{:.0}", t.running.chattering_total_nm_per_s()));
+                match &t.failed {
+                    Some(m) => ui
+                        .label(egui::RichText::new("stopped").color(Color32::from_rgb(235, 80, 80)))
+                        .on_hover_text(m),
+                    None => ui.label("ok"),
+                };
+                ui.end_row();
+            }
+        });
+}
 
 /// Joint colours in the plots.
 pub const JOINT_COLORS: [Color32; N] = [
@@ -91,10 +157,20 @@ impl PlotBuffer {
     }
 }
 
+/// Samples where joint i is at its torque limit, as plot points (t, τ).
+fn saturation_points(points: &[&Sample], i: usize) -> Vec<[f64; 2]> {
+    points
+        .iter()
+        .filter(|s| s.saturated[i])
+        .map(|s| [s.t_s, s.tau[i]])
+        .collect()
+}
+
 fn series(points: &[&Sample], f: impl Fn(&Sample) -> f64) -> PlotPoints<'static> {
     PlotPoints::new(points.iter().map(|s| [s.t_s, f(s)]).collect())
 }
 
+#[allow(clippy::too_many_arguments)]
 fn joint_plot(
     ui: &mut Ui,
     id: &str,
@@ -103,7 +179,31 @@ fn joint_plot(
     shown: &[bool; N],
     value: impl Fn(&Sample, usize) -> f64,
     height: f32,
+    others: &[(String, Color32, Vec<&Sample>)],
 ) {
+    if !others.is_empty() {
+        // no legend: the comparison table above names each run in its colour
+        Plot::new(id)
+            .height(height)
+            .x_axis_label("t [s]")
+            .y_axis_label(y_label)
+            .allow_scroll(false)
+            .show(ui, |p| {
+                for (label, color, pts) in others {
+                    for i in 0..N {
+                        if shown[i] {
+                            p.line(
+                                Line::new(format!("{label} q{i}"), series(pts, |s| value(s, i)))
+                                    .color(*color)
+                                    .width(1.5),
+                            );
+                        }
+                    }
+                }
+            });
+        return;
+    }
+    let mark_saturation = id == "torque plot";
     Plot::new(id)
         .height(height)
         .x_axis_label("t [s]")
@@ -111,6 +211,17 @@ fn joint_plot(
         .allow_scroll(false)
         .show(ui, |p| {
             for i in 0..N {
+                if shown[i] && mark_saturation {
+                    let sat = saturation_points(points, i);
+                    if !sat.is_empty() {
+                        p.points(
+                            egui_plot::Points::new(format!("q{i} saturated"), sat)
+                                .color(Color32::from_rgb(255, 60, 60))
+                                .shape(egui_plot::MarkerShape::Cross)
+                                .radius(3.0),
+                        );
+                    }
+                }
                 if shown[i] {
                     p.line(
                         Line::new(
@@ -125,8 +236,22 @@ fn joint_plot(
         });
 }
 
-/// The plots panel.
-pub fn plots_ui(ui: &mut Ui, buffer: &PlotBuffer, settings: &mut UiSettings) {
+/// The plots panel; with compared runs, their curves are overlaid in their colours and
+/// a live table compares them.
+pub fn plots_ui(
+    ui: &mut Ui,
+    buffer: &PlotBuffer,
+    main: Option<&TrackView<'_>>,
+    others: &[TrackView<'_>],
+    settings: &mut UiSettings,
+) {
+    // the live table: each run's errors and effort so far
+    let mut all: Vec<&TrackView<'_>> = main.into_iter().collect();
+    all.extend(others.iter());
+    if !all.is_empty() {
+        comparison_table_ui(ui, &all);
+        ui.separator();
+    }
     ui.horizontal_wrapped(|ui| {
         ui.label("Joints:");
         for i in 0..N {
@@ -172,6 +297,21 @@ pub fn plots_ui(ui: &mut Ui, buffer: &PlotBuffer, settings: &mut UiSettings) {
         }
     });
     let points = buffer.window(settings.plot_window_s);
+    // with comparisons: one colour per run (main first), the same joints for all
+    let overlay: Vec<(String, Color32, Vec<&Sample>)> = if others.is_empty() {
+        Vec::new()
+    } else {
+        main.into_iter()
+            .chain(others.iter())
+            .map(|t| {
+                (
+                    t.label.clone(),
+                    color32(t.color),
+                    t.buffer.window(settings.plot_window_s),
+                )
+            })
+            .collect()
+    };
     let height = (ui.available_height() - 8.0).max(80.0);
     let width = ui.available_width() / 3.0 - 8.0;
     ui.horizontal(|ui| {
@@ -186,6 +326,7 @@ pub fn plots_ui(ui: &mut Ui, buffer: &PlotBuffer, settings: &mut UiSettings) {
                 &settings.joints_shown,
                 |s, i| s.error[i].to_degrees(),
                 height - 18.0,
+                &overlay,
             );
         });
         ui.vertical(|ui| {
@@ -199,6 +340,7 @@ pub fn plots_ui(ui: &mut Ui, buffer: &PlotBuffer, settings: &mut UiSettings) {
                 &settings.joints_shown,
                 |s, i| s.tau[i],
                 height - 18.0,
+                &overlay,
             );
         });
         ui.vertical(|ui| {
@@ -236,6 +378,7 @@ pub fn plots_ui(ui: &mut Ui, buffer: &PlotBuffer, settings: &mut UiSettings) {
                         &settings.joints_shown,
                         |s, i| s.sliding_surface[i],
                         height - 18.0,
+                        &overlay,
                     );
                 }
                 _ => {
@@ -248,6 +391,7 @@ pub fn plots_ui(ui: &mut Ui, buffer: &PlotBuffer, settings: &mut UiSettings) {
                         &settings.joints_shown,
                         |s, i| s.disturbance[i],
                         height - 18.0,
+                        &overlay,
                     );
                 }
             }

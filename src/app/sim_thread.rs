@@ -8,8 +8,9 @@ use std::sync::{Arc, Mutex};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
+use crate::sim::metrics::Running;
 use crate::sim::simulate::Sample;
-use crate::sim::{Config, Simulation};
+use crate::sim::{Config, ControllerParams, Simulation};
 
 /// How fast simulated time runs.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -34,6 +35,29 @@ pub enum SimCommand {
     Step,
     /// Change the speed.
     SetSpeed(Speed),
+    /// Run these controllers beside the main one, in lock step, on the same gait,
+    /// disturbance and plant (an empty list ends the comparison). Resets every run.
+    SetComparisons(Vec<(String, ControllerParams)>),
+}
+
+/// Samples kept per comparison track (the last 60 s at dt = 1 ms).
+pub const MAX_COMPARE_RECORDED: usize = 60_000;
+
+/// What the thread publishes about one comparison run.
+#[derive(Clone, Debug)]
+pub struct Track {
+    /// Label shown beside its biped.
+    pub label: String,
+    /// The latest sample.
+    pub latest: Option<Sample>,
+    /// Recent samples, oldest first.
+    pub recorded: VecDeque<Sample>,
+    /// Sequence number of `recorded[0]`.
+    pub first_seq: u64,
+    /// Why it stopped, if it did.
+    pub failed: Option<String>,
+    /// Metrics so far.
+    pub running: Running,
 }
 
 /// What the simulation is doing.
@@ -75,6 +99,10 @@ pub struct Shared {
     pub generation: u64,
     /// RK4 step in use, s.
     pub dt_s: f64,
+    /// Metrics of the main run so far.
+    pub running: Running,
+    /// Comparison runs (their `recorded` is left empty in [`SimHandle::read_since`]).
+    pub tracks: Vec<Track>,
 }
 
 /// Handle owned by the UI: send commands, read the shared slot. Dropping it stops and
@@ -111,10 +139,13 @@ impl SimHandle {
             pending_note: None,
             generation: 0,
             dt_s: sim.dt_s(),
+            running: Running::default(),
+            tracks: Vec::new(),
         }));
         let (tx, rx) = mpsc::channel();
         let worker = Worker {
             sim,
+            comparisons: Vec::new(),
             config,
             rx,
             shared: shared.clone(),
@@ -169,8 +200,35 @@ impl SimHandle {
             pending_note: guard.pending_note.clone(),
             generation: guard.generation,
             dt_s: guard.dt_s,
+            running: guard.running,
+            tracks: guard
+                .tracks
+                .iter()
+                .map(|t| Track {
+                    recorded: VecDeque::new(),
+                    ..t.clone()
+                })
+                .collect(),
         };
         (small, new)
+    }
+
+    /// New samples of each comparison track since the given sequence numbers.
+    pub fn read_tracks_since(&self, seqs: &[u64]) -> Vec<Vec<Sample>> {
+        let guard = match self.shared.lock() {
+            Ok(g) => g,
+            Err(poisoned) => poisoned.into_inner(),
+        };
+        guard
+            .tracks
+            .iter()
+            .enumerate()
+            .map(|(k, t)| {
+                let seq = seqs.get(k).copied().unwrap_or(0);
+                let skip = seq.saturating_sub(t.first_seq) as usize;
+                t.recorded.iter().skip(skip).copied().collect()
+            })
+            .collect()
     }
 
     /// Every recorded sample (for CSV export).
@@ -192,8 +250,18 @@ impl Drop for SimHandle {
     }
 }
 
+/// A comparison run inside the worker.
+struct CompareRun {
+    label: String,
+    controller: ControllerParams,
+    sim: Simulation,
+    outbox: Vec<Sample>,
+    failed: Option<String>,
+}
+
 struct Worker {
     sim: Simulation,
+    comparisons: Vec<CompareRun>,
     config: Config,
     rx: Receiver<SimCommand>,
     shared: Arc<Mutex<Shared>>,
@@ -267,6 +335,23 @@ impl Worker {
                 self.speed = speed;
                 self.sync = None;
             }
+            SimCommand::SetComparisons(list) => {
+                self.comparisons = list
+                    .into_iter()
+                    .filter_map(|(label, controller)| {
+                        let mut c = self.config;
+                        c.controller = controller;
+                        Simulation::new(&c).ok().map(|sim| CompareRun {
+                            label,
+                            controller,
+                            sim,
+                            outbox: Vec::new(),
+                            failed: None,
+                        })
+                    })
+                    .collect();
+                self.reset();
+            }
         }
     }
 
@@ -278,6 +363,22 @@ impl Worker {
         self.sim.params.max_joint_speed_radps = new.simulation.max_joint_speed_radps;
         let mut notes = Vec::new();
         self.sim.actuators = new.actuators;
+        for c in &mut self.comparisons {
+            c.sim.disturbance = new.disturbance;
+            c.sim.actuators = new.actuators;
+            c.sim.params.steps = new.simulation.steps;
+            c.sim.params.max_joint_speed_radps = new.simulation.max_joint_speed_radps;
+            if new.model != self.config.model
+                || new.gait != self.config.gait
+                || new.plant != self.config.plant
+            {
+                let _ = new
+                    .model
+                    .build()
+                    .and_then(|m| new.gait.build(&m))
+                    .and_then(|g| c.sim.schedule_next_step(new.model, new.plant, g));
+            }
+        }
         if new.model != self.config.model
             || new.gait != self.config.gait
             || new.plant != self.config.plant
@@ -328,6 +429,16 @@ impl Worker {
         match Simulation::new(&self.config) {
             Ok(sim) => {
                 self.sim = sim;
+                let config = self.config;
+                for c in &mut self.comparisons {
+                    let mut cc = config;
+                    cc.controller = c.controller;
+                    if let Ok(s) = Simulation::new(&cc) {
+                        c.sim = s;
+                    }
+                    c.outbox.clear();
+                    c.failed = None;
+                }
                 self.generation += 1;
                 self.outbox.clear();
                 self.sync = None;
@@ -350,6 +461,25 @@ impl Worker {
                 guard.pending_note = None;
                 guard.applied = self.config;
                 guard.dt_s = self.sim.dt_s();
+                guard.running = Running::default();
+                guard.running.add(&first);
+                guard.tracks = self
+                    .comparisons
+                    .iter()
+                    .map(|c| {
+                        let s = c.sim.sample();
+                        let mut running = Running::default();
+                        running.add(&s);
+                        Track {
+                            label: c.label.clone(),
+                            latest: Some(s),
+                            recorded: VecDeque::from([s]),
+                            first_seq: 0,
+                            failed: None,
+                            running,
+                        }
+                    })
+                    .collect();
             }
             Err(e) => {
                 self.playing = false;
@@ -364,6 +494,16 @@ impl Worker {
             self.playing = false;
             self.status = RunStatus::Finished;
             return false;
+        }
+        // the comparison runs take the same step (lock step)
+        for c in &mut self.comparisons {
+            if c.failed.is_some() || c.sim.finished() {
+                continue;
+            }
+            match c.sim.advance() {
+                Ok(()) => c.outbox.push(c.sim.sample()),
+                Err(e) => c.failed = Some(e.to_string()),
+            }
         }
         match self.sim.advance() {
             Ok(()) => {
@@ -429,7 +569,22 @@ impl Worker {
                 Err(p) => p.into_inner(),
             };
             for s in self.outbox.drain(..) {
+                guard.running.add(&s);
                 guard.recorded.push_back(s);
+            }
+            if guard.tracks.len() == self.comparisons.len() {
+                for (t, c) in guard.tracks.iter_mut().zip(self.comparisons.iter_mut()) {
+                    for s in c.outbox.drain(..) {
+                        t.running.add(&s);
+                        t.recorded.push_back(s);
+                    }
+                    while t.recorded.len() > MAX_COMPARE_RECORDED {
+                        t.recorded.pop_front();
+                        t.first_seq += 1;
+                    }
+                    t.latest = t.recorded.back().copied();
+                    t.failed = c.failed.clone();
+                }
             }
             while guard.recorded.len() > MAX_RECORDED {
                 guard.recorded.pop_front();

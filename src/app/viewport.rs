@@ -89,6 +89,7 @@ pub fn viewport_ui(
     camera_state: &mut ViewportCamera,
     hud: &[String],
     warning: Option<&str>,
+    labels: &[(String, [f32; 4])],
 ) -> Rect {
     let (rect, response) = ui.allocate_exact_size(ui.available_size(), egui::Sense::drag());
     let size = [rect.width() as f64, rect.height() as f64];
@@ -105,7 +106,14 @@ pub fn viewport_ui(
                 (camera_state.zoom * (1.0 + scroll as f64 * 0.002)).clamp(0.1, 20.0);
         }
     }
-    let base_scale = size[1] / crate::render::stick::VIEW_HEIGHT_M * camera_state.zoom;
+    // lanes: fit every lane in the view
+    let lanes_m = input
+        .companions
+        .iter()
+        .map(|c| c.lane_offset_m)
+        .fold(0.0f64, f64::max);
+    let base_scale =
+        size[1] / (crate::render::stick::VIEW_HEIGHT_M + lanes_m * 1.15) * camera_state.zoom;
     if response.dragged() {
         let d = response.drag_delta();
         camera_state.pan_m[0] -= d.x as f64 / base_scale;
@@ -124,7 +132,9 @@ pub fn viewport_ui(
     let camera = Camera {
         center_m: [
             camera_state.fixed_x_m + camera_state.pan_m[0],
-            crate::render::stick::VIEW_CENTER_Y_M + camera_state.pan_m[1],
+            crate::render::stick::VIEW_CENTER_Y_M - 0.5 * lanes_m
+                + 0.04 * lanes_m
+                + camera_state.pan_m[1],
         ],
         scale_px_per_m: base_scale,
     };
@@ -154,6 +164,34 @@ pub fn viewport_ui(
             text,
         );
         x += step;
+    }
+    // labels of the compared bipeds, above their heads (main first)
+    let heads: Vec<[f64; 2]> = input
+        .actual
+        .iter()
+        .map(|a| a.pose.head)
+        .chain(
+            input
+                .companions
+                .iter()
+                .map(|c| c.pose.lowered(c.lane_offset_m).pose.head),
+        )
+        .collect();
+    let overlaid = input.companions.iter().all(|c| c.lane_offset_m == 0.0);
+    for (k, ((label, color), head)) in labels.iter().zip(&heads).enumerate() {
+        let p = camera.to_pixels(*head, size);
+        let dy = if overlaid {
+            14.0 + 18.0 * k as f32
+        } else {
+            14.0
+        };
+        painter.text(
+            Pos2::new(rect.left() + p[0] as f32, rect.top() + p[1] as f32 - dy),
+            egui::Align2::CENTER_BOTTOM,
+            label,
+            egui::FontId::proportional(15.0),
+            rgba(*color),
+        );
     }
     // legend and HUD
     let mut y = rect.top() + 8.0;

@@ -128,6 +128,40 @@ pub struct FigureInput {
     pub trail: Vec<WorldPose>,
     /// Whole-body centre of mass, world.
     pub com: Option<[f64; 2]>,
+    /// Other bipeds (side-by-side comparison), drawn behind the main one.
+    pub companions: Vec<Companion>,
+}
+
+/// A compared biped: its posture, a tint for its torso, and a vertical offset (lanes).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Companion {
+    /// The posture, world frame.
+    pub pose: WorldPose,
+    /// Torso colour (matches its plot lines and label).
+    pub tint: Rgba,
+    /// Shift down by this many metres (0 when overlaid).
+    pub lane_offset_m: f64,
+    /// Opacity (about 0.5 overlaid, 1 in lanes).
+    pub alpha: f32,
+}
+
+impl WorldPose {
+    /// The posture moved down by `dy` metres.
+    pub fn lowered(&self, dy: f64) -> Self {
+        let s = |p: [f64; 2]| [p[0], p[1] - dy];
+        let q = &self.pose;
+        Self {
+            pose: Pose {
+                stance_foot: s(q.stance_foot),
+                stance_knee: s(q.stance_knee),
+                hip: s(q.hip),
+                head: s(q.head),
+                swing_knee: s(q.swing_knee),
+                swing_tip: s(q.swing_tip),
+            },
+            stance_leg: self.stance_leg,
+        }
+    }
 }
 
 /// Link width in pixels.
@@ -226,6 +260,29 @@ pub fn build_scene(
         && let Some(d) = &input.desired
     {
         add_figure(&mut scene, d, palette, LINK_RADIUS_PX * 0.8, 0.35, false);
+    }
+    for c in &input.companions {
+        if c.lane_offset_m > 0.0 {
+            scene.line(
+                [left - 1.0, -c.lane_offset_m],
+                [right + 1.0, -c.lane_offset_m],
+                1.5,
+                palette.ground,
+            );
+        }
+        let p = c.pose.lowered(c.lane_offset_m);
+        let tinted = Palette {
+            torso: c.tint,
+            ..*palette
+        };
+        add_figure(
+            &mut scene,
+            &p,
+            &tinted,
+            LINK_RADIUS_PX * 0.85,
+            c.alpha,
+            c.alpha > 0.9,
+        );
     }
     if let Some(a) = &input.actual {
         // stance-foot marker: a bar under the foot

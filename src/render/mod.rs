@@ -8,5 +8,5 @@ pub mod pipeline;
 pub mod scene;
 pub mod stick;
 
-pub use figure::{FigureInput, Overlays, Palette, WorldPose, build_scene};
+pub use figure::{Companion, FigureInput, Overlays, Palette, WorldPose, build_scene};
 pub use scene::{Camera, Capsule, Scene};

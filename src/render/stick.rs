@@ -47,6 +47,7 @@ pub fn figure_at(model: &BipedModel, samples: &[Sample], index: usize) -> Figure
         hip_path: samples[..=index].iter().map(|x| x.hip_world).collect(),
         trail: Vec::new(),
         com: Some([com_stance[0] + s.stance_x_m, com_stance[1]]),
+        companions: Vec::new(),
     }
 }
 
@@ -157,6 +158,7 @@ pub fn stick_diagram_scene(
         hip_path: Vec::new(),
         trail,
         com: None,
+        companions: Vec::new(),
     };
     let overlays = Overlays {
         ghost: false,

@@ -141,3 +141,62 @@ impl Metrics {
         }
     }
 }
+
+/// Running metrics, updated one sample at a time (for live tables).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Running {
+    count: usize,
+    max_abs_error: [f64; N],
+    sum_sq_error: [f64; N],
+    sum_sq_torque: [f64; N],
+    variation: [f64; N],
+    last_tau: Option<[f64; N]>,
+    first_t: f64,
+    last_t: f64,
+}
+
+impl Running {
+    /// Adds a sample.
+    pub fn add(&mut self, s: &Sample) {
+        if self.count == 0 {
+            self.first_t = s.t_s;
+        }
+        self.count += 1;
+        self.last_t = s.t_s;
+        for i in 0..N {
+            self.max_abs_error[i] = self.max_abs_error[i].max(s.error[i].abs());
+            self.sum_sq_error[i] += s.error[i] * s.error[i];
+            self.sum_sq_torque[i] += s.tau[i] * s.tau[i];
+            if let Some(last) = self.last_tau {
+                self.variation[i] += (s.tau[i] - last[i]).abs();
+            }
+        }
+        self.last_tau = Some(s.tau);
+    }
+
+    /// max |e| per joint so far, rad.
+    pub fn max_abs_error_rad(&self) -> [f64; N] {
+        self.max_abs_error
+    }
+
+    /// RMS e per joint so far, rad.
+    pub fn rms_error_rad(&self) -> [f64; N] {
+        let n = self.count.max(1) as f64;
+        self.sum_sq_error.map(|v| (v / n).sqrt())
+    }
+
+    /// RMS of the torque vector so far, N·m.
+    pub fn rms_torque_total_nm(&self) -> f64 {
+        (self.sum_sq_torque.iter().sum::<f64>() / self.count.max(1) as f64).sqrt()
+    }
+
+    /// Chattering so far: Σⱼ total variation of τⱼ per second, N·m/s.
+    pub fn chattering_total_nm_per_s(&self) -> f64 {
+        let d = self.last_t - self.first_t;
+        if d > 0.0 {
+            self.variation.iter().sum::<f64>() / d
+        } else {
+            0.0
+        }
+    }
+}
