@@ -209,6 +209,18 @@ fn unactuated_ankle_forces_zero_ankle_torque_and_loses_the_gait() {
         worst.to_degrees()
     );
     assert!(out.error.is_some() || worst > 0.2);
+    // the passive ankle drifts off while the four actuated joints keep tracking
+    // (collocated partial feedback linearization): a fall that takes visible time
+    let step0: Vec<_> = out.samples.iter().filter(|s| s.step == 0).collect();
+    let drift_at = step0
+        .iter()
+        .position(|s| s.error[0].abs() > 0.2)
+        .expect("the ankle drifts off in the first step");
+    assert!(drift_at > 150, "the fall should take visible time ({drift_at} ms)");
+    let s = step0[drift_at];
+    for i in 1..N {
+        assert!(s.error[i].abs() < 0.02, "joint {i} error {} while falling", s.error[i]);
+    }
 }
 
 /// A dt that does not divide T_c is rounded down to one that does.

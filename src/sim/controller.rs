@@ -197,6 +197,24 @@ impl ControllerParams {
         }
     }
 
+    /// With an unactuated ankle (τ_q0 = 0) the law cannot impose q̈₀: collocated
+    /// partial feedback linearization keeps the commanded accelerations of the four
+    /// actuated joints and replaces q̈₀ by what the passive ankle will do,
+    /// q̈₀ = −(Σⱼ₌₁..₄ D_q,0j aⱼ + h₀) / D_q,00 with h = C_q q̇ + G_q (row 0 of eq. 7
+    /// with τ₀ = 0). The inverse dynamics of the result then has τ₀ = 0 and the other
+    /// joints track as designed, so the biped topples about its foot under gravity
+    /// instead of being thrown by torques computed for an ankle it does not have.
+    pub fn passive_ankle_accel(
+        d_q: &nalgebra::Matrix5<f64>,
+        h_q: &[f64; N],
+        accel: &[f64; N],
+    ) -> [f64; N] {
+        let mut a = *accel;
+        let coupled: f64 = (1..N).map(|j| d_q[(0, j)] * accel[j]).sum();
+        a[0] = -(coupled + h_q[0]) / d_q[(0, 0)];
+        a
+    }
+
     /// τ = inverse dynamics of the command − switching, with τ_q0 = 0 for an
     /// unactuated ankle.
     #[inline]
@@ -218,10 +236,18 @@ impl ControllerParams {
         e_int: &[f64; N],
         r: &Reference,
     ) -> ControlOutput {
-        let cmd = self.command(q, q_dot, e_int, r);
-        let a = nalgebra::Vector5::from_column_slice(&cmd.accel);
+        let mut cmd = self.command(q, q_dot, e_int, r);
         let v = nalgebra::Vector5::from_column_slice(q_dot);
-        let id = dyn_q.mass_matrix * a + dyn_q.coriolis_matrix * v + dyn_q.gravity;
+        let h = dyn_q.coriolis_matrix * v + dyn_q.gravity;
+        if !self.ankle_actuated {
+            cmd.accel = Self::passive_ankle_accel(
+                &dyn_q.mass_matrix,
+                &[h[0], h[1], h[2], h[3], h[4]],
+                &cmd.accel,
+            );
+        }
+        let a = nalgebra::Vector5::from_column_slice(&cmd.accel);
+        let id = dyn_q.mass_matrix * a + h;
         ControlOutput {
             tau: self.finish(&[id[0], id[1], id[2], id[3], id[4]], &cmd),
             sliding_surface: cmd.sliding_surface,

@@ -371,7 +371,14 @@ impl Simulation {
         let theta = coords::theta_from_q(q);
         let theta_dot = coords::theta_from_q(q_dot);
         let model_terms = self.controller_model.eom_terms(&theta, &theta_dot);
-        let command = self.controller.command(q, q_dot, e_int, r);
+        let mut command = self.controller.command(q, q_dot, e_int, r);
+        if !self.controller.ankle_actuated {
+            let ti = coords::t_theta_q();
+            let d_q = ti.transpose() * model_terms.mass_matrix * ti;
+            let b = &model_terms.bias;
+            let h_q = coords::tau_q_from_theta(&[b[0], b[1], b[2], b[3], b[4]]);
+            command.accel = ControllerParams::passive_ankle_accel(&d_q, &h_q, &command.accel);
+        }
         let accel_theta = Vector5::from(coords::theta_from_q(&command.accel));
         let id_theta = model_terms.mass_matrix * accel_theta + model_terms.bias;
         let id_q = coords::tau_q_from_theta(&[
