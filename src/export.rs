@@ -84,17 +84,46 @@ pub fn csv_row(s: &Sample) -> Vec<String> {
 
 /// The whole CSV as bytes.
 pub fn csv_bytes(samples: &[Sample]) -> Result<Vec<u8>> {
+    csv_bytes_with(samples, false)
+}
+
+/// Extra columns of `--effort`: power τᵢ q̇ᵢ (W), saturation flags (0/1), friction (N·m).
+pub fn effort_header() -> Vec<String> {
+    let mut h = Vec::new();
+    for prefix in ["pow", "sat", "fric"] {
+        h.extend((0..N).map(|i| format!("{prefix}{i}")));
+    }
+    h
+}
+
+/// The CSV as bytes; with `effort`, the [`effort_header`] columns follow `stance_x`.
+pub fn csv_bytes_with(samples: &[Sample], effort: bool) -> Result<Vec<u8>> {
     let mut w = csv::Writer::from_writer(Vec::new());
-    w.write_record(csv_header())?;
+    let mut header = csv_header();
+    if effort {
+        header.extend(effort_header());
+    }
+    w.write_record(header)?;
     for s in samples {
-        w.write_record(csv_row(s))?;
+        let mut row = csv_row(s);
+        if effort {
+            row.extend((0..N).map(|i| (s.tau[i] * s.q_dot[i]).to_string()));
+            row.extend((0..N).map(|i| (s.saturated[i] as u8).to_string()));
+            row.extend((0..N).map(|i| s.friction[i].to_string()));
+        }
+        w.write_record(row)?;
     }
     w.into_inner().context("flushing the CSV")
 }
 
 /// Writes the CSV of a run to `path`, atomically.
 pub fn write_csv(path: &Path, samples: &[Sample]) -> Result<()> {
-    write_atomically(path, &csv_bytes(samples)?)
+    write_csv_with(path, samples, false)
+}
+
+/// Writes the CSV, with the effort columns when `effort`.
+pub fn write_csv_with(path: &Path, samples: &[Sample], effort: bool) -> Result<()> {
+    write_atomically(path, &csv_bytes_with(samples, effort)?)
         .with_context(|| format!("writing CSV {}", path.display()))
 }
 

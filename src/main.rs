@@ -144,6 +144,9 @@ struct RunArgs {
     /// Write the metrics and the parameters used to this JSON file.
     #[arg(long)]
     summary: Option<PathBuf>,
+    /// Add effort columns to the CSV: pow0..4 (τ q̇, W), sat0..4 (at the limit), fric0..4.
+    #[arg(long)]
+    effort: bool,
 }
 
 #[derive(clap::Args, Debug)]
@@ -163,6 +166,9 @@ struct CompareArgs {
     /// Write each run's CSV into this folder (LABEL.csv).
     #[arg(long)]
     csv_dir: Option<PathBuf>,
+    /// Add the effort columns to the CSVs (see `run --effort`).
+    #[arg(long)]
+    effort: bool,
 }
 
 #[derive(clap::Args, Debug)]
@@ -224,6 +230,7 @@ fn main() -> ExitCode {
             dt: None,
             csv: None,
             summary: None,
+            effort: false,
         }),
     };
     match result {
@@ -259,7 +266,7 @@ fn run(args: RunArgs) -> Result<ExitCode> {
     let out = sim::run(&config)?;
     let summary = Summary::new(&config, &out);
     if let Some(path) = &args.csv {
-        export::write_csv(path, &out.samples)?;
+        export::write_csv_with(path, &out.samples, args.effort)?;
     }
     if let Some(path) = &args.summary {
         export::write_atomically(path, summary.to_json().as_bytes())
@@ -556,7 +563,7 @@ fn compare(args: CompareArgs) -> Result<ExitCode> {
     if let Some(dir) = &args.csv_dir {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
         for ((label, _), o) in labelled.iter().zip(&outs) {
-            export::write_csv(&dir.join(format!("{label}.csv")), &o.samples)?;
+            export::write_csv_with(&dir.join(format!("{label}.csv")), &o.samples, args.effort)?;
         }
     }
     println!(

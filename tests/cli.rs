@@ -117,3 +117,79 @@ fn preset_prints_an_editable_file() {
     let out = gaitlab(&["preset"]);
     assert_eq!(String::from_utf8(out.stdout).unwrap().lines().count(), 4);
 }
+
+#[test]
+fn compare_runs_side_by_side_and_matches_single_runs() {
+    let dir = tempfile::tempdir().unwrap();
+    let pack = dir.path().join("pack.toml");
+    std::fs::write(
+        &pack,
+        "[plant]\npayload_kg = 20.0\npayload_height_m = 0.5\n",
+    )
+    .unwrap();
+    let summary = dir.path().join("cmp.json");
+    let csvs = dir.path().join("csv");
+    let out = gaitlab(&[
+        "compare",
+        "--preset",
+        "case2-ctc",
+        "--preset",
+        "case2-smc",
+        "--config",
+        pack.to_str().unwrap(),
+        "--steps",
+        "2",
+        "--summary",
+        summary.to_str().unwrap(),
+        "--csv-dir",
+        csvs.to_str().unwrap(),
+        "--effort",
+    ]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{stdout}{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        stdout.contains("case2-ctc") && stdout.contains("pack"),
+        "{stdout}"
+    );
+    let v: Value = serde_json::from_str(&std::fs::read_to_string(&summary).unwrap()).unwrap();
+    assert_eq!(v["labels"].as_array().unwrap().len(), 3);
+    assert!(
+        v["runs"][2]["config"]["plant"]["payload_kg"]
+            .as_f64()
+            .unwrap()
+            == 20.0
+    );
+    assert!(
+        v["runs"][0]["metrics"]["effort"]["chattering_total_nm_per_s"]
+            .as_f64()
+            .unwrap()
+            > 0.0
+    );
+    // the compared CSV equals the single run's, plus the effort columns
+    let single = dir.path().join("single.csv");
+    let out = gaitlab(&[
+        "run",
+        "--preset",
+        "case2-smc",
+        "--steps",
+        "2",
+        "--csv",
+        single.to_str().unwrap(),
+    ]);
+    assert!(out.status.success());
+    let single = std::fs::read_to_string(&single).unwrap();
+    let compared = std::fs::read_to_string(csvs.join("case2-smc.csv")).unwrap();
+    for (a, b) in single.lines().zip(compared.lines()) {
+        assert!(b.starts_with(a), "compare row differs:\n{a}\n{b}");
+        assert_eq!(b.split(',').count(), a.split(',').count() + 15);
+    }
+    assert_eq!(single.lines().count(), compared.lines().count());
+    // fewer than two configurations is refused
+    let out = gaitlab(&["compare", "--preset", "case1"]);
+    assert!(!out.status.success());
+    assert!(String::from_utf8_lossy(&out.stderr).contains("at least two"));
+}

@@ -216,10 +216,17 @@ fn unactuated_ankle_forces_zero_ankle_torque_and_loses_the_gait() {
         .iter()
         .position(|s| s.error[0].abs() > 0.2)
         .expect("the ankle drifts off in the first step");
-    assert!(drift_at > 150, "the fall should take visible time ({drift_at} ms)");
+    assert!(
+        drift_at > 150,
+        "the fall should take visible time ({drift_at} ms)"
+    );
     let s = step0[drift_at];
     for i in 1..N {
-        assert!(s.error[i].abs() < 0.02, "joint {i} error {} while falling", s.error[i]);
+        assert!(
+            s.error[i].abs() < 0.02,
+            "joint {i} error {} while falling",
+            s.error[i]
+        );
     }
 }
 
