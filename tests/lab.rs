@@ -246,3 +246,35 @@ fn bad_lab_input_is_refused() {
         .unwrap();
     assert_eq!(c.actuators.torque_limit_nm[1], 300.0);
 }
+
+/// The live (running) figures agree with the summary's.
+#[test]
+fn running_metrics_agree_with_the_summary() {
+    let out = sim::run(&preset("case2-smc")).unwrap();
+    let m = sim::Metrics::from_samples(&out.samples);
+    let mut r = sim::metrics::Running::default();
+    for s in &out.samples {
+        r.add(s);
+    }
+    for i in 0..N {
+        assert_relative_eq!(
+            r.rms_error_rad()[i],
+            m.rms_error_rad[i],
+            max_relative = 1e-12
+        );
+        assert_relative_eq!(r.max_abs_error_rad()[i], m.max_abs_error_rad[i]);
+    }
+    assert_relative_eq!(
+        r.rms_torque_total_nm(),
+        m.effort.rms_torque_total_nm,
+        max_relative = 1e-12
+    );
+    assert_relative_eq!(
+        r.chattering_total_nm_per_s(),
+        m.effort.chattering_total_nm_per_s,
+        max_relative = 1e-9
+    );
+    let energy: f64 = m.effort.energy_per_step_j[0].iter().sum();
+    assert_relative_eq!(r.energy_j(), energy, max_relative = 1e-9);
+    assert!(r.peak_power_w() >= m.effort.peak_power_w.iter().cloned().fold(0.0, f64::max));
+}

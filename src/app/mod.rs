@@ -671,6 +671,19 @@ impl GaitlabApp {
                 }
                 ui.separator();
                 if ui
+                    .button("Lab: CTC vs SMC with a 20 kg pack")
+                    .on_hover_text("Case 1's gait, a 20 kg pack the controllers do not know about, CTC beside SMC")
+                    .clicked()
+                {
+                    let mut c = Config::default();
+                    c.plant.payload_kg = 20.0;
+                    c.plant.payload_height_m = 0.5;
+                    self.load_config(c, "CTC vs SMC with a 20 kg pack");
+                    let mut smc = c.controller;
+                    smc.kind = crate::sim::ControllerKind::SmcBoundaryLayer;
+                    self.set_comparisons(vec![("SMC boundary layer".into(), smc)]);
+                }
+                if ui
                     .button("Generate report…")
                     .on_hover_text(
                         "Run every case and write the figures, CSVs and report.html into a folder",

@@ -47,6 +47,8 @@ pub fn comparison_table_ui(ui: &mut Ui, tracks: &[&TrackView<'_>]) {
             ui.strong("max |e| °");
             ui.strong("RMS τ N·m");
             ui.strong("chatter N·m/s");
+            ui.strong("peak P W");
+            ui.strong("energy J");
             ui.strong("status");
             ui.end_row();
             for t in tracks {
@@ -66,6 +68,8 @@ pub fn comparison_table_ui(ui: &mut Ui, tracks: &[&TrackView<'_>]) {
                 ui.monospace(format!("{:.3}", max.to_degrees()));
                 ui.monospace(format!("{:.1}", t.running.rms_torque_total_nm()));
                 ui.monospace(format!("{:.0}", t.running.chattering_total_nm_per_s()));
+                ui.monospace(format!("{:.0}", t.running.peak_power_w()));
+                ui.monospace(format!("{:.1}", t.running.energy_j()));
                 match &t.failed {
                     Some(m) => ui
                         .label(egui::RichText::new("stopped").color(Color32::from_rgb(235, 80, 80)))

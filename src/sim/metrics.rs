@@ -151,8 +151,12 @@ pub struct Running {
     sum_sq_torque: [f64; N],
     variation: [f64; N],
     last_tau: Option<[f64; N]>,
+    last_power: Option<f64>,
+    peak_power: f64,
+    energy: f64,
     first_t: f64,
     last_t: f64,
+    prev_t_s: f64,
 }
 
 impl Running {
@@ -172,6 +176,28 @@ impl Running {
             }
         }
         self.last_tau = Some(s.tau);
+        // total |power| Σ|τᵢ q̇ᵢ|, integrated by the trapezoidal rule
+        let p: f64 = (0..N).map(|i| (s.tau[i] * s.q_dot[i]).abs()).sum();
+        self.peak_power = self.peak_power.max(p);
+        if let Some(lp) = self.last_power {
+            self.energy += 0.5 * (lp + p) * (s.t_s - self.prev_t());
+        }
+        self.last_power = Some(p);
+        self.prev_t_s = s.t_s;
+    }
+
+    fn prev_t(&self) -> f64 {
+        self.prev_t_s
+    }
+
+    /// Peak of Σᵢ|τᵢ q̇ᵢ| so far, W.
+    pub fn peak_power_w(&self) -> f64 {
+        self.peak_power
+    }
+
+    /// Actuator energy ∫Σᵢ|τᵢ q̇ᵢ| dt so far, J.
+    pub fn energy_j(&self) -> f64 {
+        self.energy
     }
 
     /// max |e| per joint so far, rad.
