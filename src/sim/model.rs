@@ -209,6 +209,13 @@ impl BipedModel {
             .expect("Table II is a valid model")
     }
 
+    /// Whether two models have the same links and gravity (everything else derives
+    /// from them); cheaper than `==`.
+    #[inline]
+    pub fn same_as(&self, other: &BipedModel) -> bool {
+        self.gravity_mps2 == other.gravity_mps2 && self.links == other.links
+    }
+
     /// Total mass in kg.
     pub fn total_mass_kg(&self) -> f64 {
         self.links.iter().map(|k| k.mass_kg).sum()

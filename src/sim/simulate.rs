@@ -393,7 +393,7 @@ impl Simulation {
         let t_global = self.state.step_start_s + half_index as f64 * 0.5 * self.dt_s;
         let disturbance = self.disturbance.torque(t_global, q_dot);
         let friction = self.plant_params.friction(q_dot);
-        let plant = if self.plant == self.controller_model {
+        let plant = if self.plant.same_as(&self.controller_model) {
             model_terms
         } else {
             self.plant.eom_terms(&theta, &theta_dot)
