@@ -78,6 +78,9 @@ struct AppArgs {
     /// With --script-seconds: save a window screenshot here.
     #[arg(long)]
     screenshot: Option<PathBuf>,
+    /// With --script-seconds: save a screenshot of the viewport alone here.
+    #[arg(long)]
+    viewport_screenshot: Option<PathBuf>,
     /// With --script-seconds: export the recorded run as CSV here.
     #[arg(long)]
     export_csv: Option<PathBuf>,
@@ -430,6 +433,7 @@ fn app(args: AppArgs) -> Result<ExitCode> {
         lanes: args.lanes,
         script_seconds: args.script_seconds,
         screenshot: args.screenshot,
+        viewport_screenshot: args.viewport_screenshot,
         csv: args.export_csv,
         bench_frames: args.bench_frames,
         max_speed: args.max_speed,

@@ -39,6 +39,7 @@ fn the_app_walks_two_seconds_and_saves_a_screenshot_and_csv() {
     let dir = tempfile::tempdir().unwrap();
     let png = dir.path().join("window.png");
     let csv = dir.path().join("run.csv");
+    let vp = dir.path().join("viewport.png");
     let runtime = tempfile::tempdir().unwrap();
     let out = Command::new("xvfb-run")
         .args(["-a", "-s", "-screen 0 1280x800x24"])
@@ -48,6 +49,8 @@ fn the_app_walks_two_seconds_and_saves_a_screenshot_and_csv() {
         .arg(&png)
         .arg("--export-csv")
         .arg(&csv)
+        .arg("--viewport-screenshot")
+        .arg(&vp)
         .env("XDG_RUNTIME_DIR", runtime.path())
         .env("HOME", dir.path())
         .output()
@@ -96,6 +99,24 @@ fn the_app_walks_two_seconds_and_saves_a_screenshot_and_csv() {
         count(0, 300, 100, 700, palette.background) < 1000,
         "control panel present"
     );
+    // the viewport alone: smaller than the window, mostly background, with the figure
+    let v = image::open(&vp)
+        .unwrap_or_else(|e| panic!("no viewport shot ({e}):\n{log}"))
+        .to_rgba8();
+    let (vw, vh) = v.dimensions();
+    assert!(
+        vw > 600 && vw < 1280 && vh > 250 && vh < 800,
+        "viewport {vw}x{vh}"
+    );
+    let bg = v
+        .pixels()
+        .filter(|p| close(p, palette.background, 6))
+        .count();
+    assert!(
+        bg as f64 > 0.5 * (vw * vh) as f64,
+        "viewport background {bg}"
+    );
+    assert!(v.pixels().filter(|p| close(p, palette.legs[0], 6)).count() > 300);
     // the CSV: header and at least 2 s of rows at dt = 1 ms
     let text = std::fs::read_to_string(&csv).unwrap();
     let mut lines = text.lines();

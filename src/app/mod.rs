@@ -39,6 +39,8 @@ pub struct AppOptions {
     pub script_seconds: Option<f64>,
     /// Screenshot path for the scripted run.
     pub screenshot: Option<PathBuf>,
+    /// Viewport-only screenshot path for the scripted run.
+    pub viewport_screenshot: Option<PathBuf>,
     /// CSV path for the scripted run.
     pub csv: Option<PathBuf>,
     /// Render this many frames, print the frame-time median and p95, and exit.
@@ -1030,8 +1032,20 @@ impl GaitlabApp {
                 if let Some(path) = self.options.screenshot.clone() {
                     self.request_screenshot(ctx, ShotKind::Window, path);
                 }
+                self.script_stage = 1;
+                if self.options.viewport_screenshot.is_some() {
+                    self.script_stage = 4; // the viewport shot comes next
+                }
                 if let Some(path) = self.options.csv.clone() {
                     self.csv_to(&path);
+                }
+                if self.script_stage == 1 {
+                    self.script_stage = 2;
+                }
+            }
+            4 if self.pending_shot.is_none() => {
+                if let Some(path) = self.options.viewport_screenshot.clone() {
+                    self.request_screenshot(ctx, ShotKind::Viewport, path);
                 }
                 self.script_stage = 2;
             }
