@@ -174,6 +174,15 @@ fn series(points: &[&Sample], f: impl Fn(&Sample) -> f64) -> PlotPoints<'static>
     PlotPoints::new(points.iter().map(|s| [s.t_s, f(s)]).collect())
 }
 
+/// A plot against time with the app's conventions.
+fn time_plot<'a>(id: &'a str, y_label: &'a str, height: f32) -> Plot<'a> {
+    Plot::new(id)
+        .height(height)
+        .x_axis_label("t [s]")
+        .y_axis_label(y_label)
+        .allow_scroll(false)
+}
+
 #[allow(clippy::too_many_arguments)]
 fn joint_plot(
     ui: &mut Ui,
@@ -187,57 +196,47 @@ fn joint_plot(
 ) {
     if !others.is_empty() {
         // no legend: the comparison table above names each run in its colour
-        Plot::new(id)
-            .height(height)
-            .x_axis_label("t [s]")
-            .y_axis_label(y_label)
-            .allow_scroll(false)
-            .show(ui, |p| {
-                for (label, color, pts) in others {
-                    for i in 0..N {
-                        if shown[i] {
-                            p.line(
-                                Line::new(format!("{label} q{i}"), series(pts, |s| value(s, i)))
-                                    .color(*color)
-                                    .width(1.5),
-                            );
-                        }
-                    }
-                }
-            });
-        return;
-    }
-    let mark_saturation = id == "torque plot";
-    Plot::new(id)
-        .height(height)
-        .x_axis_label("t [s]")
-        .y_axis_label(y_label)
-        .allow_scroll(false)
-        .show(ui, |p| {
-            for i in 0..N {
-                if shown[i] && mark_saturation {
-                    let sat = saturation_points(points, i);
-                    if !sat.is_empty() {
-                        p.points(
-                            egui_plot::Points::new(format!("q{i} saturated"), sat)
-                                .color(Color32::from_rgb(255, 60, 60))
-                                .shape(egui_plot::MarkerShape::Cross)
-                                .radius(3.0),
+        time_plot(id, y_label, height).show(ui, |p| {
+            for (label, color, pts) in others {
+                for i in 0..N {
+                    if shown[i] {
+                        p.line(
+                            Line::new(format!("{label} q{i}"), series(pts, |s| value(s, i)))
+                                .color(*color)
+                                .width(1.5),
                         );
                     }
                 }
-                if shown[i] {
-                    p.line(
-                        Line::new(
-                            format!("q{i} {}", JOINT_NAMES[i]),
-                            series(points, |s| value(s, i)),
-                        )
-                        .color(JOINT_COLORS[i])
-                        .width(1.5),
+            }
+        });
+        return;
+    }
+    let mark_saturation = id == "torque plot";
+    time_plot(id, y_label, height).show(ui, |p| {
+        for i in 0..N {
+            if shown[i] && mark_saturation {
+                let sat = saturation_points(points, i);
+                if !sat.is_empty() {
+                    p.points(
+                        egui_plot::Points::new(format!("q{i} saturated"), sat)
+                            .color(Color32::from_rgb(255, 60, 60))
+                            .shape(egui_plot::MarkerShape::Cross)
+                            .radius(3.0),
                     );
                 }
             }
-        });
+            if shown[i] {
+                p.line(
+                    Line::new(
+                        format!("q{i} {}", JOINT_NAMES[i]),
+                        series(points, |s| value(s, i)),
+                    )
+                    .color(JOINT_COLORS[i])
+                    .width(1.5),
+                );
+            }
+        }
+    });
 }
 
 /// The plots panel; with compared runs, their curves are overlaid in their colours and

@@ -126,6 +126,19 @@ fn joint_series(samples: &[Sample], value: impl Fn(&Sample, usize) -> f64) -> Ve
         .collect()
 }
 
+/// The error of joint i in degrees over a run, as one curve.
+fn error_series(name: &str, color: [u8; 3], samples: &[Sample], i: usize) -> Series {
+    Series {
+        name: name.into(),
+        color,
+        points: samples
+            .iter()
+            .map(|s| (s.t_s, s.error[i].to_degrees()))
+            .collect(),
+        thick: false,
+    }
+}
+
 fn deg(x: f64) -> String {
     format!("{:.4}", x.to_degrees())
 }
@@ -368,28 +381,8 @@ pub fn reproduce(out: &Path, progress: &dyn Fn(f32, &str)) -> Result<Reproductio
                 x_label: "time t [s]".into(),
                 y_label: "e [deg]".into(),
                 series: vec![
-                    Series {
-                        name: "CTC".into(),
-                        color: CTC_RGB,
-                        points: a
-                            .output
-                            .samples
-                            .iter()
-                            .map(|s| (s.t_s, s.error[i].to_degrees()))
-                            .collect(),
-                        thick: false,
-                    },
-                    Series {
-                        name: "SMC boundary layer".into(),
-                        color: SMC_RGB,
-                        points: b
-                            .output
-                            .samples
-                            .iter()
-                            .map(|s| (s.t_s, s.error[i].to_degrees()))
-                            .collect(),
-                        thick: false,
-                    },
+                    error_series("CTC", CTC_RGB, &a.output.samples, i),
+                    error_series("SMC boundary layer", SMC_RGB, &b.output.samples, i),
                 ],
             })
             .collect();
