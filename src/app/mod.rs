@@ -1277,6 +1277,9 @@ pub fn run_app(options: AppOptions) -> Result<()> {
             .with_min_inner_size([800.0, 500.0])
             .with_title("gaitlab: five-link exoskeleton walking lab"),
         renderer: eframe::Renderer::Wgpu,
+        // dithering costs a software rasterizer about 6% of a frame and buys nothing
+        // on flat UI colours
+        dithering: false,
         ..Default::default()
     };
     let result = eframe::run_native(

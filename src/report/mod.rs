@@ -478,6 +478,17 @@ pub fn reproduce(out: &Path, progress: &dyn Fn(f32, &str)) -> Result<Reproductio
             ));
         }
     }
+    blocks.push(Block::Para(
+        "Four steps: the legs swap roles at each relabeling (eq. 13).".into(),
+    ));
+    for (case, steps, name, poses) in &stick_files {
+        if *steps > 1 {
+            blocks.push(Block::Figure(
+                name.display().to_string(),
+                format!("{}: {steps} steps, {poses} postures", case.title),
+            ));
+        }
+    }
     blocks.push(Block::Heading(
         2,
         "Case 1: computed torque control without disturbance".into(),
