@@ -116,7 +116,13 @@ pub struct GaitlabApp {
     comparisons: Vec<(String, crate::sim::ControllerParams)>,
     track_cursors: Vec<u64>,
     track_buffers: Vec<PlotBuffer>,
+    swing_path_cache: Option<SwingPathCache>,
 }
+
+type SwingPathCache = (
+    (crate::sim::GaitParams, crate::sim::ModelParams),
+    Vec<[f64; 2]>,
+);
 
 /// Colours of the compared runs (main first): torso tint, plot lines, labels.
 pub const TRACK_COLORS: [[f32; 4]; 4] = [
@@ -230,6 +236,7 @@ impl GaitlabApp {
             comparisons,
             track_cursors: Vec::new(),
             track_buffers: Vec::new(),
+            swing_path_cache: None,
         })
     }
 
@@ -333,7 +340,36 @@ impl GaitlabApp {
         self.sim.send(SimCommand::Play(on));
     }
 
-    fn figure_input(&self) -> FigureInput {
+    /// The desired swing-tip path of a whole step in the stance frame, rebuilt only
+    /// when the gait or the model changes (building a gait checks it along the path).
+    fn desired_swing_path_local(&mut self) -> Vec<[f64; 2]> {
+        let Some(applied) = self.latest.as_ref().map(|l| l.applied) else {
+            return Vec::new();
+        };
+        let key = (applied.gait, applied.model);
+        if let Some((k, path)) = &self.swing_path_cache
+            && *k == key
+        {
+            return path.clone();
+        }
+        let path: Vec<[f64; 2]> = applied
+            .model
+            .build()
+            .ok()
+            .and_then(|m| applied.gait.build(&m).ok())
+            .map(|g| {
+                let tc = g.period();
+                (0..=100)
+                    .map(|i| g.cartesian(tc * i as f64 / 100.0).1[0])
+                    .collect()
+            })
+            .unwrap_or_default();
+        self.swing_path_cache = Some((key, path.clone()));
+        path
+    }
+
+    fn figure_input(&mut self) -> FigureInput {
+        let local_path = self.desired_swing_path_local();
         let Some(latest) = self.latest.as_ref().and_then(|l| l.latest) else {
             return FigureInput::default();
         };
@@ -343,21 +379,10 @@ impl GaitlabApp {
         let actual = crate::render::stick::world_pose(&model, &latest, false);
         let desired = crate::render::stick::world_pose(&model, &latest, true);
         let com = model.center_of_mass(&coords::theta_from_q(&latest.q));
-        let gait = self
-            .latest
-            .as_ref()
-            .and_then(|l| l.applied.gait.build(&model).ok());
-        let desired_swing_path = gait
-            .map(|g| {
-                let tc = g.period();
-                (0..=100)
-                    .map(|i| {
-                        let (_, tip) = g.cartesian(tc * i as f64 / 100.0);
-                        [tip[0][0] + latest.stance_x_m, tip[0][1]]
-                    })
-                    .collect()
-            })
-            .unwrap_or_default();
+        let desired_swing_path = local_path
+            .iter()
+            .map(|p| [p[0] + latest.stance_x_m, p[1]])
+            .collect();
         FigureInput {
             actual: Some(actual),
             desired: Some(desired),
