@@ -183,10 +183,7 @@ impl SimHandle {
 
     /// A copy of the shared state's small fields and the samples from `seq` on.
     pub fn read_since(&self, seq: u64) -> (Shared, Vec<Sample>) {
-        let guard = match self.shared.lock() {
-            Ok(g) => g,
-            Err(poisoned) => poisoned.into_inner(),
-        };
+        let guard = lock(&self.shared);
         let skip = seq.saturating_sub(guard.first_seq) as usize;
         let new: Vec<Sample> = guard.recorded.iter().skip(skip).copied().collect();
         let small = Shared {
@@ -215,10 +212,7 @@ impl SimHandle {
 
     /// New samples of each comparison track since the given sequence numbers.
     pub fn read_tracks_since(&self, seqs: &[u64]) -> Vec<Vec<Sample>> {
-        let guard = match self.shared.lock() {
-            Ok(g) => g,
-            Err(poisoned) => poisoned.into_inner(),
-        };
+        let guard = lock(&self.shared);
         guard
             .tracks
             .iter()
@@ -233,10 +227,7 @@ impl SimHandle {
 
     /// Every recorded sample (for CSV export).
     pub fn recorded(&self) -> Vec<Sample> {
-        let guard = match self.shared.lock() {
-            Ok(g) => g,
-            Err(poisoned) => poisoned.into_inner(),
-        };
+        let guard = lock(&self.shared);
         guard.recorded.iter().copied().collect()
     }
 }
@@ -358,36 +349,12 @@ impl Worker {
     fn apply_config(&mut self, new: Config) {
         // controller and disturbance: at once
         self.sim.controller = new.controller;
-        self.sim.disturbance = new.disturbance;
-        self.sim.params.steps = new.simulation.steps;
-        self.sim.params.max_joint_speed_radps = new.simulation.max_joint_speed_radps;
         let mut notes = Vec::new();
-        self.sim.actuators = new.actuators;
         for c in &mut self.comparisons {
-            c.sim.disturbance = new.disturbance;
-            c.sim.actuators = new.actuators;
-            c.sim.params.steps = new.simulation.steps;
-            c.sim.params.max_joint_speed_radps = new.simulation.max_joint_speed_radps;
-            if new.model != self.config.model
-                || new.gait != self.config.gait
-                || new.plant != self.config.plant
-            {
-                let _ = new
-                    .model
-                    .build()
-                    .and_then(|m| new.gait.build(&m))
-                    .and_then(|g| c.sim.schedule_next_step(new.model, new.plant, g));
-            }
+            // a comparison keeps its own controller and shares everything else
+            let _ = apply_shared_params(&mut c.sim, &new, &self.config);
         }
-        if new.model != self.config.model
-            || new.gait != self.config.gait
-            || new.plant != self.config.plant
-        {
-            let scheduled = new
-                .model
-                .build()
-                .and_then(|m| new.gait.build(&m))
-                .and_then(|g| self.sim.schedule_next_step(new.model, new.plant, g));
+        if let Some(scheduled) = apply_shared_params(&mut self.sim, &new, &self.config) {
             match scheduled {
                 Ok(()) => notes.push("model/gait changes apply from the next step"),
                 Err(_) => notes.push("model/gait invalid: not applied"),
@@ -411,10 +378,7 @@ impl Worker {
     }
 
     fn set_note(&mut self, notes: Vec<&str>) {
-        let mut guard = match self.shared.lock() {
-            Ok(g) => g,
-            Err(p) => p.into_inner(),
-        };
+        let mut guard = lock(&self.shared);
         guard.requested = self.config;
         guard.applied.controller = self.config.controller;
         guard.applied.disturbance = self.config.disturbance;
@@ -449,10 +413,7 @@ impl Worker {
                     RunStatus::Paused
                 };
                 let first = self.sim.sample();
-                let mut guard = match self.shared.lock() {
-                    Ok(g) => g,
-                    Err(p) => p.into_inner(),
-                };
+                let mut guard = lock(&self.shared);
                 guard.recorded.clear();
                 guard.recorded.push_back(first);
                 guard.first_seq = 0;
@@ -564,10 +525,7 @@ impl Worker {
         };
         let changed = !self.outbox.is_empty();
         {
-            let mut guard = match self.shared.lock() {
-                Ok(g) => g,
-                Err(p) => p.into_inner(),
-            };
+            let mut guard = lock(&self.shared);
             for s in self.outbox.drain(..) {
                 guard.running.add(&s);
                 guard.recorded.push_back(s);
@@ -611,4 +569,36 @@ impl Worker {
             (self.repaint)();
         }
     }
+}
+
+/// Locks the shared slot; a panic elsewhere while it was held leaves data that is
+/// still usable for display, so poisoning is ignored.
+fn lock(shared: &Mutex<Shared>) -> std::sync::MutexGuard<'_, Shared> {
+    match shared.lock() {
+        Ok(g) => g,
+        Err(poisoned) => poisoned.into_inner(),
+    }
+}
+
+/// Applies to `sim` what every run of a comparison shares: disturbance, actuators,
+/// run length at once; model, plant and gait from the next step. Returns the
+/// scheduling result when the model, gait or plant changed.
+fn apply_shared_params(
+    sim: &mut Simulation,
+    new: &Config,
+    old: &Config,
+) -> Option<Result<(), crate::sim::ParamError>> {
+    sim.disturbance = new.disturbance;
+    sim.actuators = new.actuators;
+    sim.params.steps = new.simulation.steps;
+    sim.params.max_joint_speed_radps = new.simulation.max_joint_speed_radps;
+    if new.model == old.model && new.gait == old.gait && new.plant == old.plant {
+        return None;
+    }
+    Some(
+        new.model
+            .build()
+            .and_then(|m| new.gait.build(&m))
+            .and_then(|g| sim.schedule_next_step(new.model, new.plant, g)),
+    )
 }
