@@ -9,36 +9,75 @@ use serde::Serialize;
 use crate::sim::Config;
 use crate::sim::metrics::Metrics;
 use crate::sim::model::N;
-use crate::sim::simulate::{RunOutput, Sample, StepEnd};
+use crate::sim::{RunOutput, RunStats, Sample, SampleSink, SimError, StepEnd};
 
-/// Writes `bytes` to `path` through a temporary file in the same folder and a rename,
-/// so a failed write never leaves a half-written file or clobbers the old one.
-pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
-    let dir = match path.parent() {
+/// The folder a file at `path` lives in ("." for a bare name).
+fn parent_dir(path: &Path) -> &Path {
+    match path.parent() {
         Some(p) if !p.as_os_str().is_empty() => p,
         _ => Path::new("."),
-    };
-    let name = path
-        .file_name()
-        .with_context(|| format!("{} is not a file path", path.display()))?;
-    let tmp = dir.join(format!(
-        ".{}.tmp-{}",
-        name.to_string_lossy(),
-        std::process::id()
-    ));
-    let result = (|| -> Result<()> {
-        let mut f = std::fs::File::create(&tmp)
-            .with_context(|| format!("cannot create {}", tmp.display()))?;
-        f.write_all(bytes)
-            .with_context(|| format!("cannot write {}", tmp.display()))?;
-        f.sync_all().ok();
-        std::fs::rename(&tmp, path)
-            .with_context(|| format!("cannot move {} to {}", tmp.display(), path.display()))
-    })();
-    if result.is_err() {
-        let _ = std::fs::remove_file(&tmp);
     }
-    result
+}
+
+/// A temporary file beside `path`, renamed over it by [`AtomicFile::commit`]; dropped
+/// uncommitted, it is removed. So a failed or interrupted write never leaves a
+/// half-written file nor clobbers the old one (`tempfile::NamedTempFile::persist`).
+pub struct AtomicFile {
+    path: std::path::PathBuf,
+    file: std::io::BufWriter<tempfile::NamedTempFile>,
+}
+
+impl AtomicFile {
+    /// Starts writing `path`.
+    pub fn create(path: &Path) -> Result<Self> {
+        if path.file_name().is_none() || path.is_dir() {
+            anyhow::bail!("{} is not a file path", path.display());
+        }
+        let dir = parent_dir(path);
+        let tmp = tempfile::Builder::new()
+            .prefix(&format!(
+                ".{}.tmp-",
+                path.file_name().unwrap_or_default().to_string_lossy()
+            ))
+            .tempfile_in(dir)
+            .with_context(|| format!("cannot create a file in {}", dir.display()))?;
+        Ok(Self {
+            path: path.to_path_buf(),
+            file: std::io::BufWriter::with_capacity(1 << 16, tmp),
+        })
+    }
+
+    /// Flushes, syncs and renames the file over `path`.
+    pub fn commit(self) -> Result<()> {
+        let path = self.path;
+        let tmp = self
+            .file
+            .into_inner()
+            .map_err(|e| e.into_error())
+            .with_context(|| format!("cannot write {}", path.display()))?;
+        tmp.as_file().sync_all().ok();
+        tmp.persist(&path)
+            .map_err(|e| e.error)
+            .with_context(|| format!("cannot move the new file to {}", path.display()))?;
+        Ok(())
+    }
+}
+
+impl Write for AtomicFile {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        self.file.write(buf)
+    }
+    fn flush(&mut self) -> std::io::Result<()> {
+        self.file.flush()
+    }
+}
+
+/// Writes `bytes` to `path` atomically (see [`AtomicFile`]).
+pub fn write_atomically(path: &Path, bytes: &[u8]) -> Result<()> {
+    let mut f = AtomicFile::create(path)?;
+    f.write_all(bytes)
+        .with_context(|| format!("cannot write {}", path.display()))?;
+    f.commit()
 }
 
 /// The CSV header: `t, step, q0..q4, qdes0..qdes4, qdot0..qdot4, e0..e4, tau0..tau4,
@@ -56,9 +95,9 @@ pub fn csv_header() -> Vec<String> {
     h
 }
 
-/// One CSV row of a sample, full double precision (shortest round-trip form).
-pub fn csv_row(s: &Sample) -> Vec<String> {
-    let mut r = vec![s.t_s.to_string(), s.step.to_string()];
+/// The values of one CSV row, in [`csv_header`] order (then the effort columns).
+fn row_values(s: &Sample, effort: bool, mut put: impl FnMut(f64)) {
+    put(s.t_s);
     for v in [
         &s.q,
         &s.q_des,
@@ -68,7 +107,7 @@ pub fn csv_row(s: &Sample) -> Vec<String> {
         &s.disturbance,
         &s.sliding_surface,
     ] {
-        r.extend(v.iter().map(|x| x.to_string()));
+        v.iter().for_each(|&x| put(x));
     }
     for x in [
         s.hip_world[0],
@@ -77,14 +116,74 @@ pub fn csv_row(s: &Sample) -> Vec<String> {
         s.swing_tip_world[1],
         s.stance_x_m,
     ] {
-        r.push(x.to_string());
+        put(x);
     }
+    if effort {
+        (0..N).for_each(|i| put(s.tau[i] * s.q_dot[i]));
+        (0..N).for_each(|i| put(s.saturated[i] as u8 as f64));
+        (0..N).for_each(|i| put(s.friction[i]));
+    }
+}
+
+/// One CSV row of a sample, full double precision (shortest round-trip form).
+pub fn csv_row(s: &Sample) -> Vec<String> {
+    let mut r = Vec::with_capacity(2 + 8 * N);
+    row_values(s, false, |x| r.push(x.to_string()));
+    r.insert(1, s.step.to_string());
     r
 }
 
-/// The whole CSV as bytes.
-pub fn csv_bytes(samples: &[Sample]) -> Result<Vec<u8>> {
-    csv_bytes_with(samples, false)
+/// Writes CSV rows as samples arrive, through one reused buffer: the run's sink for
+/// `--csv`. Rows are exactly those of [`csv_bytes_with`].
+pub struct CsvSink<W: Write> {
+    out: W,
+    effort: bool,
+    line: String,
+}
+
+impl<W: Write> CsvSink<W> {
+    /// Writes the header to `out`.
+    pub fn new(mut out: W, effort: bool) -> std::io::Result<Self> {
+        let mut header = csv_header();
+        if effort {
+            header.extend(effort_header());
+        }
+        writeln!(out, "{}", header.join(","))?;
+        Ok(Self {
+            out,
+            effort,
+            line: String::with_capacity(1024),
+        })
+    }
+
+    /// The writer, flushed.
+    pub fn finish(mut self) -> std::io::Result<W> {
+        self.out.flush()?;
+        Ok(self.out)
+    }
+}
+
+impl<W: Write> SampleSink for CsvSink<W> {
+    fn on_sample(&mut self, s: &Sample) -> std::io::Result<()> {
+        use std::fmt::Write as _;
+        let line = &mut self.line;
+        line.clear();
+        let mut first = true;
+        let mut k = 0;
+        row_values(s, self.effort, |x| {
+            if !first {
+                line.push(',');
+            }
+            first = false;
+            let _ = write!(line, "{x}");
+            if k == 0 {
+                let _ = write!(line, ",{}", s.step);
+            }
+            k += 1;
+        });
+        line.push('\n');
+        self.out.write_all(line.as_bytes())
+    }
 }
 
 /// Extra columns of `--effort`: power τᵢ q̇ᵢ (W), saturation flags (0/1), friction (N·m).
@@ -98,22 +197,11 @@ pub fn effort_header() -> Vec<String> {
 
 /// The CSV as bytes; with `effort`, the [`effort_header`] columns follow `stance_x`.
 pub fn csv_bytes_with(samples: &[Sample], effort: bool) -> Result<Vec<u8>> {
-    let mut w = csv::Writer::from_writer(Vec::new());
-    let mut header = csv_header();
-    if effort {
-        header.extend(effort_header());
-    }
-    w.write_record(header)?;
+    let mut sink = CsvSink::new(Vec::new(), effort)?;
     for s in samples {
-        let mut row = csv_row(s);
-        if effort {
-            row.extend((0..N).map(|i| (s.tau[i] * s.q_dot[i]).to_string()));
-            row.extend((0..N).map(|i| (s.saturated[i] as u8).to_string()));
-            row.extend((0..N).map(|i| s.friction[i].to_string()));
-        }
-        w.write_record(row)?;
+        sink.on_sample(s)?;
     }
-    w.into_inner().context("flushing the CSV")
+    Ok(sink.finish()?)
 }
 
 /// Writes the CSV of a run to `path`, atomically.
@@ -159,22 +247,34 @@ pub struct Summary {
 }
 
 impl Summary {
-    /// Builds the summary of a run.
+    /// Builds the summary of a run kept in memory.
     pub fn new(config: &Config, out: &RunOutput) -> Self {
-        let first = out.samples.first();
-        let last = out.samples.last();
+        let mut stats = RunStats::default();
+        for s in &out.samples {
+            let _ = stats.on_sample(s);
+        }
+        stats.step_ends = out.step_ends.clone();
+        Self::from_stats(config, &stats, out.error.as_ref(), out.dt_s)
+    }
+
+    /// Builds the summary of a streamed run from its statistics.
+    pub fn from_stats(
+        config: &Config,
+        stats: &RunStats,
+        error: Option<&SimError>,
+        dt_s: f64,
+    ) -> Self {
+        let (first, last) = (stats.first.as_ref(), stats.last.as_ref());
         Self {
-            outcome: out
-                .error
-                .as_ref()
+            outcome: error
                 .map(|e| e.to_string())
                 .unwrap_or_else(|| "completed".into()),
-            completed: out.error.is_none(),
-            dt_s: out.dt_s,
+            completed: error.is_none(),
+            dt_s,
             steps: config.simulation.steps,
             duration_s: last.map(|s| s.t_s).unwrap_or(0.0),
-            metrics: Metrics::from_samples(&out.samples),
-            step_ends: out.step_ends.clone(),
+            metrics: stats.metrics.metrics(),
+            step_ends: stats.step_ends.clone(),
             energy_start_j: first.map(|s| s.energy_j).unwrap_or(f64::NAN),
             energy_end_j: last.map(|s| s.energy_j).unwrap_or(f64::NAN),
             hip_x_start_m: first.map(|s| s.hip_world[0]).unwrap_or(f64::NAN),
@@ -187,5 +287,35 @@ impl Summary {
     /// Pretty JSON.
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(self).expect("a summary always serializes")
+    }
+}
+
+/// Runs a validated configuration, streaming its CSV to `csv` (atomically, if given)
+/// while the summary's statistics accumulate: memory stays constant whatever the
+/// run's length. Returns the statistics and how the run ended.
+pub fn run_to_files(
+    valid: &crate::sim::ValidConfig,
+    csv: Option<&Path>,
+    effort: bool,
+) -> Result<(RunStats, crate::sim::RunEnd)> {
+    let mut stats = RunStats::default();
+    match csv {
+        Some(path) => {
+            let file = AtomicFile::create(path)?;
+            let mut sink = (CsvSink::new(file, effort)?, &mut stats);
+            let end = crate::sim::run_streaming(valid, &mut sink)
+                .with_context(|| format!("writing CSV {}", path.display()))?;
+            let (csv_sink, _) = sink;
+            csv_sink
+                .finish()
+                .with_context(|| format!("writing CSV {}", path.display()))?
+                .commit()
+                .with_context(|| format!("writing CSV {}", path.display()))?;
+            Ok((stats, end))
+        }
+        None => {
+            let end = crate::sim::run_streaming(valid, &mut stats)?;
+            Ok((stats, end))
+        }
     }
 }

@@ -1,43 +1,40 @@
-//! Several configurations run in lock step (side-by-side comparison): one RK4 step of
-//! each in turn, so that at any moment all are at the same simulated time.
+//! Several configurations run in lock step (side-by-side comparison), kept in memory:
+//! for short runs. [`super::run::run_in_lock_step_streaming`] streams long ones.
 
 use super::config::Config;
 use super::error::ParamError;
-use super::simulate::{RunOutput, Simulation};
+use super::run::{MAX_RECORDED_SAMPLES, Recorder, RunOutput, run_in_lock_step_streaming};
 
-/// Runs every configuration for its `simulation.steps`, in lock step.
+/// Runs every configuration for its `simulation.steps`, in lock step, keeping every
+/// sample (at most [`MAX_RECORDED_SAMPLES`] per run).
 pub fn run_in_lock_step(configs: &[Config]) -> Result<Vec<RunOutput>, ParamError> {
-    let mut sims = configs
+    let valid = configs
         .iter()
-        .map(Simulation::new)
+        .map(Config::validated)
         .collect::<Result<Vec<_>, _>>()?;
-    let mut outs: Vec<RunOutput> = sims
-        .iter()
-        .map(|s| RunOutput {
-            samples: vec![s.sample()],
-            step_ends: Vec::new(),
-            error: None,
-            dt_s: s.dt_s(),
+    for v in &valid {
+        let c = v.config();
+        let n = (c.gait.step_period_s / c.simulation.dt_s).ceil() * c.simulation.steps as f64;
+        if n > MAX_RECORDED_SAMPLES as f64 {
+            return Err(ParamError::new(
+                "simulation.steps",
+                format!(
+                    "about {n:.0} samples per run are too many to keep in memory (at most \
+                     {MAX_RECORDED_SAMPLES}); stream the comparison instead"
+                ),
+            ));
+        }
+    }
+    let mut recorders = vec![Recorder::default(); valid.len()];
+    let ends = run_in_lock_step_streaming(&valid, &mut recorders).expect("recorders never fail");
+    Ok(recorders
+        .into_iter()
+        .zip(ends)
+        .map(|(r, e)| RunOutput {
+            samples: r.samples,
+            step_ends: r.step_ends,
+            error: e.error,
+            dt_s: e.dt_s,
         })
-        .collect();
-    loop {
-        let mut active = false;
-        for (sim, out) in sims.iter_mut().zip(outs.iter_mut()) {
-            if out.error.is_some() || sim.finished() {
-                continue;
-            }
-            active = true;
-            match sim.advance() {
-                Ok(()) => out.samples.push(sim.sample()),
-                Err(e) => out.error = Some(e),
-            }
-        }
-        if !active {
-            break;
-        }
-    }
-    for (sim, out) in sims.iter().zip(outs.iter_mut()) {
-        out.step_ends = sim.step_ends().to_vec();
-    }
-    Ok(outs)
+        .collect())
 }

@@ -12,7 +12,9 @@ use super::error::ParamError;
 use super::gait::GaitParams;
 use super::model::ModelParams;
 use super::plant::{ActuatorParams, PlantParams};
-use super::simulate::SimParams;
+use super::gait::Gait;
+use super::model::BipedModel;
+use super::params::SimParams;
 
 /// One parameter struct per concern.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -88,9 +90,28 @@ impl Config {
         Self::from_toml_str(src)
     }
 
-    /// Checks every parameter (the same checks as [`super::Simulation::new`]).
+    /// Checks every parameter: each parameter struct validates itself, the gait
+    /// against the model, the run parameters against the step period.
     pub fn validate(&self) -> Result<(), ParamError> {
-        super::simulate::Simulation::new(self).map(|_| ())
+        self.validated().map(|_| ())
+    }
+
+    /// Checks every parameter and keeps what the checks built (the model, the gait,
+    /// the plant), ready for [`super::Simulation::new`].
+    pub fn validated(&self) -> Result<ValidConfig, ParamError> {
+        let model = self.model.build()?;
+        let gait = self.gait.build(&model)?;
+        let plant = self.plant.build(&self.model)?;
+        self.actuators.validate()?;
+        self.controller.validate()?;
+        self.disturbance.validate()?;
+        self.simulation.validate(gait.period())?;
+        Ok(ValidConfig {
+            config: *self,
+            model,
+            gait,
+            plant,
+        })
     }
 
     /// The configuration as TOML.
@@ -116,29 +137,65 @@ fn syntax_message(src: &str, e: &toml::de::Error) -> String {
     }
 }
 
-/// Finds the line of a dotted field like `gait.hip_height_m` or `controller.kp[2]`.
+/// Finds the line of a dotted field like `gait.hip_height_m`, `controller.kp[2]` or
+/// `model.shank.mass_kg` (also inside an inline table) from toml's spans.
 fn locate_field(src: &str, field: &str) -> Option<usize> {
-    let field = field.split('[').next().unwrap_or(field);
-    let (table, key) = field.rsplit_once('.')?;
-    let mut current = String::new();
-    for (i, raw) in src.lines().enumerate() {
-        let line = raw.split('#').next().unwrap_or("").trim();
-        if let Some(header) = line.strip_prefix('[').and_then(|l| l.strip_suffix(']')) {
-            current = header.trim().to_string();
-            continue;
-        }
-        let Some((k, _)) = line.split_once('=') else {
-            continue;
+    use toml::de::{DeTable, DeValue};
+    let root = DeTable::parse(src).ok()?;
+    let mut table = root.get_ref();
+    let mut best: Option<usize> = None;
+    let parts: Vec<&str> = field.split('.').collect();
+    for (k, part) in parts.iter().enumerate() {
+        let (key, index) = match part.split_once('[') {
+            Some((key, rest)) => (key, rest.trim_end_matches(']').parse::<usize>().ok()),
+            None => (*part, None),
         };
-        let k = k.trim();
-        let full = if current.is_empty() {
-            k.to_string()
-        } else {
-            format!("{current}.{k}")
+        let Some((name, value)) = table.get_key_value(key) else {
+            break;
         };
-        if full == field || (current == table && k == key) {
-            return Some(i + 1);
+        best = Some(name.span().start);
+        match value.get_ref() {
+            DeValue::Table(t) if k + 1 < parts.len() => table = t,
+            DeValue::Array(a) => {
+                if let Some(item) = index.and_then(|i| a.get(i)) {
+                    best = Some(item.span().start);
+                }
+                break;
+            }
+            _ => break,
         }
     }
-    None
+    best.map(|offset| src[..offset.min(src.len())].matches('\n').count() + 1)
+}
+
+/// A configuration whose every parameter was checked, with the model, gait and plant
+/// the checks built. Only [`Config::validated`] makes one.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ValidConfig {
+    config: Config,
+    model: BipedModel,
+    gait: Gait,
+    plant: BipedModel,
+}
+
+impl ValidConfig {
+    /// The parameters.
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+
+    /// The controller's model (Table II unless edited).
+    pub fn model(&self) -> &BipedModel {
+        &self.model
+    }
+
+    /// The gait.
+    pub fn gait(&self) -> &Gait {
+        &self.gait
+    }
+
+    /// The plant, for step 0.
+    pub fn plant(&self) -> &BipedModel {
+        &self.plant
+    }
 }

@@ -6,7 +6,6 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::dynamics::Dynamics;
 use super::error::ParamError;
 use super::gait::Reference;
 use super::model::N;
@@ -116,15 +115,6 @@ pub fn sat(x: f64) -> f64 {
     x.clamp(-1.0, 1.0)
 }
 
-/// What the controller computes at one instant.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct ControlOutput {
-    /// Joint torques τ_q in N·m (index 0 = ankle).
-    pub tau: [f64; N],
-    /// Sliding surface s = ė + 2λe + λ²∫e (eq. 42), reported for every law.
-    pub sliding_surface: [f64; N],
-}
-
 /// Tracking error e = q − q_d and its rate.
 pub fn tracking_error(q: &[f64; N], q_dot: &[f64; N], r: &Reference) -> ([f64; N], [f64; N]) {
     (
@@ -224,33 +214,5 @@ impl ControllerParams {
             tau[0] = 0.0;
         }
         tau
-    }
-
-    /// The control law on the controller's model `dyn_q` (D_q, C_q, G_q at q, q̇).
-    // (state, ref) => τ
-    pub fn torque(
-        &self,
-        dyn_q: &Dynamics,
-        q: &[f64; N],
-        q_dot: &[f64; N],
-        e_int: &[f64; N],
-        r: &Reference,
-    ) -> ControlOutput {
-        let mut cmd = self.command(q, q_dot, e_int, r);
-        let v = nalgebra::Vector5::from_column_slice(q_dot);
-        let h = dyn_q.coriolis_matrix * v + dyn_q.gravity;
-        if !self.ankle_actuated {
-            cmd.accel = Self::passive_ankle_accel(
-                &dyn_q.mass_matrix,
-                &[h[0], h[1], h[2], h[3], h[4]],
-                &cmd.accel,
-            );
-        }
-        let a = nalgebra::Vector5::from_column_slice(&cmd.accel);
-        let id = dyn_q.mass_matrix * a + h;
-        ControlOutput {
-            tau: self.finish(&[id[0], id[1], id[2], id[3], id[4]], &cmd),
-            sliding_surface: cmd.sliding_surface,
-        }
     }
 }

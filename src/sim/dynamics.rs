@@ -87,6 +87,18 @@ impl BipedModel {
         for j in 0..N {
             (sin[j], cos[j]) = theta[j].sin_cos();
         }
+        self.eom_terms_from_trig(&sin, &cos, theta_dot)
+    }
+
+    /// [`Self::eom_terms`] from sin θ and cos θ already computed.
+    // (sin θ, cos θ, θ̇) => D, C θ̇ + G
+    #[inline]
+    pub fn eom_terms_from_trig(
+        &self,
+        sin: &[f64; N],
+        cos: &[f64; N],
+        theta_dot: &[f64; N],
+    ) -> EomTerms {
         let w2 = theta_dot.map(|w| w * w);
         let mut d = Matrix5::zeros();
         let mut bias = Vector5::zeros();
@@ -141,6 +153,17 @@ impl BipedModel {
                 .sum::<f64>()
     }
 
+    /// P from cos θ: y_COMᵢ = Σⱼ cᵢⱼ sⱼ cos θⱼ, so P = g Σⱼ μⱼ sⱼ cos θⱼ (eq. 2, 57).
+    /// Equal to [`Self::potential_energy`] (tested).
+    #[inline]
+    pub fn potential_energy_from_cos(&self, cos: &[f64; N]) -> f64 {
+        let mut p = 0.0;
+        for j in 0..N {
+            p += self.gravity_moment[j] * UP[j] * cos[j];
+        }
+        self.gravity_mps2 * p
+    }
+
     /// Total mechanical energy K + P in J, from absolute angles.
     pub fn total_energy_theta(&self, theta: &[f64; N], theta_dot: &[f64; N]) -> f64 {
         self.kinetic_energy(theta, theta_dot) + self.potential_energy(theta)
@@ -191,7 +214,7 @@ pub fn solve_spd(d: &Matrix5<f64>, b: &Vector5<f64>) -> Result<[f64; N], SimErro
             diag -= l[j][k] * l[j][k];
         }
         if diag.is_nan() || diag <= 0.0 || diag.is_infinite() {
-            return Err(SimError::SingularInertia);
+            return Err(SimError::SingularInertia { pivot: j });
         }
         let inv = 1.0 / diag.sqrt();
         inv_diag[j] = inv;

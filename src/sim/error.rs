@@ -25,9 +25,16 @@ impl ParamError {
 /// A simulation that cannot go on.
 #[derive(Clone, Debug, PartialEq, Error)]
 pub enum SimError {
-    /// The inertia matrix lost positive definiteness (non-finite state).
-    #[error("the inertia matrix is not positive definite (the state is no longer finite)")]
-    SingularInertia,
+    /// The inertia matrix lost positive definiteness at this pivot of its Cholesky
+    /// factorisation (0-based, the link θ₁..θ₅ of that row): the state is no longer
+    /// finite or the model is degenerate.
+    #[error(
+        "the inertia matrix is not positive definite (pivot {pivot}): the state is no longer finite"
+    )]
+    SingularInertia {
+        /// Row of D where the factorisation failed.
+        pivot: usize,
+    },
     /// A state component became NaN/inf or a joint speed passed the bound.
     #[error(
         "the simulation diverged at t = {t_s:.4} s (step {step}): {joint} (q{index}) {what}; \
@@ -42,6 +49,8 @@ pub enum SimError {
         index: usize,
         /// Joint name.
         joint: &'static str,
+        /// Which quantity of that joint failed.
+        quantity: Quantity,
         /// What went wrong, e.g. "speed 512.3 rad/s exceeds 100 rad/s".
         what: String,
     },
@@ -78,4 +87,35 @@ pub enum SimError {
         /// The failure itself.
         failure: String,
     },
+}
+
+/// The part of the state that a failure is blamed on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Quantity {
+    /// The joint angle q.
+    Angle,
+    /// The joint rate q̇.
+    Speed,
+    /// The SMC error integral ∫e.
+    ErrorIntegral,
+    /// The inertia matrix D (its factorisation failed with a finite state).
+    InertiaMatrix,
+}
+
+impl Quantity {
+    /// Name in messages.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Angle => "angle",
+            Self::Speed => "speed",
+            Self::ErrorIntegral => "error integral ∫e",
+            Self::InertiaMatrix => "inertia matrix",
+        }
+    }
+}
+
+impl std::fmt::Display for Quantity {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.label())
+    }
 }

@@ -3,7 +3,7 @@
 use serde::Serialize;
 
 use super::model::N;
-use super::simulate::Sample;
+use super::state::Sample;
 
 /// Per-joint figures over every recorded sample (one per time step).
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -55,149 +55,121 @@ fn power(s: &Sample, i: usize) -> f64 {
 }
 
 impl Effort {
-    /// Computes the effort of a run.
+    /// Computes the effort of a run (the [`MetricsAccumulator`] over the samples).
     pub fn from_samples(samples: &[Sample]) -> Self {
-        let n = samples.len().max(1) as f64;
-        let mut sq = [0.0f64; N];
-        let mut peak = [0.0f64; N];
-        let mut peak_total = 0.0f64;
-        let mut sat = [0usize; N];
-        for s in samples {
-            let mut total = 0.0;
-            for i in 0..N {
-                sq[i] += s.tau[i] * s.tau[i];
-                peak[i] = peak[i].max(power(s, i).abs());
-                total += power(s, i);
-                sat[i] += s.saturated[i] as usize;
-            }
-            peak_total = peak_total.max(total.abs());
-        }
-        let mut net = [0.0f64; N];
-        let mut per_step: Vec<[f64; N]> = Vec::new();
-        let mut tv = [0.0f64; N];
-        let (mut friction, mut dist) = (0.0, 0.0);
-        for w in samples.windows(2) {
-            let (a, b) = (&w[0], &w[1]);
-            for i in 0..N {
-                tv[i] += (b.tau[i] - a.tau[i]).abs();
-            }
-            if a.step != b.step {
-                continue; // the relabeling jump is not motion
-            }
-            let h = b.t_s - a.t_s;
-            if per_step.len() <= b.step {
-                per_step.resize(b.step + 1, [0.0; N]);
-            }
-            for i in 0..N {
-                let (pa, pb) = (power(a, i), power(b, i));
-                net[i] += 0.5 * h * (pa + pb);
-                per_step[b.step][i] += 0.5 * h * (pa.abs() + pb.abs());
-                friction += 0.5 * h * (a.friction[i] * a.q_dot[i] + b.friction[i] * b.q_dot[i]);
-                dist += 0.5 * h * (a.disturbance[i] * a.q_dot[i] + b.disturbance[i] * b.q_dot[i]);
-            }
-        }
-        let duration = match (samples.first(), samples.last()) {
-            (Some(a), Some(b)) if b.t_s > a.t_s => b.t_s - a.t_s,
-            _ => 1.0,
-        };
-        let chattering = tv.map(|v| v / duration);
-        Self {
-            rms_torque_nm: sq.map(|v| (v / n).sqrt()),
-            rms_torque_total_nm: (sq.iter().sum::<f64>() / n).sqrt(),
-            peak_power_w: peak,
-            peak_power_total_w: peak_total,
-            net_work_j: net,
-            energy_per_step_j: per_step,
-            chattering_total_nm_per_s: chattering.iter().sum(),
-            chattering_nm_per_s: chattering,
-            saturated_fraction: sat.map(|c| c as f64 / n),
-            friction_work_j: friction,
-            disturbance_work_j: dist,
-        }
+        Metrics::from_samples(samples).effort
     }
 }
 
 impl Metrics {
-    /// Computes the metrics of a run. An empty run gives zeros.
+    /// Computes the metrics of a run (the [`MetricsAccumulator`] over the samples).
+    /// An empty run gives zeros.
     pub fn from_samples(samples: &[Sample]) -> Self {
-        let mut max_e = [0.0f64; N];
-        let mut sum_sq = [0.0f64; N];
-        let mut max_tau = [0.0f64; N];
+        let mut acc = MetricsAccumulator::default();
         for s in samples {
-            for i in 0..N {
-                max_e[i] = max_e[i].max(s.error[i].abs());
-                sum_sq[i] += s.error[i] * s.error[i];
-                max_tau[i] = max_tau[i].max(s.tau[i].abs());
-            }
+            acc.add(s);
         }
-        let n = samples.len().max(1) as f64;
-        Self {
-            max_abs_error_rad: max_e,
-            rms_error_rad: sum_sq.map(|v| (v / n).sqrt()),
-            max_abs_torque_nm: max_tau,
-            final_error_rad: samples.last().map(|s| s.error).unwrap_or([0.0; N]),
-            samples: samples.len(),
-            effort: Effort::from_samples(samples),
-        }
+        acc.metrics()
     }
 }
 
-/// Running metrics, updated one sample at a time (for live tables).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Running {
+/// What the accumulator keeps of the previous sample.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Previous {
+    t_s: f64,
+    step: usize,
+    tau: [f64; N],
+    power: [f64; N],
+    friction_power: f64,
+    disturbance_power: f64,
+}
+
+/// The metrics of a run, accumulated one sample at a time in constant memory (one
+/// record per walking step for the energy per step). The one accumulator behind the
+/// CLI's summary, the report's tables and the app's live table, so they cannot
+/// disagree. Integrals use the trapezoidal rule within each step: the interval that
+/// spans a relabeling is not motion and is skipped; the total variation of the torque
+/// (chattering) counts the jump, as the torque really jumps.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct MetricsAccumulator {
     count: usize,
     max_abs_error: [f64; N],
     sum_sq_error: [f64; N],
+    max_abs_torque: [f64; N],
+    final_error: [f64; N],
     sum_sq_torque: [f64; N],
+    peak_power: [f64; N],
+    peak_power_total: f64,
+    saturated: [usize; N],
+    net_work: [f64; N],
+    energy_per_step: Vec<[f64; N]>,
     variation: [f64; N],
-    last_tau: Option<[f64; N]>,
-    last_power: Option<f64>,
-    peak_power: f64,
-    energy: f64,
-    first_t: f64,
-    last_t: f64,
-    prev_t_s: f64,
+    friction_work: f64,
+    disturbance_work: f64,
+    first_t_s: f64,
+    previous: Option<Previous>,
 }
 
-impl Running {
-    /// Adds a sample.
+impl MetricsAccumulator {
+    /// Adds the next sample of the run.
     pub fn add(&mut self, s: &Sample) {
         if self.count == 0 {
-            self.first_t = s.t_s;
+            self.first_t_s = s.t_s;
         }
         self.count += 1;
-        self.last_t = s.t_s;
+        let power: [f64; N] = std::array::from_fn(|i| power(s, i));
+        let mut total = 0.0;
         for i in 0..N {
             self.max_abs_error[i] = self.max_abs_error[i].max(s.error[i].abs());
             self.sum_sq_error[i] += s.error[i] * s.error[i];
+            self.max_abs_torque[i] = self.max_abs_torque[i].max(s.tau[i].abs());
             self.sum_sq_torque[i] += s.tau[i] * s.tau[i];
-            if let Some(last) = self.last_tau {
-                self.variation[i] += (s.tau[i] - last[i]).abs();
+            self.peak_power[i] = self.peak_power[i].max(power[i].abs());
+            total += power[i];
+            self.saturated[i] += s.saturated[i] as usize;
+        }
+        self.peak_power_total = self.peak_power_total.max(total.abs());
+        self.final_error = s.error;
+        let friction_power: f64 = (0..N).map(|i| s.friction[i] * s.q_dot[i]).sum();
+        let disturbance_power: f64 = (0..N).map(|i| s.disturbance[i] * s.q_dot[i]).sum();
+        if let Some(a) = self.previous {
+            for i in 0..N {
+                self.variation[i] += (s.tau[i] - a.tau[i]).abs();
+            }
+            if a.step == s.step {
+                let h = s.t_s - a.t_s;
+                if self.energy_per_step.len() <= s.step {
+                    self.energy_per_step.resize(s.step + 1, [0.0; N]);
+                }
+                for i in 0..N {
+                    let (pa, pb) = (a.power[i], power[i]);
+                    self.net_work[i] += 0.5 * h * (pa + pb);
+                    self.energy_per_step[s.step][i] += 0.5 * h * (pa.abs() + pb.abs());
+                }
+                self.friction_work += 0.5 * h * (a.friction_power + friction_power);
+                self.disturbance_work += 0.5 * h * (a.disturbance_power + disturbance_power);
             }
         }
-        self.last_tau = Some(s.tau);
-        // total |power| Σ|τᵢ q̇ᵢ|, integrated by the trapezoidal rule
-        let p: f64 = (0..N).map(|i| (s.tau[i] * s.q_dot[i]).abs()).sum();
-        self.peak_power = self.peak_power.max(p);
-        if let Some(lp) = self.last_power {
-            self.energy += 0.5 * (lp + p) * (s.t_s - self.prev_t());
+        self.previous = Some(Previous {
+            t_s: s.t_s,
+            step: s.step,
+            tau: s.tau,
+            power,
+            friction_power,
+            disturbance_power,
+        });
+    }
+
+    /// Samples so far.
+    pub fn samples(&self) -> usize {
+        self.count
+    }
+
+    fn duration_s(&self) -> f64 {
+        match self.previous {
+            Some(p) if self.count > 1 && p.t_s > self.first_t_s => p.t_s - self.first_t_s,
+            _ => 0.0,
         }
-        self.last_power = Some(p);
-        self.prev_t_s = s.t_s;
-    }
-
-    fn prev_t(&self) -> f64 {
-        self.prev_t_s
-    }
-
-    /// Peak of Σᵢ|τᵢ q̇ᵢ| so far, W.
-    pub fn peak_power_w(&self) -> f64 {
-        self.peak_power
-    }
-
-    /// Actuator energy ∫Σᵢ|τᵢ q̇ᵢ| dt so far, J.
-    pub fn energy_j(&self) -> f64 {
-        self.energy
     }
 
     /// max |e| per joint so far, rad.
@@ -218,11 +190,51 @@ impl Running {
 
     /// Chattering so far: Σⱼ total variation of τⱼ per second, N·m/s.
     pub fn chattering_total_nm_per_s(&self) -> f64 {
-        let d = self.last_t - self.first_t;
+        let d = self.duration_s();
         if d > 0.0 {
             self.variation.iter().sum::<f64>() / d
         } else {
             0.0
+        }
+    }
+
+    /// Peak |Σᵢ τᵢ q̇ᵢ| so far, W.
+    pub fn peak_power_w(&self) -> f64 {
+        self.peak_power_total
+    }
+
+    /// Actuator energy Σ over steps and joints of ∫|τᵢ q̇ᵢ| dt so far, J.
+    pub fn energy_j(&self) -> f64 {
+        self.energy_per_step.iter().flatten().sum()
+    }
+
+    /// The metrics so far.
+    pub fn metrics(&self) -> Metrics {
+        let n = self.count.max(1) as f64;
+        let duration = match self.duration_s() {
+            d if d > 0.0 => d,
+            _ => 1.0,
+        };
+        let chattering = self.variation.map(|v| v / duration);
+        Metrics {
+            max_abs_error_rad: self.max_abs_error,
+            rms_error_rad: self.rms_error_rad(),
+            max_abs_torque_nm: self.max_abs_torque,
+            final_error_rad: self.final_error,
+            samples: self.count,
+            effort: Effort {
+                rms_torque_nm: self.sum_sq_torque.map(|v| (v / n).sqrt()),
+                rms_torque_total_nm: self.rms_torque_total_nm(),
+                peak_power_w: self.peak_power,
+                peak_power_total_w: self.peak_power_total,
+                net_work_j: self.net_work,
+                energy_per_step_j: self.energy_per_step.clone(),
+                chattering_total_nm_per_s: chattering.iter().sum(),
+                chattering_nm_per_s: chattering,
+                saturated_fraction: self.saturated.map(|c| c as f64 / n),
+                friction_work_j: self.friction_work,
+                disturbance_work_j: self.disturbance_work,
+            },
         }
     }
 }

@@ -238,7 +238,15 @@ impl BipedModel {
     /// Joint positions in the stance frame (origin at the stance foot).
     // (θ) => stance knee, hip, head, swing knee, swing tip
     pub fn pose(&self, theta: &[f64; N]) -> Pose {
-        let e = directions(theta);
+        self.pose_from_directions(&directions(theta))
+    }
+
+    /// [`Self::pose`] from sin θ and cos θ already computed.
+    pub fn pose_from_trig(&self, sin: &[f64; N], cos: &[f64; N]) -> Pose {
+        self.pose_from_directions(&std::array::from_fn(|j| [sin[j], UP[j] * cos[j]]))
+    }
+
+    fn pose_from_directions(&self, e: &[[f64; 2]; N]) -> Pose {
         let l = self.links.map(|k| k.length_m);
         let add = |a: [f64; 2], j: usize| [a[0] + l[j] * e[j][0], a[1] + l[j] * e[j][1]];
         let stance_knee = add([0.0, 0.0], 0);

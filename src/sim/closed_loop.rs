@@ -1,0 +1,269 @@
+//! The closed loop at one state: the control law on the controller's model, the
+//! actuator limits, the disturbance and friction on the plant side, and the plant's
+//! accelerations. This is the hot path of every run; it allocates nothing and takes
+//! the sines and cosines of θ once per evaluation.
+//!
+//! When the plant is the controller's model (the common case) one evaluation of D and
+//! C θ̇ + G serves both. Then, with the ankle actuated and no torque at its limit, the
+//! applied torque is τ = T⁻ᵀ(D a_θ + C θ̇ + G) − k·u (eq. 11, 37, 44), and the plant's
+//! D θ̈ = T_qθᵀ(τ + τ_dist + τ_f) − (C θ̇ + G) (eq. 7, 10) reduces to
+//! θ̈ = a_θ + D⁻¹ T_qθᵀ (τ_dist + τ_f − k·u): no solve at all for CTC without
+//! disturbance, and one Cholesky solve of the residual otherwise. Any other case takes
+//! the general path D θ̈ = T_qθᵀ τ_applied − (C θ̇ + G). Both are tested equal.
+
+use nalgebra::Vector5;
+
+use super::controller::{Command, ControllerParams};
+use super::coords;
+use super::disturbance::DisturbanceParams;
+use super::dynamics::{EomTerms, solve_spd};
+use super::error::SimError;
+use super::gait::Reference;
+use super::model::{BipedModel, N};
+use super::plant::{ActuatorParams, PlantParams};
+
+/// Everything the loop evaluates at one state (one RK4 stage, or one sample).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Evaluation {
+    /// What the control law asked for.
+    pub command: Command,
+    /// Torques applied by the actuators (after the limits), N·m.
+    pub tau: [f64; N],
+    /// Which joints are at their torque limit.
+    pub saturated: [bool; N],
+    /// Friction torques, N·m.
+    pub friction: [f64; N],
+    /// Disturbance torques, N·m.
+    pub disturbance: [f64; N],
+    /// The plant's D and C θ̇ + G.
+    pub plant: EomTerms,
+    /// sin θ and cos θ of the state.
+    pub sin: [f64; N],
+    /// See `sin`.
+    pub cos: [f64; N],
+    /// θ̇ of the state.
+    pub theta_dot: [f64; N],
+}
+
+/// The control law and the plant of one run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ClosedLoop {
+    /// The model the controller uses (Table II unless edited).
+    pub controller_model: BipedModel,
+    /// The real biped.
+    pub plant: BipedModel,
+    plant_is_model: bool,
+    /// The control law.
+    pub controller: ControllerParams,
+    /// The disturbance of eq. (50).
+    pub disturbance: DisturbanceParams,
+    /// Plant mismatch and friction.
+    pub plant_params: PlantParams,
+    /// Actuator limits.
+    pub actuators: ActuatorParams,
+}
+
+/// τ of the control law on a model, before the actuator limits: the law's commanded
+/// acceleration a (eq. 37 CTC, eq. 44 SMC), a replaced on the ankle by the passive
+/// ankle's when it is unactuated, and τ = D_q a + C_q q̇ + G_q − k·u computed as
+/// T⁻ᵀ(D T⁻¹a + C θ̇ + G) (eq. 11 without forming the 5×5 products).
+// (state, ref, D, Cθ̇ + G) => command, τ
+#[inline]
+pub fn control_torque(
+    controller: &ControllerParams,
+    model_terms: &EomTerms,
+    q: &[f64; N],
+    q_dot: &[f64; N],
+    e_int: &[f64; N],
+    r: &Reference,
+) -> (Command, [f64; N]) {
+    let mut command = controller.command(q, q_dot, e_int, r);
+    if !controller.ankle_actuated {
+        let ti = coords::t_theta_q();
+        let d_q = ti.transpose() * model_terms.mass_matrix * ti;
+        let b = &model_terms.bias;
+        let h_q = coords::tau_q_from_theta(&[b[0], b[1], b[2], b[3], b[4]]);
+        command.accel = ControllerParams::passive_ankle_accel(&d_q, &h_q, &command.accel);
+    }
+    let accel_theta = Vector5::from(coords::theta_from_q(&command.accel));
+    let id_theta = model_terms.mass_matrix * accel_theta + model_terms.bias;
+    let id_q = coords::tau_q_from_theta(&[
+        id_theta[0],
+        id_theta[1],
+        id_theta[2],
+        id_theta[3],
+        id_theta[4],
+    ]);
+    let tau = controller.finish(&id_q, &command);
+    (command, tau)
+}
+
+impl ClosedLoop {
+    /// A loop from its parts (validated by the caller).
+    pub fn new(
+        controller_model: BipedModel,
+        plant: BipedModel,
+        controller: ControllerParams,
+        disturbance: DisturbanceParams,
+        plant_params: PlantParams,
+        actuators: ActuatorParams,
+    ) -> Self {
+        let plant_is_model = plant.same_as(&controller_model);
+        Self {
+            controller_model,
+            plant,
+            plant_is_model,
+            controller,
+            disturbance,
+            plant_params,
+            actuators,
+        }
+    }
+
+    /// Replaces the controller's model and the plant.
+    pub fn set_models(&mut self, controller_model: BipedModel, plant: BipedModel) {
+        self.plant_is_model = plant.same_as(&controller_model);
+        self.controller_model = controller_model;
+        self.plant = plant;
+    }
+
+    /// Whether one D, C θ̇ + G evaluation serves controller and plant.
+    pub fn plant_is_model(&self) -> bool {
+        self.plant_is_model
+    }
+
+    /// Controller, limits, disturbance and plant terms at one state, at global time
+    /// `t_s` (for the disturbance) with reference `r`.
+    // (t, q, q̇, ∫e, ref) => τ, τ_dist, τ_f, D, Cθ̇ + G
+    #[inline]
+    pub fn evaluate(
+        &self,
+        t_s: f64,
+        r: &Reference,
+        q: &[f64; N],
+        q_dot: &[f64; N],
+        e_int: &[f64; N],
+    ) -> Evaluation {
+        let theta = coords::theta_from_q(q);
+        let theta_dot = coords::theta_from_q(q_dot);
+        let mut sin = [0.0; N];
+        let mut cos = [0.0; N];
+        for j in 0..N {
+            (sin[j], cos[j]) = theta[j].sin_cos();
+        }
+        let model_terms = self
+            .controller_model
+            .eom_terms_from_trig(&sin, &cos, &theta_dot);
+        let (command, mut tau) =
+            control_torque(&self.controller, &model_terms, q, q_dot, e_int, r);
+        let saturated = self.actuators.apply(&mut tau);
+        let plant = if self.plant_is_model {
+            model_terms
+        } else {
+            self.plant.eom_terms_from_trig(&sin, &cos, &theta_dot)
+        };
+        Evaluation {
+            command,
+            tau,
+            saturated,
+            friction: self.plant_params.friction(q_dot),
+            disturbance: self.disturbance.torque(t_s, q_dot),
+            plant,
+            sin,
+            cos,
+            theta_dot,
+        }
+    }
+
+    /// The plant's joint accelerations q̈ for an evaluation (structured solve where
+    /// the plant is the model, see the module doc).
+    // (τ, τ_dist, τ_f, D, Cθ̇ + G) => q̈
+    #[inline]
+    pub fn accelerations(&self, ev: &Evaluation) -> Result<[f64; N], SimError> {
+        let shortcut = self.plant_is_model
+            && self.controller.ankle_actuated
+            && !ev.saturated.iter().any(|&s| s);
+        if !shortcut {
+            return self.accelerations_general(ev);
+        }
+        let residual: [f64; N] = std::array::from_fn(|i| {
+            ev.disturbance[i] + ev.friction[i] - ev.command.switching[i]
+        });
+        if residual.iter().all(|&v| v == 0.0) {
+            return Ok(ev.command.accel);
+        }
+        let rhs = Vector5::from(coords::tau_theta_from_q(&residual));
+        let correction = solve_spd(&ev.plant.mass_matrix, &rhs)?;
+        let dq = coords::q_from_theta(&correction);
+        Ok(std::array::from_fn(|i| ev.command.accel[i] + dq[i]))
+    }
+
+    /// q̈ from D θ̈ = T_qθᵀ(τ + τ_dist + τ_f) − (C θ̇ + G), always with a full solve.
+    pub fn accelerations_general(&self, ev: &Evaluation) -> Result<[f64; N], SimError> {
+        let applied: [f64; N] =
+            std::array::from_fn(|i| ev.tau[i] + ev.disturbance[i] + ev.friction[i]);
+        let rhs = Vector5::from(coords::tau_theta_from_q(&applied)) - ev.plant.bias;
+        let theta_ddot = solve_spd(&ev.plant.mass_matrix, &rhs)?;
+        Ok(coords::q_from_theta(&theta_ddot))
+    }
+
+    /// The plant's mechanical energy K + P at an evaluated state, J.
+    pub fn energy(&self, ev: &Evaluation) -> f64 {
+        let w = Vector5::from(ev.theta_dot);
+        0.5 * w.dot(&(ev.plant.mass_matrix * w)) + self.plant.potential_energy_from_cos(&ev.cos)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sim::{Config, GaitParams, ModelParams};
+
+    /// The structured solve equals the general one at states away from the gait, for
+    /// CTC, SMC with sign and boundary layer, with and without disturbance and friction.
+    #[test]
+    fn shortcut_equals_the_general_solve() {
+        let model = ModelParams::default().build().unwrap();
+        let gait = GaitParams::default().build(&model).unwrap();
+        let base = Config::default();
+        let states = [
+            ([-0.2, 0.3, -0.4, -0.2, 0.3], [0.5, -1.0, 0.2, 1.5, -2.0]),
+            ([0.1, 0.05, -0.1, 0.3, 0.6], [-0.3, 0.4, 0.1, -0.7, 1.1]),
+        ];
+        for kind in crate::sim::ControllerKind::ALL {
+            for (dist, fric) in [(false, 0.0), (true, 0.0), (true, 1.5)] {
+                let mut controller = base.controller;
+                controller.kind = kind;
+                let mut disturbance = base.disturbance;
+                disturbance.enabled = dist;
+                let mut plant_params = base.plant;
+                plant_params.coulomb_friction_nm = [fric; N];
+                plant_params.viscous_friction_nms = [0.3 * fric; N];
+                let lp = ClosedLoop::new(
+                    model.clone(),
+                    model.clone(),
+                    controller,
+                    disturbance,
+                    plant_params,
+                    base.actuators,
+                );
+                assert!(lp.plant_is_model());
+                for (q, qd) in states {
+                    let r = gait.reference(0.3);
+                    let ev = lp.evaluate(0.37, &r, &q, &qd, &[0.01; N]);
+                    let fast = lp.accelerations(&ev).unwrap();
+                    let slow = lp.accelerations_general(&ev).unwrap();
+                    for i in 0..N {
+                        let tol = 1e-10 * (1.0 + slow[i].abs());
+                        assert!(
+                            (fast[i] - slow[i]).abs() < tol,
+                            "{kind:?} dist={dist} fric={fric} joint {i}: {} vs {}",
+                            fast[i],
+                            slow[i]
+                        );
+                    }
+                }
+            }
+        }
+    }
+}

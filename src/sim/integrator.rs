@@ -1,0 +1,196 @@
+//! The one integrator of the product: fixed-step schemes on the closed-loop state
+//! x = (q, q̇, ∫e), with their Butcher tableaux as data.
+//!
+//! Every scheme evaluates the closed loop first at the current state (k₁); the caller
+//! passes that evaluation in, so that the one it already made for recording a sample
+//! is not made twice. Further stages are evaluated through `f(half_steps, x)`, where
+//! `half_steps` is the stage's node c in units of h/2 (the gait reference is tabulated
+//! at half steps).
+
+use serde::{Deserialize, Serialize};
+
+use super::model::N;
+
+/// Length of the integrated state (q, q̇, ∫e).
+pub const STATE_LEN: usize = 3 * N;
+
+/// The integrated state, or its time derivative (q̇, q̈, e).
+pub type StateVector = [f64; STATE_LEN];
+
+/// An explicit Runge-Kutta tableau with S stages. The weights are kept as integer
+/// numerators over one denominator, as tableaux are printed (RK4: 1, 2, 2, 1 over 6),
+/// so that the update is x₀ + h/den · Σ numⱼ kⱼ.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Tableau<const S: usize> {
+    /// Stage coefficients aᵢⱼ (strictly lower triangular).
+    pub a: [[f64; S]; S],
+    /// Weight numerators.
+    pub b_numerators: [f64; S],
+    /// Common denominator of the weights.
+    pub b_denominator: f64,
+    /// Nodes cᵢ in half steps (cᵢ = half_stepsᵢ / 2).
+    pub c_half_steps: [usize; S],
+}
+
+/// The classic fourth-order Runge-Kutta tableau.
+pub const RK4: Tableau<4> = Tableau {
+    a: [
+        [0.0, 0.0, 0.0, 0.0],
+        [0.5, 0.0, 0.0, 0.0],
+        [0.0, 0.5, 0.0, 0.0],
+        [0.0, 0.0, 1.0, 0.0],
+    ],
+    b_numerators: [1.0, 2.0, 2.0, 1.0],
+    b_denominator: 6.0,
+    c_half_steps: [0, 1, 1, 2],
+};
+
+impl<const S: usize> Tableau<S> {
+    /// Whether the tableau is consistent: Σ bⱼ = 1 and cᵢ = Σⱼ aᵢⱼ (row sums).
+    pub fn is_consistent(&self) -> bool {
+        let b: f64 = self.b_numerators.iter().sum::<f64>() / self.b_denominator;
+        let rows = (0..S).all(|i| {
+            let sum: f64 = self.a[i].iter().sum();
+            (sum - self.c_half_steps[i] as f64 / 2.0).abs() < 1e-15
+                && self.a[i][i..].iter().all(|&v| v == 0.0)
+        });
+        (b - 1.0).abs() < 1e-15 && rows
+    }
+
+    /// One step of the explicit scheme from `x0`, with `k1` = f(0, x0) given.
+    #[inline]
+    pub fn step<E>(
+        &self,
+        x0: &StateVector,
+        k1: &StateVector,
+        h: f64,
+        mut f: impl FnMut(usize, &StateVector) -> Result<StateVector, E>,
+    ) -> Result<StateVector, E> {
+        let mut k = [[0.0; STATE_LEN]; S];
+        k[0] = *k1;
+        for i in 1..S {
+            let mut x = *x0;
+            for j in 0..i {
+                let a = self.a[i][j];
+                if a != 0.0 {
+                    for (xm, km) in x.iter_mut().zip(&k[j]) {
+                        *xm += h * (a * km);
+                    }
+                }
+            }
+            k[i] = f(self.c_half_steps[i], &x)?;
+        }
+        let scale = h / self.b_denominator;
+        Ok(std::array::from_fn(|m| {
+            let mut sum = 0.0;
+            for (j, kj) in k.iter().enumerate() {
+                let b = self.b_numerators[j];
+                sum += if b == 1.0 { kj[m] } else { b * kj[m] };
+            }
+            x0[m] + scale * sum
+        }))
+    }
+}
+
+/// The integration scheme of a run.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Integrator {
+    /// Classic RK4 ([`RK4`]): fourth order, four closed-loop evaluations per step.
+    #[default]
+    Rk4,
+    /// Semi-implicit (symplectic) Euler: q̇₁ = q̇₀ + h q̈(x₀), q₁ = q₀ + h q̇₁,
+    /// ∫e₁ = ∫e₀ + h e(x₀). First order, one evaluation per step; its energy error
+    /// stays bounded on a conservative system instead of drifting.
+    SemiImplicitEuler,
+}
+
+impl Integrator {
+    /// Every scheme, for menus.
+    pub const ALL: [Integrator; 2] = [Self::Rk4, Self::SemiImplicitEuler];
+
+    /// Order of accuracy (global error ∝ hᵒʳᵈᵉʳ).
+    pub fn order(self) -> u32 {
+        match self {
+            Self::Rk4 => 4,
+            Self::SemiImplicitEuler => 1,
+        }
+    }
+
+    /// Closed-loop evaluations per step.
+    pub fn stages(self) -> usize {
+        match self {
+            Self::Rk4 => 4,
+            Self::SemiImplicitEuler => 1,
+        }
+    }
+
+    /// Short label.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Rk4 => "RK4",
+            Self::SemiImplicitEuler => "semi-implicit Euler",
+        }
+    }
+
+    /// One step of size `h` from `x0`, given `k1` = f(0, x0); `f(half_steps, x)`
+    /// evaluates the derivative at a stage.
+    #[inline]
+    pub fn step<E>(
+        self,
+        x0: &StateVector,
+        k1: &StateVector,
+        h: f64,
+        f: impl FnMut(usize, &StateVector) -> Result<StateVector, E>,
+    ) -> Result<StateVector, E> {
+        match self {
+            Self::Rk4 => RK4.step(x0, k1, h, f),
+            Self::SemiImplicitEuler => Ok(std::array::from_fn(|m| match m / N {
+                // q₁ = q₀ + h q̇₁ with q̇₁ = q̇₀ + h q̈₀
+                0 => x0[m] + h * (x0[N + m] + h * k1[N + m]),
+                _ => x0[m] + h * k1[m],
+            })),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn rk4_tableau_is_consistent() {
+        assert!(RK4.is_consistent());
+        let mut bad = RK4;
+        bad.b_numerators[0] = 2.0;
+        assert!(!bad.is_consistent());
+    }
+
+    /// ẏ = y on every component: one step is the Taylor polynomial of eʰ to the
+    /// scheme's order.
+    #[test]
+    fn schemes_reproduce_the_exponential_to_their_order() {
+        let h = 0.1;
+        let x0 = [1.0; STATE_LEN];
+        let f = |_: usize, x: &StateVector| -> Result<StateVector, ()> { Ok(*x) };
+        let x1 = Integrator::Rk4.step(&x0, &x0, h, f).unwrap();
+        let taylor4 = 1.0 + h + h * h / 2.0 + h.powi(3) / 6.0 + h.powi(4) / 24.0;
+        assert!(x1.iter().all(|v| (v - taylor4).abs() < 1e-15));
+    }
+
+    #[test]
+    fn semi_implicit_euler_uses_the_new_velocity() {
+        // q̈ = −q (a harmonic oscillator), from q = 1, q̇ = 0
+        let mut x0 = [0.0; STATE_LEN];
+        x0[0] = 1.0;
+        let mut k1 = [0.0; STATE_LEN];
+        k1[N] = -1.0;
+        let x1 = Integrator::SemiImplicitEuler
+            .step(&x0, &k1, 0.1, |_, _| -> Result<StateVector, ()> {
+                unreachable!("one stage")
+            })
+            .unwrap();
+        assert!((x1[N] - -0.1).abs() < 1e-15);
+        assert!((x1[0] - (1.0 - 0.01)).abs() < 1e-15);
+    }
+}

@@ -1,0 +1,111 @@
+//! Integration and run parameters, and the limits that keep every run bounded.
+
+use serde::{Deserialize, Serialize};
+
+use super::error::ParamError;
+use super::integrator::Integrator;
+use super::model::N;
+
+/// At most this many integrator steps per walking step: a dt below T_c / 1e7 is
+/// refused (it would take hours and, with a reference table, gigabytes).
+pub const MAX_SUBSTEPS_PER_STEP: usize = 10_000_000;
+
+/// At most this many walking steps per run (about 11 simulated days at T_c = 1 s).
+pub const MAX_STEPS: usize = 1_000_000;
+
+/// Integration and run parameters.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SimParams {
+    /// Integrator time step in s (default 0.001). If it does not divide T_c, it is
+    /// rounded down so that a whole number of steps fills T_c (the summary reports the
+    /// one used). At most T_c, at least T_c / 1e7.
+    pub dt_s: f64,
+    /// The integration scheme (default `rk4`; `semi-implicit-euler` for teaching).
+    pub integrator: Integrator,
+    /// Number of walking steps (default 1; at most 1,000,000).
+    pub steps: usize,
+    /// Initial relative angles q0..q4 in degrees (default the paper's −10, 15, −25, −10, 15).
+    pub initial_q_deg: [f64; N],
+    /// Initial relative rates in rad/s (default 0).
+    pub initial_q_dot_radps: [f64; N],
+    /// A joint faster than this (rad/s) stops the run as diverged (default 100).
+    pub max_joint_speed_radps: f64,
+}
+
+impl Default for SimParams {
+    fn default() -> Self {
+        Self {
+            dt_s: 0.001,
+            integrator: Integrator::Rk4,
+            steps: 1,
+            initial_q_deg: [-10.0, 15.0, -25.0, -10.0, 15.0],
+            initial_q_dot_radps: [0.0; N],
+            max_joint_speed_radps: 100.0,
+        }
+    }
+}
+
+impl SimParams {
+    /// Checks the values against the step period T_c.
+    pub fn validate(&self, step_period_s: f64) -> Result<(), ParamError> {
+        if !self.dt_s.is_finite() || self.dt_s <= 0.0 || self.dt_s > step_period_s {
+            return Err(ParamError::new(
+                "simulation.dt_s",
+                format!(
+                    "must be > 0 and at most T_c = {step_period_s} s (got {}); 0.001 is the default",
+                    self.dt_s
+                ),
+            ));
+        }
+        if substeps_per_step(step_period_s, self.dt_s) > MAX_SUBSTEPS_PER_STEP {
+            return Err(ParamError::new(
+                "simulation.dt_s",
+                format!(
+                    "{} s is too small: one walking step of T_c = {step_period_s} s would take more \
+                     than {MAX_SUBSTEPS_PER_STEP} integrator steps; use dt >= {:e} s (0.001 is the default)",
+                    self.dt_s,
+                    step_period_s / MAX_SUBSTEPS_PER_STEP as f64
+                ),
+            ));
+        }
+        if self.steps == 0 || self.steps > MAX_STEPS {
+            return Err(ParamError::new(
+                "simulation.steps",
+                format!("must be 1 to {MAX_STEPS} (got {})", self.steps),
+            ));
+        }
+        for i in 0..N {
+            if !self.initial_q_deg[i].is_finite() {
+                return Err(ParamError::new(
+                    format!("simulation.initial_q_deg[{i}]"),
+                    "must be finite",
+                ));
+            }
+            if !self.initial_q_dot_radps[i].is_finite() {
+                return Err(ParamError::new(
+                    format!("simulation.initial_q_dot_radps[{i}]"),
+                    "must be finite",
+                ));
+            }
+        }
+        if self.max_joint_speed_radps.is_nan() || self.max_joint_speed_radps <= 0.0 {
+            return Err(ParamError::new(
+                "simulation.max_joint_speed_radps",
+                format!("must be > 0 (got {})", self.max_joint_speed_radps),
+            ));
+        }
+        Ok(())
+    }
+}
+
+/// Integrator steps per walking step for a requested dt: dt is rounded down so that a
+/// whole number of steps fills T_c. Saturates (rather than overflowing) for absurd dt.
+pub fn substeps_per_step(step_period_s: f64, dt_s: f64) -> usize {
+    let n = ((step_period_s / dt_s) - 1e-9).ceil().max(1.0);
+    if n.is_finite() && n < usize::MAX as f64 {
+        n as usize
+    } else {
+        usize::MAX
+    }
+}

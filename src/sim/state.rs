@@ -1,0 +1,84 @@
+//! What a run is at one instant: the integrated state, the recorded sample (one CSV
+//! row), and the record of a step's end.
+
+use serde::Serialize;
+
+use super::model::N;
+
+/// The mutable state of a run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SimState {
+    /// Step index, 0-based.
+    pub step: usize,
+    /// RK4 steps taken within the current step; local time = `substep` · dt.
+    pub substep: usize,
+    /// Relative angles q in rad.
+    pub q: [f64; N],
+    /// Relative rates q̇ in rad/s.
+    pub q_dot: [f64; N],
+    /// ∫e over the current step, rad·s.
+    pub error_integral: [f64; N],
+    /// World x of the stance foot in m.
+    pub stance_x_m: f64,
+    /// Which physical leg (0 or 1) is the stance leg; it flips at each relabeling.
+    pub stance_leg: usize,
+    /// Global time at which the current step started, s.
+    pub step_start_s: f64,
+    /// Last time each joint's torque was at its limit, s (−∞: never).
+    pub last_saturation_s: [f64; N],
+}
+
+/// Everything recorded at one time step: one CSV row.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Sample {
+    /// Global time in s.
+    pub t_s: f64,
+    /// Step index, 0-based.
+    pub step: usize,
+    /// Which physical leg is the stance leg (0 or 1).
+    pub stance_leg: usize,
+    /// q in rad.
+    pub q: [f64; N],
+    /// q_d in rad.
+    pub q_des: [f64; N],
+    /// q̇ in rad/s.
+    pub q_dot: [f64; N],
+    /// e = q − q_d in rad.
+    pub error: [f64; N],
+    /// Joint torques τ_q applied by the actuators (the controller's, clamped to the
+    /// actuator limits), N·m.
+    pub tau: [f64; N],
+    /// Which joints are at their torque limit.
+    pub saturated: [bool; N],
+    /// Joint friction torques (plant side), N·m.
+    pub friction: [f64; N],
+    /// Disturbance torques in N·m (plant side).
+    pub disturbance: [f64; N],
+    /// Sliding surface s (eq. 42).
+    pub sliding_surface: [f64; N],
+    /// Hip in the world frame, m.
+    pub hip_world: [f64; 2],
+    /// Swing tip in the world frame, m.
+    pub swing_tip_world: [f64; 2],
+    /// World x of the stance foot, m.
+    pub stance_x_m: f64,
+    /// Desired hip and swing tip in the world frame, m.
+    pub hip_des_world: [f64; 2],
+    /// Desired swing tip in the world frame, m.
+    pub swing_tip_des_world: [f64; 2],
+    /// Total mechanical energy K + P of the plant, J.
+    pub energy_j: f64,
+}
+
+/// State at the end of one step, before relabeling.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct StepEnd {
+    /// Step index.
+    pub step: usize,
+    /// Global time, s.
+    pub t_s: f64,
+    /// e = q − q_d at local t = T_c, rad.
+    pub error: [f64; N],
+    /// Swing tip in the stance frame at T_c, m.
+    pub swing_tip: [f64; 2],
+}

@@ -1,0 +1,506 @@
+//! The walking biped under closed-loop control, one integrator step at a time.
+//!
+//! Fixed-step integration of (q, q̇, ∫e) ([`super::integrator`]); the controller and
+//! the disturbance are evaluated inside every stage ([`super::closed_loop`]). The
+//! closed loop at the current state is evaluated once, right after each step: the
+//! recorded [`Sample`] reads it, and the next step uses it as its first stage k₁.
+//!
+//! At the end of each step (local t = T_c) the legs are relabeled with eq. (13), the
+//! velocities reset to zero (as the paper does: no impact model, Section II-C), the
+//! step clock and the error integral restart (the sliding surface of eq. 42 is defined
+//! over one step's reference, and after relabeling the error of joint i belongs to
+//! another physical joint), and the stance foot moves forward in the world to where
+//! the old swing tip was.
+
+use super::closed_loop::{ClosedLoop, Evaluation};
+use super::config::ValidConfig;
+use super::controller::{ControllerParams, tracking_error};
+use super::coords;
+use super::disturbance::DisturbanceParams;
+use super::error::{ParamError, SimError};
+use super::failure::{self, At};
+use super::gait::Gait;
+use super::integrator::StateVector;
+use super::model::{BipedModel, ModelParams, N, Pose};
+use super::params::{SimParams, substeps_per_step};
+use super::plant::{ActuatorParams, PlantParams};
+use super::reference_table::ReferenceTable;
+use super::state::{Sample, SimState, StepEnd};
+
+/// Model, plant and gait that take over at the next relabeling. The plant's per-leg
+/// values are given as in a preset: for the labeling of step 0 (leg A on the ground).
+#[derive(Clone, Debug, PartialEq)]
+struct Pending {
+    model: ModelParams,
+    plant: PlantParams,
+    gait: Gait,
+}
+
+/// The closed loop evaluated at the current state.
+#[derive(Clone, Debug, PartialEq)]
+struct Current {
+    ev: Evaluation,
+    /// q̈ at the current state (k₁ of the next step), or why it cannot be computed.
+    q_ddot: Result<[f64; N], SimError>,
+}
+
+/// A closed-loop simulation of the walking biped.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Simulation {
+    lp: ClosedLoop,
+    reference: ReferenceTable,
+    model_params: ModelParams,
+    params: SimParams,
+    state: SimState,
+    dt_s: f64,
+    substeps_per_step: usize,
+    pending: Option<Pending>,
+    current: Current,
+}
+
+fn pack(q: &[f64; N], q_dot: &[f64; N], e_int: &[f64; N]) -> StateVector {
+    std::array::from_fn(|i| match i / N {
+        0 => q[i],
+        1 => q_dot[i - N],
+        _ => e_int[i - 2 * N],
+    })
+}
+
+fn unpack(x: &StateVector) -> ([f64; N], [f64; N], [f64; N]) {
+    (
+        std::array::from_fn(|i| x[i]),
+        std::array::from_fn(|i| x[N + i]),
+        std::array::from_fn(|i| x[2 * N + i]),
+    )
+}
+
+impl Simulation {
+    /// The initial state of a validated configuration.
+    pub fn new(valid: &ValidConfig) -> Self {
+        let config = valid.config();
+        let gait = valid.gait().clone();
+        let substeps = substeps_per_step(gait.period(), config.simulation.dt_s);
+        let state = SimState {
+            step: 0,
+            substep: 0,
+            q: config.simulation.initial_q_deg.map(f64::to_radians),
+            q_dot: config.simulation.initial_q_dot_radps,
+            error_integral: [0.0; N],
+            stance_x_m: 0.0,
+            stance_leg: 0,
+            step_start_s: 0.0,
+            last_saturation_s: [f64::NEG_INFINITY; N],
+        };
+        let lp = ClosedLoop::new(
+            valid.model().clone(),
+            valid.plant().clone(),
+            config.controller,
+            config.disturbance,
+            config.plant,
+            config.actuators,
+        );
+        let mut sim = Self {
+            lp,
+            dt_s: gait.period() / substeps as f64,
+            reference: ReferenceTable::new(gait, substeps),
+            model_params: config.model,
+            params: config.simulation,
+            state,
+            substeps_per_step: substeps,
+            pending: None,
+            current: Current {
+                ev: empty_evaluation(),
+                q_ddot: Ok([0.0; N]),
+            },
+        };
+        sim.refresh();
+        sim
+    }
+
+    /// Validates `config` and sets up its initial state.
+    pub fn from_config(config: &super::Config) -> Result<Self, ParamError> {
+        Ok(Self::new(&config.validated()?))
+    }
+
+    /// Re-evaluates the closed loop at the current state (after any change).
+    fn refresh(&mut self) {
+        let s = &self.state;
+        let half_index = 2 * s.substep;
+        let r = self.reference.at(half_index);
+        let ev = self
+            .lp
+            .evaluate(self.time(), &r, &s.q, &s.q_dot, &s.error_integral);
+        let q_ddot = self.lp.accelerations(&ev);
+        self.current = Current { ev, q_ddot };
+    }
+
+    // ---- reading ----
+
+    /// The state.
+    pub fn state(&self) -> &SimState {
+        &self.state
+    }
+
+    /// The gait in use.
+    pub fn gait(&self) -> &Gait {
+        self.reference.gait()
+    }
+
+    /// The controller in use.
+    pub fn controller(&self) -> &ControllerParams {
+        &self.lp.controller
+    }
+
+    /// The disturbance in use.
+    pub fn disturbance(&self) -> &DisturbanceParams {
+        &self.lp.disturbance
+    }
+
+    /// The actuator limits in use.
+    pub fn actuators(&self) -> &ActuatorParams {
+        &self.lp.actuators
+    }
+
+    /// The plant (the real biped), for the current labeling of the legs.
+    pub fn plant(&self) -> &BipedModel {
+        &self.lp.plant
+    }
+
+    /// The model the controller uses.
+    pub fn controller_model(&self) -> &BipedModel {
+        &self.lp.controller_model
+    }
+
+    /// Plant mismatch and friction for the current labeling of the legs (link and
+    /// joint indices name the current roles: index 0 is the current stance shank).
+    pub fn plant_params(&self) -> &PlantParams {
+        &self.lp.plant_params
+    }
+
+    /// The run parameters.
+    pub fn params(&self) -> &SimParams {
+        &self.params
+    }
+
+    /// Whether the reference is tabulated (see [`ReferenceTable`]).
+    pub fn reference_is_tabulated(&self) -> bool {
+        self.reference.is_tabulated()
+    }
+
+    /// Whether a model or gait change waits for the next step.
+    pub fn has_pending_change(&self) -> bool {
+        self.pending.is_some()
+    }
+
+    /// The integrator step actually used, s.
+    pub fn dt_s(&self) -> f64 {
+        self.dt_s
+    }
+
+    /// Integrator steps per walking step.
+    pub fn substeps_per_step(&self) -> usize {
+        self.substeps_per_step
+    }
+
+    /// Local time within the current step, s.
+    pub fn local_time(&self) -> f64 {
+        self.state.substep as f64 * self.dt_s
+    }
+
+    /// Global time, s.
+    pub fn time(&self) -> f64 {
+        self.state.step_start_s + self.local_time()
+    }
+
+    /// Whether the requested number of steps has been walked.
+    pub fn finished(&self) -> bool {
+        self.state.step + 1 >= self.params.steps && self.state.substep >= self.substeps_per_step
+    }
+
+    /// What the CSV records at the current state (no new evaluation of the loop).
+    pub fn sample(&self) -> Sample {
+        let s = &self.state;
+        let ev = &self.current.ev;
+        let r = self.reference.at(2 * s.substep);
+        let (error, _) = tracking_error(&s.q, &s.q_dot, &r);
+        let pose = self.lp.plant.pose_from_trig(&ev.sin, &ev.cos);
+        let world = |p: [f64; 2]| [s.stance_x_m + p[0], p[1]];
+        Sample {
+            t_s: self.time(),
+            step: s.step,
+            stance_leg: s.stance_leg,
+            q: s.q,
+            q_des: r.q,
+            q_dot: s.q_dot,
+            error,
+            tau: ev.tau,
+            saturated: ev.saturated,
+            friction: ev.friction,
+            disturbance: ev.disturbance,
+            sliding_surface: ev.command.sliding_surface,
+            hip_world: world(pose.hip),
+            swing_tip_world: world(pose.swing_tip),
+            stance_x_m: s.stance_x_m,
+            hip_des_world: world(r.hip),
+            swing_tip_des_world: world(r.swing_tip),
+            energy_j: self.lp.energy(ev),
+        }
+    }
+
+    /// The plant's joint positions in the stance frame.
+    pub fn pose(&self) -> Pose {
+        self.lp
+            .plant
+            .pose_from_trig(&self.current.ev.sin, &self.current.ev.cos)
+    }
+
+    /// The desired posture at the current time, in the stance frame.
+    pub fn desired_pose(&self) -> Pose {
+        let r = self.reference.at(2 * self.state.substep);
+        self.lp.plant.pose(&coords::theta_from_q(&r.q))
+    }
+
+    // ---- changing ----
+
+    /// A new control law, at once.
+    pub fn set_controller(&mut self, controller: ControllerParams) -> Result<(), ParamError> {
+        controller.validate()?;
+        self.lp.controller = controller;
+        self.refresh();
+        Ok(())
+    }
+
+    /// A new disturbance, at once.
+    pub fn set_disturbance(&mut self, disturbance: DisturbanceParams) -> Result<(), ParamError> {
+        disturbance.validate()?;
+        self.lp.disturbance = disturbance;
+        self.refresh();
+        Ok(())
+    }
+
+    /// New actuator limits, at once.
+    pub fn set_actuators(&mut self, actuators: ActuatorParams) -> Result<(), ParamError> {
+        actuators.validate()?;
+        self.lp.actuators = actuators;
+        self.refresh();
+        Ok(())
+    }
+
+    /// A new run length and divergence bound, at once (dt and the initial state are
+    /// kept: they apply to a new simulation).
+    pub fn set_run_limits(
+        &mut self,
+        steps: usize,
+        max_joint_speed_radps: f64,
+    ) -> Result<(), ParamError> {
+        let params = SimParams {
+            steps,
+            max_joint_speed_radps,
+            ..self.params
+        };
+        params.validate(self.gait().period())?;
+        self.params = params;
+        Ok(())
+    }
+
+    /// Replaces the gait at once; the step period must stay the same (the step clock
+    /// and dt depend on it), otherwise the gait is refused.
+    pub fn set_gait(&mut self, gait: Gait) -> Result<(), ParamError> {
+        if gait.period() != self.gait().period() {
+            return Err(ParamError::new(
+                "gait.step_period_s",
+                "a new step period takes effect on reset, not during a run",
+            ));
+        }
+        self.reference = ReferenceTable::new(gait, self.substeps_per_step);
+        self.refresh();
+        Ok(())
+    }
+
+    /// Schedules a new model (the controller's), plant and gait for the start of the
+    /// next step; a step in progress keeps the ones it started with. The plant's
+    /// per-leg values name the physical legs as a preset does (indices for step 0,
+    /// leg A on the ground); they are relabeled to the stance leg of the step they
+    /// start in.
+    pub fn schedule_next_step(
+        &mut self,
+        model: ModelParams,
+        plant: PlantParams,
+        gait: Gait,
+    ) -> Result<(), ParamError> {
+        model.build()?;
+        plant.build(&model)?;
+        self.params.validate(gait.period())?;
+        self.pending = Some(Pending { model, plant, gait });
+        Ok(())
+    }
+
+    // ---- stepping ----
+
+    /// Advances by one integrator step; relabels the legs first when a step has ended
+    /// and more remain. Returns the step's end record when this step completed one.
+    /// Does nothing once [`Self::finished`].
+    pub fn advance(&mut self) -> Result<Option<StepEnd>, SimError> {
+        if self.finished() {
+            return Ok(None);
+        }
+        if self.state.substep >= self.substeps_per_step {
+            self.relabel();
+        }
+        let h = self.dt_s;
+        let i0 = 2 * self.state.substep;
+        let s = self.state;
+        let at = At {
+            t_s: self.time(),
+            step: s.step,
+        };
+        let x0 = pack(&s.q, &s.q_dot, &s.error_integral);
+        let q_ddot0 = self.current.q_ddot.clone().map_err(|e| {
+            failure::blame_singular(e, &x0, at)
+        });
+        let q_ddot0 = q_ddot0.map_err(|e| self.blame_saturation(e))?;
+        let r0 = self.reference.at(i0);
+        let k1 = pack(&s.q_dot, &q_ddot0, &std::array::from_fn(|i| s.q[i] - r0.q[i]));
+        let mut saturated = self.current.ev.saturated;
+        let lp = &self.lp;
+        let reference = &self.reference;
+        let x1 = self
+            .params
+            .integrator
+            .step(&x0, &k1, h, |c, x| {
+                let (q, qd, ei) = unpack(x);
+                let r = reference.at(i0 + c);
+                let t = s.step_start_s + (i0 + c) as f64 * 0.5 * h;
+                let ev = lp.evaluate(t, &r, &q, &qd, &ei);
+                for (acc, now) in saturated.iter_mut().zip(ev.saturated) {
+                    *acc |= now;
+                }
+                let qdd = lp
+                    .accelerations(&ev)
+                    .map_err(|e| failure::blame_singular(e, x, at))?;
+                Ok(pack(&qd, &qdd, &std::array::from_fn(|i| q[i] - r.q[i])))
+            })
+            .map_err(|e| self.blame_saturation(e))?;
+        // the step's saturations count for the blame of a failure in this very step
+        let now = self.state.step_start_s + (self.state.substep as f64) * h;
+        let mut last_saturation_s = self.state.last_saturation_s;
+        for (i, sat) in saturated.into_iter().enumerate() {
+            if sat {
+                last_saturation_s[i] = now;
+            }
+        }
+        let at = At {
+            t_s: self.state.step_start_s + (self.state.substep + 1) as f64 * h,
+            step: self.state.step,
+        };
+        // a failed step leaves the state as it was: the last good one
+        failure::check_state(
+            &x1,
+            self.params.max_joint_speed_radps,
+            &self.lp.plant.links,
+            at,
+        )
+        .map_err(|e| {
+            failure::blame_saturation(e, &last_saturation_s, &self.lp.actuators.torque_limit_nm, at)
+        })?;
+        let (q, q_dot, e_int) = unpack(&x1);
+        self.state.q = q;
+        self.state.q_dot = q_dot;
+        self.state.error_integral = e_int;
+        self.state.last_saturation_s = last_saturation_s;
+        self.state.substep += 1;
+        self.refresh();
+        if self.state.substep == self.substeps_per_step {
+            let r = self.reference.at(2 * self.state.substep);
+            let (error, _) = tracking_error(&self.state.q, &self.state.q_dot, &r);
+            return Ok(Some(StepEnd {
+                step: self.state.step,
+                t_s: self.time(),
+                error,
+                swing_tip: self.pose().swing_tip,
+            }));
+        }
+        Ok(None)
+    }
+
+    fn blame_saturation(&self, e: SimError) -> SimError {
+        failure::blame_saturation(
+            e,
+            &self.state.last_saturation_s,
+            &self.lp.actuators.torque_limit_nm,
+            At {
+                t_s: self.time(),
+                step: self.state.step,
+            },
+        )
+    }
+
+    /// End of step: eq. (13) on q, q̇ = 0, ∫e = 0, clock restarted, stance foot moved;
+    /// per-leg plant values follow the physical legs; scheduled changes take over.
+    fn relabel(&mut self) {
+        let tip = self.pose().swing_tip;
+        self.state.step_start_s += self.gait().period();
+        let new_stance_leg = 1 - self.state.stance_leg;
+        if let Some(p) = self.pending.take() {
+            // the preset labeling is that of leg A on the ground (stance_leg 0)
+            let plant_params = if new_stance_leg == 1 {
+                p.plant.relabeled()
+            } else {
+                p.plant
+            };
+            let (Ok(model), Ok(plant)) = (p.model.build(), plant_params.build(&p.model)) else {
+                unreachable!("checked by schedule_next_step")
+            };
+            self.lp.set_models(model, plant);
+            self.lp.plant_params = plant_params;
+            self.model_params = p.model;
+            self.substeps_per_step = substeps_per_step(p.gait.period(), self.params.dt_s);
+            self.dt_s = p.gait.period() / self.substeps_per_step as f64;
+            self.reference = ReferenceTable::new(p.gait, self.substeps_per_step);
+        } else {
+            // the legs swap roles: per-leg plant parameters follow the physical leg
+            let swapped = self.lp.plant_params.relabeled();
+            if swapped != self.lp.plant_params {
+                let plant = swapped
+                    .build(&self.model_params)
+                    .expect("a relabeled valid plant is valid");
+                self.lp.plant_params = swapped;
+                let model = self.lp.controller_model.clone();
+                self.lp.set_models(model, plant);
+            }
+        }
+        let s = &mut self.state;
+        s.stance_x_m += tip[0];
+        s.q = coords::relabel(&s.q);
+        s.q_dot = [0.0; N];
+        s.error_integral = [0.0; N];
+        s.step += 1;
+        s.substep = 0;
+        s.stance_leg = new_stance_leg;
+        self.refresh();
+    }
+}
+
+/// A placeholder evaluation, replaced by [`Simulation::refresh`] before any use.
+fn empty_evaluation() -> Evaluation {
+    use super::controller::Command;
+    use super::dynamics::EomTerms;
+    Evaluation {
+        command: Command {
+            accel: [0.0; N],
+            switching: [0.0; N],
+            sliding_surface: [0.0; N],
+        },
+        tau: [0.0; N],
+        saturated: [false; N],
+        friction: [0.0; N],
+        disturbance: [0.0; N],
+        plant: EomTerms {
+            mass_matrix: nalgebra::Matrix5::identity(),
+            bias: nalgebra::Vector5::zeros(),
+        },
+        sin: [0.0; N],
+        cos: [1.0; N],
+        theta_dot: [0.0; N],
+    }
+}
