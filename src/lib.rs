@@ -5,12 +5,15 @@
 //!
 //! - [`sim`] is the simulation core: no GUI or GPU types, driven by the CLI, the tests,
 //!   the benchmarks and (later) the desktop app alike.
+//! - [`cli`] is the command line (`gaitlab run`, `model`, `compare`, ...), one module
+//!   per command; the binary's `main` only calls [`cli::main`].
 //! - [`export`] writes what a run produced (CSV, JSON summary) atomically.
 //! - [`render`] (feature `gui`) draws the stick figure with wgpu, in the window and
 //!   offscreen; [`app`] (feature `gui`) is the desktop app; [`report`] (feature `gui`)
 //!   reproduces the paper's figures and writes a lab handout.
 #[cfg(feature = "gui")]
 pub mod app;
+pub mod cli;
 pub mod export;
 #[cfg(feature = "gui")]
 pub mod render;

@@ -1,0 +1,98 @@
+//! `gaitlab app` (and no command): open the desktop app, optionally scripted (walk,
+//! screenshot, export, exit) or benchmarked; logs go to stderr through `env_logger`.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::Result;
+
+use super::load_config;
+use crate::sim::ControllerKind;
+
+/// A control law as the command line names it (clap lists these on a bad name).
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Controller {
+    /// Computed torque control.
+    Ctc,
+    /// Sliding mode control with sign(s).
+    SmcSign,
+    /// Sliding mode control with a boundary layer, sat(s/φ).
+    SmcBoundaryLayer,
+}
+
+impl From<Controller> for ControllerKind {
+    fn from(c: Controller) -> Self {
+        match c {
+            Controller::Ctc => Self::Ctc,
+            Controller::SmcSign => Self::SmcSign,
+            Controller::SmcBoundaryLayer => Self::SmcBoundaryLayer,
+        }
+    }
+}
+
+#[derive(clap::Args, Debug, Default)]
+pub(crate) struct AppArgs {
+    /// Start from a built-in preset instead of the last-used parameters.
+    #[arg(long, conflicts_with = "config")]
+    pub preset: Option<String>,
+    /// Start from a TOML configuration file.
+    #[arg(long)]
+    pub config: Option<PathBuf>,
+    /// Run these controllers beside the main one (comma-separated).
+    #[arg(long = "compare", value_delimiter = ',', value_enum)]
+    pub compare: Vec<Controller>,
+    /// Draw compared bipeds in lanes instead of overlaid.
+    #[arg(long)]
+    pub lanes: bool,
+    /// Scripted run (for tests): walk this many simulated seconds (> 0, at most 3600),
+    /// then save and exit.
+    #[arg(long, value_parser = super::parse_script_seconds)]
+    pub script_seconds: Option<f64>,
+    /// With --script-seconds: save a window screenshot here.
+    #[arg(long)]
+    pub screenshot: Option<PathBuf>,
+    /// With --script-seconds: save a screenshot of the viewport alone here.
+    #[arg(long)]
+    pub viewport_screenshot: Option<PathBuf>,
+    /// With --script-seconds: export the recorded run as CSV here.
+    #[arg(long)]
+    pub export_csv: Option<PathBuf>,
+    /// Render this many frames (1 to 10000), print the median and 95th-percentile frame
+    /// times, exit.
+    #[arg(long, value_parser = super::parse_bench_frames)]
+    pub bench_frames: Option<usize>,
+    /// Run the simulation as fast as possible.
+    #[arg(long)]
+    pub max_speed: bool,
+}
+
+/// Runs the command: blocks until the window closes.
+pub(crate) fn app(args: AppArgs) -> Result<ExitCode> {
+    init_logging();
+    let config = match &args.config {
+        Some(p) => Some(load_config(None, Some(p))?),
+        None => None,
+    };
+    crate::app::run_app(crate::app::AppOptions {
+        preset: args.preset,
+        config,
+        compare: args.compare.into_iter().map(ControllerKind::from).collect(),
+        lanes: args.lanes,
+        script_seconds: args.script_seconds,
+        screenshot: args.screenshot,
+        viewport_screenshot: args.viewport_screenshot,
+        csv: args.export_csv,
+        bench_frames: args.bench_frames,
+        max_speed: args.max_speed,
+    })?;
+    Ok(ExitCode::SUCCESS)
+}
+
+/// `[LEVEL] message` lines on stderr; RUST_LOG filters, `warn,gaitlab=info` without it.
+fn init_logging() {
+    use std::io::Write;
+    let env = env_logger::Env::default().default_filter_or("warn,gaitlab=info");
+    let _ = env_logger::Builder::from_env(env)
+        .format(|buf, r| writeln!(buf, "[{}] {}", r.level(), r.args()))
+        .try_init();
+}

@@ -1,0 +1,114 @@
+//! `gaitlab compare`: run two or more configurations in lock step on one clock and
+//! print one row per run; optionally one JSON summary and a CSV per run.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::{Context, Result, bail};
+use serde::Serialize;
+
+use super::load_config;
+use crate::export::{self, Summary};
+use crate::sim::{self, Config};
+
+#[derive(clap::Args, Debug)]
+pub(crate) struct CompareArgs {
+    /// A built-in preset to compare (repeat the flag for more).
+    #[arg(long = "preset")]
+    presets: Vec<String>,
+    /// A TOML configuration to compare (repeat the flag for more).
+    #[arg(long = "config")]
+    configs: Vec<PathBuf>,
+    /// Steps to walk, 1 to 1000000 (overrides every configuration).
+    #[arg(long, value_parser = super::parse_steps)]
+    steps: Option<usize>,
+    /// Write every run's summary into one JSON file.
+    #[arg(long)]
+    summary: Option<PathBuf>,
+    /// Write each run's CSV into this folder (LABEL.csv).
+    #[arg(long)]
+    csv_dir: Option<PathBuf>,
+    /// Add the effort columns to the CSVs (see `run --effort`).
+    #[arg(long)]
+    effort: bool,
+}
+
+#[derive(Serialize)]
+struct CompareReport {
+    labels: Vec<String>,
+    runs: Vec<Summary>,
+}
+
+/// Runs the command.
+pub(crate) fn compare(args: CompareArgs) -> Result<ExitCode> {
+    let mut labelled: Vec<(String, Config)> = Vec::new();
+    for p in &args.presets {
+        labelled.push((p.clone(), load_config(Some(p), None)?));
+    }
+    for c in &args.configs {
+        let label = c
+            .file_stem()
+            .map(|s| s.to_string_lossy().to_string())
+            .unwrap_or_else(|| c.display().to_string());
+        labelled.push((label, load_config(None, Some(c))?));
+    }
+    if labelled.len() < 2 {
+        bail!("give at least two configurations (--preset NAME or --config FILE, repeated)");
+    }
+    for (_, c) in labelled.iter_mut() {
+        if let Some(steps) = args.steps {
+            c.simulation.steps = steps;
+        }
+        c.validate().context("invalid parameters")?;
+    }
+    let configs: Vec<Config> = labelled.iter().map(|(_, c)| *c).collect();
+    let outs = sim::compare::run_in_lock_step(&configs)?;
+    let summaries: Vec<Summary> = configs
+        .iter()
+        .zip(&outs)
+        .map(|(c, o)| Summary::new(c, o))
+        .collect();
+    if let Some(dir) = &args.csv_dir {
+        std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+        for ((label, _), o) in labelled.iter().zip(&outs) {
+            export::write_csv_with(&dir.join(format!("{label}.csv")), &o.samples, args.effort)?;
+        }
+    }
+    println!(
+        "{:<20} {:<20} {:>9} {:>9} {:>9} {:>9} {:>9} {:>11} {:>11}  outcome",
+        "run",
+        "controller",
+        "RMS e0°",
+        "RMS e1°",
+        "RMS e2°",
+        "RMS e3°",
+        "RMS e4°",
+        "RMS τ N·m",
+        "chatter N·m/s"
+    );
+    for ((label, c), s) in labelled.iter().zip(&summaries) {
+        let m = &s.metrics;
+        println!(
+            "{:<20} {:<20} {:>9.4} {:>9.4} {:>9.4} {:>9.4} {:>9.4} {:>11.2} {:>11.0}  {}",
+            label,
+            c.controller.kind.label(),
+            m.rms_error_rad[0].to_degrees(),
+            m.rms_error_rad[1].to_degrees(),
+            m.rms_error_rad[2].to_degrees(),
+            m.rms_error_rad[3].to_degrees(),
+            m.rms_error_rad[4].to_degrees(),
+            m.effort.rms_torque_total_nm,
+            m.effort.chattering_total_nm_per_s,
+            s.outcome
+        );
+    }
+    if let Some(path) = &args.summary {
+        let report = CompareReport {
+            labels: labelled.iter().map(|(l, _)| l.clone()).collect(),
+            runs: summaries,
+        };
+        export::write_atomically(path, serde_json::to_string_pretty(&report)?.as_bytes())
+            .with_context(|| format!("writing summary {}", path.display()))?;
+    }
+    Ok(ExitCode::SUCCESS)
+}

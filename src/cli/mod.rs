@@ -1,0 +1,230 @@
+//! The command line: clap types, dispatch, and what the commands share.
+//!
+//! Each command lives in its own module with its arguments and one function that does
+//! the work: `run`, `model`, `compare`, `preset`, and with the `gui` feature
+//! `app`, `render`, `reproduce`. Every numeric flag is range-checked here, while
+//! parsing, so a bad value is refused before any work with clap's usage error (exit 2).
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::{Context, Result};
+use clap::{Parser, Subcommand};
+
+use crate::sim::Config;
+
+#[cfg(feature = "gui")]
+mod app;
+mod compare;
+mod model;
+mod preset;
+#[cfg(feature = "gui")]
+mod render;
+#[cfg(feature = "gui")]
+mod reproduce;
+mod run;
+
+/// Most walking steps one command may simulate (`--steps`).
+pub const MAX_STEPS: usize = 1_000_000;
+/// Most simulated seconds a flag may ask for (`render --time`, `app --script-seconds`).
+pub const MAX_SIM_SECONDS: f64 = 3600.0;
+/// Most frames `--bench-frames` may render.
+pub const MAX_BENCH_FRAMES: usize = 10_000;
+
+/// A lab for the walking of a five-link lower-limb exoskeleton (Kumar & Hote).
+#[derive(Parser, Debug)]
+#[command(name = "gaitlab", version, about)]
+pub struct Cli {
+    /// Without a command: open the app (with the `gui` feature) or print Case 1's table.
+    #[command(subcommand)]
+    command: Option<Command>,
+    /// Without a command: render this many frames in the app (1 to 10000), print the
+    /// median and 95th-percentile frame times, and exit.
+    #[cfg(feature = "gui")]
+    #[arg(long, value_parser = parse_bench_frames)]
+    bench_frames: Option<usize>,
+    /// Without a command: run the app's simulation as fast as possible.
+    #[cfg(feature = "gui")]
+    #[arg(long)]
+    max_speed: bool,
+}
+
+#[derive(Subcommand, Debug)]
+enum Command {
+    /// Simulate a configuration and print per-joint metrics.
+    Run(run::RunArgs),
+    /// Print D, C, G (absolute angles) and D_q, C_q, G_q (relative) at one state, as JSON.
+    Model(model::ModelArgs),
+    /// Run several configurations side by side (in lock step) and compare them.
+    Compare(compare::CompareArgs),
+    /// Print a built-in preset (TOML) to copy and edit; without a name, list them.
+    Preset {
+        /// case1, case2-ctc, case2-smc or case2-smc-sign.
+        name: Option<String>,
+    },
+    /// Open the desktop app (the default with no command).
+    #[cfg(feature = "gui")]
+    App(app::AppArgs),
+    /// Render a frame, or a stick diagram, offscreen to a PNG (no window).
+    #[cfg(feature = "gui")]
+    Render(render::RenderArgs),
+    /// Run the paper's cases and write figures, CSVs and a report (report.md, report.html).
+    #[cfg(feature = "gui")]
+    Reproduce {
+        /// Output folder (created if missing).
+        #[arg(long)]
+        out: PathBuf,
+    },
+}
+
+/// Parses the command line and runs the command; the binary's `main`.
+pub fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Some(Command::Run(args)) => run::run(args),
+        Some(Command::Model(args)) => model::model(args),
+        Some(Command::Preset { name }) => preset::preset(name),
+        Some(Command::Compare(args)) => compare::compare(args),
+        #[cfg(feature = "gui")]
+        Some(Command::App(args)) => app::app(args),
+        #[cfg(feature = "gui")]
+        Some(Command::Render(args)) => render::render(args),
+        #[cfg(feature = "gui")]
+        Some(Command::Reproduce { out }) => reproduce::reproduce(&out),
+        #[cfg(feature = "gui")]
+        None => app::app(app::AppArgs {
+            bench_frames: cli.bench_frames,
+            max_speed: cli.max_speed,
+            ..app::AppArgs::default()
+        }),
+        #[cfg(not(feature = "gui"))]
+        None => run::run(run::RunArgs {
+            preset: Some("case1".into()),
+            ..run::RunArgs::default()
+        }),
+    };
+    match result {
+        Ok(code) => code,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            if e.is::<UsageError>() {
+                ExitCode::from(2)
+            } else {
+                ExitCode::FAILURE
+            }
+        }
+    }
+}
+
+/// A flag value refused after parsing (it needed the configuration to judge); exits 2
+/// like clap's own usage errors.
+#[derive(Debug)]
+pub(crate) struct UsageError(pub String);
+
+impl std::fmt::Display for UsageError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.0)
+    }
+}
+
+impl std::error::Error for UsageError {}
+
+/// A preset by name, else a TOML file, else Case 1.
+pub(crate) fn load_config(preset: Option<&str>, path: Option<&PathBuf>) -> Result<Config> {
+    match (preset, path) {
+        (Some(name), _) => Ok(Config::preset(name)?),
+        (None, Some(path)) => {
+            let src = std::fs::read_to_string(path)
+                .with_context(|| format!("cannot read {}", path.display()))?;
+            Config::from_toml_str(&src).with_context(|| format!("in {}", path.display()))
+        }
+        (None, None) => Ok(Config::preset("case1")?),
+    }
+}
+
+/// A whole number within `lo..=hi`; `what` ends the message.
+fn whole(s: &str, lo: usize, hi: usize, what: &str) -> Result<usize, String> {
+    match s.parse::<usize>() {
+        Ok(v) if (lo..=hi).contains(&v) => Ok(v),
+        _ => Err(format!("must be a whole number from {lo} to {hi}{what}")),
+    }
+}
+
+/// A finite number of seconds within `lo..=hi` (`lo` excluded when `open`).
+fn seconds(s: &str, lo: f64, open: bool, hi: f64, range: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(v) if v.is_finite() && (v > lo || (!open && v == lo)) && v <= hi => Ok(v),
+        _ => Err(format!("must be a finite number of seconds {range}")),
+    }
+}
+
+/// `--steps` (run, compare, render): 1 to [`MAX_STEPS`].
+pub(crate) fn parse_steps(s: &str) -> Result<usize, String> {
+    whole(s, 1, MAX_STEPS, " (it sets simulation.steps)")
+}
+
+/// `run --dt`: 1e-6 to 0.1 s (the configuration's own check still applies after).
+pub(crate) fn parse_dt(s: &str) -> Result<f64, String> {
+    seconds(
+        s,
+        1e-6,
+        false,
+        0.1,
+        "from 1e-6 to 0.1 (it sets simulation.dt_s)",
+    )
+}
+
+/// `--bench-frames`: 1 to [`MAX_BENCH_FRAMES`].
+#[cfg(feature = "gui")]
+pub(crate) fn parse_bench_frames(s: &str) -> Result<usize, String> {
+    whole(s, 1, MAX_BENCH_FRAMES, "")
+}
+
+/// `app --script-seconds`: > 0 and at most [`MAX_SIM_SECONDS`].
+#[cfg(feature = "gui")]
+pub(crate) fn parse_script_seconds(s: &str) -> Result<f64, String> {
+    seconds(s, 0.0, true, MAX_SIM_SECONDS, "> 0 and at most 3600")
+}
+
+/// `render --time`: 0 to [`MAX_SIM_SECONDS`].
+#[cfg(feature = "gui")]
+pub(crate) fn parse_time(s: &str) -> Result<f64, String> {
+    seconds(s, 0.0, false, MAX_SIM_SECONDS, "from 0 to 3600")
+}
+
+/// `render --every`: 0.001 to 60 s.
+#[cfg(feature = "gui")]
+pub(crate) fn parse_every(s: &str) -> Result<f64, String> {
+    seconds(s, 0.001, false, 60.0, "from 0.001 to 60")
+}
+
+/// `render --width`, `--height`: 16 to 8192 pixels.
+#[cfg(feature = "gui")]
+pub(crate) fn parse_pixels(s: &str) -> Result<u32, String> {
+    whole(s, 16, 8192, " (pixels)").map(|v| v as u32)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_clap_definition_is_consistent() {
+        use clap::CommandFactory;
+        Cli::command().debug_assert();
+    }
+
+    #[test]
+    fn ranges_include_their_ends_and_refuse_the_rest() {
+        assert_eq!(parse_steps("1"), Ok(1));
+        assert_eq!(parse_steps("1000000"), Ok(MAX_STEPS));
+        for bad in ["0", "1000001", "-1", "1.5", "x"] {
+            assert!(parse_steps(bad).unwrap_err().contains("1 to 1000000"));
+        }
+        assert_eq!(parse_dt("1e-6"), Ok(1e-6));
+        assert_eq!(parse_dt("0.1"), Ok(0.1));
+        for bad in ["0", "9e-7", "0.11", "nan", "inf"] {
+            assert!(parse_dt(bad).is_err(), "{bad}");
+        }
+    }
+}

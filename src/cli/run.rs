@@ -1,0 +1,101 @@
+//! `gaitlab run`: simulate one configuration, print the per-joint table, and write the
+//! CSV and the JSON summary when asked.
+
+use std::path::PathBuf;
+use std::process::ExitCode;
+
+use anyhow::{Context, Result};
+
+use super::load_config;
+use crate::export::{self, Summary};
+use crate::sim::{self, Config, JOINT_NAMES, N};
+
+#[derive(clap::Args, Debug, Default)]
+pub(crate) struct RunArgs {
+    /// A built-in preset: case1, case2-ctc, case2-smc, case2-smc-sign.
+    #[arg(long, conflicts_with = "config")]
+    pub preset: Option<String>,
+    /// A TOML configuration file (see `gaitlab preset case1`).
+    #[arg(long)]
+    pub config: Option<PathBuf>,
+    /// Number of steps to walk, 1 to 1000000 (overrides the configuration).
+    #[arg(long, value_parser = super::parse_steps)]
+    pub steps: Option<usize>,
+    /// RK4 time step in seconds, 1e-6 to 0.1 (overrides the configuration).
+    #[arg(long, value_parser = super::parse_dt)]
+    pub dt: Option<f64>,
+    /// Write one row per time step to this CSV file.
+    #[arg(long)]
+    pub csv: Option<PathBuf>,
+    /// Write the metrics and the parameters used to this JSON file.
+    #[arg(long)]
+    pub summary: Option<PathBuf>,
+    /// Add effort columns to the CSV: pow0..4 (τ q̇, W), sat0..4 (at the limit), fric0..4.
+    #[arg(long)]
+    pub effort: bool,
+}
+
+/// Runs the command; exit code 2 when the run stopped early (diverged or fell).
+pub(crate) fn run(args: RunArgs) -> Result<ExitCode> {
+    let mut config = load_config(args.preset.as_deref(), args.config.as_ref())?;
+    if let Some(steps) = args.steps {
+        config.simulation.steps = steps;
+    }
+    if let Some(dt) = args.dt {
+        config.simulation.dt_s = dt;
+    }
+    config.validate().context("invalid parameters")?;
+    let out = sim::run(&config)?;
+    let summary = Summary::new(&config, &out);
+    if let Some(path) = &args.csv {
+        export::write_csv_with(path, &out.samples, args.effort)?;
+    }
+    if let Some(path) = &args.summary {
+        export::write_atomically(path, summary.to_json().as_bytes())
+            .with_context(|| format!("writing summary {}", path.display()))?;
+    }
+    print_table(&config, &summary);
+    if let Some(e) = &out.error {
+        eprintln!("error: {e}");
+        return Ok(ExitCode::from(2));
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+fn print_table(config: &Config, s: &Summary) {
+    println!(
+        "{} | disturbance {} | {} step(s), dt = {} s, {} samples, t = {:.3} s | {}",
+        config.controller.kind.label(),
+        if config.disturbance.enabled {
+            "on"
+        } else {
+            "off"
+        },
+        s.steps,
+        s.dt_s,
+        s.metrics.samples,
+        s.duration_s,
+        s.outcome
+    );
+    println!(
+        "{:<12} {:>12} {:>12} {:>14} {:>12}",
+        "joint", "max|e| deg", "RMS e deg", "max|tau| N·m", "final e deg"
+    );
+    let m = &s.metrics;
+    for i in 0..N {
+        println!(
+            "{:<12} {:>12.4} {:>12.4} {:>14.2} {:>12.4}",
+            JOINT_NAMES[i],
+            m.max_abs_error_rad[i].to_degrees(),
+            m.rms_error_rad[i].to_degrees(),
+            m.max_abs_torque_nm[i],
+            m.final_error_rad[i].to_degrees()
+        );
+    }
+    println!(
+        "hip x: {:.4} -> {:.4} m (walked {:.4} m)",
+        s.hip_x_start_m,
+        s.hip_x_end_m,
+        s.hip_x_end_m - s.hip_x_start_m
+    );
+}
