@@ -4,6 +4,7 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
+use crate::sim::SampleSink as _;
 use anyhow::{Context, Result, bail};
 use serde::Serialize;
 
@@ -62,16 +63,34 @@ pub(crate) fn compare(args: CompareArgs) -> Result<ExitCode> {
         c.validate().context("invalid parameters")?;
     }
     let configs: Vec<Config> = labelled.iter().map(|(_, c)| *c).collect();
-    let outs = sim::compare::run_in_lock_step(&configs)?;
-    let summaries: Vec<Summary> = configs
+    let valid = configs
         .iter()
-        .zip(&outs)
-        .map(|(c, o)| Summary::new(c, o))
-        .collect();
+        .map(|c| c.validated())
+        .collect::<Result<Vec<_>, _>>()?;
     if let Some(dir) = &args.csv_dir {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
-        for ((label, _), o) in labelled.iter().zip(&outs) {
-            export::write_csv_with(&dir.join(format!("{label}.csv")), &o.samples, args.effort)?;
+    }
+    // streamed, in lock step: each run's CSV is written as it goes
+    let mut sinks = Vec::new();
+    for (label, _) in &labelled {
+        let csv = match &args.csv_dir {
+            Some(dir) => {
+                let file = export::AtomicFile::create(&dir.join(format!("{label}.csv")))?;
+                Some(export::CsvSink::new(file, args.effort)?)
+            }
+            None => None,
+        };
+        sinks.push(CompareSink {
+            csv,
+            stats: sim::RunStats::default(),
+        });
+    }
+    let ends = sim::run_in_lock_step_streaming(&valid, &mut sinks).context("writing the CSVs")?;
+    let mut summaries: Vec<Summary> = Vec::new();
+    for ((c, sink), end) in configs.iter().zip(sinks).zip(&ends) {
+        summaries.push(Summary::from_stats(c, &sink.stats, end.error.as_ref(), end.dt_s));
+        if let Some(csv) = sink.csv {
+            csv.finish().context("writing a CSV")?.commit()?;
         }
     }
     println!(
@@ -111,4 +130,22 @@ pub(crate) fn compare(args: CompareArgs) -> Result<ExitCode> {
             .with_context(|| format!("writing summary {}", path.display()))?;
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// One compared run's sink: its CSV (if asked for) and its summary's statistics.
+struct CompareSink {
+    csv: Option<export::CsvSink<export::AtomicFile>>,
+    stats: sim::RunStats,
+}
+
+impl sim::SampleSink for CompareSink {
+    fn on_sample(&mut self, s: &sim::Sample) -> std::io::Result<()> {
+        if let Some(csv) = &mut self.csv {
+            csv.on_sample(s)?;
+        }
+        self.stats.on_sample(s)
+    }
+    fn on_step_end(&mut self, end: &sim::StepEnd) -> std::io::Result<()> {
+        self.stats.on_step_end(end)
+    }
 }

@@ -4,7 +4,7 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use anyhow::{Context, Result};
+use anyhow::{bail, Context, Result};
 
 use super::{MAX_STEPS, UsageError, load_config};
 use crate::export;
@@ -92,8 +92,9 @@ pub(crate) fn render(args: RenderArgs) -> Result<ExitCode> {
             stick::stick_diagram_scene(&model, &out.samples, args.every, size, &palette)?;
         (scene, format!("stick diagram, {poses} poses"))
     } else {
+        let (model, samples, index) = frame_samples(&config, args.time)?;
         (
-            stick::frame_at_time(&config, args.time, size, &palette)?,
+            stick::frame_scene(&model, &samples, index, size, &palette)?,
             format!("frame at t = {} s", args.time),
         )
     };
@@ -111,4 +112,76 @@ pub(crate) fn render(args: RenderArgs) -> Result<ExitCode> {
         gpu.adapter_info
     );
     Ok(ExitCode::SUCCESS)
+}
+
+/// Streams `config`'s run to `time_s` and to the end of that step, keeping only that
+/// step's samples (at most about [`FRAME_WINDOW_SAMPLES`]): the model, the samples and
+/// the index of the one at `time_s`.
+pub fn frame_samples(
+    config: &sim::Config,
+    time_s: f64,
+) -> Result<(sim::BipedModel, Vec<sim::Sample>, usize)> {
+    let valid = config.validated()?;
+    let substeps = (config.gait.step_period_s / config.simulation.dt_s).ceil() as usize;
+    let mut window = FrameWindow {
+        time_s,
+        half_dt_s: 0.5 * config.gait.step_period_s / substeps.max(1) as f64,
+        stride: substeps.div_ceil(FRAME_WINDOW_SAMPLES).max(1),
+        samples: Vec::new(),
+        index: None,
+        seen_in_step: 0,
+        complete: false,
+    };
+    let end = sim::run_streaming(&valid, &mut window)?;
+    let last_t = window.samples.last().map(|s| s.t_s).unwrap_or(0.0);
+    let Some(index) = window.index else {
+        match end.error {
+            Some(e) => bail!("the run stopped at t = {last_t:.3} s, before t = {time_s} s: {e}"),
+            None => bail!(
+                "--time {time_s} is outside the run (0 to {last_t:.3} s); raise --steps or lower --time"
+            ),
+        }
+    };
+    Ok((valid.model().clone(), window.samples, index))
+}
+
+/// Samples kept of the frame's step: a decimated path is enough to draw it.
+pub const FRAME_WINDOW_SAMPLES: usize = 4000;
+
+/// A sink that keeps the samples of the step containing `time_s` (decimated), and
+/// stops the run at the end of that step.
+struct FrameWindow {
+    time_s: f64,
+    half_dt_s: f64,
+    stride: usize,
+    samples: Vec<sim::Sample>,
+    index: Option<usize>,
+    seen_in_step: usize,
+    complete: bool,
+}
+
+impl sim::SampleSink for FrameWindow {
+    fn on_sample(&mut self, s: &sim::Sample) -> std::io::Result<()> {
+        let same_step = self.samples.last().is_some_and(|l| l.step == s.step);
+        if !same_step {
+            if self.index.is_some() {
+                self.complete = true;
+                return Ok(());
+            }
+            self.samples.clear();
+            self.seen_in_step = 0;
+        }
+        let at_time = self.index.is_none() && s.t_s + self.half_dt_s >= self.time_s;
+        if at_time || self.seen_in_step % self.stride == 0 {
+            self.samples.push(*s);
+        }
+        if at_time {
+            self.index = Some(self.samples.len() - 1);
+        }
+        self.seen_in_step += 1;
+        Ok(())
+    }
+    fn done(&self) -> bool {
+        self.complete
+    }
 }

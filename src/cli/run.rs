@@ -8,7 +8,7 @@ use anyhow::{Context, Result};
 
 use super::load_config;
 use crate::export::{self, Summary};
-use crate::sim::{self, Config, JOINT_NAMES, N};
+use crate::sim::{Config, JOINT_NAMES, N};
 
 #[derive(clap::Args, Debug, Default)]
 pub(crate) struct RunArgs {
@@ -44,18 +44,16 @@ pub(crate) fn run(args: RunArgs) -> Result<ExitCode> {
     if let Some(dt) = args.dt {
         config.simulation.dt_s = dt;
     }
-    config.validate().context("invalid parameters")?;
-    let out = sim::run(&config)?;
-    let summary = Summary::new(&config, &out);
-    if let Some(path) = &args.csv {
-        export::write_csv_with(path, &out.samples, args.effort)?;
-    }
+    let valid = config.validated().context("invalid parameters")?;
+    // streamed: the CSV is written as the run goes, the summary accumulates online
+    let (stats, end) = export::run_to_files(&valid, args.csv.as_deref(), args.effort)?;
+    let summary = Summary::from_stats(&config, &stats, end.error.as_ref(), end.dt_s);
     if let Some(path) = &args.summary {
         export::write_atomically(path, summary.to_json().as_bytes())
             .with_context(|| format!("writing summary {}", path.display()))?;
     }
     print_table(&config, &summary);
-    if let Some(e) = &out.error {
+    if let Some(e) = &end.error {
         eprintln!("error: {e}");
         return Ok(ExitCode::from(2));
     }

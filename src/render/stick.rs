@@ -5,8 +5,7 @@ use anyhow::{Result, bail};
 
 use crate::sim::coords;
 use crate::sim::model::BipedModel;
-use crate::sim::simulate::Sample;
-use crate::sim::{self, Config};
+use crate::sim::Sample;
 
 use super::figure::{FigureInput, Overlays, Palette, WorldPose, build_scene};
 use super::scene::{Camera, Scene};
@@ -65,28 +64,21 @@ pub fn follow_camera(hip_x_m: f64, size_px: [f64; 2]) -> Camera {
     }
 }
 
-/// The frame of `config`'s run at `time_s`.
-pub fn frame_at_time(
-    config: &Config,
-    time_s: f64,
+/// The frame at sample `index` of `samples` (at least the samples of that sample's
+/// step, as many as the swing paths should show): the actual and desired postures and
+/// swing paths, the camera following the hip. The renderer only draws what the
+/// simulation produced; `gaitlab render` streams the run to find these samples.
+pub fn frame_scene(
+    model: &BipedModel,
+    samples: &[Sample],
+    index: usize,
     size_px: [f64; 2],
     palette: &Palette,
 ) -> Result<Scene> {
-    let model = config.model.build()?;
-    let out = sim::run(config)?;
-    if let Some(e) = &out.error
-        && out.samples.last().map(|s| s.t_s).unwrap_or(0.0) < time_s
-    {
-        bail!("the run stopped before t = {time_s} s: {e}");
-    }
-    let last = out.samples.last().map(|s| s.t_s).unwrap_or(0.0);
-    if time_s < 0.0 || time_s > last + 1e-9 {
-        bail!(
-            "--time {time_s} is outside the run (0 to {last:.3} s); raise --steps or lower --time"
-        );
-    }
-    let index = ((time_s / out.dt_s).round() as usize).min(out.samples.len() - 1);
-    let input = figure_at(&model, &out.samples, index);
+    let Some(s) = samples.get(index) else {
+        bail!("nothing to draw: no sample {index} among {}", samples.len());
+    };
+    let input = figure_at(model, samples, index);
     let overlays = Overlays {
         ghost: true,
         swing_paths: true,
@@ -94,7 +86,7 @@ pub fn frame_at_time(
         trail: false,
         com: false,
     };
-    let camera = follow_camera(out.samples[index].hip_world[0], size_px);
+    let camera = follow_camera(s.hip_world[0], size_px);
     Ok(build_scene(&input, &overlays, camera, size_px, palette))
 }
 

@@ -19,6 +19,10 @@ pub trait SampleSink {
     fn on_step_end(&mut self, _end: &StepEnd) -> io::Result<()> {
         Ok(())
     }
+    /// True when the sink has all it needs: the run stops there, normally.
+    fn done(&self) -> bool {
+        false
+    }
 }
 
 impl<S: SampleSink + ?Sized> SampleSink for &mut S {
@@ -27,6 +31,9 @@ impl<S: SampleSink + ?Sized> SampleSink for &mut S {
     }
     fn on_step_end(&mut self, end: &StepEnd) -> io::Result<()> {
         (**self).on_step_end(end)
+    }
+    fn done(&self) -> bool {
+        (**self).done()
     }
 }
 
@@ -38,6 +45,9 @@ impl<A: SampleSink, B: SampleSink> SampleSink for (A, B) {
     fn on_step_end(&mut self, end: &StepEnd) -> io::Result<()> {
         self.0.on_step_end(end)?;
         self.1.on_step_end(end)
+    }
+    fn done(&self) -> bool {
+        self.0.done() && self.1.done()
     }
 }
 
@@ -70,7 +80,7 @@ pub fn run_streaming(valid: &ValidConfig, sink: &mut impl SampleSink) -> io::Res
     sink.on_sample(&sim.sample())?;
     let mut samples = 1;
     let mut error = None;
-    while !sim.finished() {
+    while !sim.finished() && !sink.done() {
         match sim.advance() {
             Ok(end) => {
                 sink.on_sample(&sim.sample())?;
