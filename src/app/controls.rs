@@ -1,0 +1,201 @@
+//! The left panel: run controls, gains, comparisons, disturbance, plant, gait, model
+//! and presets. The parameter editors themselves live in [`super::panels`].
+
+use egui::RichText;
+
+use crate::sim::{Config, ControllerKind};
+
+use super::sim_thread::{SimCommand, Speed};
+use super::{GaitlabApp, TRACK_COLORS, panels};
+
+impl GaitlabApp {
+    pub(super) fn controls(&mut self, ui: &mut egui::Ui) {
+        let mut changed = false;
+        egui::CollapsingHeader::new(RichText::new("Run").strong())
+            .default_open(true)
+            .show(ui, |ui| changed |= self.run_ui(ui));
+        egui::CollapsingHeader::new(RichText::new("Controller and gains").strong())
+            .default_open(true)
+            .show(ui, |ui| {
+                changed |= panels::gains_ui(ui, &mut self.config, &mut self.settings.same_gains);
+                ui.small("Gains, controller and disturbance apply at once.");
+            });
+        egui::CollapsingHeader::new(RichText::new("Compare").strong())
+            .default_open(false)
+            .show(ui, |ui| self.compare_ui(ui));
+        egui::CollapsingHeader::new(RichText::new("Disturbance (eq. 50)").strong())
+            .default_open(true)
+            .show(ui, |ui| {
+                changed |= panels::disturbance_ui(ui, &mut self.config);
+            });
+        egui::CollapsingHeader::new(RichText::new("Plant and actuators").strong())
+            .default_open(false)
+            .show(ui, |ui| {
+                ui.small("What the real biped has that the controller's model does not. Plant: from the next step; limits: at once.");
+                changed |= panels::plant_ui(ui, &mut self.config);
+            });
+        egui::CollapsingHeader::new(RichText::new("Gait (Section III)").strong())
+            .default_open(false)
+            .show(ui, |ui| {
+                ui.small("Applies from the next step.");
+                changed |= panels::gait_ui(ui, &mut self.config.gait, self.gait_error.as_deref());
+            });
+        egui::CollapsingHeader::new(RichText::new("Model (Table II)").strong())
+            .default_open(false)
+            .show(ui, |ui| {
+                ui.small("Applies from the next step.");
+                changed |=
+                    panels::model_ui(ui, &mut self.config.model, self.model_error.as_deref());
+            });
+        egui::CollapsingHeader::new(RichText::new("Presets").strong())
+            .default_open(true)
+            .show(ui, |ui| self.presets_ui(ui));
+        if changed {
+            self.send_config_if_valid();
+        }
+    }
+
+    /// Play, step, reset, speed, steps and dt; true when the parameters changed.
+    fn run_ui(&mut self, ui: &mut egui::Ui) -> bool {
+        let mut changed = false;
+        ui.horizontal(|ui| {
+            let label = if self.playing { "Pause" } else { "Play" };
+            if ui.button(label).on_hover_text("Space").clicked() {
+                self.set_playing(!self.playing);
+            }
+            if ui
+                .button("Step")
+                .on_hover_text("One RK4 step (Right arrow)")
+                .clicked()
+            {
+                self.single_step();
+            }
+            if ui
+                .button("Reset")
+                .on_hover_text("Back to the initial state (R)")
+                .clicked()
+            {
+                self.sim.send(SimCommand::Reset);
+            }
+        });
+        ui.horizontal(|ui| {
+            let mut speed_changed = ui
+                .add_enabled(
+                    !self.settings.max_speed,
+                    egui::Slider::new(&mut self.settings.speed, 0.05..=10.0)
+                        .logarithmic(true)
+                        .text("speed ×"),
+                )
+                .on_hover_text("Simulated time per wall time: 0.05× slow motion to 10×")
+                .changed();
+            speed_changed |= ui
+                .checkbox(&mut self.settings.max_speed, "max")
+                .on_hover_text("As fast as possible")
+                .changed();
+            if speed_changed {
+                self.sim
+                    .send(SimCommand::SetSpeed(if self.settings.max_speed {
+                        Speed::AsFastAsPossible
+                    } else {
+                        Speed::Factor(self.settings.speed)
+                    }));
+            }
+        });
+        ui.horizontal(|ui| {
+            changed |= ui.checkbox(&mut self.settings.endless, "Endless").changed();
+            if !self.settings.endless {
+                let mut steps = self.config.simulation.steps.min(10_000) as u32;
+                if ui
+                    .add(
+                        egui::DragValue::new(&mut steps)
+                            .range(1..=10_000)
+                            .suffix(" steps"),
+                    )
+                    .on_hover_text("Steps to walk")
+                    .changed()
+                {
+                    self.config.simulation.steps = steps as usize;
+                    changed = true;
+                }
+            }
+        });
+        let mut dt_ms = self.config.simulation.dt_s * 1000.0;
+        if panels::number(
+            ui,
+            "dt",
+            &mut dt_ms,
+            0.1..=10.0,
+            "ms",
+            "RK4 time step; applies on reset (default 1 ms)",
+        ) {
+            self.config.simulation.dt_s = dt_ms / 1000.0;
+            changed = true;
+        }
+        changed
+    }
+
+    /// Controllers beside the main one.
+    fn compare_ui(&mut self, ui: &mut egui::Ui) {
+        ui.small("Run other controllers beside this one, in lock step, on the same gait, disturbance and plant.");
+        ui.horizontal_wrapped(|ui| {
+            for kind in ControllerKind::ALL {
+                if ui
+                    .button(format!("+ {}", kind.label()))
+                    .on_hover_text("Add this law (with the gains above) to the comparison")
+                    .clicked()
+                    && self.comparisons.len() < TRACK_COLORS.len() - 1
+                {
+                    let mut c = self.config.controller;
+                    c.kind = kind;
+                    let mut list = self.comparisons.clone();
+                    list.push((kind.label().to_string(), c));
+                    self.set_comparisons(list);
+                }
+            }
+        });
+        ui.horizontal(|ui| {
+            if ui
+                .button("CTC vs SMC")
+                .on_hover_text("Main: CTC; beside it: SMC with boundary layer")
+                .clicked()
+            {
+                self.config.controller.kind = ControllerKind::Ctc;
+                self.send_config_if_valid();
+                let mut smc = self.config.controller;
+                smc.kind = ControllerKind::SmcBoundaryLayer;
+                self.set_comparisons(vec![("SMC boundary layer".into(), smc)]);
+            }
+            if !self.comparisons.is_empty() && ui.button("Clear").clicked() {
+                self.set_comparisons(Vec::new());
+            }
+            ui.checkbox(&mut self.settings.lanes, "lanes")
+                .on_hover_text("One lane per biped instead of overlaying them");
+        });
+    }
+
+    /// The presets and a preset file.
+    fn presets_ui(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal_wrapped(|ui| {
+            for (name, _) in crate::sim::config::PRESETS {
+                if ui
+                    .button(name)
+                    .on_hover_text("Load this preset and reset")
+                    .clicked()
+                {
+                    match Config::preset(name) {
+                        Ok(c) => self.load_config(c, name),
+                        Err(e) => self.say(e.to_string(), true),
+                    }
+                }
+            }
+        });
+        ui.horizontal(|ui| {
+            if ui.button("Open…").clicked() {
+                self.menu_open_preset(false);
+            }
+            if ui.button("Save…").clicked() {
+                self.menu_save_preset();
+            }
+        });
+    }
+}

@@ -1,0 +1,193 @@
+//! The menu bar (File, Paper, View) and the report it can generate on a background
+//! thread, with its progress window.
+
+use std::path::PathBuf;
+use std::sync::{Arc, Mutex};
+
+use crate::sim::{Config, ControllerKind};
+
+use super::files::ShotKind;
+use super::{GaitlabApp, apply_theme};
+
+/// A report being generated on its own thread.
+pub(super) struct ReportJob {
+    out: PathBuf,
+    progress: Arc<Mutex<(f32, String)>>,
+    result: Arc<Mutex<Option<std::result::Result<usize, String>>>>,
+}
+
+impl GaitlabApp {
+    /// Starts `gaitlab reproduce` into `out` on a background thread.
+    pub fn start_report(&mut self, ctx: &egui::Context, out: PathBuf) {
+        if self.report_job.is_some() {
+            self.say("a report is already being generated", true);
+            return;
+        }
+        let progress = Arc::new(Mutex::new((0.0, "starting".to_string())));
+        let result = Arc::new(Mutex::new(None));
+        let (p, r, dir, repaint) = (progress.clone(), result.clone(), out.clone(), ctx.clone());
+        let spawned = std::thread::Builder::new()
+            .name("report".into())
+            .spawn(move || {
+                let outcome = crate::report::reproduce(&dir, &|f, what| {
+                    if let Ok(mut g) = p.lock() {
+                        *g = (f, what.to_string());
+                    }
+                    repaint.request_repaint();
+                });
+                if let Ok(mut g) = r.lock() {
+                    *g = Some(
+                        outcome
+                            .map(|rep| rep.files.len())
+                            .map_err(|e| format!("{e:#}")),
+                    );
+                }
+                repaint.request_repaint();
+            });
+        match spawned {
+            Ok(_) => {
+                self.report_job = Some(ReportJob {
+                    out,
+                    progress,
+                    result,
+                })
+            }
+            Err(e) => self.say(format!("cannot start the report: {e}"), true),
+        }
+    }
+
+    /// The report's progress window; says how it went when it is done.
+    pub(super) fn report_window(&mut self, ctx: &egui::Context) {
+        let Some(job) = &self.report_job else { return };
+        let done = job.result.lock().ok().and_then(|mut g| g.take());
+        if let Some(done) = done {
+            let out = job.out.clone();
+            self.report_job = None;
+            match done {
+                Ok(n) => self.say(
+                    format!("report: {n} files in {} (open report.html)", out.display()),
+                    false,
+                ),
+                Err(e) => self.say(format!("report failed: {e}"), true),
+            }
+            return;
+        }
+        let (fraction, what) = job
+            .progress
+            .lock()
+            .map(|g| g.clone())
+            .unwrap_or((0.0, String::new()));
+        egui::Window::new("Generating the report")
+            .collapsible(false)
+            .resizable(false)
+            .show(ctx, |ui| {
+                ui.label(format!("into {}", job.out.display()));
+                ui.add(
+                    egui::ProgressBar::new(fraction)
+                        .show_percentage()
+                        .desired_width(360.0),
+                );
+                ui.label(what);
+            });
+    }
+
+    pub(super) fn menu_bar(&mut self, ui: &mut egui::Ui) {
+        egui::MenuBar::new().ui(ui, |ui| {
+            ui.menu_button("File", |ui| self.file_menu(ui));
+            ui.menu_button("Paper", |ui| self.paper_menu(ui));
+            ui.menu_button("View", |ui| self.view_menu(ui));
+        });
+    }
+
+    fn file_menu(&mut self, ui: &mut egui::Ui) {
+        if ui.button("Save screenshot…  (Ctrl+S)").clicked() {
+            self.menu_screenshot(ui.ctx(), ShotKind::Window);
+        }
+        if ui.button("Save viewport image…").clicked() {
+            self.menu_screenshot(ui.ctx(), ShotKind::Viewport);
+        }
+        if ui.button("Export CSV…  (Ctrl+E)").clicked() {
+            self.menu_csv();
+        }
+        ui.separator();
+        if ui.button("Open preset…").clicked() {
+            self.menu_open_preset(true);
+        }
+        if ui.button("Save preset…").clicked() {
+            self.menu_save_preset();
+        }
+        if ui.button("Paths (no file dialog)…").clicked() {
+            self.show_paths_window = true;
+        }
+    }
+
+    fn paper_menu(&mut self, ui: &mut egui::Ui) {
+        for (name, label) in [
+            ("case1", "Case 1: CTC, no disturbance"),
+            ("case2-ctc", "Case 2: CTC under disturbance"),
+            ("case2-smc", "Case 2: SMC, boundary layer"),
+            ("case2-smc-sign", "Case 2: SMC, sign()"),
+        ] {
+            if ui.button(label).clicked() {
+                match Config::preset(name) {
+                    Ok(c) => self.load_config(c, label),
+                    Err(e) => self.say(e.to_string(), true),
+                }
+            }
+        }
+        ui.separator();
+        if ui
+            .button("Lab: CTC vs SMC with a 20 kg pack")
+            .on_hover_text(
+                "Case 1's gait, a 20 kg pack the controllers do not know about, CTC beside SMC",
+            )
+            .clicked()
+        {
+            let mut c = Config::default();
+            c.plant.payload_kg = 20.0;
+            c.plant.payload_height_m = 0.5;
+            self.load_config(c, "CTC vs SMC with a 20 kg pack");
+            let mut smc = c.controller;
+            smc.kind = ControllerKind::SmcBoundaryLayer;
+            self.set_comparisons(vec![("SMC boundary layer".into(), smc)]);
+        }
+        if ui
+            .button("Generate report…")
+            .on_hover_text(
+                "Run every case and write the figures, CSVs and report.html into a folder",
+            )
+            .clicked()
+        {
+            let picked = rfd::FileDialog::new()
+                .set_directory(&self.export_dir)
+                .pick_folder();
+            let out = picked.unwrap_or_else(|| self.default_path("gaitlab-report"));
+            self.start_report(ui.ctx(), out);
+        }
+    }
+
+    fn view_menu(&mut self, ui: &mut egui::Ui) {
+        let ov = &mut self.settings.overlays;
+        ui.checkbox(&mut ov.ghost, "Desired pose (ghost)");
+        ui.checkbox(&mut ov.swing_paths, "Swing-tip paths");
+        ui.checkbox(&mut ov.hip_path, "Hip path");
+        ui.checkbox(&mut ov.trail, "Stick-diagram trail");
+        ui.checkbox(&mut ov.com, "Centre of mass");
+        ui.add(
+            egui::Slider::new(&mut self.settings.trail_every_ms, 20.0..=500.0)
+                .text("trail every [ms]"),
+        );
+        ui.separator();
+        ui.checkbox(&mut self.settings.follow, "Camera follows the hip");
+        if ui.checkbox(&mut self.settings.dark, "Dark theme").changed() {
+            apply_theme(ui.ctx(), self.settings.dark);
+        }
+        if ui
+            .add(egui::Slider::new(&mut self.settings.ui_scale, 0.75..=2.5).text("UI scale"))
+            .on_hover_text("Larger for projectors")
+            .changed()
+        {
+            ui.ctx().set_zoom_factor(self.settings.ui_scale);
+        }
+    }
+}

@@ -1,0 +1,123 @@
+//! Runs without a person: the scripted run of the end-to-end test (walk, pause, save
+//! the screenshots and the CSV, close) and the frame-time benchmark.
+
+use std::time::Instant;
+
+use super::GaitlabApp;
+use super::files::ShotKind;
+use super::sim_thread::RunStatus;
+
+/// Frame times kept (the oldest half is dropped beyond this).
+const MAX_FRAME_TIMES: usize = 10_000;
+
+impl GaitlabApp {
+    /// Records the time since the previous frame.
+    pub(super) fn record_frame_time(&mut self) {
+        let now = Instant::now();
+        if let Some(last) = self.last_frame {
+            self.frame_times
+                .push(now.duration_since(last).as_secs_f64());
+            if self.frame_times.len() > MAX_FRAME_TIMES {
+                self.frame_times.drain(..MAX_FRAME_TIMES / 2);
+            }
+        }
+        self.last_frame = Some(now);
+    }
+
+    /// Frames per second over the last 30 frames.
+    pub(super) fn fps(&self) -> f64 {
+        let recent: Vec<f64> = self.frame_times.iter().rev().take(30).copied().collect();
+        if recent.is_empty() {
+            0.0
+        } else {
+            recent.len() as f64 / recent.iter().sum::<f64>()
+        }
+    }
+
+    /// One frame of the scripted run (`--script-seconds`).
+    pub(super) fn run_script(&mut self, ctx: &egui::Context) {
+        let Some(target) = self.options.script_seconds else {
+            return;
+        };
+        let t = self
+            .latest
+            .as_ref()
+            .and_then(|l| l.latest)
+            .map(|s| s.t_s)
+            .unwrap_or(0.0);
+        let failed = self
+            .latest
+            .as_ref()
+            .is_some_and(|l| matches!(l.status, RunStatus::Failed(_) | RunStatus::Finished));
+        match self.script_stage {
+            0 if t + 1e-9 >= target || failed => {
+                self.set_playing(false);
+                self.script_stage = 1;
+            }
+            1 => {
+                // one more frame so the paused state is on screen
+                if let Some(path) = self.options.screenshot.clone() {
+                    self.request_screenshot(ctx, ShotKind::Window, path);
+                }
+                self.script_stage = 1;
+                if self.options.viewport_screenshot.is_some() {
+                    self.script_stage = 4; // the viewport shot comes next
+                }
+                if let Some(path) = self.options.csv.clone() {
+                    self.csv_to(&path);
+                }
+                if self.script_stage == 1 {
+                    self.script_stage = 2;
+                }
+            }
+            4 if self.pending_shot.is_none() => {
+                if let Some(path) = self.options.viewport_screenshot.clone() {
+                    self.request_screenshot(ctx, ShotKind::Viewport, path);
+                }
+                self.script_stage = 2;
+            }
+            2 if self.pending_shot.is_none() => {
+                self.script_stage = 3;
+                ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+            }
+            _ => {}
+        }
+        ctx.request_repaint();
+    }
+
+    /// One frame of the benchmark (`--bench-frames`): after enough frames, prints the
+    /// frame times and the simulation's speed, and closes.
+    pub(super) fn run_bench(&mut self, ctx: &egui::Context) {
+        let Some(n) = self.options.bench_frames else {
+            return;
+        };
+        if self.frame_times.len() >= n && self.script_stage < 3 {
+            self.script_stage = 3;
+            print_frame_stats(&self.frame_times[self.frame_times.len() - n..]);
+            if let Some(l) = &self.latest {
+                println!(
+                    "simulation: real-time factor {:.1} (t = {:.2} s simulated)",
+                    l.real_time_factor,
+                    l.latest.map(|s| s.t_s).unwrap_or(0.0)
+                );
+            }
+            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+        }
+        ctx.request_repaint();
+    }
+}
+
+/// Prints median and 95th-percentile frame times.
+pub fn print_frame_stats(times: &[f64]) {
+    let mut v: Vec<f64> = times.iter().map(|t| t * 1000.0).collect();
+    v.sort_by(|a, b| a.total_cmp(b));
+    let q = |p: f64| v[((v.len() as f64 - 1.0) * p).round() as usize];
+    println!(
+        "frames: {}  median {:.2} ms  p95 {:.2} ms  (min {:.2}, max {:.2})",
+        v.len(),
+        q(0.5),
+        q(0.95),
+        v[0],
+        v[v.len() - 1]
+    );
+}

@@ -1,0 +1,46 @@
+//! The status bar: time, step, run state, real-time factor, frame rate, dt, the
+//! controller, a pending-change note and the last message.
+
+use egui::{Color32, RichText};
+
+use super::GaitlabApp;
+use super::sim_thread::RunStatus;
+
+impl GaitlabApp {
+    pub(super) fn status_bar(&mut self, ui: &mut egui::Ui, fps: f64) {
+        ui.horizontal(|ui| {
+            if let Some(l) = &self.latest {
+                let s = l.latest;
+                let status = match &l.status {
+                    RunStatus::Playing => "playing".to_string(),
+                    RunStatus::Paused => "paused".to_string(),
+                    RunStatus::Finished => "finished".to_string(),
+                    RunStatus::Failed(_) => "stopped".to_string(),
+                };
+                ui.monospace(format!(
+                    "t = {:8.3} s   step {:>3}   {:<8}   real-time ×{:6.2}   {:5.1} fps   dt {} ms   {}",
+                    s.map(|s| s.t_s).unwrap_or(0.0),
+                    s.map(|s| s.step + 1).unwrap_or(1),
+                    status,
+                    l.real_time_factor,
+                    fps,
+                    l.dt_s * 1000.0,
+                    l.applied.controller.kind.label(),
+                ));
+                if let Some(note) = &l.pending_note {
+                    ui.label(RichText::new(note).color(Color32::from_rgb(230, 180, 60)));
+                }
+            }
+            if let Some((text, error, at)) = &self.message
+                && at.elapsed().as_secs() < 12
+            {
+                let color = if *error {
+                    Color32::from_rgb(235, 80, 80)
+                } else {
+                    Color32::from_rgb(120, 200, 120)
+                };
+                ui.label(RichText::new(text).color(color));
+            }
+        });
+    }
+}

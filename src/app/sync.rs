@@ -1,0 +1,113 @@
+//! Talking to the simulation thread: pulling what it published into the plot buffers
+//! and the trail, and sending it edited parameters, play/pause and comparisons.
+
+use crate::sim::{Config, ControllerParams, Sample};
+
+use super::plots::PlotBuffer;
+use super::sim_thread::SimCommand;
+use super::{ENDLESS_STEPS, GaitlabApp, panels};
+
+impl GaitlabApp {
+    /// Pulls what the simulation published since the last frame.
+    pub(super) fn sync_from_sim(&mut self) {
+        let (shared, new) = self.sim.read_since(self.cursor);
+        if shared.generation != self.generation || self.track_buffers.len() != shared.tracks.len() {
+            self.track_cursors = vec![0; shared.tracks.len()];
+            self.track_buffers = (0..shared.tracks.len())
+                .map(|_| PlotBuffer::default())
+                .collect();
+        }
+        let tracks = self.sim.read_tracks_since(&self.track_cursors);
+        for (k, new_t) in tracks.into_iter().enumerate() {
+            if let (Some(cursor), Some(buf), Some(t)) = (
+                self.track_cursors.get_mut(k),
+                self.track_buffers.get_mut(k),
+                shared.tracks.get(k),
+            ) {
+                *cursor = (*cursor).max(t.first_seq) + new_t.len() as u64;
+                buf.extend(new_t);
+            }
+        }
+        if shared.generation != self.generation {
+            self.generation = shared.generation;
+            self.buffer.clear();
+            self.trail.clear();
+            self.trail_last_t = f64::NEG_INFINITY;
+            self.cursor = 0;
+            let (shared, new) = self.sim.read_since(0);
+            self.cursor = shared.first_seq + new.len() as u64;
+            self.absorb(&new);
+            self.latest = Some(shared);
+            return;
+        }
+        self.cursor = self.cursor.max(shared.first_seq) + new.len() as u64;
+        self.absorb(&new);
+        self.latest = Some(shared);
+    }
+
+    fn absorb(&mut self, new: &[Sample]) {
+        let model = self.config.model.build().ok();
+        for s in new {
+            if s.t_s - self.trail_last_t >= self.settings.trail_every_ms / 1000.0 - 1e-9
+                && let Some(m) = &model
+            {
+                self.trail
+                    .push(crate::render::stick::world_pose(m, s, false));
+                self.trail_last_t = s.t_s;
+                if self.trail.len() > 400 {
+                    self.trail.remove(0);
+                }
+            }
+        }
+        self.buffer.extend(new.iter().copied());
+    }
+
+    /// Validates the edited parameters and sends them if they changed and are valid.
+    pub(super) fn send_config_if_valid(&mut self) {
+        let mut c = self.config;
+        c.simulation.steps = if self.settings.endless {
+            ENDLESS_STEPS
+        } else {
+            self.config.simulation.steps.max(1)
+        };
+        self.config.simulation.steps = c.simulation.steps;
+        let check = panels::check_edit(&c);
+        self.model_error = check.model_error.clone();
+        self.gait_error = check.gait_error.clone();
+        if let Some(e) = &check.other_error {
+            self.say(format!("not applied: {e}"), true);
+        }
+        if !check.ok() {
+            return;
+        }
+        if c != self.last_sent {
+            self.sim.send(SimCommand::SetConfig(Box::new(c)));
+            self.last_sent = c;
+        }
+    }
+
+    /// Takes `config` as the edited parameters, applies it and resets the run.
+    pub(super) fn load_config(&mut self, config: Config, what: &str) {
+        self.config = config;
+        self.send_config_if_valid();
+        self.sim.send(SimCommand::Reset);
+        self.say(format!("loaded {what}"), false);
+    }
+
+    pub(super) fn set_playing(&mut self, on: bool) {
+        self.playing = on;
+        self.sim.send(SimCommand::Play(on));
+    }
+
+    /// Pauses and advances one RK4 step.
+    pub(super) fn single_step(&mut self) {
+        self.playing = false;
+        self.sim.send(SimCommand::Step);
+    }
+
+    /// Sets the controllers that run beside the main one (resets every run).
+    pub fn set_comparisons(&mut self, list: Vec<(String, ControllerParams)>) {
+        self.comparisons = list.clone();
+        self.sim.send(SimCommand::SetComparisons(list));
+    }
+}

@@ -1,0 +1,158 @@
+//! What the viewport is given each frame, from the latest published state: the figure
+//! input (postures, paths, trail, companions), the HUD lines and the run labels.
+
+use anyhow::Result;
+
+use crate::render::stick::world_pose;
+use crate::render::{Companion, FigureInput};
+use crate::sim::{BipedModel, GaitParams, JOINT_NAMES, ModelParams, N, coords};
+
+use super::sim_thread::RunStatus;
+use super::{GaitlabApp, LANE_M, TRACK_COLORS};
+
+/// The desired swing-tip path of a whole step (stance frame) and what it was built for.
+pub(super) type SwingPathCache = ((GaitParams, ModelParams), Vec<[f64; 2]>);
+
+impl GaitlabApp {
+    /// The desired swing-tip path of a whole step in the stance frame, rebuilt only
+    /// when the gait or the model changes (building a gait checks it along the path).
+    fn desired_swing_path_local(&mut self) -> Vec<[f64; 2]> {
+        let Some(applied) = self.latest.as_ref().map(|l| l.applied) else {
+            return Vec::new();
+        };
+        let key = (applied.gait, applied.model);
+        if let Some((k, path)) = &self.swing_path_cache
+            && *k == key
+        {
+            return path.clone();
+        }
+        let path: Vec<[f64; 2]> = applied
+            .model
+            .build()
+            .ok()
+            .and_then(|m| applied.gait.build(&m).ok())
+            .map(|g| {
+                let tc = g.period();
+                (0..=100)
+                    .map(|i| g.cartesian(tc * i as f64 / 100.0).1[0])
+                    .collect()
+            })
+            .unwrap_or_default();
+        self.swing_path_cache = Some((key, path.clone()));
+        path
+    }
+
+    /// What the stick figure shows of the latest sample.
+    pub(super) fn figure_input(&mut self) -> FigureInput {
+        let local_path = self.desired_swing_path_local();
+        let Some(latest) = self.latest.as_ref().and_then(|l| l.latest) else {
+            return FigureInput::default();
+        };
+        let Ok(model) = self.latest_model() else {
+            return FigureInput::default();
+        };
+        let actual = world_pose(&model, &latest, false);
+        let desired = world_pose(&model, &latest, true);
+        let com = model.center_of_mass(&coords::theta_from_q(&latest.q));
+        let desired_swing_path = local_path
+            .iter()
+            .map(|p| [p[0] + latest.stance_x_m, p[1]])
+            .collect();
+        FigureInput {
+            actual: Some(actual),
+            desired: Some(desired),
+            desired_swing_path,
+            actual_swing_path: self
+                .buffer
+                .current_step()
+                .map(|s| s.swing_tip_world)
+                .collect(),
+            hip_path: self.buffer.iter().map(|s| s.hip_world).collect(),
+            trail: self.trail.clone(),
+            com: Some([com[0] + latest.stance_x_m, com[1]]),
+            companions: self.companions(&model),
+        }
+    }
+
+    fn companions(&self, model: &BipedModel) -> Vec<Companion> {
+        let Some(l) = &self.latest else {
+            return Vec::new();
+        };
+        l.tracks
+            .iter()
+            .enumerate()
+            .filter_map(|(k, t)| {
+                let s = t.latest?;
+                Some(Companion {
+                    pose: world_pose(model, &s, false),
+                    tint: TRACK_COLORS[(k + 1) % TRACK_COLORS.len()],
+                    lane_offset_m: if self.settings.lanes {
+                        (k + 1) as f64 * LANE_M
+                    } else {
+                        0.0
+                    },
+                    alpha: if self.settings.lanes { 1.0 } else { 0.6 },
+                })
+            })
+            .collect()
+    }
+
+    /// The model the simulation runs (the edited one before the first publication).
+    fn latest_model(&self) -> Result<BipedModel> {
+        let model = self
+            .latest
+            .as_ref()
+            .map(|l| l.applied.model)
+            .unwrap_or(self.config.model);
+        Ok(model.build()?)
+    }
+
+    /// The viewport's HUD lines (time, step, joint errors) and the failure warning.
+    pub(super) fn hud(&self) -> (Vec<String>, Option<String>) {
+        match &self.latest {
+            Some(l) => {
+                let s = l.latest;
+                let mut hud = vec![format!(
+                    "t {:.3} s  step {}",
+                    s.map(|s| s.t_s).unwrap_or(0.0),
+                    s.map(|s| s.step + 1).unwrap_or(1)
+                )];
+                if let Some(s) = s {
+                    for i in 0..N {
+                        hud.push(format!(
+                            "e{i} {:+7.3}°  {}",
+                            s.error[i].to_degrees(),
+                            JOINT_NAMES[i]
+                        ));
+                    }
+                }
+                let warning = match &l.status {
+                    RunStatus::Failed(m) => Some(m.clone()),
+                    _ => None,
+                };
+                (hud, warning)
+            }
+            None => (Vec::new(), None),
+        }
+    }
+
+    /// Labels above the compared bipeds (main first); none when running alone.
+    pub(super) fn run_labels(&self) -> Vec<(String, [f32; 4])> {
+        self.latest
+            .as_ref()
+            .map(|l| {
+                let mut v = Vec::new();
+                if !l.tracks.is_empty() {
+                    v.push((
+                        l.applied.controller.kind.label().to_string(),
+                        TRACK_COLORS[0],
+                    ));
+                    for (k, t) in l.tracks.iter().enumerate() {
+                        v.push((t.label.clone(), TRACK_COLORS[(k + 1) % TRACK_COLORS.len()]));
+                    }
+                }
+                v
+            })
+            .unwrap_or_default()
+    }
+}
