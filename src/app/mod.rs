@@ -26,8 +26,8 @@ use std::time::Instant;
 
 use anyhow::{Context, Result};
 
-use crate::render::WorldPose;
 use crate::render::pipeline::StickRenderer;
+use crate::render::{ViewControl, WorldPose};
 use crate::sim::{Config, ControllerParams};
 
 use files::PendingShot;
@@ -37,7 +37,6 @@ use plots::PlotBuffer;
 use sim_thread::{RunStatus, SimCommand, SimHandle, Speed};
 use state::Persisted;
 use view_input::SwingPathCache;
-use viewport::ViewportCamera;
 
 pub use files::{ShotKind, save_color_image};
 pub use script::print_frame_stats;
@@ -69,7 +68,7 @@ pub struct GaitlabApp {
     generation: u64,
     buffer: PlotBuffer,
     latest: Option<sim_thread::Shared>,
-    camera: ViewportCamera,
+    camera: ViewControl,
     viewport_rect: egui::Rect,
     message: Option<(String, bool, Instant)>,
     export_dir: String,
@@ -171,7 +170,7 @@ impl GaitlabApp {
             generation: 0,
             buffer: PlotBuffer::default(),
             latest: None,
-            camera: ViewportCamera::default(),
+            camera: ViewControl::default(),
             viewport_rect: egui::Rect::NOTHING,
             message: None,
             export_dir,

@@ -1,11 +1,13 @@
 //! The central viewport: the GPU stick figure through an egui-wgpu paint callback,
-//! mouse-wheel zoom, drag to pan, distance labels and a legend painted by egui.
+//! mouse-wheel zoom about the pointer, drag to pan (the [`ViewControl`] camera),
+//! distance labels and a legend painted by egui.
 
 use eframe::egui_wgpu::{self, wgpu};
 use egui::{Color32, Pos2, Rect, Ui};
+use glam::DVec2;
 
 use crate::render::pipeline::StickRenderer;
-use crate::render::{Camera, FigureInput, Palette, Scene, build_scene};
+use crate::render::{FigureInput, Palette, Scene, ViewControl, build_scene};
 
 use super::panels::UiSettings;
 
@@ -51,27 +53,6 @@ impl egui_wgpu::CallbackTrait for SceneCallback {
     }
 }
 
-/// Camera state of the viewport.
-#[derive(Clone, Copy, Debug)]
-pub struct ViewportCamera {
-    /// Zoom relative to the default (1.7 m visible height).
-    pub zoom: f64,
-    /// Pan offset from the followed point (or the world centre when fixed), m.
-    pub pan_m: [f64; 2],
-    /// World x the fixed camera looks at.
-    pub fixed_x_m: f64,
-}
-
-impl Default for ViewportCamera {
-    fn default() -> Self {
-        Self {
-            zoom: 1.0,
-            pan_m: [0.0, 0.0],
-            fixed_x_m: 0.0,
-        }
-    }
-}
-
 fn rgba(c: [f32; 4]) -> Color32 {
     Color32::from_rgba_unmultiplied(
         (c[0] * 255.0) as u8,
@@ -86,59 +67,55 @@ pub fn viewport_ui(
     ui: &mut Ui,
     input: &FigureInput,
     settings: &UiSettings,
-    camera_state: &mut ViewportCamera,
+    view: &mut ViewControl,
     hud: &[String],
     warning: Option<&str>,
     labels: &[(String, [f32; 4])],
 ) -> Rect {
     let (rect, response) = ui.allocate_exact_size(ui.available_size(), egui::Sense::drag());
-    let size = [rect.width() as f64, rect.height() as f64];
+    let size = DVec2::new(rect.width() as f64, rect.height() as f64);
     let palette = if settings.dark {
         Palette::DARK
     } else {
         Palette::LIGHT
     };
-    // zoom with the wheel, pan with a drag
-    if response.hovered() {
-        let scroll = ui.input(|i| i.smooth_scroll_delta.y);
-        if scroll != 0.0 {
-            camera_state.zoom =
-                (camera_state.zoom * (1.0 + scroll as f64 * 0.002)).clamp(0.1, 20.0);
-        }
-    }
     // lanes: fit every lane in the view
     let lanes_m = input
         .companions
         .iter()
         .map(|c| c.lane_offset_m)
         .fold(0.0f64, f64::max);
-    let base_scale =
-        size[1] / (crate::render::stick::VIEW_HEIGHT_M + lanes_m * 1.15) * camera_state.zoom;
+    // zoom with the wheel about the pointer, pan with a drag
+    if response.hovered() {
+        let scroll = ui.input(|i| i.smooth_scroll_delta.y);
+        if scroll != 0.0 {
+            let about = response
+                .hover_pos()
+                .map(|p| p - rect.min)
+                .map(|v| DVec2::new(v.x as f64, v.y as f64))
+                .unwrap_or(size / 2.0);
+            view.zoom_about(1.0 + scroll as f64 * 0.002, about, size, lanes_m);
+        }
+    }
     if response.dragged() {
         let d = response.drag_delta();
-        camera_state.pan_m[0] -= d.x as f64 / base_scale;
-        camera_state.pan_m[1] += d.y as f64 / base_scale;
+        let scale = view.camera(size, lanes_m).scale_px_per_m;
+        view.drag(DVec2::new(d.x as f64, d.y as f64), scale);
     }
     if response.double_clicked() {
-        *camera_state = ViewportCamera {
-            fixed_x_m: camera_state.fixed_x_m,
-            ..Default::default()
-        };
+        view.reset();
     }
-    let hip_x = input.actual.map(|a| a.pose.hip[0]).unwrap_or(0.0);
     if settings.follow {
-        camera_state.fixed_x_m = hip_x;
+        view.look_x_m = input.actual.map(|a| a.pose.hip[0]).unwrap_or(0.0);
     }
-    let camera = Camera {
-        center_m: [
-            camera_state.fixed_x_m + camera_state.pan_m[0],
-            crate::render::stick::VIEW_CENTER_Y_M - 0.5 * lanes_m
-                + 0.04 * lanes_m
-                + camera_state.pan_m[1],
-        ],
-        scale_px_per_m: base_scale,
-    };
+    let camera = view.camera(size, lanes_m);
     let scene = build_scene(input, &settings.overlays, camera, size, &palette);
+    // world -> screen points
+    let to_screen = camera.world_to_pixels(size);
+    let screen = |p: [f64; 2]| {
+        let q = to_screen.transform_point2(p.into());
+        Pos2::new(rect.left() + q.x as f32, rect.top() + q.y as f32)
+    };
     let painter = ui.painter_at(rect);
     painter.rect_filled(rect, 0.0, rgba(palette.background));
     painter.add(egui_wgpu::Callback::new_paint_callback(
@@ -150,14 +127,16 @@ pub fn viewport_ui(
     ));
     // distance labels under the ground, every 0.5 m
     let text = rgba(palette.ground);
-    let left = camera.to_world([0.0, 0.0], size)[0];
-    let right = camera.to_world([size[0], 0.0], size)[0];
-    let step = if base_scale > 250.0 { 0.5 } else { 1.0 };
+    let (left, right) = camera.visible_x_m(size);
+    let step = if camera.scale_px_per_m > 250.0 {
+        0.5
+    } else {
+        1.0
+    };
     let mut x = (left / step).floor() * step;
     while x <= right && (right - left) / step < 200.0 {
-        let p = camera.to_pixels([x, 0.0], size);
         painter.text(
-            Pos2::new(rect.left() + p[0] as f32, rect.top() + p[1] as f32 + 16.0),
+            screen([x, 0.0]) + egui::vec2(0.0, 16.0),
             egui::Align2::CENTER_TOP,
             format!("{x:.1} m"),
             egui::FontId::proportional(12.0),
@@ -179,14 +158,13 @@ pub fn viewport_ui(
         .collect();
     let overlaid = input.companions.iter().all(|c| c.lane_offset_m == 0.0);
     for (k, ((label, color), head)) in labels.iter().zip(&heads).enumerate() {
-        let p = camera.to_pixels(*head, size);
         let dy = if overlaid {
             14.0 + 18.0 * k as f32
         } else {
             14.0
         };
         painter.text(
-            Pos2::new(rect.left() + p[0] as f32, rect.top() + p[1] as f32 - dy),
+            screen(*head) - egui::vec2(0.0, dy),
             egui::Align2::CENTER_BOTTOM,
             label,
             egui::FontId::proportional(15.0),

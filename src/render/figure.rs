@@ -1,9 +1,12 @@
 //! Builds the [`Scene`] of the walking biped from simulation data: links, joints,
 //! ground with distance ticks, stance-foot marker, and the overlays.
 
+use glam::DVec2;
+
 use crate::sim::model::Pose;
 
-use super::scene::{Camera, Rgba, Scene};
+use super::camera::Camera;
+use super::scene::{Rgba, Scene};
 
 /// Colours of one theme.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -96,18 +99,33 @@ pub struct WorldPose {
 impl WorldPose {
     /// Shifts a stance-frame pose by the stance foot's world x.
     pub fn from_stance_frame(pose: &Pose, stance_x_m: f64, stance_leg: usize) -> Self {
-        let s = |p: [f64; 2]| [p[0] + stance_x_m, p[1]];
         Self {
-            pose: Pose {
-                stance_foot: s(pose.stance_foot),
-                stance_knee: s(pose.stance_knee),
-                hip: s(pose.hip),
-                head: s(pose.head),
-                swing_knee: s(pose.swing_knee),
-                swing_tip: s(pose.swing_tip),
-            },
+            pose: *pose,
             stance_leg,
         }
+        .translated(DVec2::new(stance_x_m, 0.0))
+    }
+
+    /// The posture moved by `offset` metres.
+    pub fn translated(&self, offset: DVec2) -> Self {
+        let s = |p: [f64; 2]| (DVec2::from(p) + offset).to_array();
+        let q = &self.pose;
+        Self {
+            pose: Pose {
+                stance_foot: s(q.stance_foot),
+                stance_knee: s(q.stance_knee),
+                hip: s(q.hip),
+                head: s(q.head),
+                swing_knee: s(q.swing_knee),
+                swing_tip: s(q.swing_tip),
+            },
+            stance_leg: self.stance_leg,
+        }
+    }
+
+    /// The posture moved down by `dy` metres.
+    pub fn lowered(&self, dy: f64) -> Self {
+        self.translated(DVec2::new(0.0, -dy))
     }
 }
 
@@ -143,25 +161,6 @@ pub struct Companion {
     pub lane_offset_m: f64,
     /// Opacity (about 0.5 overlaid, 1 in lanes).
     pub alpha: f32,
-}
-
-impl WorldPose {
-    /// The posture moved down by `dy` metres.
-    pub fn lowered(&self, dy: f64) -> Self {
-        let s = |p: [f64; 2]| [p[0], p[1] - dy];
-        let q = &self.pose;
-        Self {
-            pose: Pose {
-                stance_foot: s(q.stance_foot),
-                stance_knee: s(q.stance_knee),
-                hip: s(q.hip),
-                head: s(q.head),
-                swing_knee: s(q.swing_knee),
-                swing_tip: s(q.swing_tip),
-            },
-            stance_leg: self.stance_leg,
-        }
-    }
 }
 
 /// Link width in pixels.
@@ -210,13 +209,12 @@ pub fn build_scene(
     input: &FigureInput,
     overlays: &Overlays,
     camera: Camera,
-    size_px: [f64; 2],
+    size_px: impl Into<DVec2>,
     palette: &Palette,
 ) -> Scene {
     let mut scene = Scene::new(palette.background, camera);
     // ground across the visible range, with ticks every 0.1 m, 0.5 m and 1 m
-    let left = camera.to_world([0.0, 0.0], size_px)[0];
-    let right = camera.to_world([size_px[0], 0.0], size_px)[0];
+    let (left, right) = camera.visible_x_m(size_px);
     scene.line([left - 1.0, 0.0], [right + 1.0, 0.0], 1.5, palette.ground);
     let px = 1.0 / camera.scale_px_per_m;
     let step = if camera.scale_px_per_m > 120.0 {
@@ -286,13 +284,9 @@ pub fn build_scene(
     }
     if let Some(a) = &input.actual {
         // stance-foot marker: a bar under the foot
-        let f = a.pose.stance_foot;
-        scene.line(
-            [f[0] - 12.0 * px, -4.0 * px],
-            [f[0] + 12.0 * px, -4.0 * px],
-            3.0,
-            palette.stance_marker,
-        );
+        let under = DVec2::new(a.pose.stance_foot[0], -4.0 * px);
+        let half = DVec2::new(12.0 * px, 0.0);
+        scene.line(under - half, under + half, 3.0, palette.stance_marker);
         add_figure(&mut scene, a, palette, LINK_RADIUS_PX, 1.0, true);
     }
     if overlays.com

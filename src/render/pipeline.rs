@@ -143,10 +143,7 @@ impl StickRenderer {
         pixels_per_point: f32,
     ) {
         let view = ViewUniform {
-            center_m: [
-                scene.camera.center_m[0] as f32,
-                scene.camera.center_m[1] as f32,
-            ],
+            center_m: scene.camera.center_m.as_vec2().to_array(),
             scale_px_per_m: (scene.camera.scale_px_per_m as f32) * pixels_per_point,
             _pad0: 0.0,
             viewport_px,

@@ -2,14 +2,15 @@
 //! Fig. 7, 15, 17), used by `gaitlab render` and the report.
 
 use anyhow::{Result, bail};
+use glam::DVec2;
 
 use crate::sim::coords;
-use crate::sim::model::BipedModel;
-use crate::sim::simulate::Sample;
-use crate::sim::{self, Config};
+use crate::sim::{self, BipedModel, Config, Sample};
 
+use super::camera::Camera;
+pub use super::camera::{VIEW_CENTER_Y_M, VIEW_HEIGHT_M};
 use super::figure::{FigureInput, Overlays, Palette, WorldPose, build_scene};
-use super::scene::{Camera, Scene};
+use super::scene::Scene;
 
 /// The world posture of a recorded sample (actual, or desired with `desired`).
 pub fn world_pose(model: &BipedModel, s: &Sample, desired: bool) -> WorldPose {
@@ -51,18 +52,9 @@ pub fn figure_at(model: &BipedModel, samples: &[Sample], index: usize) -> Figure
     }
 }
 
-/// Visible height of the default view, m.
-pub const VIEW_HEIGHT_M: f64 = 1.9;
-/// World height at the centre of the default view, m.
-pub const VIEW_CENTER_Y_M: f64 = 0.78;
-
-/// A camera that follows the hip: the hip centred horizontally, the ground near the
-/// bottom, the whole body visible.
+/// A camera that follows the hip ([`Camera::follow`]).
 pub fn follow_camera(hip_x_m: f64, size_px: [f64; 2]) -> Camera {
-    Camera {
-        center_m: [hip_x_m, VIEW_CENTER_Y_M],
-        scale_px_per_m: size_px[1] / VIEW_HEIGHT_M,
-    }
+    Camera::follow(hip_x_m, size_px)
 }
 
 /// The frame of `config`'s run at `time_s`.
@@ -121,8 +113,8 @@ pub fn stick_diagram_scene(
         .map(|s| world_pose(model, s, false))
         .collect();
     let poses = trail.len();
-    let mut min = [f64::MAX; 2];
-    let mut max = [f64::MIN; 2];
+    let mut min = DVec2::MAX;
+    let mut max = DVec2::MIN;
     for p in &trail {
         let q = &p.pose;
         for c in [
@@ -133,11 +125,11 @@ pub fn stick_diagram_scene(
             q.swing_knee,
             q.swing_tip,
         ] {
-            min = [min[0].min(c[0]), min[1].min(c[1])];
-            max = [max[0].max(c[0]), max[1].max(c[1])];
+            min = min.min(c.into());
+            max = max.max(c.into());
         }
     }
-    min[1] = min[1].min(-0.05);
+    min.y = min.y.min(-0.05);
     let camera = Camera::fit(min, max, size_px, 0.12);
     // one path piece per step: a NaN point breaks the polyline at each relabeling
     let split = |f: &dyn Fn(&Sample) -> [f64; 2]| -> Vec<[f64; 2]> {
