@@ -25,38 +25,67 @@ fn benches(c: &mut Criterion) {
     c.bench_function("eom_terms (D, C q' + G)", |b| {
         b.iter(|| model.eom_terms(black_box(&theta), black_box(&theta_dot)))
     });
+    // The issue-8 goals, side by side in one run: an integrator step with the
+    // controller, unrecorded (advance) and recorded (advance + sample + the metrics
+    // accumulator); and the whole `gaitlab run` path over one simulated second
+    // (1000 steps at dt = 1 ms: median / 1000 is the time per step, 1 s / median the
+    // real-time factor).
     for preset in ["case1", "case2-smc"] {
         let config = Config::preset(preset).unwrap();
-        let fresh = sim::Simulation::new(&config).unwrap();
-        c.bench_function(&format!("one RK4 step with controller ({preset})"), |b| {
+        let fresh = sim::Simulation::from_config(&config).unwrap();
+        let mut group = c.benchmark_group(format!("rk4 step with controller ({preset})"));
+        group.bench_function("unrecorded", |b| {
             b.iter_batched_ref(
                 || fresh.clone(),
                 |s| s.advance().unwrap(),
                 criterion::BatchSize::SmallInput,
             )
         });
-        c.bench_function(
-            &format!("one simulated second, no recording ({preset})"),
-            |b| {
-                b.iter_batched_ref(
-                    || fresh.clone(),
-                    |s| {
-                        while !s.finished() {
-                            s.advance().unwrap();
-                        }
-                    },
-                    criterion::BatchSize::SmallInput,
-                )
-            },
-        );
+        group.bench_function("recorded", |b| {
+            b.iter_batched_ref(
+                || (fresh.clone(), sim::MetricsAccumulator::default()),
+                |(s, acc)| {
+                    let end = s.advance().unwrap();
+                    acc.add(&s.sample());
+                    end
+                },
+                criterion::BatchSize::SmallInput,
+            )
+        });
+        group.finish();
+        let valid = config.validated().unwrap();
+        let mut group = c.benchmark_group(format!("one simulated second ({preset})"));
+        group.sample_size(30);
+        group.bench_function("unrecorded", |b| {
+            b.iter_batched_ref(
+                || fresh.clone(),
+                |s| {
+                    while !s.finished() {
+                        s.advance().unwrap();
+                    }
+                },
+                criterion::BatchSize::SmallInput,
+            )
+        });
+        group.bench_function("gaitlab run path (stream + summary)", |b| {
+            b.iter(|| {
+                let mut stats = sim::RunStats::default();
+                sim::run_streaming(black_box(&valid), &mut stats).unwrap();
+                stats
+            })
+        });
+        group.bench_function("with CSV to memory", |b| {
+            b.iter(|| {
+                let mut sink = (
+                    gaitlab::export::CsvSink::new(Vec::with_capacity(1 << 20), false).unwrap(),
+                    sim::RunStats::default(),
+                );
+                sim::run_streaming(black_box(&valid), &mut sink).unwrap();
+                sink
+            })
+        });
+        group.finish();
     }
-    let mut group = c.benchmark_group("one walking step recorded (1000 RK4 steps + samples)");
-    group.sample_size(20);
-    for preset in ["case1", "case2-smc"] {
-        let config = Config::preset(preset).unwrap();
-        group.bench_function(preset, |b| b.iter(|| sim::run(black_box(&config)).unwrap()));
-    }
-    group.finish();
 }
 
 criterion_group!(dynamics, benches);

@@ -186,6 +186,11 @@ impl<W: Write> SampleSink for CsvSink<W> {
     }
 }
 
+/// The whole CSV as bytes.
+pub fn csv_bytes(samples: &[Sample]) -> Result<Vec<u8>> {
+    csv_bytes_with(samples, false)
+}
+
 /// Extra columns of `--effort`: power τᵢ q̇ᵢ (W), saturation flags (0/1), friction (N·m).
 pub fn effort_header() -> Vec<String> {
     let mut h = Vec::new();

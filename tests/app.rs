@@ -259,7 +259,7 @@ fn comparison_runs_in_lock_step_and_shows_who_copes() {
         gaitlab::app::plots::TrackView {
             label: "SMC".into(),
             buffer: &b2,
-            running: track.running,
+            running: track.running.clone(),
             failed: None,
             color: [0.3, 0.8, 0.4, 1.0],
         },

@@ -191,21 +191,25 @@ fn asymmetric_plant_swaps_with_the_legs() {
     c.plant.mass_error_pct = [50.0, 0.0, 0.0, 0.0, 0.0];
     c.plant.viscous_friction_nms = [0.0, 2.0, 0.0, 0.0, 0.0];
     c.simulation.steps = 2;
-    let mut sim = Simulation::new(&c).unwrap();
-    assert_relative_eq!(sim.plant.links[0].mass_kg, 3.02 * 1.5, epsilon = 1e-12);
-    assert_relative_eq!(sim.plant.links[4].mass_kg, 3.02, epsilon = 1e-12);
+    let mut sim = Simulation::from_config(&c).unwrap();
+    assert_relative_eq!(sim.plant().links[0].mass_kg, 3.02 * 1.5, epsilon = 1e-12);
+    assert_relative_eq!(sim.plant().links[4].mass_kg, 3.02, epsilon = 1e-12);
     for _ in 0..1001 {
         sim.advance().unwrap();
     }
-    assert_eq!(sim.state.step, 1);
-    assert_relative_eq!(sim.plant.links[4].mass_kg, 3.02 * 1.5, epsilon = 1e-12);
-    assert_relative_eq!(sim.plant.links[0].mass_kg, 3.02, epsilon = 1e-12);
+    assert_eq!(sim.state().step, 1);
+    assert_relative_eq!(sim.plant().links[4].mass_kg, 3.02 * 1.5, epsilon = 1e-12);
+    assert_relative_eq!(sim.plant().links[0].mass_kg, 3.02, epsilon = 1e-12);
     assert_eq!(
-        sim.plant_params.viscous_friction_nms,
+        sim.plant_params().viscous_friction_nms,
         [0.0, 0.0, 0.0, 0.0, 2.0]
     );
     // and the controller's model stays the nominal one
-    assert_relative_eq!(sim.controller_model.links[0].mass_kg, 3.02, epsilon = 1e-12);
+    assert_relative_eq!(
+        sim.controller_model().links[0].mass_kg,
+        3.02,
+        epsilon = 1e-12
+    );
 }
 
 /// Bad lab input is refused by name, with the line.
@@ -247,34 +251,65 @@ fn bad_lab_input_is_refused() {
     assert_eq!(c.actuators.torque_limit_nm[1], 300.0);
 }
 
-/// The live (running) figures agree with the summary's.
+/// The live table's accumulator, the streamed summary and the recorded run agree,
+/// over several steps (across the relabel jumps), and with independent sums.
 #[test]
 fn running_metrics_agree_with_the_summary() {
-    let out = sim::run(&preset("case2-smc")).unwrap();
+    let mut config = preset("case2-smc");
+    config.simulation.steps = 3;
+    let out = sim::run(&config).unwrap();
     let m = sim::Metrics::from_samples(&out.samples);
-    let mut r = sim::metrics::Running::default();
-    for s in &out.samples {
-        r.add(s);
+    // the CLI's streamed path
+    let mut stats = sim::RunStats::default();
+    sim::run_streaming(&config.validated().unwrap(), &mut stats).unwrap();
+    assert_eq!(stats.metrics.metrics(), m);
+    assert_eq!(stats.step_ends, out.step_ends);
+    assert_eq!(stats.step_ends.len(), 3);
+    let r = &stats.metrics;
+    // independent sums over the samples
+    let s = &out.samples;
+    let n = s.len() as f64;
+    let duration = s.last().unwrap().t_s - s[0].t_s;
+    let (mut energy, mut variation, mut jumps) = (0.0, 0.0, 0);
+    for w in s.windows(2) {
+        for i in 0..N {
+            variation += (w[1].tau[i] - w[0].tau[i]).abs();
+        }
+        if w[0].step != w[1].step {
+            jumps += 1;
+            continue;
+        }
+        let h = w[1].t_s - w[0].t_s;
+        for i in 0..N {
+            let p = |x: &sim::Sample| (x.tau[i] * x.q_dot[i]).abs();
+            energy += 0.5 * h * (p(&w[0]) + p(&w[1]));
+        }
     }
+    assert_eq!(jumps, 2);
     for i in 0..N {
-        assert_relative_eq!(
-            r.rms_error_rad()[i],
-            m.rms_error_rad[i],
-            max_relative = 1e-12
-        );
-        assert_relative_eq!(r.max_abs_error_rad()[i], m.max_abs_error_rad[i]);
+        let rms = (s.iter().map(|x| x.error[i].powi(2)).sum::<f64>() / n).sqrt();
+        assert_relative_eq!(r.rms_error_rad()[i], rms, max_relative = 1e-12);
+        let max = s.iter().map(|x| x.error[i].abs()).fold(0.0, f64::max);
+        assert_eq!(r.max_abs_error_rad()[i], max);
     }
-    assert_relative_eq!(
-        r.rms_torque_total_nm(),
-        m.effort.rms_torque_total_nm,
-        max_relative = 1e-12
-    );
+    let rms_tau = (s
+        .iter()
+        .map(|x| x.tau.iter().map(|t| t * t).sum::<f64>())
+        .sum::<f64>()
+        / n)
+        .sqrt();
+    assert_relative_eq!(r.rms_torque_total_nm(), rms_tau, max_relative = 1e-12);
     assert_relative_eq!(
         r.chattering_total_nm_per_s(),
-        m.effort.chattering_total_nm_per_s,
-        max_relative = 1e-9
+        variation / duration,
+        max_relative = 1e-12
     );
-    let energy: f64 = m.effort.energy_per_step_j[0].iter().sum();
-    assert_relative_eq!(r.energy_j(), energy, max_relative = 1e-9);
-    assert!(r.peak_power_w() >= m.effort.peak_power_w.iter().cloned().fold(0.0, f64::max));
+    assert_relative_eq!(r.energy_j(), energy, max_relative = 1e-12);
+    let energy_steps: f64 = m.effort.energy_per_step_j.iter().flatten().sum();
+    assert_relative_eq!(r.energy_j(), energy_steps, max_relative = 1e-12);
+    let peak = s
+        .iter()
+        .map(|x| (0..N).map(|i| x.tau[i] * x.q_dot[i]).sum::<f64>().abs())
+        .fold(0.0, f64::max);
+    assert_eq!(r.peak_power_w(), peak);
 }

@@ -32,7 +32,9 @@ fn frame_shows_the_links_where_forward_kinematics_puts_them() {
     let (w, h) = (800u32, 600u32);
     let size = [w as f64, h as f64];
     let palette = Palette::DARK;
-    let scene = stick::frame_at_time(&config, 0.3, size, &palette).unwrap();
+    let (model, window, index) = gaitlab::cli::render::frame_samples(&config, 0.3).unwrap();
+    assert!((window[index].t_s - 0.3).abs() < 1e-12);
+    let scene = stick::frame_scene(&model, &window, index, size, &palette).unwrap();
     let img = gpu.render(&scene, w, h).unwrap();
     assert_eq!(img.dimensions(), (w, h));
     // the posture at t = 0.3 s from the same run, projected with the scene's camera

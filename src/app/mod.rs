@@ -269,7 +269,7 @@ impl GaitlabApp {
                 others.push(plots::TrackView {
                     label: t.label.clone(),
                     buffer: b,
-                    running: t.running,
+                    running: t.running.clone(),
                     failed: t.failed.clone(),
                     color: TRACK_COLORS[(k + 1) % TRACK_COLORS.len()],
                 });
@@ -278,7 +278,7 @@ impl GaitlabApp {
         let main = self.latest.as_ref().map(|l| plots::TrackView {
             label: l.applied.controller.kind.label().to_string(),
             buffer: &self.buffer,
-            running: l.running,
+            running: l.running.clone(),
             failed: match &l.status {
                 RunStatus::Failed(m) => Some(m.clone()),
                 _ => None,

@@ -6,11 +6,11 @@ use std::collections::VecDeque;
 use egui::{Color32, Ui};
 use egui_plot::{Legend, Line, Plot, PlotPoints};
 
-use crate::sim::simulate::Sample;
+use crate::sim::Sample;
 use crate::sim::{JOINT_NAMES, N};
 
 use super::panels::UiSettings;
-use crate::sim::metrics::Running;
+use crate::sim::MetricsAccumulator;
 
 /// One run as the plots see it (the main run or a compared one).
 pub struct TrackView<'a> {
@@ -19,7 +19,7 @@ pub struct TrackView<'a> {
     /// Its recent samples.
     pub buffer: &'a PlotBuffer,
     /// Its metrics so far.
-    pub running: Running,
+    pub running: MetricsAccumulator,
     /// Why it stopped, if it did.
     pub failed: Option<String>,
     /// Its colour.

@@ -8,9 +8,8 @@ use std::sync::{Arc, Mutex};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
-use crate::sim::metrics::Running;
-use crate::sim::simulate::Sample;
 use crate::sim::{Config, ControllerParams, Simulation};
+use crate::sim::{MetricsAccumulator, Sample};
 
 /// How fast simulated time runs.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -57,7 +56,7 @@ pub struct Track {
     /// Why it stopped, if it did.
     pub failed: Option<String>,
     /// Metrics so far.
-    pub running: Running,
+    pub running: MetricsAccumulator,
 }
 
 /// What the simulation is doing.
@@ -100,7 +99,7 @@ pub struct Shared {
     /// RK4 step in use, s.
     pub dt_s: f64,
     /// Metrics of the main run so far.
-    pub running: Running,
+    pub running: MetricsAccumulator,
     /// Comparison runs (their `recorded` is left empty in [`SimHandle::read_since`]).
     pub tracks: Vec<Track>,
 }
@@ -122,7 +121,7 @@ impl SimHandle {
         playing: bool,
         repaint: impl Fn() + Send + 'static,
     ) -> Result<Self, crate::sim::ParamError> {
-        let sim = Simulation::new(&config)?;
+        let sim = Simulation::from_config(&config)?;
         let first = sim.sample();
         let shared = Arc::new(Mutex::new(Shared {
             latest: Some(first),
@@ -139,7 +138,7 @@ impl SimHandle {
             pending_note: None,
             generation: 0,
             dt_s: sim.dt_s(),
-            running: Running::default(),
+            running: MetricsAccumulator::default(),
             tracks: Vec::new(),
         }));
         let (tx, rx) = mpsc::channel();
@@ -197,13 +196,18 @@ impl SimHandle {
             pending_note: guard.pending_note.clone(),
             generation: guard.generation,
             dt_s: guard.dt_s,
-            running: guard.running,
+            running: guard.running.clone(),
+            // the small fields only: never the tracks' sample buffers
             tracks: guard
                 .tracks
                 .iter()
                 .map(|t| Track {
+                    label: t.label.clone(),
+                    latest: t.latest,
                     recorded: VecDeque::new(),
-                    ..t.clone()
+                    first_seq: t.first_seq,
+                    failed: t.failed.clone(),
+                    running: t.running.clone(),
                 })
                 .collect(),
         };
@@ -332,7 +336,7 @@ impl Worker {
                     .filter_map(|(label, controller)| {
                         let mut c = self.config;
                         c.controller = controller;
-                        Simulation::new(&c).ok().map(|sim| CompareRun {
+                        Simulation::from_config(&c).ok().map(|sim| CompareRun {
                             label,
                             controller,
                             sim,
@@ -348,7 +352,7 @@ impl Worker {
 
     fn apply_config(&mut self, new: Config) {
         // controller and disturbance: at once
-        self.sim.controller = new.controller;
+        let _ = self.sim.set_controller(new.controller);
         let mut notes = Vec::new();
         for c in &mut self.comparisons {
             // a comparison keeps its own controller and shares everything else
@@ -390,14 +394,14 @@ impl Worker {
     }
 
     fn reset(&mut self) {
-        match Simulation::new(&self.config) {
+        match Simulation::from_config(&self.config) {
             Ok(sim) => {
                 self.sim = sim;
                 let config = self.config;
                 for c in &mut self.comparisons {
                     let mut cc = config;
                     cc.controller = c.controller;
-                    if let Ok(s) = Simulation::new(&cc) {
+                    if let Ok(s) = Simulation::from_config(&cc) {
                         c.sim = s;
                     }
                     c.outbox.clear();
@@ -422,14 +426,14 @@ impl Worker {
                 guard.pending_note = None;
                 guard.applied = self.config;
                 guard.dt_s = self.sim.dt_s();
-                guard.running = Running::default();
+                guard.running = MetricsAccumulator::default();
                 guard.running.add(&first);
                 guard.tracks = self
                     .comparisons
                     .iter()
                     .map(|c| {
                         let s = c.sim.sample();
-                        let mut running = Running::default();
+                        let mut running = MetricsAccumulator::default();
                         running.add(&s);
                         Track {
                             label: c.label.clone(),
@@ -462,12 +466,12 @@ impl Worker {
                 continue;
             }
             match c.sim.advance() {
-                Ok(()) => c.outbox.push(c.sim.sample()),
+                Ok(_) => c.outbox.push(c.sim.sample()),
                 Err(e) => c.failed = Some(e.to_string()),
             }
         }
         match self.sim.advance() {
-            Ok(()) => {
+            Ok(_) => {
                 self.outbox.push(self.sim.sample());
                 true
             }
@@ -588,10 +592,10 @@ fn apply_shared_params(
     new: &Config,
     old: &Config,
 ) -> Option<Result<(), crate::sim::ParamError>> {
-    sim.disturbance = new.disturbance;
-    sim.actuators = new.actuators;
-    sim.params.steps = new.simulation.steps;
-    sim.params.max_joint_speed_radps = new.simulation.max_joint_speed_radps;
+    // the UI validated `new` before sending it: these cannot fail
+    let _ = sim.set_disturbance(new.disturbance);
+    let _ = sim.set_actuators(new.actuators);
+    let _ = sim.set_run_limits(new.simulation.steps, new.simulation.max_joint_speed_radps);
     if new.model == old.model && new.gait == old.gait && new.plant == old.plant {
         return None;
     }

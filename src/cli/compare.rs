@@ -4,7 +4,6 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use crate::sim::SampleSink as _;
 use anyhow::{Context, Result, bail};
 use serde::Serialize;
 
@@ -88,7 +87,12 @@ pub(crate) fn compare(args: CompareArgs) -> Result<ExitCode> {
     let ends = sim::run_in_lock_step_streaming(&valid, &mut sinks).context("writing the CSVs")?;
     let mut summaries: Vec<Summary> = Vec::new();
     for ((c, sink), end) in configs.iter().zip(sinks).zip(&ends) {
-        summaries.push(Summary::from_stats(c, &sink.stats, end.error.as_ref(), end.dt_s));
+        summaries.push(Summary::from_stats(
+            c,
+            &sink.stats,
+            end.error.as_ref(),
+            end.dt_s,
+        ));
         if let Some(csv) = sink.csv {
             csv.finish().context("writing a CSV")?.commit()?;
         }

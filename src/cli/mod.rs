@@ -19,7 +19,7 @@ mod compare;
 mod model;
 mod preset;
 #[cfg(feature = "gui")]
-mod render;
+pub mod render;
 #[cfg(feature = "gui")]
 mod reproduce;
 mod run;

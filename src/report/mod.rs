@@ -14,8 +14,8 @@ use anyhow::{Context, Result, bail};
 use crate::export::{self, Summary};
 use crate::render::headless::{Headless, png_bytes};
 use crate::render::{Palette, stick};
+use crate::sim::Sample;
 use crate::sim::departures::DEPARTURES;
-use crate::sim::simulate::Sample;
 use crate::sim::{self, Config, JOINT_NAMES, N, RunOutput, config::preset_source};
 
 use document::Block;

@@ -154,8 +154,7 @@ impl ClosedLoop {
         let model_terms = self
             .controller_model
             .eom_terms_from_trig(&sin, &cos, &theta_dot);
-        let (command, mut tau) =
-            control_torque(&self.controller, &model_terms, q, q_dot, e_int, r);
+        let (command, mut tau) = control_torque(&self.controller, &model_terms, q, q_dot, e_int, r);
         let saturated = self.actuators.apply(&mut tau);
         let plant = if self.plant_is_model {
             model_terms
@@ -186,9 +185,8 @@ impl ClosedLoop {
         if !shortcut {
             return self.accelerations_general(ev);
         }
-        let residual: [f64; N] = std::array::from_fn(|i| {
-            ev.disturbance[i] + ev.friction[i] - ev.command.switching[i]
-        });
+        let residual: [f64; N] =
+            std::array::from_fn(|i| ev.disturbance[i] + ev.friction[i] - ev.command.switching[i]);
         if residual.iter().all(|&v| v == 0.0) {
             return Ok(ev.command.accel);
         }

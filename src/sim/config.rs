@@ -9,12 +9,12 @@ use thiserror::Error;
 use super::controller::ControllerParams;
 use super::disturbance::DisturbanceParams;
 use super::error::ParamError;
-use super::gait::GaitParams;
-use super::model::ModelParams;
-use super::plant::{ActuatorParams, PlantParams};
 use super::gait::Gait;
+use super::gait::GaitParams;
 use super::model::BipedModel;
+use super::model::ModelParams;
 use super::params::SimParams;
+use super::plant::{ActuatorParams, PlantParams};
 
 /// One parameter struct per concern.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]

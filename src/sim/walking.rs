@@ -355,12 +355,18 @@ impl Simulation {
             step: s.step,
         };
         let x0 = pack(&s.q, &s.q_dot, &s.error_integral);
-        let q_ddot0 = self.current.q_ddot.clone().map_err(|e| {
-            failure::blame_singular(e, &x0, at)
-        });
+        let q_ddot0 = self
+            .current
+            .q_ddot
+            .clone()
+            .map_err(|e| failure::blame_singular(e, &x0, at));
         let q_ddot0 = q_ddot0.map_err(|e| self.blame_saturation(e))?;
         let r0 = self.reference.at(i0);
-        let k1 = pack(&s.q_dot, &q_ddot0, &std::array::from_fn(|i| s.q[i] - r0.q[i]));
+        let k1 = pack(
+            &s.q_dot,
+            &q_ddot0,
+            &std::array::from_fn(|i| s.q[i] - r0.q[i]),
+        );
         let mut saturated = self.current.ev.saturated;
         let lp = &self.lp;
         let reference = &self.reference;
@@ -401,7 +407,12 @@ impl Simulation {
             at,
         )
         .map_err(|e| {
-            failure::blame_saturation(e, &last_saturation_s, &self.lp.actuators.torque_limit_nm, at)
+            failure::blame_saturation(
+                e,
+                &last_saturation_s,
+                &self.lp.actuators.torque_limit_nm,
+                at,
+            )
         })?;
         let (q, q_dot, e_int) = unpack(&x1);
         self.state.q = q;
