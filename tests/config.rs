@@ -89,3 +89,17 @@ fn unknown_fields_and_bad_values_are_errors_with_the_line() {
     ));
     assert!(preset_source("case3").is_none());
 }
+
+/// toml's spans give the line of the offending key also inside inline tables and
+/// arrays spread over several lines.
+#[test]
+fn error_lines_come_from_toml_spans() {
+    let src = "# a comment\n[model]\ngravity_mps2 = 9.8\nthigh = { mass_kg = 6.5, length_m = 0.52, com_m = 0.26, inertia_kgm2 = 1.17 }\nshank = { mass_kg = -3.02, length_m = 0.37, com_m = 0.19, inertia_kgm2 = 0.28 }\n";
+    let e = error_of(src);
+    assert!(e.starts_with("line 5: model.shank.mass_kg"), "{e}");
+    let src = "[controller]\nkind = \"smc-boundary-layer\"\nphi = [\n  1.0,\n  1.0,\n  0.0,\n  1.0,\n  1.0,\n]\n";
+    let e = error_of(src);
+    assert!(e.starts_with("line 6: controller.phi[2]"), "{e}");
+    let src = "[simulation]\nsteps = 0\n";
+    assert!(error_of(src).starts_with("line 2: simulation.steps"));
+}

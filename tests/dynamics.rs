@@ -5,7 +5,7 @@ use nalgebra::{Matrix5, Vector5};
 use proptest::prelude::*;
 
 use gaitlab::sim::coords::{self, t_q_theta, t_theta_q};
-use gaitlab::sim::{BipedModel, N};
+use gaitlab::sim::{BipedModel, Integrator, N};
 
 fn arr(v: &Vector5<f64>) -> [f64; N] {
     [v[0], v[1], v[2], v[3], v[4]]
@@ -376,13 +376,20 @@ fn coordinate_maps_invert() {
 
 type State = [f64; 2 * N];
 
+/// One step of the product's RK4 ([`Integrator::Rk4`], its tableau as data) on a
+/// (position, velocity) system; the integrator's third block (∫e) stays zero.
 fn rk4(f: &dyn Fn(&State) -> State, x: &State, h: f64) -> State {
-    let add = |a: &State, k: &State, s: f64| -> State { std::array::from_fn(|i| a[i] + s * k[i]) };
-    let k1 = f(x);
-    let k2 = f(&add(x, &k1, h / 2.0));
-    let k3 = f(&add(x, &k2, h / 2.0));
-    let k4 = f(&add(x, &k3, h));
-    std::array::from_fn(|i| x[i] + h / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]))
+    use gaitlab::sim::integrator::{STATE_LEN, StateVector};
+    let widen =
+        |x: &State| -> StateVector { std::array::from_fn(|i| if i < 2 * N { x[i] } else { 0.0 }) };
+    let g = |x: &StateVector| -> StateVector { widen(&f(&std::array::from_fn(|i| x[i]))) };
+    let x0 = widen(x);
+    let k1 = g(&x0);
+    let x1 = Integrator::Rk4
+        .step(&x0, &k1, h, |_, x| -> Result<StateVector, ()> { Ok(g(x)) })
+        .unwrap();
+    assert!(x1[2 * N..STATE_LEN].iter().all(|&v| v == 0.0));
+    std::array::from_fn(|i| x1[i])
 }
 
 fn passive_theta(model: &BipedModel) -> impl Fn(&State) -> State + '_ {
@@ -461,4 +468,40 @@ fn simulating_in_theta_or_q_gives_the_same_motion() {
     for i in 0..N {
         assert_relative_eq!(xt[i], th_from_q[i], epsilon = 1e-9);
     }
+}
+
+proptest! {
+    /// The unrolled LDLᵀ solve agrees with nalgebra's Cholesky on the inertia matrices
+    /// of random states, and D x = b holds.
+    #[test]
+    fn ldlt_solve_matches_nalgebra(theta in angles(), b in prop::array::uniform5(-100.0f64..100.0)) {
+        let model = BipedModel::paper();
+        let d = model.dynamics_theta(&theta, &[0.0; N]).mass_matrix;
+        let bv = Vector5::from_column_slice(&b);
+        let x = gaitlab::sim::dynamics::solve_spd(&d, &bv).unwrap();
+        let reference = d.cholesky().unwrap().solve(&bv);
+        let residual = d * Vector5::from_column_slice(&x) - bv;
+        for i in 0..N {
+            prop_assert!((x[i] - reference[i]).abs() <= 1e-10 * (1.0 + reference[i].abs()));
+            prop_assert!(residual[i].abs() <= 1e-9 * (1.0 + b[i].abs()));
+        }
+    }
+}
+
+/// A matrix that is not positive definite is refused, naming the failing row.
+#[test]
+fn ldlt_refuses_an_indefinite_matrix_by_row() {
+    let mut d = Matrix5::<f64>::identity();
+    d[(2, 2)] = -1.0;
+    let e = gaitlab::sim::dynamics::solve_spd(&d, &Vector5::zeros()).unwrap_err();
+    assert_eq!(e, gaitlab::sim::SimError::SingularInertia { pivot: 2 });
+    // positive diagonal but indefinite: the failure shows at the second pivot
+    let mut d = Matrix5::<f64>::identity();
+    d[(0, 1)] = 2.0;
+    d[(1, 0)] = 2.0;
+    let e = gaitlab::sim::dynamics::solve_spd(&d, &Vector5::zeros()).unwrap_err();
+    assert_eq!(e, gaitlab::sim::SimError::SingularInertia { pivot: 1 });
+    d[(0, 1)] = f64::NAN;
+    d[(1, 0)] = f64::NAN;
+    assert!(gaitlab::sim::dynamics::solve_spd(&d, &Vector5::zeros()).is_err());
 }

@@ -83,13 +83,12 @@ pub(crate) fn render(args: RenderArgs) -> Result<ExitCode> {
     };
     let size = [args.width as f64, args.height as f64];
     let (scene, note) = if args.stick_diagram {
-        let model = config.model.build()?;
-        let out = sim::run(&config)?;
-        if let Some(e) = &out.error {
+        let (model, samples, error) = stick_samples(&config, args.every)?;
+        if let Some(e) = &error {
             eprintln!("warning: {e}");
         }
         let (scene, poses) =
-            stick::stick_diagram_scene(&model, &out.samples, args.every, size, &palette)?;
+            stick::stick_diagram_scene(&model, &samples, args.every, size, &palette)?;
         (scene, format!("stick diagram, {poses} poses"))
     } else {
         let (model, samples, index) = frame_samples(&config, args.time)?;
@@ -183,5 +182,51 @@ impl sim::SampleSink for FrameWindow {
     }
     fn done(&self) -> bool {
         self.complete
+    }
+}
+
+/// Samples kept for a stick diagram: about this many at most, whatever the run's length.
+pub const STICK_SAMPLES: usize = 50_000;
+
+/// Streams `config`'s run keeping every k-th sample, k a divisor of the posture stride
+/// (`every_s` / dt) chosen so that at most about [`STICK_SAMPLES`] are kept: every
+/// posture of the diagram is kept exactly, the swing paths are decimated.
+pub fn stick_samples(
+    config: &sim::Config,
+    every_s: f64,
+) -> Result<(sim::BipedModel, Vec<sim::Sample>, Option<sim::SimError>)> {
+    let valid = config.validated()?;
+    let substeps = (config.gait.step_period_s / config.simulation.dt_s)
+        .ceil()
+        .max(1.0);
+    let dt = config.gait.step_period_s / substeps;
+    let total = substeps * config.simulation.steps as f64;
+    let stride = ((every_s / dt).round() as usize).max(1);
+    let k = (1..=stride)
+        .find(|k| stride % k == 0 && total / *k as f64 <= STICK_SAMPLES as f64)
+        .unwrap_or(stride);
+    let mut keep = Decimate {
+        k,
+        seen: 0,
+        samples: Vec::new(),
+    };
+    let end = sim::run_streaming(&valid, &mut keep)?;
+    Ok((valid.model().clone(), keep.samples, end.error))
+}
+
+/// Keeps every k-th sample.
+struct Decimate {
+    k: usize,
+    seen: usize,
+    samples: Vec<sim::Sample>,
+}
+
+impl sim::SampleSink for Decimate {
+    fn on_sample(&mut self, s: &sim::Sample) -> std::io::Result<()> {
+        if self.seen % self.k == 0 {
+            self.samples.push(*s);
+        }
+        self.seen += 1;
+        Ok(())
     }
 }

@@ -8,7 +8,7 @@
 //! applied torque is τ = T⁻ᵀ(D a_θ + C θ̇ + G) − k·u (eq. 11, 37, 44), and the plant's
 //! D θ̈ = T_qθᵀ(τ + τ_dist + τ_f) − (C θ̇ + G) (eq. 7, 10) reduces to
 //! θ̈ = a_θ + D⁻¹ T_qθᵀ (τ_dist + τ_f − k·u): no solve at all for CTC without
-//! disturbance, and one Cholesky solve of the residual otherwise. Any other case takes
+//! disturbance, and one LDLᵀ solve of the residual otherwise. Any other case takes
 //! the general path D θ̈ = T_qθᵀ τ_applied − (C θ̇ + G). Both are tested equal.
 
 use nalgebra::Vector5;
@@ -174,6 +174,61 @@ impl ClosedLoop {
         }
     }
 
+    /// Whether a stage may skip what only a sample needs: the plant is the model, the
+    /// ankle is actuated and no torque limit is finite (so none can saturate).
+    #[inline]
+    fn lean_stages(&self) -> bool {
+        self.plant_is_model
+            && self.controller.ankle_actuated
+            && self
+                .actuators
+                .torque_limit_nm
+                .iter()
+                .all(|l| l.is_infinite())
+    }
+
+    /// q̈ at an integrator stage, and which joints saturated there. Where the plant is
+    /// the model and nothing can saturate, only what q̈ needs is computed: the law's
+    /// commanded acceleration a, and, when the residual τ_dist + τ_f − k·u is not zero,
+    /// D (no C θ̇ + G, no τ) for one solve (see the module doc). Otherwise the whole
+    /// [`Self::evaluate`]. Equal to `accelerations(evaluate(..))` (tested).
+    // (t, q, q̇, ∫e, ref) => q̈, saturated
+    #[inline]
+    pub fn stage_accelerations(
+        &self,
+        t_s: f64,
+        r: &Reference,
+        q: &[f64; N],
+        q_dot: &[f64; N],
+        e_int: &[f64; N],
+    ) -> Result<([f64; N], [bool; N]), SimError> {
+        if !self.lean_stages() {
+            let ev = self.evaluate(t_s, r, q, q_dot, e_int);
+            return Ok((self.accelerations(&ev)?, ev.saturated));
+        }
+        let command = self.controller.command(q, q_dot, e_int, r);
+        let disturbance = self.disturbance.torque(t_s, q_dot);
+        let friction = self.plant_params.friction(q_dot);
+        let residual: [f64; N] =
+            std::array::from_fn(|i| disturbance[i] + friction[i] - command.switching[i]);
+        if residual.iter().all(|&v| v == 0.0) {
+            return Ok((command.accel, [false; N]));
+        }
+        let theta = coords::theta_from_q(q);
+        let mut sin = [0.0; N];
+        let mut cos = [0.0; N];
+        for j in 0..N {
+            (sin[j], cos[j]) = theta[j].sin_cos();
+        }
+        let d = self.controller_model.mass_matrix_from_trig(&sin, &cos);
+        let rhs = Vector5::from(coords::tau_theta_from_q(&residual));
+        let dq = coords::q_from_theta(&solve_spd(&d, &rhs)?);
+        Ok((
+            std::array::from_fn(|i| command.accel[i] + dq[i]),
+            [false; N],
+        ))
+    }
+
     /// The plant's joint accelerations q̈ for an evaluation (structured solve where
     /// the plant is the model, see the module doc).
     // (τ, τ_dist, τ_f, D, Cθ̇ + G) => q̈
@@ -251,6 +306,11 @@ mod tests {
                     let ev = lp.evaluate(0.37, &r, &q, &qd, &[0.01; N]);
                     let fast = lp.accelerations(&ev).unwrap();
                     let slow = lp.accelerations_general(&ev).unwrap();
+                    let (lean, sat) = lp
+                        .stage_accelerations(0.37, &r, &q, &qd, &[0.01; N])
+                        .unwrap();
+                    assert_eq!(lean, fast, "the lean stage is the shortcut, bit for bit");
+                    assert_eq!(sat, [false; N]);
                     for i in 0..N {
                         let tol = 1e-10 * (1.0 + slow[i].abs());
                         assert!(

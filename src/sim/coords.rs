@@ -4,7 +4,7 @@
 //! q₀ = θ₁ (ankle), q₁ = θ₁ − θ₂ (stance knee), q₂ = θ₂ − θ₃ (stance hip),
 //! q₃ = θ₃ + θ₄ (swing hip), q₄ = θ₄ − θ₅ (swing knee).
 
-use nalgebra::{Matrix5, Vector5};
+use nalgebra::Matrix5;
 
 use super::dynamics::Dynamics;
 use super::model::N;
@@ -43,11 +43,6 @@ pub fn relabel_matrix() -> Matrix5<f64> {
     )
 }
 
-fn apply(m: &Matrix5<f64>, x: &[f64; N]) -> [f64; N] {
-    let y = m * Vector5::from_column_slice(x);
-    [y[0], y[1], y[2], y[3], y[4]]
-}
-
 /// q = T_qθ θ (also for velocities and accelerations).
 pub fn q_from_theta(theta: &[f64; N]) -> [f64; N] {
     let t = theta;
@@ -64,14 +59,25 @@ pub fn theta_from_q(q: &[f64; N]) -> [f64; N] {
     [t1, t2, t3, t4, t5]
 }
 
-/// τ_θ = T_qθᵀ τ_q (eq. 10).
+/// τ_θ = T_qθᵀ τ_q (eq. 10), written out (T_qθ is sparse; equal to the matrix
+/// product, tested).
+#[inline]
 pub fn tau_theta_from_q(tau_q: &[f64; N]) -> [f64; N] {
-    apply(&t_q_theta().transpose(), tau_q)
+    let t = tau_q;
+    [t[0] + t[1], -t[1] + t[2], -t[2] + t[3], t[3] + t[4], -t[4]]
 }
 
-/// τ_q = T_qθ⁻ᵀ τ_θ (eq. 10).
+/// τ_q = T_qθ⁻ᵀ τ_θ (eq. 10), written out (equal to the matrix product, tested).
+#[inline]
 pub fn tau_q_from_theta(tau_theta: &[f64; N]) -> [f64; N] {
-    apply(&t_theta_q().transpose(), tau_theta)
+    let t = tau_theta;
+    [
+        t[0] + t[1] + t[2] - t[3] - t[4],
+        -t[1] - t[2] + t[3] + t[4],
+        -t[2] + t[3] + t[4],
+        t[3] + t[4],
+        -t[4],
+    ]
 }
 
 /// Relabels a relative-angle vector at the end of a step, eq. (13).
@@ -92,5 +98,21 @@ pub fn to_relative(d: &Dynamics) -> Dynamics {
         mass_matrix: tit * d.mass_matrix * ti,
         coriolis_matrix: tit * d.coriolis_matrix * ti,
         gravity: tit * d.gravity,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::Vector5;
+
+    #[test]
+    fn written_out_torque_maps_equal_the_matrix_products() {
+        let x = [1.25, -0.5, 3.0, 0.75, -2.0];
+        let v = Vector5::from_column_slice(&x);
+        let a = t_q_theta().transpose() * v;
+        let b = t_theta_q().transpose() * v;
+        assert_eq!(tau_theta_from_q(&x), [a[0], a[1], a[2], a[3], a[4]]);
+        assert_eq!(tau_q_from_theta(&x), [b[0], b[1], b[2], b[3], b[4]]);
     }
 }

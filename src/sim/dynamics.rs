@@ -128,6 +128,26 @@ impl BipedModel {
         }
     }
 
+    /// D alone from sin θ and cos θ (the entries of [`Self::eom_terms_from_trig`]).
+    #[inline]
+    pub fn mass_matrix_from_trig(&self, sin: &[f64; N], cos: &[f64; N]) -> Matrix5<f64> {
+        let mut d = Matrix5::zeros();
+        for j in 0..N {
+            d[(j, j)] = self.coupling[j][j] + self.links[j].inertia_kgm2;
+            for k in (j + 1)..N {
+                let m = self.coupling[j][k];
+                if m == 0.0 {
+                    continue;
+                }
+                let sigma = UP[j] * UP[k];
+                let dot_dd = cos[j] * cos[k] + sigma * sin[j] * sin[k];
+                d[(j, k)] = m * dot_dd;
+                d[(k, j)] = m * dot_dd;
+            }
+        }
+        d
+    }
+
     /// D_q, C_q and G_q in relative angles, eq. (11), from q and q̇.
     // (q, q̇) => D_q, C_q, G_q
     pub fn dynamics_q(&self, q: &[f64; N], q_dot: &[f64; N]) -> Dynamics {
@@ -174,7 +194,7 @@ impl BipedModel {
         self.total_energy_theta(&coords::theta_from_q(q), &coords::theta_from_q(q_dot))
     }
 
-    /// Forward dynamics in absolute angles: θ̈ = D⁻¹(τ_θ − Cθ̇ − G), by Cholesky.
+    /// Forward dynamics in absolute angles: θ̈ = D⁻¹(τ_θ − Cθ̇ − G), by LDLᵀ ([`solve_spd`]).
     // (θ, θ̇, τ_θ) => θ̈
     pub fn forward_dynamics_theta(
         &self,
@@ -187,7 +207,7 @@ impl BipedModel {
         solve_spd(&terms.mass_matrix, &rhs)
     }
 
-    /// Forward dynamics in relative angles: q̈ = D_q⁻¹(τ_q − C_q q̇ − G_q), by Cholesky.
+    /// Forward dynamics in relative angles: q̈ = D_q⁻¹(τ_q − C_q q̇ − G_q), by LDLᵀ ([`solve_spd`]).
     // (q, q̇, τ_q) => q̈
     pub fn forward_dynamics_q(
         &self,
@@ -200,50 +220,53 @@ impl BipedModel {
     }
 }
 
-/// Solves D x = b for a symmetric positive definite 5×5 D by Cholesky (D = L Lᵀ),
-/// unrolled on the stack.
+/// Solves D x = b for a symmetric positive definite 5×5 D by its LDLᵀ factorisation
+/// (D = L diag(d) Lᵀ, L unit lower triangular), unrolled on the stack: no square
+/// roots, one division per row, which shortens the chain of dependent operations
+/// that bounds its speed. A pivot that is not a finite positive number means D is not
+/// positive definite: [`SimError::SingularInertia`] names its row.
 #[inline]
 pub fn solve_spd(d: &Matrix5<f64>, b: &Vector5<f64>) -> Result<[f64; N], SimError> {
-    // column-major storage: d[(i, j)] = a[j][i]; D is symmetric, so a[i][j] = D_ij too
-    let a: [[f64; N]; N] = (*d).into();
-    let mut l = [[0.0f64; N]; N];
-    let mut inv_diag = [0.0f64; N];
-    for j in 0..N {
-        let mut diag = a[j][j];
-        for k in 0..j {
-            diag -= l[j][k] * l[j][k];
+    // Written out for N = 5 (the loops of the textbook algorithm, unrolled by hand so
+    // that no index is checked and nothing waits on a loop counter): lij = L_ij,
+    // uij = L_ij d_j, ij = 1 / d_j.
+    let inv = |pivot: f64, row: usize| -> Result<f64, SimError> {
+        if pivot.is_nan() || pivot <= 0.0 || pivot.is_infinite() {
+            Err(SimError::SingularInertia { pivot: row })
+        } else {
+            Ok(1.0 / pivot)
         }
-        if diag.is_nan() || diag <= 0.0 || diag.is_infinite() {
-            return Err(SimError::SingularInertia { pivot: j });
-        }
-        let inv = 1.0 / diag.sqrt();
-        inv_diag[j] = inv;
-        l[j][j] = diag * inv;
-        for i in (j + 1)..N {
-            let mut v = a[j][i];
-            for k in 0..j {
-                v -= l[i][k] * l[j][k];
-            }
-            l[i][j] = v * inv;
-        }
-    }
-    let mut y = [0.0f64; N];
-    for i in 0..N {
-        let mut v = b[i];
-        for k in 0..i {
-            v -= l[i][k] * y[k];
-        }
-        y[i] = v * inv_diag[i];
-    }
-    let mut x = [0.0f64; N];
-    for i in (0..N).rev() {
-        let mut v = y[i];
-        for k in (i + 1)..N {
-            v -= l[k][i] * x[k];
-        }
-        x[i] = v * inv_diag[i];
-    }
-    Ok(x)
+    };
+    let a = |i: usize, j: usize| d[(i, j)];
+    let i0 = inv(a(0, 0), 0)?;
+    let (u10, u20, u30, u40) = (a(1, 0), a(2, 0), a(3, 0), a(4, 0));
+    let (l10, l20, l30, l40) = (u10 * i0, u20 * i0, u30 * i0, u40 * i0);
+    let i1 = inv(a(1, 1) - l10 * u10, 1)?;
+    let u21 = a(2, 1) - l20 * u10;
+    let u31 = a(3, 1) - l30 * u10;
+    let u41 = a(4, 1) - l40 * u10;
+    let (l21, l31, l41) = (u21 * i1, u31 * i1, u41 * i1);
+    let i2 = inv(a(2, 2) - l20 * u20 - l21 * u21, 2)?;
+    let u32 = a(3, 2) - l30 * u20 - l31 * u21;
+    let u42 = a(4, 2) - l40 * u20 - l41 * u21;
+    let (l32, l42) = (u32 * i2, u42 * i2);
+    let i3 = inv(a(3, 3) - l30 * u30 - l31 * u31 - l32 * u32, 3)?;
+    let u43 = a(4, 3) - l40 * u30 - l41 * u31 - l42 * u32;
+    let l43 = u43 * i3;
+    let i4 = inv(a(4, 4) - l40 * u40 - l41 * u41 - l42 * u42 - l43 * u43, 4)?;
+    // L y = b
+    let y0 = b[0];
+    let y1 = b[1] - l10 * y0;
+    let y2 = b[2] - l20 * y0 - l21 * y1;
+    let y3 = b[3] - l30 * y0 - l31 * y1 - l32 * y2;
+    let y4 = b[4] - l40 * y0 - l41 * y1 - l42 * y2 - l43 * y3;
+    // Lᵀ x = y / d
+    let x4 = y4 * i4;
+    let x3 = y3 * i3 - l43 * x4;
+    let x2 = y2 * i2 - l32 * x3 - l42 * x4;
+    let x1 = y1 * i1 - l21 * x2 - l31 * x3 - l41 * x4;
+    let x0 = y0 * i0 - l10 * x1 - l20 * x2 - l30 * x3 - l40 * x4;
+    Ok([x0, x1, x2, x3, x4])
 }
 
 /// Solves D x = τ − C v − G with a Cholesky factorisation of D.

@@ -100,8 +100,8 @@ pub enum Integrator {
     #[default]
     Rk4,
     /// Semi-implicit (symplectic) Euler: q̇₁ = q̇₀ + h q̈(x₀), q₁ = q₀ + h q̇₁,
-    /// ∫e₁ = ∫e₀ + h e(x₀). First order, one evaluation per step; its energy error
-    /// stays bounded on a conservative system instead of drifting.
+    /// ∫e₁ = ∫e₀ + h e(x₀). First order, one evaluation per step: four times cheaper
+    /// than RK4 and visibly less accurate (a lesson in step size).
     SemiImplicitEuler,
 }
 

@@ -377,13 +377,12 @@ impl Simulation {
                 let (q, qd, ei) = unpack(x);
                 let r = reference.at(i0 + c);
                 let t = s.step_start_s + (i0 + c) as f64 * 0.5 * h;
-                let ev = lp.evaluate(t, &r, &q, &qd, &ei);
-                for (acc, now) in saturated.iter_mut().zip(ev.saturated) {
+                let (qdd, sat) = lp
+                    .stage_accelerations(t, &r, &q, &qd, &ei)
+                    .map_err(|e| failure::blame_singular(e, x, at))?;
+                for (acc, now) in saturated.iter_mut().zip(sat) {
                     *acc |= now;
                 }
-                let qdd = lp
-                    .accelerations(&ev)
-                    .map_err(|e| failure::blame_singular(e, x, at))?;
                 Ok(pack(&qd, &qdd, &std::array::from_fn(|i| q[i] - r.q[i])))
             })
             .map_err(|e| self.blame_saturation(e))?;
