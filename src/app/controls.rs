@@ -126,11 +126,36 @@ impl GaitlabApp {
             &mut dt_ms,
             0.1..=10.0,
             "ms",
-            "RK4 time step; applies on reset (default 1 ms)",
+            "Integrator time step; applies on reset (default 1 ms)",
         ) {
             self.config.simulation.dt_s = dt_ms / 1000.0;
             changed = true;
         }
+        ui.horizontal(|ui| {
+            ui.label("integrator");
+            let current = self.config.simulation.integrator;
+            egui::ComboBox::from_id_salt("integrator")
+                .selected_text(current.label())
+                .show_ui(ui, |ui| {
+                    for kind in crate::sim::Integrator::ALL {
+                        if ui
+                            .selectable_label(current == kind, kind.label())
+                            .on_hover_text(format!(
+                                "order {}, {} evaluation(s) of the closed loop per step",
+                                kind.order(),
+                                kind.stages()
+                            ))
+                            .clicked()
+                            && current != kind
+                        {
+                            self.config.simulation.integrator = kind;
+                            changed = true;
+                        }
+                    }
+                })
+                .response
+                .on_hover_text("Integration scheme; applies on reset (default RK4)");
+        });
         changed
     }
 

@@ -365,10 +365,11 @@ impl Worker {
             }
         }
         if new.simulation.dt_s != self.config.simulation.dt_s
+            || new.simulation.integrator != self.config.simulation.integrator
             || new.simulation.initial_q_deg != self.config.simulation.initial_q_deg
             || new.simulation.initial_q_dot_radps != self.config.simulation.initial_q_dot_radps
         {
-            notes.push("dt and the initial state apply on reset");
+            notes.push("dt, the integrator and the initial state apply on reset");
         }
         self.config = new;
         self.set_note(notes);

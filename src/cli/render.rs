@@ -171,7 +171,7 @@ impl sim::SampleSink for FrameWindow {
             self.seen_in_step = 0;
         }
         let at_time = self.index.is_none() && s.t_s + self.half_dt_s >= self.time_s;
-        if at_time || self.seen_in_step % self.stride == 0 {
+        if at_time || self.seen_in_step.is_multiple_of(self.stride) {
             self.samples.push(*s);
         }
         if at_time {
@@ -203,7 +203,7 @@ pub fn stick_samples(
     let total = substeps * config.simulation.steps as f64;
     let stride = ((every_s / dt).round() as usize).max(1);
     let k = (1..=stride)
-        .find(|k| stride % k == 0 && total / *k as f64 <= STICK_SAMPLES as f64)
+        .find(|k| stride.is_multiple_of(*k) && total / *k as f64 <= STICK_SAMPLES as f64)
         .unwrap_or(stride);
     let mut keep = Decimate {
         k,
@@ -223,7 +223,7 @@ struct Decimate {
 
 impl sim::SampleSink for Decimate {
     fn on_sample(&mut self, s: &sim::Sample) -> std::io::Result<()> {
-        if self.seen % self.k == 0 {
+        if self.seen.is_multiple_of(self.k) {
             self.samples.push(*s);
         }
         self.seen += 1;

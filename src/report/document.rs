@@ -24,31 +24,7 @@ fn esc(s: &str) -> String {
     s.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
-}
-
-/// Wraps the pieces between `marker`s in `<tag>`.
-fn toggle(s: &str, marker: &str, tag: &str) -> String {
-    let mut out = String::new();
-    let parts: Vec<&str> = s.split(marker).collect();
-    if parts.len().is_multiple_of(2) {
-        return s.to_string(); // unbalanced: leave it as it is
-    }
-    for (i, part) in parts.iter().enumerate() {
-        if i % 2 == 1 {
-            out.push_str(&format!("<{tag}>{part}</{tag}>"));
-        } else {
-            out.push_str(part);
-        }
-    }
-    out
-}
-
-/// `code`, **bold** and *italic* of the Markdown subset used here.
-fn inline_html(s: &str) -> String {
-    let e = esc(s);
-    let e = toggle(&e, "`", "code");
-    let e = toggle(&e, "**", "strong");
-    toggle(&e, "*", "em")
+        .replace('"', "&quot;")
 }
 
 /// Markdown.
@@ -83,61 +59,74 @@ pub fn to_markdown(blocks: &[Block]) -> String {
     md
 }
 
-/// Self-contained HTML; `read` returns the bytes of a figure file.
+/// Self-contained HTML: the same Markdown as [`to_markdown`], with each figure's file
+/// replaced by a data URI, rendered by pulldown-cmark (tables on); `read` returns the
+/// bytes of a figure file.
 pub fn to_html(
     title: &str,
     blocks: &[Block],
     read: &dyn Fn(&str) -> std::io::Result<Vec<u8>>,
 ) -> std::io::Result<String> {
-    let mut h = String::new();
-    h.push_str(&format!(
+    let mut embedded = Vec::with_capacity(blocks.len());
+    for b in blocks {
+        embedded.push(match b {
+            Block::Figure(file, caption) => {
+                let data = base64::engine::general_purpose::STANDARD.encode(read(file)?);
+                Block::Figure(format!("data:image/png;base64,{data}"), caption.clone())
+            }
+            other => other.clone(),
+        });
+    }
+    let md = to_markdown(&embedded);
+    let parser = pulldown_cmark::Parser::new_ext(&md, pulldown_cmark::Options::ENABLE_TABLES);
+    let mut body = String::with_capacity(md.len() + 4096);
+    pulldown_cmark::html::push_html(&mut body, parser);
+    Ok(format!(
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>{}</title>\n\
          <style>\nbody{{font-family:'DejaVu Sans',Helvetica,Arial,sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;line-height:1.5;color:#222}}\n\
          h1{{border-bottom:3px solid #333}}h2{{border-bottom:1px solid #aaa;margin-top:2em}}\n\
          table{{border-collapse:collapse;margin:1em 0}}th,td{{border:1px solid #999;padding:4px 10px;text-align:right}}\n\
          th{{background:#eee}}td:first-child,th:first-child{{text-align:left}}\n\
-         figure{{margin:1.5em 0}}img{{max-width:100%;border:1px solid #ccc}}figcaption{{font-style:italic;color:#444}}\n\
-         pre{{background:#f5f5f5;padding:.8em;overflow-x:auto}}\n.yes{{color:#070;font-weight:bold}}.no{{color:#a00;font-weight:bold}}\n\
-         </style>\n</head>\n<body>\n",
+         img{{max-width:100%;border:1px solid #ccc}}p>em:only-child{{color:#444}}\n\
+         pre{{background:#f5f5f5;padding:.8em;overflow-x:auto}}\n\
+         </style>\n</head>\n<body>\n{body}</body>\n</html>\n",
         esc(title)
-    ));
-    for b in blocks {
-        match b {
-            Block::Heading(l, t) => h.push_str(&format!("<h{l}>{}</h{l}>\n", inline_html(t))),
-            Block::Para(t) => h.push_str(&format!("<p>{}</p>\n", inline_html(t))),
-            Block::List(items) => {
-                h.push_str("<ul>\n");
-                for i in items {
-                    h.push_str(&format!("<li>{}</li>\n", inline_html(i)));
-                }
-                h.push_str("</ul>\n");
-            }
-            Block::Figure(file, caption) => {
-                let data = base64::engine::general_purpose::STANDARD.encode(read(file)?);
-                h.push_str(&format!(
-                    "<figure><img src=\"data:image/png;base64,{data}\" alt=\"{}\"><figcaption>{}</figcaption></figure>\n",
-                    esc(caption),
-                    inline_html(caption)
-                ));
-            }
-            Block::Table(head, rows) => {
-                h.push_str("<table>\n<tr>");
-                for c in head {
-                    h.push_str(&format!("<th>{}</th>", inline_html(c)));
-                }
-                h.push_str("</tr>\n");
-                for r in rows {
-                    h.push_str("<tr>");
-                    for c in r {
-                        h.push_str(&format!("<td>{}</td>", inline_html(c)));
-                    }
-                    h.push_str("</tr>\n");
-                }
-                h.push_str("</table>\n");
-            }
-            Block::Code(_, text) => h.push_str(&format!("<pre>{}</pre>\n", esc(text))),
-        }
+    ))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn html_renders_the_markdown_with_embedded_figures() {
+        let blocks = vec![
+            Block::Heading(2, "Case *1*".into()),
+            Block::Para("**RMS** e < 1 & `q0`".into()),
+            Block::Table(
+                vec!["joint".into(), "e".into()],
+                vec![vec!["ankle".into(), "0.1".into()]],
+            ),
+            Block::Figure("f.png".into(), "Fig. 8".into()),
+        ];
+        let html = to_html("t", &blocks, &|f| {
+            assert_eq!(f, "f.png");
+            Ok(vec![1, 2, 3])
+        })
+        .unwrap();
+        assert!(html.contains("<h2>Case <em>1</em></h2>"), "{html}");
+        assert!(
+            html.contains("<strong>RMS</strong> e &lt; 1 &amp; <code>q0</code>"),
+            "{html}"
+        );
+        assert!(
+            html.contains("<th>joint</th>") && html.contains("<td>ankle</td>"),
+            "{html}"
+        );
+        assert!(
+            html.contains("src=\"data:image/png;base64,AQID\""),
+            "{html}"
+        );
+        assert!(!html.contains("f.png"));
     }
-    h.push_str("</body>\n</html>\n");
-    Ok(h)
 }
