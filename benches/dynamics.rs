@@ -33,24 +33,33 @@ fn benches(c: &mut Criterion) {
     for preset in ["case1", "case2-smc"] {
         let config = Config::preset(preset).unwrap();
         let fresh = sim::Simulation::from_config(&config).unwrap();
+        // a long walk stepped continuously, as a simulator is used (and as MuJoCo's
+        // mj_step is timed in tools/mujoco): time per step in steady state
+        let mut long = config;
+        long.simulation.steps = sim::params::MAX_STEPS;
+        let walker = sim::Simulation::from_config(&long).unwrap();
         let mut group = c.benchmark_group(format!("rk4 step with controller ({preset})"));
         group.bench_function("unrecorded", |b| {
-            b.iter_batched_ref(
-                || fresh.clone(),
-                |s| s.advance().unwrap(),
-                criterion::BatchSize::SmallInput,
-            )
+            let mut s = walker.clone();
+            b.iter_custom(|iters| {
+                let start = std::time::Instant::now();
+                for _ in 0..iters {
+                    black_box(s.advance().unwrap());
+                }
+                start.elapsed()
+            })
         });
         group.bench_function("recorded", |b| {
-            b.iter_batched_ref(
-                || (fresh.clone(), sim::MetricsAccumulator::default()),
-                |(s, acc)| {
-                    let end = s.advance().unwrap();
+            let mut s = walker.clone();
+            let mut acc = sim::MetricsAccumulator::default();
+            b.iter_custom(|iters| {
+                let start = std::time::Instant::now();
+                for _ in 0..iters {
+                    black_box(s.advance().unwrap());
                     acc.add(&s.sample());
-                    end
-                },
-                criterion::BatchSize::SmallInput,
-            )
+                }
+                start.elapsed()
+            })
         });
         group.finish();
         let valid = config.validated().unwrap();
