@@ -313,3 +313,27 @@ fn running_metrics_agree_with_the_summary() {
         .fold(0.0, f64::max);
     assert_eq!(r.peak_power_w(), peak);
 }
+
+/// The app's live accumulator has a fixed size whatever the run's length, and gives the
+/// same live figures as the full one.
+#[test]
+fn the_live_accumulator_does_not_grow() {
+    let mut config = preset("case2-smc");
+    config.simulation.steps = 3;
+    let out = sim::run(&config).unwrap();
+    let mut full = sim::MetricsAccumulator::default();
+    let mut live = sim::MetricsAccumulator::live();
+    for s in &out.samples {
+        full.add(s);
+        live.add(s);
+    }
+    assert_eq!(full.metrics().effort.energy_per_step_j.len(), 3);
+    assert!(live.metrics().effort.energy_per_step_j.is_empty());
+    assert_eq!(live.energy_j(), full.energy_j());
+    assert_eq!(live.rms_error_rad(), full.rms_error_rad());
+    assert_eq!(
+        live.chattering_total_nm_per_s(),
+        full.chattering_total_nm_per_s()
+    );
+    assert_eq!(live.peak_power_w(), full.peak_power_w());
+}

@@ -138,7 +138,7 @@ impl SimHandle {
             pending_note: None,
             generation: 0,
             dt_s: sim.dt_s(),
-            running: MetricsAccumulator::default(),
+            running: MetricsAccumulator::live(),
             tracks: Vec::new(),
         }));
         let (tx, rx) = mpsc::channel();
@@ -152,6 +152,11 @@ impl SimHandle {
             playing,
             speed: Speed::Factor(1.0),
             outbox: Vec::new(),
+            running: {
+                let mut r = MetricsAccumulator::live();
+                r.add(&first);
+                r
+            },
             generation: 0,
             sync: None,
             rtf_window: VecDeque::new(),
@@ -252,6 +257,8 @@ struct CompareRun {
     sim: Simulation,
     outbox: Vec<Sample>,
     failed: Option<String>,
+    /// Its metrics so far (accumulated outside the lock, copied in when published).
+    running: MetricsAccumulator,
 }
 
 struct Worker {
@@ -264,6 +271,8 @@ struct Worker {
     playing: bool,
     speed: Speed,
     outbox: Vec<Sample>,
+    /// The main run's metrics so far (accumulated outside the lock).
+    running: MetricsAccumulator,
     generation: u64,
     /// (sim time, wall time) at the last re-sync.
     sync: Option<(f64, Instant)>,
@@ -342,6 +351,7 @@ impl Worker {
                             sim,
                             outbox: Vec::new(),
                             failed: None,
+                            running: MetricsAccumulator::live(),
                         })
                     })
                     .collect();
@@ -427,15 +437,19 @@ impl Worker {
                 guard.pending_note = None;
                 guard.applied = self.config;
                 guard.dt_s = self.sim.dt_s();
-                guard.running = MetricsAccumulator::default();
-                guard.running.add(&first);
+                self.running = MetricsAccumulator::live();
+                self.running.add(&first);
+                guard.running = self.running.clone();
+                for c in &mut self.comparisons {
+                    c.running = MetricsAccumulator::live();
+                    c.running.add(&c.sim.sample());
+                }
                 guard.tracks = self
                     .comparisons
                     .iter()
                     .map(|c| {
                         let s = c.sim.sample();
-                        let mut running = MetricsAccumulator::default();
-                        running.add(&s);
+                        let running = c.running.clone();
                         Track {
                             label: c.label.clone(),
                             latest: Some(s),
@@ -529,18 +543,23 @@ impl Worker {
             0.0
         };
         let changed = !self.outbox.is_empty();
+        // the metrics are accumulated before taking the lock: under it, only copies
+        for s in &self.outbox {
+            self.running.add(s);
+        }
+        for c in &mut self.comparisons {
+            for s in &c.outbox {
+                c.running.add(s);
+            }
+        }
         {
             let mut guard = lock(&self.shared);
-            for s in self.outbox.drain(..) {
-                guard.running.add(&s);
-                guard.recorded.push_back(s);
-            }
+            guard.recorded.extend(self.outbox.drain(..));
+            guard.running = self.running.clone();
             if guard.tracks.len() == self.comparisons.len() {
                 for (t, c) in guard.tracks.iter_mut().zip(self.comparisons.iter_mut()) {
-                    for s in c.outbox.drain(..) {
-                        t.running.add(&s);
-                        t.recorded.push_back(s);
-                    }
+                    t.recorded.extend(c.outbox.drain(..));
+                    t.running = c.running.clone();
                     while t.recorded.len() > MAX_COMPARE_RECORDED {
                         t.recorded.pop_front();
                         t.first_seq += 1;

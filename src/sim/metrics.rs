@@ -90,7 +90,10 @@ struct Previous {
 /// disagree. Integrals use the trapezoidal rule within each step: the interval that
 /// spans a relabeling is not motion and is skipped; the total variation of the torque
 /// (chattering) counts the jump, as the torque really jumps.
-#[derive(Clone, Debug, Default, PartialEq)]
+///
+/// [`MetricsAccumulator::live`] keeps no per-step record, so its size is fixed however
+/// long it runs (the app's endless walks); its per-step energy list stays empty.
+#[derive(Clone, Debug, PartialEq)]
 pub struct MetricsAccumulator {
     count: usize,
     max_abs_error: [f64; N],
@@ -106,11 +109,47 @@ pub struct MetricsAccumulator {
     variation: [f64; N],
     friction_work: f64,
     disturbance_work: f64,
+    energy_total: f64,
+    keep_per_step: bool,
     first_t_s: f64,
     previous: Option<Previous>,
 }
 
+impl Default for MetricsAccumulator {
+    fn default() -> Self {
+        Self {
+            count: 0,
+            max_abs_error: [0.0; N],
+            sum_sq_error: [0.0; N],
+            max_abs_torque: [0.0; N],
+            final_error: [0.0; N],
+            sum_sq_torque: [0.0; N],
+            peak_power: [0.0; N],
+            peak_power_total: 0.0,
+            saturated: [0; N],
+            net_work: [0.0; N],
+            energy_per_step: Vec::new(),
+            variation: [0.0; N],
+            friction_work: 0.0,
+            disturbance_work: 0.0,
+            energy_total: 0.0,
+            keep_per_step: true,
+            first_t_s: 0.0,
+            previous: None,
+        }
+    }
+}
+
 impl MetricsAccumulator {
+    /// An accumulator of fixed size for live views: everything but the per-step
+    /// energy list.
+    pub fn live() -> Self {
+        Self {
+            keep_per_step: false,
+            ..Self::default()
+        }
+    }
+
     /// Adds the next sample of the run.
     pub fn add(&mut self, s: &Sample) {
         if self.count == 0 {
@@ -138,13 +177,17 @@ impl MetricsAccumulator {
             }
             if a.step == s.step {
                 let h = s.t_s - a.t_s;
-                if self.energy_per_step.len() <= s.step {
+                if self.keep_per_step && self.energy_per_step.len() <= s.step {
                     self.energy_per_step.resize(s.step + 1, [0.0; N]);
                 }
                 for i in 0..N {
                     let (pa, pb) = (a.power[i], power[i]);
                     self.net_work[i] += 0.5 * h * (pa + pb);
-                    self.energy_per_step[s.step][i] += 0.5 * h * (pa.abs() + pb.abs());
+                    let energy = 0.5 * h * (pa.abs() + pb.abs());
+                    self.energy_total += energy;
+                    if self.keep_per_step {
+                        self.energy_per_step[s.step][i] += energy;
+                    }
                 }
                 self.friction_work += 0.5 * h * (a.friction_power + friction_power);
                 self.disturbance_work += 0.5 * h * (a.disturbance_power + disturbance_power);
@@ -205,7 +248,7 @@ impl MetricsAccumulator {
 
     /// Actuator energy Σ over steps and joints of ∫|τᵢ q̇ᵢ| dt so far, J.
     pub fn energy_j(&self) -> f64 {
-        self.energy_per_step.iter().flatten().sum()
+        self.energy_total
     }
 
     /// The metrics so far.
