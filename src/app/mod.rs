@@ -13,6 +13,7 @@ mod files;
 mod menu;
 pub mod panels;
 pub mod plots;
+pub mod sample_ring;
 mod script;
 mod shortcuts;
 pub mod sim_thread;

@@ -9,6 +9,7 @@ use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use crate::sim::{Config, ControllerParams, Simulation};
+use super::sample_ring::{LockStats, MAX_CHUNK, SampleRing, Timed, lock_timed};
 use crate::sim::{MetricsAccumulator, Sample};
 
 /// How fast simulated time runs.
@@ -49,9 +50,10 @@ pub struct Track {
     pub label: String,
     /// The latest sample.
     pub latest: Option<Sample>,
-    /// Recent samples, oldest first.
-    pub recorded: VecDeque<Sample>,
-    /// Sequence number of `recorded[0]`.
+    /// Recent samples, oldest first (shared chunks; empty in what
+    /// [`SimHandle::read_since`] returns).
+    pub recorded: SampleRing,
+    /// Sequence number of the oldest sample in `recorded`.
     pub first_seq: u64,
     /// Why it stopped, if it did.
     pub failed: Option<String>,
@@ -81,8 +83,9 @@ pub struct Shared {
     /// The latest sample (the state now).
     pub latest: Option<Sample>,
     /// Recorded samples since the last reset, oldest first, at most [`MAX_RECORDED`].
-    pub recorded: VecDeque<Sample>,
-    /// Sequence number of `recorded[0]`; it grows as old samples are dropped.
+    pub recorded: SampleRing,
+    /// Sequence number of the oldest sample in `recorded`; it grows as old samples
+    /// are dropped.
     pub first_seq: u64,
     /// Run status.
     pub status: RunStatus,
@@ -110,6 +113,8 @@ pub struct SimHandle {
     tx: Option<Sender<SimCommand>>,
     /// The published state.
     pub shared: Arc<Mutex<Shared>>,
+    /// How long each side held the lock, and how long the UI waited for it.
+    pub lock_stats: Arc<LockStats>,
     thread: Option<JoinHandle<()>>,
 }
 
@@ -125,7 +130,7 @@ impl SimHandle {
         let first = sim.sample();
         let shared = Arc::new(Mutex::new(Shared {
             latest: Some(first),
-            recorded: VecDeque::from([first]),
+            recorded: SampleRing::with_first(first),
             first_seq: 0,
             status: if playing {
                 RunStatus::Playing
@@ -142,12 +147,14 @@ impl SimHandle {
             tracks: Vec::new(),
         }));
         let (tx, rx) = mpsc::channel();
+        let lock_stats = Arc::new(LockStats::default());
         let worker = Worker {
             sim,
             comparisons: Vec::new(),
             config,
             rx,
             shared: shared.clone(),
+            lock_stats: lock_stats.clone(),
             repaint: Box::new(repaint),
             playing,
             speed: Speed::Factor(1.0),
@@ -174,6 +181,7 @@ impl SimHandle {
         Ok(Self {
             tx: Some(tx),
             shared,
+            lock_stats,
             thread: Some(thread),
         })
     }
@@ -185,59 +193,70 @@ impl SimHandle {
         }
     }
 
-    /// A copy of the shared state's small fields and the samples from `seq` on.
+    /// Locks the shared slot from the UI side (its wait and hold are measured).
+    fn lock_ui(&self) -> Timed<'_, Shared> {
+        lock_timed(
+            &self.shared,
+            Some(&self.lock_stats.ui_wait_ns),
+            &self.lock_stats.ui_hold_ns,
+        )
+    }
+
+    /// A copy of the shared state's small fields and the samples from `seq` on. Under
+    /// the lock only pointers are copied; the samples are copied after it is released.
     pub fn read_since(&self, seq: u64) -> (Shared, Vec<Sample>) {
-        let guard = lock(&self.shared);
-        let skip = seq.saturating_sub(guard.first_seq) as usize;
-        let new: Vec<Sample> = guard.recorded.iter().skip(skip).copied().collect();
-        let small = Shared {
-            latest: guard.latest,
-            recorded: VecDeque::new(),
-            first_seq: guard.first_seq,
-            status: guard.status.clone(),
-            real_time_factor: guard.real_time_factor,
-            applied: guard.applied,
-            requested: guard.requested,
-            pending_note: guard.pending_note.clone(),
-            generation: guard.generation,
-            dt_s: guard.dt_s,
-            running: guard.running.clone(),
-            // the small fields only: never the tracks' sample buffers
-            tracks: guard
-                .tracks
-                .iter()
-                .map(|t| Track {
-                    label: t.label.clone(),
-                    latest: t.latest,
-                    recorded: VecDeque::new(),
-                    first_seq: t.first_seq,
-                    failed: t.failed.clone(),
-                    running: t.running.clone(),
-                })
-                .collect(),
+        let (small, pending) = {
+            let guard = self.lock_ui();
+            let pending = guard.recorded.since(seq);
+            let small = Shared {
+                latest: guard.latest,
+                recorded: SampleRing::default(),
+                first_seq: guard.first_seq,
+                status: guard.status.clone(),
+                real_time_factor: guard.real_time_factor,
+                applied: guard.applied,
+                requested: guard.requested,
+                pending_note: guard.pending_note.clone(),
+                generation: guard.generation,
+                dt_s: guard.dt_s,
+                running: guard.running.clone(),
+                // the small fields only: never the tracks' sample buffers
+                tracks: guard
+                    .tracks
+                    .iter()
+                    .map(|t| Track {
+                        label: t.label.clone(),
+                        latest: t.latest,
+                        recorded: SampleRing::default(),
+                        first_seq: t.first_seq,
+                        failed: t.failed.clone(),
+                        running: t.running.clone(),
+                    })
+                    .collect(),
+            };
+            (small, pending)
         };
-        (small, new)
+        (small, pending.into_vec())
     }
 
     /// New samples of each comparison track since the given sequence numbers.
     pub fn read_tracks_since(&self, seqs: &[u64]) -> Vec<Vec<Sample>> {
-        let guard = lock(&self.shared);
-        guard
-            .tracks
-            .iter()
-            .enumerate()
-            .map(|(k, t)| {
-                let seq = seqs.get(k).copied().unwrap_or(0);
-                let skip = seq.saturating_sub(t.first_seq) as usize;
-                t.recorded.iter().skip(skip).copied().collect()
-            })
-            .collect()
+        let pending: Vec<_> = {
+            let guard = self.lock_ui();
+            guard
+                .tracks
+                .iter()
+                .enumerate()
+                .map(|(k, t)| t.recorded.since(seqs.get(k).copied().unwrap_or(0)))
+                .collect()
+        };
+        pending.into_iter().map(|p| p.into_vec()).collect()
     }
 
     /// Every recorded sample (for CSV export).
     pub fn recorded(&self) -> Vec<Sample> {
-        let guard = lock(&self.shared);
-        guard.recorded.iter().copied().collect()
+        let pending = self.lock_ui().recorded.since(0);
+        pending.into_vec()
     }
 }
 
@@ -267,6 +286,7 @@ struct Worker {
     config: Config,
     rx: Receiver<SimCommand>,
     shared: Arc<Mutex<Shared>>,
+    lock_stats: Arc<LockStats>,
     repaint: Box<dyn Fn() + Send>,
     playing: bool,
     speed: Speed,
@@ -285,17 +305,25 @@ struct Worker {
 const BUDGET: Duration = Duration::from_millis(8);
 
 impl Worker {
+    /// Locks the shared slot from the simulation side (its hold is measured).
+    fn lock(&self) -> Timed<'_, Shared> {
+        lock_timed(&self.shared, None, &self.lock_stats.sim_hold_ns)
+    }
+
     fn run(mut self) {
         loop {
-            let wait = if self.playing {
-                Duration::from_millis(1)
-            } else {
-                Duration::from_millis(50)
+            // as fast as possible: never sleep; in real time: at most 1 ms
+            let wait = match (self.playing, self.speed) {
+                (true, Speed::AsFastAsPossible) => Duration::ZERO,
+                (true, _) => Duration::from_millis(1),
+                (false, _) => Duration::from_millis(50),
             };
-            match self.rx.recv_timeout(wait) {
-                Ok(cmd) => self.handle(cmd),
-                Err(RecvTimeoutError::Timeout) => {}
-                Err(RecvTimeoutError::Disconnected) => return,
+            if !wait.is_zero() {
+                match self.rx.recv_timeout(wait) {
+                    Ok(cmd) => self.handle(cmd),
+                    Err(RecvTimeoutError::Timeout) => {}
+                    Err(RecvTimeoutError::Disconnected) => return,
+                }
             }
             loop {
                 match self.rx.try_recv() {
@@ -393,7 +421,7 @@ impl Worker {
     }
 
     fn set_note(&mut self, notes: Vec<&str>) {
-        let mut guard = lock(&self.shared);
+        let mut guard = self.lock();
         guard.requested = self.config;
         guard.applied.controller = self.config.controller;
         guard.applied.disturbance = self.config.disturbance;
@@ -428,38 +456,37 @@ impl Worker {
                     RunStatus::Paused
                 };
                 let first = self.sim.sample();
-                let mut guard = lock(&self.shared);
-                guard.recorded.clear();
-                guard.recorded.push_back(first);
+                self.running = MetricsAccumulator::live();
+                self.running.add(&first);
+                for c in &mut self.comparisons {
+                    c.running = MetricsAccumulator::live();
+                    c.running.add(&c.sim.sample());
+                }
+                let tracks: Vec<Track> = self
+                    .comparisons
+                    .iter()
+                    .map(|c| {
+                        let s = c.sim.sample();
+                        Track {
+                            label: c.label.clone(),
+                            latest: Some(s),
+                            recorded: SampleRing::with_first(s),
+                            first_seq: 0,
+                            failed: None,
+                            running: c.running.clone(),
+                        }
+                    })
+                    .collect();
+                let mut guard = self.lock();
+                guard.recorded = SampleRing::with_first(first);
                 guard.first_seq = 0;
                 guard.latest = Some(first);
                 guard.generation = self.generation;
                 guard.pending_note = None;
                 guard.applied = self.config;
                 guard.dt_s = self.sim.dt_s();
-                self.running = MetricsAccumulator::live();
-                self.running.add(&first);
                 guard.running = self.running.clone();
-                for c in &mut self.comparisons {
-                    c.running = MetricsAccumulator::live();
-                    c.running.add(&c.sim.sample());
-                }
-                guard.tracks = self
-                    .comparisons
-                    .iter()
-                    .map(|c| {
-                        let s = c.sim.sample();
-                        let running = c.running.clone();
-                        Track {
-                            label: c.label.clone(),
-                            latest: Some(s),
-                            recorded: VecDeque::from([s]),
-                            first_seq: 0,
-                            failed: None,
-                            running,
-                        }
-                    })
-                    .collect();
+                guard.tracks = tracks;
             }
             Err(e) => {
                 self.playing = false;
@@ -513,7 +540,11 @@ impl Worker {
             return;
         }
         let half_dt = 0.5 * self.sim.dt_s();
-        while self.sim.time() + half_dt < target && start.elapsed() < BUDGET {
+        // publish at least every MAX_CHUNK samples: the lock then copies one pointer
+        while self.sim.time() + half_dt < target
+            && start.elapsed() < BUDGET
+            && self.outbox.len() < MAX_CHUNK
+        {
             if !self.advance_one() {
                 break;
             }
@@ -552,27 +583,34 @@ impl Worker {
                 c.running.add(s);
             }
         }
+        // chunks are made outside the lock; under it, pointers are pushed
+        let main_chunk = Arc::new(std::mem::take(&mut self.outbox));
+        let track_chunks: Vec<Arc<Vec<Sample>>> = self
+            .comparisons
+            .iter_mut()
+            .map(|c| Arc::new(std::mem::take(&mut c.outbox)))
+            .collect();
+        let mut evicted = Vec::new();
         {
-            let mut guard = lock(&self.shared);
-            guard.recorded.extend(self.outbox.drain(..));
+            let mut guard = self.lock();
+            evicted.extend(guard.recorded.push(main_chunk, MAX_RECORDED));
+            guard.first_seq = guard.recorded.first_seq();
             guard.running = self.running.clone();
             if guard.tracks.len() == self.comparisons.len() {
-                for (t, c) in guard.tracks.iter_mut().zip(self.comparisons.iter_mut()) {
-                    t.recorded.extend(c.outbox.drain(..));
+                for ((t, c), chunk) in guard
+                    .tracks
+                    .iter_mut()
+                    .zip(self.comparisons.iter())
+                    .zip(track_chunks)
+                {
+                    evicted.extend(t.recorded.push(chunk, MAX_COMPARE_RECORDED));
+                    t.first_seq = t.recorded.first_seq();
                     t.running = c.running.clone();
-                    while t.recorded.len() > MAX_COMPARE_RECORDED {
-                        t.recorded.pop_front();
-                        t.first_seq += 1;
-                    }
-                    t.latest = t.recorded.back().copied();
+                    t.latest = t.recorded.back();
                     t.failed = c.failed.clone();
                 }
             }
-            while guard.recorded.len() > MAX_RECORDED {
-                guard.recorded.pop_front();
-                guard.first_seq += 1;
-            }
-            guard.latest = guard.recorded.back().copied();
+            guard.latest = guard.recorded.back();
             if guard.status != self.status {
                 guard.status = self.status.clone();
             }
@@ -592,15 +630,6 @@ impl Worker {
             self.dirty = false;
             (self.repaint)();
         }
-    }
-}
-
-/// Locks the shared slot; a panic elsewhere while it was held leaves data that is
-/// still usable for display, so poisoning is ignored.
-fn lock(shared: &Mutex<Shared>) -> std::sync::MutexGuard<'_, Shared> {
-    match shared.lock() {
-        Ok(g) => g,
-        Err(poisoned) => poisoned.into_inner(),
     }
 }
 
