@@ -17,6 +17,7 @@ pub mod sample_ring;
 mod script;
 mod shortcuts;
 pub mod sim_thread;
+pub mod soak;
 mod state;
 mod status;
 mod sync;
@@ -29,7 +30,7 @@ use anyhow::{Context, Result};
 
 use crate::render::pipeline::StickRenderer;
 use crate::render::{ViewControl, WorldPose};
-use crate::sim::{Config, ControllerParams};
+use crate::sim::{Config, ControllerKind, ControllerParams};
 
 use files::PendingShot;
 use menu::ReportJob;
@@ -89,12 +90,15 @@ pub struct GaitlabApp {
     track_cursors: Vec<u64>,
     track_buffers: Vec<PlotBuffer>,
     swing_path_cache: Option<SwingPathCache>,
+    soak: Option<soak::Soak>,
 }
 
 impl GaitlabApp {
     /// Creates the app (the renderer goes into egui-wgpu's callback resources).
     pub fn new(cc: &eframe::CreationContext<'_>, options: AppOptions) -> Result<Self> {
-        let scripted = options.script_seconds.is_some() || options.bench_frames.is_some();
+        let scripted = options.script_seconds.is_some()
+            || options.bench_frames.is_some()
+            || options.soak.is_some();
         let persisted = Persisted::load(cc.storage, scripted);
         let mut config = match (&options.config, &options.preset) {
             (Some(c), _) => *c,
@@ -108,8 +112,11 @@ impl GaitlabApp {
         if scripted {
             settings = UiSettings::default();
         }
-        if options.max_speed {
+        if options.max_speed || options.soak.is_some() {
             settings.max_speed = true;
+        }
+        if options.soak.is_some() {
+            settings.endless = true;
         }
         if options.lanes {
             settings.lanes = true;
@@ -144,8 +151,11 @@ impl GaitlabApp {
             Speed::Factor(settings.speed)
         };
         sim.send(SimCommand::SetSpeed(speed));
-        let comparisons: Vec<(String, ControllerParams)> = options
-            .compare
+        let mut compare = options.compare.clone();
+        if options.soak.is_some() && compare.is_empty() {
+            compare = vec![ControllerKind::SmcSign, ControllerKind::SmcBoundaryLayer];
+        }
+        let comparisons: Vec<(String, ControllerParams)> = compare
             .iter()
             .map(|&kind| {
                 let mut c = config.controller;
@@ -157,6 +167,7 @@ impl GaitlabApp {
             sim.send(SimCommand::SetComparisons(comparisons.clone()));
         }
         cc.egui_ctx.set_zoom_factor(settings.ui_scale);
+        let soak = options.soak.clone().map(soak::Soak::new);
         let export_dir = std::env::current_dir()
             .map(|p| p.display().to_string())
             .unwrap_or_else(|_| ".".into());
@@ -190,6 +201,7 @@ impl GaitlabApp {
             track_cursors: Vec::new(),
             track_buffers: Vec::new(),
             swing_path_cache: None,
+            soak,
         })
     }
 
@@ -252,6 +264,7 @@ impl eframe::App for GaitlabApp {
         self.report_window(&ctx);
         self.run_script(&ctx);
         self.run_bench(&ctx);
+        self.run_soak(&ctx);
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
@@ -322,5 +335,9 @@ pub fn run_app(options: AppOptions) -> Result<()> {
             Ok(Box::new(app))
         }),
     );
-    result.map_err(|e| anyhow::anyhow!("the window could not run: {e}"))
+    result.map_err(|e| anyhow::anyhow!("the window could not run: {e}"))?;
+    if let Some(why) = soak::SOAK_FAILURE.get() {
+        anyhow::bail!("the soak failed: {why}");
+    }
+    Ok(())
 }

@@ -133,18 +133,32 @@ pub struct LockStats {
     pub ui_hold_ns: AtomicU64,
     /// Longest wait of the UI to acquire it.
     pub ui_wait_ns: AtomicU64,
+    /// Holds by the simulation thread, and how many lasted over 1 ms.
+    pub sim_holds: AtomicU64,
+    /// See `sim_holds`.
+    pub sim_holds_over_1ms: AtomicU64,
 }
 
 impl LockStats {
     /// The figures in milliseconds: (sim hold, UI hold, UI wait).
     pub fn millis(&self) -> (f64, f64, f64) {
         let ms = |a: &AtomicU64| a.load(Ordering::Relaxed) as f64 / 1e6;
-        (ms(&self.sim_hold_ns), ms(&self.ui_hold_ns), ms(&self.ui_wait_ns))
+        (
+            ms(&self.sim_hold_ns),
+            ms(&self.ui_hold_ns),
+            ms(&self.ui_wait_ns),
+        )
     }
 
     /// Forgets the maxima (e.g. after start-up).
     pub fn reset(&self) {
-        for a in [&self.sim_hold_ns, &self.ui_hold_ns, &self.ui_wait_ns] {
+        for a in [
+            &self.sim_hold_ns,
+            &self.ui_hold_ns,
+            &self.ui_wait_ns,
+            &self.sim_holds,
+            &self.sim_holds_over_1ms,
+        ] {
             a.store(0, Ordering::Relaxed);
         }
     }
@@ -155,6 +169,7 @@ pub struct Timed<'a, T> {
     guard: MutexGuard<'a, T>,
     since: Instant,
     hold: &'a AtomicU64,
+    counts: Option<(&'a AtomicU64, &'a AtomicU64)>,
 }
 
 impl<T> std::ops::Deref for Timed<'_, T> {
@@ -174,6 +189,12 @@ impl<T> Drop for Timed<'_, T> {
     fn drop(&mut self) {
         let ns = self.since.elapsed().as_nanos() as u64;
         self.hold.fetch_max(ns, Ordering::Relaxed);
+        if let Some((all, long)) = self.counts {
+            all.fetch_add(1, Ordering::Relaxed);
+            if ns > 1_000_000 {
+                long.fetch_add(1, Ordering::Relaxed);
+            }
+        }
     }
 }
 
@@ -192,9 +213,24 @@ pub fn lock_timed<'a, T>(
     };
     let since = Instant::now();
     if let Some(w) = wait {
-        w.fetch_max(since.duration_since(start).as_nanos() as u64, Ordering::Relaxed);
+        w.fetch_max(
+            since.duration_since(start).as_nanos() as u64,
+            Ordering::Relaxed,
+        );
     }
-    Timed { guard, since, hold }
+    Timed {
+        guard,
+        since,
+        hold,
+        counts: None,
+    }
+}
+
+/// [`lock_timed`] for the simulation side, also counting its holds and the long ones.
+pub fn lock_counted<'a, T>(m: &'a Mutex<T>, stats: &'a LockStats) -> Timed<'a, T> {
+    let mut t = lock_timed(m, None, &stats.sim_hold_ns);
+    t.counts = Some((&stats.sim_holds, &stats.sim_holds_over_1ms));
+    t
 }
 
 #[cfg(test)]

@@ -8,8 +8,8 @@ use std::sync::{Arc, Mutex};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
+use super::sample_ring::{LockStats, MAX_CHUNK, SampleRing, Timed, lock_counted, lock_timed};
 use crate::sim::{Config, ControllerParams, Simulation};
-use super::sample_ring::{LockStats, MAX_CHUNK, SampleRing, Timed, lock_timed};
 use crate::sim::{MetricsAccumulator, Sample};
 
 /// How fast simulated time runs.
@@ -307,7 +307,7 @@ const BUDGET: Duration = Duration::from_millis(8);
 impl Worker {
     /// Locks the shared slot from the simulation side (its hold is measured).
     fn lock(&self) -> Timed<'_, Shared> {
-        lock_timed(&self.shared, None, &self.lock_stats.sim_hold_ns)
+        lock_counted(&self.shared, &self.lock_stats)
     }
 
     fn run(mut self) {

@@ -33,6 +33,8 @@ pub struct AppOptions {
     pub compare: Vec<crate::sim::ControllerKind>,
     /// Compared bipeds in lanes.
     pub lanes: bool,
+    /// A soak: maximum speed, comparisons on, memory, frames and the lock measured.
+    pub soak: Option<super::soak::SoakOptions>,
 }
 
 /// What the app remembers between runs.

@@ -18,13 +18,14 @@ impl GaitlabApp {
                     RunStatus::Failed(_) => "stopped".to_string(),
                 };
                 ui.monospace(format!(
-                    "t = {:8.3} s   step {:>3}   {:<8}   real-time ×{:6.2}   {:5.1} fps   dt {} ms   {}",
+                    "t = {:8.3} s   step {:>3}   {:<8}   real-time ×{:6.2}   {:5.1} fps   dt {} ms {}   {}",
                     s.map(|s| s.t_s).unwrap_or(0.0),
                     s.map(|s| s.step + 1).unwrap_or(1),
                     status,
                     l.real_time_factor,
                     fps,
                     l.dt_s * 1000.0,
+                    l.applied.simulation.integrator.label(),
                     l.applied.controller.kind.label(),
                 ));
                 if let Some(note) = &l.pending_note {

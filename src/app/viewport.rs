@@ -72,7 +72,8 @@ pub fn viewport_ui(
     warning: Option<&str>,
     labels: &[(String, [f32; 4])],
 ) -> Rect {
-    let (rect, response) = ui.allocate_exact_size(ui.available_size(), egui::Sense::drag());
+    let (rect, response) =
+        ui.allocate_exact_size(ui.available_size(), egui::Sense::click_and_drag());
     let size = DVec2::new(rect.width() as f64, rect.height() as f64);
     let palette = if settings.dark {
         Palette::DARK
@@ -201,13 +202,19 @@ pub fn viewport_ui(
         y += 17.0;
     }
     if let Some(w) = warning {
-        painter.text(
-            rect.center_top() + egui::vec2(0.0, 40.0),
-            egui::Align2::CENTER_TOP,
-            w,
-            egui::FontId::proportional(17.0),
+        // wrapped to the viewport's width, on a backing panel so it stays readable over
+        // the figure and the legend
+        let width = (rect.width() - 40.0).max(120.0);
+        let galley = ui.painter().layout(
+            w.to_string(),
+            egui::FontId::proportional(16.0),
             Color32::from_rgb(240, 80, 80),
+            width,
         );
+        let top_left = egui::pos2(rect.center().x - galley.size().x / 2.0, rect.top() + 40.0);
+        let backing = egui::Rect::from_min_size(top_left, galley.size()).expand(8.0);
+        painter.rect_filled(backing, 4.0, rgba(palette.background).gamma_multiply(0.9));
+        painter.galley(top_left, galley, Color32::from_rgb(240, 80, 80));
     }
     painter.text(
         rect.left_bottom() + egui::vec2(8.0, -6.0),

@@ -64,6 +64,25 @@ pub(crate) struct AppArgs {
     /// Run the simulation as fast as possible.
     #[arg(long)]
     pub max_speed: bool,
+    /// Soak: walk this many simulated hours (0.0001 to 100) at maximum speed with the
+    /// two SMC runs beside the main one (or `--compare`), measuring resident memory,
+    /// frame times and the simulation lock; print the figures and exit (1 on a broken
+    /// limit).
+    #[arg(long, value_parser = parse_soak_hours)]
+    pub soak_hours: Option<f64>,
+    /// With --soak-hours: write the figures here as JSON.
+    #[arg(long, requires = "soak_hours")]
+    pub soak_report: Option<PathBuf>,
+    /// With --soak-hours: also fail on frames slower than 3x the median.
+    #[arg(long, requires = "soak_hours")]
+    pub soak_strict_frames: bool,
+}
+
+fn parse_soak_hours(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(h) if h.is_finite() && (1e-4..=100.0).contains(&h) => Ok(h),
+        _ => Err("must be a number of simulated hours from 0.0001 to 100".into()),
+    }
 }
 
 /// Runs the command: blocks until the window closes.
@@ -84,6 +103,11 @@ pub(crate) fn app(args: AppArgs) -> Result<ExitCode> {
         csv: args.export_csv,
         bench_frames: args.bench_frames,
         max_speed: args.max_speed,
+        soak: args.soak_hours.map(|hours| crate::app::soak::SoakOptions {
+            hours,
+            report: args.soak_report,
+            strict_frames: args.soak_strict_frames,
+        }),
     })?;
     Ok(ExitCode::SUCCESS)
 }

@@ -1,0 +1,332 @@
+//! The soak (`gaitlab app --soak-hours H`): the app at maximum speed with comparison
+//! runs, for H simulated hours, sampling its resident memory and frame times; the
+//! simulation thread's lock is timed on both sides ([`super::sample_ring::LockStats`]).
+//! At the end it prints (and with `--soak-report` writes as JSON) the figures and the
+//! verdict, and closes: the process then exits with 1 if a limit was broken.
+//!
+//! Limits: resident memory may grow by at most [`MAX_RSS_GROWTH_MB`] between 10% and
+//! 100% of the run; the simulation thread may hold the lock at most [`MAX_LOCK_MS`];
+//! the UI may wait for it at most [`MAX_LOCK_MS`]. Frames slower than 3× the median are
+//! counted and reported; they fail the soak only with `--soak-strict-frames`, because
+//! a software rasterizer on a shared 2-core machine stalls for reasons of its own
+//! (the build notes: never assert frame rates).
+
+use std::path::PathBuf;
+use std::sync::OnceLock;
+use std::time::Instant;
+
+use serde::Serialize;
+
+use super::GaitlabApp;
+use super::sim_thread::RunStatus;
+
+/// Allowed resident-memory growth between 10% and 100% of the run, MB.
+pub const MAX_RSS_GROWTH_MB: f64 = 5.0;
+/// Longest allowed lock hold (simulation side) and wait (UI side), ms.
+pub const MAX_LOCK_MS: f64 = 1.0;
+
+/// Why the soak failed, for the process's exit code.
+pub static SOAK_FAILURE: OnceLock<String> = OnceLock::new();
+
+/// How a soak is asked for.
+#[derive(Clone, Debug, Default)]
+pub struct SoakOptions {
+    /// Simulated hours to walk.
+    pub hours: f64,
+    /// Write the report here as JSON.
+    pub report: Option<PathBuf>,
+    /// Fail on frames slower than 3× the median too.
+    pub strict_frames: bool,
+}
+
+/// A soak in progress.
+#[derive(Debug)]
+pub struct Soak {
+    options: SoakOptions,
+    started: Instant,
+    last_sample: Option<Instant>,
+    /// (simulated s, wall s, resident kB).
+    rss: Vec<(f64, f64, u64)>,
+    /// Frame durations after warm-up, s.
+    frames: Vec<f64>,
+    warmed_up: bool,
+    done: bool,
+}
+
+/// The soak's figures.
+#[derive(Clone, Debug, Serialize)]
+pub struct SoakReport {
+    /// Simulated hours walked.
+    pub simulated_hours: f64,
+    /// Wall seconds.
+    pub wall_s: f64,
+    /// Runs stepped in lock step (main + comparisons).
+    pub runs: usize,
+    /// Resident memory at 10% and at 100% of the run, MB.
+    pub rss_at_10pct_mb: f64,
+    /// See `rss_at_10pct_mb`.
+    pub rss_at_end_mb: f64,
+    /// Their difference, MB.
+    pub rss_growth_mb: f64,
+    /// Frames measured (after warm-up).
+    pub frames: usize,
+    /// Median frame time, ms.
+    pub frame_median_ms: f64,
+    /// Slowest frame, ms.
+    pub frame_max_ms: f64,
+    /// Frames slower than 3× the median.
+    pub frames_over_3x_median: usize,
+    /// Longest lock hold by the simulation thread, ms.
+    pub sim_lock_hold_max_ms: f64,
+    /// Longest lock hold by the UI, ms.
+    pub ui_lock_hold_max_ms: f64,
+    /// Longest wait of the UI for the lock, ms.
+    pub ui_lock_wait_max_ms: f64,
+    /// Lock holds by the simulation thread after warm-up.
+    pub sim_lock_holds: u64,
+    /// Of which longer than 1 ms.
+    pub sim_lock_holds_over_1ms: u64,
+    /// Resident-memory samples: simulated s, wall s, kB.
+    pub rss_samples: Vec<(f64, f64, u64)>,
+    /// Broken limits (empty: passed).
+    pub failures: Vec<String>,
+}
+
+/// Resident memory of this process, kB (Linux).
+pub fn rss_kb() -> Option<u64> {
+    let statm = std::fs::read_to_string("/proc/self/statm").ok()?;
+    let pages: u64 = statm.split_whitespace().nth(1)?.parse().ok()?;
+    Some(pages * 4)
+}
+
+impl Soak {
+    /// A soak starting now.
+    pub fn new(options: SoakOptions) -> Self {
+        Self {
+            options,
+            started: Instant::now(),
+            last_sample: None,
+            rss: Vec::new(),
+            frames: Vec::new(),
+            warmed_up: false,
+            done: false,
+        }
+    }
+
+    fn report(&self, runs: usize, lock: &super::sample_ring::LockStats, t_end: f64) -> SoakReport {
+        use std::sync::atomic::Ordering::Relaxed;
+        let lock_ms = lock.millis();
+        let target = self.options.hours * 3600.0;
+        let at_10 = self
+            .rss
+            .iter()
+            .find(|r| r.0 >= 0.1 * target)
+            .or(self.rss.first())
+            .map(|r| r.2)
+            .unwrap_or(0);
+        let at_end = self.rss.last().map(|r| r.2).unwrap_or(0);
+        let mut f: Vec<f64> = self.frames.iter().map(|s| s * 1e3).collect();
+        f.sort_by(f64::total_cmp);
+        let median = f.get(f.len() / 2).copied().unwrap_or(0.0);
+        let over = f.iter().filter(|&&v| v > 3.0 * median).count();
+        let growth = (at_end as f64 - at_10 as f64) / 1024.0;
+        let (sim_hold, ui_hold, ui_wait) = lock_ms;
+        let mut failures = Vec::new();
+        if t_end + 1e-6 < target {
+            failures.push(format!(
+                "the run stopped at {:.3} h of {} h",
+                t_end / 3600.0,
+                self.options.hours
+            ));
+        }
+        if growth > MAX_RSS_GROWTH_MB {
+            failures.push(format!(
+                "resident memory grew {growth:.2} MB (limit {MAX_RSS_GROWTH_MB} MB)"
+            ));
+        }
+        if sim_hold > MAX_LOCK_MS {
+            failures.push(format!(
+                "the simulation held the lock {sim_hold:.3} ms (limit {MAX_LOCK_MS} ms)"
+            ));
+        }
+        if ui_wait > MAX_LOCK_MS {
+            failures.push(format!(
+                "the UI waited {ui_wait:.3} ms for the lock (limit {MAX_LOCK_MS} ms)"
+            ));
+        }
+        if self.options.strict_frames && over > 0 {
+            failures.push(format!("{over} frames slower than 3x the median"));
+        }
+        SoakReport {
+            simulated_hours: t_end / 3600.0,
+            wall_s: self.started.elapsed().as_secs_f64(),
+            runs,
+            rss_at_10pct_mb: at_10 as f64 / 1024.0,
+            rss_at_end_mb: at_end as f64 / 1024.0,
+            rss_growth_mb: growth,
+            frames: f.len(),
+            frame_median_ms: median,
+            frame_max_ms: f.last().copied().unwrap_or(0.0),
+            frames_over_3x_median: over,
+            sim_lock_hold_max_ms: sim_hold,
+            ui_lock_hold_max_ms: ui_hold,
+            ui_lock_wait_max_ms: ui_wait,
+            sim_lock_holds: lock.sim_holds.load(Relaxed),
+            sim_lock_holds_over_1ms: lock.sim_holds_over_1ms.load(Relaxed),
+            rss_samples: self.rss.clone(),
+            failures,
+        }
+    }
+}
+
+impl SoakReport {
+    /// Human-readable lines.
+    pub fn lines(&self) -> Vec<String> {
+        vec![
+            format!(
+                "soak: {:.3} simulated hours in {:.1} s wall, {} runs in lock step ({:.0}x real time)",
+                self.simulated_hours,
+                self.wall_s,
+                self.runs,
+                self.simulated_hours * 3600.0 / self.wall_s.max(1e-9)
+            ),
+            format!(
+                "resident memory: {:.1} MB at 10% of the run, {:.1} MB at the end: growth {:+.2} MB (limit {MAX_RSS_GROWTH_MB} MB)",
+                self.rss_at_10pct_mb, self.rss_at_end_mb, self.rss_growth_mb
+            ),
+            format!(
+                "frames: {} after warm-up, median {:.1} ms, slowest {:.1} ms ({:.1}x the median), {} slower than 3x the median",
+                self.frames,
+                self.frame_median_ms,
+                self.frame_max_ms,
+                self.frame_max_ms / self.frame_median_ms.max(1e-9),
+                self.frames_over_3x_median
+            ),
+            format!(
+                "lock: longest hold by the simulation {:.3} ms ({} of {} holds over 1 ms), by the UI {:.3} ms; longest UI wait {:.3} ms (limit {MAX_LOCK_MS} ms)",
+                self.sim_lock_hold_max_ms,
+                self.sim_lock_holds_over_1ms,
+                self.sim_lock_holds,
+                self.ui_lock_hold_max_ms,
+                self.ui_lock_wait_max_ms
+            ),
+            if self.failures.is_empty() {
+                "soak passed".to_string()
+            } else {
+                format!("soak FAILED: {}", self.failures.join("; "))
+            },
+        ]
+    }
+}
+
+impl GaitlabApp {
+    /// One frame of the soak: sample, and at the end report and close.
+    pub(super) fn run_soak(&mut self, ctx: &egui::Context) {
+        let Some(soak) = self.soak.as_mut() else {
+            return;
+        };
+        ctx.request_repaint();
+        if soak.done {
+            return;
+        }
+        let latest = self.latest.as_ref();
+        let t = latest.and_then(|l| l.latest).map(|s| s.t_s).unwrap_or(0.0);
+        let stopped =
+            latest.is_some_and(|l| matches!(l.status, RunStatus::Failed(_) | RunStatus::Finished));
+        let target = soak.options.hours * 3600.0;
+        // warm-up: the first 5% of the run (start-up, first allocations) is not judged
+        if !soak.warmed_up && t >= 0.05 * target {
+            soak.warmed_up = true;
+            self.sim.lock_stats.reset();
+        }
+        if soak.warmed_up
+            && let Some(&dt) = self.frame_times.last()
+        {
+            soak.frames.push(dt);
+        }
+        let now = Instant::now();
+        if soak
+            .last_sample
+            .is_none_or(|s| now.duration_since(s).as_secs_f64() >= 0.25)
+        {
+            soak.last_sample = Some(now);
+            if let Some(kb) = rss_kb() {
+                soak.rss
+                    .push((t, now.duration_since(soak.started).as_secs_f64(), kb));
+            }
+        }
+        if t >= target || stopped {
+            soak.done = true;
+            if let Some(kb) = rss_kb() {
+                soak.rss
+                    .push((t, now.duration_since(soak.started).as_secs_f64(), kb));
+            }
+            let runs = 1 + latest.map(|l| l.tracks.len()).unwrap_or(0);
+            let report = soak.report(runs, &self.sim.lock_stats, t);
+            for line in report.lines() {
+                println!("{line}");
+            }
+            if let Some(path) = &soak.options.report {
+                let json = serde_json::to_string_pretty(&report).unwrap_or_default();
+                if let Err(e) = crate::export::write_atomically(path, json.as_bytes()) {
+                    eprintln!("error: cannot write the soak report: {e:#}");
+                }
+            }
+            if !report.failures.is_empty() {
+                let _ = SOAK_FAILURE.set(report.failures.join("; "));
+            }
+            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::app::sample_ring::LockStats;
+    use std::sync::atomic::Ordering::Relaxed;
+
+    fn soak(hours: f64, rss: Vec<(f64, f64, u64)>, frames: Vec<f64>) -> Soak {
+        let mut s = Soak::new(SoakOptions {
+            hours,
+            report: None,
+            strict_frames: false,
+        });
+        s.rss = rss;
+        s.frames = frames;
+        s
+    }
+
+    #[test]
+    fn the_verdict_judges_growth_after_10_percent_and_the_lock() {
+        let lock = LockStats::default();
+        // memory fills its buffers early, then stays flat: passes
+        let rss = vec![
+            (0.0, 0.0, 100_000),
+            (400.0, 1.0, 300_000),
+            (3600.0, 9.0, 302_000),
+        ];
+        let r = soak(1.0, rss.clone(), vec![0.05; 100]).report(3, &lock, 3600.0);
+        assert!(r.failures.is_empty(), "{:?}", r.failures);
+        assert!((r.rss_growth_mb - 2000.0 / 1024.0).abs() < 1e-9);
+        // growth after 10% fails, a long hold fails, a short run fails
+        let leaky = vec![
+            (0.0, 0.0, 100_000),
+            (400.0, 1.0, 300_000),
+            (3600.0, 9.0, 310_000),
+        ];
+        lock.sim_hold_ns.store(2_000_000, Relaxed);
+        let r = soak(1.0, leaky, vec![0.05; 100]).report(3, &lock, 1800.0);
+        assert_eq!(r.failures.len(), 3, "{:?}", r.failures);
+        // slow frames are counted, and fail only when strict
+        lock.reset();
+        let mut frames = vec![0.05; 100];
+        frames.push(0.2);
+        let r = soak(1.0, rss.clone(), frames.clone()).report(3, &lock, 3600.0);
+        assert_eq!(r.frames_over_3x_median, 1);
+        assert!(r.failures.is_empty());
+        let mut strict = soak(1.0, rss, frames);
+        strict.options.strict_frames = true;
+        assert_eq!(strict.report(3, &lock, 3600.0).failures.len(), 1);
+    }
+}
