@@ -27,12 +27,12 @@ fn benches(c: &mut Criterion) {
     });
     // The issue-8 goals, side by side in one run: an integrator step with the
     // controller, unrecorded (advance) and recorded (advance + sample + the metrics
-    // accumulator); and the whole `gaitlab run` path over one simulated second
-    // (1000 steps at dt = 1 ms: median / 1000 is the time per step, 1 s / median the
-    // real-time factor).
+    // accumulator); and the whole `gaitlab run` path over ten simulated seconds
+    // (10,000 steps at dt = 1 ms, set-up included: median / 10,000 is the time per
+    // step, 10 s / median the real-time factor). tools/bench-vs-mujoco.sh runs these
+    // beside MuJoCo and prints the table.
     for preset in ["case1", "case2-smc"] {
         let config = Config::preset(preset).unwrap();
-        let fresh = sim::Simulation::from_config(&config).unwrap();
         // a long walk stepped continuously, as a simulator is used (and as MuJoCo's
         // mj_step is timed in tools/mujoco): time per step in steady state
         let mut long = config;
@@ -45,6 +45,17 @@ fn benches(c: &mut Criterion) {
                 let start = std::time::Instant::now();
                 for _ in 0..iters {
                     black_box(s.advance().unwrap());
+                }
+                start.elapsed()
+            })
+        });
+        group.bench_function("sampled", |b| {
+            let mut s = walker.clone();
+            b.iter_custom(|iters| {
+                let start = std::time::Instant::now();
+                for _ in 0..iters {
+                    black_box(s.advance().unwrap());
+                    black_box(s.sample());
                 }
                 start.elapsed()
             })
@@ -62,20 +73,12 @@ fn benches(c: &mut Criterion) {
             })
         });
         group.finish();
-        let valid = config.validated().unwrap();
-        let mut group = c.benchmark_group(format!("one simulated second ({preset})"));
-        group.sample_size(30);
-        group.bench_function("unrecorded", |b| {
-            b.iter_batched_ref(
-                || fresh.clone(),
-                |s| {
-                    while !s.finished() {
-                        s.advance().unwrap();
-                    }
-                },
-                criterion::BatchSize::SmallInput,
-            )
-        });
+        // the whole `gaitlab run` path over ten simulated seconds (set-up included)
+        let mut ten = config;
+        ten.simulation.steps = 10;
+        let valid = ten.validated().unwrap();
+        let mut group = c.benchmark_group(format!("ten simulated seconds ({preset})"));
+        group.sample_size(20);
         group.bench_function("gaitlab run path (stream + summary)", |b| {
             b.iter(|| {
                 let mut stats = sim::RunStats::default();
@@ -86,7 +89,7 @@ fn benches(c: &mut Criterion) {
         group.bench_function("with CSV to memory", |b| {
             b.iter(|| {
                 let mut sink = (
-                    gaitlab::export::CsvSink::new(Vec::with_capacity(1 << 20), false).unwrap(),
+                    gaitlab::export::CsvSink::new(Vec::with_capacity(1 << 24), false).unwrap(),
                     sim::RunStats::default(),
                 );
                 sim::run_streaming(black_box(&valid), &mut sink).unwrap();

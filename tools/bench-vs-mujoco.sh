@@ -10,7 +10,7 @@ cd "$(dirname "$0")/.."
 cargo bench --no-default-features --bench dynamics --no-run -q
 mj1="$(tools/mujoco/run.sh | grep -E '^mj_(step_rk4|forward)_us')"
 cargo bench --no-default-features --bench dynamics -- --warm-up-time 1 --measurement-time 4 \
-  'rk4 step with controller|one simulated second' >/dev/null
+  'rk4 step with controller|ten simulated seconds' >/dev/null
 mj2="$(tools/mujoco/run.sh | grep -E '^mj_(step_rk4|forward)_us')"
 python3 - "$mj1" "$mj2" <<'PY'
 import json, re, sys, pathlib
@@ -30,11 +30,14 @@ mj_fwd = mj(sys.argv[1], "mj_forward_us") + mj(sys.argv[2], "mj_forward_us")
 mj_med = sorted(mj_step)[len(mj_step) // 2] if len(mj_step) % 2 else sum(sorted(mj_step)[len(mj_step)//2-1:len(mj_step)//2+1]) / 2
 print(f"MuJoCo mj_step (RK4, 1 ms): medians {', '.join(f'{v:.3f}' for v in mj_step)} us; "
       f"mj_forward: {', '.join(f'{v:.3f}' for v in mj_fwd)} us")
-print(f"{'preset':<10} {'unrecorded us':>14} {'recorded us':>12} {'ratio':>6} {'run path us/step':>17} {'real time x':>12} {'MuJoCo / unrec.':>16}")
+print(f"{'preset':<10} {'unrecorded us':>14} {'sampled us':>11} {'recorded us':>12} {'ratio':>6} {'run path us/step':>17} {'real time x':>12} {'MuJoCo / unrec.':>16}")
 for preset in ["case1", "case2-smc"]:
     g = f"rk4 step with controller ({preset})"
     un = median_ns(g, "unrecorded") / 1e3
+    smp = median_ns(g, "sampled") / 1e3
     rec = median_ns(g, "recorded") / 1e3
-    run = median_ns(f"one simulated second ({preset})", "gaitlab run path (stream + summary)") / 1e3
-    print(f"{preset:<10} {un:>14.3f} {rec:>12.3f} {rec/un:>6.2f} {run/1000:>17.3f} {1e6/run:>12.0f} {mj_med/un:>16.1f}")
+    run = median_ns(f"ten simulated seconds ({preset})", "gaitlab run path (stream + summary)") / 1e3
+    print(f"{preset:<10} {un:>14.3f} {smp:>11.3f} {rec:>12.3f} {rec/un:>6.2f} {run/10000:>17.3f} {1e7/run:>12.0f} {mj_med/un:>16.1f}")
+print("ratio = recorded (advance + sample + metrics) / unrecorded (advance); run path = "
+      "gaitlab run's stream + summary over 10 simulated s, set-up included")
 PY

@@ -55,12 +55,15 @@ pub struct ClosedLoop {
     plant_is_model: bool,
     /// The control law.
     pub controller: ControllerParams,
-    /// The disturbance of eq. (50).
-    pub disturbance: DisturbanceParams,
+    /// The disturbance of eq. (50) (read it with [`Self::disturbance`], change it with
+    /// [`Self::set_disturbance`], which keeps the memo right).
+    disturbance: DisturbanceParams,
     /// Plant mismatch and friction.
     pub plant_params: PlantParams,
     /// Actuator limits.
     pub actuators: ActuatorParams,
+    /// The last two (t, A sin ωt) of the disturbance: RK4's stages meet each time twice.
+    wave_memo: std::cell::Cell<[(f64, f64); 2]>,
 }
 
 /// τ of the control law on a model, before the actuator limits: the law's commanded
@@ -117,7 +120,38 @@ impl ClosedLoop {
             disturbance,
             plant_params,
             actuators,
+            wave_memo: std::cell::Cell::new([(f64::NAN, 0.0); 2]),
         }
+    }
+
+    /// The disturbance at global time `t_s`, from the memo when this time was just seen
+    /// (the same value, bit for bit).
+    #[inline]
+    fn disturbance_at(&self, t_s: f64, q_dot: &[f64; N]) -> [f64; N] {
+        if !self.disturbance.enabled {
+            return [0.0; N];
+        }
+        let memo = self.wave_memo.get();
+        let wave = match memo.iter().find(|(t, _)| *t == t_s) {
+            Some(&(_, w)) => w,
+            None => {
+                let w = self.disturbance.wave(t_s);
+                self.wave_memo.set([memo[1], (t_s, w)]);
+                w
+            }
+        };
+        self.disturbance.torque_from_wave(wave, q_dot)
+    }
+
+    /// The disturbance.
+    pub fn disturbance(&self) -> &DisturbanceParams {
+        &self.disturbance
+    }
+
+    /// Replaces the disturbance (and forgets the memo of its values).
+    pub fn set_disturbance(&mut self, disturbance: DisturbanceParams) {
+        self.disturbance = disturbance;
+        self.wave_memo.set([(f64::NAN, 0.0); 2]);
     }
 
     /// Replaces the controller's model and the plant.
@@ -166,7 +200,7 @@ impl ClosedLoop {
             tau,
             saturated,
             friction: self.plant_params.friction(q_dot),
-            disturbance: self.disturbance.torque(t_s, q_dot),
+            disturbance: self.disturbance_at(t_s, q_dot),
             plant,
             sin,
             cos,
@@ -207,7 +241,7 @@ impl ClosedLoop {
             return Ok((self.accelerations(&ev)?, ev.saturated));
         }
         let command = self.controller.command(q, q_dot, e_int, r);
-        let disturbance = self.disturbance.torque(t_s, q_dot);
+        let disturbance = self.disturbance_at(t_s, q_dot);
         let friction = self.plant_params.friction(q_dot);
         let residual: [f64; N] =
             std::array::from_fn(|i| disturbance[i] + friction[i] - command.switching[i]);

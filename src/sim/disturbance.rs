@@ -62,10 +62,24 @@ impl DisturbanceParams {
     /// The disturbance torques at global time `t_s` and actual joint rates `q_dot`.
     // (t, q̇) => τ_dist
     pub fn torque(&self, t_s: f64, q_dot: &[f64; N]) -> [f64; N] {
+        self.torque_from_wave(self.wave(t_s), q_dot)
+    }
+
+    /// The common factor A sin(ωt) of eq. (50) at global time `t_s` (0 when off).
+    #[inline]
+    pub fn wave(&self, t_s: f64) -> f64 {
+        if !self.enabled {
+            return 0.0;
+        }
+        self.amplitude_nm * (std::f64::consts::TAU * self.frequency_hz * t_s).sin()
+    }
+
+    /// The torques for a [`Self::wave`] value: wave · sgn(q̇ᵢ) on the selected joints.
+    #[inline]
+    pub fn torque_from_wave(&self, wave: f64, q_dot: &[f64; N]) -> [f64; N] {
         if !self.enabled {
             return [0.0; N];
         }
-        let wave = self.amplitude_nm * (std::f64::consts::TAU * self.frequency_hz * t_s).sin();
         std::array::from_fn(|i| {
             if self.joints[i] {
                 wave * sign(q_dot[i])

@@ -6,6 +6,8 @@
 //! (at most about 7 MB); beyond, every stage evaluates the gait's analytic IK, which is
 //! slower but takes no memory.
 
+use std::borrow::Cow;
+
 use super::gait::{Gait, Reference};
 
 /// Largest number of integrator steps per walking step for which the reference is
@@ -49,15 +51,16 @@ impl ReferenceTable {
         !self.table.is_empty()
     }
 
-    /// The reference at local time `half_index` · dt/2, clamped to [0, T_c].
+    /// The reference at local time `half_index` · dt/2, clamped to [0, T_c]: borrowed
+    /// from the table (no copy) or computed.
     #[inline]
-    pub fn at(&self, half_index: usize) -> Reference {
+    pub fn at(&self, half_index: usize) -> Cow<'_, Reference> {
         match self.table.get(half_index) {
-            Some(r) => *r,
-            None if self.is_tabulated() => self.table[self.table.len() - 1],
+            Some(r) => Cow::Borrowed(r),
+            None if self.is_tabulated() => Cow::Borrowed(&self.table[self.table.len() - 1]),
             None => {
                 let t = (half_index as f64 * self.half_dt_s).min(self.gait.period());
-                self.gait.reference(t)
+                Cow::Owned(self.gait.reference(t))
             }
         }
     }
@@ -85,7 +88,7 @@ mod tests {
             }
         }
         // past the end: the end of the step
-        assert_eq!(small.at(5000), small.at(2000));
+        assert_eq!(*small.at(5000), *small.at(2000));
         assert_eq!(big.at(usize::MAX / 2).q, gait.reference(1.0).q);
     }
 }

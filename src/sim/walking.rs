@@ -127,11 +127,10 @@ impl Simulation {
         let s = &self.state;
         let half_index = 2 * s.substep;
         let r = self.reference.at(half_index);
-        let ev = self
-            .lp
-            .evaluate(self.time(), &r, &s.q, &s.q_dot, &s.error_integral);
-        let q_ddot = self.lp.accelerations(&ev);
-        self.current = Current { ev, q_ddot };
+        let t = self.time();
+        // written in place: the evaluation is large
+        self.current.ev = self.lp.evaluate(t, &r, &s.q, &s.q_dot, &s.error_integral);
+        self.current.q_ddot = self.lp.accelerations(&self.current.ev);
     }
 
     // ---- reading ----
@@ -153,7 +152,7 @@ impl Simulation {
 
     /// The disturbance in use.
     pub fn disturbance(&self) -> &DisturbanceParams {
-        &self.lp.disturbance
+        self.lp.disturbance()
     }
 
     /// The actuator limits in use.
@@ -273,7 +272,7 @@ impl Simulation {
     /// A new disturbance, at once.
     pub fn set_disturbance(&mut self, disturbance: DisturbanceParams) -> Result<(), ParamError> {
         disturbance.validate()?;
-        self.lp.disturbance = disturbance;
+        self.lp.set_disturbance(disturbance);
         self.refresh();
         Ok(())
     }
