@@ -111,6 +111,29 @@ pub struct Pending {
 }
 
 impl Pending {
+    /// Number of samples.
+    pub fn len(&self) -> usize {
+        self.chunks.iter().map(|c| c.len()).sum::<usize>() - self.skip
+    }
+
+    /// Whether there are none.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The samples, in order, without copying them.
+    pub fn iter(&self) -> impl Iterator<Item = &Sample> {
+        self.chunks
+            .iter()
+            .enumerate()
+            .flat_map(move |(k, c)| c[if k == 0 { self.skip } else { 0 }..].iter())
+    }
+
+    /// The shared chunks and the number of samples to skip in the first one.
+    pub fn into_chunks(self) -> (Vec<Arc<Vec<Sample>>>, usize) {
+        (self.chunks, self.skip)
+    }
+
     /// The samples, in order.
     pub fn into_vec(self) -> Vec<Sample> {
         let n: usize = self.chunks.iter().map(|c| c.len()).sum::<usize>() - self.skip;

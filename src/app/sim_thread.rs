@@ -8,7 +8,9 @@ use std::sync::{Arc, Mutex};
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
-use super::sample_ring::{LockStats, MAX_CHUNK, SampleRing, Timed, lock_counted, lock_timed};
+use super::sample_ring::{
+    LockStats, MAX_CHUNK, Pending, SampleRing, Timed, lock_counted, lock_timed,
+};
 use crate::sim::{Config, ControllerParams, Simulation};
 use crate::sim::{MetricsAccumulator, Sample};
 
@@ -205,6 +207,12 @@ impl SimHandle {
     /// A copy of the shared state's small fields and the samples from `seq` on. Under
     /// the lock only pointers are copied; the samples are copied after it is released.
     pub fn read_since(&self, seq: u64) -> (Shared, Vec<Sample>) {
+        let (small, pending) = self.read_shared_since(seq);
+        (small, pending.into_vec())
+    }
+
+    /// Like [`Self::read_since`], with the samples left in the shared chunks.
+    pub fn read_shared_since(&self, seq: u64) -> (Shared, Pending) {
         let (small, pending) = {
             let guard = self.lock_ui();
             let pending = guard.recorded.since(seq);
@@ -236,12 +244,20 @@ impl SimHandle {
             };
             (small, pending)
         };
-        (small, pending.into_vec())
+        (small, pending)
     }
 
     /// New samples of each comparison track since the given sequence numbers.
     pub fn read_tracks_since(&self, seqs: &[u64]) -> Vec<Vec<Sample>> {
-        let pending: Vec<_> = {
+        self.read_tracks_shared_since(seqs)
+            .into_iter()
+            .map(|p| p.into_vec())
+            .collect()
+    }
+
+    /// Like [`Self::read_tracks_since`], with the samples left in the shared chunks.
+    pub fn read_tracks_shared_since(&self, seqs: &[u64]) -> Vec<Pending> {
+        {
             let guard = self.lock_ui();
             guard
                 .tracks
@@ -249,8 +265,7 @@ impl SimHandle {
                 .enumerate()
                 .map(|(k, t)| t.recorded.since(seqs.get(k).copied().unwrap_or(0)))
                 .collect()
-        };
-        pending.into_iter().map(|p| p.into_vec()).collect()
+        }
     }
 
     /// Every recorded sample (for CSV export).
@@ -584,11 +599,14 @@ impl Worker {
             }
         }
         // chunks are made outside the lock; under it, pointers are pushed
-        let main_chunk = Arc::new(std::mem::take(&mut self.outbox));
+        let main_chunk = Arc::new(std::mem::replace(
+            &mut self.outbox,
+            Vec::with_capacity(MAX_CHUNK),
+        ));
         let track_chunks: Vec<Arc<Vec<Sample>>> = self
             .comparisons
             .iter_mut()
-            .map(|c| Arc::new(std::mem::take(&mut c.outbox)))
+            .map(|c| Arc::new(std::mem::replace(&mut c.outbox, Vec::with_capacity(MAX_CHUNK))))
             .collect();
         let mut evicted = Vec::new();
         {

@@ -1,23 +1,24 @@
 //! Talking to the simulation thread: pulling what it published into the plot buffers
 //! and the trail, and sending it edited parameters, play/pause and comparisons.
 
-use crate::sim::{Config, ControllerParams, Sample};
+use crate::sim::{Config, ControllerParams};
 
 use super::plots::PlotBuffer;
+use super::sample_ring::Pending;
 use super::sim_thread::SimCommand;
 use super::{ENDLESS_STEPS, GaitlabApp, panels};
 
 impl GaitlabApp {
     /// Pulls what the simulation published since the last frame.
     pub(super) fn sync_from_sim(&mut self) {
-        let (shared, new) = self.sim.read_since(self.cursor);
+        let (shared, new) = self.sim.read_shared_since(self.cursor);
         if shared.generation != self.generation || self.track_buffers.len() != shared.tracks.len() {
             self.track_cursors = vec![0; shared.tracks.len()];
             self.track_buffers = (0..shared.tracks.len())
                 .map(|_| PlotBuffer::default())
                 .collect();
         }
-        let tracks = self.sim.read_tracks_since(&self.track_cursors);
+        let tracks = self.sim.read_tracks_shared_since(&self.track_cursors);
         for (k, new_t) in tracks.into_iter().enumerate() {
             if let (Some(cursor), Some(buf), Some(t)) = (
                 self.track_cursors.get_mut(k),
@@ -25,7 +26,7 @@ impl GaitlabApp {
                 shared.tracks.get(k),
             ) {
                 *cursor = (*cursor).max(t.first_seq) + new_t.len() as u64;
-                buf.extend(new_t);
+                buf.extend_shared(new_t);
             }
         }
         if shared.generation != self.generation {
@@ -34,20 +35,20 @@ impl GaitlabApp {
             self.trail.clear();
             self.trail_last_t = f64::NEG_INFINITY;
             self.cursor = 0;
-            let (shared, new) = self.sim.read_since(0);
+            let (shared, new) = self.sim.read_shared_since(0);
             self.cursor = shared.first_seq + new.len() as u64;
-            self.absorb(&new);
+            self.absorb(new);
             self.latest = Some(shared);
             return;
         }
         self.cursor = self.cursor.max(shared.first_seq) + new.len() as u64;
-        self.absorb(&new);
+        self.absorb(new);
         self.latest = Some(shared);
     }
 
-    fn absorb(&mut self, new: &[Sample]) {
+    fn absorb(&mut self, new: Pending) {
         let model = self.config.model.build().ok();
-        for s in new {
+        for s in new.iter() {
             if s.t_s - self.trail_last_t >= self.settings.trail_every_ms / 1000.0 - 1e-9
                 && let Some(m) = &model
             {
@@ -59,7 +60,7 @@ impl GaitlabApp {
                 }
             }
         }
-        self.buffer.extend(new.iter().copied());
+        self.buffer.extend_shared(new);
     }
 
     /// Validates the edited parameters and sends them if they changed and are valid.
