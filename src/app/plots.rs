@@ -189,7 +189,11 @@ impl PlotBuffer {
                 count += slice.len();
                 continue;
             }
-            let i = slice.iter().rposition(|s| !keep(s)).map(|i| i + 1).unwrap_or(0);
+            let i = slice
+                .iter()
+                .rposition(|s| !keep(s))
+                .map(|i| i + 1)
+                .unwrap_or(0);
             return (k, *from + i, count + slice.len() - i);
         }
         (0, 0, count)
@@ -491,7 +495,10 @@ mod buffer_tests {
             buf.extend_shared(p);
         }
         let last = all.last().unwrap().t_s;
-        let flat: Vec<&Sample> = all.iter().filter(|s| s.t_s >= last - MAX_WINDOW_S).collect();
+        let flat: Vec<&Sample> = all
+            .iter()
+            .filter(|s| s.t_s >= last - MAX_WINDOW_S)
+            .collect();
         assert_eq!(buf.len(), flat.len());
         assert_eq!(buf.iter().count(), flat.len());
         assert_eq!(buf.iter().next().unwrap().t_s, flat[0].t_s);
@@ -504,7 +511,11 @@ mod buffer_tests {
         assert_eq!(w, expect);
         let step = all.last().unwrap().step;
         let cur: Vec<f64> = buf.current_step().map(|s| s.t_s).collect();
-        let expect: Vec<f64> = all.iter().filter(|s| s.step == step).map(|s| s.t_s).collect();
+        let expect: Vec<f64> = all
+            .iter()
+            .filter(|s| s.step == step)
+            .map(|s| s.t_s)
+            .collect();
         assert_eq!(cur, expect);
         // a long window is decimated to at most MAX_POINTS
         assert!(buf.window(60.0).len() <= MAX_POINTS);

@@ -156,6 +156,9 @@ pub struct LockStats {
     pub ui_hold_ns: AtomicU64,
     /// Longest wait of the UI to acquire it.
     pub ui_wait_ns: AtomicU64,
+    /// Longest hold by the simulation thread in its own CPU time: the work done under
+    /// the lock, without the time the operating system gave the core to others.
+    pub sim_hold_cpu_ns: AtomicU64,
     /// Holds by the simulation thread, and how many lasted over 1 ms.
     pub sim_holds: AtomicU64,
     /// See `sim_holds`.
@@ -173,12 +176,18 @@ impl LockStats {
         )
     }
 
+    /// The simulation's longest hold in its CPU time, ms.
+    pub fn sim_hold_cpu_ms(&self) -> f64 {
+        self.sim_hold_cpu_ns.load(Ordering::Relaxed) as f64 / 1e6
+    }
+
     /// Forgets the maxima (e.g. after start-up).
     pub fn reset(&self) {
         for a in [
             &self.sim_hold_ns,
             &self.ui_hold_ns,
             &self.ui_wait_ns,
+            &self.sim_hold_cpu_ns,
             &self.sim_holds,
             &self.sim_holds_over_1ms,
         ] {
@@ -193,6 +202,24 @@ pub struct Timed<'a, T> {
     since: Instant,
     hold: &'a AtomicU64,
     counts: Option<(&'a AtomicU64, &'a AtomicU64)>,
+    cpu: Option<(u64, &'a AtomicU64)>,
+}
+
+/// This thread's CPU time, ns (Linux; 0 elsewhere).
+pub fn thread_cpu_ns() -> u64 {
+    #[cfg(target_os = "linux")]
+    {
+        let mut ts = libc::timespec {
+            tv_sec: 0,
+            tv_nsec: 0,
+        };
+        // SAFETY: clock_gettime writes one timespec into the valid pointer it is given.
+        let ok = unsafe { libc::clock_gettime(libc::CLOCK_THREAD_CPUTIME_ID, &mut ts) } == 0;
+        if ok {
+            return ts.tv_sec as u64 * 1_000_000_000 + ts.tv_nsec as u64;
+        }
+    }
+    0
 }
 
 impl<T> std::ops::Deref for Timed<'_, T> {
@@ -212,6 +239,9 @@ impl<T> Drop for Timed<'_, T> {
     fn drop(&mut self) {
         let ns = self.since.elapsed().as_nanos() as u64;
         self.hold.fetch_max(ns, Ordering::Relaxed);
+        if let Some((start, max)) = self.cpu {
+            max.fetch_max(thread_cpu_ns().saturating_sub(start), Ordering::Relaxed);
+        }
         if let Some((all, long)) = self.counts {
             all.fetch_add(1, Ordering::Relaxed);
             if ns > 1_000_000 {
@@ -246,6 +276,7 @@ pub fn lock_timed<'a, T>(
         since,
         hold,
         counts: None,
+        cpu: None,
     }
 }
 
@@ -253,6 +284,7 @@ pub fn lock_timed<'a, T>(
 pub fn lock_counted<'a, T>(m: &'a Mutex<T>, stats: &'a LockStats) -> Timed<'a, T> {
     let mut t = lock_timed(m, None, &stats.sim_hold_ns);
     t.counts = Some((&stats.sim_holds, &stats.sim_holds_over_1ms));
+    t.cpu = Some((thread_cpu_ns(), &stats.sim_hold_cpu_ns));
     t
 }
 
@@ -313,5 +345,22 @@ mod tests {
         assert!(ui_hold >= 3.0, "{ui_hold}");
         stats.reset();
         assert_eq!(stats.millis(), (0.0, 0.0, 0.0));
+        // the simulation side: CPU time counts work, not sleep
+        {
+            let _g = lock_counted(&m, &stats);
+            std::thread::sleep(std::time::Duration::from_millis(3));
+        }
+        let (sim_hold, _, _) = stats.millis();
+        assert!(sim_hold >= 3.0, "{sim_hold}");
+        assert!(stats.sim_hold_cpu_ms() < 1.0, "{}", stats.sim_hold_cpu_ms());
+        let before = thread_cpu_ns();
+        let mut x = 0u64;
+        for i in 0..3_000_000u64 {
+            x = x.wrapping_mul(31).wrapping_add(i);
+        }
+        std::hint::black_box(x);
+        assert!(thread_cpu_ns() > before, "busy work takes CPU time");
+        assert_eq!(stats.sim_holds.load(Ordering::Relaxed), 1);
+        assert_eq!(stats.sim_holds_over_1ms.load(Ordering::Relaxed), 1);
     }
 }

@@ -599,14 +599,13 @@ impl Worker {
             }
         }
         // chunks are made outside the lock; under it, pointers are pushed
-        let main_chunk = Arc::new(std::mem::replace(
-            &mut self.outbox,
-            Vec::with_capacity(MAX_CHUNK),
-        ));
+        // exact-size chunks (a partly filled chunk must not keep a full chunk's capacity
+        // for the two minutes it stays in the ring); the outboxes keep theirs for reuse
+        let main_chunk: Arc<Vec<Sample>> = Arc::new(self.outbox.drain(..).collect());
         let track_chunks: Vec<Arc<Vec<Sample>>> = self
             .comparisons
             .iter_mut()
-            .map(|c| Arc::new(std::mem::replace(&mut c.outbox, Vec::with_capacity(MAX_CHUNK))))
+            .map(|c| Arc::new(c.outbox.drain(..).collect()))
             .collect();
         let mut evicted = Vec::new();
         {

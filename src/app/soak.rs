@@ -5,8 +5,11 @@
 //! verdict, and closes: the process then exits with 1 if a limit was broken.
 //!
 //! Limits: resident memory may grow by at most [`MAX_RSS_GROWTH_MB`] between 10% and
-//! 100% of the run; the simulation thread may hold the lock at most [`MAX_LOCK_MS`];
-//! the UI may wait for it at most [`MAX_LOCK_MS`]. Frames slower than 3× the median are
+//! 100% of the run; the simulation thread may work under the lock at most
+//! [`MAX_LOCK_MS`] (its CPU time: on a shared machine the operating system may
+//! deschedule a thread anywhere, inside the lock too; the wall-time holds are reported
+//! beside it, with how many passed 1 ms); the UI may wait for it at most [`MAX_LOCK_MS`]
+//! (wall time: what a person would feel). Frames slower than 3× the median are
 //! counted and reported; they fail the soak only with `--soak-strict-frames`, because
 //! a software rasterizer on a shared 2-core machine stalls for reasons of its own
 //! (the build notes: never assert frame rates).
@@ -37,6 +40,10 @@ pub struct SoakOptions {
     pub report: Option<PathBuf>,
     /// Fail on frames slower than 3× the median too.
     pub strict_frames: bool,
+    /// Judge memory growth from this fraction of the run on (default 0.1; a short soak
+    /// needs a later start: the buffers and the allocator settle in the first few
+    /// simulated minutes).
+    pub judge_from: f64,
 }
 
 /// A soak in progress.
@@ -62,7 +69,9 @@ pub struct SoakReport {
     pub wall_s: f64,
     /// Runs stepped in lock step (main + comparisons).
     pub runs: usize,
-    /// Resident memory at 10% and at 100% of the run, MB.
+    /// The fraction of the run from which memory growth is judged.
+    pub judged_from: f64,
+    /// Resident memory at `judged_from` (10% by default) and at 100% of the run, MB.
     pub rss_at_10pct_mb: f64,
     /// See `rss_at_10pct_mb`.
     pub rss_at_end_mb: f64,
@@ -76,8 +85,11 @@ pub struct SoakReport {
     pub frame_max_ms: f64,
     /// Frames slower than 3× the median.
     pub frames_over_3x_median: usize,
-    /// Longest lock hold by the simulation thread, ms.
+    /// Longest lock hold by the simulation thread, ms (wall time: includes the time
+    /// the operating system gave its core to other threads while it held the lock).
     pub sim_lock_hold_max_ms: f64,
+    /// Longest lock hold by the simulation thread in its own CPU time, ms.
+    pub sim_lock_hold_cpu_max_ms: f64,
     /// Longest lock hold by the UI, ms.
     pub ui_lock_hold_max_ms: f64,
     /// Longest wait of the UI for the lock, ms.
@@ -120,7 +132,7 @@ impl Soak {
         let at_10 = self
             .rss
             .iter()
-            .find(|r| r.0 >= 0.1 * target)
+            .find(|r| r.0 >= self.options.judge_from * target)
             .or(self.rss.first())
             .map(|r| r.2)
             .unwrap_or(0);
@@ -144,9 +156,10 @@ impl Soak {
                 "resident memory grew {growth:.2} MB (limit {MAX_RSS_GROWTH_MB} MB)"
             ));
         }
-        if sim_hold > MAX_LOCK_MS {
+        let sim_hold_cpu = lock.sim_hold_cpu_ms();
+        if sim_hold_cpu > MAX_LOCK_MS {
             failures.push(format!(
-                "the simulation held the lock {sim_hold:.3} ms (limit {MAX_LOCK_MS} ms)"
+                "the simulation worked {sim_hold_cpu:.3} ms under the lock (limit {MAX_LOCK_MS} ms)"
             ));
         }
         if ui_wait > MAX_LOCK_MS {
@@ -161,6 +174,7 @@ impl Soak {
             simulated_hours: t_end / 3600.0,
             wall_s: self.started.elapsed().as_secs_f64(),
             runs,
+            judged_from: self.options.judge_from,
             rss_at_10pct_mb: at_10 as f64 / 1024.0,
             rss_at_end_mb: at_end as f64 / 1024.0,
             rss_growth_mb: growth,
@@ -169,6 +183,7 @@ impl Soak {
             frame_max_ms: f.last().copied().unwrap_or(0.0),
             frames_over_3x_median: over,
             sim_lock_hold_max_ms: sim_hold,
+            sim_lock_hold_cpu_max_ms: lock.sim_hold_cpu_ms(),
             ui_lock_hold_max_ms: ui_hold,
             ui_lock_wait_max_ms: ui_wait,
             sim_lock_holds: lock.sim_holds.load(Relaxed),
@@ -191,8 +206,11 @@ impl SoakReport {
                 self.simulated_hours * 3600.0 / self.wall_s.max(1e-9)
             ),
             format!(
-                "resident memory: {:.1} MB at 10% of the run, {:.1} MB at the end: growth {:+.2} MB (limit {MAX_RSS_GROWTH_MB} MB)",
-                self.rss_at_10pct_mb, self.rss_at_end_mb, self.rss_growth_mb
+                "resident memory: {:.1} MB at {:.0}% of the run, {:.1} MB at the end: growth {:+.2} MB (limit {MAX_RSS_GROWTH_MB} MB)",
+                self.rss_at_10pct_mb,
+                self.judged_from * 100.0,
+                self.rss_at_end_mb,
+                self.rss_growth_mb
             ),
             format!(
                 "frames: {} after warm-up, median {:.1} ms, slowest {:.1} ms ({:.1}x the median), {} slower than 3x the median",
@@ -203,7 +221,8 @@ impl SoakReport {
                 self.frames_over_3x_median
             ),
             format!(
-                "lock: longest hold by the simulation {:.3} ms ({} of {} holds over 1 ms), by the UI {:.3} ms; longest UI wait {:.3} ms (limit {MAX_LOCK_MS} ms)",
+                "lock: longest hold by the simulation {:.3} ms of its CPU time, {:.3} ms of wall time ({} of {} holds over 1 ms), by the UI {:.3} ms; longest UI wait {:.3} ms (limit {MAX_LOCK_MS} ms)",
+                self.sim_lock_hold_cpu_max_ms,
                 self.sim_lock_hold_max_ms,
                 self.sim_lock_holds_over_1ms,
                 self.sim_lock_holds,
@@ -291,6 +310,7 @@ mod tests {
             hours,
             report: None,
             strict_frames: false,
+            judge_from: 0.1,
         });
         s.rss = rss;
         s.frames = frames;
@@ -315,7 +335,7 @@ mod tests {
             (400.0, 1.0, 300_000),
             (3600.0, 9.0, 310_000),
         ];
-        lock.sim_hold_ns.store(2_000_000, Relaxed);
+        lock.sim_hold_cpu_ns.store(2_000_000, Relaxed);
         let r = soak(1.0, leaky, vec![0.05; 100]).report(3, &lock, 1800.0);
         assert_eq!(r.failures.len(), 3, "{:?}", r.failures);
         // slow frames are counted, and fail only when strict

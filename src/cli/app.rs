@@ -76,6 +76,17 @@ pub(crate) struct AppArgs {
     /// With --soak-hours: also fail on frames slower than 3x the median.
     #[arg(long, requires = "soak_hours")]
     pub soak_strict_frames: bool,
+    /// With --soak-hours: judge memory growth from this fraction of the run on (0.05 to
+    /// 0.9, default 0.1).
+    #[arg(long, requires = "soak_hours", value_parser = parse_fraction, default_value_t = 0.1)]
+    pub soak_judge_from: f64,
+}
+
+fn parse_fraction(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(f) if (0.05..=0.9).contains(&f) => Ok(f),
+        _ => Err("must be a fraction of the run from 0.05 to 0.9".into()),
+    }
 }
 
 fn parse_soak_hours(s: &str) -> Result<f64, String> {
@@ -107,6 +118,7 @@ pub(crate) fn app(args: AppArgs) -> Result<ExitCode> {
             hours,
             report: args.soak_report,
             strict_frames: args.soak_strict_frames,
+            judge_from: args.soak_judge_from,
         }),
     })?;
     Ok(ExitCode::SUCCESS)
