@@ -5,7 +5,7 @@
 //! verdict, and closes: the process then exits with 1 if a limit was broken.
 //!
 //! Limits: resident memory may grow by at most [`MAX_RSS_GROWTH_MB`] between 10% and
-//! 100% of the run; the simulation thread may work under the lock at most
+//! 100% of the run (medians over a tenth of the run at each end); the simulation thread may work under the lock at most
 //! [`MAX_LOCK_MS`] (its CPU time: on a shared machine the operating system may
 //! deschedule a thread anywhere, inside the lock too; the wall-time holds are reported
 //! beside it, with how many passed 1 ms); the UI may wait for it at most [`MAX_LOCK_MS`]
@@ -71,7 +71,8 @@ pub struct SoakReport {
     pub runs: usize,
     /// The fraction of the run from which memory growth is judged.
     pub judged_from: f64,
-    /// Resident memory at `judged_from` (10% by default) and at 100% of the run, MB.
+    /// Resident memory around `judged_from` (10% by default: the median over the next
+    /// tenth of the run) and at the end (the median over the last tenth), MB.
     pub rss_at_10pct_mb: f64,
     /// See `rss_at_10pct_mb`.
     pub rss_at_end_mb: f64,
@@ -129,14 +130,25 @@ impl Soak {
         use std::sync::atomic::Ordering::Relaxed;
         let lock_ms = lock.millis();
         let target = self.options.hours * 3600.0;
-        let at_10 = self
-            .rss
-            .iter()
-            .find(|r| r.0 >= self.options.judge_from * target)
-            .or(self.rss.first())
-            .map(|r| r.2)
+        // medians over a tenth of the run at each end of the judged span: a transient
+        // spike (a frame's scratch memory) does not decide, a steady growth does
+        let median_in = |lo: f64, hi: f64| -> Option<u64> {
+            let mut v: Vec<u64> = self
+                .rss
+                .iter()
+                .filter(|r| r.0 >= lo * target && r.0 <= hi * target)
+                .map(|r| r.2)
+                .collect();
+            v.sort_unstable();
+            v.get(v.len() / 2).copied()
+        };
+        let from = self.options.judge_from;
+        let at_10 = median_in(from, from + 0.1)
+            .or(self.rss.first().map(|r| r.2))
             .unwrap_or(0);
-        let at_end = self.rss.last().map(|r| r.2).unwrap_or(0);
+        let at_end = median_in(0.9, f64::INFINITY)
+            .or(self.rss.last().map(|r| r.2))
+            .unwrap_or(0);
         let mut f: Vec<f64> = self.frames.iter().map(|s| s * 1e3).collect();
         f.sort_by(f64::total_cmp);
         let median = f.get(f.len() / 2).copied().unwrap_or(0.0);
@@ -329,6 +341,12 @@ mod tests {
         let r = soak(1.0, rss.clone(), vec![0.05; 100]).report(3, &lock, 3600.0);
         assert!(r.failures.is_empty(), "{:?}", r.failures);
         assert!((r.rss_growth_mb - 2000.0 / 1024.0).abs() < 1e-9);
+        // a transient spike near the end does not decide
+        let mut spiky = rss.clone();
+        spiky.insert(2, (3300.0, 8.0, 400_000));
+        spiky.insert(3, (3500.0, 8.5, 302_000));
+        let r = soak(1.0, spiky, vec![0.05; 100]).report(3, &lock, 3600.0);
+        assert!(r.failures.is_empty(), "{:?}", r.failures);
         // growth after 10% fails, a long hold fails, a short run fails
         let leaky = vec![
             (0.0, 0.0, 100_000),
