@@ -16,6 +16,7 @@ pub mod plots;
 pub mod sample_ring;
 mod script;
 mod shortcuts;
+pub mod sim_messages;
 pub mod sim_thread;
 pub mod soak;
 mod state;

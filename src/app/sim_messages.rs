@@ -1,0 +1,101 @@
+//! What the UI and the simulation thread say to each other: the commands, the run's
+//! status, and the slot the thread publishes into ([`Shared`], one [`Track`] per
+//! comparison run).
+
+use super::sample_ring::SampleRing;
+use crate::sim::{Config, ControllerParams, MetricsAccumulator, Sample};
+
+/// How fast simulated time runs.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub enum Speed {
+    /// Simulated time = wall time × factor (0.05 to 10).
+    Factor(f64),
+    /// As fast as the CPU allows.
+    AsFastAsPossible,
+}
+
+/// Commands to the simulation thread, drained once per loop.
+#[derive(Clone, Debug)]
+pub enum SimCommand {
+    /// New parameters: controller and disturbance at once; model and gait from the
+    /// next step; integration settings and the initial state on the next reset.
+    SetConfig(Box<Config>),
+    /// Restart from the initial state with the latest parameters.
+    Reset,
+    /// Play (true) or pause (false).
+    Play(bool),
+    /// Advance one RK4 step while paused.
+    Step,
+    /// Change the speed.
+    SetSpeed(Speed),
+    /// Run these controllers beside the main one, in lock step, on the same gait,
+    /// disturbance and plant (an empty list ends the comparison). Resets every run.
+    SetComparisons(Vec<(String, ControllerParams)>),
+}
+
+/// Samples kept per comparison track (the last 60 s at dt = 1 ms).
+pub const MAX_COMPARE_RECORDED: usize = 60_000;
+
+/// What the thread publishes about one comparison run.
+#[derive(Clone, Debug)]
+pub struct Track {
+    /// Label shown beside its biped.
+    pub label: String,
+    /// The latest sample.
+    pub latest: Option<Sample>,
+    /// Recent samples, oldest first (shared chunks; empty in what
+    /// [`SimHandle::read_since`] returns).
+    pub recorded: SampleRing,
+    /// Sequence number of the oldest sample in `recorded`.
+    pub first_seq: u64,
+    /// Why it stopped, if it did.
+    pub failed: Option<String>,
+    /// Metrics so far.
+    pub running: MetricsAccumulator,
+}
+
+/// What the simulation is doing.
+#[derive(Clone, Debug, PartialEq)]
+pub enum RunStatus {
+    /// Stepping.
+    Playing,
+    /// Waiting for play or step.
+    Paused,
+    /// All requested steps walked.
+    Finished,
+    /// Stopped by a divergence or fall; the message says what to change.
+    Failed(String),
+}
+
+/// Samples kept for plots and CSV export: the last 120 s at dt = 1 ms.
+pub const MAX_RECORDED: usize = 120_000;
+
+/// What the thread publishes.
+#[derive(Clone, Debug)]
+pub struct Shared {
+    /// The latest sample (the state now).
+    pub latest: Option<Sample>,
+    /// Recorded samples since the last reset, oldest first, at most [`MAX_RECORDED`].
+    pub recorded: SampleRing,
+    /// Sequence number of the oldest sample in `recorded`; it grows as old samples
+    /// are dropped.
+    pub first_seq: u64,
+    /// Run status.
+    pub status: RunStatus,
+    /// Simulated seconds per wall second over the last second.
+    pub real_time_factor: f64,
+    /// Configuration the simulation runs with (after pending changes apply).
+    pub applied: Config,
+    /// The last configuration the thread accepted (some parts wait for a step or reset).
+    pub requested: Config,
+    /// A note about changes waiting for the next step or reset.
+    pub pending_note: Option<String>,
+    /// Resets so far (the UI clears its buffers when this changes).
+    pub generation: u64,
+    /// RK4 step in use, s.
+    pub dt_s: f64,
+    /// Metrics of the main run so far.
+    pub running: MetricsAccumulator,
+    /// Comparison runs (their `recorded` is left empty in [`SimHandle::read_since`]).
+    pub tracks: Vec<Track>,
+}
