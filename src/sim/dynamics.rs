@@ -99,11 +99,23 @@ impl BipedModel {
         cos: &[f64; N],
         theta_dot: &[f64; N],
     ) -> EomTerms {
+        EomTerms {
+            mass_matrix: self.mass_matrix_from_trig(sin, cos),
+            bias: self.bias_from_trig(sin, cos, theta_dot),
+        }
+    }
+
+    /// C θ̇ + G from sin θ, cos θ and θ̇: (C θ̇)ⱼ = −Σₖ Mⱼₖ (eₖ·e′ⱼ) θ̇ₖ², Gⱼ = −g sⱼ μⱼ sin θⱼ.
+    #[inline]
+    pub fn bias_from_trig(
+        &self,
+        sin: &[f64; N],
+        cos: &[f64; N],
+        theta_dot: &[f64; N],
+    ) -> Vector5<f64> {
         let w2 = theta_dot.map(|w| w * w);
-        let mut d = Matrix5::zeros();
         let mut bias = Vector5::zeros();
         for j in 0..N {
-            d[(j, j)] = self.coupling[j][j] + self.links[j].inertia_kgm2;
             bias[j] = -self.gravity_mps2 * UP[j] * self.gravity_moment[j] * sin[j];
         }
         for j in 0..N {
@@ -113,22 +125,16 @@ impl BipedModel {
                     continue;
                 }
                 let sigma = UP[j] * UP[k];
-                let dot_dd = cos[j] * cos[k] + sigma * sin[j] * sin[k];
                 // eₖ·e′ⱼ; and eⱼ·e′ₖ = −σ (eₖ·e′ⱼ), σ = sⱼsₖ
                 let dot_ed = sin[k] * cos[j] - sigma * cos[k] * sin[j];
-                d[(j, k)] = m * dot_dd;
-                d[(k, j)] = m * dot_dd;
                 bias[j] -= m * dot_ed * w2[k];
                 bias[k] += sigma * m * dot_ed * w2[j];
             }
         }
-        EomTerms {
-            mass_matrix: d,
-            bias,
-        }
+        bias
     }
 
-    /// D alone from sin θ and cos θ (the entries of [`Self::eom_terms_from_trig`]).
+    /// D from sin θ and cos θ: Dⱼₖ = Mⱼₖ (e′ⱼ·e′ₖ) + δⱼₖ Iⱼ.
     #[inline]
     pub fn mass_matrix_from_trig(&self, sin: &[f64; N], cos: &[f64; N]) -> Matrix5<f64> {
         let mut d = Matrix5::zeros();
