@@ -21,17 +21,28 @@ fn parent_dir(path: &Path) -> &Path {
 
 /// A temporary file beside `path`, renamed over it by [`AtomicFile::commit`]; dropped
 /// uncommitted, it is removed. So a failed or interrupted write never leaves a
-/// half-written file nor clobbers the old one (`tempfile::NamedTempFile::persist`).
+/// half-written file nor clobbers the old one (`tempfile::NamedTempFile::persist`):
+/// `path` holds the old file or the new one, never a torn one.
+///
+/// The temporary file is hidden, `.NAME.tmp-XXXXXX` beside `NAME`. A process killed
+/// outright (SIGKILL, a power cut) cannot remove it, so one may remain then, whole or
+/// partial, beside an intact `NAME`; it is safe to delete. Every error names `path`.
 pub struct AtomicFile {
     path: std::path::PathBuf,
-    file: std::io::BufWriter<tempfile::NamedTempFile>,
+    // (declared before `tmp`: closed before the temporary file is removed)
+    file: std::io::BufWriter<std::fs::File>,
+    // removed when dropped uncommitted
+    tmp: tempfile::TempPath,
 }
 
 impl AtomicFile {
     /// Starts writing `path`.
     pub fn create(path: &Path) -> Result<Self> {
-        if path.file_name().is_none() || path.is_dir() {
-            anyhow::bail!("{} is not a file path", path.display());
+        if path.is_dir() {
+            anyhow::bail!("cannot write {}: it is a folder", path.display());
+        }
+        if path.file_name().is_none() {
+            anyhow::bail!("cannot write {}: it names no file", path.display());
         }
         let dir = parent_dir(path);
         let tmp = tempfile::Builder::new()
@@ -40,25 +51,41 @@ impl AtomicFile {
                 path.file_name().unwrap_or_default().to_string_lossy()
             ))
             .tempfile_in(dir)
-            .with_context(|| format!("cannot create a file in {}", dir.display()))?;
+            .with_context(|| {
+                format!(
+                    "cannot write {}: cannot create a file in {}",
+                    path.display(),
+                    dir.display()
+                )
+            })?;
+        // the file and its path apart, so that write errors are the system's own
+        // (naming `path` in their context), not the temporary file's
+        let (file, tmp) = tmp.into_parts();
         Ok(Self {
             path: path.to_path_buf(),
-            file: std::io::BufWriter::with_capacity(1 << 16, tmp),
+            file: std::io::BufWriter::with_capacity(1 << 16, file),
+            tmp,
         })
     }
 
     /// Flushes, syncs and renames the file over `path`.
     pub fn commit(self) -> Result<()> {
-        let path = self.path;
-        let tmp = self
-            .file
+        let Self { path, file, tmp } = self;
+        let file = file
             .into_inner()
             .map_err(|e| e.into_error())
             .with_context(|| format!("cannot write {}", path.display()))?;
-        tmp.as_file().sync_all().ok();
+        file.sync_all()
+            .with_context(|| format!("cannot write {}", path.display()))?;
+        drop(file);
         tmp.persist(&path)
             .map_err(|e| e.error)
             .with_context(|| format!("cannot move the new file to {}", path.display()))?;
+        // the rename itself survives a power cut once the folder is synced (best effort:
+        // not every file system can sync a folder)
+        if let Ok(dir) = std::fs::File::open(parent_dir(&path)) {
+            let _ = dir.sync_all();
+        }
         Ok(())
     }
 }

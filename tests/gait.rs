@@ -343,3 +343,47 @@ fn non_positive_lengths_are_refused() {
         assert!(e.message.contains("must be"), "{e}");
     }
 }
+
+/// The reference is checked at 2001 instants when the gait is built, but a run asks
+/// for it at every half step (40,001 instants at 20,000 steps per step, any instant on
+/// the analytic path): at a gait barely within reach, an instant between two checked
+/// ones used to panic in the IK. Such instants now take the nearest posture, finite.
+#[test]
+fn a_gait_at_the_edge_of_reach_gives_a_finite_reference_everywhere() {
+    let model = BipedModel::paper();
+    // T_F off the grid of checked instants (X_F where the cubic passes then), and the
+    // highest clearance the legs accept: the swing tip comes closest to the hip
+    // between two checked instants
+    let tf = 0.50037;
+    let d = GaitParams::default();
+    let x_f = GaitParams {
+        max_clearance_time_s: tf,
+        ..d
+    }
+    .build(&model)
+    .unwrap()
+    .swing_x
+    .eval(tf, 0);
+    let at = |clearance: f64| GaitParams {
+        max_clearance_time_s: tf,
+        max_clearance_x_m: x_f,
+        max_clearance_m: clearance,
+        ..d
+    };
+    let (mut ok, mut bad) = (0.05, 0.85);
+    while bad - ok > 1e-12 {
+        let mid = 0.5 * (ok + bad);
+        if at(mid).build(&model).is_ok() {
+            ok = mid;
+        } else {
+            bad = mid;
+        }
+    }
+    let g = at(ok).build(&model).unwrap();
+    for t in times(g.period(), 400_000) {
+        let r = g.reference(t);
+        for v in r.q.iter().chain(&r.q_dot).chain(&r.q_ddot) {
+            assert!(v.is_finite(), "t = {t}: {r:?}");
+        }
+    }
+}

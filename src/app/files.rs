@@ -145,9 +145,9 @@ impl GaitlabApp {
     }
 
     fn open_preset_file(&mut self, path: &Path) {
-        match std::fs::read_to_string(path)
+        match std::fs::read(path)
             .with_context(|| format!("reading {}", path.display()))
-            .and_then(|s| Config::from_toml_str(&s).map_err(anyhow::Error::from))
+            .and_then(|b| Config::from_toml_bytes(&b).map_err(anyhow::Error::from))
         {
             Ok(c) => self.load_config(c, &path.display().to_string()),
             Err(e) => self.say(format!("cannot load preset: {e:#}"), true),

@@ -7,7 +7,7 @@ use std::process::ExitCode;
 use anyhow::Result;
 
 use super::load_config;
-use crate::sim::ControllerKind;
+use crate::sim::{Config, ControllerKind};
 
 /// A control law as the command line names it (clap lists these on a bad name).
 #[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
@@ -66,13 +66,22 @@ pub(crate) struct AppArgs {
     pub max_speed: bool,
 }
 
+/// The configuration the app starts from, when the flags give one, checked (a preset
+/// name too, before any window opens).
+pub(crate) fn configure(args: &AppArgs) -> Result<Option<Config>> {
+    if let Some(name) = &args.preset {
+        Config::preset(name)?;
+    }
+    match &args.config {
+        Some(p) => Ok(Some(load_config(None, Some(p))?)),
+        None => Ok(None),
+    }
+}
+
 /// Runs the command: blocks until the window closes.
 pub(crate) fn app(args: AppArgs) -> Result<ExitCode> {
     init_logging();
-    let config = match &args.config {
-        Some(p) => Some(load_config(None, Some(p))?),
-        None => None,
-    };
+    let config = configure(&args)?;
     crate::app::run_app(crate::app::AppOptions {
         preset: args.preset,
         config,

@@ -9,7 +9,7 @@ use serde::Serialize;
 
 use super::load_config;
 use crate::export::{self, Summary};
-use crate::sim::{self, Config};
+use crate::sim::{self, Config, ValidConfig};
 
 #[derive(clap::Args, Debug)]
 pub(crate) struct CompareArgs {
@@ -39,8 +39,11 @@ struct CompareReport {
     runs: Vec<Summary>,
 }
 
-/// Runs the command.
-pub(crate) fn compare(args: CompareArgs) -> Result<ExitCode> {
+/// Each run's label and configuration.
+type Labelled = Vec<(String, Config)>;
+
+/// The labelled configurations the command runs, `--steps` applied, validated.
+pub(crate) fn configure(args: &CompareArgs) -> Result<(Labelled, Vec<ValidConfig>)> {
     let mut labelled: Vec<(String, Config)> = Vec::new();
     for p in &args.presets {
         labelled.push((p.clone(), load_config(Some(p), None)?));
@@ -55,17 +58,25 @@ pub(crate) fn compare(args: CompareArgs) -> Result<ExitCode> {
     if labelled.len() < 2 {
         bail!("give at least two configurations (--preset NAME or --config FILE, repeated)");
     }
+    let mut valid = Vec::new();
     for (_, c) in labelled.iter_mut() {
         if let Some(steps) = args.steps {
             c.simulation.steps = steps;
         }
-        c.validate().context("invalid parameters")?;
+        valid.push(c.validated().context("invalid parameters")?);
     }
+    Ok((labelled, valid))
+}
+
+/// Runs the command.
+pub(crate) fn compare(args: CompareArgs) -> Result<ExitCode> {
+    let (labelled, valid) = configure(&args)?;
     let configs: Vec<Config> = labelled.iter().map(|(_, c)| *c).collect();
-    let valid = configs
-        .iter()
-        .map(|c| c.validated())
-        .collect::<Result<Vec<_>, _>>()?;
+    // an output that cannot be written is refused before the runs, not after them
+    let summary_file = match &args.summary {
+        Some(path) => Some(export::AtomicFile::create(path).context("cannot write the summary")?),
+        None => None,
+    };
     if let Some(dir) = &args.csv_dir {
         std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
     }
@@ -125,12 +136,15 @@ pub(crate) fn compare(args: CompareArgs) -> Result<ExitCode> {
             s.outcome
         );
     }
-    if let Some(path) = &args.summary {
+    if let (Some(mut file), Some(path)) = (summary_file, &args.summary) {
+        use std::io::Write;
         let report = CompareReport {
             labels: labelled.iter().map(|(l, _)| l.clone()).collect(),
             runs: summaries,
         };
-        export::write_atomically(path, serde_json::to_string_pretty(&report)?.as_bytes())
+        file.write_all(serde_json::to_string_pretty(&report)?.as_bytes())
+            .map_err(anyhow::Error::from)
+            .and_then(|()| file.commit())
             .with_context(|| format!("writing summary {}", path.display()))?;
     }
     Ok(ExitCode::SUCCESS)

@@ -11,7 +11,7 @@ use std::process::ExitCode;
 use anyhow::{Context, Result};
 use clap::{Parser, Subcommand};
 
-use crate::sim::Config;
+use crate::sim::{self, Config};
 
 #[cfg(feature = "gui")]
 mod app;
@@ -77,8 +77,34 @@ enum Command {
     },
 }
 
+impl Cli {
+    /// Everything the command checks before it does any work (its flags, the
+    /// configuration it would run, a preset's name), without doing the work: nothing
+    /// is simulated, drawn or written. For tests and fuzzing; the command itself runs
+    /// the same checks first.
+    pub fn check(&self) -> Result<()> {
+        match &self.command {
+            Some(Command::Run(args)) => run::configure(args).map(|_| ()),
+            Some(Command::Model(args)) => model::configure(args).map(|_| ()),
+            Some(Command::Compare(args)) => compare::configure(args).map(|_| ()),
+            Some(Command::Preset { name: Some(name) }) => sim::config::preset_source(name)
+                .map(|_| ())
+                .ok_or_else(|| sim::ConfigError::UnknownPreset(name.clone()).into()),
+            Some(Command::Preset { name: None }) => Ok(()),
+            #[cfg(feature = "gui")]
+            Some(Command::App(args)) => app::configure(args).map(|_| ()),
+            #[cfg(feature = "gui")]
+            Some(Command::Render(args)) => render::configure(args).map(|_| ()),
+            #[cfg(feature = "gui")]
+            Some(Command::Reproduce { .. }) => Ok(()),
+            None => Ok(()),
+        }
+    }
+}
+
 /// Parses the command line and runs the command; the binary's `main`.
 pub fn main() -> ExitCode {
+    ignore_file_size_signal();
     let cli = Cli::parse();
     let result = match cli.command {
         Some(Command::Run(args)) => run::run(args),
@@ -116,6 +142,17 @@ pub fn main() -> ExitCode {
     }
 }
 
+/// Under a file-size limit (`ulimit -f`) a write past it raises SIGXFSZ, which kills
+/// the process mid-write; ignored, the write fails with EFBIG instead and is reported
+/// like a full disk: a message naming the file, the old file intact, no partial file.
+fn ignore_file_size_signal() {
+    #[cfg(unix)]
+    // SAFETY: setting a signal's disposition to SIG_IGN, before any thread starts.
+    unsafe {
+        libc::signal(libc::SIGXFSZ, libc::SIG_IGN);
+    }
+}
+
 /// A flag value refused after parsing (it needed the configuration to judge); exits 2
 /// like clap's own usage errors.
 #[derive(Debug)]
@@ -134,9 +171,9 @@ pub(crate) fn load_config(preset: Option<&str>, path: Option<&PathBuf>) -> Resul
     match (preset, path) {
         (Some(name), _) => Ok(Config::preset(name)?),
         (None, Some(path)) => {
-            let src = std::fs::read_to_string(path)
-                .with_context(|| format!("cannot read {}", path.display()))?;
-            Config::from_toml_str(&src).with_context(|| format!("in {}", path.display()))
+            let bytes =
+                std::fs::read(path).with_context(|| format!("cannot read {}", path.display()))?;
+            Config::from_toml_bytes(&bytes).with_context(|| format!("in {}", path.display()))
         }
         (None, None) => Ok(Config::preset("case1")?),
     }

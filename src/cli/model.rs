@@ -9,7 +9,7 @@ use nalgebra::{Matrix5, Vector5};
 use serde::Serialize;
 
 use super::{UsageError, load_config};
-use crate::sim::{Config, N, coords};
+use crate::sim::{BipedModel, Config, N, coords};
 
 #[derive(clap::Args, Debug)]
 pub(crate) struct ModelArgs {
@@ -81,8 +81,16 @@ fn vec5(v: &Vector5<f64>) -> Vec<f64> {
     v.iter().copied().collect()
 }
 
-/// Runs the command.
-pub(crate) fn model(args: ModelArgs) -> Result<ExitCode> {
+/// What the command evaluates.
+pub(crate) struct ModelInput {
+    theta: [f64; N],
+    theta_dot: [f64; N],
+    tau: Option<[f64; N]>,
+    model: BipedModel,
+}
+
+/// The state (θ, θ̇, τ_θ if given) and the model the command evaluates, checked.
+pub(crate) fn configure(args: &ModelArgs) -> Result<ModelInput> {
     let theta = five("theta", Some(&args.theta))?;
     let theta_dot = five("theta-dot", args.theta_dot.as_ref())?;
     let tau = match &args.tau_theta {
@@ -94,6 +102,22 @@ pub(crate) fn model(args: ModelArgs) -> Result<ExitCode> {
         None => Config::default(),
     };
     let model = config.model.build().context("invalid model")?;
+    Ok(ModelInput {
+        theta,
+        theta_dot,
+        tau,
+        model,
+    })
+}
+
+/// Runs the command.
+pub(crate) fn model(args: ModelArgs) -> Result<ExitCode> {
+    let ModelInput {
+        theta,
+        theta_dot,
+        tau,
+        model,
+    } = configure(&args)?;
     let abs = model.dynamics_theta(&theta, &theta_dot);
     let rel = coords::to_relative(&abs);
     let theta_ddot = match tau {

@@ -47,18 +47,17 @@ pub(crate) struct RenderArgs {
     light: bool,
 }
 
-/// Runs the command.
-pub(crate) fn render(args: RenderArgs) -> Result<ExitCode> {
-    use crate::render::{Palette, headless::Headless, stick};
+/// The configuration the command draws, its flags applied and checked.
+pub(crate) fn configure(args: &RenderArgs) -> Result<sim::Config> {
     let mut config = load_config(args.preset.as_deref(), args.config.as_ref())?;
     if let Some(steps) = args.steps {
         config.simulation.steps = steps;
     }
     if !args.stick_diagram {
-        let needed = (args.time / config.gait.step_period_s).floor() as usize + 1;
+        // (saturating: a huge ratio is refused below, not wrapped)
+        let needed = ((args.time / config.gait.step_period_s).floor() as usize).saturating_add(1);
         config.simulation.steps = config.simulation.steps.max(needed);
     }
-    config.validate().context("invalid parameters")?;
     let tc = config.gait.step_period_s;
     if !args.stick_diagram && config.simulation.steps > MAX_STEPS {
         return Err(UsageError(format!(
@@ -67,6 +66,7 @@ pub(crate) fn render(args: RenderArgs) -> Result<ExitCode> {
         ))
         .into());
     }
+    config.validate().context("invalid parameters")?;
     let postures = config.simulation.steps as f64 * tc / args.every;
     if args.stick_diagram && postures > MAX_POSTURES {
         return Err(UsageError(format!(
@@ -76,6 +76,13 @@ pub(crate) fn render(args: RenderArgs) -> Result<ExitCode> {
         ))
         .into());
     }
+    Ok(config)
+}
+
+/// Runs the command.
+pub(crate) fn render(args: RenderArgs) -> Result<ExitCode> {
+    use crate::render::{Palette, headless::Headless, stick};
+    let config = configure(&args)?;
     let palette = if args.light {
         Palette::LIGHT
     } else {

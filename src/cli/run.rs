@@ -8,7 +8,7 @@ use anyhow::{Context, Result};
 
 use super::load_config;
 use crate::export::{self, Summary};
-use crate::sim::{Config, JOINT_NAMES, N};
+use crate::sim::{Config, JOINT_NAMES, N, ValidConfig};
 
 #[derive(clap::Args, Debug, Default)]
 pub(crate) struct RunArgs {
@@ -35,8 +35,8 @@ pub(crate) struct RunArgs {
     pub effort: bool,
 }
 
-/// Runs the command; exit code 2 when the run stopped early (diverged or fell).
-pub(crate) fn run(args: RunArgs) -> Result<ExitCode> {
+/// The configuration the command runs, its flags applied, validated.
+pub(crate) fn configure(args: &RunArgs) -> Result<(Config, ValidConfig)> {
     let mut config = load_config(args.preset.as_deref(), args.config.as_ref())?;
     if let Some(steps) = args.steps {
         config.simulation.steps = steps;
@@ -45,14 +45,28 @@ pub(crate) fn run(args: RunArgs) -> Result<ExitCode> {
         config.simulation.dt_s = dt;
     }
     let valid = config.validated().context("invalid parameters")?;
+    Ok((config, valid))
+}
+
+/// Runs the command; exit code 2 when the run stopped early (diverged or fell).
+pub(crate) fn run(args: RunArgs) -> Result<ExitCode> {
+    let (config, valid) = configure(&args)?;
+    // an output that cannot be written is refused before the run, not after it
+    let summary_file = match &args.summary {
+        Some(path) => Some(export::AtomicFile::create(path).context("cannot write the summary")?),
+        None => None,
+    };
     // streamed: the CSV is written as the run goes, the summary accumulates online
     let (stats, end) = export::run_to_files(&valid, args.csv.as_deref(), args.effort)?;
     let summary = Summary::from_stats(&config, &stats, end.error.as_ref(), end.dt_s);
-    if let Some(path) = &args.summary {
-        export::write_atomically(path, summary.to_json().as_bytes())
+    print_table(&config, &summary);
+    if let (Some(mut file), Some(path)) = (summary_file, &args.summary) {
+        use std::io::Write;
+        file.write_all(summary.to_json().as_bytes())
+            .map_err(anyhow::Error::from)
+            .and_then(|()| file.commit())
             .with_context(|| format!("writing summary {}", path.display()))?;
     }
-    print_table(&config, &summary);
     if let Some(e) = &end.error {
         eprintln!("error: {e}");
         return Ok(ExitCode::from(2));

@@ -59,8 +59,9 @@ pub enum ConfigError {
     /// TOML syntax, an unknown field or a wrong type (the message has the line).
     #[error("{0}")]
     Syntax(String),
-    /// A value that parses but cannot be used.
-    #[error("{}{error}", line.map(|l| format!("line {l}: ")).unwrap_or_default())]
+    /// A value that parses but cannot be used (with no line when the field is not in
+    /// the file: its default does not fit the values that are).
+    #[error("{}", invalid_message(*line, error))]
     Invalid {
         /// 1-based line of the offending key, when it is in the file.
         line: Option<usize>,
@@ -72,16 +73,27 @@ pub enum ConfigError {
     UnknownPreset(String),
 }
 
+/// `line N: field: why`, or `field (not in the file, its default): why`.
+fn invalid_message(line: Option<usize>, error: &ParamError) -> String {
+    match line {
+        Some(l) => format!("line {l}: {error}"),
+        None => format!(
+            "{} (not in the file, so its default): {}",
+            error.field, error.message
+        ),
+    }
+}
+
 impl Config {
+    /// Parses and validates a configuration file's bytes: UTF-8 TOML (an invalid byte
+    /// is an error with its line, like any other).
+    pub fn from_toml_bytes(bytes: &[u8]) -> Result<Self, ConfigError> {
+        ValidConfig::from_toml_bytes(bytes).map(|v| v.config)
+    }
+
     /// Parses and validates a TOML configuration.
     pub fn from_toml_str(src: &str) -> Result<Self, ConfigError> {
-        let config: Config =
-            toml::from_str(src).map_err(|e| ConfigError::Syntax(syntax_message(src, &e)))?;
-        config.validate().map_err(|error| ConfigError::Invalid {
-            line: locate_field(src, &error.field),
-            error,
-        })?;
-        Ok(config)
+        ValidConfig::from_toml_str(src).map(|v| v.config)
     }
 
     /// A built-in preset by name.
@@ -125,16 +137,76 @@ pub fn preset_source(name: &str) -> Option<&'static str> {
     PRESETS.iter().find(|(n, _)| *n == name).map(|(_, s)| *s)
 }
 
-/// toml's message, with "line N" made explicit.
+/// toml's message, with "line N" made explicit and, where the error is in a value
+/// (a wrong type, an unknown or missing field), the dotted key it belongs to.
 fn syntax_message(src: &str, e: &toml::de::Error) -> String {
     let msg = e.message().trim().to_string();
     match e.span() {
         Some(span) => {
-            let line = src[..span.start.min(src.len())].matches('\n').count() + 1;
-            format!("line {line}: {msg}")
+            let start = span.start.min(src.len());
+            let line = src[..start].matches('\n').count() + 1;
+            match key_at(src, start) {
+                Some(key) if !msg.contains(&format!("`{key}`")) => {
+                    format!("line {line}: {key}: {msg}")
+                }
+                _ => format!("line {line}: {msg}"),
+            }
         }
         None => msg,
     }
+}
+
+/// The dotted key (`model.shank.mass_kg`, `controller.kp[2]`) whose key or value is
+/// the innermost one around byte `offset`, when the document parses.
+fn key_at(src: &str, offset: usize) -> Option<String> {
+    use toml::Spanned;
+    use toml::de::{DeTable, DeValue};
+    fn within<T>(s: &Spanned<T>, offset: usize) -> Option<usize> {
+        let r = s.span();
+        (r.start <= offset && (offset < r.end || r.is_empty() && offset == r.start))
+            .then(|| r.len())
+    }
+    fn walk_value(
+        v: &Spanned<DeValue>,
+        path: &str,
+        offset: usize,
+        best: &mut Option<(usize, String)>,
+    ) {
+        match v.get_ref() {
+            DeValue::Table(t) => walk_table(t, path, offset, best),
+            DeValue::Array(a) => {
+                for (i, item) in a.iter().enumerate() {
+                    let item_path = format!("{path}[{i}]");
+                    if let Some(len) = within(item, offset)
+                        && best.as_ref().is_none_or(|(l, _)| len <= *l)
+                    {
+                        *best = Some((len, item_path.clone()));
+                    }
+                    walk_value(item, &item_path, offset, best);
+                }
+            }
+            _ => {}
+        }
+    }
+    fn walk_table(t: &DeTable, prefix: &str, offset: usize, best: &mut Option<(usize, String)>) {
+        for (k, v) in t.iter() {
+            let path = if prefix.is_empty() {
+                k.get_ref().to_string()
+            } else {
+                format!("{prefix}.{}", k.get_ref())
+            };
+            for len in [within(k, offset), within(v, offset)].into_iter().flatten() {
+                if best.as_ref().is_none_or(|(l, _)| len <= *l) {
+                    *best = Some((len, path.clone()));
+                }
+            }
+            walk_value(v, &path, offset, best);
+        }
+    }
+    let root = DeTable::parse(src).ok()?;
+    let mut best = None;
+    walk_table(root.get_ref(), "", offset, &mut best);
+    best.map(|(_, path)| path)
 }
 
 /// Finds the line of a dotted field like `gait.hip_height_m`, `controller.kp[2]` or
@@ -179,6 +251,30 @@ pub struct ValidConfig {
 }
 
 impl ValidConfig {
+    /// [`Config::from_toml_bytes`], keeping what the checks built.
+    pub fn from_toml_bytes(bytes: &[u8]) -> Result<Self, ConfigError> {
+        let src = std::str::from_utf8(bytes).map_err(|e| {
+            let good = &bytes[..e.valid_up_to()];
+            let line = good.iter().filter(|&&b| b == b'\n').count() + 1;
+            let column = good.len() - good.iter().rposition(|&b| b == b'\n').map_or(0, |i| i + 1) + 1;
+            ConfigError::Syntax(format!(
+                "line {line}: not UTF-8 text (byte 0x{:02x} at column {column}); save the file as UTF-8",
+                bytes[e.valid_up_to()]
+            ))
+        })?;
+        Self::from_toml_str(src)
+    }
+
+    /// [`Config::from_toml_str`], keeping what the checks built.
+    pub fn from_toml_str(src: &str) -> Result<Self, ConfigError> {
+        let config: Config =
+            toml::from_str(src).map_err(|e| ConfigError::Syntax(syntax_message(src, &e)))?;
+        config.validated().map_err(|error| ConfigError::Invalid {
+            line: locate_field(src, &error.field),
+            error,
+        })
+    }
+
     /// The parameters.
     pub fn config(&self) -> &Config {
         &self.config
@@ -197,5 +293,14 @@ impl ValidConfig {
     /// The plant, for step 0.
     pub fn plant(&self) -> &BipedModel {
         &self.plant
+    }
+
+    /// The same configuration with other integration and run parameters (dt, steps,
+    /// initial state), checked against the gait; the model, gait and plant are kept.
+    pub fn with_simulation(&self, simulation: SimParams) -> Result<Self, ParamError> {
+        simulation.validate(self.gait.period())?;
+        let mut valid = self.clone();
+        valid.config.simulation = simulation;
+        Ok(valid)
     }
 }

@@ -92,6 +92,13 @@ impl ControllerParams {
                         format!("must be a finite number {bound} (got {v})"),
                     ));
                 }
+                ParamError::at_most(
+                    format!("controller.{name}[{i}]"),
+                    v,
+                    super::params::MAX_GAIN,
+                    "(in its units)",
+                    "a larger gain only overflows the torques",
+                )?;
             }
         }
         Ok(())

@@ -56,6 +56,21 @@ impl DisturbanceParams {
                 format!("must be a finite number >= 0 (got {})", self.frequency_hz),
             ));
         }
+        use super::params::MAX_DISTURBANCE;
+        ParamError::at_most(
+            "disturbance.amplitude_nm",
+            self.amplitude_nm,
+            MAX_DISTURBANCE,
+            "N·m",
+            "the paper uses 10",
+        )?;
+        ParamError::at_most(
+            "disturbance.frequency_hz",
+            self.frequency_hz,
+            MAX_DISTURBANCE,
+            "Hz",
+            "the paper uses 3",
+        )?;
         Ok(())
     }
 

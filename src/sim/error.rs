@@ -20,6 +20,25 @@ impl ParamError {
             message: message.into(),
         }
     }
+
+    /// Refuses a magnitude |`value`| above `max` (or NaN), saying why the bound exists
+    /// (see [`super::params`] for the bounds).
+    pub(crate) fn at_most(
+        field: impl Into<String>,
+        value: f64,
+        max: f64,
+        unit: &str,
+        why: &str,
+    ) -> Result<(), Self> {
+        if value.abs() <= max {
+            Ok(())
+        } else {
+            Err(Self::new(
+                field,
+                format!("must be at most {max} {unit} in magnitude (got {value}): {why}"),
+            ))
+        }
+    }
 }
 
 /// A simulation that cannot go on.

@@ -27,6 +27,7 @@ use serde::{Deserialize, Serialize};
 use super::coords;
 use super::error::ParamError;
 use super::model::{BipedModel, N};
+use super::params::STEP_PERIOD_RANGE_S;
 use super::poly::{Condition, Polynomial};
 
 /// Smallest knee flexion accepted anywhere on the gait, in rad (1°). A straight knee
@@ -121,6 +122,19 @@ pub fn leg_ik(
     if reach <= (upper - lower).abs() + 1e-9 {
         return Err(IkFailure::TooClose);
     }
+    Ok(leg_ik_unchecked(r, r_dot, r_ddot, lower, upper))
+}
+
+/// [`leg_ik`] without the reach checks: the cosines are clamped, so a reach just past
+/// the limits gives the nearest posture.
+fn leg_ik_unchecked(
+    r: [f64; 2],
+    r_dot: [f64; 2],
+    r_ddot: [f64; 2],
+    lower: f64,
+    upper: f64,
+) -> LegAngles {
+    let reach = r[0].hypot(r[1]);
     // eq. (25), corrected: angle of the ground-to-hip line from the vertical.
     let alpha = r[0].atan2(r[1]);
     // eq. (23): knee flexion from the cosine rule.
@@ -152,13 +166,13 @@ pub fn leg_ik(
         -lower * c1 * rate[0] * rate[0] - upper * c2 * rate[1] * rate[1],
     ];
     let accel = solve([r_ddot[0] - jdot_rate[0], r_ddot[1] - jdot_rate[1]]);
-    Ok(LegAngles {
+    LegAngles {
         angle: [p1, p2],
         rate,
         accel,
         knee_flexion: knee,
         reach,
-    })
+    }
 }
 
 /// The desired motion at one instant.
@@ -241,6 +255,36 @@ impl Gait {
                 format!("must be >= 0 (got {})", p.hip_half_travel_m),
             ));
         }
+        let (lo, hi) = STEP_PERIOD_RANGE_S;
+        if !(lo..=hi).contains(&p.step_period_s) {
+            return Err(ParamError::new(
+                "gait.step_period_s",
+                format!(
+                    "T_c must be from {lo} to {hi} s (got {}); the paper uses 1",
+                    p.step_period_s
+                ),
+            ));
+        }
+        // Spans no leg can reach are refused before any polynomial is fitted (their
+        // fits would overflow); the reachable ones are checked along the path below.
+        let leg = model.links[0].length_m + model.links[1].length_m;
+        for (name, v, max) in [
+            ("hip_half_travel_m", p.hip_half_travel_m, leg),
+            ("step_length_m", p.step_length_m, 2.0 * leg),
+            ("hip_height_m", p.hip_height_m, leg),
+            ("max_clearance_m", p.max_clearance_m, leg),
+            ("max_clearance_x_m", p.max_clearance_x_m, 2.0 * leg),
+        ] {
+            if v.abs() > max {
+                return Err(ParamError::new(
+                    format!("gait.{name}"),
+                    format!(
+                        "unreachable: {v} m is more than the legs can span ({max:.4} m, with \
+                         legs of {leg:.4} m)"
+                    ),
+                ));
+            }
+        }
         let tc = p.step_period_s;
         let tf = p.max_clearance_time_s;
         if !(tf > 0.0 && tf < tc) {
@@ -250,13 +294,22 @@ impl Gait {
             ));
         }
         let half = p.step_length_m / 2.0;
-        let swing_x = Polynomial::fit(&[
-            Condition::new(0.0, 0, -half),
-            Condition::new(tc, 0, half),
-            Condition::new(0.0, 1, 0.0),
-            Condition::new(tc, 1, 0.0),
-        ])
-        .expect("the cubic end conditions always determine the cubic");
+        // (bounded T_c and spans: the end conditions always determine the cubics)
+        let cubic = |field: &str, from: f64, to: f64| {
+            Polynomial::fit(&[
+                Condition::new(0.0, 0, from),
+                Condition::new(tc, 0, to),
+                Condition::new(0.0, 1, 0.0),
+                Condition::new(tc, 1, 0.0),
+            ])
+            .ok_or_else(|| {
+                ParamError::new(
+                    format!("gait.{field}"),
+                    format!("the cubic of eq. (14a)/(20) cannot be fitted with T_c = {tc} s"),
+                )
+            })
+        };
+        let swing_x = cubic("step_length_m", -half, half)?;
         let swing_y = Polynomial::fit(&[
             Condition::new(0.0, 0, 0.0),
             Condition::new(tc, 0, 0.0),
@@ -271,13 +324,11 @@ impl Gait {
                 "the quintic Y_SL cannot be fitted; move T_F towards T_c/2",
             )
         })?;
-        let hip_x = Polynomial::fit(&[
-            Condition::new(0.0, 0, -p.hip_half_travel_m),
-            Condition::new(tc, 0, p.hip_half_travel_m),
-            Condition::new(0.0, 1, 0.0),
-            Condition::new(tc, 1, 0.0),
-        ])
-        .expect("the cubic end conditions always determine the cubic");
+        let hip_x = cubic(
+            "hip_half_travel_m",
+            -p.hip_half_travel_m,
+            p.hip_half_travel_m,
+        )?;
 
         let x_at_tf = swing_x.eval(tf, 0);
         if (x_at_tf - p.max_clearance_x_m).abs() > X_F_TOLERANCE_M {
@@ -389,24 +440,34 @@ impl Gait {
 
     /// The desired joint motion at local step time t ∈ [0, T_c].
     ///
-    /// # Panics
-    /// Never for t in [0, T_c] (checked when the gait was built); outside it the
-    /// polynomials are extrapolated and the IK may fail, which panics.
+    /// The legs reach at every one of the samples checked when the gait was built;
+    /// between two of them, or outside [0, T_c] where the polynomials are
+    /// extrapolated, a leg just out of reach takes the nearest posture (never a panic).
     // (t) => q_d, q̇_d, q̈_d
     pub fn reference(&self, t: f64) -> Reference {
-        self.try_reference(t)
-            .unwrap_or_else(|(_, failure, _)| panic!("gait IK failed at t = {t}: {failure:?}"))
+        self.try_reference(t).unwrap_or_else(|_| {
+            self.reference_with(t, |r, rd, rdd, a, b| Ok(leg_ik_unchecked(r, rd, rdd, a, b)))
+                .unwrap_or_else(|_| unreachable!("the unchecked IK never fails"))
+        })
     }
 
     fn try_reference(&self, t: f64) -> Result<Reference, (Leg, IkFailure, f64)> {
+        self.reference_with(t, leg_ik)
+    }
+
+    fn reference_with(
+        &self,
+        t: f64,
+        ik: impl Fn([f64; 2], [f64; 2], [f64; 2], f64, f64) -> Result<LegAngles, IkFailure>,
+    ) -> Result<Reference, (Leg, IkFailure, f64)> {
         let (hip, tip) = self.cartesian(t);
         let l = self.lengths;
         // Stance leg: foot (0, 0) to hip; shank L₁ then thigh L₂; θ₁ = φ₁, θ₂ = φ₂.
-        let stance = leg_ik(hip[0], hip[1], hip[2], l[0], l[1])
+        let stance = ik(hip[0], hip[1], hip[2], l[0], l[1])
             .map_err(|f| (Leg::Stance, f, hip[0][0].hypot(hip[0][1])))?;
         // Swing leg: tip to hip; shank L₅ then thigh L₄, pointing up; θ₅ = −φ₁, θ₄ = −φ₂.
         let rel = |k: usize| [hip[k][0] - tip[k][0], hip[k][1] - tip[k][1]];
-        let swing = leg_ik(rel(0), rel(1), rel(2), l[4], l[3])
+        let swing = ik(rel(0), rel(1), rel(2), l[4], l[3])
             .map_err(|f| (Leg::Swing, f, rel(0)[0].hypot(rel(0)[1])))?;
         let theta_of = |s: [f64; 2], w: [f64; 2]| [s[0], s[1], 0.0, -w[1], -w[0]];
         let theta = theta_of(stance.angle, swing.angle);

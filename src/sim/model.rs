@@ -14,6 +14,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::error::ParamError;
+use super::params::{MAX_GRAVITY_MPS2, MAX_INERTIA_KGM2, MAX_LENGTH_M, MAX_MASS_KG};
 
 /// Number of links and of generalized coordinates.
 pub const N: usize = 5;
@@ -112,23 +113,37 @@ impl ModelParams {
                 format!("must be a finite number >= 0 (got {g}); the paper uses 9.8"),
             ));
         }
+        ParamError::at_most(
+            "model.gravity_mps2",
+            g,
+            MAX_GRAVITY_MPS2,
+            "m/s²",
+            "about 100 g; the paper uses 9.8",
+        )?;
         for (name, link) in [
             ("shank", &self.shank),
             ("thigh", &self.thigh),
             ("torso", &self.torso),
         ] {
             let positive = [
-                ("mass_kg", link.mass_kg),
-                ("length_m", link.length_m),
-                ("inertia_kgm2", link.inertia_kgm2),
+                ("mass_kg", link.mass_kg, MAX_MASS_KG, "kg"),
+                ("length_m", link.length_m, MAX_LENGTH_M, "m"),
+                ("inertia_kgm2", link.inertia_kgm2, MAX_INERTIA_KGM2, "kg·m²"),
             ];
-            for (field, value) in positive {
+            for (field, value, max, unit) in positive {
                 if !value.is_finite() || value <= 0.0 {
                     return Err(ParamError::new(
                         format!("model.{name}.{field}"),
                         format!("must be a finite number > 0 (got {value})"),
                     ));
                 }
+                ParamError::at_most(
+                    format!("model.{name}.{field}"),
+                    value,
+                    max,
+                    unit,
+                    "far beyond any person or exoskeleton",
+                )?;
             }
             if !link.com_m.is_finite() || link.com_m < 0.0 || link.com_m > link.length_m {
                 return Err(ParamError::new(

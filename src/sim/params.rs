@@ -13,6 +13,32 @@ pub const MAX_SUBSTEPS_PER_STEP: usize = 10_000_000;
 /// At most this many walking steps per run (about 11 simulated days at T_c = 1 s).
 pub const MAX_STEPS: usize = 1_000_000;
 
+// Physical bounds. Far beyond any person or exoskeleton (a hundred times Table II and
+// more), they keep every product of the equations of motion finite in double
+// precision, so that a valid configuration never feeds NaN or inf to a run.
+
+/// Heaviest link (and torso payload), kg.
+pub const MAX_MASS_KG: f64 = 1e4;
+/// Longest link, m.
+pub const MAX_LENGTH_M: f64 = 10.0;
+/// Largest link inertia about its centre of mass, kg·m².
+pub const MAX_INERTIA_KGM2: f64 = 1e4;
+/// Strongest gravity, m/s² (about 100 g).
+pub const MAX_GRAVITY_MPS2: f64 = 1e3;
+/// Shortest and longest step period T_c, s: the time polynomials of Section III are
+/// fitted in seconds, and t⁵ must stay well inside double precision.
+pub const STEP_PERIOD_RANGE_S: (f64, f64) = (0.01, 100.0);
+/// Largest controller gain K_p, K_d, λ, k, φ (in their units).
+pub const MAX_GAIN: f64 = 1e12;
+/// Largest disturbance amplitude (N·m) and frequency (Hz).
+pub const MAX_DISTURBANCE: f64 = 1e4;
+/// Largest friction coefficient (N·m·s/rad viscous, N·m Coulomb).
+pub const MAX_FRICTION: f64 = 1e4;
+/// Largest initial joint angle, degrees (a full turn).
+pub const MAX_INITIAL_ANGLE_DEG: f64 = 360.0;
+/// Largest `max_joint_speed_radps`, rad/s.
+pub const MAX_JOINT_SPEED_RADPS: f64 = 1e6;
+
 /// Integration and run parameters.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
@@ -75,6 +101,20 @@ impl SimParams {
                 format!("must be 1 to {MAX_STEPS} (got {})", self.steps),
             ));
         }
+        let max_speed = self.max_joint_speed_radps;
+        if max_speed.is_nan() || max_speed <= 0.0 {
+            return Err(ParamError::new(
+                "simulation.max_joint_speed_radps",
+                format!("must be > 0 (got {max_speed})"),
+            ));
+        }
+        ParamError::at_most(
+            "simulation.max_joint_speed_radps",
+            max_speed,
+            MAX_JOINT_SPEED_RADPS,
+            "rad/s",
+            "faster is not a joint's motion",
+        )?;
         for i in 0..N {
             if !self.initial_q_deg[i].is_finite() {
                 return Err(ParamError::new(
@@ -82,18 +122,29 @@ impl SimParams {
                     "must be finite",
                 ));
             }
-            if !self.initial_q_dot_radps[i].is_finite() {
+            ParamError::at_most(
+                format!("simulation.initial_q_deg[{i}]"),
+                self.initial_q_deg[i],
+                MAX_INITIAL_ANGLE_DEG,
+                "degrees",
+                "a joint angle is at most a full turn",
+            )?;
+            let v = self.initial_q_dot_radps[i];
+            if !v.is_finite() {
                 return Err(ParamError::new(
                     format!("simulation.initial_q_dot_radps[{i}]"),
                     "must be finite",
                 ));
             }
-        }
-        if self.max_joint_speed_radps.is_nan() || self.max_joint_speed_radps <= 0.0 {
-            return Err(ParamError::new(
-                "simulation.max_joint_speed_radps",
-                format!("must be > 0 (got {})", self.max_joint_speed_radps),
-            ));
+            if v.abs() > max_speed {
+                return Err(ParamError::new(
+                    format!("simulation.initial_q_dot_radps[{i}]"),
+                    format!(
+                        "must be at most simulation.max_joint_speed_radps = {max_speed} rad/s in \
+                         magnitude (got {v}): the run would stop as diverged at once"
+                    ),
+                ));
+            }
         }
         Ok(())
     }

@@ -65,6 +65,13 @@ impl PlantParams {
                 format!("must be a finite number >= 0 (got {})", self.payload_kg),
             ));
         }
+        ParamError::at_most(
+            "plant.payload_kg",
+            self.payload_kg,
+            super::params::MAX_MASS_KG,
+            "kg",
+            "far beyond any pack",
+        )?;
         let torso = model.torso.length_m;
         if !self.payload_height_m.is_finite()
             || self.payload_height_m < 0.0
@@ -103,6 +110,13 @@ impl PlantParams {
                         format!("must be a finite number >= 0 (got {f})"),
                     ));
                 }
+                ParamError::at_most(
+                    format!("plant.{name}[{i}]"),
+                    f,
+                    super::params::MAX_FRICTION,
+                    "(N·m·s/rad or N·m)",
+                    "far beyond any joint's friction",
+                )?;
             }
         }
         Ok(())

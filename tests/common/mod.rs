@@ -1,5 +1,7 @@
-//! Helpers shared by the integration tests.
+//! Helpers shared by the integration tests. Each test binary uses some of them.
+#![allow(dead_code)]
 
+use std::io::Write;
 use std::time::{Duration, Instant};
 
 /// Polls `f` every 5 ms until it holds; panics after `timeout`.
@@ -9,4 +11,49 @@ pub fn wait_until(what: &str, timeout: Duration, mut f: impl FnMut() -> bool) {
         assert!(start.elapsed() < timeout, "timed out waiting for {what}");
         std::thread::sleep(Duration::from_millis(5));
     }
+}
+
+/// Writes one line to the terminal even under cargo's output capture: the test
+/// harness captures `print!`/`eprint!`, not writes to the `stderr` handle itself.
+pub fn say(line: &str) {
+    let _ = writeln!(std::io::stderr(), "{line}");
+}
+
+/// What a test that cannot run here needs.
+#[derive(Clone, Copy, Debug)]
+pub enum Need {
+    /// A wgpu adapter (`GAITLAB_REQUIRE_GPU=1` makes its absence a failure).
+    Gpu,
+    /// An X display through `xvfb-run` (`GAITLAB_REQUIRE_DISPLAY=1` likewise).
+    Display,
+    /// Anything else (never required).
+    Other,
+}
+
+impl Need {
+    fn require_var(self) -> Option<&'static str> {
+        match self {
+            Need::Gpu => Some("GAITLAB_REQUIRE_GPU"),
+            Need::Display => Some("GAITLAB_REQUIRE_DISPLAY"),
+            Need::Other => None,
+        }
+    }
+}
+
+/// How to install what Mesa's software GPU and Xvfb need on Debian (as `.ci/run` does).
+pub const DEBIAN_GPU: &str = "apt-get install mesa-vulkan-drivers libegl1 libxkbcommon-x11-0";
+/// See [`DEBIAN_GPU`].
+pub const DEBIAN_DISPLAY: &str =
+    "apt-get install xvfb xauth mesa-vulkan-drivers libegl1 libxcursor1 libxi6 libxkbcommon-x11-0";
+
+/// A test that cannot run here: writes `SKIPPED: <test>: <why>; <how to enable it>` to
+/// the terminal (not to the captured output), or fails when the need is required
+/// (`GAITLAB_REQUIRE_GPU=1` / `GAITLAB_REQUIRE_DISPLAY=1`, as CI sets).
+pub fn skip(test: &str, need: Need, why: &str, how: &str) {
+    if let Some(var) = need.require_var()
+        && std::env::var(var).as_deref() == Ok("1")
+    {
+        panic!("{var}=1 but {test} cannot run: {why}; {how}");
+    }
+    say(&format!("SKIPPED: {test}: {why}; {how}"));
 }
