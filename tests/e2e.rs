@@ -6,25 +6,40 @@
 //! GAITLAB_REQUIRE_DISPLAY=1 (set by CI), where it fails.
 #![cfg(feature = "gui")]
 
+mod common;
+
 use std::process::Command;
 
 use gaitlab::render::Palette;
 
-fn have_xvfb() -> bool {
+/// Whether `xvfb-run` and a wgpu adapter are there; if not, says on the terminal that
+/// `test` is skipped.
+fn have_display_and_gpu(test: &str) -> bool {
+    let test = format!("e2e::{test}");
     let found = Command::new("sh")
         .args(["-c", "command -v xvfb-run"])
         .output()
         .map(|o| o.status.success())
         .unwrap_or(false);
     if !found {
-        if std::env::var("GAITLAB_REQUIRE_DISPLAY").as_deref() == Ok("1") {
-            panic!("GAITLAB_REQUIRE_DISPLAY=1 but xvfb-run is missing");
-        }
-        eprintln!(
-            "\n*** SKIPPED: xvfb-run not found; apt-get install xvfb xauth mesa-vulkan-drivers ***\n"
+        common::skip(
+            &test,
+            common::Need::Display,
+            "xvfb-run not found",
+            common::DEBIAN_DISPLAY,
         );
+        return false;
     }
-    found
+    if let Err(e) = gaitlab::render::headless::Headless::new() {
+        common::skip(
+            &test,
+            common::Need::Gpu,
+            &format!("no wgpu adapter for the window ({e:#})"),
+            &format!("for Mesa's software GPU: {}", common::DEBIAN_GPU),
+        );
+        return false;
+    }
+    true
 }
 
 fn close(px: &image::Rgba<u8>, c: [f32; 4], tol: i32) -> bool {
@@ -33,7 +48,7 @@ fn close(px: &image::Rgba<u8>, c: [f32; 4], tol: i32) -> bool {
 
 #[test]
 fn the_app_walks_two_seconds_and_saves_a_screenshot_and_csv() {
-    if !have_xvfb() {
+    if !have_display_and_gpu("the_app_walks_two_seconds_and_saves_a_screenshot_and_csv") {
         return;
     }
     let dir = tempfile::tempdir().unwrap();

@@ -2,6 +2,8 @@
 //! summary peaks at the same resident size as a short one. (Its own test binary, one
 //! test, so that no other test shares the process's peak.)
 
+mod common;
+
 use std::path::Path;
 
 fn peak_rss_kb() -> Option<u64> {
@@ -26,7 +28,12 @@ fn stream(steps: usize, dir: &Path) -> u64 {
 #[test]
 fn a_long_streamed_run_takes_no_more_memory_than_a_short_one() {
     let Some(_) = peak_rss_kb() else {
-        eprintln!("SKIPPED: memory test: no /proc/self/status on this system");
+        common::skip(
+            "memory::a_long_streamed_run_takes_no_more_memory_than_a_short_one",
+            common::Need::Other,
+            "no VmHWM in /proc/self/status (not Linux, or /proc not mounted)",
+            "run it on Linux with /proc mounted",
+        );
         return;
     };
     let dir = tempfile::tempdir().unwrap();

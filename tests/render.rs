@@ -4,18 +4,23 @@
 //! loud message, unless GAITLAB_REQUIRE_GPU=1 (set by CI), where they fail.
 #![cfg(feature = "gui")]
 
+mod common;
+
 use gaitlab::render::headless::Headless;
 use gaitlab::render::{Palette, stick};
 use gaitlab::sim::{self, Config};
 
-fn gpu() -> Option<Headless> {
+/// The headless renderer, or `None` after saying on the terminal that `test` is skipped.
+fn gpu(test: &str) -> Option<Headless> {
     match Headless::new() {
         Ok(h) => Some(h),
         Err(e) => {
-            if std::env::var("GAITLAB_REQUIRE_GPU").as_deref() == Ok("1") {
-                panic!("GAITLAB_REQUIRE_GPU=1 but no adapter: {e:#}");
-            }
-            eprintln!("\n*** SKIPPED: no wgpu adapter ({e:#}); install mesa-vulkan-drivers ***\n");
+            common::skip(
+                &format!("render::{test}"),
+                common::Need::Gpu,
+                &format!("no wgpu adapter ({e:#})"),
+                &format!("for Mesa's software GPU: {}", common::DEBIAN_GPU),
+            );
             None
         }
     }
@@ -27,7 +32,9 @@ fn close(px: &image::Rgba<u8>, c: [f32; 4], tol: i32) -> bool {
 
 #[test]
 fn frame_shows_the_links_where_forward_kinematics_puts_them() {
-    let Some(mut gpu) = gpu() else { return };
+    let Some(mut gpu) = gpu("frame_shows_the_links_where_forward_kinematics_puts_them") else {
+        return;
+    };
     let config = Config::preset("case1").unwrap();
     let (w, h) = (800u32, 600u32);
     let size = [w as f64, h as f64];
@@ -83,7 +90,9 @@ fn frame_shows_the_links_where_forward_kinematics_puts_them() {
 
 #[test]
 fn stick_diagram_holds_the_requested_number_of_poses() {
-    let Some(mut gpu) = gpu() else { return };
+    let Some(mut gpu) = gpu("stick_diagram_holds_the_requested_number_of_poses") else {
+        return;
+    };
     let config = Config::preset("case2-smc").unwrap();
     let model = config.model.build().unwrap();
     let out = sim::run(&config).unwrap();

@@ -2,6 +2,8 @@
 //! figures, the paper's claim asserted from the computed numbers, reproducible output.
 #![cfg(feature = "gui")]
 
+mod common;
+
 use std::path::Path;
 
 use serde_json::Value;
@@ -9,14 +11,18 @@ use serde_json::Value;
 use gaitlab::report::{self, CASES, CTC_RGB, DESIRED_RGB, JOINT_RGB, SMC_RGB, STEP_COUNTS};
 use gaitlab::sim::{JOINT_NAMES, N};
 
-fn gpu_available() -> bool {
+/// Whether a wgpu adapter draws the stick diagrams; if not, says on the terminal that
+/// `test` is skipped.
+fn gpu_available(test: &str) -> bool {
     match gaitlab::render::headless::Headless::new() {
         Ok(_) => true,
         Err(e) => {
-            if std::env::var("GAITLAB_REQUIRE_GPU").as_deref() == Ok("1") {
-                panic!("GAITLAB_REQUIRE_GPU=1 but no adapter: {e:#}");
-            }
-            eprintln!("\n*** SKIPPED: no wgpu adapter for the stick diagrams ({e:#}) ***\n");
+            common::skip(
+                &format!("report::{test}"),
+                common::Need::Gpu,
+                &format!("no wgpu adapter for the stick diagrams ({e:#})"),
+                &format!("for Mesa's software GPU: {}", common::DEBIAN_GPU),
+            );
             false
         }
     }
@@ -36,7 +42,7 @@ fn png(dir: &Path, name: &str) -> image::RgbaImage {
 
 #[test]
 fn reproduce_writes_a_consistent_reproducible_report() {
-    if !gpu_available() {
+    if !gpu_available("reproduce_writes_a_consistent_reproducible_report") {
         return;
     }
     let a = tempfile::tempdir().unwrap();
