@@ -51,9 +51,15 @@ impl AtomicFile {
                 path.file_name().unwrap_or_default().to_string_lossy()
             ))
             .tempfile_in(dir)
-            .with_context(|| {
-                format!(
-                    "cannot write {}: cannot create a file in {}",
+            .map_err(|e| {
+                // the system's reason, without tempfile's "at path <the temporary name>"
+                // (a file that was never made)
+                let mut why = e.to_string();
+                if let Some(at) = why.find(" at path \"") {
+                    why.truncate(at);
+                }
+                anyhow::anyhow!(
+                    "cannot write {}: cannot create a file in {}: {why}",
                     path.display(),
                     dir.display()
                 )
