@@ -101,6 +101,8 @@ impl GaitlabApp {
             || options.bench_frames.is_some()
             || options.soak.is_some();
         let persisted = Persisted::load(cc.storage, scripted);
+        // a corrupt remembered state fell back to the defaults: say so in the status bar
+        let startup_note = persisted.notes.first().cloned();
         let mut config = match (&options.config, &options.preset) {
             (Some(c), _) => *c,
             (None, Some(name)) => Config::preset(name)?,
@@ -185,7 +187,7 @@ impl GaitlabApp {
             latest: None,
             camera: ViewControl::default(),
             viewport_rect: egui::Rect::NOTHING,
-            message: None,
+            message: startup_note.map(|n| (n, true, Instant::now())),
             export_dir,
             show_paths_window: false,
             pending_shot: None,

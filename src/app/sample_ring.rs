@@ -159,6 +159,11 @@ pub struct LockStats {
     /// Longest hold by the simulation thread in its own CPU time: the work done under
     /// the lock, without the time the operating system gave the core to others.
     pub sim_hold_cpu_ns: AtomicU64,
+    /// UI frames that found the lock busy and showed the previous data (they did not
+    /// wait).
+    pub ui_busy: AtomicU64,
+    /// UI reads that took the lock.
+    pub ui_reads: AtomicU64,
     /// Holds by the simulation thread, and how many lasted over 1 ms.
     pub sim_holds: AtomicU64,
     /// See `sim_holds`.
@@ -188,6 +193,8 @@ impl LockStats {
             &self.ui_hold_ns,
             &self.ui_wait_ns,
             &self.sim_hold_cpu_ns,
+            &self.ui_busy,
+            &self.ui_reads,
             &self.sim_holds,
             &self.sim_holds_over_1ms,
         ] {
@@ -278,6 +285,27 @@ pub fn lock_timed<'a, T>(
         counts: None,
         cpu: None,
     }
+}
+
+/// Takes the lock only if it is free at once (the UI's frame read: it never waits),
+/// recording the hold, the reads and the busy misses.
+pub fn try_lock_timed<'a, T>(m: &'a Mutex<T>, stats: &'a LockStats) -> Option<Timed<'a, T>> {
+    let guard = match m.try_lock() {
+        Ok(g) => g,
+        Err(std::sync::TryLockError::Poisoned(p)) => p.into_inner(),
+        Err(std::sync::TryLockError::WouldBlock) => {
+            stats.ui_busy.fetch_add(1, Ordering::Relaxed);
+            return None;
+        }
+    };
+    stats.ui_reads.fetch_add(1, Ordering::Relaxed);
+    Some(Timed {
+        guard,
+        since: Instant::now(),
+        hold: &stats.ui_hold_ns,
+        counts: None,
+        cpu: None,
+    })
 }
 
 /// [`lock_timed`] for the simulation side, also counting its holds and the long ones.

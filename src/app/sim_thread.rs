@@ -9,7 +9,7 @@ use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
 use super::sample_ring::{
-    LockStats, MAX_CHUNK, Pending, SampleRing, Timed, lock_counted, lock_timed,
+    LockStats, MAX_CHUNK, Pending, SampleRing, Timed, lock_counted, lock_timed, try_lock_timed,
 };
 use crate::sim::{Config, ControllerParams, Simulation};
 use crate::sim::{MetricsAccumulator, Sample};
@@ -122,38 +122,29 @@ impl SimHandle {
 
     /// Like [`Self::read_since`], with the samples left in the shared chunks.
     pub fn read_shared_since(&self, seq: u64) -> (Shared, Pending) {
-        let (small, pending) = {
-            let guard = self.lock_ui();
-            let pending = guard.recorded.since(seq);
-            let small = Shared {
-                latest: guard.latest,
-                recorded: SampleRing::default(),
-                first_seq: guard.first_seq,
-                status: guard.status.clone(),
-                real_time_factor: guard.real_time_factor,
-                applied: guard.applied,
-                requested: guard.requested,
-                pending_note: guard.pending_note.clone(),
-                generation: guard.generation,
-                dt_s: guard.dt_s,
-                running: guard.running.clone(),
-                // the small fields only: never the tracks' sample buffers
-                tracks: guard
-                    .tracks
-                    .iter()
-                    .map(|t| Track {
-                        label: t.label.clone(),
-                        latest: t.latest,
-                        recorded: SampleRing::default(),
-                        first_seq: t.first_seq,
-                        failed: t.failed.clone(),
-                        running: t.running.clone(),
-                    })
-                    .collect(),
-            };
-            (small, pending)
-        };
-        (small, pending)
+        let guard = self.lock_ui();
+        snapshot(&guard, seq)
+    }
+
+    /// What the UI reads each frame, without ever waiting: the small fields, the main
+    /// run's samples from `seq` on and each track's from `track_seqs`, all under one
+    /// lock; `None` (counted in [`LockStats::ui_busy`]) when the simulation holds the
+    /// lock at that instant, and the frame shows what it had.
+    pub fn try_read_all(&self, seq: u64, track_seqs: &[u64]) -> Option<FrameRead> {
+        let guard = try_lock_timed(&self.shared, &self.lock_stats)?;
+        let (shared, main) = snapshot(&guard, seq);
+        let tracks = guard
+            .tracks
+            .iter()
+            .enumerate()
+            .map(|(k, t)| t.recorded.since(track_seqs.get(k).copied().unwrap_or(0)))
+            .collect();
+        drop(guard);
+        Some(FrameRead {
+            shared,
+            main,
+            tracks,
+        })
     }
 
     /// New samples of each comparison track since the given sequence numbers.
@@ -580,4 +571,47 @@ fn apply_shared_params(
             .and_then(|m| new.gait.build(&m))
             .and_then(|g| sim.schedule_next_step(new.model, new.plant, g)),
     )
+}
+
+/// What [`SimHandle::try_read_all`] returns.
+pub struct FrameRead {
+    /// The small fields.
+    pub shared: Shared,
+    /// The main run's new samples.
+    pub main: Pending,
+    /// Each comparison track's new samples.
+    pub tracks: Vec<Pending>,
+}
+
+/// The small fields of the published slot and the main run's samples from `seq` on:
+/// pointer copies only, for use under the lock.
+fn snapshot(guard: &Shared, seq: u64) -> (Shared, Pending) {
+    let pending = guard.recorded.since(seq);
+    let small = Shared {
+        latest: guard.latest,
+        recorded: SampleRing::default(),
+        first_seq: guard.first_seq,
+        status: guard.status.clone(),
+        real_time_factor: guard.real_time_factor,
+        applied: guard.applied,
+        requested: guard.requested,
+        pending_note: guard.pending_note.clone(),
+        generation: guard.generation,
+        dt_s: guard.dt_s,
+        running: guard.running.clone(),
+        // the small fields only: never the tracks' sample buffers
+        tracks: guard
+            .tracks
+            .iter()
+            .map(|t| Track {
+                label: t.label.clone(),
+                latest: t.latest,
+                recorded: SampleRing::default(),
+                first_seq: t.first_seq,
+                failed: t.failed.clone(),
+                running: t.running.clone(),
+            })
+            .collect(),
+    };
+    (small, pending)
 }

@@ -95,6 +95,11 @@ pub struct SoakReport {
     pub ui_lock_hold_max_ms: f64,
     /// Longest wait of the UI for the lock, ms.
     pub ui_lock_wait_max_ms: f64,
+    /// UI frame reads that took the lock, and those that found it busy (and showed the
+    /// previous frame's data instead of waiting).
+    pub ui_reads: u64,
+    /// See `ui_reads`.
+    pub ui_reads_lock_busy: u64,
     /// Lock holds by the simulation thread after warm-up.
     pub sim_lock_holds: u64,
     /// Of which longer than 1 ms.
@@ -198,6 +203,8 @@ impl Soak {
             sim_lock_hold_cpu_max_ms: lock.sim_hold_cpu_ms(),
             ui_lock_hold_max_ms: ui_hold,
             ui_lock_wait_max_ms: ui_wait,
+            ui_reads: lock.ui_reads.load(Relaxed),
+            ui_reads_lock_busy: lock.ui_busy.load(Relaxed),
             sim_lock_holds: lock.sim_holds.load(Relaxed),
             sim_lock_holds_over_1ms: lock.sim_holds_over_1ms.load(Relaxed),
             rss_samples: self.rss.clone(),
@@ -233,13 +240,15 @@ impl SoakReport {
                 self.frames_over_3x_median
             ),
             format!(
-                "lock: longest hold by the simulation {:.3} ms of its CPU time, {:.3} ms of wall time ({} of {} holds over 1 ms), by the UI {:.3} ms; longest UI wait {:.3} ms (limit {MAX_LOCK_MS} ms)",
+                "lock: longest hold by the simulation {:.3} ms of its CPU time, {:.3} ms of wall time ({} of {} holds over 1 ms), by the UI {:.3} ms; longest UI wait {:.3} ms (limit {MAX_LOCK_MS} ms); UI frames that found it busy and did not wait: {} of {}",
                 self.sim_lock_hold_cpu_max_ms,
                 self.sim_lock_hold_max_ms,
                 self.sim_lock_holds_over_1ms,
                 self.sim_lock_holds,
                 self.ui_lock_hold_max_ms,
-                self.ui_lock_wait_max_ms
+                self.ui_lock_wait_max_ms,
+                self.ui_reads_lock_busy,
+                self.ui_reads + self.ui_reads_lock_busy
             ),
             if self.failures.is_empty() {
                 "soak passed".to_string()

@@ -11,15 +11,27 @@ use super::{ENDLESS_STEPS, GaitlabApp, panels};
 impl GaitlabApp {
     /// Pulls what the simulation published since the last frame.
     pub(super) fn sync_from_sim(&mut self) {
-        let (shared, new) = self.sim.read_shared_since(self.cursor);
-        if shared.generation != self.generation || self.track_buffers.len() != shared.tracks.len() {
+        // never waits: when the simulation holds the lock, this frame shows what it had
+        let Some(read) = self.sim.try_read_all(self.cursor, &self.track_cursors) else {
+            return;
+        };
+        let shared = read.shared;
+        let tracks_changed = self.track_buffers.len() != shared.tracks.len();
+        if shared.generation != self.generation || tracks_changed {
+            // a reset or new comparisons: start over from the first sample next frame
+            self.generation = shared.generation;
+            self.buffer.clear();
+            self.trail.clear();
+            self.trail_last_t = f64::NEG_INFINITY;
+            self.cursor = 0;
             self.track_cursors = vec![0; shared.tracks.len()];
             self.track_buffers = (0..shared.tracks.len())
                 .map(|_| PlotBuffer::default())
                 .collect();
+            self.latest = Some(shared);
+            return;
         }
-        let tracks = self.sim.read_tracks_shared_since(&self.track_cursors);
-        for (k, new_t) in tracks.into_iter().enumerate() {
+        for (k, new_t) in read.tracks.into_iter().enumerate() {
             if let (Some(cursor), Some(buf), Some(t)) = (
                 self.track_cursors.get_mut(k),
                 self.track_buffers.get_mut(k),
@@ -29,20 +41,8 @@ impl GaitlabApp {
                 buf.extend_shared(new_t);
             }
         }
-        if shared.generation != self.generation {
-            self.generation = shared.generation;
-            self.buffer.clear();
-            self.trail.clear();
-            self.trail_last_t = f64::NEG_INFINITY;
-            self.cursor = 0;
-            let (shared, new) = self.sim.read_shared_since(0);
-            self.cursor = shared.first_seq + new.len() as u64;
-            self.absorb(new);
-            self.latest = Some(shared);
-            return;
-        }
-        self.cursor = self.cursor.max(shared.first_seq) + new.len() as u64;
-        self.absorb(new);
+        self.cursor = self.cursor.max(shared.first_seq) + read.main.len() as u64;
+        self.absorb(read.main);
         self.latest = Some(shared);
     }
 
