@@ -1023,7 +1023,7 @@ fn command_lines() {
 /// without stopping at the first failure and prints one input of each kind of failure
 /// (`GAITLAB_FUZZ_SCALE` multiplies the count).
 #[test]
-#[ignore]
+#[ignore = "a search for new failures, many minutes long: run by hand as the doc comment says"]
 fn hunt() {
     use proptest::strategy::ValueTree;
     use std::collections::BTreeMap;

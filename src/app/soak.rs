@@ -40,6 +40,8 @@ pub struct SoakOptions {
     pub report: Option<PathBuf>,
     /// Fail on frames slower than 3× the median too.
     pub strict_frames: bool,
+    /// Allowed resident-memory growth, MB ([`MAX_RSS_GROWTH_MB`] unless set).
+    pub max_rss_growth_mb: f64,
     /// Judge memory growth from this fraction of the run on (default 0.1; a short soak
     /// needs a later start: the buffers and the allocator settle in the first few
     /// simulated minutes).
@@ -168,9 +170,10 @@ impl Soak {
                 self.options.hours
             ));
         }
-        if growth > MAX_RSS_GROWTH_MB {
+        let limit = self.options.max_rss_growth_mb;
+        if growth > limit {
             failures.push(format!(
-                "resident memory grew {growth:.2} MB (limit {MAX_RSS_GROWTH_MB} MB)"
+                "resident memory grew {growth:.2} MB (limit {limit} MB)"
             ));
         }
         let sim_hold_cpu = lock.sim_hold_cpu_ms();
@@ -225,7 +228,7 @@ impl SoakReport {
                 self.simulated_hours * 3600.0 / self.wall_s.max(1e-9)
             ),
             format!(
-                "resident memory: {:.1} MB at {:.0}% of the run, {:.1} MB at the end: growth {:+.2} MB (limit {MAX_RSS_GROWTH_MB} MB)",
+                "resident memory: {:.1} MB at {:.0}% of the run, {:.1} MB at the end: growth {:+.2} MB",
                 self.rss_at_10pct_mb,
                 self.judged_from * 100.0,
                 self.rss_at_end_mb,
@@ -332,6 +335,7 @@ mod tests {
             report: None,
             strict_frames: false,
             judge_from: 0.1,
+            max_rss_growth_mb: MAX_RSS_GROWTH_MB,
         });
         s.rss = rss;
         s.frames = frames;

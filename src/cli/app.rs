@@ -80,6 +80,17 @@ pub(crate) struct AppArgs {
     /// 0.9, default 0.1).
     #[arg(long, requires = "soak_hours", value_parser = parse_fraction, default_value_t = 0.1)]
     pub soak_judge_from: f64,
+    /// With --soak-hours: allowed resident-memory growth in MB (1 to 1000, default 5;
+    /// a few-minute soak cannot tell the allocator settling from growth within 5 MB).
+    #[arg(long, requires = "soak_hours", value_parser = parse_rss_limit, default_value_t = 5.0)]
+    pub soak_rss_limit_mb: f64,
+}
+
+fn parse_rss_limit(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(f) if (1.0..=1000.0).contains(&f) => Ok(f),
+        _ => Err("must be a number of MB from 1 to 1000".into()),
+    }
 }
 
 fn parse_fraction(s: &str) -> Result<f64, String> {
@@ -128,6 +139,7 @@ pub(crate) fn app(args: AppArgs) -> Result<ExitCode> {
             report: args.soak_report,
             strict_frames: args.soak_strict_frames,
             judge_from: args.soak_judge_from,
+            max_rss_growth_mb: args.soak_rss_limit_mb,
         }),
     })?;
     Ok(ExitCode::SUCCESS)
