@@ -712,19 +712,21 @@ fn preset_case(case: PresetCase) -> Result<Outcome, TestCaseError> {
 /// Extreme and near-valid values, wrong types, missing and unknown keys.
 #[test]
 fn preset_values() {
-    let strategy =
-        (0..BASES, prop::collection::vec(edit(), 1..5)).prop_map(|(base, edits)| PresetCase {
-            base,
-            edits,
-            damage: Vec::new(),
-        });
-    fuzz("preset values", VALUE_CASES, strategy, preset_case);
+    fuzz("preset values", VALUE_CASES, value_cases(), preset_case);
 }
 
-/// Broken syntax, bytes that are not UTF-8, duplicate and missing lines, huge numbers.
-#[test]
-fn preset_bytes() {
-    let strategy = (
+/// Presets with extreme values in valid shape.
+fn value_cases() -> impl Strategy<Value = PresetCase> {
+    (0..BASES, prop::collection::vec(edit(), 1..5)).prop_map(|(base, edits)| PresetCase {
+        base,
+        edits,
+        damage: Vec::new(),
+    })
+}
+
+/// Presets with a few edits and broken bytes.
+fn byte_cases() -> impl Strategy<Value = PresetCase> {
+    (
         0..BASES,
         prop::collection::vec(edit(), 0..2),
         prop::collection::vec(damage(), 1..4),
@@ -733,8 +735,13 @@ fn preset_bytes() {
             base,
             edits,
             damage,
-        });
-    fuzz("preset bytes", STRUCTURE_CASES, strategy, preset_case);
+        })
+}
+
+/// Broken syntax, bytes that are not UTF-8, duplicate and missing lines, huge numbers.
+#[test]
+fn preset_bytes() {
+    fuzz("preset bytes", STRUCTURE_CASES, byte_cases(), preset_case);
 }
 
 // ---- command lines ----
@@ -1033,22 +1040,8 @@ fn hunt() {
         .unwrap_or(1);
     let mut runner = TestRunner::default();
     let mut kinds: BTreeMap<String, (usize, String)> = BTreeMap::new();
-    let values =
-        (0..BASES, prop::collection::vec(edit(), 1..5)).prop_map(|(base, edits)| PresetCase {
-            base,
-            edits,
-            damage: Vec::new(),
-        });
-    let bytes = (
-        0..BASES,
-        prop::collection::vec(edit(), 0..2),
-        prop::collection::vec(damage(), 1..4),
-    )
-        .prop_map(|(base, edits, damage)| PresetCase {
-            base,
-            edits,
-            damage,
-        });
+    let values = value_cases();
+    let bytes = byte_cases();
     for k in 0..20_000 * scale {
         let case = if k % 2 == 0 {
             values.new_tree(&mut runner).unwrap().current()

@@ -2,7 +2,7 @@
 //! status, and the slot the thread publishes into ([`Shared`], one [`Track`] per
 //! comparison run).
 
-use super::sample_ring::SampleRing;
+use super::sample_ring::{Pending, SampleRing};
 use crate::sim::{Config, ControllerParams, MetricsAccumulator, Sample};
 
 /// How fast simulated time runs.
@@ -98,4 +98,47 @@ pub struct Shared {
     pub running: MetricsAccumulator,
     /// Comparison runs (their `recorded` is left empty in [`SimHandle::read_since`]).
     pub tracks: Vec<Track>,
+}
+
+/// What [`SimHandle::try_read_all`] returns.
+pub struct FrameRead {
+    /// The small fields.
+    pub shared: Shared,
+    /// The main run's new samples.
+    pub main: Pending,
+    /// Each comparison track's new samples.
+    pub tracks: Vec<Pending>,
+}
+
+/// The small fields of the published slot and the main run's samples from `seq` on:
+/// pointer copies only, for use under the lock.
+pub(super) fn snapshot(guard: &Shared, seq: u64) -> (Shared, Pending) {
+    let pending = guard.recorded.since(seq);
+    let small = Shared {
+        latest: guard.latest,
+        recorded: SampleRing::default(),
+        first_seq: guard.first_seq,
+        status: guard.status.clone(),
+        real_time_factor: guard.real_time_factor,
+        applied: guard.applied,
+        requested: guard.requested,
+        pending_note: guard.pending_note.clone(),
+        generation: guard.generation,
+        dt_s: guard.dt_s,
+        running: guard.running.clone(),
+        // the small fields only: never the tracks' sample buffers
+        tracks: guard
+            .tracks
+            .iter()
+            .map(|t| Track {
+                label: t.label.clone(),
+                latest: t.latest,
+                recorded: SampleRing::default(),
+                first_seq: t.first_seq,
+                failed: t.failed.clone(),
+                running: t.running.clone(),
+            })
+            .collect(),
+    };
+    (small, pending)
 }

@@ -14,8 +14,9 @@ use super::sample_ring::{
 use crate::sim::{Config, ControllerParams, Simulation};
 use crate::sim::{MetricsAccumulator, Sample};
 
+use super::sim_messages::snapshot;
 pub use super::sim_messages::{
-    MAX_COMPARE_RECORDED, MAX_RECORDED, RunStatus, Shared, SimCommand, Speed, Track,
+    FrameRead, MAX_COMPARE_RECORDED, MAX_RECORDED, RunStatus, Shared, SimCommand, Speed, Track,
 };
 
 /// Handle owned by the UI: send commands, read the shared slot. Dropping it stops and
@@ -571,47 +572,4 @@ fn apply_shared_params(
             .and_then(|m| new.gait.build(&m))
             .and_then(|g| sim.schedule_next_step(new.model, new.plant, g)),
     )
-}
-
-/// What [`SimHandle::try_read_all`] returns.
-pub struct FrameRead {
-    /// The small fields.
-    pub shared: Shared,
-    /// The main run's new samples.
-    pub main: Pending,
-    /// Each comparison track's new samples.
-    pub tracks: Vec<Pending>,
-}
-
-/// The small fields of the published slot and the main run's samples from `seq` on:
-/// pointer copies only, for use under the lock.
-fn snapshot(guard: &Shared, seq: u64) -> (Shared, Pending) {
-    let pending = guard.recorded.since(seq);
-    let small = Shared {
-        latest: guard.latest,
-        recorded: SampleRing::default(),
-        first_seq: guard.first_seq,
-        status: guard.status.clone(),
-        real_time_factor: guard.real_time_factor,
-        applied: guard.applied,
-        requested: guard.requested,
-        pending_note: guard.pending_note.clone(),
-        generation: guard.generation,
-        dt_s: guard.dt_s,
-        running: guard.running.clone(),
-        // the small fields only: never the tracks' sample buffers
-        tracks: guard
-            .tracks
-            .iter()
-            .map(|t| Track {
-                label: t.label.clone(),
-                latest: t.latest,
-                recorded: SampleRing::default(),
-                first_seq: t.first_seq,
-                failed: t.failed.clone(),
-                running: t.running.clone(),
-            })
-            .collect(),
-    };
-    (small, pending)
 }
