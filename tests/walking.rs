@@ -242,7 +242,7 @@ fn dt_is_rounded_to_fill_the_step() {
 }
 
 /// The integrator's fast path (θ-space inverse dynamics, D and C θ̇ + G without forming
-/// C, unrolled Cholesky) gives the same closed loop as the textbook path written with
+/// C, unrolled LDLᵀ) gives the same closed loop as the textbook path written with
 /// the full matrices D_q, C_q, G_q (eq. 11) — with a plant that differs from the
 /// controller's model, so nothing cancels.
 #[test]

@@ -277,7 +277,7 @@ pub fn solve_spd(d: &Matrix5<f64>, b: &Vector5<f64>) -> Result<[f64; N], SimErro
     Ok([x0, x1, x2, x3, x4])
 }
 
-/// Solves D x = τ − C v − G with a Cholesky factorisation of D.
+/// Solves D x = τ − C v − G with the LDLᵀ factorisation of D ([`solve_spd`]).
 pub fn solve_equations_of_motion(
     dyn_: &Dynamics,
     velocity: &[f64; N],

@@ -44,7 +44,7 @@ impl ParamError {
 /// A simulation that cannot go on.
 #[derive(Clone, Debug, PartialEq, Error)]
 pub enum SimError {
-    /// The inertia matrix lost positive definiteness at this pivot of its Cholesky
+    /// The inertia matrix lost positive definiteness at this pivot of its LDLᵀ
     /// factorisation (0-based, the link θ₁..θ₅ of that row): the state is no longer
     /// finite or the model is degenerate.
     #[error(
