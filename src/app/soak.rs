@@ -42,6 +42,8 @@ pub struct SoakOptions {
     pub strict_frames: bool,
     /// Allowed resident-memory growth, MB ([`MAX_RSS_GROWTH_MB`] unless set).
     pub max_rss_growth_mb: f64,
+    /// Allowed lock work and UI wait, ms ([`MAX_LOCK_MS`] unless set).
+    pub max_lock_ms: f64,
     /// Judge memory growth from this fraction of the run on (default 0.1; a short soak
     /// needs a later start: the buffers and the allocator settle in the first few
     /// simulated minutes).
@@ -177,14 +179,15 @@ impl Soak {
             ));
         }
         let sim_hold_cpu = lock.sim_hold_cpu_ms();
-        if sim_hold_cpu > MAX_LOCK_MS {
+        let lock_limit = self.options.max_lock_ms;
+        if sim_hold_cpu > lock_limit {
             failures.push(format!(
-                "the simulation worked {sim_hold_cpu:.3} ms under the lock (limit {MAX_LOCK_MS} ms)"
+                "the simulation worked {sim_hold_cpu:.3} ms under the lock (limit {lock_limit} ms)"
             ));
         }
-        if ui_wait > MAX_LOCK_MS {
+        if ui_wait > lock_limit {
             failures.push(format!(
-                "the UI waited {ui_wait:.3} ms for the lock (limit {MAX_LOCK_MS} ms)"
+                "the UI waited {ui_wait:.3} ms for the lock (limit {lock_limit} ms)"
             ));
         }
         if self.options.strict_frames && over > 0 {
@@ -243,7 +246,7 @@ impl SoakReport {
                 self.frames_over_3x_median
             ),
             format!(
-                "lock: longest hold by the simulation {:.3} ms of its CPU time, {:.3} ms of wall time ({} of {} holds over 1 ms), by the UI {:.3} ms; longest UI wait {:.3} ms (limit {MAX_LOCK_MS} ms); UI frames that found it busy and did not wait: {} of {}",
+                "lock: longest hold by the simulation {:.3} ms of its CPU time, {:.3} ms of wall time ({} of {} holds over 1 ms), by the UI {:.3} ms; longest UI wait {:.3} ms; UI frames that found it busy and did not wait: {} of {}",
                 self.sim_lock_hold_cpu_max_ms,
                 self.sim_lock_hold_max_ms,
                 self.sim_lock_holds_over_1ms,
@@ -336,6 +339,7 @@ mod tests {
             strict_frames: false,
             judge_from: 0.1,
             max_rss_growth_mb: MAX_RSS_GROWTH_MB,
+            max_lock_ms: MAX_LOCK_MS,
         });
         s.rss = rss;
         s.frames = frames;

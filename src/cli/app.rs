@@ -84,6 +84,17 @@ pub(crate) struct AppArgs {
     /// a few-minute soak cannot tell the allocator settling from growth within 5 MB).
     #[arg(long, requires = "soak_hours", value_parser = parse_rss_limit, default_value_t = 5.0)]
     pub soak_rss_limit_mb: f64,
+    /// With --soak-hours: allowed work under the lock and UI wait in ms (0.1 to 1000,
+    /// default 1; in a virtual machine the host's steal time counts as the thread's).
+    #[arg(long, requires = "soak_hours", value_parser = parse_lock_limit, default_value_t = 1.0)]
+    pub soak_lock_limit_ms: f64,
+}
+
+fn parse_lock_limit(s: &str) -> Result<f64, String> {
+    match s.parse::<f64>() {
+        Ok(f) if (0.1..=1000.0).contains(&f) => Ok(f),
+        _ => Err("must be a number of ms from 0.1 to 1000".into()),
+    }
 }
 
 fn parse_rss_limit(s: &str) -> Result<f64, String> {
@@ -140,6 +151,7 @@ pub(crate) fn app(args: AppArgs) -> Result<ExitCode> {
             strict_frames: args.soak_strict_frames,
             judge_from: args.soak_judge_from,
             max_rss_growth_mb: args.soak_rss_limit_mb,
+            max_lock_ms: args.soak_lock_limit_ms,
         }),
     })?;
     Ok(ExitCode::SUCCESS)
