@@ -1,15 +1,18 @@
 //! What the simulation thread hands to the UI without either waiting on the other:
 //! a bounded ring of published chunks of samples, shared by reference counting, and
-//! the timing of the lock that guards it.
+//! the timing of the hand-off.
 //!
-//! The simulation thread publishes a chunk (at most [`MAX_CHUNK`] samples) by pushing
-//! one `Arc` under the lock; a reader clones the `Arc`s it needs under the lock and
-//! copies the samples after releasing it. So the lock is held for a few pointer
-//! copies whatever the speed, and memory is bounded by the ring's capacity.
+//! The simulation thread appends a chunk (at most [`MAX_CHUNK`] samples) to its own
+//! ring, then publishes a snapshot (the ring's `Arc`s and the small fields) by one
+//! atomic pointer swap; the UI loads the latest snapshot, clones the `Arc`s it needs
+//! and copies the samples from them. There is no lock to hold or wait for, and memory
+//! is bounded by the ring's capacity.
 
 use std::collections::VecDeque;
+use std::sync::Arc;
 use std::sync::atomic::{AtomicU64, Ordering};
-use std::sync::{Arc, Mutex, MutexGuard};
+
+use arc_swap::ArcSwap;
 use std::time::Instant;
 
 use crate::sim::Sample;
@@ -146,70 +149,69 @@ impl Pending {
     }
 }
 
-/// The longest the lock was held by each side, and the longest the UI waited for it
-/// (nanoseconds). "The UI never waits on the simulation" is `ui_wait`.
+/// How the hand-off between the two threads went (nanoseconds). There is no lock:
+/// the simulation thread publishes a new snapshot by one atomic pointer swap
+/// ([`arc_swap::ArcSwap`]) and the UI loads the latest one, so neither can wait for
+/// the other. "The lock is never held longer than 1 ms" becomes "a publish never
+/// takes longer than 1 ms", and "the UI never waits" is `load_ns`, the lock-free load.
 #[derive(Debug, Default)]
-pub struct LockStats {
-    /// Longest hold by the simulation thread.
-    pub sim_hold_ns: AtomicU64,
-    /// Longest hold by the UI.
-    pub ui_hold_ns: AtomicU64,
-    /// Longest wait of the UI to acquire it.
-    pub ui_wait_ns: AtomicU64,
-    /// Longest hold by the simulation thread in its own CPU time: the work done under
-    /// the lock, without the time the operating system gave the core to others.
-    pub sim_hold_cpu_ns: AtomicU64,
-    /// UI frames that found the lock busy and showed the previous data (they did not
-    /// wait).
-    pub ui_busy: AtomicU64,
-    /// UI reads that took the lock.
-    pub ui_reads: AtomicU64,
-    /// Holds by the simulation thread, and how many lasted over 1 ms.
-    pub sim_holds: AtomicU64,
-    /// See `sim_holds`.
-    pub sim_holds_over_1ms: AtomicU64,
+pub struct HandoffStats {
+    /// Longest publish (the swap) by the simulation thread, wall time.
+    pub publish_ns: AtomicU64,
+    /// Longest publish in the simulation thread's own CPU time: the work of the swap,
+    /// without the time the operating system gave the core to others.
+    pub publish_cpu_ns: AtomicU64,
+    /// Publishes, and how many took over 1 ms of wall time.
+    pub publishes: AtomicU64,
+    /// See `publishes`.
+    pub publishes_over_1ms: AtomicU64,
+    /// Longest UI load of the published snapshot (lock-free: it never blocks).
+    pub load_ns: AtomicU64,
+    /// Longest UI read: the load and the pointer copies made from the snapshot.
+    pub read_ns: AtomicU64,
+    /// UI reads.
+    pub reads: AtomicU64,
 }
 
-impl LockStats {
-    /// The figures in milliseconds: (sim hold, UI hold, UI wait).
-    pub fn millis(&self) -> (f64, f64, f64) {
-        let ms = |a: &AtomicU64| a.load(Ordering::Relaxed) as f64 / 1e6;
-        (
-            ms(&self.sim_hold_ns),
-            ms(&self.ui_hold_ns),
-            ms(&self.ui_wait_ns),
-        )
+impl HandoffStats {
+    fn ms(a: &AtomicU64) -> f64 {
+        a.load(Ordering::Relaxed) as f64 / 1e6
     }
 
-    /// The simulation's longest hold in its CPU time, ms.
-    pub fn sim_hold_cpu_ms(&self) -> f64 {
-        self.sim_hold_cpu_ns.load(Ordering::Relaxed) as f64 / 1e6
+    /// Longest publish, ms of wall time.
+    pub fn publish_ms(&self) -> f64 {
+        Self::ms(&self.publish_ns)
     }
 
-    /// Forgets the maxima (e.g. after start-up).
+    /// Longest publish, ms of the simulation thread's CPU time.
+    pub fn publish_cpu_ms(&self) -> f64 {
+        Self::ms(&self.publish_cpu_ns)
+    }
+
+    /// Longest UI load, ms.
+    pub fn load_ms(&self) -> f64 {
+        Self::ms(&self.load_ns)
+    }
+
+    /// Longest UI read, ms.
+    pub fn read_ms(&self) -> f64 {
+        Self::ms(&self.read_ns)
+    }
+
+    /// Forgets the maxima and counts (e.g. after start-up).
     pub fn reset(&self) {
         for a in [
-            &self.sim_hold_ns,
-            &self.ui_hold_ns,
-            &self.ui_wait_ns,
-            &self.sim_hold_cpu_ns,
-            &self.ui_busy,
-            &self.ui_reads,
-            &self.sim_holds,
-            &self.sim_holds_over_1ms,
+            &self.publish_ns,
+            &self.publish_cpu_ns,
+            &self.publishes,
+            &self.publishes_over_1ms,
+            &self.load_ns,
+            &self.read_ns,
+            &self.reads,
         ] {
             a.store(0, Ordering::Relaxed);
         }
     }
-}
-
-/// A lock guard that records how long it was held.
-pub struct Timed<'a, T> {
-    guard: MutexGuard<'a, T>,
-    since: Instant,
-    hold: &'a AtomicU64,
-    counts: Option<(&'a AtomicU64, &'a AtomicU64)>,
-    cpu: Option<(u64, &'a AtomicU64)>,
 }
 
 /// This thread's CPU time, ns (Linux; 0 elsewhere).
@@ -229,91 +231,40 @@ pub fn thread_cpu_ns() -> u64 {
     0
 }
 
-impl<T> std::ops::Deref for Timed<'_, T> {
-    type Target = T;
-    fn deref(&self) -> &T {
-        &self.guard
-    }
-}
-
-impl<T> std::ops::DerefMut for Timed<'_, T> {
-    fn deref_mut(&mut self) -> &mut T {
-        &mut self.guard
-    }
-}
-
-impl<T> Drop for Timed<'_, T> {
-    fn drop(&mut self) {
-        let ns = self.since.elapsed().as_nanos() as u64;
-        self.hold.fetch_max(ns, Ordering::Relaxed);
-        if let Some((start, max)) = self.cpu {
-            max.fetch_max(thread_cpu_ns().saturating_sub(start), Ordering::Relaxed);
-        }
-        if let Some((all, long)) = self.counts {
-            all.fetch_add(1, Ordering::Relaxed);
-            if ns > 1_000_000 {
-                long.fetch_add(1, Ordering::Relaxed);
-            }
-        }
-    }
-}
-
-/// Locks `m`, recording the wait in `wait` (if given) and the hold in `hold`. A panic
-/// elsewhere while it was held leaves data that is still usable for display, so
-/// poisoning is ignored.
-pub fn lock_timed<'a, T>(
-    m: &'a Mutex<T>,
-    wait: Option<&'a AtomicU64>,
-    hold: &'a AtomicU64,
-) -> Timed<'a, T> {
-    let start = Instant::now();
-    let guard = match m.lock() {
-        Ok(g) => g,
-        Err(poisoned) => poisoned.into_inner(),
-    };
+/// Publishes `value` into `slot` (the simulation side), timing the swap. Returns the
+/// snapshot it replaced, for the caller to drop after the timing: freeing the chunks
+/// that left the ring is not part of the hand-off.
+pub fn publish_timed<T>(slot: &ArcSwap<T>, value: Arc<T>, stats: &HandoffStats) -> Arc<T> {
+    let cpu = thread_cpu_ns();
     let since = Instant::now();
-    if let Some(w) = wait {
-        w.fetch_max(
-            since.duration_since(start).as_nanos() as u64,
-            Ordering::Relaxed,
-        );
+    let old = slot.swap(value);
+    let ns = since.elapsed().as_nanos() as u64;
+    stats.publish_ns.fetch_max(ns, Ordering::Relaxed);
+    stats
+        .publish_cpu_ns
+        .fetch_max(thread_cpu_ns().saturating_sub(cpu), Ordering::Relaxed);
+    stats.publishes.fetch_add(1, Ordering::Relaxed);
+    if ns > 1_000_000 {
+        stats.publishes_over_1ms.fetch_add(1, Ordering::Relaxed);
     }
-    Timed {
-        guard,
-        since,
-        hold,
-        counts: None,
-        cpu: None,
-    }
+    old
 }
 
-/// Takes the lock only if it is free at once (the UI's frame read: it never waits),
-/// recording the hold, the reads and the busy misses.
-pub fn try_lock_timed<'a, T>(m: &'a Mutex<T>, stats: &'a LockStats) -> Option<Timed<'a, T>> {
-    let guard = match m.try_lock() {
-        Ok(g) => g,
-        Err(std::sync::TryLockError::Poisoned(p)) => p.into_inner(),
-        Err(std::sync::TryLockError::WouldBlock) => {
-            stats.ui_busy.fetch_add(1, Ordering::Relaxed);
-            return None;
-        }
-    };
-    stats.ui_reads.fetch_add(1, Ordering::Relaxed);
-    Some(Timed {
-        guard,
-        since: Instant::now(),
-        hold: &stats.ui_hold_ns,
-        counts: None,
-        cpu: None,
-    })
-}
-
-/// [`lock_timed`] for the simulation side, also counting its holds and the long ones.
-pub fn lock_counted<'a, T>(m: &'a Mutex<T>, stats: &'a LockStats) -> Timed<'a, T> {
-    let mut t = lock_timed(m, None, &stats.sim_hold_ns);
-    t.counts = Some((&stats.sim_holds, &stats.sim_holds_over_1ms));
-    t.cpu = Some((thread_cpu_ns(), &stats.sim_hold_cpu_ns));
-    t
+/// Reads the latest snapshot in `slot` (the UI side) through `f`, timing the load and
+/// the whole read.
+pub fn read_timed<T, R>(slot: &ArcSwap<T>, stats: &HandoffStats, f: impl FnOnce(&T) -> R) -> R {
+    let since = Instant::now();
+    let snap = slot.load();
+    stats
+        .load_ns
+        .fetch_max(since.elapsed().as_nanos() as u64, Ordering::Relaxed);
+    let out = f(&snap);
+    drop(snap);
+    stats
+        .read_ns
+        .fetch_max(since.elapsed().as_nanos() as u64, Ordering::Relaxed);
+    stats.reads.fetch_add(1, Ordering::Relaxed);
+    out
 }
 
 #[cfg(test)]
@@ -361,26 +312,28 @@ mod tests {
     }
 
     #[test]
-    fn lock_timing_records_holds_and_waits() {
-        let stats = LockStats::default();
-        let m = Mutex::new(0);
-        {
-            let mut g = lock_timed(&m, Some(&stats.ui_wait_ns), &stats.ui_hold_ns);
-            *g += 1;
+    fn the_handoff_is_timed_on_both_sides() {
+        let stats = HandoffStats::default();
+        let slot = ArcSwap::from_pointee(1);
+        let old = publish_timed(&slot, Arc::new(2), &stats);
+        assert_eq!(*old, 1);
+        assert_eq!(stats.publishes.load(Ordering::Relaxed), 1);
+        assert_eq!(stats.publishes_over_1ms.load(Ordering::Relaxed), 0);
+        // a slow reader delays nobody: the read is timed, the publisher does not wait
+        let got = read_timed(&slot, &stats, |v| {
+            let _ = publish_timed(&slot, Arc::new(3), &stats);
             std::thread::sleep(std::time::Duration::from_millis(3));
-        }
-        let (_, ui_hold, _) = stats.millis();
-        assert!(ui_hold >= 3.0, "{ui_hold}");
+            *v
+        });
+        assert_eq!(got, 2, "the reader keeps the snapshot it loaded");
+        assert_eq!(**slot.load(), 3);
+        assert!(stats.read_ms() >= 3.0, "{}", stats.read_ms());
+        assert!(stats.load_ms() < 1.0, "{}", stats.load_ms());
+        assert!(stats.publish_ms() < 1.0, "{}", stats.publish_ms());
+        assert_eq!(stats.publishes.load(Ordering::Relaxed), 2);
+        assert_eq!(stats.reads.load(Ordering::Relaxed), 1);
         stats.reset();
-        assert_eq!(stats.millis(), (0.0, 0.0, 0.0));
-        // the simulation side: CPU time counts work, not sleep
-        {
-            let _g = lock_counted(&m, &stats);
-            std::thread::sleep(std::time::Duration::from_millis(3));
-        }
-        let (sim_hold, _, _) = stats.millis();
-        assert!(sim_hold >= 3.0, "{sim_hold}");
-        assert!(stats.sim_hold_cpu_ms() < 1.0, "{}", stats.sim_hold_cpu_ms());
+        assert_eq!(stats.read_ms(), 0.0);
         let before = thread_cpu_ns();
         let mut x = 0u64;
         for i in 0..3_000_000u64 {
@@ -388,7 +341,5 @@ mod tests {
         }
         std::hint::black_box(x);
         assert!(thread_cpu_ns() > before, "busy work takes CPU time");
-        assert_eq!(stats.sim_holds.load(Ordering::Relaxed), 1);
-        assert_eq!(stats.sim_holds_over_1ms.load(Ordering::Relaxed), 1);
     }
 }

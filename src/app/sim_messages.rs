@@ -1,5 +1,5 @@
 //! What the UI and the simulation thread say to each other: the commands, the run's
-//! status, and the slot the thread publishes into ([`Shared`], one [`Track`] per
+//! status, and the snapshot the thread publishes ([`Shared`], one [`Track`] per
 //! comparison run).
 
 use super::sample_ring::{Pending, SampleRing};
@@ -100,7 +100,7 @@ pub struct Shared {
     pub tracks: Vec<Track>,
 }
 
-/// What [`SimHandle::try_read_all`] returns.
+/// What [`SimHandle::read_all`] returns.
 pub struct FrameRead {
     /// The small fields.
     pub shared: Shared,
@@ -110,8 +110,8 @@ pub struct FrameRead {
     pub tracks: Vec<Pending>,
 }
 
-/// The small fields of the published slot and the main run's samples from `seq` on:
-/// pointer copies only, for use under the lock.
+/// The small fields of a published snapshot and the main run's samples from `seq` on:
+/// pointer copies only.
 pub(super) fn snapshot(guard: &Shared, seq: u64) -> (Shared, Pending) {
     let pending = guard.recorded.since(seq);
     let small = Shared {

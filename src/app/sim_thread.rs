@@ -1,16 +1,16 @@
 //! The background simulation thread: it owns the [`Simulation`], takes commands on a
-//! channel, steps in real time × a speed factor, and publishes what it recorded into a
-//! shared slot that the UI reads without waiting on the simulation.
+//! channel, steps in real time × a speed factor, and publishes what it recorded as a
+//! snapshot swapped into a slot (no lock) that the UI reads without waiting.
 
 use std::collections::VecDeque;
+use std::sync::Arc;
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError, Sender};
-use std::sync::{Arc, Mutex};
+
+use arc_swap::ArcSwap;
 use std::thread::JoinHandle;
 use std::time::{Duration, Instant};
 
-use super::sample_ring::{
-    LockStats, MAX_CHUNK, Pending, SampleRing, Timed, lock_counted, lock_timed, try_lock_timed,
-};
+use super::sample_ring::{HandoffStats, MAX_CHUNK, Pending, SampleRing, publish_timed, read_timed};
 use crate::sim::{Config, ControllerParams, Simulation};
 use crate::sim::{MetricsAccumulator, Sample};
 
@@ -23,10 +23,10 @@ pub use super::sim_messages::{
 /// joins the thread.
 pub struct SimHandle {
     tx: Option<Sender<SimCommand>>,
-    /// The published state.
-    pub shared: Arc<Mutex<Shared>>,
-    /// How long each side held the lock, and how long the UI waited for it.
-    pub lock_stats: Arc<LockStats>,
+    /// The latest published snapshot.
+    pub shared: Arc<ArcSwap<Shared>>,
+    /// How long the publishes and the UI's reads of them took.
+    pub handoff: Arc<HandoffStats>,
     thread: Option<JoinHandle<()>>,
 }
 
@@ -40,7 +40,7 @@ impl SimHandle {
     ) -> Result<Self, crate::sim::ParamError> {
         let sim = Simulation::from_config(&config)?;
         let first = sim.sample();
-        let shared = Arc::new(Mutex::new(Shared {
+        let shared = Shared {
             latest: Some(first),
             recorded: SampleRing::with_first(first),
             first_seq: 0,
@@ -57,16 +57,18 @@ impl SimHandle {
             dt_s: sim.dt_s(),
             running: MetricsAccumulator::live(),
             tracks: Vec::new(),
-        }));
+        };
+        let slot = Arc::new(ArcSwap::from_pointee(shared.clone()));
         let (tx, rx) = mpsc::channel();
-        let lock_stats = Arc::new(LockStats::default());
+        let handoff = Arc::new(HandoffStats::default());
         let worker = Worker {
             sim,
             comparisons: Vec::new(),
             config,
             rx,
-            shared: shared.clone(),
-            lock_stats: lock_stats.clone(),
+            shared,
+            slot: slot.clone(),
+            handoff: handoff.clone(),
             repaint: Box::new(repaint),
             playing,
             speed: Speed::Factor(1.0),
@@ -92,8 +94,8 @@ impl SimHandle {
             .expect("spawning the simulation thread");
         Ok(Self {
             tx: Some(tx),
-            shared,
-            lock_stats,
+            shared: slot,
+            handoff,
             thread: Some(thread),
         })
     }
@@ -105,17 +107,12 @@ impl SimHandle {
         }
     }
 
-    /// Locks the shared slot from the UI side (its wait and hold are measured).
-    fn lock_ui(&self) -> Timed<'_, Shared> {
-        lock_timed(
-            &self.shared,
-            Some(&self.lock_stats.ui_wait_ns),
-            &self.lock_stats.ui_hold_ns,
-        )
+    /// Reads the latest snapshot through `f` (timed in [`Self::handoff`]).
+    fn read<R>(&self, f: impl FnOnce(&Shared) -> R) -> R {
+        read_timed(&self.shared, &self.handoff, f)
     }
 
-    /// A copy of the shared state's small fields and the samples from `seq` on. Under
-    /// the lock only pointers are copied; the samples are copied after it is released.
+    /// A copy of the published state's small fields and the samples from `seq` on.
     pub fn read_since(&self, seq: u64) -> (Shared, Vec<Sample>) {
         let (small, pending) = self.read_shared_since(seq);
         (small, pending.into_vec())
@@ -123,28 +120,26 @@ impl SimHandle {
 
     /// Like [`Self::read_since`], with the samples left in the shared chunks.
     pub fn read_shared_since(&self, seq: u64) -> (Shared, Pending) {
-        let guard = self.lock_ui();
-        snapshot(&guard, seq)
+        self.read(|s| snapshot(s, seq))
     }
 
     /// What the UI reads each frame, without ever waiting: the small fields, the main
-    /// run's samples from `seq` on and each track's from `track_seqs`, all under one
-    /// lock; `None` (counted in [`LockStats::ui_busy`]) when the simulation holds the
-    /// lock at that instant, and the frame shows what it had.
-    pub fn try_read_all(&self, seq: u64, track_seqs: &[u64]) -> Option<FrameRead> {
-        let guard = try_lock_timed(&self.shared, &self.lock_stats)?;
-        let (shared, main) = snapshot(&guard, seq);
-        let tracks = guard
-            .tracks
-            .iter()
-            .enumerate()
-            .map(|(k, t)| t.recorded.since(track_seqs.get(k).copied().unwrap_or(0)))
-            .collect();
-        drop(guard);
-        Some(FrameRead {
-            shared,
-            main,
-            tracks,
+    /// run's samples from `seq` on and each track's from `track_seqs`, all from one
+    /// snapshot.
+    pub fn read_all(&self, seq: u64, track_seqs: &[u64]) -> FrameRead {
+        self.read(|s| {
+            let (shared, main) = snapshot(s, seq);
+            let tracks = s
+                .tracks
+                .iter()
+                .enumerate()
+                .map(|(k, t)| t.recorded.since(track_seqs.get(k).copied().unwrap_or(0)))
+                .collect();
+            FrameRead {
+                shared,
+                main,
+                tracks,
+            }
         })
     }
 
@@ -158,21 +153,18 @@ impl SimHandle {
 
     /// Like [`Self::read_tracks_since`], with the samples left in the shared chunks.
     pub fn read_tracks_shared_since(&self, seqs: &[u64]) -> Vec<Pending> {
-        {
-            let guard = self.lock_ui();
-            guard
-                .tracks
+        self.read(|s| {
+            s.tracks
                 .iter()
                 .enumerate()
                 .map(|(k, t)| t.recorded.since(seqs.get(k).copied().unwrap_or(0)))
                 .collect()
-        }
+        })
     }
 
     /// Every recorded sample (for CSV export).
     pub fn recorded(&self) -> Vec<Sample> {
-        let pending = self.lock_ui().recorded.since(0);
-        pending.into_vec()
+        self.read(|s| s.recorded.since(0)).into_vec()
     }
 }
 
@@ -192,7 +184,7 @@ struct CompareRun {
     sim: Simulation,
     outbox: Vec<Sample>,
     failed: Option<String>,
-    /// Its metrics so far (accumulated outside the lock, copied in when published).
+    /// Its metrics so far (copied into the snapshot when published).
     running: MetricsAccumulator,
 }
 
@@ -201,13 +193,16 @@ struct Worker {
     comparisons: Vec<CompareRun>,
     config: Config,
     rx: Receiver<SimCommand>,
-    shared: Arc<Mutex<Shared>>,
-    lock_stats: Arc<LockStats>,
+    /// The thread's own copy of what it publishes.
+    shared: Shared,
+    /// Where the UI finds the latest snapshot of `shared`.
+    slot: Arc<ArcSwap<Shared>>,
+    handoff: Arc<HandoffStats>,
     repaint: Box<dyn Fn() + Send>,
     playing: bool,
     speed: Speed,
     outbox: Vec<Sample>,
-    /// The main run's metrics so far (accumulated outside the lock).
+    /// The main run's metrics so far.
     running: MetricsAccumulator,
     generation: u64,
     /// (sim time, wall time) at the last re-sync.
@@ -221,11 +216,6 @@ struct Worker {
 const BUDGET: Duration = Duration::from_millis(8);
 
 impl Worker {
-    /// Locks the shared slot from the simulation side (its hold is measured).
-    fn lock(&self) -> Timed<'_, Shared> {
-        lock_counted(&self.shared, &self.lock_stats)
-    }
-
     fn run(mut self) {
         loop {
             // as fast as possible: never sleep; in real time: at most 1 ms
@@ -337,7 +327,7 @@ impl Worker {
     }
 
     fn set_note(&mut self, notes: Vec<&str>) {
-        let mut guard = self.lock();
+        let guard = &mut self.shared;
         guard.requested = self.config;
         guard.applied.controller = self.config.controller;
         guard.applied.disturbance = self.config.disturbance;
@@ -393,7 +383,7 @@ impl Worker {
                         }
                     })
                     .collect();
-                let mut guard = self.lock();
+                let guard = &mut self.shared;
                 guard.recorded = SampleRing::with_first(first);
                 guard.first_seq = 0;
                 guard.latest = Some(first);
@@ -456,7 +446,7 @@ impl Worker {
             return;
         }
         let half_dt = 0.5 * self.sim.dt_s();
-        // publish at least every MAX_CHUNK samples: the lock then copies one pointer
+        // publish at least every MAX_CHUNK samples: a snapshot then holds few chunks
         while self.sim.time() + half_dt < target
             && start.elapsed() < BUDGET
             && self.outbox.len() < MAX_CHUNK
@@ -490,7 +480,6 @@ impl Worker {
             0.0
         };
         let changed = !self.outbox.is_empty();
-        // the metrics are accumulated before taking the lock: under it, only copies
         for s in &self.outbox {
             self.running.add(s);
         }
@@ -499,7 +488,6 @@ impl Worker {
                 c.running.add(s);
             }
         }
-        // chunks are made outside the lock; under it, pointers are pushed
         // exact-size chunks (a partly filled chunk must not keep a full chunk's capacity
         // for the two minutes it stays in the ring); the outboxes keep theirs for reuse
         let main_chunk: Arc<Vec<Sample>> = Arc::new(self.outbox.drain(..).collect());
@@ -508,10 +496,9 @@ impl Worker {
             .iter_mut()
             .map(|c| Arc::new(c.outbox.drain(..).collect()))
             .collect();
-        let mut evicted = Vec::new();
         {
-            let mut guard = self.lock();
-            evicted.extend(guard.recorded.push(main_chunk, MAX_RECORDED));
+            let guard = &mut self.shared;
+            guard.recorded.push(main_chunk, MAX_RECORDED);
             guard.first_seq = guard.recorded.first_seq();
             guard.running = self.running.clone();
             if guard.tracks.len() == self.comparisons.len() {
@@ -521,7 +508,7 @@ impl Worker {
                     .zip(self.comparisons.iter())
                     .zip(track_chunks)
                 {
-                    evicted.extend(t.recorded.push(chunk, MAX_COMPARE_RECORDED));
+                    t.recorded.push(chunk, MAX_COMPARE_RECORDED);
                     t.first_seq = t.recorded.first_seq();
                     t.running = c.running.clone();
                     t.latest = t.recorded.back();
@@ -544,6 +531,11 @@ impl Worker {
             }
             guard.dt_s = self.sim.dt_s();
         }
+        // the snapshot is built before the hand-off (pointer copies), the hand-off is
+        // one swap, and the replaced snapshot (with the chunks that left the ring, once
+        // the UI lets go of them) is freed after it
+        let snap = Arc::new(self.shared.clone());
+        drop(publish_timed(&self.slot, snap, &self.handoff));
         if changed || self.dirty {
             self.dirty = false;
             (self.repaint)();

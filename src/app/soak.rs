@@ -1,15 +1,17 @@
 //! The soak (`gaitlab app --soak-hours H`): the app at maximum speed with comparison
 //! runs, for H simulated hours, sampling its resident memory and frame times; the
-//! simulation thread's lock is timed on both sides ([`super::sample_ring::LockStats`]).
+//! hand-off between the threads is timed on both sides
+//! ([`super::sample_ring::HandoffStats`]: there is no lock, the simulation publishes
+//! by an atomic pointer swap and the UI loads the latest snapshot).
 //! At the end it prints (and with `--soak-report` writes as JSON) the figures and the
 //! verdict, and closes: the process then exits with 1 if a limit was broken.
 //!
 //! Limits: resident memory may grow by at most [`MAX_RSS_GROWTH_MB`] between 10% and
-//! 100% of the run (medians over a tenth of the run at each end); the simulation thread may work under the lock at most
-//! [`MAX_LOCK_MS`] (its CPU time: on a shared machine the operating system may
-//! deschedule a thread anywhere, inside the lock too; the wall-time holds are reported
-//! beside it, with how many passed 1 ms); the UI may wait for it at most [`MAX_LOCK_MS`]
-//! (wall time: what a person would feel). Frames slower than 3× the median are
+//! 100% of the run (medians over a tenth of the run at each end); a publish may take
+//! at most [`MAX_LOCK_MS`] of the simulation thread's CPU time (on a shared machine the
+//! operating system may deschedule a thread anywhere; the wall-time figure is reported
+//! beside it, with how many passed 1 ms); the UI's load of a snapshot may take at most
+//! [`MAX_LOCK_MS`] (wall time: what a person would feel). Frames slower than 3× the median are
 //! counted and reported; they fail the soak only with `--soak-strict-frames`, because
 //! a software rasterizer on a shared 2-core machine stalls for reasons of its own
 //! (the build notes: never assert frame rates).
@@ -25,7 +27,8 @@ use super::sim_thread::RunStatus;
 
 /// Allowed resident-memory growth between 10% and 100% of the run, MB.
 pub const MAX_RSS_GROWTH_MB: f64 = 5.0;
-/// Longest allowed lock hold (simulation side) and wait (UI side), ms.
+/// Longest allowed publish (simulation side, the "lock hold") and load (UI
+/// side, its "wait"), ms.
 pub const MAX_LOCK_MS: f64 = 1.0;
 
 /// Why the soak failed, for the process's exit code.
@@ -42,7 +45,7 @@ pub struct SoakOptions {
     pub strict_frames: bool,
     /// Allowed resident-memory growth, MB ([`MAX_RSS_GROWTH_MB`] unless set).
     pub max_rss_growth_mb: f64,
-    /// Allowed lock work and UI wait, ms ([`MAX_LOCK_MS`] unless set).
+    /// Allowed publish work and UI load, ms ([`MAX_LOCK_MS`] unless set).
     pub max_lock_ms: f64,
     /// Judge memory growth from this fraction of the run on (default 0.1; a short soak
     /// needs a later start: the buffers and the allocator settle in the first few
@@ -90,24 +93,21 @@ pub struct SoakReport {
     pub frame_max_ms: f64,
     /// Frames slower than 3× the median.
     pub frames_over_3x_median: usize,
-    /// Longest lock hold by the simulation thread, ms (wall time: includes the time
-    /// the operating system gave its core to other threads while it held the lock).
-    pub sim_lock_hold_max_ms: f64,
-    /// Longest lock hold by the simulation thread in its own CPU time, ms.
-    pub sim_lock_hold_cpu_max_ms: f64,
-    /// Longest lock hold by the UI, ms.
-    pub ui_lock_hold_max_ms: f64,
-    /// Longest wait of the UI for the lock, ms.
-    pub ui_lock_wait_max_ms: f64,
-    /// UI frame reads that took the lock, and those that found it busy (and showed the
-    /// previous frame's data instead of waiting).
+    /// Longest publish (one pointer swap) by the simulation thread, ms of wall time
+    /// (includes any time the operating system gave its core to other threads).
+    pub sim_publish_max_ms: f64,
+    /// Longest publish in the simulation thread's own CPU time, ms.
+    pub sim_publish_cpu_max_ms: f64,
+    /// Longest UI load of a snapshot (lock-free), ms: the UI's wait.
+    pub ui_load_max_ms: f64,
+    /// Longest UI read (the load and the pointer copies from the snapshot), ms.
+    pub ui_read_max_ms: f64,
+    /// UI reads after warm-up.
     pub ui_reads: u64,
-    /// See `ui_reads`.
-    pub ui_reads_lock_busy: u64,
-    /// Lock holds by the simulation thread after warm-up.
-    pub sim_lock_holds: u64,
-    /// Of which longer than 1 ms.
-    pub sim_lock_holds_over_1ms: u64,
+    /// Publishes by the simulation thread after warm-up.
+    pub sim_publishes: u64,
+    /// Of which longer than 1 ms of wall time.
+    pub sim_publishes_over_1ms: u64,
     /// Resident-memory samples: simulated s, wall s, kB.
     pub rss_samples: Vec<(f64, f64, u64)>,
     /// Broken limits (empty: passed).
@@ -135,9 +135,13 @@ impl Soak {
         }
     }
 
-    fn report(&self, runs: usize, lock: &super::sample_ring::LockStats, t_end: f64) -> SoakReport {
+    fn report(
+        &self,
+        runs: usize,
+        handoff: &super::sample_ring::HandoffStats,
+        t_end: f64,
+    ) -> SoakReport {
         use std::sync::atomic::Ordering::Relaxed;
-        let lock_ms = lock.millis();
         let target = self.options.hours * 3600.0;
         // medians over a tenth of the run at each end of the judged span: a transient
         // spike (a frame's scratch memory) does not decide, a steady growth does
@@ -163,7 +167,6 @@ impl Soak {
         let median = f.get(f.len() / 2).copied().unwrap_or(0.0);
         let over = f.iter().filter(|&&v| v > 3.0 * median).count();
         let growth = (at_end as f64 - at_10 as f64) / 1024.0;
-        let (sim_hold, ui_hold, ui_wait) = lock_ms;
         let mut failures = Vec::new();
         if t_end + 1e-6 < target {
             failures.push(format!(
@@ -178,16 +181,17 @@ impl Soak {
                 "resident memory grew {growth:.2} MB (limit {limit} MB)"
             ));
         }
-        let sim_hold_cpu = lock.sim_hold_cpu_ms();
-        let lock_limit = self.options.max_lock_ms;
-        if sim_hold_cpu > lock_limit {
+        let publish_cpu = handoff.publish_cpu_ms();
+        let ui_wait = handoff.load_ms();
+        let limit_ms = self.options.max_lock_ms;
+        if publish_cpu > limit_ms {
             failures.push(format!(
-                "the simulation worked {sim_hold_cpu:.3} ms under the lock (limit {lock_limit} ms)"
+                "a publish took {publish_cpu:.3} ms of the simulation's CPU time (limit {limit_ms} ms)"
             ));
         }
-        if ui_wait > lock_limit {
+        if ui_wait > limit_ms {
             failures.push(format!(
-                "the UI waited {ui_wait:.3} ms for the lock (limit {lock_limit} ms)"
+                "the UI took {ui_wait:.3} ms to load a snapshot (limit {limit_ms} ms)"
             ));
         }
         if self.options.strict_frames && over > 0 {
@@ -205,14 +209,13 @@ impl Soak {
             frame_median_ms: median,
             frame_max_ms: f.last().copied().unwrap_or(0.0),
             frames_over_3x_median: over,
-            sim_lock_hold_max_ms: sim_hold,
-            sim_lock_hold_cpu_max_ms: lock.sim_hold_cpu_ms(),
-            ui_lock_hold_max_ms: ui_hold,
-            ui_lock_wait_max_ms: ui_wait,
-            ui_reads: lock.ui_reads.load(Relaxed),
-            ui_reads_lock_busy: lock.ui_busy.load(Relaxed),
-            sim_lock_holds: lock.sim_holds.load(Relaxed),
-            sim_lock_holds_over_1ms: lock.sim_holds_over_1ms.load(Relaxed),
+            sim_publish_max_ms: handoff.publish_ms(),
+            sim_publish_cpu_max_ms: publish_cpu,
+            ui_load_max_ms: ui_wait,
+            ui_read_max_ms: handoff.read_ms(),
+            ui_reads: handoff.reads.load(Relaxed),
+            sim_publishes: handoff.publishes.load(Relaxed),
+            sim_publishes_over_1ms: handoff.publishes_over_1ms.load(Relaxed),
             rss_samples: self.rss.clone(),
             failures,
         }
@@ -246,15 +249,14 @@ impl SoakReport {
                 self.frames_over_3x_median
             ),
             format!(
-                "lock: longest hold by the simulation {:.3} ms of its CPU time, {:.3} ms of wall time ({} of {} holds over 1 ms), by the UI {:.3} ms; longest UI wait {:.3} ms; UI frames that found it busy and did not wait: {} of {}",
-                self.sim_lock_hold_cpu_max_ms,
-                self.sim_lock_hold_max_ms,
-                self.sim_lock_holds_over_1ms,
-                self.sim_lock_holds,
-                self.ui_lock_hold_max_ms,
-                self.ui_lock_wait_max_ms,
-                self.ui_reads_lock_busy,
-                self.ui_reads + self.ui_reads_lock_busy
+                "hand-off (no lock: an atomic pointer swap): longest publish {:.4} ms of the simulation's CPU time, {:.4} ms of wall time ({} of {} publishes over 1 ms); longest UI load {:.4} ms, UI read {:.3} ms over {} reads",
+                self.sim_publish_cpu_max_ms,
+                self.sim_publish_max_ms,
+                self.sim_publishes_over_1ms,
+                self.sim_publishes,
+                self.ui_load_max_ms,
+                self.ui_read_max_ms,
+                self.ui_reads
             ),
             if self.failures.is_empty() {
                 "soak passed".to_string()
@@ -283,7 +285,7 @@ impl GaitlabApp {
         // warm-up: the first 5% of the run (start-up, first allocations) is not judged
         if !soak.warmed_up && t >= 0.05 * target {
             soak.warmed_up = true;
-            self.sim.lock_stats.reset();
+            self.sim.handoff.reset();
         }
         if soak.warmed_up
             && let Some(&dt) = self.frame_times.last()
@@ -308,7 +310,7 @@ impl GaitlabApp {
                     .push((t, now.duration_since(soak.started).as_secs_f64(), kb));
             }
             let runs = 1 + latest.map(|l| l.tracks.len()).unwrap_or(0);
-            let report = soak.report(runs, &self.sim.lock_stats, t);
+            let report = soak.report(runs, &self.sim.handoff, t);
             for line in report.lines() {
                 println!("{line}");
             }
@@ -329,7 +331,7 @@ impl GaitlabApp {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::app::sample_ring::LockStats;
+    use crate::app::sample_ring::HandoffStats;
     use std::sync::atomic::Ordering::Relaxed;
 
     fn soak(hours: f64, rss: Vec<(f64, f64, u64)>, frames: Vec<f64>) -> Soak {
@@ -348,7 +350,7 @@ mod tests {
 
     #[test]
     fn the_verdict_judges_growth_after_10_percent_and_the_lock() {
-        let lock = LockStats::default();
+        let lock = HandoffStats::default();
         // memory fills its buffers early, then stays flat: passes
         let rss = vec![
             (0.0, 0.0, 100_000),
@@ -370,7 +372,7 @@ mod tests {
             (400.0, 1.0, 300_000),
             (3600.0, 9.0, 310_000),
         ];
-        lock.sim_hold_cpu_ns.store(2_000_000, Relaxed);
+        lock.publish_cpu_ns.store(2_000_000, Relaxed);
         let r = soak(1.0, leaky, vec![0.05; 100]).report(3, &lock, 1800.0);
         assert_eq!(r.failures.len(), 3, "{:?}", r.failures);
         // slow frames are counted, and fail only when strict

@@ -11,10 +11,8 @@ use super::{ENDLESS_STEPS, GaitlabApp, panels};
 impl GaitlabApp {
     /// Pulls what the simulation published since the last frame.
     pub(super) fn sync_from_sim(&mut self) {
-        // never waits: when the simulation holds the lock, this frame shows what it had
-        let Some(read) = self.sim.try_read_all(self.cursor, &self.track_cursors) else {
-            return;
-        };
+        // never waits: the latest snapshot is loaded without a lock
+        let read = self.sim.read_all(self.cursor, &self.track_cursors);
         let shared = read.shared;
         let tracks_changed = self.track_buffers.len() != shared.tracks.len();
         if shared.generation != self.generation || tracks_changed {

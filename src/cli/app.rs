@@ -66,7 +66,7 @@ pub(crate) struct AppArgs {
     pub max_speed: bool,
     /// Soak: walk this many simulated hours (0.0001 to 100) at maximum speed with the
     /// two SMC runs beside the main one (or `--compare`), measuring resident memory,
-    /// frame times and the simulation lock; print the figures and exit (1 on a broken
+    /// frame times and the hand-off between the threads; print the figures and exit (1 on a broken
     /// limit).
     #[arg(long, value_parser = parse_soak_hours)]
     pub soak_hours: Option<f64>,
@@ -84,8 +84,10 @@ pub(crate) struct AppArgs {
     /// a few-minute soak cannot tell the allocator settling from growth within 5 MB).
     #[arg(long, requires = "soak_hours", value_parser = parse_rss_limit, default_value_t = 5.0)]
     pub soak_rss_limit_mb: f64,
-    /// With --soak-hours: allowed work under the lock and UI wait in ms (0.1 to 1000,
-    /// default 1; in a virtual machine the host's steal time counts as the thread's).
+    /// With --soak-hours: the longest a publish (the "lock hold": an atomic
+    /// pointer swap, in the simulation thread's CPU time) and the UI's load of a
+    /// snapshot may take, in ms (0.1 to 1000, default 1; in a virtual machine the
+    /// host's steal time counts as the thread's).
     #[arg(long, requires = "soak_hours", value_parser = parse_lock_limit, default_value_t = 1.0)]
     pub soak_lock_limit_ms: f64,
 }
