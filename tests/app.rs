@@ -148,7 +148,8 @@ fn the_plots_receive_data_and_stay_bounded() {
 
 #[test]
 fn sim_thread_applies_gains_at_once_steps_and_pauses_on_divergence() {
-    let config = Config::default();
+    let mut config = Config::default();
+    config.simulation.steps = 3;
     let handle = SimHandle::spawn(config, false, || {}).unwrap();
     // Step advances exactly one RK4 step while paused
     handle.send(SimCommand::Step);
@@ -173,6 +174,33 @@ fn sim_thread_applies_gains_at_once_steps_and_pauses_on_divergence() {
             .pending_note
             .is_some_and(|n| n.contains("next step"))
     });
+    // ... and the next step walks it: the desired swing foot peaks at the old H_F in
+    // the step under way and at the new one in the next
+    handle.send(SimCommand::SetSpeed(Speed::AsFastAsPossible));
+    handle.send(SimCommand::Play(true));
+    wait_until("the second step's end", Duration::from_secs(30), || {
+        handle
+            .read_since(u64::MAX)
+            .0
+            .latest
+            .is_some_and(|s| s.step >= 2)
+    });
+    handle.send(SimCommand::Play(false));
+    let (shared, samples) = handle.read_since(0);
+    assert_eq!(shared.applied.gait.max_clearance_m, 0.08);
+    assert!(shared.pending_note.is_none(), "{:?}", shared.pending_note);
+    let peak = |step: usize| {
+        let heights: Vec<f64> = samples
+            .iter()
+            .filter(|s| s.step == step)
+            .map(|s| s.swing_tip_des_world[1])
+            .collect();
+        assert!(heights.len() >= 999, "step {step}: {} samples", heights.len());
+        heights.into_iter().fold(f64::NEG_INFINITY, f64::max)
+    };
+    let (before, after) = (peak(0), peak(1));
+    assert!((before - config.gait.max_clearance_m).abs() < 1e-3, "step 1 peaks at {before} m");
+    assert!((after - 0.08).abs() < 1e-3, "step 2 peaks at {after} m");
     // huge gains with a coarse dt diverge: the thread pauses and says why
     let mut wild = longer;
     wild.controller.kind = ControllerKind::Ctc;

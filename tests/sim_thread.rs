@@ -10,8 +10,15 @@ use std::time::{Duration, Instant};
 use gaitlab::app::sim_thread::{SimCommand, SimHandle, Speed};
 use gaitlab::sim::Config;
 
-/// At 1× the simulated time tracks the wall clock within 2%, and dropping the handle
-/// stops and joins the thread.
+/// At 1× the simulated time tracks the wall clock, and dropping the handle stops and
+/// joins the thread.
+///
+/// The tolerance: the simulated time read at each end of the window lags the thread's
+/// target by one loop iteration (a 1 ms wait and the steps it then takes) plus any
+/// time the operating system keeps the thread waiting. Five runs on this shared 2-core
+/// machine during two parallel builds gave factors from 0.9998 to 1.0013 over a 3 s
+/// window; 3% is 20× that, and still far below what a broken clock does (a factor
+/// applied twice, a lost re-sync, a budget that stalls the loop).
 #[test]
 fn sim_thread_keeps_real_time_and_stops_cleanly() {
     let mut config = Config::default();
@@ -45,7 +52,7 @@ fn sim_thread_keeps_real_time_and_stops_cleanly() {
     let (sim0, wall0) = (t_of(&handle), Instant::now());
     let mut cursor = 0;
     let mut frames = 0;
-    while wall0.elapsed() < Duration::from_millis(1500) {
+    while wall0.elapsed() < Duration::from_millis(3000) {
         let (info, new) = handle.read_since(cursor);
         cursor = info.first_seq.max(cursor) + new.len() as u64;
         shared.lock().unwrap().extend(new);
@@ -58,7 +65,7 @@ fn sim_thread_keeps_real_time_and_stops_cleanly() {
     assert!(!shared.lock().unwrap().is_empty());
     let factor = (sim1 - sim0) / (wall1 - wall0).as_secs_f64();
     println!("real-time factor at 1x: {factor:.4}");
-    assert!((factor - 1.0).abs() < 0.02, "real-time factor {factor}");
+    assert!((factor - 1.0).abs() < 0.03, "real-time factor {factor}");
     let reported = handle.read_since(u64::MAX).0.real_time_factor;
     assert!((reported - 1.0).abs() < 0.05, "reported factor {reported}");
     let start = Instant::now();
