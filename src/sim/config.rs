@@ -9,6 +9,7 @@ use thiserror::Error;
 use super::controller::ControllerParams;
 use super::disturbance::DisturbanceParams;
 use super::error::ParamError;
+use super::feasibility::FeasibilityParams;
 use super::gait::Gait;
 use super::gait::GaitParams;
 use super::model::BipedModel;
@@ -34,6 +35,9 @@ pub struct Config {
     pub plant: PlantParams,
     /// Actuator limits (default: none).
     pub actuators: ActuatorParams,
+    /// The foot and the ground, for the feasibility checks (they do not change the
+    /// motion).
+    pub feasibility: FeasibilityParams,
 }
 
 /// The presets shipped in `assets/presets/`, by name.
@@ -117,6 +121,7 @@ impl Config {
         self.actuators.validate()?;
         self.controller.validate()?;
         self.disturbance.validate()?;
+        self.feasibility.validate()?;
         self.simulation.validate(gait.period())?;
         Ok(ValidConfig {
             config: *self,

@@ -16,7 +16,9 @@
 //! - equations: [`coords`] (θ ↔ q, eq. 6-13), [`dynamics`] (D, C, G), [`poly`];
 //! - the loop: [`closed_loop`], [`integrator`], [`reference_table`], [`failure`],
 //!   [`state`], [`walking`];
-//! - whole runs: [`run`] (streaming), [`compare`] (lock step), [`metrics`].
+//! - whole runs: [`run`] (streaming), [`compare`] (lock step), [`metrics`];
+//! - could a real foot hold it: [`feasibility`] (ground reaction, friction, centre of
+//!   pressure).
 
 pub mod closed_loop;
 pub mod compare;
@@ -28,6 +30,7 @@ pub mod disturbance;
 pub mod dynamics;
 pub mod error;
 pub mod failure;
+pub mod feasibility;
 pub mod gait;
 pub mod integrator;
 pub mod metrics;
@@ -45,6 +48,7 @@ pub use controller::{ControllerKind, ControllerParams};
 pub use disturbance::DisturbanceParams;
 pub use dynamics::Dynamics;
 pub use error::{ParamError, Quantity, SimError};
+pub use feasibility::{FeasibilityParams, FeasibilitySummary, GroundReaction};
 pub use gait::{Gait, GaitParams, Reference};
 pub use integrator::Integrator;
 pub use metrics::{Metrics, MetricsAccumulator};

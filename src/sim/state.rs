@@ -68,6 +68,22 @@ pub struct Sample {
     pub swing_tip_des_world: [f64; 2],
     /// Total mechanical energy K + P of the plant, J.
     pub energy_j: f64,
+    /// The ground's force on the stance foot, world frame (x forward, y up), N
+    /// ([`super::feasibility`]).
+    pub grf_n: [f64; 2],
+    /// The centre of pressure a flat stance foot needs, m from the stance ankle,
+    /// positive forward ([`super::feasibility`]).
+    pub cop_x_m: f64,
+}
+
+impl Sample {
+    /// The ground reaction of this sample.
+    pub fn ground_reaction(&self) -> super::feasibility::GroundReaction {
+        super::feasibility::GroundReaction {
+            force_n: self.grf_n,
+            cop_x_m: self.cop_x_m,
+        }
+    }
 }
 
 /// State at the end of one step, before relabeling.

@@ -19,6 +19,7 @@ use super::coords;
 use super::disturbance::DisturbanceParams;
 use super::error::{ParamError, SimError};
 use super::failure::{self, At};
+use super::feasibility;
 use super::gait::Gait;
 use super::integrator::StateVector;
 use super::model::{BipedModel, ModelParams, N, Pose};
@@ -224,6 +225,20 @@ impl Simulation {
         let (error, _) = tracking_error(&s.q, &s.q_dot, &r);
         let pose = self.lp.plant.pose_from_trig(&ev.sin, &ev.cos);
         let world = |p: [f64; 2]| [s.stance_x_m + p[0], p[1]];
+        // the ground reaction from the integrated state's accelerations (NaN where the
+        // inertia matrix could not be solved: the run stops there anyway)
+        let theta_ddot = match &self.current.q_ddot {
+            Ok(q_ddot) => coords::theta_from_q(q_ddot),
+            Err(_) => [f64::NAN; N],
+        };
+        let ground = feasibility::ground_reaction_from_trig(
+            &self.lp.plant,
+            &ev.sin,
+            &ev.cos,
+            &ev.theta_dot,
+            &theta_ddot,
+            ev.tau[0] + ev.disturbance[0] + ev.friction[0],
+        );
         Sample {
             t_s: self.time(),
             step: s.step,
@@ -243,6 +258,8 @@ impl Simulation {
             hip_des_world: world(r.hip),
             swing_tip_des_world: world(r.swing_tip),
             energy_j: self.lp.energy(ev),
+            grf_n: ground.force_n,
+            cop_x_m: ground.cop_x_m,
         }
     }
 
