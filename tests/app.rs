@@ -195,11 +195,18 @@ fn sim_thread_applies_gains_at_once_steps_and_pauses_on_divergence() {
             .filter(|s| s.step == step)
             .map(|s| s.swing_tip_des_world[1])
             .collect();
-        assert!(heights.len() >= 999, "step {step}: {} samples", heights.len());
+        assert!(
+            heights.len() >= 999,
+            "step {step}: {} samples",
+            heights.len()
+        );
         heights.into_iter().fold(f64::NEG_INFINITY, f64::max)
     };
     let (before, after) = (peak(0), peak(1));
-    assert!((before - config.gait.max_clearance_m).abs() < 1e-3, "step 1 peaks at {before} m");
+    assert!(
+        (before - config.gait.max_clearance_m).abs() < 1e-3,
+        "step 1 peaks at {before} m"
+    );
     assert!((after - 0.08).abs() < 1e-3, "step 2 peaks at {after} m");
     // huge gains with a coarse dt diverge: the thread pauses and says why
     let mut wild = longer;

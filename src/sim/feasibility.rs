@@ -228,7 +228,8 @@ impl FeasibilitySummary {
             let overhang = (-p.heel_m - g.cop_x_m).max(g.cop_x_m - p.toe_m);
             self.max_friction_ratio
                 .keep_max(g.friction_ratio(), t_s, first_pushing);
-            self.max_cop_overhang_m.keep_max(overhang, t_s, first_pushing);
+            self.max_cop_overhang_m
+                .keep_max(overhang, t_s, first_pushing);
             if first_pushing {
                 (self.cop_min_m, self.cop_max_m) = (g.cop_x_m, g.cop_x_m);
             } else {
