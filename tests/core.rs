@@ -60,6 +60,16 @@ fn dt_limits_are_errors_and_small_dt_needs_no_table() {
         c.simulation.steps = steps;
         assert_eq!(c.validate().unwrap_err().field, "simulation.steps");
     }
+    // the reference is tabulated up to MAX_TABLE_SUBSTEPS steps per walking step,
+    // exactly, and evaluated on demand beyond
+    let max = sim::reference_table::MAX_TABLE_SUBSTEPS;
+    for (substeps, tabulated) in [(max, true), (max + 1, false)] {
+        let mut c = preset("case1");
+        c.simulation.dt_s = 1.0 / substeps as f64;
+        let s = Simulation::from_config(&c).unwrap();
+        assert_eq!(s.substeps_per_step(), substeps);
+        assert_eq!(s.reference_is_tabulated(), tabulated, "{substeps} substeps");
+    }
     // and a recorded run refuses what it could not hold
     let mut c = preset("case1");
     c.simulation.steps = 1000;

@@ -34,9 +34,11 @@ fn com_eq2(m: &BipedModel, t: &[f64; N]) -> [[f64; 2]; N] {
     ]
 }
 
-/// COM Jacobians ∂p_COMᵢ/∂θⱼ of eq. (2) by central differences.
+/// COM Jacobians ∂p_COMᵢ/∂θⱼ of eq. (2), exact: each coordinate of eq. (2) is
+/// a sin θⱼ + b cos θⱼ + (terms free of θⱼ), whose derivative a cos θⱼ − b sin θⱼ is
+/// the central difference with the step π/2 (sin(π/2) = 1, no truncation error).
 fn com_jacobian(m: &BipedModel, t: &[f64; N]) -> [[[f64; 2]; N]; N] {
-    let h = 1e-5;
+    let h = std::f64::consts::FRAC_PI_2;
     let mut jac = [[[0.0; 2]; N]; N];
     for j in 0..N {
         let mut a = *t;
@@ -45,13 +47,17 @@ fn com_jacobian(m: &BipedModel, t: &[f64; N]) -> [[[f64; 2]; N]; N] {
         b[j] -= h;
         let (pa, pb) = (com_eq2(m, &a), com_eq2(m, &b));
         for i in 0..N {
-            jac[i][j] = [
-                (pa[i][0] - pb[i][0]) / (2.0 * h),
-                (pa[i][1] - pb[i][1]) / (2.0 * h),
-            ];
+            jac[i][j] = [(pa[i][0] - pb[i][0]) / 2.0, (pa[i][1] - pb[i][1]) / 2.0];
         }
     }
     jac
+}
+
+/// f′(0) by Richardson extrapolation of central differences: D(h) = f′ + f‴h²/6 +
+/// O(h⁴), so (4 D(h/2) − D(h)) / 3 = f′ − f⁽⁵⁾h⁴/480 + O(h⁶).
+fn richardson(f: impl Fn(f64) -> f64, h: f64) -> f64 {
+    let d = |h: f64| (f(h) - f(-h)) / (2.0 * h);
+    (4.0 * d(h / 2.0) - d(h)) / 3.0
 }
 
 /// COM velocities vᵢ = Σⱼ ∂pᵢ/∂θⱼ θ̇ⱼ (exactly linear in θ̇).
@@ -141,31 +147,39 @@ proptest! {
         prop_assert!((nq + nq.transpose()).abs().max() < 1e-5);
     }
 
-    /// The Euler-Lagrange residual d/dt ∂L/∂θ̇ − ∂L/∂θ, by finite differences of an
-    /// independently written Lagrangian, equals D θ̈ + C θ̇ + G.
+    /// The Euler-Lagrange residual d/dt ∂L/∂θ̇ − ∂L/∂θ of an independently written
+    /// Lagrangian equals D θ̈ + C θ̇ + G. The COM Jacobians are exact, the two outer
+    /// derivatives Richardson-extrapolated with h = 1e-3: truncation f⁽⁵⁾h⁴/480 (1.3e-5
+    /// N·m measured at h = 1e-2, so about 1e-9 N·m here) and rounding about
+    /// 1e-16 · |L| / h ≈ 1e-10 N·m for |L| ~ 1e3 J; measured below 1e-8 N·m over the
+    /// cases, so 1e-6 N·m holds with margin and an error of 0.01 N·m in any component
+    /// of D θ̈ + C θ̇ + G fails by four orders of magnitude.
     #[test]
     fn equations_of_motion_match_the_lagrangian(theta in angles(), w in rates(), acc in prop::array::uniform5(-10.0f64..10.0)) {
         let model = BipedModel::paper();
-        let dt = 1e-4; // in time along θ(t) = θ + θ̇ t + ½ θ̈ t²
-        let p_at = |t: f64| -> [f64; N] {
+        let h = 1e-3;
+        // along θ(t) = θ + θ̇ t + ½ θ̈ t²
+        let p_at = |t: f64, j: usize| -> f64 {
             let th: [f64; N] = std::array::from_fn(|i| theta[i] + w[i] * t + 0.5 * acc[i] * t * t);
             let om: [f64; N] = std::array::from_fn(|i| w[i] + acc[i] * t);
-            momentum(&model, &th, &om)
+            momentum(&model, &th, &om)[j]
         };
-        let (pp, pm) = (p_at(dt), p_at(-dt));
-        let de = 1e-4;
         let residual: [f64; N] = std::array::from_fn(|j| {
-            let mut a = theta; a[j] += de;
-            let mut b = theta; b[j] -= de;
-            let dl_dtheta = (lagrangian(&model, &a, &w) - lagrangian(&model, &b, &w)) / (2.0 * de);
-            (pp[j] - pm[j]) / (2.0 * dt) - dl_dtheta
+            let dp_dt = richardson(|t| p_at(t, j), h);
+            let dl_dtheta = richardson(|e| {
+                let mut a = theta;
+                a[j] += e;
+                lagrangian(&model, &a, &w)
+            }, h);
+            dp_dt - dl_dtheta
         });
         let dy = model.dynamics_theta(&theta, &w);
         let lhs = dy.mass_matrix * Vector5::from_column_slice(&acc)
             + dy.coriolis_matrix * Vector5::from_column_slice(&w) + dy.gravity;
         for j in 0..N {
-            prop_assert!((lhs[j] - residual[j]).abs() < 2e-3 * (1.0 + lhs[j].abs()),
-                "joint {j}: D θ̈ + C θ̇ + G = {} but the Lagrangian gives {}", lhs[j], residual[j]);
+            prop_assert!((lhs[j] - residual[j]).abs() < 1e-6,
+                "joint {j}: D θ̈ + C θ̇ + G = {} but the Lagrangian gives {} (off by {:e})",
+                lhs[j], residual[j], lhs[j] - residual[j]);
         }
     }
 

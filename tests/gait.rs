@@ -175,8 +175,9 @@ fn relabeling_maps_the_end_of_a_step_to_its_start() {
 #[test]
 fn leg_ik_handles_obtuse_angle_at_the_foot() {
     // lower 0.37, upper 0.52, reach 0.3: β > 90° since 0.52² > 0.37² + 0.3²
-    let r = [0.1, 0.3f64.hypot(0.1).min(0.3)];
+    let r = [0.1, (0.3f64 * 0.3 - 0.1 * 0.1).sqrt()];
     let reach = r[0].hypot(r[1]);
+    assert_relative_eq!(reach, 0.3, epsilon = 1e-15);
     let ik = leg_ik(r, [0.0; 2], [0.0; 2], 0.37, 0.52).unwrap();
     let p = [
         0.37 * ik.angle[0].sin() + 0.52 * ik.angle[1].sin(),
@@ -185,6 +186,188 @@ fn leg_ik_handles_obtuse_angle_at_the_foot() {
     assert!(0.52f64.powi(2) > 0.37f64.powi(2) + reach * reach);
     assert_relative_eq!(p[0], r[0], epsilon = 1e-12);
     assert_relative_eq!(p[1], r[1], epsilon = 1e-12);
+    // β, the angle at the foot between the lower link and the foot-hip line, is obtuse
+    let beta = ik.angle[0] - r[0].atan2(r[1]);
+    assert!(beta > std::f64::consts::FRAC_PI_2, "β = {beta}");
+    assert_relative_eq!(ik.reach, 0.3, epsilon = 1e-15);
+}
+
+/// The reach limits of the leg IK, at and around each bound: a leg reaches up to
+/// (not including) the span with the knee bent 1°, and down to (not including)
+/// |L_upper − L_lower| + 1e-9.
+#[test]
+fn leg_ik_reach_limits_hold_at_their_bounds() {
+    use gaitlab::sim::gait::{IkFailure, MIN_KNEE_FLEXION_RAD};
+    let (lower, upper) = (0.37f64, 0.52f64);
+    let max =
+        (lower * lower + upper * upper + 2.0 * lower * upper * MIN_KNEE_FLEXION_RAD.cos()).sqrt();
+    let ik = |reach: f64| leg_ik([0.0, reach], [0.0; 2], [0.0; 2], lower, upper);
+    assert_eq!(ik(max).unwrap_err(), IkFailure::TooFar);
+    let inside = ik(max * (1.0 - 1e-12)).unwrap();
+    assert!((inside.knee_flexion - MIN_KNEE_FLEXION_RAD).abs() < 1e-4);
+    let min = (upper - lower).abs() + 1e-9;
+    assert_eq!(ik(min).unwrap_err(), IkFailure::TooClose);
+    assert_eq!(ik(min - 1e-10).unwrap_err(), IkFailure::TooClose);
+    assert!(ik(min + 1e-9).is_ok());
+    assert_eq!(ik(f64::NAN).unwrap_err(), IkFailure::TooFar);
+}
+
+/// Each validation bound of a gait, exactly at it and just past it.
+#[test]
+fn gait_bounds_hold_exactly_at_their_limits() {
+    let d = GaitParams::default();
+    let model = BipedModel::paper();
+    let leg = model.links[0].length_m + model.links[1].length_m;
+    let build = |p: GaitParams| p.build(&model);
+    // lengths, clearance and hip height must be > 0: zero is refused
+    for (field, p) in [
+        (
+            "gait.step_length_m",
+            GaitParams {
+                step_length_m: 0.0,
+                ..d
+            },
+        ),
+        (
+            "gait.max_clearance_m",
+            GaitParams {
+                max_clearance_m: 0.0,
+                ..d
+            },
+        ),
+        (
+            "gait.hip_height_m",
+            GaitParams {
+                hip_height_m: 0.0,
+                ..d
+            },
+        ),
+    ] {
+        let e = build(p).unwrap_err();
+        assert_eq!(e.field, field);
+        assert!(e.message.contains("must be > 0"), "{e}");
+    }
+    // the hip half-travel may be 0 (the hip stands still), not below
+    assert!(
+        build(GaitParams {
+            hip_half_travel_m: 0.0,
+            step_length_m: 0.5,
+            ..d
+        })
+        .is_ok()
+    );
+    let e = build(GaitParams {
+        hip_half_travel_m: -1e-9,
+        ..d
+    })
+    .unwrap_err();
+    assert_eq!(e.field, "gait.hip_half_travel_m");
+    assert!(e.message.contains(">= 0"), "{e}");
+    // T_F strictly inside (0, T_c): both ends refused, just inside accepted
+    for tf in [0.0, 1.0] {
+        let e = build(GaitParams {
+            max_clearance_time_s: tf,
+            ..d
+        })
+        .unwrap_err();
+        assert_eq!(e.field, "gait.max_clearance_time_s", "T_F = {tf}");
+        assert!(e.message.contains("strictly between"), "{e}");
+    }
+    // (just inside, X_F set to where the cubic passes: refused, if at all, by the
+    // ground check, not by the range)
+    for tf in [1e-9, 1.0 - 1e-9] {
+        let x_f = build(GaitParams {
+            max_clearance_time_s: 0.5,
+            ..d
+        })
+        .unwrap()
+        .swing_x
+        .eval(tf, 0);
+        if let Err(e) = build(GaitParams {
+            max_clearance_time_s: tf,
+            max_clearance_x_m: x_f,
+            ..d
+        }) {
+            assert!(!e.message.contains("strictly between"), "T_F = {tf}: {e}");
+        }
+    }
+    // X_F within 1 mm of the cubic's X_SL(T_F) = 0 is accepted, beyond refused
+    let tol = gaitlab::sim::gait::X_F_TOLERANCE_M;
+    for (x_f, ok) in [
+        (0.999 * tol, true),
+        (-0.999 * tol, true),
+        (1.001 * tol, false),
+    ] {
+        let r = build(GaitParams {
+            max_clearance_x_m: x_f,
+            ..d
+        });
+        assert_eq!(r.is_ok(), ok, "X_F = {x_f}: {r:?}");
+        if let Err(e) = r {
+            assert_eq!(e.field, "gait.max_clearance_x_m");
+        }
+    }
+    // spans: a span equal to the legs passes the span check (it is refused, if at
+    // all, along the path); a longer one is refused by the span check
+    let spans = |p: GaitParams| build(p).err().map(|e| (e.field, e.message));
+    for (field, at, past) in [
+        (
+            "gait.hip_half_travel_m",
+            GaitParams {
+                hip_half_travel_m: leg,
+                ..d
+            },
+            GaitParams {
+                hip_half_travel_m: leg * (1.0 + 1e-12),
+                ..d
+            },
+        ),
+        (
+            "gait.step_length_m",
+            GaitParams {
+                step_length_m: 2.0 * leg,
+                ..d
+            },
+            GaitParams {
+                step_length_m: 2.0 * leg * (1.0 + 1e-12),
+                ..d
+            },
+        ),
+        (
+            "gait.hip_height_m",
+            GaitParams {
+                hip_height_m: leg,
+                ..d
+            },
+            GaitParams {
+                hip_height_m: leg * (1.0 + 1e-12),
+                ..d
+            },
+        ),
+    ] {
+        let span_refusal = "more than the legs can span";
+        if let Some((_, message)) = spans(at) {
+            assert!(
+                !message.contains(span_refusal),
+                "{field} at the bound: {message}"
+            );
+        }
+        let (f, message) = spans(past).expect("past the bound is refused");
+        assert_eq!(f, field);
+        assert!(message.contains(span_refusal), "{message}");
+    }
+    // the period range is closed: its ends are accepted (see tests/config.rs), just
+    // past them refused
+    let (lo, hi) = gaitlab::sim::params::STEP_PERIOD_RANGE_S;
+    for tc in [lo * (1.0 - 1e-9), hi * (1.0 + 1e-9)] {
+        let e = build(GaitParams {
+            step_period_s: tc,
+            max_clearance_time_s: tc / 2.0,
+            ..d
+        })
+        .unwrap_err();
+        assert_eq!(e.field, "gait.step_period_s", "T_c = {tc}");
+    }
 }
 
 fn refused_field(p: GaitParams) -> String {

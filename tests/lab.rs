@@ -28,6 +28,7 @@ fn lock_step_comparison_equals_single_runs() {
     }
     configs[2].gait.max_clearance_m = 0.07;
     let together = compare::run_in_lock_step(&configs).unwrap();
+    assert_eq!(together.len(), configs.len());
     for (c, t) in configs.iter().zip(&together) {
         let alone = sim::run(c).unwrap();
         assert_eq!(
@@ -36,6 +37,19 @@ fn lock_step_comparison_equals_single_runs() {
         );
         assert_eq!(alone.step_ends, t.step_ends);
     }
+}
+
+/// Side by side refuses, before running anything, the runs a single recorded run
+/// refuses for their length: T_c/dt · steps samples past `MAX_RECORDED_SAMPLES`.
+#[test]
+fn lock_step_refuses_runs_too_long_to_keep() {
+    let mut c = preset("case1");
+    c.simulation.dt_s = 0.5; // 2 integrator steps per walking step
+    c.simulation.steps = sim::run::MAX_RECORDED_SAMPLES / 2 + 1;
+    assert_eq!(sim::run(&c).unwrap_err().field, "simulation.steps");
+    let e = compare::run_in_lock_step(&[preset("case1"), c]).unwrap_err();
+    assert_eq!(e.field, "simulation.steps");
+    assert!(e.message.contains("stream"), "{e}");
 }
 
 /// A torso payload the controller does not know: CTC's tracking error grows with the
@@ -88,6 +102,7 @@ fn torque_limits_are_never_exceeded() {
     let mut c = preset("case1");
     c.actuators.torque_limit_nm = [300.0, 200.0, f64::INFINITY, f64::INFINITY, f64::INFINITY];
     let out = sim::run(&c).unwrap();
+    assert_eq!(out.samples.len(), 1001, "{:?}", out.error);
     let mut saturated = 0;
     for s in &out.samples {
         for i in 0..N {
@@ -105,6 +120,7 @@ fn torque_limits_are_never_exceeded() {
         "the limits should bind (case 1 needs ~390 N·m at the ankle)"
     );
     let csv = String::from_utf8(export::csv_bytes(&out.samples).unwrap()).unwrap();
+    assert_eq!(csv.lines().count(), 1 + out.samples.len());
     for row in csv.lines().skip(1) {
         let tau0: f64 = row.split(',').nth(2 + 4 * N).unwrap().parse().unwrap();
         assert!(tau0.abs() <= 300.0);
@@ -252,12 +268,20 @@ fn bad_lab_input_is_refused() {
 }
 
 /// The live table's accumulator, the streamed summary and the recorded run agree,
-/// over several steps (across the relabel jumps), and with independent sums.
+/// over several steps (across the relabel jumps), and with independent sums: the
+/// integrals by the trapezoidal rule over the samples of each step (the rule
+/// `Effort` documents; the interval across a relabeling is skipped), the total
+/// variation over all samples, the RMS and peaks over all samples.
 #[test]
 fn running_metrics_agree_with_the_summary() {
     let mut config = preset("case2-smc");
     config.simulation.steps = 3;
+    // friction, so that its work is not zero; a limit on the ankle, so that it binds
+    config.plant.viscous_friction_nms = [1.5; N];
+    config.plant.coulomb_friction_nm = [0.5; N];
+    config.actuators.torque_limit_nm[0] = 300.0;
     let out = sim::run(&config).unwrap();
+    assert!(out.error.is_none(), "{:?}", out.error);
     let m = sim::Metrics::from_samples(&out.samples);
     // the CLI's streamed path
     let mut stats = sim::RunStats::default();
@@ -268,30 +292,90 @@ fn running_metrics_agree_with_the_summary() {
     let r = &stats.metrics;
     // independent sums over the samples
     let s = &out.samples;
+    assert_eq!(m.samples, s.len());
+    assert_eq!(r.samples(), s.len());
     let n = s.len() as f64;
     let duration = s.last().unwrap().t_s - s[0].t_s;
-    let (mut energy, mut variation, mut jumps) = (0.0, 0.0, 0);
+    let power = |x: &sim::Sample, i: usize| x.tau[i] * x.q_dot[i];
+    let dot = |a: &[f64; N], b: &[f64; N]| (0..N).map(|i| a[i] * b[i]).sum::<f64>();
+    let mut energy = 0.0;
+    let mut per_step = [[0.0; N]; 3];
+    let mut net = [0.0; N];
+    let mut variation = [0.0; N];
+    let (mut friction, mut disturbance) = (0.0, 0.0);
+    let (mut jumps, mut intervals) = (0, 0);
     for w in s.windows(2) {
         for i in 0..N {
-            variation += (w[1].tau[i] - w[0].tau[i]).abs();
+            variation[i] += (w[1].tau[i] - w[0].tau[i]).abs();
         }
         if w[0].step != w[1].step {
             jumps += 1;
             continue;
         }
+        intervals += 1;
         let h = w[1].t_s - w[0].t_s;
         for i in 0..N {
-            let p = |x: &sim::Sample| (x.tau[i] * x.q_dot[i]).abs();
-            energy += 0.5 * h * (p(&w[0]) + p(&w[1]));
+            let (a, b) = (power(&w[0], i), power(&w[1], i));
+            energy += 0.5 * h * (a.abs() + b.abs());
+            per_step[w[1].step][i] += 0.5 * h * (a.abs() + b.abs());
+            net[i] += 0.5 * h * (a + b);
         }
+        friction += 0.5 * h * (dot(&w[0].friction, &w[0].q_dot) + dot(&w[1].friction, &w[1].q_dot));
+        disturbance +=
+            0.5 * h * (dot(&w[0].disturbance, &w[0].q_dot) + dot(&w[1].disturbance, &w[1].q_dot));
     }
-    assert_eq!(jumps, 2);
+    assert_eq!(jumps, 2, "two relabelings crossed");
+    assert_eq!(intervals, s.len() - 1 - 2);
+    let e = &m.effort;
+    assert_eq!(e.energy_per_step_j.len(), 3);
     for i in 0..N {
         let rms = (s.iter().map(|x| x.error[i].powi(2)).sum::<f64>() / n).sqrt();
         assert_relative_eq!(r.rms_error_rad()[i], rms, max_relative = 1e-12);
+        assert_relative_eq!(m.rms_error_rad[i], rms, max_relative = 1e-12);
         let max = s.iter().map(|x| x.error[i].abs()).fold(0.0, f64::max);
         assert_eq!(r.max_abs_error_rad()[i], max);
+        assert_eq!(m.max_abs_error_rad[i], max);
+        assert_eq!(m.final_error_rad[i], s.last().unwrap().error[i]);
+        let max_tau = s.iter().map(|x| x.tau[i].abs()).fold(0.0, f64::max);
+        assert_eq!(m.max_abs_torque_nm[i], max_tau);
+        let rms_tau = (s.iter().map(|x| x.tau[i].powi(2)).sum::<f64>() / n).sqrt();
+        assert_relative_eq!(e.rms_torque_nm[i], rms_tau, max_relative = 1e-12);
+        let peak = s.iter().map(|x| power(x, i).abs()).fold(0.0, f64::max);
+        assert_eq!(e.peak_power_w[i], peak);
+        assert_relative_eq!(
+            e.net_work_j[i],
+            net[i],
+            max_relative = 1e-12,
+            epsilon = 1e-12
+        );
+        for k in 0..3 {
+            assert_relative_eq!(
+                e.energy_per_step_j[k][i],
+                per_step[k][i],
+                max_relative = 1e-12
+            );
+        }
+        assert_relative_eq!(
+            e.chattering_nm_per_s[i],
+            variation[i] / duration,
+            max_relative = 1e-12
+        );
+        let at_limit = s.iter().filter(|x| x.saturated[i]).count();
+        assert_eq!(e.saturated_fraction[i], at_limit as f64 / n);
     }
+    assert!(e.saturated_fraction[0] > 0.0, "the ankle limit binds");
+    assert!(
+        e.energy_per_step_j
+            .iter()
+            .all(|row| row.iter().sum::<f64>() > 1.0)
+    );
+    assert_relative_eq!(e.friction_work_j, friction, max_relative = 1e-12);
+    assert!(friction < -0.1, "friction dissipates: {friction}");
+    assert_relative_eq!(e.disturbance_work_j, disturbance, max_relative = 1e-12);
+    assert!(
+        disturbance.abs() > 0.1,
+        "the disturbance works: {disturbance}"
+    );
     let rms_tau = (s
         .iter()
         .map(|x| x.tau.iter().map(|t| t * t).sum::<f64>())
@@ -299,19 +383,39 @@ fn running_metrics_agree_with_the_summary() {
         / n)
         .sqrt();
     assert_relative_eq!(r.rms_torque_total_nm(), rms_tau, max_relative = 1e-12);
+    assert_relative_eq!(e.rms_torque_total_nm, rms_tau, max_relative = 1e-12);
+    let total_variation: f64 = variation.iter().sum();
     assert_relative_eq!(
         r.chattering_total_nm_per_s(),
-        variation / duration,
+        total_variation / duration,
+        max_relative = 1e-12
+    );
+    assert_relative_eq!(
+        e.chattering_total_nm_per_s,
+        total_variation / duration,
         max_relative = 1e-12
     );
     assert_relative_eq!(r.energy_j(), energy, max_relative = 1e-12);
-    let energy_steps: f64 = m.effort.energy_per_step_j.iter().flatten().sum();
+    let energy_steps: f64 = e.energy_per_step_j.iter().flatten().sum();
     assert_relative_eq!(r.energy_j(), energy_steps, max_relative = 1e-12);
     let peak = s
         .iter()
-        .map(|x| (0..N).map(|i| x.tau[i] * x.q_dot[i]).sum::<f64>().abs())
+        .map(|x| (0..N).map(|i| power(x, i)).sum::<f64>().abs())
         .fold(0.0, f64::max);
     assert_eq!(r.peak_power_w(), peak);
+    assert_eq!(e.peak_power_total_w, peak);
+    // Effort::from_samples is the same accumulator
+    assert_eq!(sim::metrics::Effort::from_samples(s), m.effort);
+    // one step alone: no jump, so its energy is the first row
+    let step0: Vec<_> = s.iter().filter(|x| x.step == 0).copied().collect();
+    assert_eq!(step0.len(), 1001);
+    let alone = sim::metrics::Effort::from_samples(&step0);
+    assert_eq!(alone.energy_per_step_j.len(), 1);
+    assert_relative_eq!(
+        alone.energy_per_step_j[0][0],
+        per_step[0][0],
+        max_relative = 1e-12
+    );
 }
 
 /// The app's live accumulator has a fixed size whatever the run's length, and gives the
@@ -327,6 +431,7 @@ fn the_live_accumulator_does_not_grow() {
         full.add(s);
         live.add(s);
     }
+    assert_eq!(live.samples(), 3001);
     assert_eq!(full.metrics().effort.energy_per_step_j.len(), 3);
     assert!(live.metrics().effort.energy_per_step_j.is_empty());
     assert_eq!(live.energy_j(), full.energy_j());

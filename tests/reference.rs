@@ -199,7 +199,13 @@ fn compare_run(label: &str, out: &sim::RunOutput, want: &Value) {
             1e-8,
         );
     }
-    for s in want["samples"].as_array().unwrap() {
+    let samples = want["samples"].as_array().unwrap();
+    assert!(
+        samples.len() >= 4,
+        "{label}: {} reference samples",
+        samples.len()
+    );
+    for s in samples {
         let t = s["t"].as_f64().unwrap();
         let k = (t / out.dt_s).round() as usize;
         let mine = &out.samples[k];

@@ -3,7 +3,7 @@
 use approx::assert_relative_eq;
 
 use gaitlab::export;
-use gaitlab::sim::{self, Config, ControllerKind, N, SimError};
+use gaitlab::sim::{self, Config, ControllerKind, N, SimError, coords};
 
 fn preset(name: &str) -> Config {
     Config::preset(name).unwrap()
@@ -20,6 +20,7 @@ fn ctc_error_follows_the_critically_damped_law() {
     let edot0: [f64; N] = std::array::from_fn(|i| first.q_dot[i] - 0.0);
     // the paper's start differs from q_d(0) on the swing hip by 2.54°
     assert_relative_eq!(e0[3].to_degrees(), 2.5422, epsilon = 1e-3);
+    assert_eq!(out.samples.len(), 1001, "the whole step is checked");
     let mut worst = 0.0f64;
     for s in &out.samples {
         for i in 0..N {
@@ -64,6 +65,7 @@ fn smc_tracks_better_than_ctc_under_disturbance() {
 #[test]
 fn disturbance_follows_eq_50() {
     let out = sim::run(&preset("case2-ctc")).unwrap();
+    assert_eq!(out.samples.len(), 1001);
     assert_eq!(
         out.samples[0].disturbance, [0.0; N],
         "q̇ = 0 at t = 0 gives sgn = 0"
@@ -111,16 +113,253 @@ fn four_steps_walk_forward_two_step_lengths() {
             assert_relative_eq!(s.t_s, k as f64 * 1e-3, epsilon = 1e-12);
             assert_eq!(s.step, (k.saturating_sub(1)) / 1000);
         }
-        // after each relabeling the walker restarts at rest near q_d(0)
-        for s in out
-            .samples
-            .iter()
-            .filter(|s| s.step > 0 && (s.t_s - s.step as f64).abs() < 1e-9)
-        {
-            assert_eq!(s.q_dot, [0.0; N]);
-            assert!(s.error.iter().all(|e| e.abs() < 0.05), "{:?}", s.error);
+        assert_restarts_at_rest(&config, &out.samples);
+    }
+}
+
+/// After each relabeling the walker restarts at rest (eq. 13 on q, q̇ reset to zero,
+/// ∫e reset), in the posture the previous step ended in: step k's first sample (one
+/// integrator step after the reset, at k·T + dt) is the first sample of a fresh run
+/// started at rest from R q(T), R the relabeling of eq. (13), to rounding (the two
+/// differ only in the global time k·T added to the stage times). Its rates are
+/// q̇(dt) = q̈ dt + O(dt²), not the q̇(T) + q̈ dt a run without the reset would have.
+fn assert_restarts_at_rest(config: &Config, samples: &[sim::Sample]) {
+    let period = config.gait.step_period_s;
+    let dt = config.simulation.dt_s;
+    let mut restarts = 0;
+    for k in 1..samples.len() {
+        let (end, first) = (&samples[k - 1], &samples[k]);
+        if first.step == end.step {
+            continue;
+        }
+        restarts += 1;
+        assert_eq!(first.step, end.step + 1);
+        assert_eq!(first.stance_leg, 1 - end.stance_leg);
+        assert_relative_eq!(first.t_s, first.step as f64 * period + dt, epsilon = 1e-9);
+        // the new stance foot is where the old swing tip was
+        assert_relative_eq!(first.stance_x_m, end.swing_tip_world[0], epsilon = 1e-12);
+        let mut fresh = *config;
+        fresh.simulation.initial_q_deg = coords::relabel(&end.q).map(f64::to_degrees);
+        fresh.simulation.initial_q_dot_radps = [0.0; N];
+        fresh.simulation.steps = 1;
+        let mut from_rest = sim::Simulation::from_config(&fresh).unwrap();
+        from_rest.advance().unwrap();
+        let want = from_rest.sample();
+        for i in 0..N {
+            assert_relative_eq!(first.q[i], want.q[i], epsilon = 1e-12);
+            assert_relative_eq!(first.q_dot[i], want.q_dot[i], epsilon = 1e-10);
+            assert_relative_eq!(first.error[i], want.error[i], epsilon = 1e-12);
+            assert_relative_eq!(
+                first.tau[i],
+                want.tau[i],
+                epsilon = 1e-7,
+                max_relative = 1e-9
+            );
         }
     }
+    assert_eq!(
+        restarts,
+        config.simulation.steps - 1,
+        "one restart per relabeling"
+    );
+}
+
+/// A gait whose step period is T_c = 0.8 s (T_F = T_c/2, so X_F = 0 still holds):
+/// steps end at k·T_c, each has T_c/dt samples, the desired hip reaches +x_hip at each
+/// step's end, and the hip advances 2 x_hip = L_SL/2 per step in the world.
+fn walk_with_period(period: f64) -> (Config, sim::RunOutput) {
+    let mut config = preset("case1");
+    config.gait.step_period_s = period;
+    config.gait.max_clearance_time_s = period / 2.0;
+    config.simulation.steps = 3;
+    let out = sim::run(&config).unwrap();
+    assert!(out.error.is_none(), "{:?}", out.error);
+    (config, out)
+}
+
+#[test]
+fn a_step_period_other_than_one_second_sets_the_step_clock() {
+    let period = 0.8;
+    let (config, out) = walk_with_period(period);
+    let dt = config.simulation.dt_s;
+    let per_step = (period / dt).round() as usize;
+    assert_eq!(per_step, 800);
+    assert_relative_eq!(out.dt_s, period / per_step as f64, epsilon = 1e-15);
+    assert_eq!(out.samples.len(), 3 * per_step + 1);
+    assert_eq!(out.step_ends.len(), 3);
+    let x_hip = config.gait.hip_half_travel_m;
+    for (k, end) in out.step_ends.iter().enumerate() {
+        assert_eq!(end.step, k);
+        assert_relative_eq!(end.t_s, (k + 1) as f64 * period, epsilon = 1e-9);
+        // the step's last sample: the hip's cubic (eq. 20) at its end, +x_hip
+        let last = &out.samples[(k + 1) * per_step];
+        assert_eq!(last.step, k);
+        assert_relative_eq!(last.t_s, end.t_s, epsilon = 1e-12);
+        assert_relative_eq!(
+            last.hip_des_world[0] - last.stance_x_m,
+            x_hip,
+            epsilon = 1e-9
+        );
+        // and the swing tip's (eq. 14a) at +L_SL/2, on the ground
+        let half = config.gait.step_length_m / 2.0;
+        assert_relative_eq!(
+            last.swing_tip_des_world[0] - last.stance_x_m,
+            half,
+            epsilon = 1e-9
+        );
+        assert!(last.swing_tip_des_world[1].abs() < 1e-9);
+        assert_relative_eq!(end.swing_tip[0], half, epsilon = 1e-3);
+        let first = &out.samples[k * per_step];
+        if k == 0 {
+            assert_relative_eq!(
+                first.hip_des_world[0] - first.stance_x_m,
+                -x_hip,
+                epsilon = 1e-9
+            );
+            assert_relative_eq!(
+                first.swing_tip_des_world[0] - first.stance_x_m,
+                -half,
+                epsilon = 1e-9
+            );
+        }
+    }
+    for (k, s) in out.samples.iter().enumerate() {
+        assert_relative_eq!(s.t_s, k as f64 * dt, epsilon = 1e-9);
+        assert_eq!(s.step, k.saturating_sub(1) / per_step);
+    }
+    let walked = out.samples.last().unwrap().hip_world[0] - out.samples[0].hip_world[0];
+    let l = config.gait.step_length_m;
+    assert!(
+        (walked - 1.5 * l).abs() < 0.01 * l,
+        "3 steps walked {walked} m, not 3 L_SL/2"
+    );
+    assert_restarts_at_rest(&config, &out.samples);
+}
+
+/// `set_gait` swaps the reference at once: the next sample's q_d is the new gait's
+/// at the current local time, and the integration follows it. A gait with another
+/// step period is refused by name and changes nothing.
+#[test]
+fn a_new_gait_takes_effect_at_once_and_a_new_period_is_refused() {
+    let config = preset("case1");
+    let model = sim::BipedModel::paper();
+    let mut sim = sim::Simulation::from_config(&config).unwrap();
+    let old = sim.gait().clone();
+    for _ in 0..300 {
+        sim.advance().unwrap();
+    }
+    let higher = sim::GaitParams {
+        max_clearance_m: 0.08,
+        ..config.gait
+    }
+    .build(&model)
+    .unwrap();
+    let t = sim.local_time();
+    assert!((higher.reference(t).q[4] - old.reference(t).q[4]).abs() > 1e-3);
+    let other_period = sim::GaitParams {
+        step_period_s: 0.8,
+        max_clearance_time_s: 0.4,
+        ..config.gait
+    }
+    .build(&model)
+    .unwrap();
+    let e = sim.set_gait(other_period).unwrap_err();
+    assert_eq!(e.field, "gait.step_period_s");
+    assert_eq!(sim.gait(), &old);
+    assert_eq!(sim.sample().q_des, old.reference(t).q);
+    sim.set_gait(higher.clone()).unwrap();
+    assert_eq!(sim.gait(), &higher);
+    // the closed loop is re-evaluated with the new reference (not left stale)
+    let mut fresh = sim.clone();
+    fresh.set_controller(*sim.controller()).unwrap();
+    assert_eq!(fresh.sample(), sim.sample());
+    assert!(!sim.has_pending_change());
+    for _ in 0..3 {
+        let t = sim.local_time();
+        let s = sim.sample();
+        let want = higher.reference(t).q;
+        for i in 0..N {
+            assert_relative_eq!(s.q_des[i], want[i], epsilon = 1e-12);
+            assert_relative_eq!(s.error[i], s.q[i] - want[i], epsilon = 1e-12);
+        }
+        sim.advance().unwrap();
+    }
+}
+
+/// A gait scheduled for the next step (with a new step period) takes over at the
+/// relabeling: the current step keeps its 1 s, the following ones last 0.8 s, with dt
+/// refitted to fill them. A model that does not build is refused by name and nothing
+/// is scheduled.
+#[test]
+fn a_scheduled_gait_with_a_new_period_starts_at_the_next_step() {
+    let mut config = preset("case1");
+    config.simulation.steps = 3;
+    config.simulation.dt_s = 0.0007; // rounded down to fill the step: 1 s / 1429
+    let mut sim = sim::Simulation::from_config(&config).unwrap();
+    assert_eq!(sim.substeps_per_step(), 1429);
+    for _ in 0..300 {
+        sim.advance().unwrap();
+    }
+    let model = sim::BipedModel::paper();
+    let gait = sim::GaitParams {
+        step_period_s: 0.8,
+        max_clearance_time_s: 0.4,
+        ..config.gait
+    }
+    .build(&model)
+    .unwrap();
+    let mut bad = config.model;
+    bad.thigh.mass_kg = 0.0;
+    let e = sim
+        .schedule_next_step(bad, config.plant, gait.clone())
+        .unwrap_err();
+    assert_eq!(e.field, "model.thigh.mass_kg");
+    assert!(!sim.has_pending_change());
+    sim.schedule_next_step(config.model, config.plant, gait.clone())
+        .unwrap();
+    assert!(sim.has_pending_change());
+    assert_eq!(sim.gait().period(), 1.0);
+    let mut ends = Vec::new();
+    while !sim.finished() {
+        if let Some(end) = sim.advance().unwrap() {
+            ends.push(end.t_s);
+        }
+        if sim.state().step > 0 {
+            assert!(!sim.has_pending_change());
+            assert_eq!(sim.gait(), &gait);
+        }
+    }
+    assert_eq!(ends.len(), 3);
+    for (got, want) in ends.iter().zip([1.0, 1.8, 2.6]) {
+        assert_relative_eq!(*got, want, epsilon = 1e-9);
+    }
+    assert_eq!(sim.substeps_per_step(), 1143);
+    assert_relative_eq!(sim.dt_s(), 0.8 / 1143.0, epsilon = 1e-15);
+}
+
+/// A new controller, disturbance or actuator limit takes effect at once: the sample
+/// right after the change is the one of a run configured with it from the start (at
+/// t = 0 the state is the same); an invalid one is refused and changes nothing.
+#[test]
+fn run_time_changes_take_effect_at_once() {
+    let base = preset("case2-ctc");
+    let mut other = preset("case2-smc");
+    other.disturbance.amplitude_nm = 4.0;
+    other.actuators.torque_limit_nm = [300.0, 250.0, 200.0, 150.0, 100.0];
+    let mut sim = sim::Simulation::from_config(&base).unwrap();
+    let want = sim::Simulation::from_config(&other).unwrap().sample();
+    assert_ne!(sim.sample().tau, want.tau);
+    let mut bad = other.controller;
+    bad.kp[0] = -1.0;
+    assert!(sim.set_controller(bad).is_err());
+    assert_eq!(sim.controller(), &base.controller);
+    sim.set_controller(other.controller).unwrap();
+    sim.set_disturbance(other.disturbance).unwrap();
+    sim.set_actuators(other.actuators).unwrap();
+    assert_eq!(sim.controller(), &other.controller);
+    assert_eq!(sim.disturbance(), &other.disturbance);
+    assert_eq!(sim.actuators(), &other.actuators);
+    assert_eq!(sim.sample(), want);
 }
 
 /// Same inputs give a bit-identical CSV; a different controller gives another one.
