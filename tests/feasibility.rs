@@ -300,6 +300,8 @@ fn the_judgements_hold_at_their_edges() {
     assert!(at(0.0, 0.0, 0.0).lifts());
     assert!(at(0.0, -1.0, 0.0).lifts() && !at(0.0, -1.0, 0.0).slips(&p));
     assert_eq!(at(1.0, 0.0, 0.0).friction_ratio(), f64::INFINITY);
+    // no push and no sideways force still needs more friction than any (not 0/0)
+    assert_eq!(at(0.0, 0.0, 0.0).friction_ratio(), f64::INFINITY);
     assert!(!at(0.0, 1e-9, 0.0).lifts());
     assert!(!at(60.0, 100.0, 0.0).slips(&p) && at(60.0001, 100.0, 0.0).slips(&p));
     assert!(at(-60.0001, 100.0, 0.0).slips(&p));

@@ -142,7 +142,7 @@ pub fn ground_reaction_from_trig(
     for j in 0..N {
         let w2 = theta_dot[j] * theta_dot[j];
         ma[0] += mu[j] * (cos[j] * theta_ddot[j] - sin[j] * w2);
-        ma[1] -= mu[j] * UP[j] * (sin[j] * theta_ddot[j] + cos[j] * w2);
+        ma[1] -= UP[j] * mu[j] * (sin[j] * theta_ddot[j] + cos[j] * w2);
     }
     let force_n = [ma[0], ma[1] + model.total_mass_kg() * model.gravity_mps2];
     GroundReaction {
