@@ -45,7 +45,15 @@ impl AtomicFile {
             anyhow::bail!("cannot write {}: it names no file", path.display());
         }
         let dir = parent_dir(path);
-        let tmp = tempfile::Builder::new()
+        let mut builder = tempfile::Builder::new();
+        // the permissions a plain write would give: the replaced file's, or 0666 less
+        // the umask for a new one (a temporary file alone would be 0600)
+        #[cfg(unix)]
+        builder.permissions(std::fs::metadata(path).map_or_else(
+            |_| std::os::unix::fs::PermissionsExt::from_mode(0o666),
+            |m| m.permissions(),
+        ));
+        let tmp = builder
             .prefix(&format!(
                 ".{}.tmp-",
                 path.file_name().unwrap_or_default().to_string_lossy()
@@ -129,7 +137,7 @@ pub fn csv_header() -> Vec<String> {
 }
 
 /// The values of one CSV row, in [`csv_header`] order (then the effort columns).
-fn row_values(s: &Sample, effort: bool, mut put: impl FnMut(f64)) {
+fn row_values(s: &Sample, effort: bool, feasibility: bool, mut put: impl FnMut(f64)) {
     put(s.t_s);
     for v in [
         &s.q,
@@ -156,12 +164,18 @@ fn row_values(s: &Sample, effort: bool, mut put: impl FnMut(f64)) {
         (0..N).for_each(|i| put(s.saturated[i] as u8 as f64));
         (0..N).for_each(|i| put(s.friction[i]));
     }
+    if feasibility {
+        let g = s.ground_reaction();
+        for x in [g.force_n[0], g.force_n[1], g.friction_ratio(), g.cop_x_m] {
+            put(x);
+        }
+    }
 }
 
 /// One CSV row of a sample, full double precision (shortest round-trip form).
 pub fn csv_row(s: &Sample) -> Vec<String> {
     let mut r = Vec::with_capacity(2 + 8 * N);
-    row_values(s, false, |x| r.push(x.to_string()));
+    row_values(s, false, false, |x| r.push(x.to_string()));
     r.insert(1, s.step.to_string());
     r
 }
@@ -171,20 +185,32 @@ pub fn csv_row(s: &Sample) -> Vec<String> {
 pub struct CsvSink<W: Write> {
     out: W,
     effort: bool,
+    feasibility: bool,
     line: String,
 }
 
 impl<W: Write> CsvSink<W> {
     /// Writes the header to `out`.
-    pub fn new(mut out: W, effort: bool) -> std::io::Result<Self> {
+    pub fn new(out: W, effort: bool) -> std::io::Result<Self> {
+        Self::with_columns(out, effort, false)
+    }
+
+    /// Writes the header to `out`: the [`csv_header`] columns, then the
+    /// [`effort_header`] ones when `effort`, then the [`FEASIBILITY_HEADER`] ones when
+    /// `feasibility`.
+    pub fn with_columns(mut out: W, effort: bool, feasibility: bool) -> std::io::Result<Self> {
         let mut header = csv_header();
         if effort {
             header.extend(effort_header());
+        }
+        if feasibility {
+            header.extend(FEASIBILITY_HEADER.iter().map(|s| s.to_string()));
         }
         writeln!(out, "{}", header.join(","))?;
         Ok(Self {
             out,
             effort,
+            feasibility,
             line: String::with_capacity(1024),
         })
     }
@@ -203,7 +229,7 @@ impl<W: Write> SampleSink for CsvSink<W> {
         line.clear();
         let mut first = true;
         let mut k = 0;
-        row_values(s, self.effort, |x| {
+        row_values(s, self.effort, self.feasibility, |x| {
             if !first {
                 line.push(',');
             }
@@ -223,6 +249,11 @@ impl<W: Write> SampleSink for CsvSink<W> {
 pub fn csv_bytes(samples: &[Sample]) -> Result<Vec<u8>> {
     csv_bytes_with(samples, false)
 }
+
+/// Extra columns of `--feasibility` ([`crate::sim::feasibility`]): the ground's force on
+/// the stance foot (N, x forward, y up), |F_x| / F_y (inf where the foot does not push),
+/// and the centre of pressure (m from the stance ankle, positive forward).
+pub const FEASIBILITY_HEADER: [&str; 4] = ["grf_x", "grf_y", "friction_ratio", "cop_x"];
 
 /// Extra columns of `--effort`: power τᵢ q̇ᵢ (W), saturation flags (0/1), friction (N·m).
 pub fn effort_header() -> Vec<String> {
@@ -280,8 +311,50 @@ pub struct Summary {
     pub hip_x_end_m: f64,
     /// Joint order of every per-joint array.
     pub joints: [&'static str; N],
+    /// Whether a real foot would hold the run (with `--feasibility`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub feasibility: Option<FeasibilityReport>,
     /// The parameters used.
     pub config: Config,
+}
+
+/// The feasibility part of a summary: how often, and how badly, a flat foot on that
+/// ground would lift, slip or tip ([`crate::sim::feasibility`]).
+#[derive(Clone, Debug, Serialize)]
+pub struct FeasibilityReport {
+    /// Fraction of the samples in which the foot would lift (F_y ≤ 0).
+    pub lift_fraction: f64,
+    /// ... slip (|F_x| > μ F_y).
+    pub slip_fraction: f64,
+    /// ... tip (the CoP outside the sole).
+    pub tip_fraction: f64,
+    /// ... do any of the three.
+    pub infeasible_fraction: f64,
+    /// The counts and the worst cases with their times.
+    #[serde(flatten)]
+    pub summary: crate::sim::FeasibilitySummary,
+    /// The foot and ground judged against.
+    pub params: crate::sim::FeasibilityParams,
+}
+
+impl FeasibilityReport {
+    /// The report of accumulated statistics.
+    pub fn from_stats(stats: &RunStats) -> Self {
+        let [
+            lift_fraction,
+            slip_fraction,
+            tip_fraction,
+            infeasible_fraction,
+        ] = stats.feasibility.fractions();
+        Self {
+            lift_fraction,
+            slip_fraction,
+            tip_fraction,
+            infeasible_fraction,
+            summary: stats.feasibility,
+            params: stats.feasibility_params,
+        }
+    }
 }
 
 impl Summary {
@@ -318,6 +391,7 @@ impl Summary {
             hip_x_start_m: first.map(|s| s.hip_world[0]).unwrap_or(f64::NAN),
             hip_x_end_m: last.map(|s| s.hip_world[0]).unwrap_or(f64::NAN),
             joints: crate::sim::JOINT_NAMES,
+            feasibility: None,
             config: *config,
         }
     }
@@ -336,11 +410,24 @@ pub fn run_to_files(
     csv: Option<&Path>,
     effort: bool,
 ) -> Result<(RunStats, crate::sim::RunEnd)> {
-    let mut stats = RunStats::default();
+    run_to_files_with(valid, csv, effort, false)
+}
+
+/// [`run_to_files`], with the feasibility columns in the CSV when `feasibility`.
+pub fn run_to_files_with(
+    valid: &crate::sim::ValidConfig,
+    csv: Option<&Path>,
+    effort: bool,
+    feasibility: bool,
+) -> Result<(RunStats, crate::sim::RunEnd)> {
+    let mut stats = RunStats::judging(valid.config().feasibility);
     match csv {
         Some(path) => {
             let file = AtomicFile::create(path)?;
-            let mut sink = (CsvSink::new(file, effort)?, &mut stats);
+            let mut sink = (
+                CsvSink::with_columns(file, effort, feasibility)?,
+                &mut stats,
+            );
             let end = crate::sim::run_streaming(valid, &mut sink)
                 .with_context(|| format!("writing CSV {}", path.display()))?;
             let (csv_sink, _) = sink;

@@ -394,3 +394,26 @@ fn a_write_failing_inside_a_run_stops_it_and_keeps_the_previous_file() {
     assert_eq!(std::fs::read(&path).unwrap(), b"{\"new\": true}\n");
     assert_eq!(entries(dir.path()), ["out.json"]);
 }
+
+/// An export gets the permissions a plain write would: 0666 less the umask when new,
+/// the replaced file's own when it replaces one (not the temporary file's 0600).
+#[cfg(unix)]
+#[test]
+fn exports_keep_ordinary_permissions() {
+    use std::os::unix::fs::PermissionsExt;
+    let dir = tempfile::tempdir().unwrap();
+    let fresh = dir.path().join("new.csv");
+    export::write_atomically(&fresh, b"a\n").unwrap();
+    // the umask of this process, as a plain create sees it
+    let plain = dir.path().join("plain.txt");
+    std::fs::write(&plain, b"x").unwrap();
+    let mode = |p: &std::path::Path| std::fs::metadata(p).unwrap().permissions().mode() & 0o777;
+    assert_eq!(mode(&fresh), mode(&plain));
+    assert_ne!(mode(&fresh), 0o600, "a temporary file's mode leaked");
+    let kept = dir.path().join("kept.csv");
+    std::fs::write(&kept, b"old").unwrap();
+    std::fs::set_permissions(&kept, std::fs::Permissions::from_mode(0o640)).unwrap();
+    export::write_atomically(&kept, b"new").unwrap();
+    assert_eq!(mode(&kept), 0o640);
+    assert_eq!(std::fs::read(&kept).unwrap(), b"new");
+}

@@ -78,12 +78,12 @@ fn angular_momentum(model: &BipedModel, theta: &[f64; N], theta_dot: &[f64; N]) 
 /// centre of mass; leaning forward puts it ahead of the ankle.
 #[test]
 fn a_biped_held_still_stands_on_its_centre_of_mass() {
-    for plant in [PlantParams::default(), {
-        let mut p = PlantParams::default();
-        p.payload_kg = 20.0;
-        p.payload_height_m = 0.4;
-        p
-    }] {
+    let pack = PlantParams {
+        payload_kg: 20.0,
+        payload_height_m: 0.4,
+        ..PlantParams::default()
+    };
+    for plant in [PlantParams::default(), pack] {
         let model = plant.build(&sim::ModelParams::default()).unwrap();
         let weight = model.links.iter().map(|k| k.mass_kg).sum::<f64>() * model.gravity_mps2;
         let mut checked = 0;
@@ -250,14 +250,14 @@ fn the_summary_counts_lift_slip_and_tip_from_the_samples() {
         .iter()
         .map(|s| s.grf_n[1])
         .fold(f64::INFINITY, f64::min);
-    assert_eq!(summary.min_grf_y().value, min_fy);
+    assert_eq!(summary.min_grf_y_n.value, min_fy);
     let at = out
         .samples
         .iter()
         .find(|s| s.grf_n[1] == min_fy)
         .unwrap()
         .t_s;
-    assert_eq!(summary.min_grf_y().t_s, at);
+    assert_eq!(summary.min_grf_y_n.t_s, at);
     let max_ratio = out
         .samples
         .iter()
@@ -323,7 +323,7 @@ fn the_judgements_hold_at_their_edges() {
         ),
         (1, 1, 1, 2)
     );
-    assert_eq!((s.min_grf_y().value, s.min_grf_y().t_s), (-5.0, 0.5));
+    assert_eq!((s.min_grf_y_n.value, s.min_grf_y_n.t_s), (-5.0, 0.5));
     assert_eq!(
         (s.max_friction_ratio.value, s.max_friction_ratio.t_s),
         (0.7, 1.5)
@@ -382,4 +382,74 @@ fn the_feasibility_table_is_checked_by_key() {
         Config::from_toml_str(&format!("[feasibility]\n{src}\n"))
             .unwrap_or_else(|e| panic!("{src}: {e}"));
     }
+}
+
+/// The search's answer holds: the gait it returns is periodic and starts on itself, no
+/// sample of it needs glue, and a step one resolution longer does; refused ranges say so.
+#[test]
+fn the_longest_feasible_step_stands_and_a_longer_one_does_not() {
+    use gaitlab::sim::feasibility::{longest_feasible_step, periodic_gait_config, run_feasibility};
+    let mut config = preset("case1");
+    config.simulation.steps = 2;
+    let found = longest_feasible_step(&config, 0.02, 0.4, 0.02, 0.002).unwrap();
+    assert!(found.tried.len() >= 20, "{} tried", found.tried.len());
+    let l = found.longest_m.expect("a short step stands");
+    let best = periodic_gait_config(&config, l).unwrap();
+    assert_eq!(best.gait.hip_half_travel_m, l / 4.0);
+    // started on the gait: CTC on the model tracks it from the first sample
+    let first = sim::run(&best).unwrap().samples[0];
+    assert!(
+        first.error.iter().all(|e| e.abs() < 1e-12),
+        "{:?}",
+        first.error
+    );
+    let f = run_feasibility(&best).unwrap();
+    assert_eq!(f.infeasible_samples, 0);
+    assert_eq!(f.samples, 2001);
+    let longer = run_feasibility(&periodic_gait_config(&config, l + 0.002).unwrap()).unwrap();
+    assert!(longer.infeasible_samples > 0, "{longer:?}");
+    // every point tried on the grid above the answer failed
+    assert!(
+        found
+            .tried
+            .iter()
+            .filter(|t| t.0 > l + 1e-12)
+            .all(|t| t.1 > 0.0)
+    );
+    assert!(
+        found
+            .tried
+            .iter()
+            .any(|t| (t.0 - l).abs() < 1e-12 && t.1 == 0.0)
+    );
+    // the paper's step (1.136 m) does not stand even when started on its gait
+    let paper = run_feasibility(&periodic_gait_config(&config, 1.136045).unwrap()).unwrap();
+    assert!(paper.tip_samples > paper.samples / 2, "{paper:?}");
+    println!(
+        "longest feasible step (grid 0.02 m, resolution 2 mm): {l:.4} m; the paper's step tips in {:.1}% of the samples",
+        paper.fractions()[2] * 100.0
+    );
+    for (from, to, grid, res) in [
+        (0.0, 0.4, 0.02, 0.002),
+        (0.4, 0.2, 0.02, 0.002),
+        (0.02, 0.4, 0.0, 0.002),
+        (0.02, 0.4, 0.01, 0.02),
+        (0.02, 1e9, 0.01, 0.001),
+        (f64::NAN, 0.4, 0.02, 0.002),
+    ] {
+        let e = longest_feasible_step(&config, from, to, grid, res).unwrap_err();
+        assert_eq!(e.field, "step_length_m", "{from} {to} {grid} {res}: {e}");
+    }
+    // the bounds themselves: exactly 10,000 grid intervals, a resolution of a micron or
+    // equal to the grid are accepted; one more interval or a finer resolution are not
+    use gaitlab::sim::feasibility::check_search;
+    assert!(check_search(0.5, 1.5, 1e-4, 1e-4).is_ok());
+    assert!(check_search(0.5, 1.5, 0.99e-4, 0.99e-4).is_err());
+    assert!(check_search(0.1, 0.2, 0.01, 1e-6).is_ok());
+    assert!(check_search(0.1, 0.2, 0.01, 0.99e-6).is_err());
+    assert!(check_search(0.1, 0.2, 0.01, 0.01).is_ok());
+    assert!(check_search(0.1, 0.2, 0.01, 0.0101).is_err());
+    assert!(check_search(0.1, 0.1, 0.01, 0.001).is_err());
+    assert!(check_search(0.1, f64::INFINITY, 0.01, 0.001).is_err());
+    assert!(check_search(0.1, 0.2, -0.01, 0.001).is_err());
 }

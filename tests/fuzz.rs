@@ -772,8 +772,9 @@ fn fixtures() -> &'static [String] {
     })
 }
 
-const COMMANDS: [&str; 9] = [
+const COMMANDS: [&str; 10] = [
     "run",
+    "feasible-step",
     "model",
     "compare",
     "preset",
@@ -784,7 +785,13 @@ const COMMANDS: [&str; 9] = [
     "rnu",
 ];
 
-const FLAGS: [&str; 35] = [
+const FLAGS: [&str; 41] = [
+    "--feasibility",
+    "--from",
+    "--to",
+    "--grid",
+    "--resolution",
+    "--soak-hours",
     "--preset",
     "--config",
     "--steps",
@@ -885,6 +892,17 @@ fn flags_of(command: Option<&str>) -> Vec<&'static str> {
             "--csv",
             "--summary",
             "--effort",
+            "--feasibility",
+        ],
+        Some("feasible-step") => vec![
+            "--preset",
+            "--config",
+            "--steps",
+            "--from",
+            "--to",
+            "--grid",
+            "--resolution",
+            "--out",
         ],
         Some("model") => vec!["--theta", "--theta-dot", "--tau-theta", "--config"],
         Some("compare") => vec![

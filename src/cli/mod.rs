@@ -16,6 +16,7 @@ use crate::sim::{self, Config};
 #[cfg(feature = "gui")]
 mod app;
 mod compare;
+mod feasible;
 mod model;
 mod preset;
 #[cfg(feature = "gui")]
@@ -57,6 +58,9 @@ enum Command {
     Model(model::ModelArgs),
     /// Run several configurations side by side (in lock step) and compare them.
     Compare(compare::CompareArgs),
+    /// Find the longest step whose gait a real foot could hold (no lift, no slip, the
+    /// centre of pressure under the sole on every sample).
+    FeasibleStep(feasible::FeasibleStepArgs),
     /// Print a built-in preset (TOML) to copy and edit; without a name, list them.
     Preset {
         /// case1, case2-ctc, case2-smc or case2-smc-sign.
@@ -87,6 +91,7 @@ impl Cli {
             Some(Command::Run(args)) => run::configure(args).map(|_| ()),
             Some(Command::Model(args)) => model::configure(args).map(|_| ()),
             Some(Command::Compare(args)) => compare::configure(args).map(|_| ()),
+            Some(Command::FeasibleStep(args)) => feasible::configure(args).map(|_| ()),
             Some(Command::Preset { name: Some(name) }) => sim::config::preset_source(name)
                 .map(|_| ())
                 .ok_or_else(|| sim::ConfigError::UnknownPreset(name.clone()).into()),
@@ -111,6 +116,7 @@ pub fn main() -> ExitCode {
         Some(Command::Model(args)) => model::model(args),
         Some(Command::Preset { name }) => preset::preset(name),
         Some(Command::Compare(args)) => compare::compare(args),
+        Some(Command::FeasibleStep(args)) => feasible::feasible_step(args),
         #[cfg(feature = "gui")]
         Some(Command::App(args)) => app::app(args),
         #[cfg(feature = "gui")]

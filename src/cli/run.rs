@@ -33,6 +33,13 @@ pub(crate) struct RunArgs {
     /// Add effort columns to the CSV: pow0..4 (τ q̇, W), sat0..4 (at the limit), fric0..4.
     #[arg(long)]
     pub effort: bool,
+    /// Judge whether a real foot would hold the run: CSV columns grf_x, grf_y
+    /// (the ground's force on the stance foot, N), friction_ratio (|F_x|/F_y) and cop_x
+    /// (centre of pressure, m ahead of the ankle); the summary's `feasibility` gives how
+    /// often the foot would lift, slip or tip, each worst case and its time (the foot
+    /// and ground: the preset's [feasibility] table).
+    #[arg(long)]
+    pub feasibility: bool,
 }
 
 /// The configuration the command runs, its flags applied, validated.
@@ -57,9 +64,16 @@ pub(crate) fn run(args: RunArgs) -> Result<ExitCode> {
         None => None,
     };
     // streamed: the CSV is written as the run goes, the summary accumulates online
-    let (stats, end) = export::run_to_files(&valid, args.csv.as_deref(), args.effort)?;
-    let summary = Summary::from_stats(&config, &stats, end.error.as_ref(), end.dt_s);
+    let (stats, end) =
+        export::run_to_files_with(&valid, args.csv.as_deref(), args.effort, args.feasibility)?;
+    let mut summary = Summary::from_stats(&config, &stats, end.error.as_ref(), end.dt_s);
+    if args.feasibility {
+        summary.feasibility = Some(export::FeasibilityReport::from_stats(&stats));
+    }
     print_table(&config, &summary);
+    if let Some(f) = &summary.feasibility {
+        print_feasibility(f);
+    }
     if let (Some(mut file), Some(path)) = (summary_file, &args.summary) {
         use std::io::Write;
         file.write_all(summary.to_json().as_bytes())
@@ -109,5 +123,36 @@ fn print_table(config: &Config, s: &Summary) {
         s.hip_x_start_m,
         s.hip_x_end_m,
         s.hip_x_end_m - s.hip_x_start_m
+    );
+}
+
+fn print_feasibility(f: &export::FeasibilityReport) {
+    let s = &f.summary;
+    let p = &f.params;
+    println!(
+        "feasibility (mu = {}, sole {} m behind to {} m ahead of the ankle): the foot would lift in {:.1}%, slip in {:.1}%, tip in {:.1}% of the samples ({:.1}% infeasible)",
+        p.friction_coefficient,
+        p.heel_m,
+        p.toe_m,
+        f.lift_fraction * 100.0,
+        f.slip_fraction * 100.0,
+        f.tip_fraction * 100.0,
+        f.infeasible_fraction * 100.0
+    );
+    println!(
+        "  lowest F_y {:.1} N at t = {:.3} s; highest |F_x|/F_y {:.3} at t = {:.3} s; CoP {:.3} to {:.3} m, {} {:.3} m at t = {:.3} s",
+        s.min_grf_y_n.value,
+        s.min_grf_y_n.t_s,
+        s.max_friction_ratio.value,
+        s.max_friction_ratio.t_s,
+        s.cop_min_m,
+        s.cop_max_m,
+        if s.max_cop_overhang_m.value > 0.0 {
+            "farthest outside the sole"
+        } else {
+            "always on the sole, closest to an edge"
+        },
+        s.max_cop_overhang_m.value.abs(),
+        s.max_cop_overhang_m.t_s
     );
 }

@@ -28,8 +28,10 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::config::Config;
 use super::error::ParamError;
 use super::model::{BipedModel, N, UP};
+use super::run::{RunStats, run_streaming};
 
 /// The foot and the ground (the `[feasibility]` table of a preset).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -184,6 +186,12 @@ impl Worst {
             *self = Self { value, t_s };
         }
     }
+
+    fn keep_min(&mut self, value: f64, t_s: f64, first: bool) {
+        if first || value < self.value {
+            *self = Self { value, t_s };
+        }
+    }
 }
 
 /// Feasibility over a run, accumulated online (fixed size).
@@ -199,7 +207,7 @@ pub struct FeasibilitySummary {
     pub tip_samples: u64,
     /// Samples in which any of the three happens.
     pub infeasible_samples: u64,
-    /// The lowest F_y (most negative is worst), N.
+    /// The lowest F_y, N (at or below zero the foot lifts).
     pub min_grf_y_n: Worst,
     /// The highest friction ratio |F_x| / F_y over the samples that push.
     pub max_friction_ratio: Worst,
@@ -218,7 +226,7 @@ impl FeasibilitySummary {
         let first = self.samples == 0;
         let first_pushing = self.samples == self.lift_samples;
         self.samples += 1;
-        self.min_grf_y_n.keep_max(-g.force_n[1], t_s, first);
+        self.min_grf_y_n.keep_min(g.force_n[1], t_s, first);
         let (lifts, slips, tips) = (g.lifts(), g.slips(p), g.tips(p));
         self.lift_samples += u64::from(lifts);
         self.slip_samples += u64::from(slips);
@@ -239,14 +247,6 @@ impl FeasibilitySummary {
         }
     }
 
-    /// The lowest F_y, N (the stored worst is its negative).
-    pub fn min_grf_y(&self) -> Worst {
-        Worst {
-            value: -self.min_grf_y_n.value,
-            t_s: self.min_grf_y_n.t_s,
-        }
-    }
-
     /// Fraction of the samples in which the foot would lift, slip, tip, or any.
     pub fn fractions(&self) -> [f64; 4] {
         let n = self.samples.max(1) as f64;
@@ -258,4 +258,117 @@ impl FeasibilitySummary {
         ]
         .map(|k| k as f64 / n)
     }
+}
+
+/// The gait of `config` with step length `step_length_m`, made periodic (x_hip =
+/// L_SL / 4, the condition for the relabeled gait to repeat) and started on itself
+/// (the initial state is q_d(0), q̇_d(0)), so that under CTC on the model the motion
+/// is the gait's own and what the foot needs is the gait's, not a start-up transient's.
+pub fn periodic_gait_config(config: &Config, step_length_m: f64) -> Result<Config, ParamError> {
+    let mut c = *config;
+    c.gait.step_length_m = step_length_m;
+    c.gait.hip_half_travel_m = step_length_m / 4.0;
+    let model = c.model.build()?;
+    let r = c.gait.build(&model)?.reference(0.0);
+    c.simulation.initial_q_deg = r.q.map(f64::to_degrees);
+    c.simulation.initial_q_dot_radps = r.q_dot;
+    Ok(c)
+}
+
+/// Feasibility of a whole run of `config`: `None` when it cannot run or stops early.
+pub fn run_feasibility(config: &Config) -> Option<FeasibilitySummary> {
+    let valid = config.validated().ok()?;
+    let mut stats = RunStats::judging(config.feasibility);
+    let end = run_streaming(&valid, &mut stats).ok()?;
+    end.error.is_none().then_some(stats.feasibility)
+}
+
+/// What [`longest_feasible_step`] found.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct StepSearch {
+    /// The longest step length found feasible, m (`None`: none on the grid).
+    pub longest_m: Option<f64>,
+    /// Each step length tried, with its fraction of infeasible samples (1 where the
+    /// gait cannot be built or the run stops), in the order tried.
+    pub tried: Vec<(f64, f64)>,
+}
+
+/// Refuses a search range that is not 0 < from < to, a grid or resolution that is not
+/// positive, a resolution under 1e-6 m or coarser than the grid, or more than 10,000
+/// grid points.
+pub fn check_search(
+    from_m: f64,
+    to_m: f64,
+    grid_m: f64,
+    resolution_m: f64,
+) -> Result<(), ParamError> {
+    let positive = |v: f64| v.is_finite() && v > 0.0;
+    if !(positive(from_m) && positive(to_m) && from_m < to_m) {
+        return Err(ParamError::new(
+            "step_length_m",
+            format!("the range must be 0 < from < to (got {from_m} to {to_m})"),
+        ));
+    }
+    if !(positive(grid_m) && resolution_m >= 1e-6 && resolution_m <= grid_m)
+        || (to_m - from_m) / grid_m > 10_000.0
+    {
+        return Err(ParamError::new(
+            "step_length_m",
+            format!(
+                "the grid must be positive with at most 10,000 points, and the resolution from 1e-6 m (a micron) to the grid (got grid {grid_m}, resolution {resolution_m})"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Searches step lengths from `from_m` to `to_m` on a grid of `grid_m`, under the
+/// controller of `config` and its foot, for the longest whose gait (made periodic and
+/// started on itself, [`periodic_gait_config`]) needs no glue: the foot pushes, does
+/// not slip and keeps the centre of pressure under the sole on every sample. The
+/// longest feasible grid point is refined by bisection towards the next one, to
+/// `resolution_m`.
+pub fn longest_feasible_step(
+    config: &Config,
+    from_m: f64,
+    to_m: f64,
+    grid_m: f64,
+    resolution_m: f64,
+) -> Result<StepSearch, ParamError> {
+    check_search(from_m, to_m, grid_m, resolution_m)?;
+    let mut tried = Vec::new();
+    let mut judge = |l: f64| -> bool {
+        let infeasible = periodic_gait_config(config, l)
+            .ok()
+            .and_then(|c| run_feasibility(&c))
+            .map_or(1.0, |f| f.fractions()[3]);
+        tried.push((l, infeasible));
+        infeasible == 0.0
+    };
+    let points = ((to_m - from_m) / grid_m + 1e-9).floor() as usize;
+    let mut best = None;
+    for k in 0..=points {
+        let l = from_m + k as f64 * grid_m;
+        if judge(l) {
+            best = Some(l);
+        }
+    }
+    if let Some(lo) = best {
+        let (mut lo, mut hi) = (lo, (lo + grid_m).min(to_m));
+        if hi > lo {
+            while hi - lo > resolution_m {
+                let mid = 0.5 * (lo + hi);
+                if judge(mid) {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+        }
+        best = Some(lo);
+    }
+    Ok(StepSearch {
+        longest_m: best,
+        tried,
+    })
 }

@@ -7,6 +7,7 @@ use std::io;
 
 use super::config::{Config, ValidConfig};
 use super::error::{ParamError, SimError};
+use super::feasibility::{FeasibilityParams, FeasibilitySummary};
 use super::metrics::{Metrics, MetricsAccumulator};
 use super::state::{Sample, StepEnd};
 use super::walking::Simulation;
@@ -152,6 +153,10 @@ pub fn run_in_lock_step_streaming<S: SampleSink>(
 pub struct RunStats {
     /// Tracking and effort, accumulated.
     pub metrics: MetricsAccumulator,
+    /// Whether a real foot would hold the ground reactions, accumulated.
+    pub feasibility: FeasibilitySummary,
+    /// The foot and ground they are judged against.
+    pub feasibility_params: FeasibilityParams,
     /// The first sample.
     pub first: Option<Sample>,
     /// The latest sample.
@@ -160,9 +165,22 @@ pub struct RunStats {
     pub step_ends: Vec<StepEnd>,
 }
 
+impl RunStats {
+    /// Statistics whose feasibility is judged against `feasibility` (the default
+    /// judges against the default foot).
+    pub fn judging(feasibility: FeasibilityParams) -> Self {
+        Self {
+            feasibility_params: feasibility,
+            ..Self::default()
+        }
+    }
+}
+
 impl SampleSink for RunStats {
     fn on_sample(&mut self, s: &Sample) -> io::Result<()> {
         self.metrics.add(s);
+        self.feasibility
+            .add(&s.ground_reaction(), s.t_s, &self.feasibility_params);
         if self.first.is_none() {
             self.first = Some(*s);
         }
