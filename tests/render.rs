@@ -125,3 +125,71 @@ fn stick_diagram_holds_the_requested_number_of_poses() {
     assert!(count(palette.desired_path) > 50, "desired path pixels");
     assert!(count(palette.actual_path) > 50, "actual path pixels");
 }
+
+/// The ground-reaction overlay: the CoP dot where the sample puts it, green on the
+/// sole and red off it (with a red line back to the sole), the arrow along F.
+#[test]
+fn ground_reaction_overlay_shows_the_cop_and_the_force() {
+    let Some(mut gpu) = gpu("ground_reaction_overlay_shows_the_cop_and_the_force") else {
+        return;
+    };
+    use gaitlab::render::figure::{FEASIBLE, GRF_M_PER_N, INFEASIBLE};
+    use gaitlab::render::{FigureInput, GroundOverlay, Overlays, build_scene};
+    let (w, h) = (800u32, 400u32);
+    let size = [w as f64, h as f64];
+    let palette = Palette::DARK;
+    let camera = stick::follow_camera(0.0, size);
+    let overlays = Overlays {
+        ghost: false,
+        swing_paths: false,
+        hip_path: false,
+        trail: false,
+        com: false,
+        ground_reaction: true,
+    };
+    let px = 1.0 / camera.scale_px_per_m;
+    for (cop, on_sole, holds) in [(0.1, true, true), (-0.3, false, true), (0.05, true, false)] {
+        let ground = GroundOverlay {
+            ankle_x_m: 0.2,
+            force_n: [200.0, 600.0],
+            cop_x_m: cop,
+            heel_m: 0.07,
+            toe_m: 0.18,
+            cop_on_sole: on_sole,
+            force_holds: holds,
+        };
+        let input = FigureInput {
+            ground: Some(ground),
+            ..FigureInput::default()
+        };
+        let scene = build_scene(&input, &overlays, camera, size, &palette);
+        let img = gpu.render(&scene, w, h).unwrap();
+        let at = |p: [f64; 2]| {
+            let q = camera.to_pixels(p, size);
+            *img.get_pixel(q[0].round() as u32, q[1].round() as u32)
+        };
+        let dot = [0.2 + cop, -7.0 * px];
+        let want = if on_sole { FEASIBLE } else { INFEASIBLE };
+        assert!(
+            close(&at(dot), want, 3),
+            "CoP {cop}: dot pixel {:?}",
+            at(dot)
+        );
+        // the arrow, halfway along F from the dot
+        let mid = [dot[0] + 100.0 * GRF_M_PER_N, dot[1] + 300.0 * GRF_M_PER_N];
+        let arrow = if holds { FEASIBLE } else { INFEASIBLE };
+        assert!(
+            close(&at(mid), arrow, 3),
+            "CoP {cop}: arrow pixel {:?}",
+            at(mid)
+        );
+        // off the sole, the red line back to the heel
+        let back = [0.2 + (cop - 0.07) / 2.0, -7.0 * px];
+        assert_eq!(
+            close(&at(back), INFEASIBLE, 3),
+            !on_sole,
+            "line pixel {:?}",
+            at(back)
+        );
+    }
+}

@@ -173,6 +173,11 @@ impl GaitlabApp {
         ui.checkbox(&mut ov.hip_path, "Hip path");
         ui.checkbox(&mut ov.trail, "Stick-diagram trail");
         ui.checkbox(&mut ov.com, "Centre of mass");
+        ui.checkbox(
+            &mut ov.ground_reaction,
+            "Ground reaction and centre of pressure",
+        )
+        .on_hover_text(FEASIBILITY_HELP);
         ui.add(
             egui::Slider::new(&mut self.settings.trail_every_ms, 20.0..=500.0)
                 .text("trail every [ms]"),
@@ -191,3 +196,9 @@ impl GaitlabApp {
         }
     }
 }
+
+/// What the ground-reaction overlay shows, in two sentences.
+pub const FEASIBILITY_HELP: &str = "The arrow is the force the ground must exert on the stance foot (F = M a_com − M g): \
+a real foot can only push, and only within friction (|F_x| ≤ μ F_y), so the arrow turns red when it pulls or leans too far. \
+The dot is the centre of pressure the ankle torque needs (x_cop = −τ_ankle / F_y), and the bar is the sole: \
+outside it, red, a real foot would tip over its heel or toe (the model's foot is pinned; this says whether it needs to be).";

@@ -302,6 +302,7 @@ impl GaitlabApp {
             },
             color: TRACK_COLORS[0],
         });
+        self.settings.foot = self.config.feasibility;
         plots::plots_ui(ui, &self.buffer, main.as_ref(), &others, &mut self.settings)
     }
 }

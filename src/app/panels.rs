@@ -23,7 +23,8 @@ pub struct UiSettings {
     pub joints_shown: [bool; N],
     /// Joint of the q vs q_d plot.
     pub tracking_joint: usize,
-    /// Which third plot: 0 q vs q_d, 1 sliding surface, 2 disturbance.
+    /// Which third plot: 0 q vs q_d, 1 sliding surface, 2 disturbance, 3 feasibility
+    /// (centre of pressure and friction ratio against the foot's limits).
     pub third_plot: usize,
     /// Walk without end (true) or `config.simulation.steps` steps.
     pub endless: bool,
@@ -37,6 +38,10 @@ pub struct UiSettings {
     pub trail_every_ms: f64,
     /// Compared bipeds in lanes (true) or overlaid.
     pub lanes: bool,
+    /// The foot the feasibility plot judges against (the running configuration's,
+    /// set by the app each frame; not saved).
+    #[serde(skip)]
+    pub foot: crate::sim::FeasibilityParams,
 }
 
 impl Default for UiSettings {
@@ -56,6 +61,7 @@ impl Default for UiSettings {
             max_speed: false,
             trail_every_ms: 100.0,
             lanes: false,
+            foot: Default::default(),
         }
     }
 }

@@ -335,12 +335,19 @@ pub fn plots_ui(
         ui.separator();
         egui::ComboBox::from_label("third plot")
             .selected_text(
-                ["q vs q_d", "sliding surface s", "disturbance τ_dist"][settings.third_plot.min(2)],
+                [
+                    "q vs q_d",
+                    "sliding surface s",
+                    "disturbance τ_dist",
+                    "feasibility (CoP, friction)",
+                ][settings.third_plot.min(3)],
             )
             .show_ui(ui, |ui| {
                 ui.selectable_value(&mut settings.third_plot, 0, "q vs q_d");
                 ui.selectable_value(&mut settings.third_plot, 1, "sliding surface s");
                 ui.selectable_value(&mut settings.third_plot, 2, "disturbance τ_dist");
+                ui.selectable_value(&mut settings.third_plot, 3, "feasibility (CoP, friction)")
+                    .on_hover_text(crate::app::menu::FEASIBILITY_HELP);
             });
         if settings.third_plot == 0 {
             egui::ComboBox::from_label("joint")
@@ -444,6 +451,49 @@ pub fn plots_ui(
                         height - 18.0,
                         &overlay,
                     );
+                }
+                3 => {
+                    let foot = settings.foot;
+                    ui.label("Could a real foot hold it? CoP and |F_x|/F_y")
+                        .on_hover_text(crate::app::menu::FEASIBILITY_HELP);
+                    let (t0, t1) = points
+                        .first()
+                        .zip(points.last())
+                        .map_or((0.0, 1.0), |(a, b)| (a.t_s, b.t_s.max(a.t_s + 1e-3)));
+                    let limit = |name: &str, y: f64, color: Color32| {
+                        Line::new(name.to_string(), vec![[t0, y], [t1, y]])
+                            .color(color)
+                            .style(egui_plot::LineStyle::dashed_loose())
+                            .width(1.5)
+                    };
+                    Plot::new("feasibility plot")
+                        .legend(Legend::default())
+                        .height(height - 18.0)
+                        .x_axis_label("t [s]")
+                        .y_axis_label("CoP [m], |F_x|/F_y")
+                        .allow_scroll(false)
+                        .show(ui, |p| {
+                            let sole = Color32::from_rgb(150, 150, 160);
+                            p.line(limit("heel", -foot.heel_m, sole));
+                            p.line(limit("toe", foot.toe_m, sole));
+                            p.line(
+                                Line::new("CoP", series(&points, |s| s.cop_x_m))
+                                    .color(Color32::from_rgb(60, 200, 90))
+                                    .width(1.5),
+                            );
+                            let mu = Color32::from_rgb(230, 160, 40);
+                            p.line(limit("μ", foot.friction_coefficient, mu));
+                            p.line(
+                                Line::new(
+                                    "|F_x|/F_y",
+                                    series(&points, |s| {
+                                        s.ground_reaction().friction_ratio().min(10.0)
+                                    }),
+                                )
+                                .color(mu)
+                                .width(1.5),
+                            );
+                        });
                 }
                 _ => {
                     ui.label("Disturbance τ_dist (eq. 50)");

@@ -174,12 +174,23 @@ pub fn viewport_ui(
     }
     // legend and HUD
     let mut y = rect.top() + 8.0;
-    for (label, color) in [
+    let mut legend = vec![
         ("leg A", palette.legs[0]),
         ("leg B", palette.legs[1]),
         ("desired swing path (dashed)", palette.desired_path),
         ("actual swing path", palette.actual_path),
-    ] {
+    ];
+    if settings.overlays.ground_reaction && input.ground.is_some() {
+        legend.push((
+            "ground force, CoP on the sole",
+            crate::render::figure::FEASIBLE,
+        ));
+        legend.push((
+            "red: a real foot would slip or tip",
+            crate::render::figure::INFEASIBLE,
+        ));
+    }
+    for (label, color) in legend {
         painter.circle_filled(Pos2::new(rect.left() + 14.0, y + 7.0), 5.0, rgba(color));
         painter.text(
             Pos2::new(rect.left() + 26.0, y),

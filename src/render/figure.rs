@@ -73,6 +73,10 @@ pub struct Overlays {
     pub trail: bool,
     /// The whole-body centre of mass.
     pub com: bool,
+    /// The ground's force on the stance foot as an arrow from the centre of pressure,
+    /// the sole as a bar from heel to toe, and the centre of pressure as a dot on it
+    /// (red where a real foot could not hold it: [`crate::sim::feasibility`]).
+    pub ground_reaction: bool,
 }
 
 impl Default for Overlays {
@@ -83,9 +87,38 @@ impl Default for Overlays {
             hip_path: false,
             trail: false,
             com: false,
+            ground_reaction: true,
         }
     }
 }
+
+/// What the ground-reaction overlay draws, in the world frame.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GroundOverlay {
+    /// World x of the stance ankle, m.
+    pub ankle_x_m: f64,
+    /// The ground's force on the stance foot (x forward, y up), N.
+    pub force_n: [f64; 2],
+    /// The centre of pressure, m from the ankle (positive forward).
+    pub cop_x_m: f64,
+    /// The sole: heel behind and toe ahead of the ankle, m.
+    pub heel_m: f64,
+    /// See `heel_m`.
+    pub toe_m: f64,
+    /// The CoP lies on the sole (and the foot pushes).
+    pub cop_on_sole: bool,
+    /// The foot pushes within friction.
+    pub force_holds: bool,
+}
+
+/// Metres of arrow per newton of ground reaction (the biped's weight, about 620 N,
+/// is a 0.31 m arrow).
+pub const GRF_M_PER_N: f64 = 0.0005;
+
+/// Colour of what a real foot holds.
+pub const FEASIBLE: Rgba = [0.20, 0.78, 0.35, 1.0];
+/// Colour of what it could not.
+pub const INFEASIBLE: Rgba = [0.95, 0.18, 0.18, 1.0];
 
 /// One posture in the world frame, with which physical leg is the stance leg.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -148,6 +181,8 @@ pub struct FigureInput {
     pub com: Option<[f64; 2]>,
     /// Other bipeds (side-by-side comparison), drawn behind the main one.
     pub companions: Vec<Companion>,
+    /// The ground reaction of the main biped's latest sample.
+    pub ground: Option<GroundOverlay>,
 }
 
 /// A compared biped: its posture, a tint for its torso, and a vertical offset (lanes).
@@ -289,6 +324,11 @@ pub fn build_scene(
         scene.line(under - half, under + half, 3.0, palette.stance_marker);
         add_figure(&mut scene, a, palette, LINK_RADIUS_PX, 1.0, true);
     }
+    if overlays.ground_reaction
+        && let Some(g) = &input.ground
+    {
+        add_ground_reaction(&mut scene, g, px, palette);
+    }
     if overlays.com
         && let Some(c) = input.com
     {
@@ -296,4 +336,38 @@ pub fn build_scene(
         scene.disc(c, 3.0, palette.background);
     }
     scene
+}
+
+/// The sole just under the ground line, the CoP on it (beyond it when the foot would
+/// tip), and the ground's force as an arrow from the CoP; `px` is metres per pixel.
+fn add_ground_reaction(scene: &mut Scene, g: &GroundOverlay, px: f64, palette: &Palette) {
+    let y = -7.0 * px;
+    let x0 = g.ankle_x_m;
+    scene.line(
+        [x0 - g.heel_m, y],
+        [x0 + g.toe_m, y],
+        3.0,
+        faded(palette.ground, 0.9),
+    );
+    let cop_colour = if g.cop_on_sole { FEASIBLE } else { INFEASIBLE };
+    // a CoP far off the sole is drawn at the sole's end plus 0.5 m at most, so that it
+    // stays in view
+    let cop = g.cop_x_m.clamp(-g.heel_m - 0.5, g.toe_m + 0.5);
+    let at = DVec2::new(x0 + cop, y);
+    if !g.cop_on_sole {
+        // off the sole: a thin line from the nearest end of the sole to the CoP
+        let end = if cop < 0.0 { -g.heel_m } else { g.toe_m };
+        scene.line([x0 + end, y], at, 1.0, INFEASIBLE);
+    }
+    let arrow_colour = if g.force_holds { FEASIBLE } else { INFEASIBLE };
+    let f = DVec2::from(g.force_n) * GRF_M_PER_N;
+    if f.length() > 4.0 * px {
+        let tip = at + f;
+        scene.line(at, tip, 2.5, arrow_colour);
+        let back = -f.normalize() * (12.0 * px);
+        let side = back.perp() * 0.5;
+        scene.line(tip, tip + back + side, 2.5, arrow_colour);
+        scene.line(tip, tip + back - side, 2.5, arrow_colour);
+    }
+    scene.disc(at, 6.0, cop_colour);
 }

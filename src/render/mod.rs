@@ -13,5 +13,7 @@ pub mod scene;
 pub mod stick;
 
 pub use camera::{Camera, ViewControl};
-pub use figure::{Companion, FigureInput, Overlays, Palette, WorldPose, build_scene};
+pub use figure::{
+    Companion, FigureInput, GroundOverlay, Overlays, Palette, WorldPose, build_scene,
+};
 pub use scene::{Capsule, Scene};

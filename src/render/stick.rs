@@ -49,6 +49,7 @@ pub fn figure_at(model: &BipedModel, samples: &[Sample], index: usize) -> Figure
         trail: Vec::new(),
         com: Some([com_stance[0] + s.stance_x_m, com_stance[1]]),
         companions: Vec::new(),
+        ground: None,
     }
 }
 
@@ -78,6 +79,7 @@ pub fn frame_scene(
         hip_path: false,
         trail: false,
         com: false,
+        ground_reaction: false,
     };
     let camera = follow_camera(s.hip_world[0], size_px);
     Ok(build_scene(&input, &overlays, camera, size_px, palette))
@@ -144,6 +146,7 @@ pub fn stick_diagram_scene(
         trail,
         com: None,
         companions: Vec::new(),
+        ground: None,
     };
     let overlays = Overlays {
         ghost: false,
@@ -151,6 +154,7 @@ pub fn stick_diagram_scene(
         hip_path: false,
         trail: true,
         com: false,
+        ground_reaction: false,
     };
     Ok((
         build_scene(&input, &overlays, camera, size_px, palette),
