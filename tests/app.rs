@@ -75,7 +75,8 @@ fn invalid_gait_is_refused_with_a_message() {
     // the gait panel shows it in words
     let mut harness = Harness::new_ui_state(
         move |ui, gait: &mut gaitlab::sim::GaitParams| {
-            panels::gait_ui(ui, gait, Some(&msg));
+            let mut periodic = true;
+            panels::gait_ui(ui, gait, &Default::default(), &mut periodic, Some(&msg));
         },
         config.gait,
     );
@@ -331,4 +332,72 @@ fn plant_panel_sets_the_payload_and_shows_model_and_plant() {
     assert!(harness.query_by_label("44.07").is_some());
     assert!(harness.query_by_label("64.07").is_some());
     assert!(check_edit(harness.state()).ok());
+}
+
+/// The gait panel's periodic lock: on, an edit of L_SL moves x_hip to L_SL/4 (x_hip's
+/// own slider is disabled); off, the same edit leaves x_hip, and the panel says how far
+/// the reference jumps and offers the fix, which makes the gait periodic again.
+#[test]
+fn the_gait_panel_keeps_the_gait_periodic_unless_asked_otherwise() {
+    use gaitlab::sim::{GaitParams, ModelParams};
+    let mut harness = Harness::new_ui_state(
+        |ui, state: &mut (GaitParams, bool)| {
+            let (gait, periodic) = state;
+            panels::gait_ui(ui, gait, &ModelParams::default(), periodic, None);
+        },
+        (GaitParams::default(), true),
+    );
+    harness.run();
+    // the defaults are periodic to their 6 digits: no warning, x_hip untouched
+    assert!(
+        harness
+            .query_by_label_contains("The reference jumps")
+            .is_none()
+    );
+    assert_eq!(harness.state().0.hip_half_travel_m, 0.284011);
+    harness
+        .get_all_by_label("L_SL [m]")
+        .next()
+        .unwrap()
+        .set_value_accesskit(0.8);
+    harness.run();
+    assert_eq!(harness.state().0.step_length_m, 0.8);
+    assert_eq!(
+        harness.state().0.hip_half_travel_m,
+        0.2,
+        "the lock moved x_hip"
+    );
+    assert!(
+        harness
+            .query_by_label_contains("The reference jumps")
+            .is_none()
+    );
+    // unlocked: the same kind of edit breaks periodicity, and the panel says so
+    harness.get_by_label("Periodic: x_hip = L_SL/4").click();
+    harness.run();
+    assert!(!harness.state().1);
+    harness
+        .get_all_by_label("L_SL [m]")
+        .next()
+        .unwrap()
+        .set_value_accesskit(1.0);
+    harness.run();
+    assert_eq!(harness.state().0.hip_half_travel_m, 0.2);
+    harness.run();
+    assert!(
+        harness
+            .query_by_label_contains("The reference jumps")
+            .is_some(),
+        "a warning with the jump"
+    );
+    assert!(harness.query_by_label_contains("° at q").is_some());
+    harness.get_by_label("Set x_hip = 0.250000 m").click();
+    harness.run();
+    assert_eq!(harness.state().0.hip_half_travel_m, 0.25);
+    harness.run();
+    assert!(
+        harness
+            .query_by_label_contains("The reference jumps")
+            .is_none()
+    );
 }

@@ -498,3 +498,37 @@ fn feasible_step_writes_a_gait_that_stands() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--steps"));
 }
+
+/// A preset whose gait does not repeat runs, with a warning on stderr that names the
+/// jump, the joint and the key and value that remove it; the built-in presets warn not.
+#[test]
+fn a_gait_that_does_not_repeat_is_warned_about() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("long.toml");
+    std::fs::write(&path, "[gait]\nstep_length_m = 0.8\n").unwrap();
+    let out = gaitlab(&["run", "--config", path.to_str().unwrap()]);
+    assert!(out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.contains("warning: run: the gait does not repeat")
+            && err.contains("q0 (ankle) jumps by +24.2")
+            && err.contains("set gait.hip_half_travel_m = 0.2"),
+        "{err}"
+    );
+    for preset in ["case1", "case2-smc"] {
+        let out = gaitlab(&["run", "--preset", preset]);
+        assert!(
+            out.status.success() && out.stderr.is_empty(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    let out = gaitlab(&[
+        "compare",
+        "--preset",
+        "case1",
+        "--config",
+        path.to_str().unwrap(),
+    ]);
+    assert!(String::from_utf8_lossy(&out.stderr).contains("does not repeat"));
+}

@@ -570,3 +570,68 @@ fn a_gait_at_the_edge_of_reach_gives_a_finite_reference_everywhere() {
         }
     }
 }
+
+/// A gait that does not repeat (L_SL = 0.8 m with x_hip left at 0.284 m): the jump the
+/// reference makes at the step change is what the tracking error does there under
+/// CTC, the defect names the joint and the x_hip = L_SL/4 that removes it, and that
+/// value does remove it. The default gait has none.
+#[test]
+fn a_gait_that_does_not_repeat_is_named_with_its_fix() {
+    use gaitlab::sim::{self, Config};
+    assert!(paper_gait().periodicity_defect().is_none());
+    assert!(
+        paper_gait()
+            .step_change_jump()
+            .iter()
+            .all(|j| j.abs() < 1e-4)
+    );
+    let mut config = Config::default();
+    config.gait.step_length_m = 0.8;
+    config.simulation.steps = 2;
+    let model = config.model.build().unwrap();
+    let gait = config.gait.build(&model).unwrap();
+    let jump = gait.step_change_jump();
+    let d = gait
+        .periodicity_defect()
+        .expect("L_SL = 0.8 m with x_hip = 0.284 m jumps");
+    let worst = (0..N)
+        .max_by(|&a, &b| jump[a].abs().total_cmp(&jump[b].abs()))
+        .unwrap();
+    assert_eq!(d.joint, worst);
+    assert!((d.jump_deg - jump[worst].to_degrees()).abs() < 1e-12);
+    assert!(d.jump_deg.abs() > 20.0, "{d}");
+    assert_eq!(d.hip_half_travel_m, 0.2);
+    let text = d.to_string();
+    assert!(
+        text.contains(&format!("q{} (", d.joint)) && text.contains("gait.hip_half_travel_m = 0.2"),
+        "{text}"
+    );
+    // started on its gait, CTC tracks it exactly until the step change, where the error
+    // jumps by the reference's jump (the velocity reset adds nothing: q̇_d = 0 there)
+    let start = gait.reference(0.0);
+    config.simulation.initial_q_deg = start.q.map(f64::to_degrees);
+    let out = sim::run(&config).unwrap();
+    let last_of_first = out.samples.iter().rfind(|s| s.step == 0).unwrap();
+    let first_of_second = out.samples.iter().find(|s| s.step == 1).unwrap();
+    assert!(
+        last_of_first.error.iter().all(|e| e.abs() < 1e-9),
+        "{:?}",
+        last_of_first.error
+    );
+    for i in 0..N {
+        assert!(
+            (first_of_second.error[i] - jump[i]).abs() < 2e-3,
+            "q{i}: error {} after the step change, reference jump {}",
+            first_of_second.error[i],
+            jump[i]
+        );
+    }
+    // the fix removes it
+    config.gait.hip_half_travel_m = d.hip_half_travel_m;
+    let fixed = config.gait.build(&model).unwrap();
+    assert!(
+        fixed.periodicity_defect().is_none(),
+        "{:?}",
+        fixed.step_change_jump()
+    );
+}

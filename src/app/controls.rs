@@ -38,7 +38,13 @@ impl GaitlabApp {
             .default_open(false)
             .show(ui, |ui| {
                 ui.small("Applies from the next step.");
-                changed |= panels::gait_ui(ui, &mut self.config.gait, self.gait_error.as_deref());
+                changed |= panels::gait_ui(
+                    ui,
+                    &mut self.config.gait,
+                    &self.config.model,
+                    &mut self.settings.periodic_gait,
+                    self.gait_error.as_deref(),
+                );
             });
         egui::CollapsingHeader::new(RichText::new("Model (Table II)").strong())
             .default_open(false)

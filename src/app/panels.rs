@@ -38,6 +38,8 @@ pub struct UiSettings {
     pub trail_every_ms: f64,
     /// Compared bipeds in lanes (true) or overlaid.
     pub lanes: bool,
+    /// The gait panel keeps x_hip = L_SL/4 (a periodic gait).
+    pub periodic_gait: bool,
     /// The foot the feasibility plot judges against (the running configuration's,
     /// set by the app each frame; not saved).
     #[serde(skip)]
@@ -61,6 +63,7 @@ impl Default for UiSettings {
             max_speed: false,
             trail_every_ms: 100.0,
             lanes: false,
+            periodic_gait: true,
             foot: Default::default(),
         }
     }
@@ -278,10 +281,27 @@ pub fn disturbance_ui(ui: &mut Ui, config: &mut Config) -> bool {
     changed
 }
 
-/// Gait parameters (Section III); shows why an invalid gait is refused.
-pub fn gait_ui(ui: &mut Ui, gait: &mut GaitParams, error: Option<&str>) -> bool {
+/// Gait parameters (Section III); shows why an invalid gait is refused. With
+/// `periodic` on (the default), x_hip follows L_SL/4, the condition for the relabeled
+/// gait to repeat; off, or with a gait that breaks it, a warning gives the jump and a
+/// button the fix (`model` builds the gait for that check).
+pub fn gait_ui(
+    ui: &mut Ui,
+    gait: &mut GaitParams,
+    model: &crate::sim::ModelParams,
+    periodic: &mut bool,
+    error: Option<&str>,
+) -> bool {
     let mut changed = false;
-    changed |= number(
+    let lock_changed = ui
+        .checkbox(periodic, "Periodic: x_hip = L_SL/4")
+        .on_hover_text(
+            "Keeps the hip half-travel at a quarter of the step length, so that the relabeling \
+             of eq. (13) maps the end of each step onto the start of the next (no jump in the \
+             reference at the step change)",
+        )
+        .changed();
+    let length_changed = number(
         ui,
         "L_SL",
         &mut gait.step_length_m,
@@ -289,6 +309,13 @@ pub fn gait_ui(ui: &mut Ui, gait: &mut GaitParams, error: Option<&str>) -> bool 
         "m",
         "Step length L_SL, eq. (15); paper default 1.136045 m = 4 x_hip",
     );
+    changed |= length_changed;
+    // the lock acts on an edit of L_SL or when it is turned on (the paper's defaults
+    // are 6-digit roundings of L_SL = 4 x_hip and are left as they are)
+    if *periodic && (length_changed || lock_changed) {
+        gait.hip_half_travel_m = gait.step_length_m / 4.0;
+        changed = true;
+    }
     changed |= number(
         ui,
         "T_c",
@@ -321,14 +348,18 @@ pub fn gait_ui(ui: &mut Ui, gait: &mut GaitParams, error: Option<&str>) -> bool 
         "m",
         "Position of maximum clearance X_F, eq. (18); must equal the cubic X_SL(T_F)",
     );
-    changed |= number(
-        ui,
-        "x_hip",
-        &mut gait.hip_half_travel_m,
-        0.0..=0.6,
-        "m",
-        "Hip half-travel x_hip, eq. (21); paper default 0.284011 m",
-    );
+    ui.add_enabled_ui(!*periodic, |ui| {
+        changed |= number(
+            ui,
+            "x_hip",
+            &mut gait.hip_half_travel_m,
+            0.0..=0.6,
+            "m",
+            "Hip half-travel x_hip, eq. (21); paper default 0.284011 m (L_SL/4 while \
+             'Periodic' is on)",
+        );
+    });
+
     changed |= number(
         ui,
         "H_hip",
@@ -345,6 +376,28 @@ pub fn gait_ui(ui: &mut Ui, gait: &mut GaitParams, error: Option<&str>) -> bool 
     ) {
         *gait = GaitParams::default();
         changed = true;
+    }
+    let defect = model
+        .build()
+        .and_then(|m| gait.build(&m))
+        .ok()
+        .and_then(|g| g.periodicity_defect());
+    if let Some(d) = defect {
+        ui.label(
+            RichText::new(format!(
+                "The reference jumps {:+.1}° at q{} ({}) at every step change: x_hip ≠ L_SL/4.",
+                d.jump_deg, d.joint, JOINT_NAMES[d.joint]
+            ))
+            .color(egui::Color32::from_rgb(235, 160, 60)),
+        );
+        if ui
+            .button(format!("Set x_hip = {:.6} m", d.hip_half_travel_m))
+            .on_hover_text(format!("gait.hip_half_travel_m = {}", d.hip_half_travel_m))
+            .clicked()
+        {
+            gait.hip_half_travel_m = d.hip_half_travel_m;
+            changed = true;
+        }
     }
     changed
 }

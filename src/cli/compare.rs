@@ -72,6 +72,9 @@ pub(crate) fn configure(args: &CompareArgs) -> Result<(Labelled, Vec<ValidConfig
 pub(crate) fn compare(args: CompareArgs) -> Result<ExitCode> {
     let (labelled, valid) = configure(&args)?;
     let configs: Vec<Config> = labelled.iter().map(|(_, c)| *c).collect();
+    for (label, c) in &labelled {
+        super::warn_if_not_periodic(c, label);
+    }
     // an output that cannot be written is refused before the runs, not after them
     let summary_file = match &args.summary {
         Some(path) => Some(export::AtomicFile::create(path).context("cannot write the summary")?),

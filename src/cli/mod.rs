@@ -185,6 +185,20 @@ pub(crate) fn load_config(preset: Option<&str>, path: Option<&PathBuf>) -> Resul
     }
 }
 
+/// Says on stderr when the configuration's gait does not repeat from step to step
+/// (the reference would jump at every step change), with the key and value that fix it.
+pub(crate) fn warn_if_not_periodic(config: &Config, what: &str) {
+    let defect = config
+        .model
+        .build()
+        .and_then(|m| config.gait.build(&m))
+        .ok()
+        .and_then(|g| g.periodicity_defect());
+    if let Some(d) = defect {
+        eprintln!("warning: {what}: {d}");
+    }
+}
+
 /// A whole number within `lo..=hi`; `what` ends the message.
 fn whole(s: &str, lo: usize, hi: usize, what: &str) -> Result<usize, String> {
     match s.parse::<usize>() {

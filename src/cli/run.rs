@@ -58,6 +58,7 @@ pub(crate) fn configure(args: &RunArgs) -> Result<(Config, ValidConfig)> {
 /// Runs the command; exit code 2 when the run stopped early (diverged or fell).
 pub(crate) fn run(args: RunArgs) -> Result<ExitCode> {
     let (config, valid) = configure(&args)?;
+    super::warn_if_not_periodic(&config, "run");
     // an output that cannot be written is refused before the run, not after it
     let summary_file = match &args.summary {
         Some(path) => Some(export::AtomicFile::create(path).context("cannot write the summary")?),

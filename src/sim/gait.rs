@@ -192,6 +192,31 @@ pub struct Reference {
     pub knee_flexion: [f64; 2],
 }
 
+/// Why a gait does not repeat from step to step ([`Gait::periodicity_defect`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct PeriodicityDefect {
+    /// The joint that jumps most (0-based q index).
+    pub joint: usize,
+    /// Its jump at each step change, degrees.
+    pub jump_deg: f64,
+    /// The `gait.hip_half_travel_m` that makes the gait periodic (L_SL / 4).
+    pub hip_half_travel_m: f64,
+}
+
+impl std::fmt::Display for PeriodicityDefect {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "the gait does not repeat from step to step: at every step change q{} ({}) \
+             jumps by {:+.2}°; set gait.hip_half_travel_m = {} (x_hip = L_SL/4) to remove it",
+            self.joint,
+            super::model::JOINT_NAMES[self.joint],
+            self.jump_deg,
+            self.hip_half_travel_m
+        )
+    }
+}
+
 /// A validated gait: the polynomials and the leg lengths.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Gait {
@@ -436,6 +461,32 @@ impl Gait {
         ];
         let tip = [[sx[0], sy[0]], [sx[1], sy[1]], [sx[2], sy[2]]];
         (hip, tip)
+    }
+
+    /// How far the reference jumps at a step change: relabel(q_d(T_c)) − q_d(0) per
+    /// joint, rad (eq. 13 maps the end of a step to the start of the next; a periodic
+    /// gait makes this zero). The desired rates are zero at both ends of every gait
+    /// (eq. 14-22), so the velocity reset adds no jump of its own.
+    pub fn step_change_jump(&self) -> [f64; N] {
+        let end = coords::relabel(&self.reference(self.period()).q);
+        let start = self.reference(0.0).q;
+        std::array::from_fn(|i| end[i] - start[i])
+    }
+
+    /// When the gait does not repeat from step to step (a reference jump above 0.01°
+    /// at the step change): the joint with the largest jump, the jump in degrees, and
+    /// the hip half-travel x_hip = L_SL / 4 that removes it (the other parameters
+    /// kept; the condition of the default gait).
+    pub fn periodicity_defect(&self) -> Option<PeriodicityDefect> {
+        let jump = self.step_change_jump();
+        let (joint, worst) = (0..N)
+            .map(|i| (i, jump[i]))
+            .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))?;
+        (worst.abs().to_degrees() > 0.01).then(|| PeriodicityDefect {
+            joint,
+            jump_deg: worst.to_degrees(),
+            hip_half_travel_m: self.params.step_length_m / 4.0,
+        })
     }
 
     /// The desired joint motion at local step time t ∈ [0, T_c].
