@@ -401,3 +401,44 @@ fn the_gait_panel_keeps_the_gait_periodic_unless_asked_otherwise() {
             .is_none()
     );
 }
+
+/// "Pause at step change": the thread stops right after the relabeling, on the first
+/// sample of the new step, with the other leg on the ground; play walks on to the next.
+#[test]
+fn the_thread_pauses_at_each_step_change_when_asked() {
+    let mut config = Config::default();
+    config.simulation.steps = 3;
+    let handle = SimHandle::spawn(config, false, || {}).unwrap();
+    handle.send(SimCommand::PauseAtStepChange(true));
+    handle.send(SimCommand::SetSpeed(Speed::AsFastAsPossible));
+    for step in 1..=2usize {
+        handle.send(SimCommand::Play(true));
+        wait_until(
+            "the pause at the step change",
+            Duration::from_secs(30),
+            || {
+                let (shared, _) = handle.read_since(u64::MAX);
+                matches!(shared.status, RunStatus::Paused)
+                    && shared.latest.is_some_and(|s| s.step == step)
+            },
+        );
+        let latest = handle.read_since(u64::MAX).0.latest.unwrap();
+        assert_eq!(latest.step, step);
+        assert_eq!(
+            latest.stance_leg,
+            step % 2,
+            "the other leg is on the ground"
+        );
+        assert!(
+            (latest.t_s - (step as f64 + 0.001)).abs() < 1e-9,
+            "paused at t = {}",
+            latest.t_s
+        );
+    }
+    // off: it walks to the end
+    handle.send(SimCommand::PauseAtStepChange(false));
+    handle.send(SimCommand::Play(true));
+    wait_until("the end of the run", Duration::from_secs(30), || {
+        matches!(handle.read_since(u64::MAX).0.status, RunStatus::Finished)
+    });
+}

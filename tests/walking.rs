@@ -409,9 +409,14 @@ fn divergence_is_reported_with_time_and_joint() {
     let out = sim::run(&config).unwrap();
     let err = out.error.clone().expect("must diverge");
     match &err {
-        SimError::Diverged { t_s, joint, .. } => {
+        SimError::Diverged {
+            t_s, joint, step, ..
+        } => {
             assert!(*t_s > 0.0 && *t_s < 1.0);
             assert!(sim::JOINT_NAMES.contains(joint));
+            // in the first step: index 0, and the message counts from 1 as the app does
+            assert_eq!(*step, 0);
+            assert!(err.to_string().contains("(step 1)"), "{err}");
         }
         other => panic!("expected divergence, got {other:?}"),
     }

@@ -109,6 +109,17 @@ impl GaitlabApp {
         });
         ui.horizontal(|ui| {
             changed |= ui.checkbox(&mut self.settings.endless, "Endless").changed();
+            if ui
+                .checkbox(&mut self.settings.pause_at_step, "Pause at step change")
+                .on_hover_text(
+                    "Pause right after each relabeling (eq. 13): the legs have swapped roles \
+                     and the velocities were reset",
+                )
+                .changed()
+            {
+                self.sim
+                    .send(SimCommand::PauseAtStepChange(self.settings.pause_at_step));
+            }
             if !self.settings.endless {
                 let mut steps = self.config.simulation.steps.min(10_000) as u32;
                 if ui

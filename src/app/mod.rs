@@ -154,6 +154,10 @@ impl GaitlabApp {
             Speed::Factor(settings.speed)
         };
         sim.send(SimCommand::SetSpeed(speed));
+        // a soak walks without stopping whatever the saved settings say
+        if settings.pause_at_step && options.soak.is_none() {
+            sim.send(SimCommand::PauseAtStepChange(true));
+        }
         let mut compare = options.compare.clone();
         if options.soak.is_some() && compare.is_empty() {
             compare = vec![ControllerKind::SmcSign, ControllerKind::SmcBoundaryLayer];

@@ -40,6 +40,8 @@ pub struct UiSettings {
     pub lanes: bool,
     /// The gait panel keeps x_hip = L_SL/4 (a periodic gait).
     pub periodic_gait: bool,
+    /// Pause at every step change (for a class: the relabeling, seen).
+    pub pause_at_step: bool,
     /// The foot the feasibility plot judges against (the running configuration's,
     /// set by the app each frame; not saved).
     #[serde(skip)]
@@ -64,6 +66,7 @@ impl Default for UiSettings {
             trail_every_ms: 100.0,
             lanes: false,
             periodic_gait: true,
+            pause_at_step: false,
             foot: Default::default(),
         }
     }

@@ -28,6 +28,8 @@ pub enum SimCommand {
     Step,
     /// Change the speed.
     SetSpeed(Speed),
+    /// Pause at every step change (right after the relabeling of eq. 13), or not.
+    PauseAtStepChange(bool),
     /// Run these controllers beside the main one, in lock step, on the same gait,
     /// disturbance and plant (an empty list ends the comparison). Resets every run.
     SetComparisons(Vec<(String, ControllerParams)>),

@@ -87,6 +87,8 @@ impl SimHandle {
                 RunStatus::Paused
             },
             dirty: true,
+            pause_at_step: false,
+            last_step: 0,
         };
         let thread = std::thread::Builder::new()
             .name("sim".into())
@@ -210,6 +212,10 @@ struct Worker {
     rtf_window: VecDeque<(Instant, f64)>,
     status: RunStatus,
     dirty: bool,
+    /// Pause at every step change.
+    pause_at_step: bool,
+    /// The step of the latest sample.
+    last_step: usize,
 }
 
 /// Work per loop iteration before publishing, so the UI sees fresh data.
@@ -269,6 +275,7 @@ impl Worker {
                     self.advance_one();
                 }
             }
+            SimCommand::PauseAtStepChange(on) => self.pause_at_step = on,
             SimCommand::SetSpeed(speed) => {
                 self.speed = speed;
                 self.sync = None;
@@ -362,6 +369,7 @@ impl Worker {
                     RunStatus::Paused
                 };
                 let first = self.sim.sample();
+                self.last_step = first.step;
                 self.running = MetricsAccumulator::live();
                 self.running.add(&first);
                 for c in &mut self.comparisons {
@@ -420,7 +428,18 @@ impl Worker {
         }
         match self.sim.advance() {
             Ok(_) => {
-                self.outbox.push(self.sim.sample());
+                let sample = self.sim.sample();
+                // a step change: the first sample after the relabeling (which happens
+                // at the start of the step after the one that returned the step's end)
+                let new_step = sample.step != self.last_step;
+                self.last_step = sample.step;
+                self.outbox.push(sample);
+                if new_step && self.pause_at_step && self.playing {
+                    // the relabeled state is the one on screen: a class sees the swap
+                    self.playing = false;
+                    self.status = RunStatus::Paused;
+                    return false;
+                }
                 true
             }
             Err(e) => {

@@ -119,6 +119,18 @@ impl GaitlabApp {
                     s.map(|s| s.step + 1).unwrap_or(1)
                 )];
                 if let Some(s) = s {
+                    // the phase, and a flash for the first 0.3 s of each step after the
+                    // first: what the relabeling of eq. (13) just did
+                    hud.push(format!(
+                        "single support · stance leg {}",
+                        ["A", "B"][s.stance_leg.min(1)]
+                    ));
+                    let into_step = s.t_s - s.step as f64 * l.applied.gait.step_period_s;
+                    if s.step > 0 && into_step < 0.3 {
+                        hud.push("relabeled (eq. 13): legs swapped, velocities reset".into());
+                    }
+                }
+                if let Some(s) = s {
                     for i in 0..N {
                         hud.push(format!(
                             "e{i} {:+7.3}°  {}",

@@ -56,13 +56,14 @@ pub enum SimError {
     },
     /// A state component became NaN/inf or a joint speed passed the bound.
     #[error(
-        "the simulation diverged at t = {t_s:.4} s (step {step}): {joint} (q{index}) {what}; \
-         lower the gains, the disturbance amplitude or dt, or raise simulation.max_joint_speed_radps"
+        "the simulation diverged at t = {t_s:.4} s (step {step_number}): {joint} (q{index}) {what}; \
+         lower the gains, the disturbance amplitude or dt, or raise simulation.max_joint_speed_radps",
+        step_number = .step + 1
     )]
     Diverged {
         /// Global time of the first bad state, in s.
         t_s: f64,
-        /// Step index (0-based).
+        /// Step index (0-based; the message counts steps from 1, as the app does).
         step: usize,
         /// Joint index 0..4.
         index: usize,
@@ -75,8 +76,9 @@ pub enum SimError {
     },
     /// The hip went below the ground: the biped fell.
     #[error(
-        "the biped fell at t = {t_s:.4} s (step {step}): the hip is {hip_height_m:.3} m above the ground; \
-         actuate the ankle, raise the gains or lower the disturbance"
+        "the biped fell at t = {t_s:.4} s (step {step_number}): the hip is {hip_height_m:.3} m above the ground; \
+         actuate the ankle, raise the gains or lower the disturbance",
+        step_number = .step + 1
     )]
     Fell {
         /// Global time, s.
@@ -89,8 +91,9 @@ pub enum SimError {
     /// A failure right after a joint's torque hit its actuator limit.
     #[error(
         "the {joint} (q{index}) torque was saturated at its {limit_nm} N·m limit when the run failed \
-         at t = {t_s:.4} s (step {step}): {failure}; raise actuators.torque_limit_nm[{index}] or ask for \
-         less (lower gains, a gentler gait)"
+         at t = {t_s:.4} s (step {step_number}): {failure}; raise actuators.torque_limit_nm[{index}] or ask for \
+         less (lower gains, a gentler gait)",
+        step_number = .step + 1
     )]
     Saturated {
         /// Global time, s.
