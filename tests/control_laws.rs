@@ -659,3 +659,16 @@ fn recorded_runs_are_bounded_by_their_sample_count() {
     let out = gaitlab::sim::compare::run_in_lock_step(&[config]).unwrap();
     assert!(out[0].error.is_some());
 }
+
+/// The actuator limit clamps beyond it and only beyond it: a torque exactly at ±limit
+/// passes unchanged and is not counted as saturated.
+#[test]
+fn torque_limits_clamp_only_beyond_the_limit() {
+    let a = ActuatorParams {
+        torque_limit_nm: [50.0; N],
+    };
+    let mut tau = [50.0, -50.0, 49.9, -50.1, 80.0];
+    let saturated = a.apply(&mut tau);
+    assert_eq!(saturated, [false, false, false, true, true]);
+    assert_eq!(tau, [50.0, -50.0, 49.9, -50.0, 50.0]);
+}

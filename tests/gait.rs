@@ -635,3 +635,29 @@ fn a_gait_that_does_not_repeat_is_named_with_its_fix() {
         fixed.step_change_jump()
     );
 }
+
+/// An unreachable gait names the parameter that fixes it: the hip height where the
+/// horizontal span fits the leg (under 0.95 of its length) and only the height is too
+/// much, the horizontal travel where the span alone is too long.
+#[test]
+fn an_unreachable_gait_names_the_parameter_that_fixes_it() {
+    let model = BipedModel::paper();
+    let leg = model.links[0].length_m + model.links[1].length_m;
+    // the stance leg at t = 0 spans x_hip horizontally (the swing tip starts under the
+    // hip with L_SL = 2 x_hip), and the hip height vertically
+    let field = |x_hip: f64, height: f64| {
+        GaitParams {
+            hip_half_travel_m: x_hip,
+            step_length_m: 2.0 * x_hip,
+            hip_height_m: height,
+            ..GaitParams::default()
+        }
+        .build(&model)
+        .unwrap_err()
+        .field
+    };
+    // a horizontal span of 0.9 of the leg: lowering the hip would reach
+    assert_eq!(field(0.9 * leg, 0.6 * leg), "gait.hip_height_m");
+    // 0.97 of the leg: no hip height reaches (0.95 is the margin)
+    assert_eq!(field(0.97 * leg, 0.3 * leg), "gait.hip_half_travel_m");
+}
