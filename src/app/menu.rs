@@ -96,6 +96,7 @@ impl GaitlabApp {
             ui.menu_button("File", |ui| self.file_menu(ui));
             ui.menu_button("Paper", |ui| self.paper_menu(ui));
             ui.menu_button("View", |ui| self.view_menu(ui));
+            ui.menu_button("Help", |ui| self.help_menu(ui));
         });
     }
 

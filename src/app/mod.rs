@@ -10,6 +10,7 @@
 
 mod controls;
 mod files;
+mod help;
 mod menu;
 pub mod panels;
 pub mod plots;
@@ -76,6 +77,8 @@ pub struct GaitlabApp {
     message: Option<(String, bool, Instant)>,
     export_dir: String,
     show_paths_window: bool,
+    /// The Help window is open.
+    show_help: bool,
     pending_shot: Option<PendingShot>,
     options: AppOptions,
     script_stage: u8,
@@ -194,6 +197,7 @@ impl GaitlabApp {
             message: startup_note.map(|n| (n, true, Instant::now())),
             export_dir,
             show_paths_window: false,
+            show_help: false,
             pending_shot: None,
             options,
             script_stage: 0,
@@ -268,6 +272,7 @@ impl eframe::App for GaitlabApp {
             );
         });
         self.paths_window(&ctx);
+        self.help_window(&ctx);
         self.report_window(&ctx);
         self.run_script(&ctx);
         self.run_bench(&ctx);

@@ -1,0 +1,107 @@
+//! Help > What am I looking at (F1), and the keyboard shortcuts: one page a class can
+//! read from the projector.
+
+use super::GaitlabApp;
+
+/// The shortcuts, as the Help window lists them.
+pub const SHORTCUTS: [(&str, &str); 8] = [
+    ("Space", "play / pause"),
+    ("Right arrow", "one integrator step (while paused)"),
+    ("R", "reset the run to its initial state"),
+    ("Ctrl+S", "save a screenshot of the window"),
+    ("Ctrl+E", "export the recorded run as CSV"),
+    ("F1", "this page"),
+    ("mouse wheel / drag", "zoom / pan the view; double-click resets it"),
+    ("hover", "every control says what it is and which equation it belongs to"),
+];
+
+/// What the screen shows, in a few paragraphs.
+pub const WHAT_AM_I_LOOKING_AT: [(&str, &str); 6] = [
+    (
+        "The biped",
+        "A planar five-link model of a lower-limb exoskeleton: stance shank and thigh, torso, \
+         swing thigh and shank. Leg A is orange, leg B blue; they keep their colours when they \
+         swap roles. The stance foot is pinned to the ground; the faint figure is the desired \
+         posture q_d(t) the controller tracks.",
+    ),
+    (
+        "A step",
+        "Each step is single support: one foot on the ground while the other swings along the \
+         dashed path (a cubic or quintic polynomial) and the hip moves forward at constant \
+         height. At the end of the step the legs swap roles (the relabeling of eq. 13) and the \
+         velocities are reset: the HUD says which leg stands and flashes at each swap; \
+         Run > Pause at step change stops there.",
+    ),
+    (
+        "The controllers",
+        "Computed torque control (CTC) cancels the model's dynamics and imposes e'' + Kd e' + \
+         Kp e = 0. Sliding mode control (SMC) drives the sliding surface s = e' + 2λe + λ²∫e to \
+         zero with a switching term k sign(s), which resists the disturbance of eq. (50) but \
+         chatters; the boundary layer k sat(s/φ) trades a little tracking for smooth torques.",
+    ),
+    (
+        "The plots",
+        "Below: the tracking error e = q − q_d of each joint, the joint torques τ, and a third \
+         plot you choose (q against q_d, the sliding surface, the disturbance, or \
+         feasibility). The table compares the runs: RMS error per joint, RMS torque, \
+         chattering, peak power and energy.",
+    ),
+    (
+        "Could a real foot do this?",
+        "The arrow at the stance foot is the force the ground must supply (F = M a_com − M g), \
+         the grey bar is a sole 0.07 m behind to 0.18 m ahead of the ankle, and the dot is the \
+         centre of pressure the ankle torque needs. Green: a real foot holds it; red: it would \
+         slip or tip. The paper's gait needs a glued foot; `gaitlab feasible-step` finds the \
+         longest step that does not.",
+    ),
+    (
+        "Changing things",
+        "Gains, controller and disturbance apply at once; gait, model and plant from the next \
+         step; dt and the initial state on reset. A refused value says why in red. The gait \
+         stays periodic (x_hip = L_SL/4) unless you unlock it.",
+    ),
+];
+
+impl GaitlabApp {
+    /// The Help window, when open (F1 toggles it).
+    pub(super) fn help_window(&mut self, ctx: &egui::Context) {
+        if ctx.input(|i| i.key_pressed(egui::Key::F1)) {
+            self.show_help = !self.show_help;
+        }
+        let mut open = self.show_help;
+        egui::Window::new("What am I looking at?")
+            .open(&mut open)
+            .default_width(560.0)
+            .max_height(ctx.content_rect().height() * 0.8)
+            .show(ctx, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    for (title, text) in WHAT_AM_I_LOOKING_AT {
+                        ui.label(egui::RichText::new(title).strong());
+                        ui.label(text);
+                        ui.add_space(6.0);
+                    }
+                    ui.separator();
+                    ui.label(egui::RichText::new("Keyboard and mouse").strong());
+                    egui::Grid::new("shortcuts").striped(true).show(ui, |ui| {
+                        for (key, what) in SHORTCUTS {
+                            ui.monospace(key);
+                            ui.label(what);
+                            ui.end_row();
+                        }
+                    });
+                });
+            });
+        self.show_help = open;
+    }
+
+    pub(super) fn help_menu(&mut self, ui: &mut egui::Ui) {
+        if ui.button("What am I looking at?  (F1)").clicked() {
+            self.show_help = true;
+        }
+        ui.separator();
+        ui.label(egui::RichText::new("Shortcuts").strong());
+        for (key, what) in SHORTCUTS {
+            ui.label(format!("{key}: {what}"));
+        }
+    }
+}
