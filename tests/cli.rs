@@ -532,3 +532,41 @@ fn a_gait_that_does_not_repeat_is_warned_about() {
     ]);
     assert!(String::from_utf8_lossy(&out.stderr).contains("does not repeat"));
 }
+
+/// `render --gif` refuses a clip that ends before it starts, too many frames, and a
+/// bad frame rate, naming the flag (exit 2), before any work.
+#[cfg(feature = "gui")]
+#[test]
+fn render_gif_refuses_bad_clips() {
+    for (args, flag) in [
+        (&["--from", "2", "--to", "1"][..], "--to"),
+        (&["--from", "0", "--to", "3000", "--fps", "25"][..], "--gif"),
+        (&["--fps", "0"][..], "--fps"),
+        (&["--fps", "51"][..], "--fps"),
+    ] {
+        let mut all = vec!["render", "--preset", "case1", "--gif", "/tmp/never.gif"];
+        all.extend_from_slice(args);
+        let out = gaitlab(&all);
+        assert_eq!(
+            out.status.code(),
+            Some(2),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        assert!(
+            String::from_utf8_lossy(&out.stderr).contains(flag),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    let out = gaitlab(&[
+        "render",
+        "--preset",
+        "case1",
+        "--gif",
+        "/tmp/x.gif",
+        "--png",
+        "/tmp/x.png",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+}

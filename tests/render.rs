@@ -193,3 +193,67 @@ fn ground_reaction_overlay_shows_the_cop_and_the_force() {
         );
     }
 }
+
+/// `render --gif`: a 4 s clip at 640x360 and 25 fps decodes to 100 frames of that size,
+/// stays under 4 MB, and the same input gives the same bytes; its first frame is the
+/// PNG frame at the clip's start.
+#[test]
+fn a_gif_clip_has_its_frames_and_is_deterministic() {
+    let Some(mut gpu) = gpu("a_gif_clip_has_its_frames_and_is_deterministic") else {
+        return;
+    };
+    use image::AnimationDecoder;
+    let mut config = Config::preset("case1").unwrap();
+    config.simulation.steps = 5;
+    let palette = Palette::DARK;
+    let (frames, bytes, _) =
+        gaitlab::cli::render::gif_bytes(&config, 0.0, 4.0, 25, [640, 360], &palette, None).unwrap();
+    assert_eq!(frames, 100);
+    assert!(bytes.len() < 4 << 20, "{} bytes", bytes.len());
+    let decoded: Vec<image::Frame> =
+        image::codecs::gif::GifDecoder::new(std::io::Cursor::new(&bytes))
+            .unwrap()
+            .into_frames()
+            .collect_frames()
+            .unwrap();
+    assert_eq!(decoded.len(), 100);
+    assert!(
+        decoded
+            .iter()
+            .all(|f| f.buffer().dimensions() == (640, 360))
+    );
+    let (num, den) = decoded[1].delay().numer_denom_ms();
+    assert_eq!(num as f64 / den as f64, 40.0, "25 fps is 40 ms a frame");
+    // determinism, on a short clip with the ground overlay (the full one takes 18 s)
+    let short = |_| {
+        gaitlab::cli::render::gif_bytes(
+            &config,
+            0.9,
+            1.3,
+            25,
+            [320, 180],
+            &palette,
+            Some(&config.feasibility),
+        )
+        .unwrap()
+        .1
+    };
+    assert!(
+        short(0) == short(1),
+        "the same clip twice gave different bytes"
+    );
+    // the first frame is the frame at t = 0, up to the GIF's 256-colour palette
+    let (model, window, index) = gaitlab::cli::render::frame_samples(&config, 0.0).unwrap();
+    let scene = stick::frame_scene(&model, &window, index, [640.0, 360.0], &palette).unwrap();
+    let png = gpu.render(&scene, 640, 360).unwrap();
+    let first = decoded[0].buffer();
+    let differ = png
+        .pixels()
+        .zip(first.pixels())
+        .filter(|(a, b)| (0..3).any(|k| (a[k] as i32 - b[k] as i32).abs() > 24))
+        .count();
+    assert!(
+        differ < 640 * 360 / 100,
+        "{differ} pixels differ from the PNG frame"
+    );
+}

@@ -11,8 +11,14 @@ pub const SHORTCUTS: [(&str, &str); 8] = [
     ("Ctrl+S", "save a screenshot of the window"),
     ("Ctrl+E", "export the recorded run as CSV"),
     ("F1", "this page"),
-    ("mouse wheel / drag", "zoom / pan the view; double-click resets it"),
-    ("hover", "every control says what it is and which equation it belongs to"),
+    (
+        "mouse wheel / drag",
+        "zoom / pan the view; double-click resets it",
+    ),
+    (
+        "hover",
+        "every control says what it is and which equation it belongs to",
+    ),
 ];
 
 /// What the screen shows, in a few paragraphs.

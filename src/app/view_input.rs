@@ -71,7 +71,10 @@ impl GaitlabApp {
             trail: self.trail.clone(),
             com: Some([com[0] + latest.stance_x_m, com[1]]),
             companions: self.companions(&model),
-            ground: Some(ground_overlay(&latest, &self.config.feasibility)),
+            ground: Some(crate::render::figure::ground_overlay(
+                &latest,
+                &self.config.feasibility,
+            )),
         }
     }
 
@@ -167,22 +170,5 @@ impl GaitlabApp {
                 v
             })
             .unwrap_or_default()
-    }
-}
-
-/// The ground-reaction overlay of a sample, judged against the foot of `p`.
-pub fn ground_overlay(
-    s: &crate::sim::Sample,
-    p: &crate::sim::FeasibilityParams,
-) -> crate::render::GroundOverlay {
-    let g = s.ground_reaction();
-    crate::render::GroundOverlay {
-        ankle_x_m: s.stance_x_m,
-        force_n: g.force_n,
-        cop_x_m: g.cop_x_m,
-        heel_m: p.heel_m,
-        toe_m: p.toe_m,
-        cop_on_sole: !g.lifts() && !g.tips(p),
-        force_holds: !g.lifts() && !g.slips(p),
     }
 }

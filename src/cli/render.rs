@@ -33,9 +33,25 @@ pub(crate) struct RenderArgs {
     /// Steps to simulate, 1 to 1000000 (default: the configuration's).
     #[arg(long, value_parser = super::parse_steps)]
     steps: Option<usize>,
-    /// Output PNG.
+    /// Output PNG (a frame at --time, or the stick diagram).
+    #[arg(long, required_unless_present = "gif", conflicts_with = "gif")]
+    png: Option<PathBuf>,
+    /// Output animated GIF of the walk from --from to --to s, at --fps frames per second.
+    #[arg(long, conflicts_with = "stick_diagram")]
+    gif: Option<PathBuf>,
+    /// GIF: start time, s (0 to 3600).
+    #[arg(long, default_value_t = 0.0, value_parser = super::parse_time)]
+    from: f64,
+    /// GIF: end time, s (0 to 3600, after --from).
+    #[arg(long, default_value_t = 4.0, value_parser = super::parse_time)]
+    to: f64,
+    /// GIF: frames per second (1 to 50; GIF delays are whole hundredths of a second).
+    #[arg(long, default_value_t = 25, value_parser = parse_fps)]
+    fps: u32,
+    /// Draw the ground's force, the sole and the centre of pressure (the app's View >
+    /// Ground reaction overlay), judged against the configuration's [feasibility] foot.
     #[arg(long)]
-    png: PathBuf,
+    ground: bool,
     /// Width in pixels (16 to 8192).
     #[arg(long, default_value_t = 1280, value_parser = super::parse_pixels)]
     width: u32,
@@ -47,15 +63,52 @@ pub(crate) struct RenderArgs {
     light: bool,
 }
 
+/// Most frames one GIF may hold (two minutes at 25 frames per second).
+pub const MAX_GIF_FRAMES: usize = 3000;
+
+fn parse_fps(s: &str) -> Result<u32, String> {
+    match s.parse::<u32>() {
+        Ok(f) if (1..=50).contains(&f) => Ok(f),
+        _ => Err("must be a whole number of frames per second from 1 to 50".into()),
+    }
+}
+
+/// Frames of a GIF from `from` to `to` at `fps`: t = from + k / fps for k = 0..n.
+pub fn gif_frame_count(from: f64, to: f64, fps: u32) -> usize {
+    ((to - from) * fps as f64).round().max(1.0) as usize
+}
+
 /// The configuration the command draws, its flags applied and checked.
 pub(crate) fn configure(args: &RenderArgs) -> Result<sim::Config> {
     let mut config = load_config(args.preset.as_deref(), args.config.as_ref())?;
     if let Some(steps) = args.steps {
         config.simulation.steps = steps;
     }
+    if args.gif.is_some() {
+        if args.to <= args.from {
+            return Err(UsageError(format!(
+                "--to {} must be after --from {}",
+                args.to, args.from
+            ))
+            .into());
+        }
+        let frames = gif_frame_count(args.from, args.to, args.fps);
+        if frames > MAX_GIF_FRAMES {
+            return Err(UsageError(format!(
+                "--gif would hold {frames} frames ((--to − --from) × --fps), more than \
+                 {MAX_GIF_FRAMES}; shorten the clip or lower --fps"
+            ))
+            .into());
+        }
+    }
     if !args.stick_diagram {
+        let until = if args.gif.is_some() {
+            args.to
+        } else {
+            args.time
+        };
         // (saturating: a huge ratio is refused below, not wrapped)
-        let needed = ((args.time / config.gait.step_period_s).floor() as usize).saturating_add(1);
+        let needed = ((until / config.gait.step_period_s).floor() as usize).saturating_add(1);
         config.simulation.steps = config.simulation.steps.max(needed);
     }
     let tc = config.gait.step_period_s;
@@ -89,6 +142,32 @@ pub(crate) fn render(args: RenderArgs) -> Result<ExitCode> {
         Palette::DARK
     };
     let size = [args.width as f64, args.height as f64];
+    if let Some(gif) = &args.gif {
+        let foot = args.ground.then_some(config.feasibility);
+        let (frames, bytes, adapter) = gif_bytes(
+            &config,
+            args.from,
+            args.to,
+            args.fps,
+            [args.width, args.height],
+            &palette,
+            foot.as_ref(),
+        )?;
+        export::write_atomically(gif, &bytes)
+            .with_context(|| format!("writing {}", gif.display()))?;
+        println!(
+            "{}: {frames} frames from t = {} to {} s at {} fps ({}x{}, {} bytes, {adapter})",
+            gif.display(),
+            args.from,
+            args.to,
+            args.fps,
+            args.width,
+            args.height,
+            bytes.len()
+        );
+        return Ok(ExitCode::SUCCESS);
+    }
+    let png = args.png.clone().expect("clap requires --png without --gif");
     let (scene, note) = if args.stick_diagram {
         let (model, samples, error) = stick_samples(&config, args.every)?;
         if let Some(e) = &error {
@@ -99,19 +178,19 @@ pub(crate) fn render(args: RenderArgs) -> Result<ExitCode> {
         (scene, format!("stick diagram, {poses} poses"))
     } else {
         let (model, samples, index) = frame_samples(&config, args.time)?;
+        let foot = args.ground.then_some(config.feasibility);
         (
-            stick::frame_scene(&model, &samples, index, size, &palette)?,
+            stick::frame_scene_with(&model, &samples, index, size, &palette, foot.as_ref())?,
             format!("frame at t = {} s", args.time),
         )
     };
     let mut gpu = Headless::new()?;
     let img = gpu.render(&scene, args.width, args.height)?;
     let bytes = crate::render::headless::png_bytes(&img)?;
-    export::write_atomically(&args.png, &bytes)
-        .with_context(|| format!("writing {}", args.png.display()))?;
+    export::write_atomically(&png, &bytes).with_context(|| format!("writing {}", png.display()))?;
     println!(
         "{}: {} ({}x{}, {})",
-        args.png.display(),
+        png.display(),
         note,
         args.width,
         args.height,
@@ -235,5 +314,131 @@ impl sim::SampleSink for Decimate {
         }
         self.seen += 1;
         Ok(())
+    }
+}
+
+/// An animated GIF of `config`'s walk from `from` to `to` s at `fps`, rendered offscreen
+/// frame by frame through the window's pipeline as the run streams (memory holds one
+/// step's samples and the encoded bytes): the frame count, the bytes and the adapter.
+/// The same input gives the same bytes (the renderer and the quantizer are
+/// deterministic on a given adapter).
+pub fn gif_bytes(
+    config: &sim::Config,
+    from: f64,
+    to: f64,
+    fps: u32,
+    size: [u32; 2],
+    palette: &crate::render::Palette,
+    foot: Option<&sim::FeasibilityParams>,
+) -> Result<(usize, Vec<u8>, String)> {
+    use crate::render::headless::Headless;
+    use image::codecs::gif::{GifEncoder, Repeat};
+    let valid = config.validated()?;
+    let frames = gif_frame_count(from, to, fps);
+    let substeps = (config.gait.step_period_s / config.simulation.dt_s).ceil() as usize;
+    let mut gpu = Headless::new()?;
+    let adapter = gpu.adapter_info.clone();
+    let mut bytes = Vec::new();
+    {
+        let mut encoder = GifEncoder::new_with_speed(&mut bytes, 10);
+        encoder.set_repeat(Repeat::Infinite)?;
+        let mut sink = GifFrames {
+            model: valid.model().clone(),
+            from,
+            fps,
+            frames,
+            next: 0,
+            half_dt_s: 0.5 * config.gait.step_period_s / substeps.max(1) as f64,
+            stride: substeps.div_ceil(FRAME_WINDOW_SAMPLES).max(1),
+            window: Vec::new(),
+            seen_in_step: 0,
+            size,
+            palette: *palette,
+            foot: foot.copied(),
+            gpu: &mut gpu,
+            encoder,
+            error: None,
+        };
+        let end = sim::run_streaming(&valid, &mut sink)?;
+        if let Some(e) = sink.error.take() {
+            return Err(e);
+        }
+        if sink.next < frames {
+            let last = sink.window.last().map(|s| s.t_s).unwrap_or(0.0);
+            match end.error {
+                Some(e) => bail!("the run stopped at t = {last:.3} s, before --to {to} s: {e}"),
+                None => bail!("--to {to} s is after the run's end ({last:.3} s); raise --steps"),
+            }
+        }
+    }
+    Ok((frames, bytes, adapter))
+}
+
+/// A sink that renders and encodes a frame each time the run passes the next frame's
+/// time, keeping the samples of the current step (decimated) for the swing paths.
+struct GifFrames<'a, W: std::io::Write> {
+    model: sim::BipedModel,
+    from: f64,
+    fps: u32,
+    frames: usize,
+    next: usize,
+    half_dt_s: f64,
+    stride: usize,
+    window: Vec<sim::Sample>,
+    seen_in_step: usize,
+    size: [u32; 2],
+    palette: crate::render::Palette,
+    foot: Option<sim::FeasibilityParams>,
+    gpu: &'a mut crate::render::headless::Headless,
+    encoder: image::codecs::gif::GifEncoder<W>,
+    error: Option<anyhow::Error>,
+}
+
+impl<W: std::io::Write> GifFrames<'_, W> {
+    fn frame(&mut self) -> Result<()> {
+        use crate::render::stick;
+        let size = [self.size[0] as f64, self.size[1] as f64];
+        let index = self.window.len() - 1;
+        let scene = stick::frame_scene_with(
+            &self.model,
+            &self.window,
+            index,
+            size,
+            &self.palette,
+            self.foot.as_ref(),
+        )?;
+        let img = self.gpu.render(&scene, self.size[0], self.size[1])?;
+        let delay = image::Delay::from_numer_denom_ms(1000, self.fps);
+        self.encoder
+            .encode_frame(image::Frame::from_parts(img, 0, 0, delay))
+            .context("encoding GIF")?;
+        Ok(())
+    }
+}
+
+impl<W: std::io::Write> sim::SampleSink for GifFrames<'_, W> {
+    fn on_sample(&mut self, s: &sim::Sample) -> std::io::Result<()> {
+        if self.window.last().is_some_and(|l| l.step != s.step) {
+            self.window.clear();
+            self.seen_in_step = 0;
+        }
+        let t_next = self.from + self.next as f64 / self.fps as f64;
+        let due = self.next < self.frames && s.t_s + self.half_dt_s >= t_next;
+        if due || self.seen_in_step.is_multiple_of(self.stride) {
+            self.window.push(*s);
+        }
+        self.seen_in_step += 1;
+        if due {
+            if let Err(e) = self.frame() {
+                self.error = Some(e);
+                self.next = self.frames;
+                return Ok(());
+            }
+            self.next += 1;
+        }
+        Ok(())
+    }
+    fn done(&self) -> bool {
+        self.next >= self.frames
     }
 }

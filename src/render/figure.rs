@@ -371,3 +371,17 @@ fn add_ground_reaction(scene: &mut Scene, g: &GroundOverlay, px: f64, palette: &
     }
     scene.disc(at, 6.0, cop_colour);
 }
+
+/// The ground-reaction overlay of a sample, judged against the foot `p`.
+pub fn ground_overlay(s: &crate::sim::Sample, p: &crate::sim::FeasibilityParams) -> GroundOverlay {
+    let g = s.ground_reaction();
+    GroundOverlay {
+        ankle_x_m: s.stance_x_m,
+        force_n: g.force_n,
+        cop_x_m: g.cop_x_m,
+        heel_m: p.heel_m,
+        toe_m: p.toe_m,
+        cop_on_sole: !g.lifts() && !g.tips(p),
+        force_holds: !g.lifts() && !g.slips(p),
+    }
+}

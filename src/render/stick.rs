@@ -69,17 +69,32 @@ pub fn frame_scene(
     size_px: [f64; 2],
     palette: &Palette,
 ) -> Result<Scene> {
+    frame_scene_with(model, samples, index, size_px, palette, None)
+}
+
+/// [`frame_scene`], with the ground-reaction overlay judged against `foot` when given.
+pub fn frame_scene_with(
+    model: &BipedModel,
+    samples: &[Sample],
+    index: usize,
+    size_px: [f64; 2],
+    palette: &Palette,
+    foot: Option<&crate::sim::FeasibilityParams>,
+) -> Result<Scene> {
     let Some(s) = samples.get(index) else {
         bail!("nothing to draw: no sample {index} among {}", samples.len());
     };
-    let input = figure_at(model, samples, index);
+    let mut input = figure_at(model, samples, index);
+    if let Some(p) = foot {
+        input.ground = Some(super::figure::ground_overlay(s, p));
+    }
     let overlays = Overlays {
         ghost: true,
         swing_paths: true,
         hip_path: false,
         trail: false,
         com: false,
-        ground_reaction: false,
+        ground_reaction: foot.is_some(),
     };
     let camera = follow_camera(s.hip_world[0], size_px);
     Ok(build_scene(&input, &overlays, camera, size_px, palette))
