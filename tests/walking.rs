@@ -601,3 +601,29 @@ fn textbook_torque(
     let tau = dyn_q.mass_matrix * a + dyn_q.coriolis_matrix * v + dyn_q.gravity;
     std::array::from_fn(|i| tau[i] - switching[i])
 }
+
+/// Each step's end record holds the state at the step's last instant: its error is
+/// that of the step's last sample (t = (k + 1) T_c, before the relabeling), on every
+/// step, under a controller that leaves an error (SMC under the disturbance).
+#[test]
+fn step_ends_hold_the_last_instant_of_each_step() {
+    let mut config = preset("case2-smc");
+    config.simulation.steps = 3;
+    let out = sim::run(&config).unwrap();
+    assert_eq!(out.step_ends.len(), 3);
+    for end in &out.step_ends {
+        let last = out.samples.iter().rfind(|s| s.step == end.step).unwrap();
+        assert!(
+            (last.t_s - (end.step + 1) as f64).abs() < 1e-9,
+            "t {}",
+            last.t_s
+        );
+        assert_eq!(end.t_s, last.t_s);
+        assert_eq!(end.error, last.error, "step {}", end.step);
+        assert_eq!(end.swing_tip[0] + last.stance_x_m, last.swing_tip_world[0]);
+        assert!(
+            end.error.iter().any(|e| e.abs() > 1e-6),
+            "a nonzero error to compare"
+        );
+    }
+}

@@ -354,15 +354,14 @@ pub fn longest_feasible_step(
         }
     }
     if let Some(lo) = best {
+        // (at the range's end hi = lo, and there is nothing to refine)
         let (mut lo, mut hi) = (lo, (lo + grid_m).min(to_m));
-        if hi > lo {
-            while hi - lo > resolution_m {
-                let mid = 0.5 * (lo + hi);
-                if judge(mid) {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
+        while hi - lo > resolution_m {
+            let mid = 0.5 * (lo + hi);
+            if judge(mid) {
+                lo = mid;
+            } else {
+                hi = mid;
             }
         }
         best = Some(lo);
