@@ -68,6 +68,7 @@ fn reproduce_writes_a_consistent_reproducible_report() {
         "errors-case2-smc-sign.png",
         "compare-ctc-smc-errors-1step.png",
         "compare-ctc-smc-errors-4step.png",
+        "feasibility-cop-against-the-sole.png",
     ] {
         expected.push(format!("figures/{f}"));
     }
@@ -108,6 +109,27 @@ fn reproduce_writes_a_consistent_reproducible_report() {
             }
         }
     }
+
+    // the feasibility table holds each case's judgement of its samples
+    for case in CASES {
+        let config = gaitlab::sim::Config::preset(case.preset).unwrap();
+        let out = gaitlab::sim::run(&config).unwrap();
+        let mut f = gaitlab::sim::FeasibilitySummary::default();
+        for s in &out.samples {
+            f.add(&s.ground_reaction(), s.t_s, &config.feasibility);
+        }
+        let [lift, slip, tip, any] = f.fractions().map(|x| format!("{:.1}", x * 100.0));
+        let row = format!(
+            "| {} | {:.1} | {:.3} | {:.3} to {:.3} | {lift} | {slip} | {tip} | {any} |",
+            case.title, f.min_grf_y_n.value, f.max_friction_ratio.value, f.cop_min_m, f.cop_max_m
+        );
+        assert!(
+            md.contains(&row),
+            "{}: feasibility row {row} missing",
+            case.id
+        );
+    }
+    assert!(md.contains("**The longest step that stands**") && md.contains("L_SL = 0.1644 m"));
 
     // the paper's claim, from the computed figures: SMC below CTC on every joint
     let read = |id: &str| -> Value {

@@ -177,7 +177,7 @@ pub fn reproduce(out: &Path, progress: &dyn Fn(f32, &str)) -> Result<Reproductio
     std::fs::create_dir_all(out.join("figures"))?;
     let mut files = Vec::new();
     let mut runs = Vec::new();
-    let total = (CASES.len() * STEP_COUNTS.len()) as f32 + 6.0;
+    let total = (CASES.len() * STEP_COUNTS.len()) as f32 + 7.0;
     let mut done = 0.0;
     for case in CASES {
         for steps in STEP_COUNTS {
@@ -401,6 +401,71 @@ pub fn reproduce(out: &Path, progress: &dyn Fn(f32, &str)) -> Result<Reproductio
     }
     done += 1.0;
 
+    // could a real foot hold it: the CoP against the sole, each case; the longest step
+    progress(done / total, "judging feasibility");
+    let foot = sim::FeasibilityParams::default();
+    let mut feasibility_rows = Vec::new();
+    let mut cop_series = Vec::new();
+    for (case, rgb) in CASES
+        .iter()
+        .zip([DESIRED_RGB, CTC_RGB, SMC_RGB, JOINT_RGB[3]])
+    {
+        let r = run(case.id, 1);
+        let mut f = sim::FeasibilitySummary::default();
+        for s in &r.output.samples {
+            f.add(&s.ground_reaction(), s.t_s, &r.config.feasibility);
+        }
+        let [lift, slip, tip, any] = f.fractions();
+        feasibility_rows.push(vec![
+            case.title.to_string(),
+            format!("{:.1}", f.min_grf_y_n.value),
+            format!("{:.3}", f.max_friction_ratio.value),
+            format!("{:.3} to {:.3}", f.cop_min_m, f.cop_max_m),
+            format!("{:.1}", lift * 100.0),
+            format!("{:.1}", slip * 100.0),
+            format!("{:.1}", tip * 100.0),
+            format!("{:.1}", any * 100.0),
+        ]);
+        cop_series.push(Series {
+            name: case.id.into(),
+            color: rgb,
+            points: r
+                .output
+                .samples
+                .iter()
+                .map(|s| (s.t_s, s.cop_x_m))
+                .collect(),
+            thick: false,
+        });
+    }
+    let (t0, t1) = (0.0, c1.output.samples.last().map_or(1.0, |s| s.t_s));
+    for (name, y) in [("heel", -foot.heel_m), ("toe", foot.toe_m)] {
+        cop_series.push(Series {
+            name: format!("sole: {name} ({y} m)"),
+            color: [120, 120, 120],
+            points: vec![(t0, y), (t1, y)],
+            thick: true,
+        });
+    }
+    let cop_fig = fig("feasibility-cop-against-the-sole.png");
+    figures::draw(
+        &out.join(&cop_fig),
+        "Centre of pressure a flat foot needs, against the sole (one step)",
+        &[Panel {
+            title: "x_cop = −τ_ankle / F_y, m from the stance ankle".into(),
+            x_label: "time t [s]".into(),
+            y_label: "x_cop [m]".into(),
+            series: cop_series,
+        }],
+        520,
+    )?;
+    files.push(cop_fig.clone());
+    let mut search_config = Config::preset("case1")?;
+    search_config.simulation.steps = 2;
+    let longest =
+        sim::feasibility::longest_feasible_step(&search_config, 0.02, 1.2, 0.01, 0.0005)?.longest_m;
+    done += 1.0;
+
     // the paper's claim against gaitlab's evidence
     let ctc_rms = ctc.summary.metrics.rms_error_rad;
     let smc_rms = smc.summary.metrics.rms_error_rad;
@@ -528,6 +593,44 @@ pub fn reproduce(out: &Path, progress: &dyn Fn(f32, &str)) -> Result<Reproductio
         compare_figs[1].display().to_string(),
         "CTC (red) against SMC with boundary layer (blue), four steps".into(),
     ));
+    blocks.push(Block::Heading(2, "Could a real foot hold it?".into()));
+    blocks.push(Block::Para(format!(
+        "The model pins the stance foot; a real foot can only push (F_y > 0), only within friction \
+         (|F_x| ≤ μ F_y, μ = {}), and carries the ankle torque only while the centre of pressure \
+         x_cop = −τ_ankle / F_y lies under the sole ({} m behind to {} m ahead of the ankle). \
+         F = M a_com − M g comes from the integrated accelerations (see the README). Percentages \
+         are of the run's samples.",
+        foot.friction_coefficient, foot.heel_m, foot.toe_m
+    )));
+    blocks.push(Block::Table(
+        [
+            "case (one step)",
+            "min F_y [N]",
+            "max friction ratio",
+            "CoP range [m]",
+            "lift [%]",
+            "slip [%]",
+            "tip [%]",
+            "infeasible [%]",
+        ]
+        .map(String::from)
+        .to_vec(),
+        feasibility_rows,
+    ));
+    blocks.push(Block::Figure(
+        cop_fig.display().to_string(),
+        "The centre of pressure of each case against the sole (grey): outside it, a real foot tips"
+            .into(),
+    ));
+    blocks.push(Block::Para(match longest {
+        Some(l) => format!(
+            "**The longest step that stands** under CTC, made periodic (x_hip = L_SL/4) and started \
+             on its gait, with the paper's T_c, H_F and hip height: L_SL = {l:.4} m (the paper's is \
+             1.136 m). Found by `gaitlab feasible-step --preset case1` (step lengths 0.02 to 1.2 m, \
+             a 0.01 m grid refined to 0.5 mm, two steps each)."
+        ),
+        None => "No step length from 0.02 to 1.2 m stands under CTC with this foot.".into(),
+    }));
     blocks.push(Block::Heading(2, "Tables".into()));
     for r in &runs {
         blocks.push(Block::Heading(
