@@ -188,11 +188,37 @@ impl GaitlabApp {
         if ui.checkbox(&mut self.settings.dark, "Dark theme").changed() {
             apply_theme(ui.ctx(), self.settings.dark);
         }
+        // typed or dragged; applied when the edit ends (applied while dragging, the
+        // zoom moved the widget under the pointer and the value ran away)
+        ui.horizontal(|ui| {
+            let r = ui
+                .add(
+                    egui::DragValue::new(&mut self.settings.ui_scale)
+                        .range(0.75..=2.5)
+                        .speed(0.005)
+                        .fixed_decimals(2),
+                )
+                .on_hover_text(
+                    "Larger for projectors: type a value or drag, applied when you let go",
+                );
+            ui.label("UI scale");
+            if (r.lost_focus() || r.drag_stopped())
+                && ui.ctx().zoom_factor() != self.settings.ui_scale
+            {
+                ui.ctx().set_zoom_factor(self.settings.ui_scale);
+            }
+        });
         if ui
-            .add(egui::Slider::new(&mut self.settings.ui_scale, 0.75..=2.5).text("UI scale"))
-            .on_hover_text("Larger for projectors")
+            .checkbox(&mut self.settings.presenter, "Presenter mode")
+            .on_hover_text("For a projector: UI scale 1.4, a high-contrast light theme")
             .changed()
         {
+            if self.settings.presenter {
+                self.settings.dark = false;
+                self.settings.ui_scale = self.settings.ui_scale.max(1.4);
+            }
+            apply_theme(ui.ctx(), self.settings.dark);
+            apply_presenter(ui.ctx(), self.settings.presenter);
             ui.ctx().set_zoom_factor(self.settings.ui_scale);
         }
     }
@@ -203,3 +229,20 @@ pub const FEASIBILITY_HELP: &str = "The arrow is the force the ground must exert
 a real foot can only push, and only within friction (|F_x| ≤ μ F_y), so the arrow turns red when it pulls or leans too far. \
 The dot is the centre of pressure the ankle torque needs (x_cop = −τ_ankle / F_y), and the bar is the sole: \
 outside it, red, a real foot would tip over its heel or toe (the model's foot is pinned; this says whether it needs to be).";
+
+/// The presenter's high-contrast look: black text, stronger strokes (on the light theme).
+pub fn apply_presenter(ctx: &egui::Context, on: bool) {
+    ctx.style_mut_of(egui::Theme::Light, |style| {
+        let v = &mut style.visuals;
+        if on {
+            v.override_text_color = Some(egui::Color32::BLACK);
+            v.widgets.noninteractive.fg_stroke = egui::Stroke::new(1.5, egui::Color32::BLACK);
+            v.widgets.inactive.fg_stroke = egui::Stroke::new(1.5, egui::Color32::BLACK);
+            v.widgets.inactive.bg_stroke = egui::Stroke::new(1.0, egui::Color32::from_gray(60));
+            v.panel_fill = egui::Color32::WHITE;
+            v.window_fill = egui::Color32::WHITE;
+        } else {
+            *v = egui::Visuals::light();
+        }
+    });
+}

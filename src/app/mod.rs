@@ -345,6 +345,7 @@ pub fn run_app(options: AppOptions) -> Result<()> {
             let app = GaitlabApp::new(cc, options)
                 .map_err(|e| -> Box<dyn std::error::Error + Send + Sync> { e.into() })?;
             apply_theme(&cc.egui_ctx, app.settings.dark);
+            menu::apply_presenter(&cc.egui_ctx, app.settings.presenter);
             Ok(Box::new(app))
         }),
     );

@@ -42,6 +42,8 @@ pub struct UiSettings {
     pub periodic_gait: bool,
     /// Pause at every step change (for a class: the relabeling, seen).
     pub pause_at_step: bool,
+    /// Presenter mode: large, high-contrast light theme.
+    pub presenter: bool,
     /// The foot the feasibility plot judges against (the running configuration's,
     /// set by the app each frame; not saved).
     #[serde(skip)]
@@ -67,6 +69,7 @@ impl Default for UiSettings {
             lanes: false,
             periodic_gait: true,
             pause_at_step: false,
+            presenter: false,
             foot: Default::default(),
         }
     }

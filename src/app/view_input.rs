@@ -130,7 +130,7 @@ impl GaitlabApp {
                     ));
                     let into_step = s.t_s - s.step as f64 * l.applied.gait.step_period_s;
                     if s.step > 0 && into_step < 0.3 {
-                        hud.push("relabeled (eq. 13): legs swapped, velocities reset".into());
+                        hud.push("relabeled (eq. 13): legs swap, q̇ reset".into());
                     }
                 }
                 if let Some(s) = s {
