@@ -20,3 +20,4 @@ pub mod render;
 #[cfg(feature = "gui")]
 pub mod report;
 pub mod sim;
+pub mod sweep;

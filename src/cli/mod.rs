@@ -1,7 +1,7 @@
 //! The command line: clap types, dispatch, and what the commands share.
 //!
 //! Each command lives in its own module with its arguments and one function that does
-//! the work: `run`, `model`, `compare`, `preset`, and with the `gui` feature
+//! the work: `run`, `model`, `compare`, `sweep`, `preset`, and with the `gui` feature
 //! `app`, `render`, `reproduce`. Every numeric flag is range-checked here, while
 //! parsing, so a bad value is refused before any work with clap's usage error (exit 2).
 
@@ -24,6 +24,7 @@ pub mod render;
 #[cfg(feature = "gui")]
 mod reproduce;
 mod run;
+mod sweep;
 
 /// Most walking steps one command may simulate (`--steps`).
 pub const MAX_STEPS: usize = 1_000_000;
@@ -61,6 +62,10 @@ enum Command {
     /// Find the longest step whose gait a real foot could hold (no lift, no slip, the
     /// centre of pressure under the sole on every sample).
     FeasibleStep(feasible::FeasibleStepArgs),
+    /// A gain map: run every cell of a grid of one or two parameters (on every core)
+    /// and write one CSV row of metrics per cell, and a heat map with --png; `sweep
+    /// merge` joins the parts of a sweep sharded with --shard.
+    Sweep(sweep::SweepArgs),
     /// Print a built-in preset (TOML) to copy and edit; without a name, list them.
     Preset {
         /// case1, case2-ctc, case2-smc or case2-smc-sign.
@@ -92,6 +97,7 @@ impl Cli {
             Some(Command::Model(args)) => model::configure(args).map(|_| ()),
             Some(Command::Compare(args)) => compare::configure(args).map(|_| ()),
             Some(Command::FeasibleStep(args)) => feasible::configure(args).map(|_| ()),
+            Some(Command::Sweep(args)) => sweep::configure(args).map(|_| ()),
             Some(Command::Preset { name: Some(name) }) => sim::config::preset_source(name)
                 .map(|_| ())
                 .ok_or_else(|| sim::ConfigError::UnknownPreset(name.clone()).into()),
@@ -117,6 +123,7 @@ pub fn main() -> ExitCode {
         Some(Command::Preset { name }) => preset::preset(name),
         Some(Command::Compare(args)) => compare::compare(args),
         Some(Command::FeasibleStep(args)) => feasible::feasible_step(args),
+        Some(Command::Sweep(args)) => sweep::sweep(args),
         #[cfg(feature = "gui")]
         Some(Command::App(args)) => app::app(args),
         #[cfg(feature = "gui")]
