@@ -263,19 +263,26 @@ fn distance(a: &str, b: &str) -> usize {
     row[b.len()]
 }
 
-/// The valid keys closest to `key` (at most 6), for messages.
+/// The valid keys closest to `key` (at most 6), for messages: those that contain it
+/// first, then by edit distance (of the whole path, or of the field's name), those in
+/// the same table before others.
 pub fn close_keys(config: &Config, key: &str) -> Vec<String> {
     let base = key.split('[').next().unwrap_or(key);
-    let mut keys: Vec<(usize, String)> = numeric_keys(config)
+    let (table, name) = base.rsplit_once('.').unwrap_or(("", base));
+    let mut keys: Vec<(usize, bool, String)> = numeric_keys(config)
         .into_iter()
         .map(|k| {
-            let last = k.rsplit('.').next().unwrap_or(&k).to_string();
-            let d = distance(base, &k).min(distance(base.rsplit('.').next().unwrap_or(base), &last) + 2);
-            (d, k)
+            let (t, last) = k.rsplit_once('.').unwrap_or(("", &k));
+            let d = if k.contains(base) || (!name.is_empty() && last.starts_with(name)) {
+                0
+            } else {
+                distance(base, &k).min(distance(name, last) + 2)
+            };
+            (d, t != table, k)
         })
         .collect();
     keys.sort();
-    keys.into_iter().take(6).map(|(_, k)| k).collect()
+    keys.into_iter().take(6).map(|(_, _, k)| k).collect()
 }
 
 fn resolve(table: &toml::Table, config: &Config, key: &str) -> Result<FieldPath, String> {
