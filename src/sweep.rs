@@ -42,8 +42,16 @@ pub const METRICS: [(&str, &str, &str); 11] = [
     ("rms_e2", "rad", "RMS tracking error of q2"),
     ("rms_e3", "rad", "RMS tracking error of q3"),
     ("rms_e4", "rad", "RMS tracking error of q4"),
-    ("rms_e", "rad", "sum over the joints of the RMS tracking error"),
-    ("max_abs_e", "rad", "largest |e| over the joints and the run"),
+    (
+        "rms_e",
+        "rad",
+        "sum over the joints of the RMS tracking error",
+    ),
+    (
+        "max_abs_e",
+        "rad",
+        "largest |e| over the joints and the run",
+    ),
     (
         "rms_tau",
         "N·m",
@@ -223,9 +231,7 @@ pub fn numeric_keys(config: &Config) -> Vec<String> {
             match v {
                 toml::Value::Table(t) => walk(t, &path, out),
                 v if is_number(v) => out.push(path),
-                toml::Value::Array(a) if !a.is_empty() && a.iter().all(is_number) => {
-                    out.push(path)
-                }
+                toml::Value::Array(a) if !a.is_empty() && a.iter().all(is_number) => out.push(path),
                 _ => {}
             }
         }
@@ -297,7 +303,9 @@ fn resolve(table: &toml::Table, config: &Config, key: &str) -> Result<FieldPath,
             let i = rest
                 .strip_suffix(']')
                 .and_then(|i| i.parse::<usize>().ok())
-                .ok_or_else(|| format!("'{key}': an index must be [i] with i a whole number, at the end"))?;
+                .ok_or_else(|| {
+                    format!("'{key}': an index must be [i] with i a whole number, at the end")
+                })?;
             (path, Some(i))
         }
         None => (key, None),
@@ -316,7 +324,9 @@ fn resolve(table: &toml::Table, config: &Config, key: &str) -> Result<FieldPath,
         None => return Err(unknown(&format!("unknown key '{key}'"))),
         Some(v @ (toml::Value::Float(_) | toml::Value::Integer(_))) => {
             if index.is_some() {
-                return Err(format!("'{key}': {path} is a single number, not an array; drop the [i]"));
+                return Err(format!(
+                    "'{key}': {path} is a single number, not an array; drop the [i]"
+                ));
             }
             matches!(v, toml::Value::Integer(_))
         }
@@ -466,19 +476,22 @@ impl Sweep {
             y: y.zip(yf),
         };
         let (nx, ny) = sweep.shape();
-        for iy in [0, ny - 1] {
-            for ix in [0, nx - 1] {
-                let cell = iy * nx + ix;
-                let flag = if ix > 0 || iy == 0 { "--x" } else { "--y" };
-                let bad = |message: String| SweepError { flag, message };
-                let config = sweep.config(cell).map_err(bad)?;
-                config.validated().map_err(|e| {
-                    bad(format!(
-                        "the cell at {} is not a valid configuration: {e}",
-                        sweep.describe(cell)
-                    ))
-                })?;
-            }
+        let both = if ny > 1 { "--x and --y" } else { "--x" };
+        for (ix, iy, flag) in [
+            (0, 0, "--x"),
+            (nx - 1, 0, "--x"),
+            (0, ny - 1, "--y"),
+            (nx - 1, ny - 1, both),
+        ] {
+            let cell = iy * nx + ix;
+            let bad = |message: String| SweepError { flag, message };
+            let config = sweep.config(cell).map_err(bad)?;
+            config.validated().map_err(|e| {
+                bad(format!(
+                    "the cell at {} is not a valid configuration: {e}",
+                    sweep.describe(cell)
+                ))
+            })?;
         }
         Ok(sweep)
     }
@@ -551,7 +564,12 @@ impl Sweep {
 
     /// A cell's CSV row (no newline); `metrics` is None for an invalid cell (empty
     /// metric fields).
-    pub fn row(&self, cell: usize, metrics: Option<&[f64; METRICS.len()]>, status: Status) -> String {
+    pub fn row(
+        &self,
+        cell: usize,
+        metrics: Option<&[f64; METRICS.len()]>,
+        status: Status,
+    ) -> String {
         let (x, y) = self.values(cell);
         let mut r = format!("{cell},{x}");
         if let Some(y) = y {
@@ -594,7 +612,8 @@ impl Shard {
 
     /// Parses `K/N`, 1 ≤ K ≤ N ≤ [`MAX_CELLS`].
     pub fn parse(s: &str) -> Result<Self, String> {
-        let form = format!("must be K/N with 1 <= K <= N <= {MAX_CELLS} (part K of N, counted from 1)");
+        let form =
+            format!("must be K/N with 1 <= K <= N <= {MAX_CELLS} (part K of N, counted from 1)");
         let (k, n) = s.split_once('/').ok_or_else(|| form.clone())?;
         match (k.trim().parse::<usize>(), n.trim().parse::<usize>()) {
             (Ok(k), Ok(n)) if 1 <= k && k <= n && n <= MAX_CELLS => Ok(Self { k, n }),
@@ -799,7 +818,10 @@ pub fn merge(parts: &[(String, String)]) -> Result<Merged, String> {
             rows.len()
         ));
     }
-    let rows: Vec<String> = rows.into_iter().map(|r| r.unwrap_or_default().to_string()).collect();
+    let rows: Vec<String> = rows
+        .into_iter()
+        .map(|r| r.unwrap_or_default().to_string())
+        .collect();
     let (x, y) = info.axes()?;
     Ok(Merged { header, rows, x, y })
 }
@@ -826,7 +848,11 @@ impl Merged {
 
 /// The values a map draws: per cell, the metric where the status is `ok` and the
 /// value finite, else None (drawn as failed).
-pub fn metric_values(header: &str, rows: &[String], metric: &str) -> Result<Vec<Option<f64>>, String> {
+pub fn metric_values(
+    header: &str,
+    rows: &[String],
+    metric: &str,
+) -> Result<Vec<Option<f64>>, String> {
     let columns: Vec<&str> = header.split(',').collect();
     let col = columns
         .iter()
@@ -860,7 +886,15 @@ mod tests {
         assert_eq!(a.values().last(), Some(&0.7));
         assert_eq!(a.spec(), "controller.k=0.1:0.7:7");
         assert_eq!(Axis::parse("a=3:9:1").unwrap().values(), vec![3.0]);
-        for bad in ["k", "=1:2:3", "k=1:2", "k=1:2:0", "k=1:2:1001", "k=x:2:3", "k=1:inf:3"] {
+        for bad in [
+            "k",
+            "=1:2:3",
+            "k=1:2",
+            "k=1:2:0",
+            "k=1:2:1001",
+            "k=x:2:3",
+            "k=1:inf:3",
+        ] {
             assert!(Axis::parse(bad).is_err(), "{bad}");
         }
     }
@@ -877,10 +911,16 @@ mod tests {
         let c = s.config(5).unwrap();
         assert_eq!(c.controller.k, [15.0; N]);
         assert_eq!(c.controller.lambda, [10.0, 10.0, 10.0, 4.0, 10.0]);
-        let e = Sweep::new(&base, Axis::parse("controller.lamda=1:2:2").unwrap(), None).unwrap_err();
+        let e =
+            Sweep::new(&base, Axis::parse("controller.lamda=1:2:2").unwrap(), None).unwrap_err();
         assert_eq!(e.flag, "--x");
         assert!(e.message.contains("controller.lambda"), "{}", e.message);
-        let e = Sweep::new(&base, Axis::parse("disturbance.enabled=1:2:2").unwrap(), None).unwrap_err();
+        let e = Sweep::new(
+            &base,
+            Axis::parse("disturbance.enabled=1:2:2").unwrap(),
+            None,
+        )
+        .unwrap_err();
         assert!(e.message.contains("not a numeric"), "{}", e.message);
         let e = Sweep::new(&base, Axis::parse("controller.k[5]=1:2:2").unwrap(), None).unwrap_err();
         assert!(e.message.contains("[4]"), "{}", e.message);

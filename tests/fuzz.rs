@@ -772,8 +772,9 @@ fn fixtures() -> &'static [String] {
     })
 }
 
-const COMMANDS: [&str; 10] = [
+const COMMANDS: [&str; 11] = [
     "run",
+    "sweep",
     "feasible-step",
     "model",
     "compare",
@@ -785,7 +786,11 @@ const COMMANDS: [&str; 10] = [
     "rnu",
 ];
 
-const FLAGS: [&str; 41] = [
+const FLAGS: [&str; 45] = [
+    "--x",
+    "--y",
+    "--metric",
+    "--shard",
     "--feasibility",
     "--from",
     "--to",
@@ -829,7 +834,13 @@ const FLAGS: [&str; 41] = [
     "-",
 ];
 
-const VALUES: [&str; 49] = [
+const VALUES: [&str; 55] = [
+    "controller.k=1:30:3",
+    "controller.lamda=1:2:3",
+    "controller.lambda[4]=-1:2:1000",
+    "disturbance.enabled=0:1:2",
+    "2/3",
+    "rms_e",
     "0",
     "1",
     "2",
@@ -936,6 +947,10 @@ fn flags_of(command: Option<&str>) -> Vec<&'static str> {
             "--width",
             "--height",
             "--light",
+        ],
+        Some("sweep") => vec![
+            "--preset", "--config", "--x", "--y", "--steps", "--metric", "--csv", "--png",
+            "--width", "--height", "--shard",
         ],
         Some("reproduce") => vec!["--out"],
         None => vec!["--bench-frames", "--max-speed"],

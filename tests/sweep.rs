@@ -69,7 +69,10 @@ fn metrics_of_summary(s: &Value) -> Vec<(String, f64)> {
         "chatter".into(),
         e["chattering_total_nm_per_s"].as_f64().unwrap(),
     ));
-    out.push(("peak_power".into(), e["peak_power_total_w"].as_f64().unwrap()));
+    out.push((
+        "peak_power".into(),
+        e["peak_power_total_w"].as_f64().unwrap(),
+    ));
     let energy = e["energy_per_step_j"]
         .as_array()
         .unwrap()
@@ -195,7 +198,10 @@ fn three_shards_merge_into_the_unsharded_bytes() {
     };
     let out = s(&merged);
     let (p1, p2, p3) = (s(&parts[0]), s(&parts[1]), s(&parts[2]));
-    refused(&["sweep", "merge", p1, p2, "--csv", out], "missing part(s): 3/3");
+    refused(
+        &["sweep", "merge", p1, p2, "--csv", out],
+        "missing part(s): 3/3",
+    );
     refused(&["sweep", "merge", p1, p2, p2, p3, "--csv", out], "twice");
     refused(
         &["sweep", "merge", p1, s(&whole), "--csv", out],
@@ -236,7 +242,12 @@ fn bad_keys_ranges_and_shards_exit_2_naming_the_flag() {
         (&["--x", "controller.k=1:x:3"], &["--x", "TO"]),
         (&["--x", "controller.k1:2:3"], &["--x", "KEY=FROM:TO:N"]),
         (
-            &["--x", "controller.k=1:2:3", "--y", "controller.phi=1:2:1001"],
+            &[
+                "--x",
+                "controller.k=1:2:3",
+                "--y",
+                "controller.phi=1:2:1001",
+            ],
             &["--y", "1 to 1000"],
         ),
         (
@@ -247,13 +258,16 @@ fn bad_keys_ranges_and_shards_exit_2_naming_the_flag() {
             &["--x", "controller.k=1:2:3", "--y", "gait.nope=1:2:3"],
             &["--y", "gait.nope", "gait."],
         ),
-        (
-            &["--x", "simulation.steps=1:2:3"],
-            &["--x", "whole number"],
-        ),
+        (&["--x", "simulation.steps=1:2:3"], &["--x", "whole number"]),
         (&["--x", "controller.k=-5:20:3"], &["--x", "controller.k"]),
-        (&["--x", "controller.k=1:2:3", "--shard", "0/3"], &["--shard"]),
-        (&["--x", "controller.k=1:2:3", "--shard", "4/3"], &["--shard"]),
+        (
+            &["--x", "controller.k=1:2:3", "--shard", "0/3"],
+            &["--shard"],
+        ),
+        (
+            &["--x", "controller.k=1:2:3", "--shard", "4/3"],
+            &["--shard"],
+        ),
         (&["--x", "controller.k=1:2:3", "--shard", "2"], &["--shard"]),
         (
             &["--x", "controller.k=1:2:3", "--shard", "1/4"],
@@ -263,10 +277,7 @@ fn bad_keys_ranges_and_shards_exit_2_naming_the_flag() {
             &["--x", "controller.k=1:2:3", "--metric", "speed"],
             &["--metric", "rms_e"],
         ),
-        (
-            &["--x", "controller.k=1:2:3", "--steps", "0"],
-            &["--steps"],
-        ),
+        (&["--x", "controller.k=1:2:3", "--steps", "0"], &["--steps"]),
     ];
     for (extra, needles) in cases {
         let mut args = vec!["sweep", "--preset", "case2-smc", "--csv", s(&csv)];
@@ -283,7 +294,13 @@ fn bad_keys_ranges_and_shards_exit_2_naming_the_flag() {
     let out = gaitlab(&["sweep", "--preset", "case2-smc", "--csv", s(&csv)]);
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--x"));
-    let out = gaitlab(&["sweep", "--preset", "case2-smc", "--x", "controller.k=1:2:3"]);
+    let out = gaitlab(&[
+        "sweep",
+        "--preset",
+        "case2-smc",
+        "--x",
+        "controller.k=1:2:3",
+    ]);
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--csv"));
 }

@@ -141,7 +141,10 @@ pub(crate) fn configure(args: &SweepArgs) -> Result<Option<Plan>> {
     }
     check_png(args.png.as_ref())?;
     let usage = |m: String| anyhow::Error::from(UsageError(m));
-    let x = args.x.clone().ok_or_else(|| usage("--x is required".into()))?;
+    let x = args
+        .x
+        .clone()
+        .ok_or_else(|| usage("--x is required".into()))?;
     if args.csv.is_none() {
         return Err(usage("--csv is required".into()));
     }
@@ -341,7 +344,8 @@ fn merge(args: MergeArgs) -> Result<ExitCode> {
     };
     let mut parts = Vec::with_capacity(args.parts.len());
     for p in &args.parts {
-        let text = std::fs::read_to_string(p).with_context(|| format!("cannot read {}", p.display()))?;
+        let text =
+            std::fs::read_to_string(p).with_context(|| format!("cannot read {}", p.display()))?;
         parts.push((p.display().to_string(), text));
     }
     let merged = sweep::merge(&parts).map_err(|e| UsageError(format!("sweep merge: {e}")))?;

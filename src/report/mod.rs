@@ -6,6 +6,7 @@
 
 pub mod document;
 pub mod figures;
+pub mod sweep_map;
 
 use std::path::{Path, PathBuf};
 
