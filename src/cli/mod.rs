@@ -65,7 +65,7 @@ enum Command {
     /// A gain map: run every cell of a grid of one or two parameters (on every core)
     /// and write one CSV row of metrics per cell, and a heat map with --png; `sweep
     /// merge` joins the parts of a sweep sharded with --shard.
-    Sweep(sweep::SweepArgs),
+    Sweep(Box<sweep::SweepArgs>),
     /// Print a built-in preset (TOML) to copy and edit; without a name, list them.
     Preset {
         /// case1, case2-ctc, case2-smc or case2-smc-sign.
@@ -123,7 +123,7 @@ pub fn main() -> ExitCode {
         Some(Command::Preset { name }) => preset::preset(name),
         Some(Command::Compare(args)) => compare::compare(args),
         Some(Command::FeasibleStep(args)) => feasible::feasible_step(args),
-        Some(Command::Sweep(args)) => sweep::sweep(args),
+        Some(Command::Sweep(args)) => sweep::sweep(*args),
         #[cfg(feature = "gui")]
         Some(Command::App(args)) => app::app(args),
         #[cfg(feature = "gui")]
