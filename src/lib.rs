@@ -11,10 +11,13 @@
 //! - [`render`] (feature `gui`) draws the stick figure with wgpu, in the window and
 //!   offscreen; [`app`] (feature `gui`) is the desktop app; [`report`] (feature `gui`)
 //!   reproduces the paper's figures and writes a lab handout.
+//! - [`sweep`] runs gain maps (`gaitlab sweep`); [`lessons`] holds the guided lessons
+//!   of teaching mode (`assets/lessons/`).
 #[cfg(feature = "gui")]
 pub mod app;
 pub mod cli;
 pub mod export;
+pub mod lessons;
 #[cfg(feature = "gui")]
 pub mod render;
 #[cfg(feature = "gui")]

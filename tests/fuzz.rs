@@ -772,8 +772,9 @@ fn fixtures() -> &'static [String] {
     })
 }
 
-const COMMANDS: [&str; 11] = [
+const COMMANDS: [&str; 12] = [
     "run",
+    "lessons",
     "sweep",
     "feasible-step",
     "model",
@@ -786,7 +787,10 @@ const COMMANDS: [&str; 11] = [
     "rnu",
 ];
 
-const FLAGS: [&str; 45] = [
+const FLAGS: [&str; 48] = [
+    "--lesson",
+    "--lessons",
+    "--toml",
     "--x",
     "--y",
     "--metric",
@@ -935,6 +939,8 @@ fn flags_of(command: Option<&str>) -> Vec<&'static str> {
             "--export-csv",
             "--bench-frames",
             "--max-speed",
+            "--lesson",
+            "--lessons",
         ],
         Some("render") => vec![
             "--preset",
@@ -953,6 +959,7 @@ fn flags_of(command: Option<&str>) -> Vec<&'static str> {
             "--width", "--height", "--shard",
         ],
         Some("reproduce") => vec!["--out"],
+        Some("lessons") => vec!["--dir", "--toml"],
         None => vec!["--bench-frames", "--max-speed"],
         _ => FLAGS.to_vec(),
     }

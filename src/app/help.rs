@@ -4,13 +4,14 @@
 use super::GaitlabApp;
 
 /// The shortcuts, as the Help window lists them.
-pub const SHORTCUTS: [(&str, &str); 8] = [
+pub const SHORTCUTS: [(&str, &str); 9] = [
     ("Space", "play / pause"),
     ("Right arrow", "one integrator step (while paused)"),
     ("R", "reset the run to its initial state"),
     ("Ctrl+S", "save a screenshot of the window"),
     ("Ctrl+E", "export the recorded run as CSV"),
     ("F1", "this page"),
+    ("L", "the lessons: a guided sequence for a class"),
     (
         "mouse wheel / drag",
         "zoom / pan the view; double-click resets it",
@@ -103,6 +104,9 @@ impl GaitlabApp {
     pub(super) fn help_menu(&mut self, ui: &mut egui::Ui) {
         if ui.button("What am I looking at?  (F1)").clicked() {
             self.show_help = true;
+        }
+        if ui.button("Lessons  (L)").clicked() {
+            self.show_lessons = true;
         }
         ui.separator();
         ui.label(egui::RichText::new("Shortcuts").strong());

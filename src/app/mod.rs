@@ -11,6 +11,7 @@
 mod controls;
 mod files;
 mod help;
+pub mod lessons;
 mod menu;
 pub mod panels;
 pub mod plots;
@@ -79,6 +80,10 @@ pub struct GaitlabApp {
     show_paths_window: bool,
     /// The Help window is open.
     show_help: bool,
+    /// The lessons (Help > Lessons), the page shown, and whether the window is open.
+    lessons: Vec<crate::lessons::Lesson>,
+    lesson_index: usize,
+    show_lessons: bool,
     pending_shot: Option<PendingShot>,
     options: AppOptions,
     script_stage: u8,
@@ -178,10 +183,15 @@ impl GaitlabApp {
         }
         cc.egui_ctx.set_zoom_factor(settings.ui_scale);
         let soak = options.soak.clone().map(soak::Soak::new);
+        let lessons = match &options.lessons {
+            Some(l) => l.clone(),
+            None => crate::lessons::builtin()?,
+        };
+        let start_lesson = options.lesson;
         let export_dir = std::env::current_dir()
             .map(|p| p.display().to_string())
             .unwrap_or_else(|_| ".".into());
-        Ok(Self {
+        let mut app = Self {
             sim,
             last_sent: config,
             config,
@@ -198,6 +208,9 @@ impl GaitlabApp {
             export_dir,
             show_paths_window: false,
             show_help: false,
+            lessons,
+            lesson_index: 0,
+            show_lessons: start_lesson.is_some(),
             pending_shot: None,
             options,
             script_stage: 0,
@@ -213,7 +226,11 @@ impl GaitlabApp {
             track_buffers: Vec::new(),
             swing_path_cache: None,
             soak,
-        })
+        };
+        if let Some(i) = start_lesson {
+            app.start_lesson(i);
+        }
+        Ok(app)
     }
 
     /// Logs `text` and shows it in the status bar for a while.
@@ -273,6 +290,7 @@ impl eframe::App for GaitlabApp {
         });
         self.paths_window(&ctx);
         self.help_window(&ctx);
+        self.lessons_window(&ctx);
         self.report_window(&ctx);
         self.run_script(&ctx);
         self.run_bench(&ctx);

@@ -20,13 +20,17 @@ impl GaitlabApp {
         if ctx.egui_wants_keyboard_input() {
             return;
         }
-        let (space, right, r) = ctx.input(|i| {
+        let (space, right, r, l) = ctx.input(|i| {
             (
                 i.key_pressed(Key::Space),
                 i.key_pressed(Key::ArrowRight),
                 i.key_pressed(Key::R) && i.modifiers.is_none(),
+                i.key_pressed(Key::L) && i.modifiers.is_none(),
             )
         });
+        if l {
+            self.show_lessons = !self.show_lessons;
+        }
         if space {
             self.set_playing(!self.playing);
         }

@@ -35,6 +35,10 @@ pub struct AppOptions {
     pub lanes: bool,
     /// A soak: maximum speed, comparisons on, memory, frames and the lock measured.
     pub soak: Option<super::soak::SoakOptions>,
+    /// The lessons, when read from a folder (default: the built-in ones).
+    pub lessons: Option<Vec<crate::lessons::Lesson>>,
+    /// Open on this lesson (0-based) and start it.
+    pub lesson: Option<usize>,
 }
 
 /// What the app remembers between runs.

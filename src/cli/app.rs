@@ -7,6 +7,7 @@ use std::process::ExitCode;
 use anyhow::Result;
 
 use super::load_config;
+use crate::lessons::Lesson;
 use crate::sim::{Config, ControllerKind};
 
 /// A control law as the command line names it (clap lists these on a bad name).
@@ -38,6 +39,13 @@ pub(crate) struct AppArgs {
     /// Start from a TOML configuration file.
     #[arg(long)]
     pub config: Option<PathBuf>,
+    /// Open on lesson N (1 to the number of lessons) of Help > Lessons and start it.
+    #[arg(long, conflicts_with_all = ["preset", "config"])]
+    pub lesson: Option<usize>,
+    /// Read the lessons from this folder (its *.toml files, in name order) instead of
+    /// the built-in ones.
+    #[arg(long)]
+    pub lessons: Option<PathBuf>,
     /// Run these controllers beside the main one (comma-separated).
     #[arg(long = "compare", value_delimiter = ',', value_enum)]
     pub compare: Vec<Controller>,
@@ -126,21 +134,44 @@ pub(crate) fn configure(args: &AppArgs) -> Result<Option<Config>> {
     if let Some(name) = &args.preset {
         Config::preset(name)?;
     }
+    lessons(args)?;
     match &args.config {
         Some(p) => Ok(Some(load_config(None, Some(p))?)),
         None => Ok(None),
     }
 }
 
+/// The lessons (`--lessons DIR` or the built-in ones) and the 0-based index of
+/// `--lesson N`, checked.
+fn lessons(args: &AppArgs) -> Result<(Option<Vec<Lesson>>, Option<usize>)> {
+    let lessons = match &args.lessons {
+        Some(dir) => Some(crate::lessons::from_dir(dir)?),
+        None => None,
+    };
+    let count = match &lessons {
+        Some(l) => l.len(),
+        None => crate::lessons::BUILTIN.len(),
+    };
+    let index = match args.lesson {
+        Some(n) if (1..=count).contains(&n) => Some(n - 1),
+        Some(n) => anyhow::bail!("--lesson {n}: there are {count} lessons, numbered from 1"),
+        None => None,
+    };
+    Ok((lessons, index))
+}
+
 /// Runs the command: blocks until the window closes.
 pub(crate) fn app(args: AppArgs) -> Result<ExitCode> {
     init_logging();
     let config = configure(&args)?;
+    let (lessons, lesson) = lessons(&args)?;
     crate::app::run_app(crate::app::AppOptions {
         preset: args.preset,
         config,
         compare: args.compare.into_iter().map(ControllerKind::from).collect(),
         lanes: args.lanes,
+        lessons,
+        lesson,
         script_seconds: args.script_seconds,
         screenshot: args.screenshot,
         viewport_screenshot: args.viewport_screenshot,

@@ -17,6 +17,7 @@ use crate::sim::{self, Config};
 mod app;
 mod compare;
 mod feasible;
+mod lessons;
 mod model;
 mod preset;
 #[cfg(feature = "gui")]
@@ -66,6 +67,9 @@ enum Command {
     /// and write one CSV row of metrics per cell, and a heat map with --png; `sweep
     /// merge` joins the parts of a sweep sharded with --shard.
     Sweep(Box<sweep::SweepArgs>),
+    /// List the lessons of the app's Help > Lessons, or print lesson N (its text, or
+    /// with --toml the configuration it starts from).
+    Lessons(lessons::LessonsArgs),
     /// Print a built-in preset (TOML) to copy and edit; without a name, list them.
     Preset {
         /// case1, case2-ctc, case2-smc or case2-smc-sign.
@@ -98,6 +102,7 @@ impl Cli {
             Some(Command::Compare(args)) => compare::configure(args).map(|_| ()),
             Some(Command::FeasibleStep(args)) => feasible::configure(args).map(|_| ()),
             Some(Command::Sweep(args)) => sweep::configure(args).map(|_| ()),
+            Some(Command::Lessons(args)) => lessons::configure(args).map(|_| ()),
             Some(Command::Preset { name: Some(name) }) => sim::config::preset_source(name)
                 .map(|_| ())
                 .ok_or_else(|| sim::ConfigError::UnknownPreset(name.clone()).into()),
@@ -124,6 +129,7 @@ pub fn main() -> ExitCode {
         Some(Command::Compare(args)) => compare::compare(args),
         Some(Command::FeasibleStep(args)) => feasible::feasible_step(args),
         Some(Command::Sweep(args)) => sweep::sweep(*args),
+        Some(Command::Lessons(args)) => lessons::lessons(args),
         #[cfg(feature = "gui")]
         Some(Command::App(args)) => app::app(args),
         #[cfg(feature = "gui")]

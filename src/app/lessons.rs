@@ -1,0 +1,131 @@
+//! Help > Lessons (L): the guided sequence of `assets/lessons/`, one page at a time.
+//! "Start this lesson" loads its configuration, picks its third plot and walks from
+//! the start; Previous / Next turn the page without touching the run.
+
+use crate::lessons::Lesson;
+
+use super::GaitlabApp;
+
+/// What the lesson page asks for.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LessonAction {
+    /// Load lesson `index` (0-based) and walk.
+    Start(usize),
+}
+
+/// One lesson's page: "Lesson k of n", the title, the text, what to watch and what to
+/// try, and the buttons. `index` is the page shown (0-based), moved by Previous and
+/// Next.
+pub fn lesson_ui(ui: &mut egui::Ui, lessons: &[Lesson], index: &mut usize) -> Option<LessonAction> {
+    let Some(last) = lessons.len().checked_sub(1) else {
+        ui.label("No lessons.");
+        return None;
+    };
+    *index = (*index).min(last);
+    let mut action = None;
+    ui.horizontal(|ui| {
+        if ui
+            .add_enabled(*index > 0, egui::Button::new("< Previous"))
+            .clicked()
+        {
+            *index -= 1;
+        }
+        ui.label(format!("Lesson {} of {}", *index + 1, lessons.len()));
+        if ui
+            .add_enabled(*index < last, egui::Button::new("Next >"))
+            .clicked()
+        {
+            *index += 1;
+        }
+    });
+    let lesson = &lessons[*index];
+    ui.separator();
+    ui.heading(&lesson.title);
+    ui.label(lesson.text.trim());
+    ui.add_space(6.0);
+    ui.label(egui::RichText::new("Watch").strong());
+    ui.label(lesson.watch.trim());
+    ui.add_space(6.0);
+    ui.label(egui::RichText::new("Then try").strong());
+    ui.label(lesson.try_next.trim());
+    ui.add_space(6.0);
+    let mut starts = format!("starts from the preset {}", lesson.preset);
+    if !lesson.set.is_empty() {
+        starts.push_str(" with ");
+        starts.push_str(&set_summary(&lesson.set));
+    }
+    ui.small(starts);
+    if ui
+        .button("Start this lesson")
+        .on_hover_text("Loads the lesson's parameters and walks from the start")
+        .clicked()
+    {
+        action = Some(LessonAction::Start(*index));
+    }
+    action
+}
+
+/// `plant.payload_kg = 20, plant.payload_height_m = 0.5`: the lesson's changes to its
+/// preset, as dotted keys.
+pub fn set_summary(set: &toml::Table) -> String {
+    fn walk(t: &toml::Table, prefix: &str, out: &mut Vec<String>) {
+        for (k, v) in t {
+            let key = if prefix.is_empty() {
+                k.clone()
+            } else {
+                format!("{prefix}.{k}")
+            };
+            match v {
+                toml::Value::Table(t) => walk(t, &key, out),
+                v => out.push(format!("{key} = {v}")),
+            }
+        }
+    }
+    let mut out = Vec::new();
+    walk(set, "", &mut out);
+    out.join(", ")
+}
+
+impl GaitlabApp {
+    /// The Lessons window, when open (L toggles it).
+    pub(super) fn lessons_window(&mut self, ctx: &egui::Context) {
+        let mut open = self.show_lessons;
+        let mut action = None;
+        egui::Window::new("Lessons")
+            .open(&mut open)
+            .default_width(520.0)
+            .max_height(ctx.content_rect().height() * 0.8)
+            .show(ctx, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    action = lesson_ui(ui, &self.lessons, &mut self.lesson_index);
+                });
+            });
+        self.show_lessons = open;
+        if let Some(LessonAction::Start(i)) = action {
+            self.start_lesson(i);
+        }
+    }
+
+    /// Loads lesson `i` (0-based): its configuration, its third plot, and walks.
+    pub(super) fn start_lesson(&mut self, i: usize) {
+        let Some(lesson) = self.lessons.get(i) else {
+            return;
+        };
+        let title = lesson.title.clone();
+        let third_plot = lesson.third_plot;
+        match lesson.config() {
+            Ok(mut config) => {
+                if self.settings.endless {
+                    config.simulation.steps = super::ENDLESS_STEPS;
+                }
+                if let Some(k) = third_plot {
+                    self.settings.third_plot = k;
+                }
+                self.lesson_index = i;
+                self.load_config(config, &format!("lesson {}: {title}", i + 1));
+                self.set_playing(true);
+            }
+            Err(e) => self.say(format!("cannot start lesson {}: {e}", i + 1), true),
+        }
+    }
+}

@@ -1,0 +1,223 @@
+//! Lessons: a guided sequence a teacher walks a class through, one file per lesson in
+//! `assets/lessons/` (shipped in the binary; `--lessons DIR` reads a folder of edited
+//! or new ones instead).
+//!
+//! A lesson file is TOML:
+//!
+//! ```toml
+//! title = "Sliding mode control and its sliding surface"
+//! text = "What the class reads."
+//! preset = "case2-smc"          # a built-in preset the lesson starts from
+//! third_plot = 1                # optional: 0 q vs q_d, 1 s, 2 τ_dist, 3 feasibility
+//! watch = "What to look at."
+//! try = "What to change next."
+//! [set]                         # optional: preset keys changed from the preset
+//! plant.payload_kg = 20.0
+//! ```
+//!
+//! The `[set]` table is merged key by key into the preset's TOML (a nested table
+//! merges, a value replaces), and the result is parsed and validated like any preset
+//! file, so a lesson can only start from a configuration `gaitlab run` accepts.
+
+use std::path::Path;
+
+use serde::Deserialize;
+use thiserror::Error;
+
+use crate::sim::Config;
+use crate::sim::config::{ConfigError, preset_source};
+
+/// The third plot's choices, as [`Lesson::third_plot`] names them.
+pub const THIRD_PLOTS: [&str; 4] = [
+    "q vs q_d",
+    "sliding surface s",
+    "disturbance τ_dist",
+    "feasibility (CoP, friction)",
+];
+
+/// The lessons shipped with gaitlab, in order: file name and text.
+pub const BUILTIN: [(&str, &str); 7] = [
+    ("1-ctc.toml", include_str!("../assets/lessons/1-ctc.toml")),
+    (
+        "2-disturbance.toml",
+        include_str!("../assets/lessons/2-disturbance.toml"),
+    ),
+    ("3-smc.toml", include_str!("../assets/lessons/3-smc.toml")),
+    (
+        "4-chattering.toml",
+        include_str!("../assets/lessons/4-chattering.toml"),
+    ),
+    ("5-pack.toml", include_str!("../assets/lessons/5-pack.toml")),
+    (
+        "6-passive-ankle.toml",
+        include_str!("../assets/lessons/6-passive-ankle.toml"),
+    ),
+    (
+        "7-real-foot.toml",
+        include_str!("../assets/lessons/7-real-foot.toml"),
+    ),
+];
+
+/// Most lessons read from one folder.
+pub const MAX_LESSONS: usize = 100;
+/// Largest lesson file read, bytes.
+pub const MAX_LESSON_BYTES: u64 = 256 * 1024;
+
+/// One lesson, as its file says.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Lesson {
+    /// The heading.
+    pub title: String,
+    /// What the class reads.
+    pub text: String,
+    /// The built-in preset the lesson starts from.
+    pub preset: String,
+    /// What to look at once it runs.
+    pub watch: String,
+    /// What to change next.
+    #[serde(rename = "try")]
+    pub try_next: String,
+    /// The third plot to show (index into [`THIRD_PLOTS`]); unchanged when absent.
+    #[serde(default)]
+    pub third_plot: Option<usize>,
+    /// Preset keys changed from the preset.
+    #[serde(default)]
+    pub set: toml::Table,
+}
+
+/// A lesson that cannot be used.
+#[derive(Debug, Error)]
+pub enum LessonError {
+    /// The lesson file itself (TOML syntax, an unknown or missing field).
+    #[error("{file}: {message}")]
+    File {
+        /// The lesson's file name.
+        file: String,
+        /// toml's message, with the line.
+        message: String,
+    },
+    /// The configuration it sets up does not validate.
+    #[error("{file}: the configuration it sets up: {error}")]
+    Config {
+        /// The lesson's file name.
+        file: String,
+        /// Why.
+        error: ConfigError,
+    },
+    /// Reading a lesson folder.
+    #[error("{0}")]
+    Io(String),
+}
+
+impl Lesson {
+    /// Parses a lesson and checks it: the preset exists, the third plot is one of
+    /// [`THIRD_PLOTS`], and the configuration it sets up validates.
+    pub fn from_toml_str(file: &str, src: &str) -> Result<Self, LessonError> {
+        let lesson: Lesson = toml::from_str(src).map_err(|e| LessonError::File {
+            file: file.into(),
+            message: match e.span() {
+                Some(span) => format!(
+                    "line {}: {}",
+                    src[..span.start.min(src.len())].matches('\n').count() + 1,
+                    e.message().trim()
+                ),
+                None => e.message().trim().to_string(),
+            },
+        })?;
+        if let Some(k) = lesson.third_plot
+            && k >= THIRD_PLOTS.len()
+        {
+            return Err(LessonError::File {
+                file: file.into(),
+                message: format!(
+                    "third_plot = {k}: there are {} (0 {}, 1 {}, 2 {}, 3 {})",
+                    THIRD_PLOTS.len(),
+                    THIRD_PLOTS[0],
+                    THIRD_PLOTS[1],
+                    THIRD_PLOTS[2],
+                    THIRD_PLOTS[3]
+                ),
+            });
+        }
+        lesson.config().map_err(|error| LessonError::Config {
+            file: file.into(),
+            error,
+        })?;
+        Ok(lesson)
+    }
+
+    /// The configuration the lesson starts from: its preset with `[set]` merged in.
+    pub fn config(&self) -> Result<Config, ConfigError> {
+        let src = preset_source(&self.preset)
+            .ok_or_else(|| ConfigError::UnknownPreset(self.preset.clone()))?;
+        let mut table: toml::Table = toml::from_str(src).expect("a built-in preset parses");
+        merge(&mut table, &self.set);
+        let merged = toml::to_string(&table).expect("a TOML table serializes");
+        Config::from_toml_str(&merged)
+    }
+}
+
+/// Merges `over` into `base`: a table merges key by key, anything else replaces.
+fn merge(base: &mut toml::Table, over: &toml::Table) {
+    for (key, value) in over {
+        match (base.get_mut(key), value) {
+            (Some(toml::Value::Table(b)), toml::Value::Table(o)) => merge(b, o),
+            _ => {
+                base.insert(key.clone(), value.clone());
+            }
+        }
+    }
+}
+
+/// The lessons shipped with gaitlab, checked.
+pub fn builtin() -> Result<Vec<Lesson>, LessonError> {
+    BUILTIN
+        .iter()
+        .map(|(file, src)| Lesson::from_toml_str(file, src))
+        .collect()
+}
+
+/// The `*.toml` lessons of a folder, in file-name order, each checked.
+pub fn from_dir(dir: &Path) -> Result<Vec<Lesson>, LessonError> {
+    let entries = std::fs::read_dir(dir)
+        .map_err(|e| LessonError::Io(format!("reading the lesson folder {}: {e}", dir.display())))?;
+    let mut files = Vec::new();
+    for entry in entries {
+        let entry = entry.map_err(|e| LessonError::Io(format!("{}: {e}", dir.display())))?;
+        let path = entry.path();
+        if path.extension().is_some_and(|x| x == "toml") && path.is_file() {
+            files.push(path);
+        }
+    }
+    files.sort();
+    if files.is_empty() {
+        return Err(LessonError::Io(format!(
+            "{} holds no lesson (*.toml file)",
+            dir.display()
+        )));
+    }
+    if files.len() > MAX_LESSONS {
+        return Err(LessonError::Io(format!(
+            "{} holds {} lessons; at most {MAX_LESSONS} are read",
+            dir.display(),
+            files.len()
+        )));
+    }
+    files
+        .iter()
+        .map(|path| {
+            let name = path.file_name().unwrap_or_default().to_string_lossy();
+            let len = std::fs::metadata(path).map(|m| m.len()).unwrap_or(0);
+            if len > MAX_LESSON_BYTES {
+                return Err(LessonError::Io(format!(
+                    "{}: {len} bytes; a lesson file is at most {MAX_LESSON_BYTES}",
+                    path.display()
+                )));
+            }
+            let src = std::fs::read_to_string(path)
+                .map_err(|e| LessonError::Io(format!("reading {}: {e}", path.display())))?;
+            Lesson::from_toml_str(&name, &src)
+        })
+        .collect()
+}

@@ -1,0 +1,300 @@
+//! The lessons: every shipped lesson parses and sets up a configuration that
+//! validates, a bad lesson is refused with a message that says what to change, and
+//! what each lesson tells the class to watch and to try is what the simulation does.
+
+use gaitlab::lessons::{self, Lesson, LessonError};
+use gaitlab::sim::feasibility::{self, FeasibilityParams};
+use gaitlab::sim::{self, Config, ControllerKind, RunOutput};
+
+fn lesson(n: usize) -> Lesson {
+    lessons::builtin().expect("the built-in lessons parse")[n - 1].clone()
+}
+
+fn run(config: &Config) -> RunOutput {
+    let out = sim::run(config).expect("a valid configuration");
+    assert!(out.error.is_none(), "{:?}", out.error);
+    out
+}
+
+/// Largest |x| over the samples with t in `from..`.
+fn max_after(out: &RunOutput, from_s: f64, f: impl Fn(&sim::Sample) -> f64) -> f64 {
+    out.samples
+        .iter()
+        .filter(|s| s.t_s >= from_s)
+        .map(|s| f(s).abs())
+        .fold(0.0, f64::max)
+}
+
+fn rms_total(out: &RunOutput) -> f64 {
+    out.metrics().rms_error_rad.iter().sum()
+}
+
+#[test]
+fn the_built_in_lessons_parse_and_start_from_valid_configurations() {
+    let all = lessons::builtin().unwrap();
+    assert_eq!(all.len(), lessons::BUILTIN.len());
+    assert!(all.len() >= 7);
+    for (l, (file, _)) in all.iter().zip(lessons::BUILTIN) {
+        assert!(!l.title.is_empty() && !l.text.is_empty(), "{file}");
+        assert!(!l.watch.is_empty() && !l.try_next.is_empty(), "{file}");
+        l.config().unwrap().validate().unwrap();
+    }
+    // the folder and the embedded copies are the same lessons
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/lessons");
+    assert_eq!(lessons::from_dir(&dir).unwrap(), all);
+}
+
+#[test]
+fn set_merges_into_the_preset_key_by_key() {
+    let l = lesson(5);
+    let c = l.config().unwrap();
+    let base = Config::preset("case1").unwrap();
+    assert_eq!(c.plant.payload_kg, 20.0);
+    assert_eq!(c.plant.payload_height_m, 0.5);
+    // everything else is the preset's
+    let restored = Config {
+        plant: base.plant,
+        ..c
+    };
+    assert_eq!(restored, base);
+}
+
+#[test]
+fn bad_lessons_are_refused_with_what_to_change() {
+    let ok = lessons::BUILTIN[0].1;
+    let err = |src: &str| Lesson::from_toml_str("x.toml", src).unwrap_err().to_string();
+    // an unknown field, with its line
+    let e = err(&format!("{ok}\nwatchh = \"?\"\n"));
+    assert!(e.starts_with("x.toml: line ") && e.contains("watchh"), "{e}");
+    // a missing field
+    let e = err("title = \"t\"\ntext = \"t\"\npreset = \"case1\"\nwatch = \"w\"\n");
+    assert!(e.contains("try"), "{e}");
+    // an unknown preset names the presets
+    let e = err(&ok.replace("preset = \"case1\"", "preset = \"case9\""));
+    assert!(e.contains("case9") && e.contains("case2-smc"), "{e}");
+    // a third plot that does not exist lists those that do
+    let e = err(&format!("{ok}\nthird_plot = 4\n"));
+    assert!(e.contains("third_plot = 4") && e.contains("3 feasibility"), "{e}");
+    // a [set] value the configuration refuses: the field and why
+    let e = err(&format!("{ok}\n[set]\nmodel.shank.mass_kg = 0.0\n"));
+    assert!(e.contains("configuration it sets up"), "{e}");
+    let e = err(&format!("{ok}\n[set]\ngait.step_length_m = -1.0\n"));
+    assert!(e.contains("step_length_m"), "{e}");
+    let e = err(&format!("{ok}\n[set]\ngait.no_such_key = 1.0\n"));
+    assert!(e.contains("no_such_key"), "{e}");
+    // a folder without lessons
+    let dir = tempfile::tempdir().unwrap();
+    match lessons::from_dir(dir.path()) {
+        Err(LessonError::Io(m)) => assert!(m.contains("no lesson"), "{m}"),
+        other => panic!("{other:?}"),
+    }
+    // an edited copy in a folder is read, in file-name order
+    std::fs::write(dir.path().join("b.toml"), ok).unwrap();
+    std::fs::write(
+        dir.path().join("a.toml"),
+        ok.replace("Computed torque control (Case 1)", "First"),
+    )
+    .unwrap();
+    std::fs::write(dir.path().join("notes.txt"), "not a lesson").unwrap();
+    let read = lessons::from_dir(dir.path()).unwrap();
+    assert_eq!(read.len(), 2);
+    assert_eq!(read[0].title, "First");
+    assert_eq!(read[1], lesson(1));
+}
+
+/// Lesson 1: the swing hip's 2.5° starting error decays critically damped, gone
+/// within half a second, the other joints untouched; Kp 400, Kd 40 is twice as fast.
+#[test]
+fn lesson_1_the_swing_hip_error_decays_and_twice_as_fast_with_the_gains_it_suggests() {
+    let c = lesson(1).config().unwrap();
+    let out = run(&c);
+    let e0 = out.samples[0].error[3].abs().to_degrees();
+    assert!((e0 - 2.5).abs() < 0.1, "q3 starts {e0}° off");
+    let after = max_after(&out, 0.5, |s| s.error[3]).to_degrees();
+    assert!(after < 0.05 * e0, "{after}° left after 0.5 s");
+    for j in [0, 1, 2, 4] {
+        let m = max_after(&out, 0.0, |s| s.error[j]).to_degrees();
+        assert!(m < 1e-3, "q{j} moved off by {m}°");
+    }
+    let fast = Config {
+        controller: sim::ControllerParams {
+            kp: [400.0; 5],
+            kd: [40.0; 5],
+            ..c.controller
+        },
+        ..c
+    };
+    let out_fast = run(&fast);
+    // e(t) = e0 (1 + ωt) e^(−ωt): the fast run at t is the slow run at 2t
+    let at = |o: &RunOutput, t: f64| {
+        o.samples
+            .iter()
+            .find(|s| (s.t_s - t).abs() < 1e-9)
+            .unwrap()
+            .error[3]
+    };
+    for t in [0.05, 0.1, 0.2] {
+        let ratio = at(&out_fast, t) / at(&out, 2.0 * t);
+        assert!((ratio - 1.0).abs() < 0.05, "t = {t}: ratio {ratio}");
+    }
+}
+
+/// Lesson 2: the disturbance makes the CTC error oscillate at its 3 Hz, and the error
+/// scales with the amplitude.
+#[test]
+fn lesson_2_ctc_error_follows_the_disturbance_and_scales_with_it() {
+    let l = lesson(2);
+    assert_eq!(l.third_plot, Some(2));
+    let c = l.config().unwrap();
+    assert!(c.disturbance.enabled);
+    let calm = run(&Config {
+        disturbance: sim::DisturbanceParams {
+            enabled: false,
+            ..c.disturbance
+        },
+        ..c
+    });
+    let out = run(&c);
+    assert!(rms_total(&out) > 3.0 * rms_total(&calm));
+    // at 3 Hz: the error's zero crossings after the start come every 1/6 s or so
+    let e: Vec<f64> = out
+        .samples
+        .iter()
+        .filter(|s| s.t_s > 0.5)
+        .map(|s| s.error[2])
+        .collect();
+    let crossings = e.windows(2).filter(|w| w[0] * w[1] < 0.0).count();
+    assert!((2..=4).contains(&crossings), "{crossings} crossings in 0.5 s");
+    let doubled = run(&Config {
+        disturbance: sim::DisturbanceParams {
+            amplitude_nm: 2.0 * c.disturbance.amplitude_nm,
+            ..c.disturbance
+        },
+        ..c
+    });
+    let added = |o: &RunOutput| rms_total(o) - rms_total(&calm);
+    let ratio = added(&doubled) / added(&out);
+    assert!((ratio - 2.0).abs() < 0.2, "error ratio {ratio}");
+}
+
+/// Lesson 3: SMC holds s inside the boundary layer and tracks far better than CTC
+/// under the same disturbance; with k below the disturbance s leaves the layer.
+#[test]
+fn lesson_3_smc_holds_s_in_the_layer_until_k_is_below_the_disturbance() {
+    let l = lesson(3);
+    assert_eq!(l.third_plot, Some(1));
+    let c = l.config().unwrap();
+    assert_eq!(c.controller.kind, ControllerKind::SmcBoundaryLayer);
+    let out = run(&c);
+    let s_max = (0..5)
+        .map(|j| max_after(&out, 0.0, |s| s.sliding_surface[j]))
+        .fold(0.0, f64::max);
+    assert!(s_max < c.controller.phi[0], "max |s| = {s_max}");
+    let ctc = run(&lesson(2).config().unwrap());
+    assert!(rms_total(&out) < 0.5 * rms_total(&ctc));
+    let weak = run(&Config {
+        controller: sim::ControllerParams {
+            k: [5.0; 5],
+            ..c.controller
+        },
+        ..c
+    });
+    let s_weak = (0..5)
+        .map(|j| max_after(&weak, 0.1, |s| s.sliding_surface[j]))
+        .fold(0.0, f64::max);
+    assert!(s_weak > c.controller.phi[0], "max |s| = {s_weak}");
+    assert!(rms_total(&weak) > 1.5 * rms_total(&out));
+}
+
+/// Lesson 4: sign() chatters far more than the boundary layer; a thicker layer
+/// costs tracking.
+#[test]
+fn lesson_4_sign_chatters_and_a_thick_layer_costs_tracking() {
+    let c = lesson(4).config().unwrap();
+    assert_eq!(c.controller.kind, ControllerKind::SmcSign);
+    let sign = run(&c);
+    let layer_c = Config {
+        controller: sim::ControllerParams {
+            kind: ControllerKind::SmcBoundaryLayer,
+            ..c.controller
+        },
+        ..c
+    };
+    let layer = run(&layer_c);
+    let chatter = |o: &RunOutput| o.metrics().effort.chattering_total_nm_per_s;
+    assert!(
+        chatter(&sign) > 10.0 * chatter(&layer),
+        "{} vs {}",
+        chatter(&sign),
+        chatter(&layer)
+    );
+    let thick = run(&Config {
+        controller: sim::ControllerParams {
+            phi: [5.0; 5],
+            ..layer_c.controller
+        },
+        ..layer_c
+    });
+    assert!(rms_total(&thick) > 1.5 * rms_total(&layer));
+    assert!(chatter(&thick) < chatter(&layer));
+}
+
+/// Lesson 5: a pack the controller does not know leaves CTC a visible error on the
+/// stance joints; SMC keeps it far smaller.
+#[test]
+fn lesson_5_an_unmodelled_pack_hurts_ctc_and_not_smc() {
+    let c = lesson(5).config().unwrap();
+    let packed = run(&c);
+    let bare = run(&Config::preset("case1").unwrap());
+    for j in [0, 1] {
+        let late = max_after(&packed, 0.5, |s| s.error[j]).to_degrees();
+        let late_bare = max_after(&bare, 0.5, |s| s.error[j]).to_degrees();
+        assert!(late > 0.5 && late > 20.0 * late_bare, "q{j}: {late}°");
+    }
+    let smc = run(&Config {
+        controller: sim::ControllerParams {
+            kind: ControllerKind::SmcBoundaryLayer,
+            ..c.controller
+        },
+        ..c
+    });
+    assert!(rms_total(&smc) < 0.5 * rms_total(&packed));
+}
+
+/// Lesson 6: with the ankle unactuated its torque is zero and its error is left to
+/// the dynamics, while joints 1-4 still track.
+#[test]
+fn lesson_6_the_passive_ankle_carries_no_torque_and_drifts() {
+    let c = lesson(6).config().unwrap();
+    assert!(!c.controller.ankle_actuated);
+    let out = run(&c);
+    assert!(out.samples.iter().all(|s| s.tau[0] == 0.0));
+    // it topples: the ankle ends far off its reference, backwards (the hip behind
+    // where it started), while the actuated joints other than the swing hip's
+    // starting error stay on theirs
+    let last = out.samples.last().unwrap();
+    assert!(last.error[0].abs().to_degrees() > 60.0, "{:?}", last.error);
+    assert!(last.hip_world[0] < out.samples[0].hip_world[0]);
+    for j in [1, 2, 4] {
+        assert!(max_after(&out, 0.0, |s| s.error[j]).to_degrees() < 0.01, "q{j}");
+    }
+    let actuated = run(&Config::preset("case1").unwrap());
+    assert!(max_after(&actuated, 0.0, |s| s.error[0]).to_degrees() < 0.01);
+}
+
+/// Lesson 7: the paper's step needs a glued foot (the centre of pressure leaves the
+/// sole most of the time); the 0.16 m step it suggests stands.
+#[test]
+fn lesson_7_the_papers_step_tips_and_the_short_step_stands() {
+    let l = lesson(7);
+    assert_eq!(l.third_plot, Some(3));
+    let c = l.config().unwrap();
+    let f = feasibility::run_feasibility(&c).expect("a run");
+    let tip = f.tip_samples as f64 / f.samples as f64;
+    assert!(tip > 0.5, "tips in {tip} of the samples");
+    let short = feasibility::periodic_gait_config(&c, 0.16).unwrap();
+    let f = feasibility::run_feasibility(&short).expect("a run");
+    assert_eq!(f.infeasible_samples, 0, "{f:?}");
+    let p = FeasibilityParams::default();
+    assert!(f.cop_min_m > -p.heel_m && f.cop_max_m < p.toe_m);
+}
