@@ -495,3 +495,42 @@ fn the_lesson_page_turns_and_starts_the_lesson_shown() {
     }
     assert_eq!(harness.state().0, n - 1);
 }
+
+/// Compared runs in the plots: one row names each run's line style (the joints keep
+/// their colours), and "one plot per joint" draws them as small multiples; every
+/// glyph of the panel is in the app's fonts.
+#[test]
+fn compared_runs_are_told_apart_by_line_style_and_per_joint_plots_draw() {
+    use gaitlab::app::plots::TrackView;
+    use gaitlab::sim::MetricsAccumulator;
+    let config = Config::preset("case2-smc").unwrap();
+    let out = sim::run(&config).unwrap();
+    let mut a = PlotBuffer::default();
+    a.extend(out.samples.iter().copied());
+    let ctc = sim::run(&Config::preset("case2-ctc").unwrap()).unwrap();
+    let mut b = PlotBuffer::default();
+    b.extend(ctc.samples.iter().copied());
+    let mut harness = Harness::new_ui_state(
+        move |ui, settings: &mut panels::UiSettings| {
+            let view = |label: &str, buffer| TrackView {
+                label: label.into(),
+                buffer,
+                running: MetricsAccumulator::default(),
+                failed: None,
+                color: [0.93, 0.93, 0.93, 1.0],
+            };
+            let main = view("SMC boundary layer", &a);
+            let others = [view("CTC", &b)];
+            gaitlab::app::plots::plots_ui(ui, &a, Some(&main), &others, settings);
+        },
+        panels::UiSettings::default(),
+    );
+    harness.set_size(egui::vec2(1200.0, 420.0));
+    harness.run();
+    assert!(harness.query_by_label("——— SMC boundary layer").is_some());
+    assert!(harness.query_by_label("– – – CTC").is_some());
+    harness.get_by_label("one plot per joint").click();
+    harness.run();
+    assert!(harness.state().per_joint_plots);
+    harness.run();
+}

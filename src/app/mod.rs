@@ -99,6 +99,8 @@ pub struct GaitlabApp {
     track_cursors: Vec<u64>,
     track_buffers: Vec<PlotBuffer>,
     swing_path_cache: Option<SwingPathCache>,
+    /// The window height the plots panel was laid out for, and that layout's number.
+    plots_layout: (f32, u64),
     soak: Option<soak::Soak>,
 }
 
@@ -225,6 +227,7 @@ impl GaitlabApp {
             track_cursors: Vec::new(),
             track_buffers: Vec::new(),
             swing_path_cache: None,
+            plots_layout: (0.0, 0),
             soak,
         };
         if let Some(i) = start_lesson {
@@ -269,11 +272,22 @@ impl eframe::App for GaitlabApp {
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui));
             });
-        egui::Panel::bottom("plots")
-            .default_size(300.0)
-            .min_size(220.0)
+        // the plots take a fraction of the window (0.4 at first; dragging the split
+        // changes it) and keep it when the window is resized: a resize opens the panel
+        // afresh at the remembered fraction
+        let content_h = ctx.content_rect().height();
+        if (content_h - self.plots_layout.0).abs() > 0.5 {
+            self.plots_layout = (content_h, self.plots_layout.1.wrapping_add(1));
+        }
+        let fraction = self.settings.plots_fraction.clamp(0.2, 0.7);
+        let plots = egui::Panel::bottom(("plots", self.plots_layout.1))
+            .default_size((fraction * content_h).max(300.0).min(0.6 * content_h))
+            .size_range(160.0..=(0.75 * content_h).max(160.0))
             .resizable(true)
             .show(ui, |ui| self.plots_panel(ui));
+        if content_h > 0.0 {
+            self.settings.plots_fraction = (plots.response.rect.height() / content_h).clamp(0.2, 0.7);
+        }
         let input = self.figure_input();
         let (hud, warning) = self.hud();
         let labels = self.run_labels();

@@ -44,6 +44,11 @@ pub struct UiSettings {
     pub pause_at_step: bool,
     /// Presenter mode: large, high-contrast light theme.
     pub presenter: bool,
+    /// The error, torque, s and disturbance plots as one small plot per joint, each
+    /// on its own scale.
+    pub per_joint_plots: bool,
+    /// The plots' share of the window's height (0.2 to 0.7).
+    pub plots_fraction: f32,
     /// The foot the feasibility plot judges against (the running configuration's,
     /// set by the app each frame; not saved).
     #[serde(skip)]
@@ -68,6 +73,8 @@ impl Default for UiSettings {
             trail_every_ms: 100.0,
             lanes: false,
             periodic_gait: true,
+            per_joint_plots: false,
+            plots_fraction: 0.4,
             pause_at_step: false,
             presenter: false,
             foot: Default::default(),

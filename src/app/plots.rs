@@ -55,11 +55,20 @@ pub fn comparison_table_ui(ui: &mut Ui, tracks: &[&TrackView<'_>]) {
             ui.strong("status");
             ui.end_row();
             for t in tracks {
-                ui.label(
-                    egui::RichText::new(&t.label)
-                        .color(color32(t.color))
-                        .strong(),
-                );
+                // a run's colour where it reads on the background, else the text's
+                let c = color32(t.color);
+                let luma = 0.3 * c.r() as f32 + 0.59 * c.g() as f32 + 0.11 * c.b() as f32;
+                let readable = if ui.visuals().dark_mode {
+                    luma > 90.0
+                } else {
+                    luma < 170.0
+                };
+                let c = if readable {
+                    c
+                } else {
+                    ui.visuals().strong_text_color()
+                };
+                ui.label(egui::RichText::new(&t.label).color(c).strong());
                 for r in t.running.rms_error_rad() {
                     ui.monospace(format!("{:.3}", r.to_degrees()));
                 }
@@ -235,13 +244,78 @@ fn series(points: &[&Sample], f: impl Fn(&Sample) -> f64) -> PlotPoints<'static>
     PlotPoints::new(points.iter().map(|s| [s.t_s, f(s)]).collect())
 }
 
-/// A plot against time with the app's conventions.
+/// A plot against time with the app's conventions: the time cursor is drawn on every
+/// plot of the panel at once.
 fn time_plot<'a>(id: &'a str, y_label: &'a str, height: f32) -> Plot<'a> {
     Plot::new(id)
         .height(height)
         .x_axis_label("t [s]")
         .y_axis_label(y_label)
+        .y_axis_min_width(44.0)
         .allow_scroll(false)
+        .link_cursor(egui::Id::unique("gaitlab time cursor"), [true, false])
+}
+
+/// The line style of the `k`-th run of a comparison (main solid): the joints keep
+/// their colours and the runs differ by style.
+pub fn run_line_style(k: usize) -> egui_plot::LineStyle {
+    match k % 4 {
+        0 => egui_plot::LineStyle::Solid,
+        1 => egui_plot::LineStyle::Dashed { length: 8.0 },
+        2 => egui_plot::LineStyle::Dotted { spacing: 5.0 },
+        _ => egui_plot::LineStyle::Dashed { length: 3.0 },
+    }
+}
+
+/// The sample of `points` (in time order) nearest to `t_s`.
+pub fn nearest_sample<'s>(points: &[&'s Sample], t_s: f64) -> Option<&'s Sample> {
+    let i = points.partition_point(|s| s.t_s < t_s);
+    let after = points.get(i);
+    let before = i.checked_sub(1).and_then(|k| points.get(k));
+    match (before, after) {
+        (Some(b), Some(a)) => Some(if t_s - b.t_s <= a.t_s - t_s { b } else { a }),
+        (b, a) => b.or(a).copied(),
+    }
+}
+
+/// The hover readout: the time of the sample nearest the pointer and the value of
+/// each shown series at it, e.g. `t = 1.234 s` then `q0 ankle  +0.123 deg` per line.
+pub fn readout(
+    points: &[&Sample],
+    t_s: f64,
+    rows: &[usize],
+    value: &dyn Fn(&Sample, usize) -> f64,
+    unit: &str,
+) -> Option<String> {
+    let s = nearest_sample(points, t_s)?;
+    let mut text = format!("t = {:.3} s", s.t_s);
+    for &i in rows {
+        text.push_str(&format!(
+            "\nq{i} {:<12} {:+.4} {unit}",
+            JOINT_NAMES[i],
+            value(s, i)
+        ));
+    }
+    Some(text)
+}
+
+/// How the joints of a joint plot are laid out.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum JointLayout {
+    /// One plot with every shown joint on one scale.
+    Shared,
+    /// One small plot per shown joint, each on its own scale (a 10 N·m switching is
+    /// as tall as the ankle's 300 N·m), the time axes linked.
+    PerJoint,
+}
+
+/// What a joint plot shows.
+struct JointSeries<'a, 'p> {
+    id: &'a str,
+    unit: &'a str,
+    points: &'a [&'p Sample],
+    shown: &'a [bool; N],
+    others: &'a [(String, Color32, Vec<&'p Sample>)],
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -254,50 +328,125 @@ fn joint_plot(
     value: impl Fn(&Sample, usize) -> f64,
     height: f32,
     others: &[(String, Color32, Vec<&Sample>)],
+    layout: JointLayout,
 ) {
-    if !others.is_empty() {
-        // no legend: the comparison table above names each run in its colour
-        time_plot(id, y_label, height).show(ui, |p| {
-            for (label, color, pts) in others {
-                for i in 0..N {
-                    if shown[i] {
+    let unit = y_label
+        .split_once('[')
+        .and_then(|(_, u)| u.strip_suffix(']'))
+        .unwrap_or("");
+    let series_of = JointSeries {
+        id,
+        unit,
+        points,
+        shown,
+        others,
+    };
+    let joints: Vec<usize> = (0..N).filter(|&i| shown[i]).collect();
+    match layout {
+        JointLayout::PerJoint if joints.len() > 1 => {
+            let spacing = ui.spacing().item_spacing.y;
+            let each = ((height - spacing * (joints.len() - 1) as f32) / joints.len() as f32)
+                .max(36.0);
+            for &j in &joints {
+                let mut only = [false; N];
+                only[j] = true;
+                let label = format!("q{j} {unit}");
+                let sub_id = format!("{id} q{j}");
+                joint_plot_one(
+                    ui,
+                    &JointSeries {
+                        id: &sub_id,
+                        shown: &only,
+                        ..series_of
+                    },
+                    &label,
+                    &value,
+                    each,
+                );
+            }
+        }
+        _ => joint_plot_one(ui, &series_of, y_label, &value, height),
+    }
+}
+
+fn joint_plot_one(
+    ui: &mut Ui,
+    s: &JointSeries<'_, '_>,
+    y_label: &str,
+    value: &dyn Fn(&Sample, usize) -> f64,
+    height: f32,
+) {
+    let rows: Vec<usize> = (0..N).filter(|&i| s.shown[i]).collect();
+    let unit = s.unit;
+    if !s.others.is_empty() {
+        // the joints keep their colours, the runs differ by line style (the row
+        // above the plots says which is which); the readout names run and joint
+        let others = s.others;
+        time_plot(s.id, y_label, height)
+            .label_formatter(|pos| {
+                let t = match pos {
+                    egui_plot::HoverPosition::NearDataPoint { position, .. }
+                    | egui_plot::HoverPosition::Elsewhere { position } => position.x,
+                };
+                let mut text = String::new();
+                for (label, _, pts) in others {
+                    let r = readout(pts, t, &rows, value, unit)?;
+                    if text.is_empty() {
+                        text = r.lines().next().unwrap_or_default().to_string();
+                    }
+                    for line in r.lines().skip(1) {
+                        text.push_str(&format!("\n{label}: {line}"));
+                    }
+                }
+                Some(text)
+            })
+            .show(ui, |p| {
+                for (k, (label, _, pts)) in s.others.iter().enumerate() {
+                    for &i in &rows {
                         p.line(
-                            Line::new(format!("{label} q{i}"), series(pts, |s| value(s, i)))
-                                .color(*color)
+                            Line::new(format!("{label} · q{i}"), series(pts, |x| value(x, i)))
+                                .color(JOINT_COLORS[i])
+                                .style(run_line_style(k))
                                 .width(1.5),
                         );
                     }
                 }
-            }
-        });
+            });
         return;
     }
-    let mark_saturation = id == "torque plot";
-    time_plot(id, y_label, height).show(ui, |p| {
-        for i in 0..N {
-            if shown[i] && mark_saturation {
-                let sat = saturation_points(points, i);
-                if !sat.is_empty() {
-                    p.points(
-                        egui_plot::Points::new(format!("q{i} saturated"), sat)
-                            .color(Color32::from_rgb(255, 60, 60))
-                            .shape(egui_plot::MarkerShape::Cross)
-                            .radius(3.0),
-                    );
+    let mark_saturation = s.id.starts_with("torque plot");
+    let points = s.points;
+    time_plot(s.id, y_label, height)
+        .label_formatter(|pos| {
+            let t = match pos {
+                egui_plot::HoverPosition::NearDataPoint { position, .. }
+                | egui_plot::HoverPosition::Elsewhere { position } => position.x,
+            };
+            readout(points, t, &rows, value, unit)
+        })
+        .show(ui, |p| {
+            for &i in &rows {
+                if mark_saturation {
+                    let sat = saturation_points(points, i);
+                    if !sat.is_empty() {
+                        p.points(
+                            egui_plot::Points::new(format!("q{i} saturated"), sat)
+                                .color(Color32::from_rgb(255, 60, 60))
+                                .shape(egui_plot::MarkerShape::Cross)
+                                .radius(3.0),
+                        );
+                    }
                 }
-            }
-            if shown[i] {
                 p.line(
                     Line::new(
                         format!("q{i} {}", JOINT_NAMES[i]),
-                        series(points, |s| value(s, i)),
+                        series(points, |x| value(x, i)),
                     )
                     .color(JOINT_COLORS[i])
                     .width(1.5),
                 );
             }
-        }
-    });
+        });
 }
 
 /// The plots panel; with compared runs, their curves are overlaid in their colours and
@@ -309,11 +458,16 @@ pub fn plots_ui(
     others: &[TrackView<'_>],
     settings: &mut UiSettings,
 ) {
+    // the panel keeps its size only if its contents fill it: they are laid out in
+    // what is left, and a panel shrinks to its contents
+    ui.set_min_height(ui.available_height());
     // the live table: each run's errors and effort so far
     let mut all: Vec<&TrackView<'_>> = main.into_iter().collect();
     all.extend(others.iter());
     if !all.is_empty() {
-        comparison_table_ui(ui, &all);
+        egui::ScrollArea::horizontal()
+            .id_salt("comparison table scroll")
+            .show(ui, |ui| comparison_table_ui(ui, &all));
         ui.separator();
     }
     ui.horizontal_wrapped(|ui| {
@@ -332,6 +486,11 @@ pub fn plots_ui(
                 .logarithmic(true),
         )
         .on_hover_text("How many seconds the plots show");
+        ui.checkbox(&mut settings.per_joint_plots, "one plot per joint")
+            .on_hover_text(
+                "Each joint in its own small plot on its own scale: a 10 N·m switching \
+                 is as visible as the ankle's 300 N·m",
+            );
         ui.separator();
         egui::ComboBox::from_label("third plot")
             .selected_text(
@@ -367,6 +526,16 @@ pub fn plots_ui(
                 });
         }
     });
+    if !others.is_empty() {
+        // which line style is which run (the joints keep their colours)
+        ui.horizontal_wrapped(|ui| {
+            ui.label("Runs:");
+            let names = main.into_iter().chain(others.iter()).map(|t| t.label.as_str());
+            for (k, name) in names.enumerate() {
+                ui.label(format!("{} {name}", ["———", "– – –", "·····", "- - -"][k % 4]));
+            }
+        });
+    }
     let points = buffer.window(settings.plot_window_s);
     // with comparisons: one colour per run (main first), the same joints for all
     let overlay: Vec<(String, Color32, Vec<&Sample>)> = if others.is_empty() {
@@ -383,12 +552,19 @@ pub fn plots_ui(
             })
             .collect()
     };
-    let height = (ui.available_height() - 8.0).max(80.0);
-    let width = ui.available_width() / 3.0 - 8.0;
+    let layout = if settings.per_joint_plots {
+        JointLayout::PerJoint
+    } else {
+        JointLayout::Shared
+    };
+    let title_h = ui.text_style_height(&egui::TextStyle::Body) + ui.spacing().item_spacing.y;
+    let height = (ui.available_height() - 2.0).max(80.0);
+    let gap = ui.spacing().item_spacing.x;
+    let width = ((ui.available_width() - 2.0 * gap) / 3.0).max(60.0);
     ui.horizontal(|ui| {
         ui.vertical(|ui| {
             ui.set_width(width);
-            ui.label("Tracking error e = q − q_d");
+            ui.add(egui::Label::new("Tracking error e = q − q_d").truncate());
             joint_plot(
                 ui,
                 "error plot",
@@ -396,13 +572,14 @@ pub fn plots_ui(
                 &points,
                 &settings.joints_shown,
                 |s, i| s.error[i].to_degrees(),
-                height - 18.0,
+                height - title_h,
                 &overlay,
+                layout,
             );
         });
         ui.vertical(|ui| {
             ui.set_width(width);
-            ui.label("Joint torque τ");
+            ui.add(egui::Label::new("Joint torque τ").truncate());
             joint_plot(
                 ui,
                 "torque plot",
@@ -410,8 +587,9 @@ pub fn plots_ui(
                 &points,
                 &settings.joints_shown,
                 |s, i| s.tau[i],
-                height - 18.0,
+                height - title_h,
                 &overlay,
+                layout,
             );
         });
         ui.vertical(|ui| {
@@ -419,10 +597,13 @@ pub fn plots_ui(
             match settings.third_plot {
                 0 => {
                     let j = settings.tracking_joint.min(N - 1);
-                    ui.label(format!("q{j} ({}) against q_d", JOINT_NAMES[j]));
+                    ui.add(
+                        egui::Label::new(format!("q{j} ({}) against q_d", JOINT_NAMES[j]))
+                            .truncate(),
+                    );
                     Plot::new("tracking plot")
                         .legend(Legend::default())
-                        .height(height - 18.0)
+                        .height(height - title_h)
                         .x_axis_label("t [s]")
                         .y_axis_label("angle [deg]")
                         .allow_scroll(false)
@@ -440,7 +621,7 @@ pub fn plots_ui(
                         });
                 }
                 1 => {
-                    ui.label("Sliding surface s = ė + 2λe + λ²∫e (eq. 42)");
+                    ui.add(egui::Label::new("Sliding surface s = ė + 2λe + λ²∫e (eq. 42)").truncate());
                     joint_plot(
                         ui,
                         "surface plot",
@@ -448,13 +629,14 @@ pub fn plots_ui(
                         &points,
                         &settings.joints_shown,
                         |s, i| s.sliding_surface[i],
-                        height - 18.0,
+                        height - title_h,
                         &overlay,
+                        layout,
                     );
                 }
                 3 => {
                     let foot = settings.foot;
-                    ui.label("Could a real foot hold it? CoP and |F_x|/F_y")
+                    ui.add(egui::Label::new("Could a real foot hold it? CoP and |F_x|/F_y").truncate())
                         .on_hover_text(crate::app::menu::FEASIBILITY_HELP);
                     let (t0, t1) = points
                         .first()
@@ -468,7 +650,7 @@ pub fn plots_ui(
                     };
                     Plot::new("feasibility plot")
                         .legend(Legend::default())
-                        .height(height - 18.0)
+                        .height(height - title_h)
                         .x_axis_label("t [s]")
                         .y_axis_label("CoP [m], |F_x|/F_y")
                         .allow_scroll(false)
@@ -496,7 +678,7 @@ pub fn plots_ui(
                         });
                 }
                 _ => {
-                    ui.label("Disturbance τ_dist (eq. 50)");
+                    ui.add(egui::Label::new("Disturbance τ_dist (eq. 50)").truncate());
                     joint_plot(
                         ui,
                         "disturbance plot",
@@ -504,8 +686,9 @@ pub fn plots_ui(
                         &points,
                         &settings.joints_shown,
                         |s, i| s.disturbance[i],
-                        height - 18.0,
+                        height - title_h,
                         &overlay,
+                        layout,
                     );
                 }
             }
@@ -517,6 +700,49 @@ pub fn plots_ui(
 mod buffer_tests {
     use super::*;
     use crate::app::sample_ring::SampleRing;
+
+    /// The hover readout names the sample nearest the pointer (ties to the earlier
+    /// one, past the ends the end samples) and the value of every shown series there.
+    #[test]
+    fn the_readout_gives_the_nearest_samples_values() {
+        let base = crate::sim::Simulation::from_config(&crate::sim::Config::default())
+            .unwrap()
+            .sample();
+        let samples: Vec<Sample> = (0..5)
+            .map(|i| {
+                let mut s = base;
+                s.t_s = 1.0 + 0.01 * i as f64;
+                s.tau = [i as f64, -2.0 * i as f64, 0.5, 0.0, 1e-3 * i as f64];
+                s
+            })
+            .collect();
+        let refs: Vec<&Sample> = samples.iter().collect();
+        let near = |t: f64| nearest_sample(&refs, t).map(|s| s.t_s);
+        assert_eq!(near(1.012), Some(1.01));
+        assert_eq!(near(1.016), Some(1.02));
+        assert_eq!(near(1.015), Some(1.01), "a tie goes to the earlier sample");
+        assert_eq!(near(-5.0), Some(1.0));
+        assert_eq!(near(9.0), Some(1.04));
+        assert_eq!(nearest_sample(&[], 1.0).map(|s| s.t_s), None);
+        let text = readout(&refs, 1.031, &[1, 4], &|s, i| s.tau[i], "N·m").unwrap();
+        assert_eq!(
+            text,
+            "t = 1.030 s\nq1 stance knee  -6.0000 N·m\nq4 swing knee   +0.0030 N·m"
+        );
+    }
+
+    /// Compared runs keep the joints' colours and differ by line style: four runs, four
+    /// styles.
+    #[test]
+    fn compared_runs_have_distinct_line_styles() {
+        let styles: Vec<_> = (0..4).map(run_line_style).collect();
+        for a in 0..4 {
+            for b in a + 1..4 {
+                assert_ne!(styles[a], styles[b]);
+            }
+        }
+        assert_eq!(styles[0], egui_plot::LineStyle::Solid);
+    }
 
     /// The shared-chunk buffer holds what a flat buffer would: the last 60 s, windows
     /// and the current step found across chunk boundaries.
