@@ -286,7 +286,8 @@ impl eframe::App for GaitlabApp {
             .resizable(true)
             .show(ui, |ui| self.plots_panel(ui));
         if content_h > 0.0 {
-            self.settings.plots_fraction = (plots.response.rect.height() / content_h).clamp(0.2, 0.7);
+            self.settings.plots_fraction =
+                (plots.response.rect.height() / content_h).clamp(0.2, 0.7);
         }
         let input = self.figure_input();
         let (hud, warning) = self.hud();

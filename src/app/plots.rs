@@ -244,14 +244,44 @@ fn series(points: &[&Sample], f: impl Fn(&Sample) -> f64) -> PlotPoints<'static>
     PlotPoints::new(points.iter().map(|s| [s.t_s, f(s)]).collect())
 }
 
-/// A plot against time with the app's conventions: the time cursor is drawn on every
-/// plot of the panel at once.
+/// The smallest of 1, 2, 5 × 10ᵏ at least `x` (x > 0).
+pub fn nice_step(x: f64) -> f64 {
+    if !(x.is_finite() && x > 0.0) {
+        return 1.0;
+    }
+    let p = 10f64.powf(x.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * p)
+        .find(|&s| s >= x * (1.0 - 1e-9))
+        .unwrap_or(10.0 * p)
+}
+
+/// Grid steps on the 1-2-5 sequence: fine lines at the smallest nice step the plot
+/// allows, labelled lines `label_factor` times further apart (so labels do not
+/// crowd: egui_plot hides labels closer than 20 px on y, 60 px on x), and strong
+/// lines five times further still. egui_plot's default, powers of ten, labels only
+/// 0 on a 70 px torque plot of ±400 N·m.
+pub fn grid_steps(base_step: f64, label_factor: f64) -> [f64; 3] {
+    let fine = nice_step(base_step);
+    let labelled = nice_step(fine * label_factor);
+    [fine, labelled, nice_step(labelled * 4.0)]
+}
+
+/// A plot against time with the app's conventions: numeric ticks on the 1-2-5
+/// sequence, and the time cursor drawn on every plot of the panel at once.
 fn time_plot<'a>(id: &'a str, y_label: &'a str, height: f32) -> Plot<'a> {
     Plot::new(id)
         .height(height)
+        .x_grid_spacer(egui_plot::uniform_grid_spacer(|g| {
+            grid_steps(g.base_step_size, 10.0)
+        }))
+        .y_grid_spacer(egui_plot::uniform_grid_spacer(|g| {
+            grid_steps(g.base_step_size, 4.0)
+        }))
         .x_axis_label("t [s]")
         .y_axis_label(y_label)
-        .y_axis_min_width(44.0)
+        .y_axis_min_width(48.0)
         .allow_scroll(false)
         .link_cursor(egui::Id::unique("gaitlab time cursor"), [true, false])
 }
@@ -316,6 +346,8 @@ struct JointSeries<'a, 'p> {
     points: &'a [&'p Sample],
     shown: &'a [bool; N],
     others: &'a [(String, Color32, Vec<&'p Sample>)],
+    /// Whether this plot draws the time axis (the lowest of small multiples does).
+    x_axis: bool,
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -340,32 +372,47 @@ fn joint_plot(
         points,
         shown,
         others,
+        x_axis: true,
     };
     let joints: Vec<usize> = (0..N).filter(|&i| shown[i]).collect();
     match layout {
         JointLayout::PerJoint if joints.len() > 1 => {
             let spacing = ui.spacing().item_spacing.y;
-            let each = ((height - spacing * (joints.len() - 1) as f32) / joints.len() as f32)
-                .max(36.0);
-            for &j in &joints {
+            // the lowest plot also holds the time axis
+            let axis_h = 30.0;
+            let n = joints.len() as f32;
+            let each = ((height - axis_h - spacing * (n - 1.0)) / n).max(30.0);
+            for (k, &j) in joints.iter().enumerate() {
                 let mut only = [false; N];
                 only[j] = true;
-                let label = format!("q{j} {unit}");
+                // the unit is in the column's title; the joint names the plot
+                let label = format!("q{j}");
+                let last = k + 1 == joints.len();
                 let sub_id = format!("{id} q{j}");
                 joint_plot_one(
                     ui,
                     &JointSeries {
                         id: &sub_id,
                         shown: &only,
+                        x_axis: last,
                         ..series_of
                     },
                     &label,
                     &value,
-                    each,
+                    if last { each + axis_h } else { each },
                 );
             }
         }
         _ => joint_plot_one(ui, &series_of, y_label, &value, height),
+    }
+}
+
+/// Small multiples share one time axis, drawn under the lowest.
+fn axes(plot: Plot<'_>, x_axis: bool) -> Plot<'_> {
+    if x_axis {
+        plot
+    } else {
+        plot.show_axes([false, true])
     }
 }
 
@@ -382,7 +429,7 @@ fn joint_plot_one(
         // the joints keep their colours, the runs differ by line style (the row
         // above the plots says which is which); the readout names run and joint
         let others = s.others;
-        time_plot(s.id, y_label, height)
+        axes(time_plot(s.id, y_label, height), s.x_axis)
             .label_formatter(|pos| {
                 let t = match pos {
                     egui_plot::HoverPosition::NearDataPoint { position, .. }
@@ -416,7 +463,7 @@ fn joint_plot_one(
     }
     let mark_saturation = s.id.starts_with("torque plot");
     let points = s.points;
-    time_plot(s.id, y_label, height)
+    axes(time_plot(s.id, y_label, height), s.x_axis)
         .label_formatter(|pos| {
             let t = match pos {
                 egui_plot::HoverPosition::NearDataPoint { position, .. }
@@ -530,9 +577,15 @@ pub fn plots_ui(
         // which line style is which run (the joints keep their colours)
         ui.horizontal_wrapped(|ui| {
             ui.label("Runs:");
-            let names = main.into_iter().chain(others.iter()).map(|t| t.label.as_str());
+            let names = main
+                .into_iter()
+                .chain(others.iter())
+                .map(|t| t.label.as_str());
             for (k, name) in names.enumerate() {
-                ui.label(format!("{} {name}", ["———", "– – –", "·····", "- - -"][k % 4]));
+                ui.label(format!(
+                    "{} {name}",
+                    ["———", "– – –", "·····", "- - -"][k % 4]
+                ));
             }
         });
     }
@@ -601,12 +654,8 @@ pub fn plots_ui(
                         egui::Label::new(format!("q{j} ({}) against q_d", JOINT_NAMES[j]))
                             .truncate(),
                     );
-                    Plot::new("tracking plot")
+                    time_plot("tracking plot", "angle [deg]", height - title_h)
                         .legend(Legend::default())
-                        .height(height - title_h)
-                        .x_axis_label("t [s]")
-                        .y_axis_label("angle [deg]")
-                        .allow_scroll(false)
                         .show(ui, |p| {
                             p.line(
                                 Line::new("q_d", series(&points, |s| s.q_des[j].to_degrees()))
@@ -621,7 +670,9 @@ pub fn plots_ui(
                         });
                 }
                 1 => {
-                    ui.add(egui::Label::new("Sliding surface s = ė + 2λe + λ²∫e (eq. 42)").truncate());
+                    ui.add(
+                        egui::Label::new("Sliding surface s = ė + 2λe + λ²∫e (eq. 42)").truncate(),
+                    );
                     joint_plot(
                         ui,
                         "surface plot",
@@ -636,8 +687,10 @@ pub fn plots_ui(
                 }
                 3 => {
                     let foot = settings.foot;
-                    ui.add(egui::Label::new("Could a real foot hold it? CoP and |F_x|/F_y").truncate())
-                        .on_hover_text(crate::app::menu::FEASIBILITY_HELP);
+                    ui.add(
+                        egui::Label::new("Could a real foot hold it? CoP and |F_x|/F_y").truncate(),
+                    )
+                    .on_hover_text(crate::app::menu::FEASIBILITY_HELP);
                     let (t0, t1) = points
                         .first()
                         .zip(points.last())
@@ -648,12 +701,8 @@ pub fn plots_ui(
                             .style(egui_plot::LineStyle::dashed_loose())
                             .width(1.5)
                     };
-                    Plot::new("feasibility plot")
+                    time_plot("feasibility plot", "CoP [m], |F_x|/F_y", height - title_h)
                         .legend(Legend::default())
-                        .height(height - title_h)
-                        .x_axis_label("t [s]")
-                        .y_axis_label("CoP [m], |F_x|/F_y")
-                        .allow_scroll(false)
                         .show(ui, |p| {
                             let sole = Color32::from_rgb(150, 150, 160);
                             p.line(limit("heel", -foot.heel_m, sole));
@@ -729,6 +778,20 @@ mod buffer_tests {
             text,
             "t = 1.030 s\nq1 stance knee  -6.0000 N·m\nq4 swing knee   +0.0030 N·m"
         );
+    }
+
+    /// Grid steps follow 1-2-5 and grow by the asked-for factor at least.
+    #[test]
+    fn grid_steps_are_nice_and_spaced() {
+        assert_eq!(nice_step(0.13), 0.2);
+        assert_eq!(nice_step(3.0), 5.0);
+        assert_eq!(nice_step(5.0), 5.0);
+        assert_eq!(nice_step(7.0), 10.0);
+        assert_eq!(nice_step(1e-4), 1e-4);
+        assert_eq!(nice_step(-1.0), 1.0);
+        let [a, b, c] = grid_steps(7.3, 4.0);
+        assert_eq!([a, b, c], [10.0, 50.0, 200.0]);
+        assert!(b >= 4.0 * a && c >= 4.0 * b);
     }
 
     /// Compared runs keep the joints' colours and differ by line style: four runs, four
