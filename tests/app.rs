@@ -73,18 +73,45 @@ fn invalid_gait_is_refused_with_a_message() {
         "{msg}"
     );
     // the gait panel shows it in words
+    // by the symbol the panel shows, then the preset key
+    assert!(msg.starts_with("H_hip (gait.hip_height_m): "), "{msg}");
+    let last_valid = gaitlab::sim::GaitParams::default();
     let mut harness = Harness::new_ui_state(
         move |ui, gait: &mut gaitlab::sim::GaitParams| {
             let mut periodic = true;
-            panels::gait_ui(ui, gait, &Default::default(), &mut periodic, Some(&msg));
+            let refused = panels::check_edit(&Config {
+                gait: *gait,
+                ..Config::default()
+            })
+            .gait_error;
+            panels::gait_ui(
+                ui,
+                gait,
+                &Default::default(),
+                &mut periodic,
+                refused.as_deref(),
+                Some(&last_valid),
+            );
         },
         config.gait,
     );
     harness.run();
     assert!(
         harness
-            .query_by_label_contains("Not applied: gait.hip_height_m")
+            .query_by_label_contains("Not applied: H_hip (gait.hip_height_m)")
             .is_some()
+    );
+    // the refused value stays in the box until the user restores the last valid gait
+    assert_eq!(harness.state().hip_height_m, 0.95);
+    harness.get_by_label("Restore the last valid gait").click();
+    harness.run();
+    assert_eq!(*harness.state(), last_valid);
+    harness.run();
+    assert!(harness.query_by_label_contains("Not applied").is_none());
+    assert!(
+        harness
+            .query_by_label("Restore the last valid gait")
+            .is_none()
     );
     // the model panel refuses a zero mass
     let mut bad = Config::default();
@@ -93,7 +120,7 @@ fn invalid_gait_is_refused_with_a_message() {
         check_edit(&bad)
             .model_error
             .unwrap()
-            .contains("model.torso.mass_kg")
+            .starts_with("torso m (model.torso.mass_kg): ")
     );
     assert!(check_edit(&Config::default()).ok());
 }
@@ -343,7 +370,7 @@ fn the_gait_panel_keeps_the_gait_periodic_unless_asked_otherwise() {
     let mut harness = Harness::new_ui_state(
         |ui, state: &mut (GaitParams, bool)| {
             let (gait, periodic) = state;
-            panels::gait_ui(ui, gait, &ModelParams::default(), periodic, None);
+            panels::gait_ui(ui, gait, &ModelParams::default(), periodic, None, None);
         },
         (GaitParams::default(), true),
     );

@@ -44,6 +44,7 @@ impl GaitlabApp {
                     &self.config.model,
                     &mut self.settings.periodic_gait,
                     self.gait_error.as_deref(),
+                    Some(&self.last_sent.gait),
                 );
             });
         egui::CollapsingHeader::new(RichText::new("Model (Table II)").strong())

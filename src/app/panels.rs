@@ -100,14 +100,54 @@ impl EditCheck {
     }
 }
 
+/// The symbol a panel shows for a preset key (`gait.max_clearance_m` → `H_F`,
+/// `model.shank.mass_kg` → `shank m`), if it shows one.
+pub fn panel_symbol(field: &str) -> Option<String> {
+    let gait = [
+        ("gait.step_length_m", "L_SL"),
+        ("gait.step_period_s", "T_c"),
+        ("gait.max_clearance_m", "H_F"),
+        ("gait.max_clearance_time_s", "T_F"),
+        ("gait.max_clearance_x_m", "X_F"),
+        ("gait.hip_half_travel_m", "x_hip"),
+        ("gait.hip_height_m", "H_hip"),
+    ];
+    if let Some((_, s)) = gait.iter().find(|(k, _)| *k == field) {
+        return Some(s.to_string());
+    }
+    let mut parts = field.split('.');
+    match (parts.next(), parts.next(), parts.next(), parts.next()) {
+        (Some("model"), Some(link @ ("shank" | "thigh" | "torso")), Some(what), None) => {
+            let symbol = match what {
+                "mass_kg" => "m",
+                "length_m" => "L",
+                "com_m" => "d",
+                "inertia_kgm2" => "I",
+                _ => return None,
+            };
+            Some(format!("{link} {symbol}"))
+        }
+        _ => None,
+    }
+}
+
+/// A refusal as the panel says it: the symbol on the panel first, then the preset
+/// key and why (`H_F (gait.max_clearance_m): ...`).
+pub fn refusal_text(e: &crate::sim::ParamError) -> String {
+    match panel_symbol(&e.field) {
+        Some(symbol) => format!("{symbol} ({}): {}", e.field, e.message),
+        None => e.to_string(),
+    }
+}
+
 /// Checks an edited configuration the way the app does before sending it.
 pub fn check_edit(config: &Config) -> EditCheck {
     let mut check = EditCheck::default();
     match config.model.build() {
-        Err(e) => check.model_error = Some(e.to_string()),
+        Err(e) => check.model_error = Some(refusal_text(&e)),
         Ok(m) => {
             if let Err(e) = config.gait.build(&m) {
-                check.gait_error = Some(e.to_string());
+                check.gait_error = Some(refusal_text(&e));
             } else if let Err(e) = config.validate() {
                 check.other_error = Some(e.to_string());
             }
@@ -125,8 +165,34 @@ pub fn number(
     unit: &str,
     tip: &str,
 ) -> bool {
+    number_marked(ui, label, value, range, unit, tip, false)
+}
+
+/// [`number`], drawn in red with a red outline when `refused` (the value the panel
+/// did not apply).
+pub fn number_marked(
+    ui: &mut Ui,
+    label: &str,
+    value: &mut f64,
+    range: std::ops::RangeInclusive<f64>,
+    unit: &str,
+    tip: &str,
+    refused: bool,
+) -> bool {
     let mut changed = false;
     ui.horizontal(|ui| {
+        if refused {
+            let red = egui::Color32::from_rgb(235, 80, 80);
+            let v = ui.visuals_mut();
+            v.override_text_color = Some(red);
+            for w in [
+                &mut v.widgets.inactive,
+                &mut v.widgets.hovered,
+                &mut v.widgets.active,
+            ] {
+                w.bg_stroke = egui::Stroke::new(1.5, red);
+            }
+        }
         let r = ui
             .add(
                 egui::Slider::new(value, range)
@@ -304,8 +370,11 @@ pub fn gait_ui(
     model: &crate::sim::ModelParams,
     periodic: &mut bool,
     error: Option<&str>,
+    last_valid: Option<&GaitParams>,
 ) -> bool {
     let mut changed = false;
+    // the field a refusal names (by its symbol, the refusal's first word)
+    let refused = |symbol: &str| error.is_some_and(|e| e.starts_with(&format!("{symbol} (")));
     let lock_changed = ui
         .checkbox(periodic, "Periodic: x_hip = L_SL/4")
         .on_hover_text(
@@ -314,13 +383,14 @@ pub fn gait_ui(
              reference at the step change)",
         )
         .changed();
-    let length_changed = number(
+    let length_changed = number_marked(
         ui,
         "L_SL",
         &mut gait.step_length_m,
         0.05..=1.6,
         "m",
         "Step length L_SL, eq. (15); paper default 1.136045 m = 4 x_hip",
+        refused("L_SL"),
     );
     changed |= length_changed;
     // the lock acts on an edit of L_SL or when it is turned on (the paper's defaults
@@ -329,40 +399,44 @@ pub fn gait_ui(
         gait.hip_half_travel_m = gait.step_length_m / 4.0;
         changed = true;
     }
-    changed |= number(
+    changed |= number_marked(
         ui,
         "T_c",
         &mut gait.step_period_s,
         0.3..=3.0,
         "s",
         "Single-support period T_c, eq. (14)",
+        refused("T_c"),
     );
-    changed |= number(
+    changed |= number_marked(
         ui,
         "H_F",
         &mut gait.max_clearance_m,
         0.005..=0.3,
         "m",
         "Maximum swing-tip clearance H_F, eq. (18)",
+        refused("H_F"),
     );
-    changed |= number(
+    changed |= number_marked(
         ui,
         "T_F",
         &mut gait.max_clearance_time_s,
         0.01..=2.9,
         "s",
         "Time of maximum clearance T_F, eq. (18), 0 < T_F < T_c",
+        refused("T_F"),
     );
-    changed |= number(
+    changed |= number_marked(
         ui,
         "X_F",
         &mut gait.max_clearance_x_m,
         -0.8..=0.8,
         "m",
         "Position of maximum clearance X_F, eq. (18); must equal the cubic X_SL(T_F)",
+        refused("X_F"),
     );
     ui.add_enabled_ui(!*periodic, |ui| {
-        changed |= number(
+        changed |= number_marked(
             ui,
             "x_hip",
             &mut gait.hip_half_travel_m,
@@ -370,16 +444,18 @@ pub fn gait_ui(
             "m",
             "Hip half-travel x_hip, eq. (21); paper default 0.284011 m (L_SL/4 while \
              'Periodic' is on)",
+            refused("x_hip"),
         );
     });
 
-    changed |= number(
+    changed |= number_marked(
         ui,
         "H_hip",
         &mut gait.hip_height_m,
         0.3..=0.95,
         "m",
         "Hip height H_hip, eq. (22); paper default 0.835659 m",
+        refused("H_hip"),
     );
     if reset_and_error(
         ui,
@@ -388,6 +464,15 @@ pub fn gait_ui(
         error,
     ) {
         *gait = GaitParams::default();
+        changed = true;
+    }
+    if let (Some(_), Some(valid)) = (error, last_valid)
+        && ui
+            .button("Restore the last valid gait")
+            .on_hover_text("The gait the simulation is walking: the values before the refused edit")
+            .clicked()
+    {
+        *gait = *valid;
         changed = true;
     }
     let defect = model
