@@ -569,3 +569,47 @@ fn compared_runs_are_told_apart_by_line_style_and_per_joint_plots_draw() {
     assert!(harness.state().per_joint_plots);
     harness.run();
 }
+
+/// The timeline row: while the run plays it says how to scrub; paused, its slider sets
+/// the cursor (the end of the record is live), Replay starts from the cursor, and Live
+/// asks to go back to the running simulation.
+#[test]
+fn the_timeline_row_scrubs_replays_and_goes_live() {
+    use gaitlab::app::timeline::{Timeline, TimelineRequest, timeline_ui};
+    let mut harness = Harness::new_ui_state(
+        |ui, state: &mut (Timeline, bool, Option<TimelineRequest>)| {
+            let (t, playing, req) = state;
+            if let Some(r) = timeline_ui(ui, t, Some((10.0, 70.0)), *playing) {
+                *req = Some(r);
+            }
+        },
+        (Timeline::new(), true, None),
+    );
+    harness.set_size(egui::vec2(1000.0, 60.0));
+    harness.run();
+    assert!(
+        harness
+            .query_by_label_contains("pause (Space) to scrub")
+            .is_some()
+    );
+    harness.state_mut().1 = false;
+    harness.run();
+    harness
+        .get(egui_kittest::kittest::By::new().role(egui::accesskit::Role::Slider))
+        .set_value_accesskit(25.5);
+    harness.run();
+    assert_eq!(harness.state().0.cursor, Some(25.5));
+    harness.get_by_label("Replay").click();
+    harness.run();
+    assert!(harness.state().0.replay);
+    assert_eq!(
+        harness.state().0.cursor,
+        Some(25.5),
+        "replay starts at the cursor"
+    );
+    harness.get_by_label("Live").click();
+    harness.run();
+    assert_eq!(harness.state().0.cursor, None);
+    assert!(!harness.state().0.replay);
+    assert_eq!(harness.state().2, Some(TimelineRequest::Live));
+}

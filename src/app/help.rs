@@ -4,9 +4,14 @@
 use super::GaitlabApp;
 
 /// The shortcuts, as the Help window lists them.
-pub const SHORTCUTS: [(&str, &str); 9] = [
+pub const SHORTCUTS: [(&str, &str); 11] = [
     ("Space", "play / pause"),
-    ("Right arrow", "one integrator step (while paused)"),
+    (
+        "Left / Right",
+        "pause, and move the timeline 10 ms (at the live end: walk 10 ms on)",
+    ),
+    ("Shift+Left / Right", "move the timeline one walking step"),
+    ("Home / End", "the first recorded instant / back to live"),
     ("R", "reset the run to its initial state"),
     ("Ctrl+S", "save a screenshot of the window"),
     ("Ctrl+E", "export the recorded run as CSV"),

@@ -24,6 +24,7 @@ pub mod soak;
 mod state;
 mod status;
 mod sync;
+pub mod timeline;
 mod view_input;
 pub mod viewport;
 
@@ -99,6 +100,11 @@ pub struct GaitlabApp {
     track_cursors: Vec<u64>,
     track_buffers: Vec<PlotBuffer>,
     swing_path_cache: Option<SwingPathCache>,
+    /// The timeline's cursor, and every 10 ms of the last 120 s of the main run and
+    /// of each compared one.
+    timeline: timeline::Timeline,
+    timeline_buffer: timeline::TimelineBuffer,
+    track_timelines: Vec<timeline::TimelineBuffer>,
     /// The window height the plots panel was laid out for, and that layout's number.
     plots_layout: (f32, u64),
     soak: Option<soak::Soak>,
@@ -228,6 +234,9 @@ impl GaitlabApp {
             track_buffers: Vec::new(),
             swing_path_cache: None,
             plots_layout: (0.0, 0),
+            timeline: timeline::Timeline::new(),
+            timeline_buffer: Default::default(),
+            track_timelines: Vec::new(),
             soak,
         };
         if let Some(i) = start_lesson {
@@ -257,6 +266,16 @@ impl eframe::App for GaitlabApp {
             self.playing = matches!(status, RunStatus::Playing);
         }
         self.shortcuts(&ctx);
+        // scrubbing is for a paused run; replay moves the cursor with the frames
+        if self.playing {
+            self.timeline.to_end();
+        }
+        let frame_s = ctx.input(|i| i.stable_dt as f64).min(0.1);
+        self.timeline
+            .advance_replay(frame_s, self.timeline_buffer.range());
+        if self.timeline.replay {
+            ctx.request_repaint();
+        }
         if let Some(result) = self.finish_screenshot() {
             match result {
                 Ok(p) => self.say(format!("saved {}", p.display()), false),
@@ -322,6 +341,15 @@ impl eframe::App for GaitlabApp {
 impl GaitlabApp {
     /// The plots of the main run and the compared ones.
     fn plots_panel(&mut self, ui: &mut egui::Ui) {
+        if timeline::timeline_ui(
+            ui,
+            &mut self.timeline,
+            self.timeline_buffer.range(),
+            self.playing,
+        ) == Some(timeline::TimelineRequest::Live)
+        {
+            self.set_playing(true);
+        }
         let mut others: Vec<plots::TrackView<'_>> = Vec::new();
         if let Some(l) = &self.latest {
             for (k, (t, b)) in l.tracks.iter().zip(&self.track_buffers).enumerate() {
@@ -345,7 +373,30 @@ impl GaitlabApp {
             color: TRACK_COLORS[0],
         });
         self.settings.foot = self.config.feasibility;
-        plots::plots_ui(ui, &self.buffer, main.as_ref(), &others, &mut self.settings)
+        self.settings.time_cursor = self.timeline.cursor;
+        let Some(t) = self.timeline.cursor else {
+            plots::plots_ui(ui, &self.buffer, main.as_ref(), &others, &mut self.settings);
+            return;
+        };
+        // scrubbing: the plots show the window around the cursor, from the timeline
+        let window = self.settings.plot_window_s;
+        let around = |b: &timeline::TimelineBuffer| {
+            let mut p = PlotBuffer::default();
+            p.extend(b.around(t, window));
+            p
+        };
+        let main_buf = around(&self.timeline_buffer);
+        let track_bufs: Vec<PlotBuffer> = self.track_timelines.iter().map(around).collect();
+        let main = main.map(|m| plots::TrackView {
+            buffer: &main_buf,
+            ..m
+        });
+        let others: Vec<plots::TrackView<'_>> = others
+            .into_iter()
+            .zip(&track_bufs)
+            .map(|(o, b)| plots::TrackView { buffer: b, ..o })
+            .collect();
+        plots::plots_ui(ui, &main_buf, main.as_ref(), &others, &mut self.settings)
     }
 }
 

@@ -53,6 +53,10 @@ pub struct UiSettings {
     /// set by the app each frame; not saved).
     #[serde(skip)]
     pub foot: crate::sim::FeasibilityParams,
+    /// The timeline's cursor, drawn on every plot while scrubbing (set by the app
+    /// each frame; not saved).
+    #[serde(skip)]
+    pub time_cursor: Option<f64>,
 }
 
 impl Default for UiSettings {
@@ -75,6 +79,7 @@ impl Default for UiSettings {
             periodic_gait: true,
             per_joint_plots: false,
             plots_fraction: 0.4,
+            time_cursor: None,
             pause_at_step: false,
             presenter: false,
             foot: Default::default(),

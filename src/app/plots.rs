@@ -348,6 +348,8 @@ struct JointSeries<'a, 'p> {
     others: &'a [(String, Color32, Vec<&'p Sample>)],
     /// Whether this plot draws the time axis (the lowest of small multiples does).
     x_axis: bool,
+    /// The timeline's cursor, drawn as a vertical line.
+    cursor: Option<f64>,
 }
 
 #[allow(clippy::too_many_arguments)]
@@ -361,6 +363,7 @@ fn joint_plot(
     height: f32,
     others: &[(String, Color32, Vec<&Sample>)],
     layout: JointLayout,
+    cursor: Option<f64>,
 ) {
     let unit = y_label
         .split_once('[')
@@ -373,6 +376,7 @@ fn joint_plot(
         shown,
         others,
         x_axis: true,
+        cursor,
     };
     let joints: Vec<usize> = (0..N).filter(|&i| shown[i]).collect();
     match layout {
@@ -404,6 +408,17 @@ fn joint_plot(
             }
         }
         _ => joint_plot_one(ui, &series_of, y_label, &value, height),
+    }
+}
+
+/// The timeline's cursor on a plot.
+fn cursor_line(p: &mut egui_plot::PlotUi<'_>, cursor: Option<f64>) {
+    if let Some(t) = cursor {
+        p.vline(
+            egui_plot::VLine::new("timeline", t)
+                .color(Color32::from_rgb(250, 250, 120))
+                .width(1.5),
+        );
     }
 }
 
@@ -448,6 +463,7 @@ fn joint_plot_one(
                 Some(text)
             })
             .show(ui, |p| {
+                cursor_line(p, s.cursor);
                 for (k, (label, _, pts)) in s.others.iter().enumerate() {
                     for &i in &rows {
                         p.line(
@@ -472,6 +488,7 @@ fn joint_plot_one(
             readout(points, t, &rows, value, unit)
         })
         .show(ui, |p| {
+            cursor_line(p, s.cursor);
             for &i in &rows {
                 if mark_saturation {
                     let sat = saturation_points(points, i);
@@ -605,6 +622,7 @@ pub fn plots_ui(
             })
             .collect()
     };
+    let cursor = settings.time_cursor;
     let layout = if settings.per_joint_plots {
         JointLayout::PerJoint
     } else {
@@ -628,6 +646,7 @@ pub fn plots_ui(
                 height - title_h,
                 &overlay,
                 layout,
+                settings.time_cursor,
             );
         });
         ui.vertical(|ui| {
@@ -643,6 +662,7 @@ pub fn plots_ui(
                 height - title_h,
                 &overlay,
                 layout,
+                settings.time_cursor,
             );
         });
         ui.vertical(|ui| {
@@ -657,6 +677,7 @@ pub fn plots_ui(
                     time_plot("tracking plot", "angle [deg]", height - title_h)
                         .legend(Legend::default())
                         .show(ui, |p| {
+                            cursor_line(p, cursor);
                             p.line(
                                 Line::new("q_d", series(&points, |s| s.q_des[j].to_degrees()))
                                     .color(Color32::from_gray(170))
@@ -683,6 +704,7 @@ pub fn plots_ui(
                         height - title_h,
                         &overlay,
                         layout,
+                        settings.time_cursor,
                     );
                 }
                 3 => {
@@ -704,6 +726,7 @@ pub fn plots_ui(
                     time_plot("feasibility plot", "CoP [m], |F_x|/F_y", height - title_h)
                         .legend(Legend::default())
                         .show(ui, |p| {
+                            cursor_line(p, cursor);
                             let sole = Color32::from_rgb(150, 150, 160);
                             p.line(limit("heel", -foot.heel_m, sole));
                             p.line(limit("toe", foot.toe_m, sole));
@@ -738,6 +761,7 @@ pub fn plots_ui(
                         height - title_h,
                         &overlay,
                         layout,
+                        settings.time_cursor,
                     );
                 }
             }

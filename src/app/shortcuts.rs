@@ -1,5 +1,6 @@
 //! Keyboard shortcuts: Ctrl+S screenshot, Ctrl+E CSV; when no text field has the
-//! keyboard, Space play/pause, Right one step, R reset.
+//! keyboard, Space play/pause, R reset, L lessons, and the timeline's keys (they
+//! pause first): Left/Right 10 ms, Shift+Left/Right one walking step, Home/End.
 
 use egui::{Key, KeyboardShortcut, Modifiers};
 
@@ -20,25 +21,74 @@ impl GaitlabApp {
         if ctx.egui_wants_keyboard_input() {
             return;
         }
-        let (space, right, r, l) = ctx.input(|i| {
+        let (space, right, left, shift, home, end, r, l) = ctx.input(|i| {
             (
                 i.key_pressed(Key::Space),
                 i.key_pressed(Key::ArrowRight),
+                i.key_pressed(Key::ArrowLeft),
+                i.modifiers.shift,
+                i.key_pressed(Key::Home),
+                i.key_pressed(Key::End),
                 i.key_pressed(Key::R) && i.modifiers.is_none(),
                 i.key_pressed(Key::L) && i.modifiers.is_none(),
             )
         });
+        if right || left || home || end {
+            self.timeline_key(right, left, shift, home);
+        }
         if l {
             self.show_lessons = !self.show_lessons;
         }
         if space {
+            self.timeline.to_end();
             self.set_playing(!self.playing);
-        }
-        if right {
-            self.single_step();
         }
         if r {
             self.sim.send(SimCommand::Reset);
+        }
+    }
+
+    /// A timeline key: the run pauses, and the cursor moves over what was recorded
+    /// (10 ms, or one walking step with Shift; Home/End to the ends). Right at the
+    /// live end advances the paused simulation 10 ms.
+    fn timeline_key(&mut self, right: bool, left: bool, shift: bool, home: bool) {
+        if self.playing {
+            self.set_playing(false);
+        }
+        let range = self.timeline_buffer.range();
+        let step_s = self
+            .latest
+            .as_ref()
+            .map_or(self.config.gait.step_period_s, |l| {
+                l.applied.gait.step_period_s
+            });
+        let by = if shift {
+            step_s
+        } else {
+            super::timeline::KEY_STEP_S
+        };
+        let request = if home {
+            self.timeline.to_start(range);
+            None
+        } else if right {
+            self.timeline.step(by, range)
+        } else if left {
+            self.timeline.step(-by, range)
+        } else {
+            self.timeline.to_end();
+            None
+        };
+        if let Some(super::timeline::TimelineRequest::Advance(dt)) = request
+            && !shift
+        {
+            let rk4 = self
+                .latest
+                .as_ref()
+                .map_or(self.config.simulation.dt_s, |l| l.applied.simulation.dt_s);
+            let n = (dt / rk4).round().clamp(1.0, 100.0) as usize;
+            for _ in 0..n {
+                self.sim.send(SimCommand::Step);
+            }
         }
     }
 }

@@ -26,6 +26,9 @@ impl GaitlabApp {
             self.track_buffers = (0..shared.tracks.len())
                 .map(|_| PlotBuffer::default())
                 .collect();
+            self.timeline_buffer.clear();
+            self.track_timelines = vec![Default::default(); shared.tracks.len()];
+            self.timeline.to_end();
             self.latest = Some(shared);
             return;
         }
@@ -36,6 +39,11 @@ impl GaitlabApp {
                 shared.tracks.get(k),
             ) {
                 *cursor = (*cursor).max(t.first_seq) + new_t.len() as u64;
+                if let Some(tl) = self.track_timelines.get_mut(k) {
+                    for s in new_t.iter() {
+                        tl.push(s);
+                    }
+                }
                 buf.extend_shared(new_t);
             }
         }
@@ -47,6 +55,7 @@ impl GaitlabApp {
     fn absorb(&mut self, new: Pending) {
         let model = self.config.model.build().ok();
         for s in new.iter() {
+            self.timeline_buffer.push(s);
             if s.t_s - self.trail_last_t >= self.settings.trail_every_ms / 1000.0 - 1e-9
                 && let Some(m) = &model
             {

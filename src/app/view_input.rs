@@ -42,10 +42,19 @@ impl GaitlabApp {
         path
     }
 
-    /// What the stick figure shows of the latest sample.
+    /// The sample the view shows: the timeline's at its cursor while scrubbing, else
+    /// the latest.
+    pub(super) fn shown_sample(&self) -> Option<crate::sim::Sample> {
+        match self.timeline.cursor {
+            Some(t) => self.timeline_buffer.nearest(t).copied(),
+            None => self.latest.as_ref().and_then(|l| l.latest),
+        }
+    }
+
+    /// What the stick figure shows of the shown sample.
     pub(super) fn figure_input(&mut self) -> FigureInput {
         let local_path = self.desired_swing_path_local();
-        let Some(latest) = self.latest.as_ref().and_then(|l| l.latest) else {
+        let Some(latest) = self.shown_sample() else {
             return FigureInput::default();
         };
         let Ok(model) = self.latest_model() else {
@@ -62,11 +71,21 @@ impl GaitlabApp {
             actual: Some(actual),
             desired: Some(desired),
             desired_swing_path,
-            actual_swing_path: self
-                .buffer
-                .current_step()
-                .map(|s| s.swing_tip_world)
-                .collect(),
+            actual_swing_path: match self.timeline.cursor {
+                // scrubbing: the swing tip's path so far in the shown step
+                Some(t) => self
+                    .timeline_buffer
+                    .around(t, crate::app::timeline::TIMELINE_S)
+                    .iter()
+                    .filter(|s| s.step == latest.step && s.t_s <= t + 1e-9)
+                    .map(|s| s.swing_tip_world)
+                    .collect(),
+                None => self
+                    .buffer
+                    .current_step()
+                    .map(|s| s.swing_tip_world)
+                    .collect(),
+            },
             hip_path: self.buffer.iter().map(|s| s.hip_world).collect(),
             trail: self.trail.clone(),
             com: Some([com[0] + latest.stance_x_m, com[1]]),
@@ -86,7 +105,10 @@ impl GaitlabApp {
             .iter()
             .enumerate()
             .filter_map(|(k, t)| {
-                let s = t.latest?;
+                let s = match self.timeline.cursor {
+                    Some(at) => *self.track_timelines.get(k)?.nearest(at)?,
+                    None => t.latest?,
+                };
                 Some(Companion {
                     pose: world_pose(model, &s, false),
                     tint: TRACK_COLORS[(k + 1) % TRACK_COLORS.len()],
@@ -115,12 +137,19 @@ impl GaitlabApp {
     pub(super) fn hud(&self) -> (Vec<String>, Option<String>) {
         match &self.latest {
             Some(l) => {
-                let s = l.latest;
+                let s = self.shown_sample();
                 let mut hud = vec![format!(
                     "t {:.3} s  step {}",
                     s.map(|s| s.t_s).unwrap_or(0.0),
                     s.map(|s| s.step + 1).unwrap_or(1)
                 )];
+                if self.timeline.cursor.is_some() {
+                    hud[0].push_str(if self.timeline.replay {
+                        "  · replay"
+                    } else {
+                        "  · timeline"
+                    });
+                }
                 if let Some(s) = s {
                     // the phase, and a flash for the first 0.3 s of each step after the
                     // first: what the relabeling of eq. (13) just did
