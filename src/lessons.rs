@@ -180,8 +180,9 @@ pub fn builtin() -> Result<Vec<Lesson>, LessonError> {
 
 /// The `*.toml` lessons of a folder, in file-name order, each checked.
 pub fn from_dir(dir: &Path) -> Result<Vec<Lesson>, LessonError> {
-    let entries = std::fs::read_dir(dir)
-        .map_err(|e| LessonError::Io(format!("reading the lesson folder {}: {e}", dir.display())))?;
+    let entries = std::fs::read_dir(dir).map_err(|e| {
+        LessonError::Io(format!("reading the lesson folder {}: {e}", dir.display()))
+    })?;
     let mut files = Vec::new();
     for entry in entries {
         let entry = entry.map_err(|e| LessonError::Io(format!("{}: {e}", dir.display())))?;

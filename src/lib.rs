@@ -11,11 +11,13 @@
 //! - [`render`] (feature `gui`) draws the stick figure with wgpu, in the window and
 //!   offscreen; [`app`] (feature `gui`) is the desktop app; [`report`] (feature `gui`)
 //!   reproduces the paper's figures and writes a lab handout.
-//! - [`sweep`] runs gain maps (`gaitlab sweep`); [`lessons`] holds the guided lessons
+//! - [`sweep`] runs gain maps (`gaitlab sweep`), [`tune`] tunes gains with a particle
+//!   swarm (`gaitlab tune`), both setting fields by path with [`config_keys`]; [`lessons`] holds the guided lessons
 //!   of teaching mode (`assets/lessons/`).
 #[cfg(feature = "gui")]
 pub mod app;
 pub mod cli;
+pub mod config_keys;
 pub mod export;
 pub mod lessons;
 #[cfg(feature = "gui")]

@@ -23,11 +23,15 @@
 //! rows verbatim by cell index, which gives the unsharded file byte for byte (each row
 //! is the same function of its cell whichever process ran it).
 
+use std::cell::Cell;
 use std::fmt::Write as _;
+use std::sync::atomic::{AtomicBool, Ordering};
 
+use crate::config_keys::{FieldPath, resolve, set, to_table};
+pub use crate::config_keys::{close_keys, numeric_keys};
 use crate::sim::Config;
-use crate::sim::metrics::Metrics;
-use crate::sim::{N, SimError};
+use crate::sim::metrics::{Metrics, MetricsAccumulator};
+use crate::sim::{N, Sample, SampleSink, SimError, ValidConfig};
 
 /// Most points on one axis.
 pub const MAX_POINTS: usize = 1000;
@@ -139,6 +143,44 @@ impl Status {
     }
 }
 
+/// The metrics of a run, stopping early (and saying so) once `stop` is set.
+struct StoppableSink<'a> {
+    metrics: MetricsAccumulator,
+    stop: &'a AtomicBool,
+    cut: Cell<bool>,
+}
+
+impl SampleSink for StoppableSink<'_> {
+    fn on_sample(&mut self, s: &Sample) -> std::io::Result<()> {
+        self.metrics.add(s);
+        Ok(())
+    }
+    fn done(&self) -> bool {
+        // asked only while the run has steps left: a true here cuts it short
+        let stop = self.stop.load(Ordering::Relaxed);
+        if stop {
+            self.cut.set(true);
+        }
+        stop
+    }
+}
+
+/// Runs a configuration to its end (or its failure): the metrics of
+/// `gaitlab run --summary`, from the same accumulator, and how it ended. None when
+/// `stop` was set (Ctrl+C) before it ended.
+pub fn run_until_stopped(valid: &ValidConfig, stop: &AtomicBool) -> Option<(Metrics, Status)> {
+    let mut sink = StoppableSink {
+        metrics: MetricsAccumulator::default(),
+        stop,
+        cut: Cell::new(false),
+    };
+    let end = crate::sim::run_streaming(valid, &mut sink).expect("the sink never fails");
+    if sink.cut.get() {
+        return None;
+    }
+    Some((sink.metrics.metrics(), Status::of(end.error.as_ref())))
+}
+
 /// One axis: `KEY=FROM:TO:N`, N points from FROM to TO inclusive.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Axis {
@@ -209,170 +251,6 @@ impl Axis {
     }
 }
 
-/// A numeric field of the configuration found by its path.
-#[derive(Clone, Debug, PartialEq)]
-struct FieldPath {
-    tables: Vec<String>,
-    field: String,
-    index: Option<usize>,
-    integer: bool,
-}
-
-/// Every numeric path of a configuration (arrays by their name; `NAME[i]` sets one
-/// element), sorted.
-pub fn numeric_keys(config: &Config) -> Vec<String> {
-    fn walk(t: &toml::Table, prefix: &str, out: &mut Vec<String>) {
-        for (k, v) in t {
-            let path = if prefix.is_empty() {
-                k.clone()
-            } else {
-                format!("{prefix}.{k}")
-            };
-            match v {
-                toml::Value::Table(t) => walk(t, &path, out),
-                v if is_number(v) => out.push(path),
-                toml::Value::Array(a) if !a.is_empty() && a.iter().all(is_number) => out.push(path),
-                _ => {}
-            }
-        }
-    }
-    let mut out = Vec::new();
-    walk(&to_table(config), "", &mut out);
-    out.sort();
-    out
-}
-
-fn is_number(v: &toml::Value) -> bool {
-    matches!(v, toml::Value::Float(_) | toml::Value::Integer(_))
-}
-
-fn to_table(config: &Config) -> toml::Table {
-    match toml::Value::try_from(config).expect("a Config always serializes") {
-        toml::Value::Table(t) => t,
-        _ => unreachable!("a Config serializes to a table"),
-    }
-}
-
-/// Levenshtein distance, by characters.
-fn distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut diag = row[0];
-        row[0] = i + 1;
-        for (j, &cb) in b.iter().enumerate() {
-            let up = row[j + 1];
-            row[j + 1] = (diag + usize::from(ca != cb)).min(up + 1).min(row[j] + 1);
-            diag = up;
-        }
-    }
-    row[b.len()]
-}
-
-/// The valid keys closest to `key` (at most 6), for messages: those that contain it
-/// first, then by edit distance (of the whole path, or of the field's name), those in
-/// the same table before others.
-pub fn close_keys(config: &Config, key: &str) -> Vec<String> {
-    let base = key.split('[').next().unwrap_or(key);
-    let (table, name) = base.rsplit_once('.').unwrap_or(("", base));
-    let mut keys: Vec<(usize, bool, String)> = numeric_keys(config)
-        .into_iter()
-        .map(|k| {
-            let (t, last) = k.rsplit_once('.').unwrap_or(("", &k));
-            let d = if k.contains(base) || (!name.is_empty() && last.starts_with(name)) {
-                0
-            } else {
-                distance(base, &k).min(distance(name, last) + 2)
-            };
-            (d, t != table, k)
-        })
-        .collect();
-    keys.sort();
-    keys.into_iter().take(6).map(|(_, _, k)| k).collect()
-}
-
-fn resolve(table: &toml::Table, config: &Config, key: &str) -> Result<FieldPath, String> {
-    let unknown = |why: &str| {
-        format!(
-            "{why}; close valid keys: {} (an array without [i] sets every element)",
-            close_keys(config, key).join(", ")
-        )
-    };
-    let (path, index) = match key.split_once('[') {
-        Some((path, rest)) => {
-            let i = rest
-                .strip_suffix(']')
-                .and_then(|i| i.parse::<usize>().ok())
-                .ok_or_else(|| {
-                    format!("'{key}': an index must be [i] with i a whole number, at the end")
-                })?;
-            (path, Some(i))
-        }
-        None => (key, None),
-    };
-    let mut parts: Vec<String> = path.split('.').map(str::to_string).collect();
-    let field = parts.pop().unwrap_or_default();
-    let mut t = table;
-    for p in &parts {
-        match t.get(p) {
-            Some(toml::Value::Table(inner)) => t = inner,
-            _ => return Err(unknown(&format!("unknown key '{key}'"))),
-        }
-    }
-    let not_numeric = || unknown(&format!("'{key}' is not a numeric field"));
-    let integer = match t.get(&field) {
-        None => return Err(unknown(&format!("unknown key '{key}'"))),
-        Some(v @ (toml::Value::Float(_) | toml::Value::Integer(_))) => {
-            if index.is_some() {
-                return Err(format!(
-                    "'{key}': {path} is a single number, not an array; drop the [i]"
-                ));
-            }
-            matches!(v, toml::Value::Integer(_))
-        }
-        Some(toml::Value::Array(a)) if !a.is_empty() && a.iter().all(is_number) => {
-            if let Some(i) = index
-                && i >= a.len()
-            {
-                return Err(format!(
-                    "'{key}': {path} has {} elements, [0] to [{}]",
-                    a.len(),
-                    a.len() - 1
-                ));
-            }
-            a.iter().all(|v| matches!(v, toml::Value::Integer(_)))
-        }
-        Some(_) => return Err(not_numeric()),
-    };
-    Ok(FieldPath {
-        tables: parts,
-        field,
-        index,
-        integer,
-    })
-}
-
-fn set(table: &mut toml::Table, path: &FieldPath, v: f64) {
-    let mut t = table;
-    for p in &path.tables {
-        t = match t.get_mut(p) {
-            Some(toml::Value::Table(inner)) => inner,
-            _ => unreachable!("resolved"),
-        };
-    }
-    let value = if path.integer {
-        toml::Value::Integer(v as i64)
-    } else {
-        toml::Value::Float(v)
-    };
-    match (t.get_mut(&path.field), path.index) {
-        (Some(toml::Value::Array(a)), Some(i)) => a[i] = value,
-        (Some(toml::Value::Array(a)), None) => a.iter_mut().for_each(|e| *e = value.clone()),
-        (Some(slot), _) => *slot = value,
-        (None, _) => unreachable!("resolved"),
-    }
-}
-
 /// Which flag an axis came from, for messages.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Which {
@@ -436,7 +314,7 @@ impl Sweep {
                 message,
             };
             let path = resolve(&table, base, &axis.key).map_err(err)?;
-            if path.integer {
+            if path.is_integer() {
                 for v in axis.values() {
                     if v.fract() != 0.0 || !(0.0..=9.0e15).contains(&v) {
                         return Err(err(format!(
@@ -544,9 +422,7 @@ impl Sweep {
         if let (Some((_, path)), Some(y)) = (&self.y, y) {
             set(&mut t, path, y);
         }
-        toml::Value::Table(t)
-            .try_into::<Config>()
-            .map_err(|e| format!("at {}: {}", self.describe(cell), e.message().trim()))
+        crate::config_keys::from_table(t).map_err(|e| format!("at {}: {e}", self.describe(cell)))
     }
 
     /// The CSV header (no newline).

@@ -460,7 +460,11 @@ fn the_lesson_page_turns_and_starts_the_lesson_shown() {
         (0, None),
     );
     harness.run();
-    assert!(harness.query_by_label(&format!("Lesson 1 of {n}")).is_some());
+    assert!(
+        harness
+            .query_by_label(&format!("Lesson 1 of {n}"))
+            .is_some()
+    );
     assert!(
         harness
             .query_by_label("Computed torque control (Case 1)")
@@ -477,7 +481,11 @@ fn the_lesson_page_turns_and_starts_the_lesson_shown() {
         harness.run();
     }
     assert_eq!(harness.state().0, 4);
-    assert!(harness.query_by_label(&format!("Lesson 5 of {n}")).is_some());
+    assert!(
+        harness
+            .query_by_label(&format!("Lesson 5 of {n}"))
+            .is_some()
+    );
     assert!(
         harness
             .query_by_label_contains("plant.payload_kg = 20")

@@ -62,10 +62,17 @@ fn set_merges_into_the_preset_key_by_key() {
 #[test]
 fn bad_lessons_are_refused_with_what_to_change() {
     let ok = lessons::BUILTIN[0].1;
-    let err = |src: &str| Lesson::from_toml_str("x.toml", src).unwrap_err().to_string();
+    let err = |src: &str| {
+        Lesson::from_toml_str("x.toml", src)
+            .unwrap_err()
+            .to_string()
+    };
     // an unknown field, with its line
     let e = err(&format!("{ok}\nwatchh = \"?\"\n"));
-    assert!(e.starts_with("x.toml: line ") && e.contains("watchh"), "{e}");
+    assert!(
+        e.starts_with("x.toml: line ") && e.contains("watchh"),
+        "{e}"
+    );
     // a missing field
     let e = err("title = \"t\"\ntext = \"t\"\npreset = \"case1\"\nwatch = \"w\"\n");
     assert!(e.contains("try"), "{e}");
@@ -74,7 +81,10 @@ fn bad_lessons_are_refused_with_what_to_change() {
     assert!(e.contains("case9") && e.contains("case2-smc"), "{e}");
     // a third plot that does not exist lists those that do
     let e = err(&format!("{ok}\nthird_plot = 4\n"));
-    assert!(e.contains("third_plot = 4") && e.contains("3 feasibility"), "{e}");
+    assert!(
+        e.contains("third_plot = 4") && e.contains("3 feasibility"),
+        "{e}"
+    );
     // a [set] value the configuration refuses: the field and why
     let e = err(&format!("{ok}\n[set]\nmodel.shank.mass_kg = 0.0\n"));
     assert!(e.contains("configuration it sets up"), "{e}");
@@ -164,7 +174,10 @@ fn lesson_2_ctc_error_follows_the_disturbance_and_scales_with_it() {
         .map(|s| s.error[2])
         .collect();
     let crossings = e.windows(2).filter(|w| w[0] * w[1] < 0.0).count();
-    assert!((2..=4).contains(&crossings), "{crossings} crossings in 0.5 s");
+    assert!(
+        (2..=4).contains(&crossings),
+        "{crossings} crossings in 0.5 s"
+    );
     let doubled = run(&Config {
         disturbance: sim::DisturbanceParams {
             amplitude_nm: 2.0 * c.disturbance.amplitude_nm,
@@ -276,7 +289,10 @@ fn lesson_6_the_passive_ankle_carries_no_torque_and_drifts() {
     assert!(last.error[0].abs().to_degrees() > 60.0, "{:?}", last.error);
     assert!(last.hip_world[0] < out.samples[0].hip_world[0]);
     for j in [1, 2, 4] {
-        assert!(max_after(&out, 0.0, |s| s.error[j]).to_degrees() < 0.01, "q{j}");
+        assert!(
+            max_after(&out, 0.0, |s| s.error[j]).to_degrees() < 0.01,
+            "q{j}"
+        );
     }
     let actuated = run(&Config::preset("case1").unwrap());
     assert!(max_after(&actuated, 0.0, |s| s.error[0]).to_degrees() < 0.01);

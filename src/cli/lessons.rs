@@ -30,7 +30,10 @@ pub(crate) fn configure(args: &LessonsArgs) -> Result<(Vec<Lesson>, Option<usize
     };
     let index = match args.number {
         Some(n) if (1..=all.len()).contains(&n) => Some(n - 1),
-        Some(n) => anyhow::bail!("lesson {n}: there are {} lessons, numbered from 1", all.len()),
+        Some(n) => anyhow::bail!(
+            "lesson {n}: there are {} lessons, numbered from 1",
+            all.len()
+        ),
         None => None,
     };
     Ok((all, index))

@@ -15,6 +15,7 @@ use crate::sim::{self, Config};
 
 #[cfg(feature = "gui")]
 mod app;
+mod batch;
 mod compare;
 mod feasible;
 mod lessons;

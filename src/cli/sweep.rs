@@ -2,25 +2,17 @@
 //! on every core; and `gaitlab sweep merge`, which joins the parts of a sharded sweep.
 //! The grid, the CSV and the shards are [`crate::sweep`]'s.
 
-use std::cell::Cell;
-use std::io::{IsTerminal, Write};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
-use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 use anyhow::{Context, Result};
 use rayon::prelude::*;
 
-use super::{UsageError, load_config};
+use super::{UsageError, batch, load_config};
 use crate::export::AtomicFile;
-use crate::sim::metrics::MetricsAccumulator;
-use crate::sim::{Sample, SampleSink};
 use crate::sweep::{self, Axis, METRICS, Shard, Status, Sweep};
-
-/// Exit code of a sweep stopped by Ctrl+C (128 + SIGINT, as shells report it).
-const INTERRUPTED: u8 = 130;
 
 #[derive(clap::Args, Debug)]
 #[command(args_conflicts_with_subcommands = true, subcommand_negates_reqs = true)]
@@ -114,19 +106,6 @@ fn parse_pixels(s: &str) -> Result<u32, String> {
     super::whole(s, 16, 8192, " (pixels)").map(|v| v as u32)
 }
 
-/// `--png` in a build that cannot draw.
-fn check_png(png: Option<&PathBuf>) -> Result<()> {
-    if png.is_some() && !cfg!(feature = "gui") {
-        return Err(UsageError(
-            "--png: this build cannot draw (it was built without the `gui` feature); \
-             write the CSV alone, or use a default build"
-                .into(),
-        )
-        .into());
-    }
-    Ok(())
-}
-
 /// What `sweep` runs, checked: the grid and the part of it.
 pub(crate) struct Plan {
     sweep: Sweep,
@@ -136,10 +115,10 @@ pub(crate) struct Plan {
 /// Every check of the command, before any work.
 pub(crate) fn configure(args: &SweepArgs) -> Result<Option<Plan>> {
     if let Some(SweepCommand::Merge(m)) = &args.merge {
-        check_png(m.png.as_ref())?;
+        batch::check_png(m.png.as_ref())?;
         return Ok(None);
     }
-    check_png(args.png.as_ref())?;
+    batch::check_png(args.png.as_ref())?;
     let usage = |m: String| anyhow::Error::from(UsageError(m));
     let x = args
         .x
@@ -176,28 +155,6 @@ pub(crate) fn configure(args: &SweepArgs) -> Result<Option<Plan>> {
     }))
 }
 
-/// The metrics of a run, stopping early (and saying so) once `stop` is set.
-struct CellSink<'a> {
-    metrics: MetricsAccumulator,
-    stop: &'a AtomicBool,
-    cut: Cell<bool>,
-}
-
-impl SampleSink for CellSink<'_> {
-    fn on_sample(&mut self, s: &Sample) -> std::io::Result<()> {
-        self.metrics.add(s);
-        Ok(())
-    }
-    fn done(&self) -> bool {
-        // asked only while the run has steps left: a true here cuts it short
-        let stop = self.stop.load(Ordering::Relaxed);
-        if stop {
-            self.cut.set(true);
-        }
-        stop
-    }
-}
-
 /// Runs one cell: its row and whether it was ok; None when stopped before it ended.
 fn run_cell(sweep: &Sweep, cell: usize, stop: &AtomicBool) -> Option<(String, Status)> {
     if stop.load(Ordering::Relaxed) {
@@ -207,31 +164,9 @@ fn run_cell(sweep: &Sweep, cell: usize, stop: &AtomicBool) -> Option<(String, St
         Ok(Ok(v)) => v,
         _ => return Some((sweep.row(cell, None, Status::Invalid), Status::Invalid)),
     };
-    let mut sink = CellSink {
-        metrics: MetricsAccumulator::default(),
-        stop,
-        cut: Cell::new(false),
-    };
-    let end = crate::sim::run_streaming(&valid, &mut sink).expect("the sink never fails");
-    if sink.cut.get() {
-        return None;
-    }
-    let status = Status::of(end.error.as_ref());
-    let values = sweep::cell_metrics(&sink.metrics.metrics());
+    let (metrics, status) = sweep::run_until_stopped(&valid, stop)?;
+    let values = sweep::cell_metrics(&metrics);
     Some((sweep.row(cell, Some(&values), status), status))
-}
-
-fn progress_bar(len: usize) -> indicatif::ProgressBar {
-    if !std::io::stderr().is_terminal() {
-        return indicatif::ProgressBar::hidden();
-    }
-    let bar = indicatif::ProgressBar::new(len as u64);
-    if let Ok(style) = indicatif::ProgressStyle::with_template(
-        "{elapsed_precise} [{bar:40}] {pos}/{len} cells, {per_sec}, {eta} left",
-    ) {
-        bar.set_style(style.progress_chars("=> "));
-    }
-    bar
 }
 
 /// Runs the command: exit 0, or 130 when Ctrl+C stopped it (the CSV then holds the
@@ -248,17 +183,11 @@ pub(crate) fn sweep(args: SweepArgs) -> Result<ExitCode> {
         Some(p) => Some(AtomicFile::create(p).context("cannot write the PNG")?),
         None => None,
     };
-    let stop = Arc::new(AtomicBool::new(false));
-    {
-        let stop = Arc::clone(&stop);
-        if let Err(e) = ctrlc::set_handler(move || stop.store(true, Ordering::Relaxed)) {
-            eprintln!("warning: Ctrl+C will not stop the sweep cleanly: {e}");
-        }
-    }
+    let stop = batch::stop_on_ctrl_c("sweep");
     let sweep = &plan.sweep;
     let shard = plan.shard.unwrap_or(Shard::ALL);
     let cells: Vec<usize> = shard.cells(sweep.cells()).collect();
-    let bar = progress_bar(cells.len());
+    let bar = batch::progress_bar(cells.len(), "cells");
     let start = Instant::now();
     let results: Vec<Option<(String, Status)>> = cells
         .par_iter()
@@ -292,7 +221,7 @@ pub(crate) fn sweep(args: SweepArgs) -> Result<ExitCode> {
         part.as_ref(),
         interrupted.as_deref(),
     );
-    write_file(csv_file, csv_path, text.as_bytes())?;
+    batch::write_file(csv_file, csv_path, text.as_bytes())?;
     if let (Some(file), Some(path)) = (png_file, &args.png) {
         if interrupted.is_some() {
             eprintln!("the PNG is not drawn: the sweep was interrupted");
@@ -305,7 +234,7 @@ pub(crate) fn sweep(args: SweepArgs) -> Result<ExitCode> {
                 &args.metric,
                 (args.width, args.height),
             )?;
-            write_file(file, path, &png)?;
+            batch::write_file(file, path, &png)?;
         }
     }
     let shard_note = plan
@@ -322,21 +251,14 @@ pub(crate) fn sweep(args: SweepArgs) -> Result<ExitCode> {
         csv_path.display()
     );
     Ok(if interrupted.is_some() {
-        ExitCode::from(INTERRUPTED)
+        ExitCode::from(batch::INTERRUPTED)
     } else {
         ExitCode::SUCCESS
     })
 }
 
-fn write_file(mut file: AtomicFile, path: &Path, bytes: &[u8]) -> Result<()> {
-    file.write_all(bytes)
-        .map_err(anyhow::Error::from)
-        .and_then(|()| file.commit())
-        .with_context(|| format!("writing {}", path.display()))
-}
-
 fn merge(args: MergeArgs) -> Result<ExitCode> {
-    check_png(args.png.as_ref())?;
+    batch::check_png(args.png.as_ref())?;
     let csv_file = AtomicFile::create(&args.csv).context("cannot write the CSV")?;
     let png_file = match &args.png {
         Some(p) => Some(AtomicFile::create(p).context("cannot write the PNG")?),
@@ -349,7 +271,7 @@ fn merge(args: MergeArgs) -> Result<ExitCode> {
         parts.push((p.display().to_string(), text));
     }
     let merged = sweep::merge(&parts).map_err(|e| UsageError(format!("sweep merge: {e}")))?;
-    write_file(csv_file, &args.csv, merged.csv().as_bytes())?;
+    batch::write_file(csv_file, &args.csv, merged.csv().as_bytes())?;
     if let (Some(file), Some(path)) = (png_file, &args.png) {
         let png = draw(
             &merged.header,
@@ -359,7 +281,7 @@ fn merge(args: MergeArgs) -> Result<ExitCode> {
             &args.metric,
             (args.width, args.height),
         )?;
-        write_file(file, path, &png)?;
+        batch::write_file(file, path, &png)?;
     }
     println!(
         "merged {} parts, {} cells -> {}",

@@ -1,0 +1,215 @@
+//! Fields of a configuration by their path in the preset file (`controller.k`,
+//! `controller.lambda[3]`, `gait.step_length_m`), as `gaitlab sweep` and `gaitlab tune`
+//! set them: the configuration is serialized to a TOML table ([`to_table`]), the
+//! field at the path set ([`set`]: every element of an array without an index, one
+//! element with `[i]`), and the table deserialized back ([`from_table`]), so every
+//! numeric field of [`Config`] can be set without a list of them here.
+
+use crate::sim::Config;
+
+/// A numeric field of the configuration found by its path ([`resolve`]).
+#[derive(Clone, Debug, PartialEq)]
+pub struct FieldPath {
+    tables: Vec<String>,
+    field: String,
+    index: Option<usize>,
+    integer: bool,
+}
+
+impl FieldPath {
+    /// Whether the field takes whole numbers only (`simulation.steps`).
+    pub fn is_integer(&self) -> bool {
+        self.integer
+    }
+
+    /// The values the path sets in `table`: one for a number or `NAME[i]`, every
+    /// element for an array without an index.
+    pub fn values(&self, table: &toml::Table) -> Vec<f64> {
+        let mut t = table;
+        for p in &self.tables {
+            t = match t.get(p) {
+                Some(toml::Value::Table(inner)) => inner,
+                _ => return Vec::new(),
+            };
+        }
+        let number = |v: &toml::Value| match v {
+            toml::Value::Float(f) => Some(*f),
+            toml::Value::Integer(i) => Some(*i as f64),
+            _ => None,
+        };
+        match (t.get(&self.field), self.index) {
+            (Some(toml::Value::Array(a)), Some(i)) => {
+                a.get(i).and_then(number).into_iter().collect()
+            }
+            (Some(toml::Value::Array(a)), None) => a.iter().filter_map(number).collect(),
+            (Some(v), _) => number(v).into_iter().collect(),
+            (None, _) => Vec::new(),
+        }
+    }
+}
+
+/// Every numeric path of a configuration (arrays by their name; `NAME[i]` sets one
+/// element), sorted.
+pub fn numeric_keys(config: &Config) -> Vec<String> {
+    fn walk(t: &toml::Table, prefix: &str, out: &mut Vec<String>) {
+        for (k, v) in t {
+            let path = if prefix.is_empty() {
+                k.clone()
+            } else {
+                format!("{prefix}.{k}")
+            };
+            match v {
+                toml::Value::Table(t) => walk(t, &path, out),
+                v if is_number(v) => out.push(path),
+                toml::Value::Array(a) if !a.is_empty() && a.iter().all(is_number) => out.push(path),
+                _ => {}
+            }
+        }
+    }
+    let mut out = Vec::new();
+    walk(&to_table(config), "", &mut out);
+    out.sort();
+    out
+}
+
+fn is_number(v: &toml::Value) -> bool {
+    matches!(v, toml::Value::Float(_) | toml::Value::Integer(_))
+}
+
+/// The configuration as a TOML table, to set fields in by path.
+pub fn to_table(config: &Config) -> toml::Table {
+    match toml::Value::try_from(config).expect("a Config always serializes") {
+        toml::Value::Table(t) => t,
+        _ => unreachable!("a Config serializes to a table"),
+    }
+}
+
+/// Levenshtein distance, by characters.
+fn distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut diag = row[0];
+        row[0] = i + 1;
+        for (j, &cb) in b.iter().enumerate() {
+            let up = row[j + 1];
+            row[j + 1] = (diag + usize::from(ca != cb)).min(up + 1).min(row[j] + 1);
+            diag = up;
+        }
+    }
+    row[b.len()]
+}
+
+/// The valid keys closest to `key` (at most 6), for messages: those that contain it
+/// first, then by edit distance (of the whole path, or of the field's name), those in
+/// the same table before others.
+pub fn close_keys(config: &Config, key: &str) -> Vec<String> {
+    let base = key.split('[').next().unwrap_or(key);
+    let (table, name) = base.rsplit_once('.').unwrap_or(("", base));
+    let mut keys: Vec<(usize, bool, String)> = numeric_keys(config)
+        .into_iter()
+        .map(|k| {
+            let (t, last) = k.rsplit_once('.').unwrap_or(("", &k));
+            let d = if k.contains(base) || (!name.is_empty() && last.starts_with(name)) {
+                0
+            } else {
+                distance(base, &k).min(distance(name, last) + 2)
+            };
+            (d, t != table, k)
+        })
+        .collect();
+    keys.sort();
+    keys.into_iter().take(6).map(|(_, _, k)| k).collect()
+}
+
+/// Finds `key` (`controller.k`, `controller.lambda[3]`) in `table`, the TOML of
+/// `config`: an unknown or non-numeric key is refused with the closest valid keys.
+pub fn resolve(table: &toml::Table, config: &Config, key: &str) -> Result<FieldPath, String> {
+    let unknown = |why: &str| {
+        format!(
+            "{why}; close valid keys: {} (an array without [i] sets every element)",
+            close_keys(config, key).join(", ")
+        )
+    };
+    let (path, index) = match key.split_once('[') {
+        Some((path, rest)) => {
+            let i = rest
+                .strip_suffix(']')
+                .and_then(|i| i.parse::<usize>().ok())
+                .ok_or_else(|| {
+                    format!("'{key}': an index must be [i] with i a whole number, at the end")
+                })?;
+            (path, Some(i))
+        }
+        None => (key, None),
+    };
+    let mut parts: Vec<String> = path.split('.').map(str::to_string).collect();
+    let field = parts.pop().unwrap_or_default();
+    let mut t = table;
+    for p in &parts {
+        match t.get(p) {
+            Some(toml::Value::Table(inner)) => t = inner,
+            _ => return Err(unknown(&format!("unknown key '{key}'"))),
+        }
+    }
+    let not_numeric = || unknown(&format!("'{key}' is not a numeric field"));
+    let integer = match t.get(&field) {
+        None => return Err(unknown(&format!("unknown key '{key}'"))),
+        Some(v @ (toml::Value::Float(_) | toml::Value::Integer(_))) => {
+            if index.is_some() {
+                return Err(format!(
+                    "'{key}': {path} is a single number, not an array; drop the [i]"
+                ));
+            }
+            matches!(v, toml::Value::Integer(_))
+        }
+        Some(toml::Value::Array(a)) if !a.is_empty() && a.iter().all(is_number) => {
+            if let Some(i) = index
+                && i >= a.len()
+            {
+                return Err(format!(
+                    "'{key}': {path} has {} elements, [0] to [{}]",
+                    a.len(),
+                    a.len() - 1
+                ));
+            }
+            a.iter().all(|v| matches!(v, toml::Value::Integer(_)))
+        }
+        Some(_) => return Err(not_numeric()),
+    };
+    Ok(FieldPath {
+        tables: parts,
+        field,
+        index,
+        integer,
+    })
+}
+
+/// Sets the field at `path` (every element of an array without an index) to `v`.
+pub fn set(table: &mut toml::Table, path: &FieldPath, v: f64) {
+    let mut t = table;
+    for p in &path.tables {
+        t = match t.get_mut(p) {
+            Some(toml::Value::Table(inner)) => inner,
+            _ => unreachable!("resolved"),
+        };
+    }
+    let value = if path.integer {
+        toml::Value::Integer(v as i64)
+    } else {
+        toml::Value::Float(v)
+    };
+    match (t.get_mut(&path.field), path.index) {
+        (Some(toml::Value::Array(a)), Some(i)) => a[i] = value,
+        (Some(toml::Value::Array(a)), None) => a.iter_mut().for_each(|e| *e = value.clone()),
+        (Some(slot), _) => *slot = value,
+        (None, _) => unreachable!("resolved"),
+    }
+}
+
+/// The configuration a table describes (not yet validated); the message is toml's.
+pub fn from_table(table: toml::Table) -> Result<Config, String> {
+    toml::Value::Table(table)
+        .try_into::<Config>()
+        .map_err(|e| e.message().trim().to_string())
+}
