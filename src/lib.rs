@@ -26,3 +26,4 @@ pub mod render;
 pub mod report;
 pub mod sim;
 pub mod sweep;
+pub mod tune;

@@ -1,7 +1,7 @@
 //! The command line: clap types, dispatch, and what the commands share.
 //!
 //! Each command lives in its own module with its arguments and one function that does
-//! the work: `run`, `model`, `compare`, `sweep`, `preset`, and with the `gui` feature
+//! the work: `run`, `model`, `compare`, `sweep`, `tune`, `preset`, and with the `gui` feature
 //! `app`, `render`, `reproduce`. Every numeric flag is range-checked here, while
 //! parsing, so a bad value is refused before any work with clap's usage error (exit 2).
 
@@ -27,6 +27,7 @@ pub mod render;
 mod reproduce;
 mod run;
 mod sweep;
+mod tune;
 
 /// Most walking steps one command may simulate (`--steps`).
 pub const MAX_STEPS: usize = 1_000_000;
@@ -68,6 +69,10 @@ enum Command {
     /// and write one CSV row of metrics per cell, and a heat map with --png; `sweep
     /// merge` joins the parts of a sweep sharded with --shard.
     Sweep(Box<sweep::SweepArgs>),
+    /// Tune gains: a particle swarm searches the ranges of the given fields (on every
+    /// core) for the lowest weighted sum of summary metrics, and writes the best as a
+    /// preset, with the search's convergence (CSV, PNG).
+    Tune(Box<tune::TuneArgs>),
     /// List the lessons of the app's Help > Lessons, or print lesson N (its text, or
     /// with --toml the configuration it starts from).
     Lessons(lessons::LessonsArgs),
@@ -103,6 +108,7 @@ impl Cli {
             Some(Command::Compare(args)) => compare::configure(args).map(|_| ()),
             Some(Command::FeasibleStep(args)) => feasible::configure(args).map(|_| ()),
             Some(Command::Sweep(args)) => sweep::configure(args).map(|_| ()),
+            Some(Command::Tune(args)) => tune::configure(args).map(|_| ()),
             Some(Command::Lessons(args)) => lessons::configure(args).map(|_| ()),
             Some(Command::Preset { name: Some(name) }) => sim::config::preset_source(name)
                 .map(|_| ())
@@ -130,6 +136,7 @@ pub fn main() -> ExitCode {
         Some(Command::Compare(args)) => compare::compare(args),
         Some(Command::FeasibleStep(args)) => feasible::feasible_step(args),
         Some(Command::Sweep(args)) => sweep::sweep(*args),
+        Some(Command::Tune(args)) => tune::tune(*args),
         Some(Command::Lessons(args)) => lessons::lessons(args),
         #[cfg(feature = "gui")]
         Some(Command::App(args)) => app::app(args),

@@ -4,6 +4,7 @@
 //! Every number in the report's tables is read from the run's [`Summary`], which is
 //! also written next to the CSV: there is no second computation that could drift.
 
+pub mod convergence;
 pub mod document;
 pub mod figures;
 pub mod sweep_map;

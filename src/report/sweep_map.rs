@@ -26,10 +26,11 @@ pub struct Map<'a> {
     pub size: (u32, u32),
 }
 
-const FAILED: RGBColor = RGBColor(175, 175, 175);
-const CROSS: RGBColor = RGBColor(90, 90, 90);
+pub(crate) const FAILED: RGBColor = RGBColor(175, 175, 175);
+pub(crate) const CROSS: RGBColor = RGBColor(90, 90, 90);
 
-fn viridis(t: f64) -> RGBColor {
+/// The viridis colour at `t ∈ [0, 1]`.
+pub(crate) fn viridis(t: f64) -> RGBColor {
     let c = colorous::VIRIDIS.eval_continuous(t.clamp(0.0, 1.0));
     RGBColor(c.r, c.g, c.b)
 }
@@ -39,7 +40,7 @@ fn e(err: impl std::fmt::Display) -> anyhow::Error {
 }
 
 /// The lowest and highest of the values, widened when they are equal.
-fn span(values: impl Iterator<Item = f64>) -> (f64, f64) {
+pub(crate) fn span(values: impl Iterator<Item = f64>) -> (f64, f64) {
     let (lo, hi) = values.fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
         (lo.min(v), hi.max(v))
     });
@@ -72,12 +73,8 @@ fn cell_range(a: &Axis) -> (f64, f64) {
 
 /// The PNG's bytes.
 pub fn draw(map: &Map) -> Result<Vec<u8>> {
-    super::figures::register_font();
     let (w, h) = map.size;
-    let mut buf = vec![255u8; (w as usize) * (h as usize) * 3];
-    {
-        let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
-        root.fill(&WHITE).map_err(e)?;
+    png_of(map.size, |root| {
         // fonts and margins follow the figure's size (1 at 1200 × 900)
         let scale = (f64::from(w.min(h)) / 900.0).clamp(0.25, 4.0);
         let px = |v: f64| ((v * scale).round() as u32).max(1);
@@ -101,9 +98,26 @@ pub fn draw(map: &Map) -> Result<Vec<u8>> {
             Some(y) => heat_map(&root, map, y, &what, &px)?,
             None => line_chart(&root, map, &what, &px)?,
         }
+        Ok(())
+    })
+}
+
+/// Draws a figure of `size` pixels on white with `paint` (the shipped font
+/// registered), and encodes it as PNG.
+pub(crate) fn png_of(
+    size: (u32, u32),
+    paint: impl FnOnce(&DrawingArea<BitMapBackend, Shift>) -> Result<()>,
+) -> Result<Vec<u8>> {
+    super::figures::register_font();
+    let (w, h) = size;
+    let mut buf = vec![255u8; (w as usize) * (h as usize) * 3];
+    {
+        let root = BitMapBackend::with_buffer(&mut buf, (w, h)).into_drawing_area();
+        root.fill(&WHITE).map_err(e)?;
+        paint(&root)?;
         root.present().map_err(e)?;
     }
-    let img = image::RgbImage::from_raw(w, h, buf).ok_or_else(|| anyhow!("map buffer"))?;
+    let img = image::RgbImage::from_raw(w, h, buf).ok_or_else(|| anyhow!("figure buffer"))?;
     let mut bytes = std::io::Cursor::new(Vec::new());
     img.write_to(&mut bytes, image::ImageFormat::Png)?;
     Ok(bytes.into_inner())
