@@ -197,7 +197,7 @@ pub(crate) fn tune(args: TuneArgs) -> Result<ExitCode> {
             return Ok(ExitCode::from(batch::INTERRUPTED));
         }
         return Err(UsageError(format!(
-            "none of the {} evaluations was feasible (each failed or reached a torque limit: see the status column of {}); narrow --bounds toward gains that walk, or raise actuators.max_torque_nm",
+            "none of the {} evaluations was feasible (each failed or reached a torque limit: see the status column of {}); narrow --bounds toward gains that walk, or raise actuators.torque_limit_nm",
             outcome.evaluations.len(),
             plan.csv.display()
         ))
