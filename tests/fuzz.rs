@@ -772,8 +772,9 @@ fn fixtures() -> &'static [String] {
     })
 }
 
-const COMMANDS: [&str; 12] = [
+const COMMANDS: [&str; 13] = [
     "run",
+    "tune",
     "lessons",
     "sweep",
     "feasible-step",
@@ -787,7 +788,12 @@ const COMMANDS: [&str; 12] = [
     "rnu",
 ];
 
-const FLAGS: [&str; 48] = [
+const FLAGS: [&str; 53] = [
+    "--params",
+    "--bounds",
+    "--objective",
+    "--budget",
+    "--seed",
     "--lesson",
     "--lessons",
     "--toml",
@@ -838,7 +844,12 @@ const FLAGS: [&str; 48] = [
     "-",
 ];
 
-const VALUES: [&str; 55] = [
+const VALUES: [&str; 60] = [
+    "controller.k,controller.lambda",
+    "controller.k=1:100",
+    "controller.k=5:5",
+    "rms_e=1,chatter=0.001",
+    "rms_e=-1",
     "controller.k=1:30:3",
     "controller.lamda=1:2:3",
     "controller.lambda[4]=-1:2:1000",
@@ -957,6 +968,19 @@ fn flags_of(command: Option<&str>) -> Vec<&'static str> {
         Some("sweep") => vec![
             "--preset", "--config", "--x", "--y", "--steps", "--metric", "--csv", "--png",
             "--width", "--height", "--shard",
+        ],
+        Some("tune") => vec![
+            "--preset",
+            "--config",
+            "--params",
+            "--bounds",
+            "--objective",
+            "--budget",
+            "--seed",
+            "--steps",
+            "--out",
+            "--csv",
+            "--png",
         ],
         Some("reproduce") => vec!["--out"],
         Some("lessons") => vec!["--dir", "--toml"],
