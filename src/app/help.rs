@@ -4,7 +4,7 @@
 use super::GaitlabApp;
 
 /// The shortcuts, as the Help window lists them.
-pub const SHORTCUTS: [(&str, &str); 11] = [
+pub const SHORTCUTS: [(&str, &str); 12] = [
     ("Space", "play / pause"),
     (
         "Left / Right",
@@ -17,6 +17,7 @@ pub const SHORTCUTS: [(&str, &str); 11] = [
     ("Ctrl+E", "export the recorded run as CSV"),
     ("F1", "this page"),
     ("L", "the lessons: a guided sequence for a class"),
+    ("H", "the run history: hold two runs against each other"),
     (
         "mouse wheel / drag",
         "zoom / pan the view; double-click resets it",

@@ -96,8 +96,19 @@ impl GaitlabApp {
             ui.menu_button("File", |ui| self.file_menu(ui));
             ui.menu_button("Paper", |ui| self.paper_menu(ui));
             ui.menu_button("View", |ui| self.view_menu(ui));
+            ui.menu_button("Tools", |ui| self.tools_menu(ui));
             ui.menu_button("Help", |ui| self.help_menu(ui));
         });
+    }
+
+    fn tools_menu(&mut self, ui: &mut egui::Ui) {
+        if ui
+            .button("Run history…  (H)")
+            .on_hover_text("Every closed run: A/B overlay, parameter diff, metric deltas, restore")
+            .clicked()
+        {
+            self.show_history = true;
+        }
     }
 
     fn file_menu(&mut self, ui: &mut egui::Ui) {

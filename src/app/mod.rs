@@ -11,6 +11,7 @@
 mod controls;
 mod files;
 mod help;
+pub mod history;
 pub mod lessons;
 mod menu;
 pub mod panels;
@@ -105,6 +106,12 @@ pub struct GaitlabApp {
     timeline: timeline::Timeline,
     timeline_buffer: timeline::TimelineBuffer,
     track_timelines: Vec<timeline::TimelineBuffer>,
+    /// The closed runs, the run being recorded (since the last reset or parameter
+    /// change: what the live table shows), and the history window.
+    history: history::History,
+    segment: history::Segment,
+    history_view: history::HistoryView,
+    show_history: bool,
     /// The window height the plots panel was laid out for, and that layout's number.
     plots_layout: (f32, u64),
     soak: Option<soak::Soak>,
@@ -213,7 +220,7 @@ impl GaitlabApp {
             camera: ViewControl::default(),
             viewport_rect: egui::Rect::NOTHING,
             message: startup_note.map(|n| (n, true, Instant::now())),
-            export_dir,
+            export_dir: export_dir.clone(),
             show_paths_window: false,
             show_help: false,
             lessons,
@@ -235,6 +242,13 @@ impl GaitlabApp {
             swing_path_cache: None,
             plots_layout: (0.0, 0),
             timeline: timeline::Timeline::new(),
+            history: Default::default(),
+            segment: history::Segment::new(config, 0),
+            history_view: history::HistoryView {
+                folder: format!("{export_dir}/gaitlab-history"),
+                ..Default::default()
+            },
+            show_history: false,
             timeline_buffer: Default::default(),
             track_timelines: Vec::new(),
             soak,
@@ -325,6 +339,7 @@ impl eframe::App for GaitlabApp {
         self.paths_window(&ctx);
         self.help_window(&ctx);
         self.lessons_window(&ctx);
+        self.history_window(&ctx);
         self.report_window(&ctx);
         self.run_script(&ctx);
         self.run_bench(&ctx);
@@ -356,7 +371,12 @@ impl GaitlabApp {
                 others.push(plots::TrackView {
                     label: t.label.clone(),
                     buffer: b,
-                    running: t.running.clone(),
+                    running: self
+                        .segment
+                        .tracks
+                        .get(k)
+                        .cloned()
+                        .unwrap_or_else(|| t.running.clone()),
                     failed: t.failed.clone(),
                     color: TRACK_COLORS[(k + 1) % TRACK_COLORS.len()],
                 });
@@ -365,7 +385,7 @@ impl GaitlabApp {
         let main = self.latest.as_ref().map(|l| plots::TrackView {
             label: l.applied.controller.kind.label().to_string(),
             buffer: &self.buffer,
-            running: l.running.clone(),
+            running: self.segment.metrics.clone(),
             failed: match &l.status {
                 RunStatus::Failed(m) => Some(m.clone()),
                 _ => None,

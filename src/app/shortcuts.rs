@@ -39,6 +39,9 @@ impl GaitlabApp {
         if l {
             self.show_lessons = !self.show_lessons;
         }
+        if ctx.input(|i| i.key_pressed(Key::H) && i.modifiers.is_none()) {
+            self.show_history = !self.show_history;
+        }
         if space {
             self.timeline.to_end();
             self.set_playing(!self.playing);

@@ -27,10 +27,15 @@ impl GaitlabApp {
                 .map(|_| PlotBuffer::default())
                 .collect();
             self.timeline_buffer.clear();
+            self.close_segment(shared.applied, shared.tracks.len());
             self.track_timelines = vec![Default::default(); shared.tracks.len()];
             self.timeline.to_end();
             self.latest = Some(shared);
             return;
+        }
+        if shared.applied != self.segment.config {
+            // a parameter change closes the run into the history
+            self.close_segment(shared.applied, shared.tracks.len());
         }
         for (k, new_t) in read.tracks.into_iter().enumerate() {
             if let (Some(cursor), Some(buf), Some(t)) = (
@@ -42,6 +47,11 @@ impl GaitlabApp {
                 if let Some(tl) = self.track_timelines.get_mut(k) {
                     for s in new_t.iter() {
                         tl.push(s);
+                    }
+                }
+                if let Some(acc) = self.segment.tracks.get_mut(k) {
+                    for s in new_t.iter() {
+                        acc.add(s);
                     }
                 }
                 buf.extend_shared(new_t);
@@ -56,6 +66,7 @@ impl GaitlabApp {
         let model = self.config.model.build().ok();
         for s in new.iter() {
             self.timeline_buffer.push(s);
+            self.segment.add(s);
             if s.t_s - self.trail_last_t >= self.settings.trail_every_ms / 1000.0 - 1e-9
                 && let Some(m) = &model
             {
@@ -100,6 +111,19 @@ impl GaitlabApp {
         self.send_config_if_valid();
         self.sim.send(SimCommand::Reset);
         self.say(format!("loaded {what}"), false);
+    }
+
+    /// Closes the run being recorded into the history (if long enough to keep) and
+    /// starts recording `config`.
+    pub(super) fn close_segment(&mut self, config: Config, tracks: usize) {
+        let done = std::mem::replace(
+            &mut self.segment,
+            super::history::Segment::new(config, tracks),
+        );
+        let id = self.history.next_id();
+        if let Some(entry) = done.close(id) {
+            self.history.push(entry);
+        }
     }
 
     pub(super) fn set_playing(&mut self, on: bool) {

@@ -1,0 +1,747 @@
+//! Run history: each reset or parameter change closes the current run (its
+//! configuration, metrics and a decimated trace) into a list; any two entries can be
+//! held against each other (an A/B overlay, their parameter diff and metric deltas),
+//! restored or re-run, and the list saved to and loaded from a folder (a preset TOML
+//! and a CSV per run, plus `index.csv`), so an afternoon of tuning can be handed on.
+
+use std::collections::VecDeque;
+use std::path::Path;
+
+use anyhow::{Context, Result, bail};
+
+use crate::sim::{Config, MetricsAccumulator, N, Sample};
+
+/// Entries kept (the oldest is dropped beyond).
+pub const MAX_ENTRIES: usize = 50;
+/// The trace keeps a point every this many seconds.
+pub const TRACE_EVERY_S: f64 = 0.02;
+/// Most trace points per entry (120 s at 20 ms).
+pub const TRACE_MAX: usize = 6000;
+/// Runs shorter than this are not kept (a slider drag makes many).
+pub const MIN_DURATION_S: f64 = 0.5;
+
+/// An entry's metrics: name, unit.
+pub const METRICS: [(&str, &str); 11] = [
+    ("rms_e0", "deg"),
+    ("rms_e1", "deg"),
+    ("rms_e2", "deg"),
+    ("rms_e3", "deg"),
+    ("rms_e4", "deg"),
+    ("rms_e", "deg"),
+    ("max_abs_e", "deg"),
+    ("rms_tau", "N·m"),
+    ("chatter", "N·m/s"),
+    ("peak_power", "W"),
+    ("energy", "J"),
+];
+
+/// One point of an entry's trace.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TracePoint {
+    /// Time since the entry's start, s.
+    pub t_s: f64,
+    /// Tracking error per joint, rad.
+    pub error: [f64; N],
+    /// Torque per joint, N·m.
+    pub tau: [f64; N],
+}
+
+/// The run being recorded: since the last reset or parameter change.
+#[derive(Clone, Debug)]
+pub struct Segment {
+    /// The configuration the simulation applied.
+    pub config: Config,
+    /// Its metrics so far (what the live table shows).
+    pub metrics: MetricsAccumulator,
+    /// The compared runs' metrics so far.
+    pub tracks: Vec<MetricsAccumulator>,
+    trace: Vec<TracePoint>,
+    first_t_s: Option<f64>,
+    last_t_s: f64,
+}
+
+impl Segment {
+    /// An empty segment of `config` with `tracks` compared runs.
+    pub fn new(config: Config, tracks: usize) -> Self {
+        Self {
+            config,
+            metrics: MetricsAccumulator::live(),
+            tracks: vec![MetricsAccumulator::live(); tracks],
+            trace: Vec::new(),
+            first_t_s: None,
+            last_t_s: f64::NEG_INFINITY,
+        }
+    }
+
+    /// Adds a sample of the main run.
+    pub fn add(&mut self, s: &Sample) {
+        self.metrics.add(s);
+        let t0 = *self.first_t_s.get_or_insert(s.t_s);
+        if s.t_s - self.last_t_s >= TRACE_EVERY_S - 1e-9 && self.trace.len() < TRACE_MAX {
+            self.trace.push(TracePoint {
+                t_s: s.t_s - t0,
+                error: s.error,
+                tau: s.tau,
+            });
+            self.last_t_s = s.t_s;
+        }
+    }
+
+    /// Seconds recorded.
+    pub fn duration_s(&self) -> f64 {
+        self.trace.last().map_or(0.0, |p| p.t_s)
+    }
+
+    /// The entry this segment makes, if it is long enough to keep.
+    pub fn close(self, id: u64) -> Option<Entry> {
+        if self.duration_s() < MIN_DURATION_S {
+            return None;
+        }
+        let m = &self.metrics;
+        let rms = m.rms_error_rad().map(f64::to_degrees);
+        let mut metrics = [0.0; METRICS.len()];
+        metrics[..N].copy_from_slice(&rms);
+        metrics[N] = rms.iter().sum();
+        metrics[N + 1] = m
+            .max_abs_error_rad()
+            .iter()
+            .fold(0.0f64, |a, b| a.max(*b))
+            .to_degrees();
+        metrics[N + 2] = m.rms_torque_total_nm();
+        metrics[N + 3] = m.chattering_total_nm_per_s();
+        metrics[N + 4] = m.peak_power_w();
+        metrics[N + 5] = m.energy_j();
+        Some(Entry {
+            id,
+            label: label_for(&self.config),
+            duration_s: self.duration_s(),
+            config: self.config,
+            metrics,
+            trace: self.trace,
+        })
+    }
+}
+
+/// A closed run.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Entry {
+    /// Its number, from 1.
+    pub id: u64,
+    /// What it was: controller and gains.
+    pub label: String,
+    /// The configuration.
+    pub config: Config,
+    /// Seconds it ran.
+    pub duration_s: f64,
+    /// [`METRICS`] values.
+    pub metrics: [f64; METRICS.len()],
+    /// Decimated trace.
+    pub trace: Vec<TracePoint>,
+}
+
+/// `SMC boundary layer · k 20 · λ 10 · φ 1 · dist 10 N·m`: the controller and what
+/// one tunes, short.
+pub fn label_for(c: &Config) -> String {
+    use crate::sim::ControllerKind as K;
+    let g = &c.controller;
+    let same = |v: &[f64; N]| v.iter().all(|x| *x == v[0]);
+    let show = |name: &str, v: &[f64; N]| {
+        if same(v) {
+            format!("{name} {}", v[0])
+        } else {
+            format!("{name} {:?}", v)
+        }
+    };
+    let mut parts = vec![g.kind.label().to_string()];
+    match g.kind {
+        K::Ctc => {
+            parts.push(show("Kp", &g.kp));
+            parts.push(show("Kd", &g.kd));
+        }
+        K::SmcSign => {
+            parts.push(show("k", &g.k));
+            parts.push(show("λ", &g.lambda));
+        }
+        K::SmcBoundaryLayer => {
+            parts.push(show("k", &g.k));
+            parts.push(show("λ", &g.lambda));
+            parts.push(show("φ", &g.phi));
+        }
+    }
+    if c.disturbance.enabled {
+        parts.push(format!("dist {} N·m", c.disturbance.amplitude_nm));
+    }
+    if c.plant.payload_kg != 0.0 {
+        parts.push(format!("pack {} kg", c.plant.payload_kg));
+    }
+    parts.join(" · ")
+}
+
+/// The closed runs, newest last.
+#[derive(Clone, Debug, Default)]
+pub struct History {
+    entries: VecDeque<Entry>,
+    next_id: u64,
+}
+
+impl History {
+    /// The next entry's number.
+    pub fn next_id(&mut self) -> u64 {
+        self.next_id += 1;
+        self.next_id
+    }
+
+    /// Keeps `entry`, dropping the oldest beyond [`MAX_ENTRIES`].
+    pub fn push(&mut self, entry: Entry) {
+        self.next_id = self.next_id.max(entry.id);
+        self.entries.push_back(entry);
+        while self.entries.len() > MAX_ENTRIES {
+            self.entries.pop_front();
+        }
+    }
+
+    /// The entries, oldest first.
+    pub fn entries(&self) -> impl DoubleEndedIterator<Item = &Entry> {
+        self.entries.iter()
+    }
+
+    /// Number of entries.
+    pub fn len(&self) -> usize {
+        self.entries.len()
+    }
+
+    /// Whether it is empty.
+    pub fn is_empty(&self) -> bool {
+        self.entries.is_empty()
+    }
+
+    /// The entry numbered `id`.
+    pub fn get(&self, id: u64) -> Option<&Entry> {
+        self.entries.iter().find(|e| e.id == id)
+    }
+
+    /// Forgets every entry.
+    pub fn clear(&mut self) {
+        self.entries.clear();
+    }
+}
+
+/// The preset keys whose values differ between `a` and `b`: key, a's value, b's.
+pub fn config_diff(a: &Config, b: &Config) -> Vec<(String, String, String)> {
+    let (fa, fb) = (flatten(a), flatten(b));
+    let mut out = Vec::new();
+    for (k, va) in &fa {
+        let vb = fb.iter().find(|(kb, _)| kb == k).map(|(_, v)| v.clone());
+        if vb.as_ref() != Some(va) {
+            out.push((k.clone(), va.clone(), vb.unwrap_or_else(|| "-".into())));
+        }
+    }
+    out
+}
+
+/// Every leaf of the configuration as `table.key` = value text, in file order.
+fn flatten(c: &Config) -> Vec<(String, String)> {
+    fn walk(t: &toml::Table, prefix: &str, out: &mut Vec<(String, String)>) {
+        for (k, v) in t {
+            let key = if prefix.is_empty() {
+                k.clone()
+            } else {
+                format!("{prefix}.{k}")
+            };
+            match v {
+                toml::Value::Table(t) => walk(t, &key, out),
+                v => out.push((key, v.to_string())),
+            }
+        }
+    }
+    let table: toml::Table = toml::from_str(&c.to_toml_string()).expect("a Config serializes");
+    let mut out = Vec::new();
+    walk(&table, "", &mut out);
+    out
+}
+
+const INDEX: &str = "index.csv";
+
+/// Writes the entries into `dir` (created if missing): `run-<id>.toml` (the preset),
+/// `run-<id>.csv` (the trace: t, e0..e4 in rad, tau0..tau4 in N·m) and `index.csv`
+/// (id, label, duration, the metrics), each atomically.
+pub fn save_dir<'a>(dir: &Path, entries: impl IntoIterator<Item = &'a Entry>) -> Result<usize> {
+    std::fs::create_dir_all(dir).with_context(|| format!("creating {}", dir.display()))?;
+    let mut index = csv::Writer::from_writer(Vec::new());
+    let mut header = vec!["id".to_string(), "label".into(), "duration_s".into()];
+    header.extend(METRICS.iter().map(|(n, _)| n.to_string()));
+    index.write_record(&header)?;
+    let mut n = 0;
+    for e in entries {
+        let stem = format!("run-{}", e.id);
+        let mut toml = format!("# gaitlab run history #{}: {}\n", e.id, e.label);
+        toml.push_str(&e.config.to_toml_string());
+        crate::export::write_atomically(&dir.join(format!("{stem}.toml")), toml.as_bytes())?;
+        let mut trace = csv::Writer::from_writer(Vec::new());
+        let mut h = vec!["t".to_string()];
+        h.extend((0..N).map(|i| format!("e{i}")));
+        h.extend((0..N).map(|i| format!("tau{i}")));
+        trace.write_record(&h)?;
+        for p in &e.trace {
+            let mut row = vec![p.t_s.to_string()];
+            row.extend(p.error.iter().map(|x| x.to_string()));
+            row.extend(p.tau.iter().map(|x| x.to_string()));
+            trace.write_record(&row)?;
+        }
+        let bytes = trace.into_inner().map_err(|e| anyhow::anyhow!("{e}"))?;
+        crate::export::write_atomically(&dir.join(format!("{stem}.csv")), &bytes)?;
+        let mut row = vec![e.id.to_string(), e.label.clone(), e.duration_s.to_string()];
+        row.extend(e.metrics.iter().map(|x| x.to_string()));
+        index.write_record(&row)?;
+        n += 1;
+    }
+    let bytes = index.into_inner().map_err(|e| anyhow::anyhow!("{e}"))?;
+    crate::export::write_atomically(&dir.join(INDEX), &bytes)?;
+    Ok(n)
+}
+
+/// Reads a folder [`save_dir`] wrote (the configurations are validated like any
+/// preset file).
+pub fn load_dir(dir: &Path) -> Result<Vec<Entry>> {
+    let index_path = dir.join(INDEX);
+    let index = std::fs::read(&index_path).with_context(|| {
+        format!(
+            "reading {} (is this a saved history?)",
+            index_path.display()
+        )
+    })?;
+    let mut reader = csv::Reader::from_reader(index.as_slice());
+    let mut out = Vec::new();
+    for (row, rec) in reader.records().enumerate() {
+        let rec = rec.with_context(|| format!("{}: row {}", index_path.display(), row + 2))?;
+        if rec.len() != 3 + METRICS.len() {
+            bail!(
+                "{}: row {} has {} columns, expected {}",
+                index_path.display(),
+                row + 2,
+                rec.len(),
+                3 + METRICS.len()
+            );
+        }
+        let num = |i: usize| -> Result<f64> {
+            rec[i].parse::<f64>().with_context(|| {
+                format!(
+                    "{}: row {}, column {}",
+                    index_path.display(),
+                    row + 2,
+                    i + 1
+                )
+            })
+        };
+        let id: u64 = rec[0]
+            .parse()
+            .with_context(|| format!("{}: row {}: id", index_path.display(), row + 2))?;
+        let stem = format!("run-{id}");
+        let toml_path = dir.join(format!("{stem}.toml"));
+        let src = std::fs::read(&toml_path)
+            .with_context(|| format!("reading {}", toml_path.display()))?;
+        let config = Config::from_toml_bytes(&src)
+            .map_err(|e| anyhow::anyhow!("{}: {e}", toml_path.display()))?;
+        let csv_path = dir.join(format!("{stem}.csv"));
+        let bytes =
+            std::fs::read(&csv_path).with_context(|| format!("reading {}", csv_path.display()))?;
+        let mut trace = Vec::new();
+        for (k, r) in csv::Reader::from_reader(bytes.as_slice())
+            .records()
+            .enumerate()
+        {
+            let r = r.with_context(|| format!("{}: row {}", csv_path.display(), k + 2))?;
+            let v: Vec<f64> = r
+                .iter()
+                .map(|x| x.parse::<f64>())
+                .collect::<Result<_, _>>()
+                .with_context(|| format!("{}: row {}", csv_path.display(), k + 2))?;
+            if v.len() != 1 + 2 * N || trace.len() >= TRACE_MAX {
+                bail!("{}: row {}: not a history trace", csv_path.display(), k + 2);
+            }
+            trace.push(TracePoint {
+                t_s: v[0],
+                error: std::array::from_fn(|i| v[1 + i]),
+                tau: std::array::from_fn(|i| v[1 + N + i]),
+            });
+        }
+        let mut metrics = [0.0; METRICS.len()];
+        for (i, m) in metrics.iter_mut().enumerate() {
+            *m = num(3 + i)?;
+        }
+        out.push(Entry {
+            id,
+            label: rec[1].to_string(),
+            config,
+            duration_s: num(2)?,
+            metrics,
+            trace,
+        });
+        if out.len() > MAX_ENTRIES {
+            bail!("{}: more than {MAX_ENTRIES} runs", index_path.display());
+        }
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn segment_of(config: Config, seconds: f64) -> Segment {
+        let out = crate::sim::run(&Config {
+            simulation: crate::sim::SimParams {
+                steps: seconds.ceil() as usize,
+                ..config.simulation
+            },
+            ..config
+        })
+        .unwrap();
+        let mut seg = Segment::new(config, 0);
+        for s in out.samples.iter().filter(|s| s.t_s <= seconds + 1e-9) {
+            seg.add(s);
+        }
+        seg
+    }
+
+    /// A closed run holds the metrics a batch run of the same samples gives, a trace
+    /// every 20 ms, and its label; a too-short one is not kept.
+    #[test]
+    fn a_closed_run_holds_its_metrics_and_trace() {
+        let c = Config::preset("case2-smc").unwrap();
+        let seg = segment_of(c, 1.0);
+        let e = seg.clone().close(7).unwrap();
+        let batch = crate::sim::run(&c).unwrap().metrics();
+        for i in 0..N {
+            assert!((e.metrics[i] - batch.rms_error_rad[i].to_degrees()).abs() < 1e-12);
+        }
+        assert!((e.metrics[N] - e.metrics[..N].iter().sum::<f64>()).abs() < 1e-12);
+        assert_eq!(e.trace.len(), 51);
+        assert!((e.duration_s - 1.0).abs() < 1e-9);
+        assert_eq!(
+            e.label,
+            "SMC boundary layer · k 20 · λ 10 · φ 1 · dist 10 N·m"
+        );
+        assert!(segment_of(c, 0.3).close(8).is_none());
+        let mut h = History::default();
+        for _ in 0..MAX_ENTRIES + 3 {
+            let id = h.next_id();
+            h.push(Entry { id, ..e.clone() });
+        }
+        assert_eq!(h.len(), MAX_ENTRIES);
+        assert_eq!(h.entries().next().unwrap().id, 4);
+    }
+
+    /// The diff names exactly the keys that differ, with both values.
+    #[test]
+    fn the_diff_names_the_keys_that_differ() {
+        let a = Config::preset("case2-smc").unwrap();
+        let mut b = a;
+        b.controller.phi[3] = 2.5;
+        b.disturbance.amplitude_nm = 12.0;
+        let d = config_diff(&a, &b);
+        assert_eq!(d.len(), 2, "{d:?}");
+        assert_eq!(d[0].0, "controller.phi");
+        assert!(d[0].2.contains("2.5"));
+        assert_eq!(
+            d[1],
+            (
+                "disturbance.amplitude_nm".into(),
+                "10.0".into(),
+                "12.0".into()
+            )
+        );
+        assert!(config_diff(&a, &a).is_empty());
+    }
+
+    /// Saved and loaded, the entries come back equal; a broken folder is refused with
+    /// the file and the row.
+    #[test]
+    fn a_saved_history_loads_back_equal() {
+        let dir = tempfile::tempdir().unwrap();
+        let a = segment_of(Config::preset("case2-smc").unwrap(), 1.0)
+            .close(1)
+            .unwrap();
+        let b = segment_of(Config::preset("case1").unwrap(), 0.6)
+            .close(2)
+            .unwrap();
+        assert_eq!(save_dir(dir.path(), [&a, &b]).unwrap(), 2);
+        let back = load_dir(dir.path()).unwrap();
+        assert_eq!(back, vec![a, b]);
+        std::fs::write(dir.path().join("run-2.csv"), "t,e0\n0.0,x\n").unwrap();
+        let e = format!("{:#}", load_dir(dir.path()).unwrap_err());
+        assert!(e.contains("run-2.csv") && e.contains("row 2"), "{e}");
+        let e = format!("{:#}", load_dir(&dir.path().join("nothing")).unwrap_err());
+        assert!(e.contains("index.csv"), "{e}");
+    }
+}
+
+/// What the history window shows: the two entries held against each other, the
+/// joint of the overlay, and the folder to save to or load from.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct HistoryView {
+    /// Entry A.
+    pub a: Option<u64>,
+    /// Entry B.
+    pub b: Option<u64>,
+    /// The overlay's joint.
+    pub joint: usize,
+    /// The folder typed for Save / Load.
+    pub folder: String,
+}
+
+/// What the history window asks of the app.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum HistoryAction {
+    /// Put entry `id`'s parameters in the panels (the run goes on with them).
+    Restore(u64),
+    /// Restore entry `id` and walk it again from the start.
+    Rerun(u64),
+    /// Save every entry to the folder.
+    Save,
+    /// Load the folder's entries.
+    Load,
+    /// Forget every entry.
+    Clear,
+}
+
+/// The history window's contents: the list (pick A and B, restore, re-run), then for
+/// A and B their parameter diff, metric deltas and the overlay of one joint's error.
+pub fn history_ui(
+    ui: &mut egui::Ui,
+    history: &History,
+    view: &mut HistoryView,
+) -> Option<HistoryAction> {
+    use egui::RichText;
+    let mut action = None;
+    ui.horizontal(|ui| {
+        let label = ui.label("Folder");
+        ui.add(egui::TextEdit::singleline(&mut view.folder).desired_width(260.0))
+            .labelled_by(label.id);
+        if ui
+            .button("Save")
+            .on_hover_text("index.csv, and a preset and a trace per run")
+            .clicked()
+        {
+            action = Some(HistoryAction::Save);
+        }
+        if ui.button("Load").clicked() {
+            action = Some(HistoryAction::Load);
+        }
+        if ui.button("Clear").clicked() {
+            action = Some(HistoryAction::Clear);
+        }
+    });
+    if history.is_empty() {
+        ui.weak("No closed runs yet: a reset or a parameter change closes the current run into this list (runs under 0.5 s are not kept).");
+        return action;
+    }
+    ui.separator();
+    egui::ScrollArea::vertical()
+        .id_salt("history list")
+        .max_height(180.0)
+        .show(ui, |ui| {
+            egui::Grid::new("history grid")
+                .striped(true)
+                .show(ui, |ui| {
+                    ui.strong("A");
+                    ui.strong("B");
+                    ui.strong("#");
+                    ui.strong("run");
+                    ui.strong("s");
+                    ui.strong("RMS e °");
+                    ui.strong("chatter");
+                    ui.strong("");
+                    ui.end_row();
+                    for e in history.entries().rev() {
+                        ui.radio_value(&mut view.a, Some(e.id), "")
+                            .on_hover_text(format!("hold #{} as A", e.id));
+                        ui.radio_value(&mut view.b, Some(e.id), "")
+                            .on_hover_text(format!("hold #{} as B", e.id));
+                        ui.label(format!("{}", e.id));
+                        ui.label(&e.label);
+                        ui.monospace(format!("{:.1}", e.duration_s));
+                        ui.monospace(format!("{:.3}", e.metrics[N]));
+                        ui.monospace(format!("{:.0}", e.metrics[N + 3]));
+                        ui.horizontal(|ui| {
+                            if ui
+                                .small_button(format!("Restore #{}", e.id))
+                                .on_hover_text("Its parameters into the panels; the run goes on")
+                                .clicked()
+                            {
+                                action = Some(HistoryAction::Restore(e.id));
+                            }
+                            if ui
+                                .small_button(format!("Re-run #{}", e.id))
+                                .on_hover_text("Its parameters, from the start")
+                                .clicked()
+                            {
+                                action = Some(HistoryAction::Rerun(e.id));
+                            }
+                        });
+                        ui.end_row();
+                    }
+                });
+        });
+    let (Some(a), Some(b)) = (
+        view.a.and_then(|id| history.get(id)),
+        view.b.and_then(|id| history.get(id)),
+    ) else {
+        ui.weak("Pick A and B to compare two runs.");
+        return action;
+    };
+    ui.separator();
+    ui.label(RichText::new(format!("A #{}  against  B #{}", a.id, b.id)).strong());
+    let diff = config_diff(&a.config, &b.config);
+    if diff.is_empty() {
+        ui.label("Same parameters.");
+    } else {
+        egui::Grid::new("history diff")
+            .striped(true)
+            .show(ui, |ui| {
+                ui.strong("parameter");
+                ui.strong("A");
+                ui.strong("B");
+                ui.end_row();
+                for (k, va, vb) in &diff {
+                    ui.monospace(k);
+                    ui.monospace(va);
+                    ui.monospace(vb);
+                    ui.end_row();
+                }
+            });
+    }
+    ui.add_space(4.0);
+    egui::Grid::new("history metrics")
+        .striped(true)
+        .show(ui, |ui| {
+            ui.strong("metric");
+            ui.strong("A");
+            ui.strong("B");
+            ui.strong("B − A");
+            ui.strong("%");
+            ui.end_row();
+            for (i, (name, unit)) in METRICS.iter().enumerate() {
+                let (x, y) = (a.metrics[i], b.metrics[i]);
+                ui.label(format!("{name} [{unit}]"));
+                ui.monospace(format!("{x:.4}"));
+                ui.monospace(format!("{y:.4}"));
+                ui.monospace(format!("{:+.4}", y - x));
+                ui.monospace(if x != 0.0 {
+                    format!("{:+.1}", 100.0 * (y - x) / x.abs())
+                } else {
+                    "-".into()
+                });
+                ui.end_row();
+            }
+        });
+    ui.horizontal(|ui| {
+        ui.label("Overlay: error of");
+        egui::ComboBox::from_label("joint")
+            .selected_text(format!(
+                "q{} {}",
+                view.joint,
+                crate::sim::JOINT_NAMES[view.joint.min(N - 1)]
+            ))
+            .show_ui(ui, |ui| {
+                for i in 0..N {
+                    ui.selectable_value(
+                        &mut view.joint,
+                        i,
+                        format!("q{i} {}", crate::sim::JOINT_NAMES[i]),
+                    );
+                }
+            });
+    });
+    let j = view.joint.min(N - 1);
+    let color = super::plots::JOINT_COLORS[j];
+    let line = |e: &Entry, k: usize| {
+        egui_plot::Line::new(
+            format!("{} #{}", ["A", "B"][k], e.id),
+            egui_plot::PlotPoints::new(
+                e.trace
+                    .iter()
+                    .map(|p| [p.t_s, p.error[j].to_degrees()])
+                    .collect(),
+            ),
+        )
+        .color(color)
+        .style(super::plots::run_line_style(k))
+        .width(1.5)
+    };
+    egui_plot::Plot::new("history overlay")
+        .height(180.0)
+        .legend(egui_plot::Legend::default())
+        .x_axis_label("t since the run's start [s]")
+        .y_axis_label(format!("e{j} [deg]"))
+        .allow_scroll(false)
+        .show(ui, |p| {
+            p.line(line(a, 0));
+            p.line(line(b, 1));
+        });
+    action
+}
+
+impl super::GaitlabApp {
+    /// The Run history window, when open (H toggles it).
+    pub(super) fn history_window(&mut self, ctx: &egui::Context) {
+        let mut open = self.show_history;
+        let mut action = None;
+        egui::Window::new("Run history")
+            .open(&mut open)
+            .default_width(640.0)
+            .max_height(ctx.content_rect().height() * 0.85)
+            .show(ctx, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    action = history_ui(ui, &self.history, &mut self.history_view);
+                });
+            });
+        self.show_history = open;
+        match action {
+            Some(HistoryAction::Restore(id)) | Some(HistoryAction::Rerun(id)) => {
+                let Some(e) = self.history.get(id) else {
+                    return;
+                };
+                let mut config = e.config;
+                if self.settings.endless {
+                    config.simulation.steps = super::ENDLESS_STEPS;
+                }
+                if action == Some(HistoryAction::Rerun(id)) {
+                    self.load_config(config, &format!("run #{id} from the history"));
+                    self.set_playing(true);
+                } else {
+                    self.config = config;
+                    self.send_config_if_valid();
+                    self.say(format!("restored the parameters of run #{id}"), false);
+                }
+            }
+            Some(HistoryAction::Save) => {
+                let dir = std::path::PathBuf::from(self.history_view.folder.trim());
+                match save_dir(&dir, self.history.entries()) {
+                    Ok(n) => self.say(format!("saved {n} runs to {}", dir.display()), false),
+                    Err(e) => self.say(format!("cannot save the history: {e:#}"), true),
+                }
+            }
+            Some(HistoryAction::Load) => {
+                let dir = std::path::PathBuf::from(self.history_view.folder.trim());
+                match load_dir(&dir) {
+                    Ok(entries) => {
+                        let n = entries.len();
+                        for e in entries {
+                            let id = self.history.next_id();
+                            self.history.push(Entry { id, ..e });
+                        }
+                        self.say(format!("loaded {n} runs from {}", dir.display()), false);
+                    }
+                    Err(e) => self.say(format!("cannot load the history: {e:#}"), true),
+                }
+            }
+            Some(HistoryAction::Clear) => {
+                self.history.clear();
+                self.history_view.a = None;
+                self.history_view.b = None;
+            }
+            None => {}
+        }
+    }
+}
