@@ -690,6 +690,7 @@ impl super::GaitlabApp {
         egui::Window::new("Run history")
             .open(&mut open)
             .default_width(640.0)
+            .default_height(ctx.content_rect().height() * 0.7)
             .max_height(ctx.content_rect().height() * 0.85)
             .show(ctx, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
