@@ -146,6 +146,7 @@ fn ground_reaction_overlay_shows_the_cop_and_the_force() {
         trail: false,
         com: false,
         ground_reaction: true,
+        ..Overlays::default()
     };
     let px = 1.0 / camera.scale_px_per_m;
     for (cop, on_sole, holds) in [(0.1, true, true), (-0.3, false, true), (0.05, true, false)] {

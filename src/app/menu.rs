@@ -190,6 +190,16 @@ impl GaitlabApp {
             "Ground reaction and centre of pressure",
         )
         .on_hover_text(FEASIBILITY_HELP);
+        ui.checkbox(&mut ov.joint_angles, "Joint angles (arcs with values)")
+            .on_hover_text(
+                "Each q_i as an arc at its joint, from its reference direction to the link, \
+                 with its value in degrees",
+            );
+        ui.checkbox(&mut ov.joint_torques, "Joint torques (rings)")
+            .on_hover_text(
+                "Each τ_i as a ring segment around its joint, clockwise from up when positive, \
+                 300°·|τ|/(|τ| + 50 N·m); the disturbance of eq. (50) as a thin purple ring",
+            );
         ui.add(
             egui::Slider::new(&mut self.settings.trail_every_ms, 20.0..=500.0)
                 .text("trail every [ms]"),

@@ -94,6 +94,7 @@ impl GaitlabApp {
                 &latest,
                 &self.config.feasibility,
             )),
+            joint_torques: Some((latest.tau, latest.disturbance)),
         }
     }
 

@@ -172,6 +172,28 @@ pub fn viewport_ui(
             rgba(*color),
         );
     }
+    // the joint angles' values beside their arcs
+    if settings.overlays.joint_angles
+        && let Some(a) = &input.actual
+    {
+        let px = 1.0 / camera.scale_px_per_m;
+        let q: Vec<f64> = crate::render::joints::joint_arcs(a)
+            .iter()
+            .map(|j| j.sweep_rad)
+            .collect();
+        for (i, arc) in crate::render::joints::joint_arcs(a).iter().enumerate() {
+            let mid = arc.from_rad + 0.5 * arc.sweep_rad;
+            let r = (arc.radius_px + 16.0) * px;
+            let at = [arc.center[0] + r * mid.sin(), arc.center[1] + r * mid.cos()];
+            painter.text(
+                screen(at),
+                egui::Align2::CENTER_CENTER,
+                format!("q{i} {:+.1}°", q[i].to_degrees()),
+                egui::FontId::proportional(12.0),
+                rgba(crate::render::joints::ANGLE_COLOR),
+            );
+        }
+    }
     // legend and HUD
     let mut y = rect.top() + 8.0;
     let mut legend = vec![
@@ -188,6 +210,16 @@ pub fn viewport_ui(
         legend.push((
             "red: a real foot would slip or tip",
             crate::render::figure::INFEASIBLE,
+        ));
+    }
+    if settings.overlays.joint_angles {
+        legend.push(("joint angle q (arc)", crate::render::joints::ANGLE_COLOR));
+    }
+    if settings.overlays.joint_torques {
+        legend.push(("joint torque τ (ring)", crate::render::joints::TORQUE_COLOR));
+        legend.push((
+            "disturbance τ_dist (thin ring)",
+            crate::render::joints::DISTURBANCE_COLOR,
         ));
     }
     for (label, color) in legend {

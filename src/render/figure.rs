@@ -77,6 +77,13 @@ pub struct Overlays {
     /// the sole as a bar from heel to toe, and the centre of pressure as a dot on it
     /// (red where a real foot could not hold it: [`crate::sim::feasibility`]).
     pub ground_reaction: bool,
+    /// Each joint angle q as an arc at its joint ([`super::joints`]).
+    #[serde(default)]
+    pub joint_angles: bool,
+    /// Each joint torque τ as a ring segment around its joint, the disturbance as a
+    /// thinner one outside ([`super::joints`]).
+    #[serde(default)]
+    pub joint_torques: bool,
 }
 
 impl Default for Overlays {
@@ -88,6 +95,8 @@ impl Default for Overlays {
             trail: false,
             com: false,
             ground_reaction: true,
+            joint_angles: false,
+            joint_torques: false,
         }
     }
 }
@@ -183,6 +192,9 @@ pub struct FigureInput {
     pub companions: Vec<Companion>,
     /// The ground reaction of the main biped's latest sample.
     pub ground: Option<GroundOverlay>,
+    /// The main biped's joint torques and disturbance torques, N·m (for the torque
+    /// indicators).
+    pub joint_torques: Option<([f64; crate::sim::N], [f64; crate::sim::N])>,
 }
 
 /// A compared biped: its posture, a tint for its torso, and a vertical offset (lanes).
@@ -323,6 +335,14 @@ pub fn build_scene(
         let half = DVec2::new(12.0 * px, 0.0);
         scene.line(under - half, under + half, 3.0, palette.stance_marker);
         add_figure(&mut scene, a, palette, LINK_RADIUS_PX, 1.0, true);
+        let torques = input
+            .joint_torques
+            .as_ref()
+            .filter(|_| overlays.joint_torques)
+            .map(|(t, d)| (t, d));
+        if overlays.joint_angles || torques.is_some() {
+            super::joints::add_joint_overlays(&mut scene, a, overlays.joint_angles, torques, px);
+        }
     }
     if overlays.ground_reaction
         && let Some(g) = &input.ground

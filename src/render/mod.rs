@@ -8,6 +8,7 @@
 pub mod camera;
 pub mod figure;
 pub mod headless;
+pub mod joints;
 pub mod pipeline;
 pub mod scene;
 pub mod stick;

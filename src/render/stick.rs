@@ -50,6 +50,7 @@ pub fn figure_at(model: &BipedModel, samples: &[Sample], index: usize) -> Figure
         com: Some([com_stance[0] + s.stance_x_m, com_stance[1]]),
         companions: Vec::new(),
         ground: None,
+        joint_torques: Some((s.tau, s.disturbance)),
     }
 }
 
@@ -95,6 +96,7 @@ pub fn frame_scene_with(
         trail: false,
         com: false,
         ground_reaction: foot.is_some(),
+        ..Overlays::default()
     };
     let camera = follow_camera(s.hip_world[0], size_px);
     Ok(build_scene(&input, &overlays, camera, size_px, palette))
@@ -162,6 +164,7 @@ pub fn stick_diagram_scene(
         com: None,
         companions: Vec::new(),
         ground: None,
+        joint_torques: None,
     };
     let overlays = Overlays {
         ghost: false,
@@ -170,6 +173,7 @@ pub fn stick_diagram_scene(
         trail: true,
         com: false,
         ground_reaction: false,
+        ..Overlays::default()
     };
     Ok((
         build_scene(&input, &overlays, camera, size_px, palette),
