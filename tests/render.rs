@@ -207,9 +207,25 @@ fn a_gif_clip_has_its_frames_and_is_deterministic() {
     let mut config = Config::preset("case1").unwrap();
     config.simulation.steps = 5;
     let palette = Palette::DARK;
-    let (frames, bytes, _) =
-        gaitlab::cli::render::gif_bytes(&config, 0.0, 4.0, 25, [640, 360], &palette, None).unwrap();
+    use gaitlab::render::gif::{GifOptions, gif_bytes};
+    let opts = GifOptions {
+        from: 0.0,
+        to: 4.0,
+        fps: 25,
+        size: [640, 360],
+        palette,
+        foot: None,
+        joints: false,
+    };
+    let mut reported = Vec::new();
+    let (frames, bytes, _) = gif_bytes(&config, &opts, &mut |done, total| {
+        reported.push((done, total));
+        true
+    })
+    .unwrap();
     assert_eq!(frames, 100);
+    // progress after every frame, in order
+    assert_eq!(reported, (1..=100).map(|k| (k, 100)).collect::<Vec<_>>());
     assert!(bytes.len() < 4 << 20, "{} bytes", bytes.len());
     let decoded: Vec<image::Frame> =
         image::codecs::gif::GifDecoder::new(std::io::Cursor::new(&bytes))
@@ -226,23 +242,41 @@ fn a_gif_clip_has_its_frames_and_is_deterministic() {
     let (num, den) = decoded[1].delay().numer_denom_ms();
     assert_eq!(num as f64 / den as f64, 40.0, "25 fps is 40 ms a frame");
     // determinism, on a short clip with the ground overlay (the full one takes 18 s)
-    let short = |_| {
-        gaitlab::cli::render::gif_bytes(
-            &config,
-            0.9,
-            1.3,
-            25,
-            [320, 180],
-            &palette,
-            Some(&config.feasibility),
-        )
-        .unwrap()
-        .1
+    let short_opts = GifOptions {
+        from: 0.9,
+        to: 1.3,
+        size: [320, 180],
+        foot: Some(config.feasibility),
+        joints: true,
+        ..opts
     };
+    let short = |_| gif_bytes(&config, &short_opts, &mut |_, _| true).unwrap().1;
     assert!(
         short(0) == short(1),
         "the same clip twice gave different bytes"
     );
+    // the joint overlays change the frames
+    let plain = gif_bytes(
+        &config,
+        &GifOptions {
+            joints: false,
+            ..short_opts
+        },
+        &mut |_, _| true,
+    )
+    .unwrap()
+    .1;
+    assert!(plain != short(2));
+    // a cancelled clip stops at once and says so
+    let mut seen = 0;
+    let e = gif_bytes(&config, &short_opts, &mut |done, _| {
+        seen = done;
+        done < 3
+    })
+    .unwrap_err()
+    .to_string();
+    assert_eq!(seen, 3);
+    assert!(e.contains("cancelled after 3 of 10 frames"), "{e}");
     // the first frame is the frame at t = 0, up to the GIF's 256-colour palette
     let (model, window, index) = gaitlab::cli::render::frame_samples(&config, 0.0).unwrap();
     let scene = stick::frame_scene(&model, &window, index, [640.0, 360.0], &palette).unwrap();
@@ -257,4 +291,96 @@ fn a_gif_clip_has_its_frames_and_is_deterministic() {
         differ < 640 * 360 / 100,
         "{differ} pixels differ from the PNG frame"
     );
+}
+
+/// File › Export animation: the form refuses what cannot be drawn with what to change,
+/// the job renders on its own thread with progress and writes a GIF with the frames
+/// asked for (the overlays that are on); Cancel stops it and writes nothing.
+#[test]
+fn the_apps_animation_export_writes_the_clip_and_can_be_cancelled() {
+    use gaitlab::app::animation::{AnimationForm, AnimationJob};
+    use gaitlab::render::Overlays;
+    let config = Config::preset("case2-smc").unwrap();
+    let overlays = Overlays {
+        joint_angles: true,
+        ..Overlays::default()
+    };
+    let bad = |f: AnimationForm| f.check(&config, Palette::DARK, &overlays).unwrap_err();
+    let form = AnimationForm {
+        from_s: 0.5,
+        to_s: 1.3,
+        fps: 10,
+        width: 320,
+        height: 180,
+        ..AnimationForm::default()
+    };
+    assert!(
+        bad(AnimationForm {
+            to_s: 0.5,
+            ..form.clone()
+        })
+        .contains("after T0")
+    );
+    assert!(
+        bad(AnimationForm {
+            fps: 0,
+            ..form.clone()
+        })
+        .contains("1 to 50")
+    );
+    assert!(
+        bad(AnimationForm {
+            to_s: 900.0,
+            ..form.clone()
+        })
+        .contains("frames, more than")
+    );
+    assert!(
+        bad(AnimationForm {
+            path: " ".into(),
+            ..form.clone()
+        })
+        .contains("file name")
+    );
+    let (opts, run) = form.check(&config, Palette::DARK, &overlays).unwrap();
+    assert!(
+        opts.joints && opts.foot.is_some(),
+        "the overlays that are on"
+    );
+    assert_eq!(run.simulation.steps, 2, "the run reaches T1");
+    let Some(_gpu) = gpu("the_apps_animation_export_writes_the_clip_and_can_be_cancelled") else {
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("walk.gif");
+    let job = AnimationJob::start(run, opts, path.clone(), || {}).unwrap();
+    let outcome = loop {
+        if let Some(o) = job.finished() {
+            break o;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    };
+    let bytes = outcome.unwrap();
+    assert_eq!(job.done.load(std::sync::atomic::Ordering::Relaxed), 8);
+    use image::AnimationDecoder;
+    let file = std::fs::read(&path).unwrap();
+    assert_eq!(file.len(), bytes);
+    let frames = image::codecs::gif::GifDecoder::new(std::io::Cursor::new(&file))
+        .unwrap()
+        .into_frames()
+        .collect_frames()
+        .unwrap();
+    assert_eq!(frames.len(), 8);
+    // cancelled at once: an error that says so, no file
+    let other = dir.path().join("cancelled.gif");
+    let job = AnimationJob::start(run, opts, other.clone(), || {}).unwrap();
+    job.cancel.store(true, std::sync::atomic::Ordering::Relaxed);
+    let outcome = loop {
+        if let Some(o) = job.finished() {
+            break o;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    };
+    assert!(outcome.unwrap_err().contains("cancelled"));
+    assert!(!other.exists());
 }

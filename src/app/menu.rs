@@ -118,6 +118,13 @@ impl GaitlabApp {
         if ui.button("Save viewport image…").clicked() {
             self.menu_screenshot(ui.ctx(), ShotKind::Viewport);
         }
+        if ui
+            .button("Export animation…")
+            .on_hover_text("An animated GIF of the walk, with the overlays that are on")
+            .clicked()
+        {
+            self.show_animation = true;
+        }
         if ui.button("Export CSV…  (Ctrl+E)").clicked() {
             self.menu_csv();
         }

@@ -8,6 +8,7 @@
 //! (screenshots, CSV, presets), `menu` (menu bar, report), `controls` (left panel),
 //! `status` (status bar), `shortcuts` and `script` (scripted run, frame benchmark).
 
+pub mod animation;
 mod controls;
 mod files;
 mod help;
@@ -112,6 +113,10 @@ pub struct GaitlabApp {
     segment: history::Segment,
     history_view: history::HistoryView,
     show_history: bool,
+    /// File › Export animation: the form, whether it is open, the clip being rendered.
+    animation_form: animation::AnimationForm,
+    show_animation: bool,
+    animation_job: Option<animation::AnimationJob>,
     /// The window height the plots panel was laid out for, and that layout's number.
     plots_layout: (f32, u64),
     soak: Option<soak::Soak>,
@@ -249,6 +254,9 @@ impl GaitlabApp {
                 ..Default::default()
             },
             show_history: false,
+            animation_form: Default::default(),
+            show_animation: false,
+            animation_job: None,
             timeline_buffer: Default::default(),
             track_timelines: Vec::new(),
             soak,
@@ -340,6 +348,7 @@ impl eframe::App for GaitlabApp {
         self.help_window(&ctx);
         self.lessons_window(&ctx);
         self.history_window(&ctx);
+        self.animation_window(&ctx);
         self.report_window(&ctx);
         self.run_script(&ctx);
         self.run_bench(&ctx);

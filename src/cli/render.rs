@@ -8,6 +8,7 @@ use anyhow::{Context, Result, bail};
 
 use super::{MAX_STEPS, UsageError, load_config};
 use crate::export;
+use crate::render::gif;
 use crate::sim;
 
 /// Most postures one stick diagram may draw (steps · T_c / `--every`).
@@ -52,6 +53,10 @@ pub(crate) struct RenderArgs {
     /// Ground reaction overlay), judged against the configuration's [feasibility] foot.
     #[arg(long)]
     ground: bool,
+    /// Draw the joint-angle arcs and the joint-torque rings (the app's View > Joint
+    /// angles and Joint torques).
+    #[arg(long)]
+    joints: bool,
     /// Width in pixels (16 to 8192).
     #[arg(long, default_value_t = 1280, value_parser = super::parse_pixels)]
     width: u32,
@@ -63,19 +68,11 @@ pub(crate) struct RenderArgs {
     light: bool,
 }
 
-/// Most frames one GIF may hold (two minutes at 25 frames per second).
-pub const MAX_GIF_FRAMES: usize = 3000;
-
 fn parse_fps(s: &str) -> Result<u32, String> {
     match s.parse::<u32>() {
         Ok(f) if (1..=50).contains(&f) => Ok(f),
         _ => Err("must be a whole number of frames per second from 1 to 50".into()),
     }
-}
-
-/// Frames of a GIF from `from` to `to` at `fps`: t = from + k / fps for k = 0..n.
-pub fn gif_frame_count(from: f64, to: f64, fps: u32) -> usize {
-    ((to - from) * fps as f64).round().max(1.0) as usize
 }
 
 /// The configuration the command draws, its flags applied and checked.
@@ -92,11 +89,12 @@ pub(crate) fn configure(args: &RenderArgs) -> Result<sim::Config> {
             ))
             .into());
         }
-        let frames = gif_frame_count(args.from, args.to, args.fps);
-        if frames > MAX_GIF_FRAMES {
+        let frames = gif::gif_frame_count(args.from, args.to, args.fps);
+        if frames > gif::MAX_GIF_FRAMES {
             return Err(UsageError(format!(
                 "--gif would hold {frames} frames ((--to − --from) × --fps), more than \
-                 {MAX_GIF_FRAMES}; shorten the clip or lower --fps"
+                 {}; shorten the clip or lower --fps",
+                gif::MAX_GIF_FRAMES
             ))
             .into());
         }
@@ -143,16 +141,16 @@ pub(crate) fn render(args: RenderArgs) -> Result<ExitCode> {
     };
     let size = [args.width as f64, args.height as f64];
     if let Some(gif) = &args.gif {
-        let foot = args.ground.then_some(config.feasibility);
-        let (frames, bytes, adapter) = gif_bytes(
-            &config,
-            args.from,
-            args.to,
-            args.fps,
-            [args.width, args.height],
-            &palette,
-            foot.as_ref(),
-        )?;
+        let opts = gif::GifOptions {
+            from: args.from,
+            to: args.to,
+            fps: args.fps,
+            size: [args.width, args.height],
+            palette,
+            foot: args.ground.then_some(config.feasibility),
+            joints: args.joints,
+        };
+        let (frames, bytes, adapter) = gif::gif_bytes(&config, &opts, &mut |_, _| true)?;
         export::write_atomically(gif, &bytes)
             .with_context(|| format!("writing {}", gif.display()))?;
         println!(
@@ -180,7 +178,15 @@ pub(crate) fn render(args: RenderArgs) -> Result<ExitCode> {
         let (model, samples, index) = frame_samples(&config, args.time)?;
         let foot = args.ground.then_some(config.feasibility);
         (
-            stick::frame_scene_with(&model, &samples, index, size, &palette, foot.as_ref())?,
+            stick::frame_scene_with(
+                &model,
+                &samples,
+                index,
+                size,
+                &palette,
+                foot.as_ref(),
+                args.joints,
+            )?,
             format!("frame at t = {} s", args.time),
         )
     };
@@ -200,7 +206,7 @@ pub(crate) fn render(args: RenderArgs) -> Result<ExitCode> {
 }
 
 /// Streams `config`'s run to `time_s` and to the end of that step, keeping only that
-/// step's samples (at most about [`FRAME_WINDOW_SAMPLES`]): the model, the samples and
+/// step's samples (at most about [`gif::FRAME_WINDOW_SAMPLES`]): the model, the samples and
 /// the index of the one at `time_s`.
 pub fn frame_samples(
     config: &sim::Config,
@@ -211,7 +217,7 @@ pub fn frame_samples(
     let mut window = FrameWindow {
         time_s,
         half_dt_s: 0.5 * config.gait.step_period_s / substeps.max(1) as f64,
-        stride: substeps.div_ceil(FRAME_WINDOW_SAMPLES).max(1),
+        stride: substeps.div_ceil(gif::FRAME_WINDOW_SAMPLES).max(1),
         samples: Vec::new(),
         index: None,
         seen_in_step: 0,
@@ -229,9 +235,6 @@ pub fn frame_samples(
     };
     Ok((valid.model().clone(), window.samples, index))
 }
-
-/// Samples kept of the frame's step: a decimated path is enough to draw it.
-pub const FRAME_WINDOW_SAMPLES: usize = 4000;
 
 /// A sink that keeps the samples of the step containing `time_s` (decimated), and
 /// stops the run at the end of that step.
@@ -314,131 +317,5 @@ impl sim::SampleSink for Decimate {
         }
         self.seen += 1;
         Ok(())
-    }
-}
-
-/// An animated GIF of `config`'s walk from `from` to `to` s at `fps`, rendered offscreen
-/// frame by frame through the window's pipeline as the run streams (memory holds one
-/// step's samples and the encoded bytes): the frame count, the bytes and the adapter.
-/// The same input gives the same bytes (the renderer and the quantizer are
-/// deterministic on a given adapter).
-pub fn gif_bytes(
-    config: &sim::Config,
-    from: f64,
-    to: f64,
-    fps: u32,
-    size: [u32; 2],
-    palette: &crate::render::Palette,
-    foot: Option<&sim::FeasibilityParams>,
-) -> Result<(usize, Vec<u8>, String)> {
-    use crate::render::headless::Headless;
-    use image::codecs::gif::{GifEncoder, Repeat};
-    let valid = config.validated()?;
-    let frames = gif_frame_count(from, to, fps);
-    let substeps = (config.gait.step_period_s / config.simulation.dt_s).ceil() as usize;
-    let mut gpu = Headless::new()?;
-    let adapter = gpu.adapter_info.clone();
-    let mut bytes = Vec::new();
-    {
-        let mut encoder = GifEncoder::new_with_speed(&mut bytes, 10);
-        encoder.set_repeat(Repeat::Infinite)?;
-        let mut sink = GifFrames {
-            model: valid.model().clone(),
-            from,
-            fps,
-            frames,
-            next: 0,
-            half_dt_s: 0.5 * config.gait.step_period_s / substeps.max(1) as f64,
-            stride: substeps.div_ceil(FRAME_WINDOW_SAMPLES).max(1),
-            window: Vec::new(),
-            seen_in_step: 0,
-            size,
-            palette: *palette,
-            foot: foot.copied(),
-            gpu: &mut gpu,
-            encoder,
-            error: None,
-        };
-        let end = sim::run_streaming(&valid, &mut sink)?;
-        if let Some(e) = sink.error.take() {
-            return Err(e);
-        }
-        if sink.next < frames {
-            let last = sink.window.last().map(|s| s.t_s).unwrap_or(0.0);
-            match end.error {
-                Some(e) => bail!("the run stopped at t = {last:.3} s, before --to {to} s: {e}"),
-                None => bail!("--to {to} s is after the run's end ({last:.3} s); raise --steps"),
-            }
-        }
-    }
-    Ok((frames, bytes, adapter))
-}
-
-/// A sink that renders and encodes a frame each time the run passes the next frame's
-/// time, keeping the samples of the current step (decimated) for the swing paths.
-struct GifFrames<'a, W: std::io::Write> {
-    model: sim::BipedModel,
-    from: f64,
-    fps: u32,
-    frames: usize,
-    next: usize,
-    half_dt_s: f64,
-    stride: usize,
-    window: Vec<sim::Sample>,
-    seen_in_step: usize,
-    size: [u32; 2],
-    palette: crate::render::Palette,
-    foot: Option<sim::FeasibilityParams>,
-    gpu: &'a mut crate::render::headless::Headless,
-    encoder: image::codecs::gif::GifEncoder<W>,
-    error: Option<anyhow::Error>,
-}
-
-impl<W: std::io::Write> GifFrames<'_, W> {
-    fn frame(&mut self) -> Result<()> {
-        use crate::render::stick;
-        let size = [self.size[0] as f64, self.size[1] as f64];
-        let index = self.window.len() - 1;
-        let scene = stick::frame_scene_with(
-            &self.model,
-            &self.window,
-            index,
-            size,
-            &self.palette,
-            self.foot.as_ref(),
-        )?;
-        let img = self.gpu.render(&scene, self.size[0], self.size[1])?;
-        let delay = image::Delay::from_numer_denom_ms(1000, self.fps);
-        self.encoder
-            .encode_frame(image::Frame::from_parts(img, 0, 0, delay))
-            .context("encoding GIF")?;
-        Ok(())
-    }
-}
-
-impl<W: std::io::Write> sim::SampleSink for GifFrames<'_, W> {
-    fn on_sample(&mut self, s: &sim::Sample) -> std::io::Result<()> {
-        if self.window.last().is_some_and(|l| l.step != s.step) {
-            self.window.clear();
-            self.seen_in_step = 0;
-        }
-        let t_next = self.from + self.next as f64 / self.fps as f64;
-        let due = self.next < self.frames && s.t_s + self.half_dt_s >= t_next;
-        if due || self.seen_in_step.is_multiple_of(self.stride) {
-            self.window.push(*s);
-        }
-        self.seen_in_step += 1;
-        if due {
-            if let Err(e) = self.frame() {
-                self.error = Some(e);
-                self.next = self.frames;
-                return Ok(());
-            }
-            self.next += 1;
-        }
-        Ok(())
-    }
-    fn done(&self) -> bool {
-        self.next >= self.frames
     }
 }

@@ -7,6 +7,7 @@
 
 pub mod camera;
 pub mod figure;
+pub mod gif;
 pub mod headless;
 pub mod joints;
 pub mod pipeline;

@@ -70,7 +70,7 @@ pub fn frame_scene(
     size_px: [f64; 2],
     palette: &Palette,
 ) -> Result<Scene> {
-    frame_scene_with(model, samples, index, size_px, palette, None)
+    frame_scene_with(model, samples, index, size_px, palette, None, false)
 }
 
 /// [`frame_scene`], with the ground-reaction overlay judged against `foot` when given.
@@ -81,6 +81,7 @@ pub fn frame_scene_with(
     size_px: [f64; 2],
     palette: &Palette,
     foot: Option<&crate::sim::FeasibilityParams>,
+    joints: bool,
 ) -> Result<Scene> {
     let Some(s) = samples.get(index) else {
         bail!("nothing to draw: no sample {index} among {}", samples.len());
@@ -96,7 +97,8 @@ pub fn frame_scene_with(
         trail: false,
         com: false,
         ground_reaction: foot.is_some(),
-        ..Overlays::default()
+        joint_angles: joints,
+        joint_torques: joints,
     };
     let camera = follow_camera(s.hip_world[0], size_px);
     Ok(build_scene(&input, &overlays, camera, size_px, palette))

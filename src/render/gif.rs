@@ -1,0 +1,183 @@
+//! Animated GIFs of a walk (`gaitlab render --gif`, File › Export animation): frames
+//! rendered offscreen through the window's pipeline as the run streams (memory holds
+//! one step's samples and the encoded bytes), encoded with image's GIF encoder and its
+//! NeuQuant quantizer. The same input gives the same bytes on a given adapter.
+
+use anyhow::{Context, Result, bail};
+
+use crate::sim;
+
+/// What a clip shows.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GifOptions {
+    /// Start time, s.
+    pub from: f64,
+    /// End time, s (after `from`).
+    pub to: f64,
+    /// Frames per second (1 to 50).
+    pub fps: u32,
+    /// Width and height in pixels.
+    pub size: [u32; 2],
+    /// Colours.
+    pub palette: crate::render::Palette,
+    /// The ground reaction overlay, judged against this foot.
+    pub foot: Option<sim::FeasibilityParams>,
+    /// The joint-angle arcs and torque rings.
+    pub joints: bool,
+}
+
+/// Most frames one GIF may hold (two minutes at 25 frames per second).
+pub const MAX_GIF_FRAMES: usize = 3000;
+
+/// Frames of a GIF from `from` to `to` at `fps`: t = from + k / fps for k = 0..n.
+pub fn gif_frame_count(from: f64, to: f64, fps: u32) -> usize {
+    ((to - from) * fps as f64).round().max(1.0) as usize
+}
+
+/// Samples kept of the frame's step: a decimated path is enough to draw it.
+pub const FRAME_WINDOW_SAMPLES: usize = 4000;
+
+/// An animated GIF of `config`'s walk from `from` to `to` s at `fps`, rendered offscreen
+/// frame by frame through the window's pipeline as the run streams (memory holds one
+/// step's samples and the encoded bytes): the frame count, the bytes and the adapter.
+/// The same input gives the same bytes (the renderer and the quantizer are
+/// deterministic on a given adapter).
+///
+/// `progress(done, total)` is called after each frame; returning false cancels the
+/// clip (an error that says so).
+pub fn gif_bytes(
+    config: &sim::Config,
+    opts: &GifOptions,
+    progress: &mut dyn FnMut(usize, usize) -> bool,
+) -> Result<(usize, Vec<u8>, String)> {
+    let GifOptions {
+        from,
+        to,
+        fps,
+        size,
+        ..
+    } = *opts;
+    use crate::render::headless::Headless;
+    use image::codecs::gif::{GifEncoder, Repeat};
+    let valid = config.validated()?;
+    let frames = gif_frame_count(from, to, fps);
+    let substeps = (config.gait.step_period_s / config.simulation.dt_s).ceil() as usize;
+    let mut gpu = Headless::new()?;
+    let adapter = gpu.adapter_info.clone();
+    let mut bytes = Vec::new();
+    {
+        let mut encoder = GifEncoder::new_with_speed(&mut bytes, 10);
+        encoder.set_repeat(Repeat::Infinite)?;
+        let mut sink = GifFrames {
+            model: valid.model().clone(),
+            from,
+            fps,
+            frames,
+            next: 0,
+            half_dt_s: 0.5 * config.gait.step_period_s / substeps.max(1) as f64,
+            stride: substeps.div_ceil(FRAME_WINDOW_SAMPLES).max(1),
+            window: Vec::new(),
+            seen_in_step: 0,
+            size,
+            palette: opts.palette,
+            foot: opts.foot,
+            joints: opts.joints,
+            progress,
+            cancelled: false,
+            gpu: &mut gpu,
+            encoder,
+            error: None,
+        };
+        let end = sim::run_streaming(&valid, &mut sink)?;
+        if let Some(e) = sink.error.take() {
+            return Err(e);
+        }
+        if sink.cancelled {
+            bail!("cancelled after {} of {frames} frames", sink.next);
+        }
+        if sink.next < frames {
+            let last = sink.window.last().map(|s| s.t_s).unwrap_or(0.0);
+            match end.error {
+                Some(e) => bail!("the run stopped at t = {last:.3} s, before --to {to} s: {e}"),
+                None => bail!("--to {to} s is after the run's end ({last:.3} s); raise --steps"),
+            }
+        }
+    }
+    Ok((frames, bytes, adapter))
+}
+
+/// A sink that renders and encodes a frame each time the run passes the next frame's
+/// time, keeping the samples of the current step (decimated) for the swing paths.
+struct GifFrames<'a, W: std::io::Write> {
+    model: sim::BipedModel,
+    from: f64,
+    fps: u32,
+    frames: usize,
+    next: usize,
+    half_dt_s: f64,
+    stride: usize,
+    window: Vec<sim::Sample>,
+    seen_in_step: usize,
+    size: [u32; 2],
+    palette: crate::render::Palette,
+    foot: Option<sim::FeasibilityParams>,
+    joints: bool,
+    progress: &'a mut dyn FnMut(usize, usize) -> bool,
+    cancelled: bool,
+    gpu: &'a mut crate::render::headless::Headless,
+    encoder: image::codecs::gif::GifEncoder<W>,
+    error: Option<anyhow::Error>,
+}
+
+impl<W: std::io::Write> GifFrames<'_, W> {
+    fn frame(&mut self) -> Result<()> {
+        use crate::render::stick;
+        let size = [self.size[0] as f64, self.size[1] as f64];
+        let index = self.window.len() - 1;
+        let scene = stick::frame_scene_with(
+            &self.model,
+            &self.window,
+            index,
+            size,
+            &self.palette,
+            self.foot.as_ref(),
+            self.joints,
+        )?;
+        let img = self.gpu.render(&scene, self.size[0], self.size[1])?;
+        let delay = image::Delay::from_numer_denom_ms(1000, self.fps);
+        self.encoder
+            .encode_frame(image::Frame::from_parts(img, 0, 0, delay))
+            .context("encoding GIF")?;
+        Ok(())
+    }
+}
+
+impl<W: std::io::Write> sim::SampleSink for GifFrames<'_, W> {
+    fn on_sample(&mut self, s: &sim::Sample) -> std::io::Result<()> {
+        if self.window.last().is_some_and(|l| l.step != s.step) {
+            self.window.clear();
+            self.seen_in_step = 0;
+        }
+        let t_next = self.from + self.next as f64 / self.fps as f64;
+        let due = self.next < self.frames && s.t_s + self.half_dt_s >= t_next;
+        if due || self.seen_in_step.is_multiple_of(self.stride) {
+            self.window.push(*s);
+        }
+        self.seen_in_step += 1;
+        if due {
+            if let Err(e) = self.frame() {
+                self.error = Some(e);
+                self.next = self.frames;
+                return Ok(());
+            }
+            self.next += 1;
+            if !(self.progress)(self.next, self.frames) {
+                self.cancelled = true;
+            }
+        }
+        Ok(())
+    }
+    fn done(&self) -> bool {
+        self.next >= self.frames || self.cancelled
+    }
+}
