@@ -182,10 +182,11 @@ pub fn animation_form_ui(ui: &mut egui::Ui, form: &mut AnimationForm) -> bool {
         ui.label("height [px]");
         ui.add(egui::DragValue::new(&mut form.height).range(16..=4096));
         ui.end_row();
+    });
+    ui.horizontal(|ui| {
         let label = ui.label("file");
-        ui.add(egui::TextEdit::singleline(&mut form.path).desired_width(300.0))
+        ui.add(egui::TextEdit::singleline(&mut form.path).desired_width(320.0))
             .labelled_by(label.id);
-        ui.end_row();
     });
     let frames = gif::gif_frame_count(form.from_s, form.to_s.max(form.from_s), form.fps);
     ui.small(format!(
