@@ -237,7 +237,7 @@ impl GaitlabApp {
                 self.menu_open_preset(false);
             }
             if ui.button("Save…").clicked() {
-                self.menu_save_preset();
+                self.menu_file(ui.ctx(), super::save_paths::FileAction::SavePreset);
             }
         });
     }

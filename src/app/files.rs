@@ -11,6 +11,8 @@ use crate::export;
 use crate::sim::Config;
 
 use super::GaitlabApp;
+use super::paths_window::{PathRequest, PathsForm, paths_form_ui};
+use super::save_paths::{self, FileAction, SaveContext};
 
 /// What a screenshot covers.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -30,7 +32,8 @@ pub(super) struct PendingShot {
 }
 
 impl GaitlabApp {
-    /// Asks egui for a screenshot; it is saved when the pixels arrive.
+    /// Asks egui for a screenshot; it is saved when the pixels arrive (several may be
+    /// on their way).
     pub fn request_screenshot(&mut self, ctx: &egui::Context, kind: ShotKind, path: PathBuf) {
         let slot = Arc::new(Mutex::new(None));
         let sink = slot.clone();
@@ -43,7 +46,7 @@ impl GaitlabApp {
         });
         let ppp = ctx.pixels_per_point();
         let r = self.viewport_rect;
-        self.pending_shot = Some(PendingShot {
+        self.pending_shots.push(PendingShot {
             kind,
             path,
             image: slot,
@@ -54,12 +57,20 @@ impl GaitlabApp {
         });
     }
 
-    /// Saves the pending screenshot once its pixels have arrived.
-    pub(super) fn finish_screenshot(&mut self) -> Option<Result<PathBuf>> {
-        let shot = self.pending_shot.as_ref()?;
-        let image = shot.image.lock().ok()?.take()?;
-        let shot = self.pending_shot.take()?;
-        Some(save_color_image(&image, shot.kind, shot.viewport_px, &shot.path).map(|_| shot.path))
+    /// Saves the pending screenshots whose pixels have arrived.
+    pub(super) fn finish_screenshots(&mut self) -> Vec<Result<PathBuf>> {
+        let mut done = Vec::new();
+        self.pending_shots.retain(|shot| {
+            let Some(image) = shot.image.lock().ok().and_then(|mut s| s.take()) else {
+                return true;
+            };
+            done.push(
+                save_color_image(&image, shot.kind, shot.viewport_px, &shot.path)
+                    .map(|_| shot.path.clone()),
+            );
+            false
+        });
+        done
     }
 
     /// Writes the recorded run as CSV (same columns as `gaitlab run --csv`).
@@ -81,52 +92,140 @@ impl GaitlabApp {
 
     /// `name` in the export folder.
     pub(super) fn default_path(&self, name: &str) -> PathBuf {
-        Path::new(&self.export_dir).join(name)
+        self.export_dir.join(name)
     }
 
-    fn pick_save_path(&mut self, filter: &str, ext: &str, name: &str) -> Option<PathBuf> {
-        let picked = rfd::FileDialog::new()
-            .add_filter(filter, &[ext])
-            .set_directory(&self.export_dir)
-            .set_file_name(name)
-            .save_file();
-        if picked.is_none() {
-            // no portal, or cancelled: offer the path field
-            self.show_paths_window = true;
+    /// The labels the default names and the compare export use: the main run's
+    /// controller and the runs beside it.
+    pub(super) fn save_context(&self) -> SaveContext {
+        match &self.latest {
+            Some(l) => SaveContext {
+                main_label: l.applied.controller.kind.label().to_string(),
+                compared_labels: l.tracks.iter().map(|t| t.label.clone()).collect(),
+            },
+            None => SaveContext {
+                main_label: self.config.controller.kind.label().to_string(),
+                compared_labels: self.comparisons.iter().map(|c| c.0.clone()).collect(),
+            },
         }
-        picked
     }
 
-    pub(super) fn menu_screenshot(&mut self, ctx: &egui::Context, kind: ShotKind) {
-        let name = match kind {
-            ShotKind::Window => "gaitlab-window.png",
-            ShotKind::Viewport => "gaitlab-viewport.png",
+    /// The paths of the screenshots not saved yet.
+    fn busy_paths(&self) -> Vec<PathBuf> {
+        self.pending_shots.iter().map(|s| s.path.clone()).collect()
+    }
+
+    /// Opens the paths window on `action`, its free default path filled in.
+    pub(super) fn open_paths_window(&mut self, action: FileAction) {
+        let form = PathsForm::new(action, &self.export_dir, &self.save_context());
+        self.paths_form = Some(form);
+    }
+
+    /// A File menu action: the native dialog (which asks before replacing the file
+    /// picked); without one, or cancelled, the paths window on that action.
+    pub(super) fn menu_file(&mut self, ctx: &egui::Context, action: FileAction) {
+        let Some(path) = self.pick_path(action) else {
+            self.open_paths_window(action);
+            return;
         };
-        if let Some(path) = self.pick_save_path("PNG image", "png", name) {
-            self.request_screenshot(ctx, kind, path);
+        // the dialog asked about the file picked, not about the runs' files beside it
+        let existing: Vec<PathBuf> = self
+            .save_context()
+            .existing_targets(action, &path)
+            .into_iter()
+            .filter(|p| *p != path)
+            .collect();
+        if existing.is_empty() {
+            self.perform(ctx, &PathRequest { action, path });
+        } else {
+            self.paths_form = Some(PathsForm::confirming(action, path, existing));
         }
     }
 
-    pub(super) fn menu_csv(&mut self) {
-        if let Some(path) = self.pick_save_path("CSV", "csv", "gaitlab-run.csv") {
-            self.csv_to(&path);
+    /// The native dialog for `action`, in the export folder with the free default name.
+    fn pick_path(&self, action: FileAction) -> Option<PathBuf> {
+        let ctx = self.save_context();
+        let (filter, ext) = match action {
+            FileAction::WindowPng | FileAction::ViewportPng => ("PNG image", "png"),
+            FileAction::Csv => ("CSV", "csv"),
+            FileAction::SavePreset | FileAction::OpenPreset => ("gaitlab preset", "toml"),
+        };
+        let dialog = rfd::FileDialog::new()
+            .add_filter(filter, &[ext])
+            .set_directory(&self.export_dir);
+        if !action.writes() {
+            return dialog.pick_file();
         }
+        let free = ctx.next_free(action, &self.default_path(&ctx.default_name(action)), &[]);
+        let name = free.file_name().unwrap_or_default().to_string_lossy();
+        dialog.set_file_name(name).save_file()
     }
 
-    /// Exports the CSV to `path` and says how it went.
+    /// Ctrl+S, Ctrl+E: saves at once, no dialog, to the path `action` last used (the
+    /// default one in the export folder the first time), numbered on past every file
+    /// already there, and says which file in the status bar.
+    pub(super) fn quick_save(&mut self, ctx: &egui::Context, action: FileAction) {
+        let save = self.save_context();
+        let base = self
+            .last_paths
+            .get(&action)
+            .cloned()
+            .unwrap_or_else(|| self.default_path(&save.default_name(action)));
+        let path = save.next_free(action, &base, &self.busy_paths());
+        self.perform(ctx, &PathRequest { action, path });
+    }
+
+    /// Does what was asked at the path accepted; a written path becomes the action's
+    /// last one and its folder the export folder.
+    pub(super) fn perform(&mut self, ctx: &egui::Context, request: &PathRequest) {
+        let path = request.path.clone();
+        match request.action {
+            FileAction::WindowPng => self.request_screenshot(ctx, ShotKind::Window, path.clone()),
+            FileAction::ViewportPng => {
+                self.request_screenshot(ctx, ShotKind::Viewport, path.clone())
+            }
+            FileAction::Csv => match self.export_csvs(&path) {
+                Ok(written) => self.say(save_paths::csv_note(&written), false),
+                Err(e) => self.say(format!("CSV export failed: {e:#}"), true),
+            },
+            FileAction::SavePreset => match self.save_preset(&path) {
+                Ok(()) => self.say(format!("saved preset {}", path.display()), false),
+                Err(e) => self.say(format!("{e:#}"), true),
+            },
+            FileAction::OpenPreset => {
+                self.open_preset_file(&path);
+                return;
+            }
+        }
+        if let Some(folder) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
+            self.export_dir = folder.to_path_buf();
+        }
+        self.last_paths.insert(request.action, path);
+    }
+
+    /// Writes every run as CSV: the main run at `path`, or in compare mode one file
+    /// per run ([`save_paths::run_csv_paths`]).
+    pub fn export_csvs(&mut self, path: &Path) -> Result<Vec<(PathBuf, usize)>> {
+        let save = self.save_context();
+        let mut runs = vec![self.sim.recorded()];
+        if save.comparing() {
+            let n = save.compared_labels.len();
+            runs.extend(self.sim.read_tracks_since(&vec![0; n]));
+        }
+        let mut paths = save.targets(FileAction::Csv, path);
+        // (a comparison changing between the two reads: the runs both know)
+        let n = paths.len().min(runs.len());
+        paths.truncate(n);
+        runs.truncate(n);
+        save_paths::write_run_csvs(&paths, &runs)
+    }
+
+    /// Exports the main run's CSV to `path` (the scripted run's `--export-csv`) and
+    /// says how it went.
     pub(super) fn csv_to(&mut self, path: &Path) {
         match self.export_csv(path) {
             Ok(n) => self.say(format!("wrote {n} rows to {}", path.display()), false),
             Err(e) => self.say(format!("CSV export failed: {e:#}"), true),
-        }
-    }
-
-    pub(super) fn menu_save_preset(&mut self) {
-        if let Some(path) = self.pick_save_path("gaitlab preset", "toml", "my-preset.toml") {
-            match self.save_preset(&path) {
-                Ok(()) => self.say(format!("saved preset {}", path.display()), false),
-                Err(e) => self.say(format!("{e:#}"), true),
-            }
         }
     }
 
@@ -140,7 +239,7 @@ impl GaitlabApp {
         if let Some(p) = dialog.pick_file() {
             self.open_preset_file(&p);
         } else {
-            self.show_paths_window = true;
+            self.open_paths_window(FileAction::OpenPreset);
         }
     }
 
@@ -154,65 +253,25 @@ impl GaitlabApp {
         }
     }
 
-    /// The "Save and open by path" window.
+    /// The "Save and open by path" window ([`paths_form_ui`]).
     pub(super) fn paths_window(&mut self, ctx: &egui::Context) {
-        let mut open = self.show_paths_window;
-        let mut action: Option<u8> = None;
+        let Some(mut form) = self.paths_form.take() else {
+            return;
+        };
+        let save = self.save_context();
+        let mut open = true;
+        let mut request = None;
         egui::Window::new("Save and open by path")
             .open(&mut open)
             .resizable(true)
-            .show(ctx, |ui| {
-                ui.label("When no file dialog can open, type a folder here.");
-                ui.horizontal(|ui| {
-                    ui.label("Folder");
-                    ui.text_edit_singleline(&mut self.export_dir);
-                });
-                ui.horizontal(|ui| {
-                    if ui.button("Save window PNG").clicked() {
-                        action = Some(0);
-                    }
-                    if ui.button("Save viewport PNG").clicked() {
-                        action = Some(1);
-                    }
-                    if ui.button("Export CSV").clicked() {
-                        action = Some(2);
-                    }
-                    if ui.button("Save preset").clicked() {
-                        action = Some(3);
-                    }
-                    if ui.button("Open my-preset.toml").clicked() {
-                        action = Some(4);
-                    }
-                });
-            });
-        self.show_paths_window = open;
-        match action {
-            Some(0) => self.request_screenshot(
-                ctx,
-                ShotKind::Window,
-                self.default_path("gaitlab-window.png"),
-            ),
-            Some(1) => self.request_screenshot(
-                ctx,
-                ShotKind::Viewport,
-                self.default_path("gaitlab-viewport.png"),
-            ),
-            Some(2) => {
-                let p = self.default_path("gaitlab-run.csv");
-                self.csv_to(&p);
-            }
-            Some(3) => {
-                let p = self.default_path("my-preset.toml");
-                match self.save_preset(&p) {
-                    Ok(()) => self.say(format!("saved preset {}", p.display()), false),
-                    Err(e) => self.say(format!("{e:#}"), true),
-                }
-            }
-            Some(4) => {
-                let p = self.default_path("my-preset.toml");
-                self.open_preset_file(&p);
-            }
-            _ => {}
+            .show(ctx, |ui| request = paths_form_ui(ui, &mut form, &save));
+        if open {
+            self.paths_form = Some(form);
+        }
+        // accepted: done, like a dialog (the status bar says how it went)
+        if let Some(r) = request {
+            self.paths_form = None;
+            self.perform(ctx, &r);
         }
     }
 }

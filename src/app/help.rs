@@ -13,8 +13,16 @@ pub const SHORTCUTS: [(&str, &str); 11] = [
     ("Shift+Left / Right", "move the timeline one walking step"),
     ("Home / End", "the first recorded instant / back to live"),
     ("R", "reset the run to its initial state"),
-    ("Ctrl+S", "save a screenshot of the window"),
-    ("Ctrl+E", "export the recorded run as CSV"),
+    (
+        "Ctrl+S",
+        "save a screenshot of the window at once, no dialog: beside the last one, \
+         numbered on (gaitlab-window-ctc.png, then -2, -3, ...); never over a file",
+    ),
+    (
+        "Ctrl+E",
+        "export the recorded run as CSV at once, numbered the same way; in compare \
+         mode one CSV per run",
+    ),
     ("F1", "this page"),
     ("L", "the lessons: a guided sequence for a class"),
     (

@@ -6,7 +6,7 @@ use std::sync::{Arc, Mutex};
 
 use crate::sim::{Config, ControllerKind};
 
-use super::files::ShotKind;
+use super::save_paths::FileAction;
 use super::{GaitlabApp, apply_theme};
 
 /// A report being generated on its own thread.
@@ -101,24 +101,33 @@ impl GaitlabApp {
     }
 
     fn file_menu(&mut self, ui: &mut egui::Ui) {
-        if ui.button("Save screenshot…  (Ctrl+S)").clicked() {
-            self.menu_screenshot(ui.ctx(), ShotKind::Window);
+        let quick = "Ctrl+S / Ctrl+E save at once, no dialog: beside the last file, numbered on";
+        if ui
+            .button("Save screenshot…  (Ctrl+S)")
+            .on_hover_text(quick)
+            .clicked()
+        {
+            self.menu_file(ui.ctx(), FileAction::WindowPng);
         }
         if ui.button("Save viewport image…").clicked() {
-            self.menu_screenshot(ui.ctx(), ShotKind::Viewport);
+            self.menu_file(ui.ctx(), FileAction::ViewportPng);
         }
-        if ui.button("Export CSV…  (Ctrl+E)").clicked() {
-            self.menu_csv();
+        if ui
+            .button("Export CSV…  (Ctrl+E)")
+            .on_hover_text("In compare mode, one CSV per run (the run's name in the file name)")
+            .clicked()
+        {
+            self.menu_file(ui.ctx(), FileAction::Csv);
         }
         ui.separator();
         if ui.button("Open preset…").clicked() {
             self.menu_open_preset(true);
         }
         if ui.button("Save preset…").clicked() {
-            self.menu_save_preset();
+            self.menu_file(ui.ctx(), FileAction::SavePreset);
         }
         if ui.button("Paths (no file dialog)…").clicked() {
-            self.show_paths_window = true;
+            self.open_paths_window(FileAction::WindowPng);
         }
     }
 

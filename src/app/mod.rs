@@ -5,7 +5,8 @@
 //! [`GaitlabApp`] is built here and lays out each frame; its other jobs live in their
 //! own modules: `state` (start options, what is remembered), `sync` (to and from the
 //! simulation thread), `view_input` (what the viewport is given), `files`
-//! (screenshots, CSV, presets), `menu` (menu bar, report), `controls` (left panel),
+//! (screenshots, CSV, presets; `save_paths` names the files, `paths_window` asks
+//! for them without a file dialog), `menu` (menu bar, report), `controls` (left panel),
 //! `status` (status bar), `shortcuts` and `script` (scripted run, frame benchmark).
 
 mod controls;
@@ -14,8 +15,10 @@ mod help;
 pub mod lessons;
 mod menu;
 pub mod panels;
+pub mod paths_window;
 pub mod plots;
 pub mod sample_ring;
+pub mod save_paths;
 mod script;
 mod shortcuts;
 pub mod sim_messages;
@@ -77,15 +80,19 @@ pub struct GaitlabApp {
     camera: ViewControl,
     viewport_rect: egui::Rect,
     message: Option<(String, bool, Instant)>,
-    export_dir: String,
-    show_paths_window: bool,
+    /// The folder default paths are in: the working folder, then the last one written.
+    export_dir: std::path::PathBuf,
+    /// The "Save and open by path" window, when open.
+    paths_form: Option<paths_window::PathsForm>,
+    /// The path each action last wrote (Ctrl+S and Ctrl+E number on from it).
+    last_paths: std::collections::HashMap<save_paths::FileAction, std::path::PathBuf>,
     /// The Help window is open.
     show_help: bool,
     /// The lessons (Help > Lessons), the page shown, and whether the window is open.
     lessons: Vec<crate::lessons::Lesson>,
     lesson_index: usize,
     show_lessons: bool,
-    pending_shot: Option<PendingShot>,
+    pending_shots: Vec<PendingShot>,
     options: AppOptions,
     script_stage: u8,
     frame_times: Vec<f64>,
@@ -196,9 +203,7 @@ impl GaitlabApp {
             None => crate::lessons::builtin()?,
         };
         let start_lesson = options.lesson;
-        let export_dir = std::env::current_dir()
-            .map(|p| p.display().to_string())
-            .unwrap_or_else(|_| ".".into());
+        let export_dir = std::env::current_dir().unwrap_or_else(|_| ".".into());
         let mut app = Self {
             sim,
             last_sent: config,
@@ -214,12 +219,13 @@ impl GaitlabApp {
             viewport_rect: egui::Rect::NOTHING,
             message: startup_note.map(|n| (n, true, Instant::now())),
             export_dir,
-            show_paths_window: false,
+            paths_form: None,
+            last_paths: Default::default(),
             show_help: false,
             lessons,
             lesson_index: 0,
             show_lessons: start_lesson.is_some(),
-            pending_shot: None,
+            pending_shots: Vec::new(),
             options,
             script_stage: 0,
             frame_times: Vec::new(),
@@ -276,7 +282,7 @@ impl eframe::App for GaitlabApp {
         if self.timeline.replay {
             ctx.request_repaint();
         }
-        if let Some(result) = self.finish_screenshot() {
+        for result in self.finish_screenshots() {
             match result {
                 Ok(p) => self.say(format!("saved {}", p.display()), false),
                 Err(e) => self.say(format!("screenshot failed: {e:#}"), true),

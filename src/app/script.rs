@@ -70,13 +70,13 @@ impl GaitlabApp {
                     self.script_stage = 2;
                 }
             }
-            4 if self.pending_shot.is_none() => {
+            4 if self.pending_shots.is_empty() => {
                 if let Some(path) = self.options.viewport_screenshot.clone() {
                     self.request_screenshot(ctx, ShotKind::Viewport, path);
                 }
                 self.script_stage = 2;
             }
-            2 if self.pending_shot.is_none() => {
+            2 if self.pending_shots.is_empty() => {
                 self.script_stage = 3;
                 ctx.send_viewport_cmd(egui::ViewportCommand::Close);
             }

@@ -1,11 +1,12 @@
-//! Keyboard shortcuts: Ctrl+S screenshot, Ctrl+E CSV; when no text field has the
+//! Keyboard shortcuts: Ctrl+S screenshot, Ctrl+E CSV (saved at once, no dialog, to
+//! the last path used, numbered on: `gaitlab-window-2.png`, ...); when no text field has the
 //! keyboard, Space play/pause, R reset, L lessons, and the timeline's keys (they
 //! pause first): Left/Right 10 ms, Shift+Left/Right one walking step, Home/End.
 
 use egui::{Key, KeyboardShortcut, Modifiers};
 
 use super::GaitlabApp;
-use super::files::ShotKind;
+use super::save_paths::FileAction;
 use super::sim_thread::SimCommand;
 
 impl GaitlabApp {
@@ -13,10 +14,10 @@ impl GaitlabApp {
         let save = KeyboardShortcut::new(Modifiers::COMMAND, Key::S);
         let csv = KeyboardShortcut::new(Modifiers::COMMAND, Key::E);
         if ctx.input_mut(|i| i.consume_shortcut(&save)) {
-            self.menu_screenshot(ctx, ShotKind::Window);
+            self.quick_save(ctx, FileAction::WindowPng);
         }
         if ctx.input_mut(|i| i.consume_shortcut(&csv)) {
-            self.menu_csv();
+            self.quick_save(ctx, FileAction::Csv);
         }
         if ctx.egui_wants_keyboard_input() {
             return;

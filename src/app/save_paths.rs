@@ -1,0 +1,491 @@
+//! Where the app's files go, as plain functions of what was typed and what is on disk:
+//! default names that say what they hold, a typed folder or file path resolved to a
+//! file, the next free numbered name (`gaitlab-window-2.png`, `-3`, ...), and one CSV
+//! per run in compare mode (`<stem>-<run label slug>.csv`).
+
+use std::path::{Path, PathBuf};
+
+use crate::sim::Sample;
+
+/// What the File menu, the shortcuts and the paths window can do with a file.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum FileAction {
+    /// A screenshot of the whole window (PNG).
+    WindowPng,
+    /// A screenshot of the viewport alone (PNG).
+    ViewportPng,
+    /// The recorded run(s) as CSV.
+    Csv,
+    /// The current parameters as a preset (TOML).
+    SavePreset,
+    /// Load a preset (TOML).
+    OpenPreset,
+}
+
+impl FileAction {
+    /// Every action, in the order the paths window lists them.
+    pub const ALL: [FileAction; 5] = [
+        FileAction::WindowPng,
+        FileAction::ViewportPng,
+        FileAction::Csv,
+        FileAction::SavePreset,
+        FileAction::OpenPreset,
+    ];
+
+    /// The label of its choice in the paths window.
+    pub fn label(self) -> &'static str {
+        match self {
+            FileAction::WindowPng => "Window PNG",
+            FileAction::ViewportPng => "Viewport PNG",
+            FileAction::Csv => "CSV",
+            FileAction::SavePreset => "Save preset",
+            FileAction::OpenPreset => "Open preset",
+        }
+    }
+
+    /// The file extension, without the dot.
+    pub fn extension(self) -> &'static str {
+        match self {
+            FileAction::WindowPng | FileAction::ViewportPng => "png",
+            FileAction::Csv => "csv",
+            FileAction::SavePreset | FileAction::OpenPreset => "toml",
+        }
+    }
+
+    /// True for the actions that write a file (all but opening a preset).
+    pub fn writes(self) -> bool {
+        self != FileAction::OpenPreset
+    }
+
+    /// The start of its default file name.
+    fn stem(self) -> &'static str {
+        match self {
+            FileAction::WindowPng => "gaitlab-window",
+            FileAction::ViewportPng => "gaitlab-viewport",
+            FileAction::Csv => "gaitlab-run",
+            FileAction::SavePreset | FileAction::OpenPreset => "gaitlab-preset",
+        }
+    }
+}
+
+/// What the default names and the files written depend on: the main run's label and
+/// the compared runs' labels (empty without compare mode).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct SaveContext {
+    /// The main run's label (its controller), e.g. "CTC".
+    pub main_label: String,
+    /// The labels of the runs beside the main one.
+    pub compared_labels: Vec<String>,
+}
+
+impl SaveContext {
+    /// True when runs are compared beside the main one.
+    pub fn comparing(&self) -> bool {
+        !self.compared_labels.is_empty()
+    }
+
+    /// The default file name of `action`: its stem and what it shows, e.g.
+    /// `gaitlab-run-ctc.csv`, `gaitlab-window-compare.png`; in compare mode the CSV
+    /// base is `gaitlab-run.csv` (each run's label is added to its own file).
+    pub fn default_name(&self, action: FileAction) -> String {
+        let tag = match action {
+            FileAction::Csv if self.comparing() => String::new(),
+            FileAction::WindowPng | FileAction::ViewportPng if self.comparing() => {
+                "compare".to_string()
+            }
+            _ => slug(&self.main_label),
+        };
+        if tag.is_empty() || tag == "run" {
+            format!("{}.{}", action.stem(), action.extension())
+        } else {
+            format!("{}-{tag}.{}", action.stem(), action.extension())
+        }
+    }
+
+    /// The labels of every run exported, main first.
+    pub fn run_labels(&self) -> Vec<String> {
+        let mut v = vec![self.main_label.clone()];
+        v.extend(self.compared_labels.iter().cloned());
+        v
+    }
+
+    /// Every file `action` writes for the chosen `path`: `path` itself, or in compare
+    /// mode one CSV per run ([`run_csv_paths`]); nothing for opening a preset.
+    pub fn targets(&self, action: FileAction, path: &Path) -> Vec<PathBuf> {
+        match action {
+            FileAction::OpenPreset => Vec::new(),
+            FileAction::Csv if self.comparing() => run_csv_paths(path, &self.run_labels()),
+            _ => vec![path.to_path_buf()],
+        }
+    }
+
+    /// The targets of `action` at `path` that exist already.
+    pub fn existing_targets(&self, action: FileAction, path: &Path) -> Vec<PathBuf> {
+        self.targets(action, path)
+            .into_iter()
+            .filter(|p| p.exists())
+            .collect()
+    }
+
+    /// `path`, or the first numbered variant of it none of whose targets exists and
+    /// which `busy` does not claim (a screenshot still being saved).
+    pub fn next_free(&self, action: FileAction, path: &Path, busy: &[PathBuf]) -> PathBuf {
+        next_free_path_where(path, |p| {
+            self.targets(action, p)
+                .iter()
+                .any(|t| t.exists() || busy.contains(t))
+        })
+    }
+}
+
+/// `text` as a file-name part: lower case ASCII letters and digits, every other run of
+/// characters one `-` ("SMC boundary layer" → `smc-boundary-layer`); `run` if nothing
+/// is left.
+pub fn slug(text: &str) -> String {
+    let mut out = String::new();
+    for c in text.chars() {
+        if c.is_ascii_alphanumeric() {
+            out.push(c.to_ascii_lowercase());
+        } else if !out.is_empty() && !out.ends_with('-') {
+            out.push('-');
+        }
+    }
+    let out = out.trim_end_matches('-');
+    if out.is_empty() {
+        "run".to_string()
+    } else {
+        out.to_string()
+    }
+}
+
+/// The slugs of `labels`, made unique by numbering repeats (`smc`, `smc-2`).
+pub fn unique_slugs(labels: &[String]) -> Vec<String> {
+    let mut out: Vec<String> = Vec::with_capacity(labels.len());
+    for label in labels {
+        let base = slug(label);
+        let mut candidate = base.clone();
+        let mut n = 2;
+        while out.contains(&candidate) {
+            candidate = format!("{base}-{n}");
+            n += 1;
+        }
+        out.push(candidate);
+    }
+    out
+}
+
+/// One CSV path per run: `<stem>-<run label slug>.<ext>` beside `path`
+/// (`runs/out.csv` with CTC and "SMC boundary layer" → `runs/out-ctc.csv`,
+/// `runs/out-smc-boundary-layer.csv`).
+pub fn run_csv_paths(path: &Path, labels: &[String]) -> Vec<PathBuf> {
+    let stem = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let ext = path
+        .extension()
+        .map(|e| e.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "csv".into());
+    unique_slugs(labels)
+        .into_iter()
+        .map(|s| path.with_file_name(format!("{stem}-{s}.{ext}")))
+        .collect()
+}
+
+/// The file a typed path names: a folder (existing, or typed with a trailing `/`)
+/// gets `default_name` appended; a name without an extension gets the default's; a
+/// leading `~/` is the home folder. Refused: nothing typed, and a file in a folder
+/// that does not exist.
+pub fn resolve_export_path(typed: &str, default_name: &str) -> Result<PathBuf, String> {
+    let typed = typed.trim();
+    if typed.is_empty() {
+        return Err("type a file path or a folder".into());
+    }
+    let mut path = expand_home(typed);
+    if path.is_dir() || typed.ends_with('/') || typed.ends_with(std::path::MAIN_SEPARATOR) {
+        path = path.join(default_name);
+    } else if path.extension().is_none()
+        && let Some(ext) = Path::new(default_name).extension()
+    {
+        path.set_extension(ext);
+    }
+    let folder = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    if !folder.is_dir() {
+        return Err(format!("the folder {} does not exist", folder.display()));
+    }
+    Ok(path)
+}
+
+/// `~/x` with the home folder (from `HOME`) in place of `~`.
+fn expand_home(typed: &str) -> PathBuf {
+    match (typed.strip_prefix("~/"), std::env::var_os("HOME")) {
+        (Some(rest), Some(home)) => Path::new(&home).join(rest),
+        _ => PathBuf::from(typed),
+    }
+}
+
+/// The folder a typed path is in: itself if it is a folder, else its parent (`.` for a
+/// bare name).
+pub fn folder_of(typed: &str) -> PathBuf {
+    let path = expand_home(typed.trim());
+    if path.is_dir() {
+        return path;
+    }
+    match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    }
+}
+
+/// `path` if no file is there, else the first of `<stem>-2`, `<stem>-3`, ... that is
+/// free (a stem already ending in `-N` counts on from N).
+pub fn next_free_path(path: &Path) -> PathBuf {
+    next_free_path_where(path, |p| p.exists())
+}
+
+/// [`next_free_path`] with `taken` deciding what is free.
+pub fn next_free_path_where(path: &Path, taken: impl Fn(&Path) -> bool) -> PathBuf {
+    if !taken(path) {
+        return path.to_path_buf();
+    }
+    let stem = path
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let (base, from) = counter_base(&stem);
+    let ext = path.extension().map(|e| e.to_string_lossy().into_owned());
+    (from.max(1) + 1..)
+        .map(|n| {
+            let name = match &ext {
+                Some(e) => format!("{base}-{n}.{e}"),
+                None => format!("{base}-{n}"),
+            };
+            path.with_file_name(name)
+        })
+        .find(|p| !taken(p))
+        .expect("some number is free")
+}
+
+/// A stem's base and its counter: `gaitlab-window-3` → (`gaitlab-window`, 3);
+/// `gaitlab-window` → (itself, 1). Counters have one to four digits.
+fn counter_base(stem: &str) -> (&str, u32) {
+    if let Some((base, digits)) = stem.rsplit_once('-')
+        && !base.is_empty()
+        && (1..=4).contains(&digits.len())
+        && digits.bytes().all(|b| b.is_ascii_digit())
+        && let Ok(n) = digits.parse::<u32>()
+    {
+        return (base, n);
+    }
+    (stem, 1)
+}
+
+/// Writes one CSV per run at `paths` (same columns as `gaitlab run --csv`, each
+/// atomically); returns each file with its number of rows.
+pub fn write_run_csvs(
+    paths: &[PathBuf],
+    runs: &[Vec<Sample>],
+) -> anyhow::Result<Vec<(PathBuf, usize)>> {
+    anyhow::ensure!(paths.len() == runs.len(), "one path per run");
+    let mut written = Vec::with_capacity(runs.len());
+    for (path, samples) in paths.iter().zip(runs) {
+        crate::export::write_csv(path, samples)?;
+        written.push((path.clone(), samples.len()));
+    }
+    Ok(written)
+}
+
+/// The status-bar note of a CSV export: the file and its rows, or with several runs
+/// the folder and each file.
+pub fn csv_note(written: &[(PathBuf, usize)]) -> String {
+    match written {
+        [(p, n)] => format!("wrote {n} rows to {}", p.display()),
+        _ => {
+            let folder = written
+                .first()
+                .and_then(|(p, _)| p.parent())
+                .map(|p| p.display().to_string())
+                .unwrap_or_default();
+            let files: Vec<String> = written
+                .iter()
+                .map(|(p, n)| {
+                    let name = p.file_name().unwrap_or_default().to_string_lossy();
+                    format!("{name} ({n} rows)")
+                })
+                .collect();
+            format!("wrote one CSV per run in {folder}: {}", files.join(", "))
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn ctx(main: &str, compared: &[&str]) -> SaveContext {
+        SaveContext {
+            main_label: main.into(),
+            compared_labels: compared.iter().map(|s| s.to_string()).collect(),
+        }
+    }
+
+    #[test]
+    fn slugs_are_lower_case_words_joined_by_dashes() {
+        assert_eq!(slug("SMC boundary layer"), "smc-boundary-layer");
+        assert_eq!(slug("SMC, sign()"), "smc-sign");
+        assert_eq!(slug("  CTC  "), "ctc");
+        assert_eq!(slug("—"), "run");
+        assert_eq!(
+            unique_slugs(&["SMC".into(), "smc".into(), "SMC".into()]),
+            ["smc", "smc-2", "smc-3"]
+        );
+    }
+
+    #[test]
+    fn default_names_say_what_they_hold() {
+        let one = ctx("CTC", &[]);
+        assert_eq!(one.default_name(FileAction::Csv), "gaitlab-run-ctc.csv");
+        assert_eq!(
+            one.default_name(FileAction::WindowPng),
+            "gaitlab-window-ctc.png"
+        );
+        assert_eq!(
+            one.default_name(FileAction::SavePreset),
+            "gaitlab-preset-ctc.toml"
+        );
+        let two = ctx("CTC", &["SMC boundary layer"]);
+        assert_eq!(two.default_name(FileAction::Csv), "gaitlab-run.csv");
+        assert_eq!(
+            two.default_name(FileAction::ViewportPng),
+            "gaitlab-viewport-compare.png"
+        );
+        assert_eq!(
+            ctx("", &[]).default_name(FileAction::Csv),
+            "gaitlab-run.csv"
+        );
+    }
+
+    #[test]
+    fn a_typed_folder_gets_the_default_name_and_a_file_path_is_kept() {
+        let dir = tempfile::tempdir().unwrap();
+        let d = dir.path().display().to_string();
+        assert_eq!(
+            resolve_export_path(&d, "gaitlab-run.csv").unwrap(),
+            dir.path().join("gaitlab-run.csv")
+        );
+        assert_eq!(
+            resolve_export_path(&format!("  {d}/  "), "a.png").unwrap(),
+            dir.path().join("a.png")
+        );
+        assert_eq!(
+            resolve_export_path(&format!("{d}/mine.csv"), "gaitlab-run.csv").unwrap(),
+            dir.path().join("mine.csv")
+        );
+        // no extension: the default's
+        assert_eq!(
+            resolve_export_path(&format!("{d}/mine"), "gaitlab-run.csv").unwrap(),
+            dir.path().join("mine.csv")
+        );
+        assert_eq!(
+            resolve_export_path("bare.csv", "x.csv").unwrap(),
+            PathBuf::from("bare.csv")
+        );
+        let missing = resolve_export_path(&format!("{d}/nope/mine.csv"), "x.csv").unwrap_err();
+        assert!(
+            missing.contains("does not exist") && missing.contains("nope"),
+            "{missing}"
+        );
+        assert!(resolve_export_path("   ", "x.csv").is_err());
+    }
+
+    #[test]
+    fn the_folder_of_a_typed_path() {
+        let dir = tempfile::tempdir().unwrap();
+        let d = dir.path().display().to_string();
+        assert_eq!(folder_of(&d), dir.path());
+        assert_eq!(folder_of(&format!("{d}/x.csv")), dir.path());
+        assert_eq!(folder_of("x.csv"), PathBuf::from("."));
+    }
+
+    #[test]
+    fn next_free_numbers_on_and_never_returns_a_taken_path() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("gaitlab-window.png");
+        assert_eq!(next_free_path(&p), p, "free: itself");
+        std::fs::write(&p, b"1").unwrap();
+        let second = next_free_path(&p);
+        assert_eq!(second, dir.path().join("gaitlab-window-2.png"));
+        std::fs::write(&second, b"2").unwrap();
+        // from either the first or the numbered one, the third
+        assert_eq!(next_free_path(&p), dir.path().join("gaitlab-window-3.png"));
+        assert_eq!(
+            next_free_path(&second),
+            dir.path().join("gaitlab-window-3.png")
+        );
+        // a gap is not refilled from a later number
+        let fifth = dir.path().join("gaitlab-window-5.png");
+        std::fs::write(&fifth, b"5").unwrap();
+        assert_eq!(
+            next_free_path(&fifth),
+            dir.path().join("gaitlab-window-6.png")
+        );
+        // a year is not a counter
+        let year = dir.path().join("walk-20250101.csv");
+        std::fs::write(&year, b"y").unwrap();
+        assert_eq!(
+            next_free_path(&year),
+            dir.path().join("walk-20250101-2.csv")
+        );
+    }
+
+    #[test]
+    fn compare_mode_writes_one_csv_per_run_and_numbers_them_together() {
+        let dir = tempfile::tempdir().unwrap();
+        let c = ctx("CTC", &["SMC boundary layer", "CTC"]);
+        let base = dir.path().join("gaitlab-run.csv");
+        let targets = c.targets(FileAction::Csv, &base);
+        assert_eq!(
+            targets,
+            [
+                dir.path().join("gaitlab-run-ctc.csv"),
+                dir.path().join("gaitlab-run-smc-boundary-layer.csv"),
+                dir.path().join("gaitlab-run-ctc-2.csv"),
+            ]
+        );
+        assert_eq!(c.next_free(FileAction::Csv, &base, &[]), base);
+        // one run's file existing is enough to move the whole set on
+        std::fs::write(&targets[1], b"x").unwrap();
+        assert_eq!(
+            c.existing_targets(FileAction::Csv, &base),
+            [targets[1].clone()]
+        );
+        assert_eq!(
+            c.next_free(FileAction::Csv, &base, &[]),
+            dir.path().join("gaitlab-run-2.csv")
+        );
+        // a screenshot being saved claims its path
+        let shot = dir.path().join("w.png");
+        assert_eq!(
+            c.next_free(FileAction::WindowPng, &shot, std::slice::from_ref(&shot)),
+            dir.path().join("w-2.png")
+        );
+        assert!(c.targets(FileAction::OpenPreset, &base).is_empty());
+    }
+
+    #[test]
+    fn the_csv_note_names_every_file() {
+        let one = csv_note(&[(PathBuf::from("/d/a.csv"), 5)]);
+        assert_eq!(one, "wrote 5 rows to /d/a.csv");
+        let two = csv_note(&[
+            (PathBuf::from("/d/a-ctc.csv"), 5),
+            (PathBuf::from("/d/a-smc.csv"), 4),
+        ]);
+        assert_eq!(
+            two,
+            "wrote one CSV per run in /d: a-ctc.csv (5 rows), a-smc.csv (4 rows)"
+        );
+    }
+}
