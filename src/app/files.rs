@@ -161,8 +161,8 @@ impl GaitlabApp {
         dialog.set_file_name(name).save_file()
     }
 
-    /// Ctrl+S, Ctrl+E: saves at once, no dialog, to the path `action` last used (the
-    /// default one in the export folder the first time), numbered on past every file
+    /// Ctrl+S, Ctrl+E: saves at once, no dialog, to the name last chosen for `action`
+    /// (else its default name in the export folder), numbered on past every file
     /// already there, and says which file in the status bar.
     pub(super) fn quick_save(&mut self, ctx: &egui::Context, action: FileAction) {
         let save = self.save_context();
@@ -197,10 +197,22 @@ impl GaitlabApp {
                 return;
             }
         }
+        self.remember(request.action, path);
+    }
+
+    /// Remembers where `action` wrote: its folder becomes the export folder, and a
+    /// name of the user's own is kept for Ctrl+S / Ctrl+E (a default one is not: the
+    /// next default follows the controller and compare mode).
+    fn remember(&mut self, action: FileAction, path: PathBuf) {
         if let Some(folder) = path.parent().filter(|p| !p.as_os_str().is_empty()) {
             self.export_dir = folder.to_path_buf();
         }
-        self.last_paths.insert(request.action, path);
+        let default_name = self.save_context().default_name(action);
+        if save_paths::is_numbered_default(&path, &default_name) {
+            self.last_paths.remove(&action);
+        } else {
+            self.last_paths.insert(action, path);
+        }
     }
 
     /// Writes every run as CSV: the main run at `path`, or in compare mode one file
@@ -262,6 +274,7 @@ impl GaitlabApp {
         let mut open = true;
         let mut request = None;
         egui::Window::new("Save and open by path")
+            .default_width(560.0)
             .open(&mut open)
             .resizable(true)
             .show(ctx, |ui| request = paths_form_ui(ui, &mut form, &save));

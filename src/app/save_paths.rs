@@ -269,6 +269,20 @@ pub fn next_free_path_where(path: &Path, taken: impl Fn(&Path) -> bool) -> PathB
         .expect("some number is free")
 }
 
+/// True when `path` is `default_name` or a numbered variant of it
+/// (`gaitlab-run-ctc-3.csv` for `gaitlab-run-ctc.csv`).
+pub fn is_numbered_default(path: &Path, default_name: &str) -> bool {
+    let stem_of = |p: &Path| {
+        p.file_stem()
+            .map(|s| s.to_string_lossy().into_owned())
+            .unwrap_or_default()
+    };
+    let default = Path::new(default_name);
+    let (stem, default_stem) = (stem_of(path), stem_of(default));
+    path.extension() == default.extension()
+        && (stem == default_stem || counter_base(&stem).0 == default_stem)
+}
+
 /// A stem's base and its counter: `gaitlab-window-3` → (`gaitlab-window`, 3);
 /// `gaitlab-window` → (itself, 1). Counters have one to four digits.
 fn counter_base(stem: &str) -> (&str, u32) {
@@ -439,6 +453,20 @@ mod tests {
             next_free_path(&year),
             dir.path().join("walk-20250101-2.csv")
         );
+    }
+
+    #[test]
+    fn numbered_defaults_are_told_from_chosen_names() {
+        let d = "gaitlab-run-ctc.csv";
+        assert!(is_numbered_default(Path::new("/x/gaitlab-run-ctc.csv"), d));
+        assert!(is_numbered_default(
+            Path::new("/x/gaitlab-run-ctc-12.csv"),
+            d
+        ));
+        assert!(!is_numbered_default(Path::new("/x/gaitlab-run-ctc.png"), d));
+        assert!(!is_numbered_default(Path::new("/x/gaitlab-run-smc.csv"), d));
+        assert!(!is_numbered_default(Path::new("/x/mine.csv"), d));
+        assert!(!is_numbered_default(Path::new("/x/gaitlab-run.csv"), d));
     }
 
     #[test]
