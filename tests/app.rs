@@ -760,8 +760,9 @@ fn compare_mode_exports_one_csv_per_run() {
     assert_eq!(
         paths,
         [
-            dir.path().join("gaitlab-run-ctc.csv"),
-            dir.path().join("gaitlab-run-smc-boundary-layer.csv")
+            dir.path().join("gaitlab-run-compare-ctc.csv"),
+            dir.path()
+                .join("gaitlab-run-compare-smc-boundary-layer.csv")
         ]
     );
     let main = handle.recorded();
@@ -795,7 +796,7 @@ fn compare_mode_exports_one_csv_per_run() {
     // a second export: the base moves past both files, and the window asks
     assert_eq!(
         ctx.next_free(FileAction::Csv, &base, &[]),
-        dir.path().join("gaitlab-run-2.csv")
+        dir.path().join("gaitlab-run-compare-2.csv")
     );
     let form = PathsForm {
         path: base.display().to_string(),
@@ -809,7 +810,7 @@ fn compare_mode_exports_one_csv_per_run() {
     assert!(harness.state().2.is_empty());
     assert!(
         harness
-            .query_by_label_contains("gaitlab-run-smc-boundary-layer.csv")
+            .query_by_label_contains("gaitlab-run-compare-smc-boundary-layer.csv")
             .is_some()
     );
 }

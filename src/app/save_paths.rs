@@ -85,12 +85,14 @@ impl SaveContext {
     }
 
     /// The default file name of `action`: its stem and what it shows, e.g.
-    /// `gaitlab-run-ctc.csv`, `gaitlab-window-compare.png`; in compare mode the CSV
-    /// base is `gaitlab-run.csv` (each run's label is added to its own file).
+    /// `gaitlab-run-ctc.csv`; in compare mode `gaitlab-window-compare.png` and the CSV
+    /// base `gaitlab-run-compare.csv` (each run's label is added to its own file, so
+    /// they never meet a single run's default names).
     pub fn default_name(&self, action: FileAction) -> String {
         let tag = match action {
-            FileAction::Csv if self.comparing() => String::new(),
-            FileAction::WindowPng | FileAction::ViewportPng if self.comparing() => {
+            FileAction::WindowPng | FileAction::ViewportPng | FileAction::Csv
+                if self.comparing() =>
+            {
                 "compare".to_string()
             }
             _ => slug(&self.main_label),
@@ -371,7 +373,7 @@ mod tests {
             "gaitlab-preset-ctc.toml"
         );
         let two = ctx("CTC", &["SMC boundary layer"]);
-        assert_eq!(two.default_name(FileAction::Csv), "gaitlab-run.csv");
+        assert_eq!(two.default_name(FileAction::Csv), "gaitlab-run-compare.csv");
         assert_eq!(
             two.default_name(FileAction::ViewportPng),
             "gaitlab-viewport-compare.png"
