@@ -126,6 +126,8 @@ pub struct GaitlabApp {
     animation_job: Option<animation::AnimationJob>,
     /// The window height the plots panel was laid out for, and that layout's number.
     plots_layout: (f32, u64),
+    /// The same for the controls panel and the window's width.
+    controls_layout: (f32, u64),
     soak: Option<soak::Soak>,
 }
 
@@ -252,6 +254,7 @@ impl GaitlabApp {
             track_buffers: Vec::new(),
             swing_path_cache: None,
             plots_layout: (0.0, 0),
+            controls_layout: (0.0, 0),
             timeline: timeline::Timeline::new(),
             history: Default::default(),
             segment: history::Segment::new(config, 0),
@@ -313,8 +316,15 @@ impl eframe::App for GaitlabApp {
         let fps = self.fps();
         egui::Panel::top("menu").show(ui, |ui| self.menu_bar(ui));
         egui::Panel::bottom("status").show(ui, |ui| self.status_bar(ui, fps));
-        egui::Panel::left("controls")
-            .default_size(330.0)
+        // the controls take at most 30% of a narrow window (a projector at 1024x640
+        // with presenter mode's 1.4 scale is 731 points wide); laid out afresh when the
+        // window changes size, like the plots below
+        let content = ctx.content_rect();
+        if (content.width() - self.controls_layout.0).abs() > 0.5 {
+            self.controls_layout = (content.width(), self.controls_layout.1.wrapping_add(1));
+        }
+        egui::Panel::left(("controls", self.controls_layout.1))
+            .default_size((0.3 * content.width()).clamp(220.0, 330.0))
             .resizable(true)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui));
@@ -328,7 +338,11 @@ impl eframe::App for GaitlabApp {
         }
         let fraction = self.settings.plots_fraction.clamp(0.2, 0.7);
         let plots = egui::Panel::bottom(("plots", self.plots_layout.1))
-            .default_size((fraction * content_h).max(300.0).min(0.6 * content_h))
+            .default_size(
+                (fraction * content_h)
+                    .max(300.0f32.min(0.45 * content_h))
+                    .min(0.6 * content_h),
+            )
             .size_range(160.0..=(0.75 * content_h).max(160.0))
             .resizable(true)
             .show(ui, |ui| self.plots_panel(ui));

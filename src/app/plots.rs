@@ -529,10 +529,17 @@ pub fn plots_ui(
     let mut all: Vec<&TrackView<'_>> = main.into_iter().collect();
     all.extend(others.iter());
     if !all.is_empty() {
-        egui::ScrollArea::horizontal()
-            .id_salt("comparison table scroll")
-            .show(ui, |ui| comparison_table_ui(ui, &all));
-        ui.separator();
+        // on a short panel (a projector at 1024x640 in presenter mode) the table starts
+        // folded, so that the plots keep their room
+        let roomy = ui.available_height() > 300.0;
+        egui::CollapsingHeader::new("Live table")
+            .id_salt("live table")
+            .default_open(roomy)
+            .show(ui, |ui| {
+                egui::ScrollArea::horizontal()
+                    .id_salt("comparison table scroll")
+                    .show(ui, |ui| comparison_table_ui(ui, &all));
+            });
     }
     ui.horizontal_wrapped(|ui| {
         ui.label("Joints:");
@@ -631,142 +638,153 @@ pub fn plots_ui(
     let title_h = ui.text_style_height(&egui::TextStyle::Body) + ui.spacing().item_spacing.y;
     let height = (ui.available_height() - 2.0).max(80.0);
     let gap = ui.spacing().item_spacing.x;
-    let width = ((ui.available_width() - 2.0 * gap) / 3.0).max(60.0);
-    ui.horizontal(|ui| {
-        ui.vertical(|ui| {
-            ui.set_width(width);
-            ui.add(egui::Label::new("Tracking error e = q − q_d").truncate());
-            joint_plot(
-                ui,
-                "error plot",
-                "e [deg]",
-                &points,
-                &settings.joints_shown,
-                |s, i| s.error[i].to_degrees(),
-                height - title_h,
-                &overlay,
-                layout,
-                settings.time_cursor,
-            );
-        });
-        ui.vertical(|ui| {
-            ui.set_width(width);
-            ui.add(egui::Label::new("Joint torque τ").truncate());
-            joint_plot(
-                ui,
-                "torque plot",
-                "τ [N·m]",
-                &points,
-                &settings.joints_shown,
-                |s, i| s.tau[i],
-                height - title_h,
-                &overlay,
-                layout,
-                settings.time_cursor,
-            );
-        });
-        ui.vertical(|ui| {
-            ui.set_width(width);
-            match settings.third_plot {
-                0 => {
-                    let j = settings.tracking_joint.min(N - 1);
-                    ui.add(
-                        egui::Label::new(format!("q{j} ({}) against q_d", JOINT_NAMES[j]))
-                            .truncate(),
-                    );
-                    time_plot("tracking plot", "angle [deg]", height - title_h)
-                        .legend(Legend::default())
-                        .show(ui, |p| {
-                            cursor_line(p, cursor);
-                            p.line(
-                                Line::new("q_d", series(&points, |s| s.q_des[j].to_degrees()))
-                                    .color(Color32::from_gray(170))
-                                    .width(2.5),
-                            );
-                            p.line(
-                                Line::new("q", series(&points, |s| s.q[j].to_degrees()))
-                                    .color(JOINT_COLORS[j])
-                                    .width(1.5),
-                            );
-                        });
-                }
-                1 => {
-                    ui.add(
-                        egui::Label::new("Sliding surface s = ė + 2λe + λ²∫e (eq. 42)").truncate(),
-                    );
+    // narrower than three readable plots: the row scrolls sideways instead of
+    // clipping the third
+    let width = ((ui.available_width() - 2.0 * gap) / 3.0).max(170.0);
+    egui::ScrollArea::horizontal()
+        .id_salt("plots row")
+        .show(ui, |ui| {
+            ui.horizontal(|ui| {
+                ui.vertical(|ui| {
+                    ui.set_width(width);
+                    ui.add(egui::Label::new("Tracking error e = q − q_d").truncate());
                     joint_plot(
                         ui,
-                        "surface plot",
-                        "s [rad/s]",
+                        "error plot",
+                        "e [deg]",
                         &points,
                         &settings.joints_shown,
-                        |s, i| s.sliding_surface[i],
+                        |s, i| s.error[i].to_degrees(),
                         height - title_h,
                         &overlay,
                         layout,
                         settings.time_cursor,
                     );
-                }
-                3 => {
-                    let foot = settings.foot;
-                    ui.add(
-                        egui::Label::new("Could a real foot hold it? CoP and |F_x|/F_y").truncate(),
-                    )
-                    .on_hover_text(crate::app::menu::FEASIBILITY_HELP);
-                    let (t0, t1) = points
-                        .first()
-                        .zip(points.last())
-                        .map_or((0.0, 1.0), |(a, b)| (a.t_s, b.t_s.max(a.t_s + 1e-3)));
-                    let limit = |name: &str, y: f64, color: Color32| {
-                        Line::new(name.to_string(), vec![[t0, y], [t1, y]])
-                            .color(color)
-                            .style(egui_plot::LineStyle::dashed_loose())
-                            .width(1.5)
-                    };
-                    time_plot("feasibility plot", "CoP [m], |F_x|/F_y", height - title_h)
-                        .legend(Legend::default())
-                        .show(ui, |p| {
-                            cursor_line(p, cursor);
-                            let sole = Color32::from_rgb(150, 150, 160);
-                            p.line(limit("heel", -foot.heel_m, sole));
-                            p.line(limit("toe", foot.toe_m, sole));
-                            p.line(
-                                Line::new("CoP", series(&points, |s| s.cop_x_m))
-                                    .color(Color32::from_rgb(60, 200, 90))
-                                    .width(1.5),
-                            );
-                            let mu = Color32::from_rgb(230, 160, 40);
-                            p.line(limit("μ", foot.friction_coefficient, mu));
-                            p.line(
-                                Line::new(
-                                    "|F_x|/F_y",
-                                    series(&points, |s| {
-                                        s.ground_reaction().friction_ratio().min(10.0)
-                                    }),
-                                )
-                                .color(mu)
-                                .width(1.5),
-                            );
-                        });
-                }
-                _ => {
-                    ui.add(egui::Label::new("Disturbance τ_dist (eq. 50)").truncate());
+                });
+                ui.vertical(|ui| {
+                    ui.set_width(width);
+                    ui.add(egui::Label::new("Joint torque τ").truncate());
                     joint_plot(
                         ui,
-                        "disturbance plot",
-                        "τ_dist [N·m]",
+                        "torque plot",
+                        "τ [N·m]",
                         &points,
                         &settings.joints_shown,
-                        |s, i| s.disturbance[i],
+                        |s, i| s.tau[i],
                         height - title_h,
                         &overlay,
                         layout,
                         settings.time_cursor,
                     );
-                }
-            }
+                });
+                ui.vertical(|ui| {
+                    ui.set_width(width);
+                    match settings.third_plot {
+                        0 => {
+                            let j = settings.tracking_joint.min(N - 1);
+                            ui.add(
+                                egui::Label::new(format!("q{j} ({}) against q_d", JOINT_NAMES[j]))
+                                    .truncate(),
+                            );
+                            time_plot("tracking plot", "angle [deg]", height - title_h)
+                                .legend(Legend::default())
+                                .show(ui, |p| {
+                                    cursor_line(p, cursor);
+                                    p.line(
+                                        Line::new(
+                                            "q_d",
+                                            series(&points, |s| s.q_des[j].to_degrees()),
+                                        )
+                                        .color(Color32::from_gray(170))
+                                        .width(2.5),
+                                    );
+                                    p.line(
+                                        Line::new("q", series(&points, |s| s.q[j].to_degrees()))
+                                            .color(JOINT_COLORS[j])
+                                            .width(1.5),
+                                    );
+                                });
+                        }
+                        1 => {
+                            ui.add(
+                                egui::Label::new("Sliding surface s = ė + 2λe + λ²∫e (eq. 42)")
+                                    .truncate(),
+                            );
+                            joint_plot(
+                                ui,
+                                "surface plot",
+                                "s [rad/s]",
+                                &points,
+                                &settings.joints_shown,
+                                |s, i| s.sliding_surface[i],
+                                height - title_h,
+                                &overlay,
+                                layout,
+                                settings.time_cursor,
+                            );
+                        }
+                        3 => {
+                            let foot = settings.foot;
+                            ui.add(
+                                egui::Label::new("Could a real foot hold it? CoP and |F_x|/F_y")
+                                    .truncate(),
+                            )
+                            .on_hover_text(crate::app::menu::FEASIBILITY_HELP);
+                            let (t0, t1) = points
+                                .first()
+                                .zip(points.last())
+                                .map_or((0.0, 1.0), |(a, b)| (a.t_s, b.t_s.max(a.t_s + 1e-3)));
+                            let limit = |name: &str, y: f64, color: Color32| {
+                                Line::new(name.to_string(), vec![[t0, y], [t1, y]])
+                                    .color(color)
+                                    .style(egui_plot::LineStyle::dashed_loose())
+                                    .width(1.5)
+                            };
+                            time_plot("feasibility plot", "CoP [m], |F_x|/F_y", height - title_h)
+                                .legend(Legend::default())
+                                .show(ui, |p| {
+                                    cursor_line(p, cursor);
+                                    let sole = Color32::from_rgb(150, 150, 160);
+                                    p.line(limit("heel", -foot.heel_m, sole));
+                                    p.line(limit("toe", foot.toe_m, sole));
+                                    p.line(
+                                        Line::new("CoP", series(&points, |s| s.cop_x_m))
+                                            .color(Color32::from_rgb(60, 200, 90))
+                                            .width(1.5),
+                                    );
+                                    let mu = Color32::from_rgb(230, 160, 40);
+                                    p.line(limit("μ", foot.friction_coefficient, mu));
+                                    p.line(
+                                        Line::new(
+                                            "|F_x|/F_y",
+                                            series(&points, |s| {
+                                                s.ground_reaction().friction_ratio().min(10.0)
+                                            }),
+                                        )
+                                        .color(mu)
+                                        .width(1.5),
+                                    );
+                                });
+                        }
+                        _ => {
+                            ui.add(egui::Label::new("Disturbance τ_dist (eq. 50)").truncate());
+                            joint_plot(
+                                ui,
+                                "disturbance plot",
+                                "τ_dist [N·m]",
+                                &points,
+                                &settings.joints_shown,
+                                |s, i| s.disturbance[i],
+                                height - title_h,
+                                &overlay,
+                                layout,
+                                settings.time_cursor,
+                            );
+                        }
+                    }
+                });
+            });
         });
-    });
 }
 
 #[cfg(test)]

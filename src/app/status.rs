@@ -8,7 +8,8 @@ use super::sim_thread::RunStatus;
 
 impl GaitlabApp {
     pub(super) fn status_bar(&mut self, ui: &mut egui::Ui, fps: f64) {
-        ui.horizontal(|ui| {
+        // wraps on a narrow window rather than cutting the message off
+        ui.horizontal_wrapped(|ui| {
             if let Some(l) = &self.latest {
                 let s = l.latest;
                 let status = match &l.status {

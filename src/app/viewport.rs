@@ -222,6 +222,10 @@ pub fn viewport_ui(
             crate::render::joints::DISTURBANCE_COLOR,
         ));
     }
+    // a narrow viewport keeps the HUD and drops the legend (F1 explains the colours)
+    if rect.width() < 560.0 {
+        legend.clear();
+    }
     for (label, color) in legend {
         painter.circle_filled(Pos2::new(rect.left() + 14.0, y + 7.0), 5.0, rgba(color));
         painter.text(
