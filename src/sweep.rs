@@ -181,6 +181,38 @@ pub fn run_until_stopped(valid: &ValidConfig, stop: &AtomicBool) -> Option<(Metr
     Some((sink.metrics.metrics(), Status::of(end.error.as_ref())))
 }
 
+/// How one cell of a sweep ended: its status and, unless its configuration did not
+/// validate, its metrics ([`METRICS`] order).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CellResult {
+    /// How the run ended.
+    pub status: Status,
+    /// The metrics; None for an `invalid` cell.
+    pub metrics: Option<[f64; METRICS.len()]>,
+}
+
+/// Runs one cell of `sweep`; None when `stop` was set before it ended (a cell not yet
+/// started when `stop` is set is not run).
+pub fn run_cell(sweep: &Sweep, cell: usize, stop: &AtomicBool) -> Option<CellResult> {
+    if stop.load(Ordering::Relaxed) {
+        return None;
+    }
+    let valid = match sweep.config(cell).map(|c| c.validated()) {
+        Ok(Ok(v)) => v,
+        _ => {
+            return Some(CellResult {
+                status: Status::Invalid,
+                metrics: None,
+            });
+        }
+    };
+    let (metrics, status) = run_until_stopped(&valid, stop)?;
+    Some(CellResult {
+        status,
+        metrics: Some(cell_metrics(&metrics)),
+    })
+}
+
 /// One axis: `KEY=FROM:TO:N`, N points from FROM to TO inclusive.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Axis {

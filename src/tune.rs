@@ -506,10 +506,10 @@ impl Tuning {
         })
     }
 
-    /// The search: every evaluation, in order; `on_evaluation` is called after each
-    /// (from any thread), and `stop` (Ctrl+C) ends it after the runs in flight are
-    /// abandoned.
-    pub fn run(&self, stop: &AtomicBool, on_evaluation: &(dyn Fn() + Sync)) -> Outcome {
+    /// The search: every evaluation, in order; `on_evaluation` is called with each
+    /// as it finishes (from any thread, so not in index order), and `stop` (Ctrl+C)
+    /// ends it after the runs in flight are abandoned.
+    pub fn run(&self, stop: &AtomicBool, on_evaluation: &(dyn Fn(&Evaluation) + Sync)) -> Outcome {
         let log = Mutex::new(Vec::with_capacity(self.budget.evaluations()));
         let problem = SwarmProblem {
             tuning: self,
@@ -668,6 +668,17 @@ impl Tuning {
     }
 }
 
+/// The range `key` is searched in when no bound is given: 0.1× to 10× its value in
+/// `base` (what [`Tuning::new`] uses); refused for an unknown key or a base value of 0.
+pub fn default_range(base: &Config, key: &str) -> Result<(f64, f64), TuneError> {
+    let table = config_keys::to_table(base);
+    let path = config_keys::resolve(&table, base, key).map_err(|message| TuneError {
+        flag: "--params",
+        message,
+    })?;
+    default_bounds(key, &path.values(&table))
+}
+
 /// Bounds [0.1·v, 10·v] around a base value v (for an array: its smallest and largest
 /// elements), ordered for negative values; refused for 0 or mixed signs.
 fn default_bounds(key: &str, values: &[f64]) -> Result<(f64, f64), TuneError> {
@@ -698,7 +709,7 @@ struct SwarmProblem<'a> {
     tuning: &'a Tuning,
     log: &'a Mutex<Vec<Evaluation>>,
     stop: &'a AtomicBool,
-    on_evaluation: &'a (dyn Fn() + Sync),
+    on_evaluation: &'a (dyn Fn(&Evaluation) + Sync),
     /// The index of the next evaluation.
     next: AtomicUsize,
 }
@@ -714,8 +725,8 @@ impl SwarmProblem<'_> {
             .enumerate()
             .map(|(i, values)| {
                 let e = self.tuning.evaluate(start + i, values, self.stop);
-                if e.is_some() {
-                    (self.on_evaluation)();
+                if let Some(e) = &e {
+                    (self.on_evaluation)(e);
                 }
                 e
             })

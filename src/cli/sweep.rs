@@ -4,7 +4,7 @@
 
 use std::path::PathBuf;
 use std::process::ExitCode;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
@@ -157,16 +157,8 @@ pub(crate) fn configure(args: &SweepArgs) -> Result<Option<Plan>> {
 
 /// Runs one cell: its row and whether it was ok; None when stopped before it ended.
 fn run_cell(sweep: &Sweep, cell: usize, stop: &AtomicBool) -> Option<(String, Status)> {
-    if stop.load(Ordering::Relaxed) {
-        return None;
-    }
-    let valid = match sweep.config(cell).map(|c| c.validated()) {
-        Ok(Ok(v)) => v,
-        _ => return Some((sweep.row(cell, None, Status::Invalid), Status::Invalid)),
-    };
-    let (metrics, status) = sweep::run_until_stopped(&valid, stop)?;
-    let values = sweep::cell_metrics(&metrics);
-    Some((sweep.row(cell, Some(&values), status), status))
+    let r = sweep::run_cell(sweep, cell, stop)?;
+    Some((sweep.row(cell, r.metrics.as_ref(), r.status), r.status))
 }
 
 /// Runs the command: exit 0, or 130 when Ctrl+C stopped it (the CSV then holds the

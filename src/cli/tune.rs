@@ -162,7 +162,7 @@ pub(crate) fn tune(args: TuneArgs) -> Result<ExitCode> {
     let budget = tuning.budget();
     let bar = batch::progress_bar(budget.evaluations(), "evaluations");
     let start = Instant::now();
-    let outcome = tuning.run(&stop, &|| bar.inc(1));
+    let outcome = tuning.run(&stop, &|_| bar.inc(1));
     let wall = start.elapsed().as_secs_f64();
     bar.finish_and_clear();
     batch::write_file(csv_file, &plan.csv, tuning.csv(&outcome).as_bytes())?;
