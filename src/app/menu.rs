@@ -1,4 +1,4 @@
-//! The menu bar (File, Paper, View) and the report it can generate on a background
+//! The menu bar (File, Paper, View, Tools, Help) and the report it can generate on a background
 //! thread, with its progress window.
 
 use std::path::PathBuf;
@@ -96,6 +96,7 @@ impl GaitlabApp {
             ui.menu_button("File", |ui| self.file_menu(ui));
             ui.menu_button("Paper", |ui| self.paper_menu(ui));
             ui.menu_button("View", |ui| self.view_menu(ui));
+            ui.menu_button("Tools", |ui| self.tools_menu(ui));
             ui.menu_button("Help", |ui| self.help_menu(ui));
         });
     }

@@ -6,10 +6,11 @@
 //! own modules: `state` (start options, what is remembered), `sync` (to and from the
 //! simulation thread), `view_input` (what the viewport is given), `files`
 //! (screenshots, CSV, presets), `menu` (menu bar, report), `controls` (left panel),
-//! `status` (status bar), `shortcuts` and `script` (scripted run, frame benchmark).
+//! `status` (status bar), `tools` (the gain map and auto-tune windows), `shortcuts` and `script` (scripted run, frame benchmark).
 
 mod controls;
 mod files;
+pub mod gain_map;
 mod help;
 pub mod lessons;
 mod menu;
@@ -25,6 +26,8 @@ mod state;
 mod status;
 mod sync;
 pub mod timeline;
+mod tools;
+pub mod tune_window;
 mod view_input;
 pub mod viewport;
 
@@ -108,6 +111,9 @@ pub struct GaitlabApp {
     /// The window height the plots panel was laid out for, and that layout's number.
     plots_layout: (f32, u64),
     soak: Option<soak::Soak>,
+    /// Tools > Gain map and Tools > Auto-tune: their forms, jobs and windows.
+    gain_map: gain_map::GainMapState,
+    tune: tune_window::TuneState,
 }
 
 impl GaitlabApp {
@@ -238,6 +244,8 @@ impl GaitlabApp {
             timeline_buffer: Default::default(),
             track_timelines: Vec::new(),
             soak,
+            gain_map: Default::default(),
+            tune: tune_window::TuneState::new(&config),
         };
         if let Some(i) = start_lesson {
             app.start_lesson(i);
@@ -326,6 +334,8 @@ impl eframe::App for GaitlabApp {
         self.help_window(&ctx);
         self.lessons_window(&ctx);
         self.report_window(&ctx);
+        self.gain_map_window(&ctx);
+        self.tune_window(&ctx);
         self.run_script(&ctx);
         self.run_bench(&ctx);
         self.run_soak(&ctx);

@@ -1,0 +1,77 @@
+//! Tools > Gain map and Tools > Auto-tune: the windows of [`super::gain_map`] and
+//! [`super::tune_window`], run on the app's current configuration; what they load
+//! goes through [`GaitlabApp::load_config`].
+
+use crate::sim::Config;
+
+use super::GaitlabApp;
+use super::gain_map::{MapAction, gain_map_ui};
+use super::tune_window::{TuneAction, tune_ui};
+
+impl GaitlabApp {
+    pub(super) fn tools_menu(&mut self, ui: &mut egui::Ui) {
+        if ui
+            .button("Gain map...")
+            .on_hover_text("Sweep one or two keys over a grid and see a metric as a heat map")
+            .clicked()
+        {
+            self.gain_map.open = true;
+        }
+        if ui
+            .button("Auto-tune...")
+            .on_hover_text("A particle swarm searches gains for the lowest weighted metrics")
+            .clicked()
+        {
+            self.tune.open = true;
+        }
+    }
+
+    /// Loads a configuration a tool produced, keeping the app's steps (the tools run
+    /// their own).
+    fn load_from_tool(&mut self, mut config: Config, what: &str) {
+        config.simulation.steps = self.config.simulation.steps;
+        self.load_config(config, what);
+    }
+
+    pub(super) fn gain_map_window(&mut self, ctx: &egui::Context) {
+        if !self.gain_map.open {
+            return;
+        }
+        let mut open = true;
+        let mut action = None;
+        egui::Window::new("Gain map")
+            .open(&mut open)
+            .default_width(680.0)
+            .max_height(ctx.content_rect().height() * 0.9)
+            .show(ctx, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    action = gain_map_ui(ui, &mut self.gain_map, &self.config);
+                });
+            });
+        self.gain_map.open = open;
+        if let Some(MapAction::Load { config, what }) = action {
+            self.load_from_tool(*config, &what);
+        }
+    }
+
+    pub(super) fn tune_window(&mut self, ctx: &egui::Context) {
+        if !self.tune.open {
+            return;
+        }
+        let mut open = true;
+        let mut action = None;
+        egui::Window::new("Auto-tune")
+            .open(&mut open)
+            .default_width(620.0)
+            .max_height(ctx.content_rect().height() * 0.9)
+            .show(ctx, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    action = tune_ui(ui, &mut self.tune, &self.config);
+                });
+            });
+        self.tune.open = open;
+        if let Some(TuneAction::Apply { config, what }) = action {
+            self.load_from_tool(*config, &what);
+        }
+    }
+}
