@@ -99,8 +99,10 @@ fn absurd_or_wrong_maps_are_refused_with_a_message() {
     let mut spec = MapSpec::default();
     spec.y.key = spec.x.key.clone();
     assert!(spec.sweep(&base).unwrap_err().contains("swept by --x"));
-    let mut spec = MapSpec::default();
-    spec.steps = 0;
+    let spec = MapSpec {
+        steps: 0,
+        ..MapSpec::default()
+    };
     assert!(spec.sweep(&base).is_err());
 }
 

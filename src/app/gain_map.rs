@@ -486,8 +486,9 @@ fn heat_map(
     selected: Option<usize>,
 ) -> (Option<usize>, Option<usize>) {
     let (nx, ny) = s.shape();
-    let width = ui.available_width().max(420.0);
-    let height = if ny > 1 { 400.0 } else { 170.0 };
+    // a fixed size: the window follows its contents
+    let width = 660.0;
+    let height = if ny > 1 { 380.0 } else { 170.0 };
     let (rect, response) = ui.allocate_exact_size(Vec2::new(width, height), Sense::click());
     response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Button, true, "Gain map"));
     let painter = ui.painter_at(rect);

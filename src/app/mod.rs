@@ -113,7 +113,8 @@ pub struct GaitlabApp {
     soak: Option<soak::Soak>,
     /// Tools > Gain map and Tools > Auto-tune: their forms, jobs and windows.
     gain_map: gain_map::GainMapState,
-    tune: tune_window::TuneState,
+    /// Made on first opening, its ranges from the configuration of that moment.
+    tune: Option<tune_window::TuneState>,
 }
 
 impl GaitlabApp {
@@ -245,7 +246,7 @@ impl GaitlabApp {
             track_timelines: Vec::new(),
             soak,
             gain_map: Default::default(),
-            tune: tune_window::TuneState::new(&config),
+            tune: None,
         };
         if let Some(i) = start_lesson {
             app.start_lesson(i);

@@ -22,7 +22,10 @@ impl GaitlabApp {
             .on_hover_text("A particle swarm searches gains for the lowest weighted metrics")
             .clicked()
         {
-            self.tune.open = true;
+            let config = self.config;
+            self.tune
+                .get_or_insert_with(|| super::tune_window::TuneState::new(&config))
+                .open = true;
         }
     }
 
@@ -41,12 +44,19 @@ impl GaitlabApp {
         let mut action = None;
         egui::Window::new("Gain map")
             .open(&mut open)
-            .default_width(680.0)
-            .max_height(ctx.content_rect().height() * 0.9)
+            .default_pos([340.0, 30.0])
+            .resizable(false)
+            .constrain_to(ctx.content_rect())
+            // the default 420 px would cap the scroll area below
+            .default_height(ctx.content_rect().height() * 0.9)
             .show(ctx, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    action = gain_map_ui(ui, &mut self.gain_map, &self.config);
-                });
+                // the window follows its contents, up to most of the screen
+                let tall = ctx.content_rect().height() * 0.85;
+                egui::ScrollArea::vertical()
+                    .max_height(tall)
+                    .show(ui, |ui| {
+                        action = gain_map_ui(ui, &mut self.gain_map, &self.config);
+                    });
             });
         self.gain_map.open = open;
         if let Some(MapAction::Load { config, what }) = action {
@@ -55,21 +65,27 @@ impl GaitlabApp {
     }
 
     pub(super) fn tune_window(&mut self, ctx: &egui::Context) {
-        if !self.tune.open {
+        let Some(tune) = self.tune.as_mut().filter(|t| t.open) else {
             return;
-        }
+        };
         let mut open = true;
         let mut action = None;
         egui::Window::new("Auto-tune")
             .open(&mut open)
-            .default_width(620.0)
-            .max_height(ctx.content_rect().height() * 0.9)
+            .default_pos([360.0, 40.0])
+            .resizable(false)
+            .constrain_to(ctx.content_rect())
+            // the default 420 px would cap the scroll area below
+            .default_height(ctx.content_rect().height() * 0.9)
             .show(ctx, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    action = tune_ui(ui, &mut self.tune, &self.config);
-                });
+                let tall = ctx.content_rect().height() * 0.85;
+                egui::ScrollArea::vertical()
+                    .max_height(tall)
+                    .show(ui, |ui| {
+                        action = tune_ui(ui, tune, &self.config);
+                    });
             });
-        self.tune.open = open;
+        tune.open = open;
         if let Some(TuneAction::Apply { config, what }) = action {
             self.load_from_tool(*config, &what);
         }
