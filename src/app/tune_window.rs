@@ -421,7 +421,9 @@ pub fn tune_ui(ui: &mut egui::Ui, state: &mut TuneState, base: &Config) -> Optio
                         egui::DragValue::new(&mut state.spec.weights[i])
                             .prefix(format!("{name} x "))
                             .range(0.0..=f64::MAX)
-                            .speed(0.001),
+                            .speed(0.001)
+                            // shortest round-trip: a weight of 0.00001 reads as typed
+                            .custom_formatter(|v, _| format!("{v}")),
                     )
                     .on_hover_text(format!("{what} [{unit}]"));
                     if i % 4 == 3 {
