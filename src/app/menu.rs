@@ -1,4 +1,4 @@
-//! The menu bar (File, Paper, View) and the report it can generate on a background
+//! The menu bar (File, Paper, View, Tools, Help) and the report it can generate on a background
 //! thread, with its progress window.
 
 use std::path::PathBuf;
@@ -99,16 +99,6 @@ impl GaitlabApp {
             ui.menu_button("Tools", |ui| self.tools_menu(ui));
             ui.menu_button("Help", |ui| self.help_menu(ui));
         });
-    }
-
-    fn tools_menu(&mut self, ui: &mut egui::Ui) {
-        if ui
-            .button("Run history…  (H)")
-            .on_hover_text("Every closed run: A/B overlay, parameter diff, metric deltas, restore")
-            .clicked()
-        {
-            self.show_history = true;
-        }
     }
 
     fn file_menu(&mut self, ui: &mut egui::Ui) {

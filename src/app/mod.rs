@@ -7,11 +7,14 @@
 //! simulation thread), `view_input` (what the viewport is given), `files`
 //! (screenshots, CSV, presets; `save_paths` names the files, `paths_window` asks
 //! for them without a file dialog), `menu` (menu bar, report), `controls` (left panel),
-//! `status` (status bar), `shortcuts` and `script` (scripted run, frame benchmark).
+//! `status` (status bar), `tools` (the gain map and auto-tune windows), `timeline`,
+//! `history` (run history), `lessons`, `animation` (GIF export), `shortcuts` and
+//! `script` (scripted run, frame benchmark).
 
 pub mod animation;
 mod controls;
 mod files;
+pub mod gain_map;
 mod help;
 pub mod history;
 pub mod lessons;
@@ -30,6 +33,8 @@ mod state;
 mod status;
 mod sync;
 pub mod timeline;
+mod tools;
+pub mod tune_window;
 mod view_input;
 pub mod viewport;
 
@@ -129,6 +134,10 @@ pub struct GaitlabApp {
     /// The same for the controls panel and the window's width.
     controls_layout: (f32, u64),
     soak: Option<soak::Soak>,
+    /// Tools > Gain map and Tools > Auto-tune: their forms, jobs and windows.
+    gain_map: gain_map::GainMapState,
+    /// Made on first opening, its ranges from the configuration of that moment.
+    tune: Option<tune_window::TuneState>,
 }
 
 impl GaitlabApp {
@@ -269,6 +278,8 @@ impl GaitlabApp {
             timeline_buffer: Default::default(),
             track_timelines: Vec::new(),
             soak,
+            gain_map: Default::default(),
+            tune: None,
         };
         if let Some(i) = start_lesson {
             app.start_lesson(i);
@@ -370,6 +381,8 @@ impl eframe::App for GaitlabApp {
         self.history_window(&ctx);
         self.animation_window(&ctx);
         self.report_window(&ctx);
+        self.gain_map_window(&ctx);
+        self.tune_window(&ctx);
         self.run_script(&ctx);
         self.run_bench(&ctx);
         self.run_soak(&ctx);
