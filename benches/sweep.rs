@@ -30,7 +30,10 @@ fn benches(c: &mut Criterion) {
     let s = map_32x32();
     let mut g = c.benchmark_group("sweep 32x32 case2-smc, 1 step a cell");
     g.sample_size(10);
-    let one = rayon::ThreadPoolBuilder::new().num_threads(1).build().unwrap();
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .unwrap();
     g.bench_function("1 thread", |b| {
         b.iter(|| assert_eq!(one.install(|| run_all(&s)), 1024))
     });

@@ -871,3 +871,33 @@ fn compare_mode_exports_one_csv_per_run() {
             .is_some()
     );
 }
+
+/// The lesson window's folder row: Open and Built-in are asked for by name, with the
+/// folder as typed (the app reads it with `lessons::from_dir`, tested in
+/// tests/lessons.rs).
+#[test]
+fn the_lesson_folder_row_opens_a_teachers_folder() {
+    use gaitlab::app::lessons::{LessonAction, lesson_folder_ui};
+    let mut harness = Harness::new_ui_state(
+        |ui, state: &mut (String, Vec<LessonAction>)| {
+            if let Some(a) = lesson_folder_ui(ui, &mut state.0) {
+                state.1.push(a);
+            }
+        },
+        ("assets/lessons".to_string(), Vec::new()),
+    );
+    harness.run();
+    harness
+        .get(egui_kittest::kittest::By::new().role(egui::accesskit::Role::TextInput))
+        .set_text_value_accesskit("/home/teacher/lessons");
+    harness.run();
+    assert_eq!(harness.state().0, "/home/teacher/lessons");
+    harness.get_by_label("Open").click();
+    harness.run();
+    harness.get_by_label("Built-in").click();
+    harness.run();
+    assert_eq!(
+        harness.state().1,
+        vec![LessonAction::OpenFolder, LessonAction::BuiltIn]
+    );
+}

@@ -288,6 +288,35 @@ fn the_summary_counts_lift_slip_and_tip_from_the_samples() {
     );
 }
 
+/// A worst case that happens twice keeps the time it first happened (the summary
+/// says when the foot first came to its worst), for each of the three.
+#[test]
+fn a_worst_case_reached_twice_keeps_its_first_time() {
+    let p = FeasibilityParams::default();
+    let g = |fx: f64, fy: f64, cop: f64| GroundReaction {
+        force_n: [fx, fy],
+        cop_x_m: cop,
+    };
+    let mut s = FeasibilitySummary::default();
+    let samples = [
+        (g(100.0, 500.0, 0.30), 0.1),
+        (g(10.0, 300.0, 0.0), 0.2),
+        (g(100.0, 500.0, 0.30), 0.3),
+        (g(10.0, 300.0, 0.0), 0.4),
+    ];
+    for (r, t) in &samples {
+        s.add(r, *t, &p);
+    }
+    assert_eq!(s.samples, samples.len() as u64);
+    assert_eq!((s.min_grf_y_n.value, s.min_grf_y_n.t_s), (300.0, 0.2));
+    assert_eq!(
+        (s.max_friction_ratio.value, s.max_friction_ratio.t_s),
+        (0.2, 0.1)
+    );
+    assert!((s.max_cop_overhang_m.value - (0.30 - p.toe_m)).abs() < 1e-15);
+    assert_eq!(s.max_cop_overhang_m.t_s, 0.1);
+}
+
 /// Each judgement at its edge: pushing with zero force lifts; exactly μ does not slip,
 /// just above does; the CoP exactly at heel or toe stays on the sole.
 #[test]
@@ -422,6 +451,19 @@ fn the_longest_feasible_step_stands_and_a_longer_one_does_not() {
             .iter()
             .any(|t| (t.0 - l).abs() < 1e-12 && t.1 == 0.0)
     );
+    // the refinement stops once the bracket is the resolution (binary-exact lengths:
+    // 0.125 stands, 0.1875 does not): with the resolution at the grid the three grid
+    // points alone are tried, with half of it one bisection (0.15625, which stands)
+    for (resolution, tried, longest) in [(0.0625, 3, 0.125), (0.03125, 4, 0.15625)] {
+        let s = longest_feasible_step(&config, 0.125, 0.25, 0.0625, resolution).unwrap();
+        assert_eq!(
+            s.tried.len(),
+            tried,
+            "resolution {resolution}: {:?}",
+            s.tried
+        );
+        assert_eq!(s.longest_m, Some(longest));
+    }
     // the paper's step (1.136 m) does not stand even when started on its gait
     let paper = run_feasibility(&periodic_gait_config(&config, 1.136045).unwrap()).unwrap();
     assert!(paper.tip_samples > paper.samples / 2, "{paper:?}");

@@ -669,3 +669,42 @@ fn run_bounds_are_exact() {
         );
     }
 }
+
+/// Relabeling (eq. 13) moves every per-leg plant parameter with its leg: the link
+/// errors swap links 1↔5 and 2↔4, the joint frictions knee↔knee and hip↔hip with the
+/// ankle kept, and relabeling twice gives the plant back.
+#[test]
+fn relabeling_moves_the_plant_parameters_with_their_legs() {
+    let p = gaitlab::sim::PlantParams {
+        payload_kg: 3.0,
+        payload_height_m: 0.2,
+        mass_error_pct: [1.0, 2.0, 3.0, 4.0, 5.0],
+        inertia_error_pct: [6.0, 7.0, 8.0, 9.0, 10.0],
+        viscous_friction_nms: [0.1, 0.2, 0.3, 0.4, 0.5],
+        coulomb_friction_nm: [1.1, 1.2, 1.3, 1.4, 1.5],
+    };
+    let r = p.relabeled();
+    assert_eq!(r.mass_error_pct, [5.0, 4.0, 3.0, 2.0, 1.0]);
+    assert_eq!(r.inertia_error_pct, [10.0, 9.0, 8.0, 7.0, 6.0]);
+    assert_eq!(r.viscous_friction_nms, [0.1, 0.5, 0.4, 0.3, 0.2]);
+    assert_eq!(r.coulomb_friction_nm, [1.1, 1.5, 1.4, 1.3, 1.2]);
+    assert_eq!((r.payload_kg, r.payload_height_m), (3.0, 0.2));
+    assert_eq!(r.relabeled(), p);
+}
+
+/// A new run length and divergence bound are both taken, and a bad one is refused
+/// with the field, keeping the old.
+#[test]
+fn run_limits_are_set_together_and_checked() {
+    let config = gaitlab::sim::Config::default();
+    let mut sim = gaitlab::sim::Simulation::from_config(&config).unwrap();
+    sim.set_run_limits(7, 123.0).unwrap();
+    assert_eq!(
+        (sim.params().steps, sim.params().max_joint_speed_radps),
+        (7, 123.0)
+    );
+    assert_eq!(sim.params().dt_s, config.simulation.dt_s, "dt is kept");
+    let e = sim.set_run_limits(0, 50.0).unwrap_err();
+    assert!(e.field.contains("steps"), "{e}");
+    assert_eq!(sim.params().steps, 7);
+}

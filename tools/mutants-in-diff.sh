@@ -32,7 +32,14 @@ set +e
 cargo mutants -j1 --in-diff "$diff" "${shard[@]}"
 rc=$?
 set -e
+# cargo-mutants exits 3 when a mutant timed out even if another was missed: judge by
+# the list of missed mutants, not by the exit code alone
+if [ -s mutants.out/missed.txt ]; then
+  echo "mutants: exit $rc; missed:" >&2
+  cat mutants.out/missed.txt >&2
+  exit 2
+fi
 case "$rc" in
-  0 | 3) echo "mutants: all caught (exit $rc)"; exit 0 ;;
-  *) echo "mutants: exit $rc; missed:" >&2; cat mutants.out/missed.txt >&2 || true; exit "$rc" ;;
+  0 | 3) echo "mutants: all caught (exit $rc; a timeout counts as caught)"; exit 0 ;;
+  *) echo "mutants: exit $rc" >&2; exit "$rc" ;;
 esac

@@ -57,6 +57,46 @@ impl GaitlabApp {
         });
     }
 
+    /// A plot's right-click menu: the plot as a PNG (a screenshot cropped to it) or its
+    /// data as CSV, in the export folder as `gaitlab-<plot>.png` / `.csv`, numbered on
+    /// rather than overwriting.
+    pub(super) fn save_plot(
+        &mut self,
+        ctx: &egui::Context,
+        request: super::plots::PlotFileRequest,
+    ) {
+        use super::plots::PlotFileRequest;
+        let name = |stem: &str, ext: &str| {
+            super::save_paths::next_free_path(
+                &self.export_dir.join(format!("gaitlab-{stem}.{ext}")),
+            )
+        };
+        match request {
+            PlotFileRequest::Png { rect, stem } => {
+                let path = name(&stem, "png");
+                self.request_screenshot(ctx, ShotKind::Viewport, path);
+                // crop to the plot, not the viewport
+                let ppp = ctx.pixels_per_point();
+                if let Some(shot) = self.pending_shots.last_mut() {
+                    shot.viewport_px = egui::Rect::from_min_max(
+                        (rect.min.to_vec2() * ppp).to_pos2(),
+                        (rect.max.to_vec2() * ppp).to_pos2(),
+                    );
+                }
+            }
+            PlotFileRequest::Csv { stem, text } => {
+                let path = name(&stem, "csv");
+                match export::write_atomically(&path, text.as_bytes()) {
+                    Ok(()) => self.say(
+                        format!("saved the plot's data to {}", path.display()),
+                        false,
+                    ),
+                    Err(e) => self.say(format!("cannot save the plot's data: {e:#}"), true),
+                }
+            }
+        }
+    }
+
     /// Saves the pending screenshots whose pixels have arrived.
     pub(super) fn finish_screenshots(&mut self) -> Vec<Result<PathBuf>> {
         let mut done = Vec::new();

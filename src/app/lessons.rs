@@ -11,6 +11,10 @@ use super::GaitlabApp;
 pub enum LessonAction {
     /// Load lesson `index` (0-based) and walk.
     Start(usize),
+    /// Read the lessons of the folder typed.
+    OpenFolder,
+    /// Back to the built-in lessons.
+    BuiltIn,
 }
 
 /// One lesson's page: "Lesson k of n", the title, the text, what to watch and what to
@@ -86,6 +90,28 @@ pub fn set_summary(set: &toml::Table) -> String {
     out.join(", ")
 }
 
+/// The row under the lessons: a folder of lesson files to open instead of the built-in
+/// ones (a teacher's own), or back to the built-in ones. Returns what was clicked.
+pub fn lesson_folder_ui(ui: &mut egui::Ui, folder: &mut String) -> Option<LessonAction> {
+    let mut action = None;
+    ui.separator();
+    ui.horizontal(|ui| {
+        let label = ui.label("Lesson folder");
+        ui.add(egui::TextEdit::singleline(folder).desired_width(220.0))
+            .labelled_by(label.id)
+            .on_hover_text(
+                "A folder of lesson files (*.toml, read in name order): see assets/lessons",
+            );
+        if ui.button("Open").clicked() {
+            action = Some(LessonAction::OpenFolder);
+        }
+        if ui.button("Built-in").clicked() {
+            action = Some(LessonAction::BuiltIn);
+        }
+    });
+    action
+}
+
 impl GaitlabApp {
     /// The Lessons window, when open (L toggles it).
     pub(super) fn lessons_window(&mut self, ctx: &egui::Context) {
@@ -98,11 +124,35 @@ impl GaitlabApp {
             .show(ctx, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
                     action = lesson_ui(ui, &self.lessons, &mut self.lesson_index);
+                    if let Some(a) = lesson_folder_ui(ui, &mut self.lesson_folder) {
+                        action = Some(a);
+                    }
                 });
             });
         self.show_lessons = open;
-        if let Some(LessonAction::Start(i)) = action {
-            self.start_lesson(i);
+        match action {
+            Some(LessonAction::Start(i)) => self.start_lesson(i),
+            Some(LessonAction::OpenFolder) => {
+                let dir = std::path::PathBuf::from(self.lesson_folder.trim());
+                match crate::lessons::from_dir(&dir) {
+                    Ok(l) => {
+                        let n = l.len();
+                        self.lessons = l;
+                        self.lesson_index = 0;
+                        self.say(format!("{n} lessons from {}", dir.display()), false);
+                    }
+                    Err(e) => self.say(format!("cannot open the lessons: {e}"), true),
+                }
+            }
+            Some(LessonAction::BuiltIn) => match crate::lessons::builtin() {
+                Ok(l) => {
+                    self.lessons = l;
+                    self.lesson_index = 0;
+                    self.say("the built-in lessons", false);
+                }
+                Err(e) => self.say(format!("{e}"), true),
+            },
+            None => {}
         }
     }
 

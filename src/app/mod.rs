@@ -99,6 +99,8 @@ pub struct GaitlabApp {
     lessons: Vec<crate::lessons::Lesson>,
     lesson_index: usize,
     show_lessons: bool,
+    /// The folder typed under the lessons.
+    lesson_folder: String,
     pending_shots: Vec<PendingShot>,
     options: AppOptions,
     script_stage: u8,
@@ -247,6 +249,7 @@ impl GaitlabApp {
             show_help: false,
             lessons,
             lesson_index: 0,
+            lesson_folder: "assets/lessons".into(),
             show_lessons: start_lesson.is_some(),
             pending_shots: Vec::new(),
             options,
@@ -357,6 +360,9 @@ impl eframe::App for GaitlabApp {
             .size_range(160.0..=(0.75 * content_h).max(160.0))
             .resizable(true)
             .show(ui, |ui| self.plots_panel(ui));
+        if let Some(request) = plots.inner {
+            self.save_plot(&ctx, request);
+        }
         if content_h > 0.0 {
             self.settings.plots_fraction =
                 (plots.response.rect.height() / content_h).clamp(0.2, 0.7);
@@ -397,7 +403,7 @@ impl eframe::App for GaitlabApp {
 
 impl GaitlabApp {
     /// The plots of the main run and the compared ones.
-    fn plots_panel(&mut self, ui: &mut egui::Ui) {
+    fn plots_panel(&mut self, ui: &mut egui::Ui) -> Option<plots::PlotFileRequest> {
         if timeline::timeline_ui(
             ui,
             &mut self.timeline,
@@ -437,8 +443,7 @@ impl GaitlabApp {
         self.settings.foot = self.config.feasibility;
         self.settings.time_cursor = self.timeline.cursor;
         let Some(t) = self.timeline.cursor else {
-            plots::plots_ui(ui, &self.buffer, main.as_ref(), &others, &mut self.settings);
-            return;
+            return plots::plots_ui(ui, &self.buffer, main.as_ref(), &others, &mut self.settings);
         };
         // scrubbing: the plots show the window around the cursor, from the timeline
         let window = self.settings.plot_window_s;

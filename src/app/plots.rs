@@ -329,6 +329,84 @@ pub fn readout(
     Some(text)
 }
 
+/// A plot's right-click menu asks for a file.
+#[derive(Clone, Debug, PartialEq)]
+pub enum PlotFileRequest {
+    /// The plot as shown, cropped from a screenshot (rect in points).
+    Png {
+        /// Where the plot is on the screen.
+        rect: egui::Rect,
+        /// File stem, e.g. `torque-plot`.
+        stem: String,
+    },
+    /// The plot's data.
+    Csv {
+        /// File stem.
+        stem: String,
+        /// The CSV text.
+        text: String,
+    },
+}
+
+/// The data a plot shows: `t_s` then one column per series (`q0_ankle_N·m` ...), one
+/// row per point, numbers in shortest round-trip form.
+pub fn plot_csv(
+    points: &[&Sample],
+    rows: &[usize],
+    value: &dyn Fn(&Sample, usize) -> f64,
+    unit: &str,
+) -> String {
+    let unit = unit.replace(' ', "");
+    let mut out = String::from("t_s");
+    for &i in rows {
+        out.push_str(&format!(
+            ",q{i}_{}_{unit}",
+            JOINT_NAMES[i].replace(' ', "_")
+        ));
+    }
+    out.push('\n');
+    for s in points {
+        out.push_str(&s.t_s.to_string());
+        for &i in rows {
+            out.push(',');
+            out.push_str(&value(s, i).to_string());
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// The right-click menu of a plot: save it as PNG or its data as CSV.
+fn plot_menu(
+    response: &egui::Response,
+    stem: &str,
+    csv: impl FnOnce() -> String,
+    out: &mut Option<PlotFileRequest>,
+) {
+    let mut want = None;
+    response.context_menu(|ui| {
+        if ui.button("Save plot as PNG").clicked() {
+            want = Some(0);
+            ui.close();
+        }
+        if ui.button("Save plot data as CSV").clicked() {
+            want = Some(1);
+            ui.close();
+        }
+    });
+    *out = match want {
+        Some(0) => Some(PlotFileRequest::Png {
+            rect: response.rect,
+            stem: stem.to_string(),
+        }),
+        Some(_) => Some(PlotFileRequest::Csv {
+            stem: stem.to_string(),
+            text: csv(),
+        }),
+        None => out.take(),
+    };
+}
+
 /// How the joints of a joint plot are laid out.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum JointLayout {
@@ -364,6 +442,7 @@ fn joint_plot(
     others: &[(String, Color32, Vec<&Sample>)],
     layout: JointLayout,
     cursor: Option<f64>,
+    out: &mut Option<PlotFileRequest>,
 ) {
     let unit = y_label
         .split_once('[')
@@ -404,10 +483,11 @@ fn joint_plot(
                     &label,
                     &value,
                     if last { each + axis_h } else { each },
+                    out,
                 );
             }
         }
-        _ => joint_plot_one(ui, &series_of, y_label, &value, height),
+        _ => joint_plot_one(ui, &series_of, y_label, &value, height, out),
     }
 }
 
@@ -437,14 +517,16 @@ fn joint_plot_one(
     y_label: &str,
     value: &dyn Fn(&Sample, usize) -> f64,
     height: f32,
+    out: &mut Option<PlotFileRequest>,
 ) {
     let rows: Vec<usize> = (0..N).filter(|&i| s.shown[i]).collect();
+    let stem = s.id.replace(' ', "-");
     let unit = s.unit;
     if !s.others.is_empty() {
         // the joints keep their colours, the runs differ by line style (the row
         // above the plots says which is which); the readout names run and joint
         let others = s.others;
-        axes(time_plot(s.id, y_label, height), s.x_axis)
+        let r = axes(time_plot(s.id, y_label, height), s.x_axis)
             .label_formatter(|pos| {
                 let t = match pos {
                     egui_plot::HoverPosition::NearDataPoint { position, .. }
@@ -475,11 +557,18 @@ fn joint_plot_one(
                     }
                 }
             });
+        let first = &s.others[0].2;
+        plot_menu(
+            &r.response,
+            &stem,
+            || plot_csv(first, &rows, value, unit),
+            out,
+        );
         return;
     }
     let mark_saturation = s.id.starts_with("torque plot");
     let points = s.points;
-    axes(time_plot(s.id, y_label, height), s.x_axis)
+    let r = axes(time_plot(s.id, y_label, height), s.x_axis)
         .label_formatter(|pos| {
             let t = match pos {
                 egui_plot::HoverPosition::NearDataPoint { position, .. }
@@ -511,6 +600,12 @@ fn joint_plot_one(
                 );
             }
         });
+    plot_menu(
+        &r.response,
+        &stem,
+        || plot_csv(points, &rows, value, unit),
+        out,
+    );
 }
 
 /// The plots panel; with compared runs, their curves are overlaid in their colours and
@@ -521,7 +616,8 @@ pub fn plots_ui(
     main: Option<&TrackView<'_>>,
     others: &[TrackView<'_>],
     settings: &mut UiSettings,
-) {
+) -> Option<PlotFileRequest> {
+    let mut out = None;
     // the panel keeps its size only if its contents fill it: they are laid out in
     // what is left, and a panel shrinks to its contents
     ui.set_min_height(ui.available_height());
@@ -659,6 +755,7 @@ pub fn plots_ui(
                         &overlay,
                         layout,
                         settings.time_cursor,
+                        &mut out,
                     );
                 });
                 ui.vertical(|ui| {
@@ -675,6 +772,7 @@ pub fn plots_ui(
                         &overlay,
                         layout,
                         settings.time_cursor,
+                        &mut out,
                     );
                 });
                 ui.vertical(|ui| {
@@ -721,6 +819,7 @@ pub fn plots_ui(
                                 &overlay,
                                 layout,
                                 settings.time_cursor,
+                                &mut out,
                             );
                         }
                         3 => {
@@ -779,12 +878,14 @@ pub fn plots_ui(
                                 &overlay,
                                 layout,
                                 settings.time_cursor,
+                                &mut out,
                             );
                         }
                     }
                 });
             });
         });
+    out
 }
 
 #[cfg(test)]
@@ -820,6 +921,30 @@ mod buffer_tests {
             text,
             "t = 1.030 s\nq1 stance knee  -6.0000 N·m\nq4 swing knee   +0.0030 N·m"
         );
+    }
+
+    /// A plot's CSV: a header naming each series with its unit, one row per point,
+    /// numbers that read back to the same values.
+    #[test]
+    fn a_plots_csv_holds_what_it_shows() {
+        let base = crate::sim::Simulation::from_config(&crate::sim::Config::default())
+            .unwrap()
+            .sample();
+        let samples: Vec<Sample> = (0..3)
+            .map(|i| {
+                let mut s = base;
+                s.t_s = 0.1 * i as f64;
+                s.tau = [1.0 / 3.0 * i as f64, -2.5, 0.0, 0.0, 7.0];
+                s
+            })
+            .collect();
+        let refs: Vec<&Sample> = samples.iter().collect();
+        let text = plot_csv(&refs, &[0, 4], &|s, i| s.tau[i], "N·m");
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines[0], "t_s,q0_ankle_N·m,q4_swing_knee_N·m");
+        assert_eq!(lines.len(), 4);
+        let last: Vec<f64> = lines[3].split(',').map(|x| x.parse().unwrap()).collect();
+        assert_eq!(last, vec![0.2, 2.0 / 3.0, 7.0]);
     }
 
     /// Grid steps follow 1-2-5 and grow by the asked-for factor at least.
