@@ -395,8 +395,13 @@ fn plot_menu(
         }
     });
     *out = match want {
+        // the plot's frame holds the data; its tick labels and axis titles lie left
+        // of it and below
         Some(0) => Some(PlotFileRequest::Png {
-            rect: response.rect,
+            rect: egui::Rect::from_min_max(
+                response.rect.min - egui::vec2(72.0, 4.0),
+                response.rect.max + egui::vec2(4.0, 36.0),
+            ),
             stem: stem.to_string(),
         }),
         Some(_) => Some(PlotFileRequest::Csv {
