@@ -48,10 +48,10 @@ impl FieldPath {
     }
 }
 
-/// Every numeric path of a configuration (arrays by their name; `NAME[i]` sets one
-/// element), sorted.
-pub fn numeric_keys(config: &Config) -> Vec<String> {
-    fn walk(t: &toml::Table, prefix: &str, out: &mut Vec<String>) {
+/// Every leaf of a TOML table (a value that is not a table) with its dotted path
+/// (`controller.kp`, `plant.payload_kg`), in the table's order.
+pub fn leaves(table: &toml::Table) -> Vec<(String, &toml::Value)> {
+    fn walk<'t>(t: &'t toml::Table, prefix: &str, out: &mut Vec<(String, &'t toml::Value)>) {
         for (k, v) in t {
             let path = if prefix.is_empty() {
                 k.clone()
@@ -60,14 +60,27 @@ pub fn numeric_keys(config: &Config) -> Vec<String> {
             };
             match v {
                 toml::Value::Table(t) => walk(t, &path, out),
-                v if is_number(v) => out.push(path),
-                toml::Value::Array(a) if !a.is_empty() && a.iter().all(is_number) => out.push(path),
-                _ => {}
+                v => out.push((path, v)),
             }
         }
     }
     let mut out = Vec::new();
-    walk(&to_table(config), "", &mut out);
+    walk(table, "", &mut out);
+    out
+}
+
+/// Every numeric path of a configuration (arrays by their name; `NAME[i]` sets one
+/// element), sorted.
+pub fn numeric_keys(config: &Config) -> Vec<String> {
+    let table = to_table(config);
+    let mut out: Vec<String> = leaves(&table)
+        .into_iter()
+        .filter(|(_, v)| match v {
+            toml::Value::Array(a) => !a.is_empty() && a.iter().all(is_number),
+            v => is_number(v),
+        })
+        .map(|(path, _)| path)
+        .collect();
     out.sort();
     out
 }

@@ -182,14 +182,16 @@ impl MapJob {
         let handle = std::thread::Builder::new()
             .name("gain-map".into())
             .spawn(move || {
-                (0..cells).into_par_iter().for_each(|cell| {
-                    if let Some(r) = sweep::run_cell(&s, cell, &sh.stop) {
-                        if let Ok(mut c) = sh.cells.lock() {
-                            c[cell] = Some(r);
+                super::tools::on_background_pool(|| {
+                    (0..cells).into_par_iter().for_each(|cell| {
+                        if let Some(r) = sweep::run_cell(&s, cell, &sh.stop) {
+                            if let Ok(mut c) = sh.cells.lock() {
+                                c[cell] = Some(r);
+                            }
+                            sh.done.fetch_add(1, Ordering::Relaxed);
+                            notify();
                         }
-                        sh.done.fetch_add(1, Ordering::Relaxed);
-                        notify();
-                    }
+                    })
                 });
                 sh.finished.store(true, Ordering::Release);
                 notify();

@@ -241,23 +241,11 @@ pub fn config_diff(a: &Config, b: &Config) -> Vec<(String, String, String)> {
 
 /// Every leaf of the configuration as `table.key` = value text, in file order.
 fn flatten(c: &Config) -> Vec<(String, String)> {
-    fn walk(t: &toml::Table, prefix: &str, out: &mut Vec<(String, String)>) {
-        for (k, v) in t {
-            let key = if prefix.is_empty() {
-                k.clone()
-            } else {
-                format!("{prefix}.{k}")
-            };
-            match v {
-                toml::Value::Table(t) => walk(t, &key, out),
-                v => out.push((key, v.to_string())),
-            }
-        }
-    }
     let table: toml::Table = toml::from_str(&c.to_toml_string()).expect("a Config serializes");
-    let mut out = Vec::new();
-    walk(&table, "", &mut out);
-    out
+    crate::config_keys::leaves(&table)
+        .into_iter()
+        .map(|(k, v)| (k, v.to_string()))
+        .collect()
 }
 
 const INDEX: &str = "index.csv";

@@ -72,22 +72,11 @@ pub fn lesson_ui(ui: &mut egui::Ui, lessons: &[Lesson], index: &mut usize) -> Op
 /// `plant.payload_kg = 20, plant.payload_height_m = 0.5`: the lesson's changes to its
 /// preset, as dotted keys.
 pub fn set_summary(set: &toml::Table) -> String {
-    fn walk(t: &toml::Table, prefix: &str, out: &mut Vec<String>) {
-        for (k, v) in t {
-            let key = if prefix.is_empty() {
-                k.clone()
-            } else {
-                format!("{prefix}.{k}")
-            };
-            match v {
-                toml::Value::Table(t) => walk(t, &key, out),
-                v => out.push(format!("{key} = {v}")),
-            }
-        }
-    }
-    let mut out = Vec::new();
-    walk(set, "", &mut out);
-    out.join(", ")
+    crate::config_keys::leaves(set)
+        .iter()
+        .map(|(key, v)| format!("{key} = {v}"))
+        .collect::<Vec<_>>()
+        .join(", ")
 }
 
 /// The row under the lessons: a folder of lesson files to open instead of the built-in

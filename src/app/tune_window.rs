@@ -211,23 +211,25 @@ impl TuneJob {
         let handle = std::thread::Builder::new()
             .name("tune".into())
             .spawn(move || {
-                let outcome = t.run(&sh.stop, &|e: &Evaluation| {
-                    sh.done.fetch_add(1, Ordering::Relaxed);
-                    if e.feasible()
-                        && let Ok(mut b) = sh.best.lock()
-                    {
-                        let better = match &*b {
-                            None => true,
-                            Some(b) => {
-                                e.objective < b.objective
-                                    || (e.objective == b.objective && e.index < b.index)
+                let outcome = super::tools::on_background_pool(|| {
+                    t.run(&sh.stop, &|e: &Evaluation| {
+                        sh.done.fetch_add(1, Ordering::Relaxed);
+                        if e.feasible()
+                            && let Ok(mut b) = sh.best.lock()
+                        {
+                            let better = match &*b {
+                                None => true,
+                                Some(b) => {
+                                    e.objective < b.objective
+                                        || (e.objective == b.objective && e.index < b.index)
+                                }
+                            };
+                            if better {
+                                *b = Some(e.clone());
                             }
-                        };
-                        if better {
-                            *b = Some(e.clone());
                         }
-                    }
-                    notify();
+                        notify();
+                    })
                 });
                 if let Ok(mut b) = sh.best.lock() {
                     *b = outcome.best().cloned();
