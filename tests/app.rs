@@ -618,7 +618,8 @@ fn the_timeline_row_scrubs_replays_and_goes_live() {
 /// parameter diff and metric deltas, and Restore / Re-run name the entry.
 #[test]
 fn the_history_holds_two_runs_against_each_other() {
-    use gaitlab::app::history::{History, HistoryAction, HistoryView, Segment, history_ui};
+    use gaitlab::app::history::{History, Segment};
+    use gaitlab::app::history_window::{HistoryAction, HistoryView, history_ui};
     let mut history = History::default();
     for phi in [1.0, 3.0] {
         let mut c = Config::preset("case2-smc").unwrap();

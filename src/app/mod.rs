@@ -17,10 +17,13 @@ mod files;
 pub mod gain_map;
 mod help;
 pub mod history;
+pub mod history_window;
 pub mod lessons;
 mod menu;
 pub mod panels;
 pub mod paths_window;
+pub mod plot_buffer;
+pub mod plot_values;
 pub mod plots;
 pub mod sample_ring;
 pub mod save_paths;
@@ -125,7 +128,7 @@ pub struct GaitlabApp {
     /// change: what the live table shows), and the history window.
     history: history::History,
     segment: history::Segment,
-    history_view: history::HistoryView,
+    history_view: history_window::HistoryView,
     show_history: bool,
     /// File › Export animation: the form, whether it is open, the clip being rendered.
     animation_form: animation::AnimationForm,
@@ -270,7 +273,7 @@ impl GaitlabApp {
             timeline: timeline::Timeline::new(),
             history: Default::default(),
             segment: history::Segment::new(config, 0),
-            history_view: history::HistoryView {
+            history_view: history_window::HistoryView {
                 folder: export_dir.join("gaitlab-history").display().to_string(),
                 ..Default::default()
             },

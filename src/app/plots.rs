@@ -1,11 +1,6 @@
 //! Live plots (egui_plot): tracking errors and torques per joint over a scrolling
 //! window, q against q_d, the sliding surface, the disturbance. The buffer is bounded.
 
-use std::collections::VecDeque;
-use std::sync::Arc;
-
-use super::sample_ring::Pending;
-
 use egui::{Color32, Ui};
 use egui_plot::{Legend, Line, Plot, PlotPoints};
 
@@ -13,6 +8,10 @@ use crate::sim::Sample;
 use crate::sim::{JOINT_NAMES, N};
 
 use super::panels::UiSettings;
+pub use super::plot_buffer::{MAX_WINDOW_S, PlotBuffer};
+pub use super::plot_values::{
+    grid_steps, nearest_sample, nice_step, plot_csv, readout, run_line_style,
+};
 use crate::sim::MetricsAccumulator;
 
 /// One run as the plots see it (the main run or a compared one).
@@ -102,135 +101,6 @@ pub const JOINT_COLORS: [Color32; N] = [
     Color32::from_rgb(190, 100, 220),
 ];
 
-/// Longest window kept, s.
-pub const MAX_WINDOW_S: f64 = 60.0;
-
-/// Points drawn per series at most (the buffer is decimated to this).
-const MAX_POINTS: usize = 1200;
-
-/// A bounded buffer of recent samples: the simulation thread's published chunks,
-/// shared (not copied), each with the index of its first sample still in the window.
-#[derive(Default)]
-pub struct PlotBuffer {
-    chunks: VecDeque<(Arc<Vec<Sample>>, usize)>,
-    len: usize,
-}
-
-impl PlotBuffer {
-    /// Appends new samples (copied into one chunk) and drops the ones older than
-    /// [`MAX_WINDOW_S`].
-    pub fn extend(&mut self, new: impl IntoIterator<Item = Sample>) {
-        let chunk: Vec<Sample> = new.into_iter().collect();
-        self.push(Arc::new(chunk), 0);
-        self.trim();
-    }
-
-    /// Appends samples published by the simulation thread, sharing its chunks.
-    pub fn extend_shared(&mut self, new: Pending) {
-        let (chunks, skip) = new.into_chunks();
-        for (k, c) in chunks.into_iter().enumerate() {
-            self.push(c, if k == 0 { skip } else { 0 });
-        }
-        self.trim();
-    }
-
-    fn push(&mut self, chunk: Arc<Vec<Sample>>, from: usize) {
-        if from < chunk.len() {
-            self.len += chunk.len() - from;
-            self.chunks.push_back((chunk, from));
-        }
-    }
-
-    fn trim(&mut self) {
-        let Some(last) = self.back().map(|s| s.t_s) else {
-            return;
-        };
-        let oldest = last - MAX_WINDOW_S;
-        while let Some((c, from)) = self.chunks.front_mut() {
-            if c.last().is_some_and(|s| s.t_s < oldest) {
-                self.len -= c.len() - *from;
-                self.chunks.pop_front();
-                continue;
-            }
-            let keep = *from + c[*from..].partition_point(|s| s.t_s < oldest);
-            self.len -= keep - *from;
-            *from = keep;
-            break;
-        }
-    }
-
-    fn back(&self) -> Option<&Sample> {
-        self.chunks.back().and_then(|(c, _)| c.last())
-    }
-
-    /// Empties the buffer (on reset).
-    pub fn clear(&mut self) {
-        self.chunks.clear();
-        self.len = 0;
-    }
-
-    /// Number of samples held.
-    pub fn len(&self) -> usize {
-        self.len
-    }
-
-    /// Whether the buffer is empty.
-    pub fn is_empty(&self) -> bool {
-        self.len == 0
-    }
-
-    /// The samples from position (chunk `k`, index `i`) on.
-    fn iter_from(&self, k: usize, i: usize) -> impl Iterator<Item = &Sample> {
-        self.chunks
-            .iter()
-            .skip(k)
-            .enumerate()
-            .flat_map(move |(j, (c, from))| c[if j == 0 { i.max(*from) } else { *from }..].iter())
-    }
-
-    /// The position of the first sample for which `keep` holds, searching from the
-    /// newest chunk back while `keep` holds for a chunk's first sample.
-    fn start_where(&self, keep: impl Fn(&Sample) -> bool) -> (usize, usize, usize) {
-        let mut count = 0;
-        for (k, (c, from)) in self.chunks.iter().enumerate().rev() {
-            let slice = &c[*from..];
-            if slice.first().is_some_and(&keep) {
-                count += slice.len();
-                continue;
-            }
-            let i = slice
-                .iter()
-                .rposition(|s| !keep(s))
-                .map(|i| i + 1)
-                .unwrap_or(0);
-            return (k, *from + i, count + slice.len() - i);
-        }
-        (0, 0, count)
-    }
-
-    /// The samples in the last `window_s` seconds, decimated to at most MAX_POINTS.
-    pub fn window(&self, window_s: f64) -> Vec<&Sample> {
-        let Some(last) = self.back().map(|s| s.t_s) else {
-            return Vec::new();
-        };
-        let (k, i, n) = self.start_where(|s| s.t_s >= last - window_s);
-        let stride = n.div_ceil(MAX_POINTS).max(1);
-        self.iter_from(k, i).step_by(stride).collect()
-    }
-
-    /// The samples of the current walking step (for the swing-tip path).
-    pub fn current_step(&self) -> impl Iterator<Item = &Sample> {
-        let step = self.back().map(|s| s.step);
-        let (k, i, _) = self.start_where(|s| Some(s.step) == step);
-        self.iter_from(k, i)
-    }
-
-    /// All samples held.
-    pub fn iter(&self) -> impl Iterator<Item = &Sample> {
-        self.iter_from(0, 0)
-    }
-}
-
 /// Samples where joint i is at its torque limit, as plot points (t, τ).
 fn saturation_points(points: &[&Sample], i: usize) -> Vec<[f64; 2]> {
     points
@@ -242,30 +112,6 @@ fn saturation_points(points: &[&Sample], i: usize) -> Vec<[f64; 2]> {
 
 fn series(points: &[&Sample], f: impl Fn(&Sample) -> f64) -> PlotPoints<'static> {
     PlotPoints::new(points.iter().map(|s| [s.t_s, f(s)]).collect())
-}
-
-/// The smallest of 1, 2, 5 × 10ᵏ at least `x` (x > 0).
-pub fn nice_step(x: f64) -> f64 {
-    if !(x.is_finite() && x > 0.0) {
-        return 1.0;
-    }
-    let p = 10f64.powf(x.log10().floor());
-    [1.0, 2.0, 5.0, 10.0]
-        .into_iter()
-        .map(|m| m * p)
-        .find(|&s| s >= x * (1.0 - 1e-9))
-        .unwrap_or(10.0 * p)
-}
-
-/// Grid steps on the 1-2-5 sequence: fine lines at the smallest nice step the plot
-/// allows, labelled lines `label_factor` times further apart (so labels do not
-/// crowd: egui_plot hides labels closer than 20 px on y, 60 px on x), and strong
-/// lines five times further still. egui_plot's default, powers of ten, labels only
-/// 0 on a 70 px torque plot of ±400 N·m.
-pub fn grid_steps(base_step: f64, label_factor: f64) -> [f64; 3] {
-    let fine = nice_step(base_step);
-    let labelled = nice_step(fine * label_factor);
-    [fine, labelled, nice_step(labelled * 4.0)]
 }
 
 /// A plot against time with the app's conventions: numeric ticks on the 1-2-5
@@ -286,49 +132,6 @@ fn time_plot<'a>(id: &'a str, y_label: &'a str, height: f32) -> Plot<'a> {
         .link_cursor(egui::Id::unique("gaitlab time cursor"), [true, false])
 }
 
-/// The line style of the `k`-th run of a comparison (main solid): the joints keep
-/// their colours and the runs differ by style.
-pub fn run_line_style(k: usize) -> egui_plot::LineStyle {
-    match k % 4 {
-        0 => egui_plot::LineStyle::Solid,
-        1 => egui_plot::LineStyle::Dashed { length: 8.0 },
-        2 => egui_plot::LineStyle::Dotted { spacing: 5.0 },
-        _ => egui_plot::LineStyle::Dashed { length: 3.0 },
-    }
-}
-
-/// The sample of `points` (in time order) nearest to `t_s`.
-pub fn nearest_sample<'s>(points: &[&'s Sample], t_s: f64) -> Option<&'s Sample> {
-    let i = points.partition_point(|s| s.t_s < t_s);
-    let after = points.get(i);
-    let before = i.checked_sub(1).and_then(|k| points.get(k));
-    match (before, after) {
-        (Some(b), Some(a)) => Some(if t_s - b.t_s <= a.t_s - t_s { b } else { a }),
-        (b, a) => b.or(a).copied(),
-    }
-}
-
-/// The hover readout: the time of the sample nearest the pointer and the value of
-/// each shown series at it, e.g. `t = 1.234 s` then `q0 ankle  +0.123 deg` per line.
-pub fn readout(
-    points: &[&Sample],
-    t_s: f64,
-    rows: &[usize],
-    value: &dyn Fn(&Sample, usize) -> f64,
-    unit: &str,
-) -> Option<String> {
-    let s = nearest_sample(points, t_s)?;
-    let mut text = format!("t = {:.3} s", s.t_s);
-    for &i in rows {
-        text.push_str(&format!(
-            "\nq{i} {:<12} {:+.4} {unit}",
-            JOINT_NAMES[i],
-            value(s, i)
-        ));
-    }
-    Some(text)
-}
-
 /// A plot's right-click menu asks for a file.
 #[derive(Clone, Debug, PartialEq)]
 pub enum PlotFileRequest {
@@ -346,34 +149,6 @@ pub enum PlotFileRequest {
         /// The CSV text.
         text: String,
     },
-}
-
-/// The data a plot shows: `t_s` then one column per series (`q0_ankle_N·m` ...), one
-/// row per point, numbers in shortest round-trip form.
-pub fn plot_csv(
-    points: &[&Sample],
-    rows: &[usize],
-    value: &dyn Fn(&Sample, usize) -> f64,
-    unit: &str,
-) -> String {
-    let unit = unit.replace(' ', "");
-    let mut out = String::from("t_s");
-    for &i in rows {
-        out.push_str(&format!(
-            ",q{i}_{}_{unit}",
-            JOINT_NAMES[i].replace(' ', "_")
-        ));
-    }
-    out.push('\n');
-    for s in points {
-        out.push_str(&s.t_s.to_string());
-        for &i in rows {
-            out.push(',');
-            out.push_str(&value(s, i).to_string());
-        }
-        out.push('\n');
-    }
-    out
 }
 
 /// The right-click menu of a plot: save it as PNG or its data as CSV.
@@ -891,146 +666,4 @@ pub fn plots_ui(
             });
         });
     out
-}
-
-#[cfg(test)]
-mod buffer_tests {
-    use super::*;
-    use crate::app::sample_ring::SampleRing;
-
-    /// The hover readout names the sample nearest the pointer (ties to the earlier
-    /// one, past the ends the end samples) and the value of every shown series there.
-    #[test]
-    fn the_readout_gives_the_nearest_samples_values() {
-        let base = crate::sim::Simulation::from_config(&crate::sim::Config::default())
-            .unwrap()
-            .sample();
-        let samples: Vec<Sample> = (0..5)
-            .map(|i| {
-                let mut s = base;
-                s.t_s = 1.0 + 0.01 * i as f64;
-                s.tau = [i as f64, -2.0 * i as f64, 0.5, 0.0, 1e-3 * i as f64];
-                s
-            })
-            .collect();
-        let refs: Vec<&Sample> = samples.iter().collect();
-        let near = |t: f64| nearest_sample(&refs, t).map(|s| s.t_s);
-        assert_eq!(near(1.012), Some(1.01));
-        assert_eq!(near(1.016), Some(1.02));
-        assert_eq!(near(1.015), Some(1.01), "a tie goes to the earlier sample");
-        assert_eq!(near(-5.0), Some(1.0));
-        assert_eq!(near(9.0), Some(1.04));
-        assert_eq!(nearest_sample(&[], 1.0).map(|s| s.t_s), None);
-        let text = readout(&refs, 1.031, &[1, 4], &|s, i| s.tau[i], "N·m").unwrap();
-        assert_eq!(
-            text,
-            "t = 1.030 s\nq1 stance knee  -6.0000 N·m\nq4 swing knee   +0.0030 N·m"
-        );
-    }
-
-    /// A plot's CSV: a header naming each series with its unit, one row per point,
-    /// numbers that read back to the same values.
-    #[test]
-    fn a_plots_csv_holds_what_it_shows() {
-        let base = crate::sim::Simulation::from_config(&crate::sim::Config::default())
-            .unwrap()
-            .sample();
-        let samples: Vec<Sample> = (0..3)
-            .map(|i| {
-                let mut s = base;
-                s.t_s = 0.1 * i as f64;
-                s.tau = [1.0 / 3.0 * i as f64, -2.5, 0.0, 0.0, 7.0];
-                s
-            })
-            .collect();
-        let refs: Vec<&Sample> = samples.iter().collect();
-        let text = plot_csv(&refs, &[0, 4], &|s, i| s.tau[i], "N·m");
-        let lines: Vec<&str> = text.lines().collect();
-        assert_eq!(lines[0], "t_s,q0_ankle_N·m,q4_swing_knee_N·m");
-        assert_eq!(lines.len(), 4);
-        let last: Vec<f64> = lines[3].split(',').map(|x| x.parse().unwrap()).collect();
-        assert_eq!(last, vec![0.2, 2.0 / 3.0, 7.0]);
-    }
-
-    /// Grid steps follow 1-2-5 and grow by the asked-for factor at least.
-    #[test]
-    fn grid_steps_are_nice_and_spaced() {
-        assert_eq!(nice_step(0.13), 0.2);
-        assert_eq!(nice_step(3.0), 5.0);
-        assert_eq!(nice_step(5.0), 5.0);
-        assert_eq!(nice_step(7.0), 10.0);
-        assert_eq!(nice_step(1e-4), 1e-4);
-        assert_eq!(nice_step(-1.0), 1.0);
-        let [a, b, c] = grid_steps(7.3, 4.0);
-        assert_eq!([a, b, c], [10.0, 50.0, 200.0]);
-        assert!(b >= 4.0 * a && c >= 4.0 * b);
-    }
-
-    /// Compared runs keep the joints' colours and differ by line style: four runs, four
-    /// styles.
-    #[test]
-    fn compared_runs_have_distinct_line_styles() {
-        let styles: Vec<_> = (0..4).map(run_line_style).collect();
-        for a in 0..4 {
-            for b in a + 1..4 {
-                assert_ne!(styles[a], styles[b]);
-            }
-        }
-        assert_eq!(styles[0], egui_plot::LineStyle::Solid);
-    }
-
-    /// The shared-chunk buffer holds what a flat buffer would: the last 60 s, windows
-    /// and the current step found across chunk boundaries.
-    #[test]
-    fn shared_chunks_behave_like_a_flat_buffer() {
-        let base = crate::sim::Simulation::from_config(&crate::sim::Config::default())
-            .unwrap()
-            .sample();
-        let make = |i: usize| {
-            let mut s = base;
-            s.t_s = i as f64 * 0.05;
-            s.step = i / 170;
-            s
-        };
-        let mut ring = SampleRing::default();
-        let mut buf = PlotBuffer::default();
-        let mut seq = 0u64;
-        let mut all = Vec::new();
-        for c in 0..12 {
-            let chunk: Vec<Sample> = (c * 300..(c + 1) * 300).map(make).collect();
-            all.extend(chunk.iter().copied());
-            ring.push(Arc::new(chunk), 100_000);
-            // read in pieces that do not align with the chunks
-            let p = ring.since(seq);
-            seq += p.len() as u64;
-            buf.extend_shared(p);
-        }
-        let last = all.last().unwrap().t_s;
-        let flat: Vec<&Sample> = all
-            .iter()
-            .filter(|s| s.t_s >= last - MAX_WINDOW_S)
-            .collect();
-        assert_eq!(buf.len(), flat.len());
-        assert_eq!(buf.iter().count(), flat.len());
-        assert_eq!(buf.iter().next().unwrap().t_s, flat[0].t_s);
-        let w: Vec<f64> = buf.window(5.0).iter().map(|s| s.t_s).collect();
-        let expect: Vec<f64> = flat
-            .iter()
-            .filter(|s| s.t_s >= last - 5.0)
-            .map(|s| s.t_s)
-            .collect();
-        assert_eq!(w, expect);
-        let step = all.last().unwrap().step;
-        let cur: Vec<f64> = buf.current_step().map(|s| s.t_s).collect();
-        let expect: Vec<f64> = all
-            .iter()
-            .filter(|s| s.step == step)
-            .map(|s| s.t_s)
-            .collect();
-        assert_eq!(cur, expect);
-        // a long window is decimated to at most MAX_POINTS
-        assert!(buf.window(60.0).len() <= MAX_POINTS);
-        buf.clear();
-        assert!(buf.is_empty() && buf.window(5.0).is_empty());
-    }
 }

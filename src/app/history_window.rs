@@ -1,0 +1,278 @@
+//! The Run history window (Tools › Run history, H): the list of closed runs with A/B
+//! picks, Restore and Re-run, the A/B parameter diff, metric deltas and overlay, and
+//! Save / Load of a folder ([`super::history`] holds the runs and the files).
+
+use crate::sim::N;
+
+use super::history::{Entry, History, METRICS, config_diff, load_dir, save_dir};
+
+/// What the history window shows: the two entries held against each other, the
+/// joint of the overlay, and the folder to save to or load from.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct HistoryView {
+    /// Entry A.
+    pub a: Option<u64>,
+    /// Entry B.
+    pub b: Option<u64>,
+    /// The overlay's joint.
+    pub joint: usize,
+    /// The folder typed for Save / Load.
+    pub folder: String,
+}
+
+/// What the history window asks of the app.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub enum HistoryAction {
+    /// Put entry `id`'s parameters in the panels (the run goes on with them).
+    Restore(u64),
+    /// Restore entry `id` and walk it again from the start.
+    Rerun(u64),
+    /// Save every entry to the folder.
+    Save,
+    /// Load the folder's entries.
+    Load,
+    /// Forget every entry.
+    Clear,
+}
+
+/// The history window's contents: the list (pick A and B, restore, re-run), then for
+/// A and B their parameter diff, metric deltas and the overlay of one joint's error.
+pub fn history_ui(
+    ui: &mut egui::Ui,
+    history: &History,
+    view: &mut HistoryView,
+) -> Option<HistoryAction> {
+    use egui::RichText;
+    let mut action = None;
+    ui.horizontal(|ui| {
+        let label = ui.label("Folder");
+        ui.add(egui::TextEdit::singleline(&mut view.folder).desired_width(260.0))
+            .labelled_by(label.id);
+        if ui
+            .button("Save")
+            .on_hover_text("index.csv, and a preset and a trace per run")
+            .clicked()
+        {
+            action = Some(HistoryAction::Save);
+        }
+        if ui.button("Load").clicked() {
+            action = Some(HistoryAction::Load);
+        }
+        if ui.button("Clear").clicked() {
+            action = Some(HistoryAction::Clear);
+        }
+    });
+    if history.is_empty() {
+        ui.weak("No closed runs yet: a reset or a parameter change closes the current run into this list (runs under 0.5 s are not kept).");
+        return action;
+    }
+    ui.separator();
+    egui::ScrollArea::vertical()
+        .id_salt("history list")
+        .max_height(180.0)
+        .show(ui, |ui| {
+            egui::Grid::new("history grid")
+                .striped(true)
+                .show(ui, |ui| {
+                    ui.strong("A");
+                    ui.strong("B");
+                    ui.strong("#");
+                    ui.strong("run");
+                    ui.strong("s");
+                    ui.strong("RMS e °");
+                    ui.strong("chatter");
+                    ui.strong("");
+                    ui.end_row();
+                    for e in history.entries().rev() {
+                        ui.radio_value(&mut view.a, Some(e.id), "")
+                            .on_hover_text(format!("hold #{} as A", e.id));
+                        ui.radio_value(&mut view.b, Some(e.id), "")
+                            .on_hover_text(format!("hold #{} as B", e.id));
+                        ui.label(format!("{}", e.id));
+                        ui.label(&e.label);
+                        ui.monospace(format!("{:.1}", e.duration_s));
+                        ui.monospace(format!("{:.3}", e.metrics[N]));
+                        ui.monospace(format!("{:.0}", e.metrics[N + 3]));
+                        ui.horizontal(|ui| {
+                            if ui
+                                .small_button(format!("Restore #{}", e.id))
+                                .on_hover_text("Its parameters into the panels; the run goes on")
+                                .clicked()
+                            {
+                                action = Some(HistoryAction::Restore(e.id));
+                            }
+                            if ui
+                                .small_button(format!("Re-run #{}", e.id))
+                                .on_hover_text("Its parameters, from the start")
+                                .clicked()
+                            {
+                                action = Some(HistoryAction::Rerun(e.id));
+                            }
+                        });
+                        ui.end_row();
+                    }
+                });
+        });
+    let (Some(a), Some(b)) = (
+        view.a.and_then(|id| history.get(id)),
+        view.b.and_then(|id| history.get(id)),
+    ) else {
+        ui.weak("Pick A and B to compare two runs.");
+        return action;
+    };
+    ui.separator();
+    ui.label(RichText::new(format!("A #{}  against  B #{}", a.id, b.id)).strong());
+    let diff = config_diff(&a.config, &b.config);
+    if diff.is_empty() {
+        ui.label("Same parameters.");
+    } else {
+        egui::Grid::new("history diff")
+            .striped(true)
+            .show(ui, |ui| {
+                ui.strong("parameter");
+                ui.strong("A");
+                ui.strong("B");
+                ui.end_row();
+                for (k, va, vb) in &diff {
+                    ui.monospace(k);
+                    ui.monospace(va);
+                    ui.monospace(vb);
+                    ui.end_row();
+                }
+            });
+    }
+    ui.add_space(4.0);
+    egui::Grid::new("history metrics")
+        .striped(true)
+        .show(ui, |ui| {
+            ui.strong("metric");
+            ui.strong("A");
+            ui.strong("B");
+            ui.strong("B − A");
+            ui.strong("%");
+            ui.end_row();
+            for (i, (name, unit)) in METRICS.iter().enumerate() {
+                let (x, y) = (a.metrics[i], b.metrics[i]);
+                ui.label(format!("{name} [{unit}]"));
+                ui.monospace(format!("{x:.4}"));
+                ui.monospace(format!("{y:.4}"));
+                ui.monospace(format!("{:+.4}", y - x));
+                ui.monospace(if x != 0.0 {
+                    format!("{:+.1}", 100.0 * (y - x) / x.abs())
+                } else {
+                    "-".into()
+                });
+                ui.end_row();
+            }
+        });
+    ui.horizontal(|ui| {
+        ui.label("Overlay: error of");
+        egui::ComboBox::from_label("joint")
+            .selected_text(format!(
+                "q{} {}",
+                view.joint,
+                crate::sim::JOINT_NAMES[view.joint.min(N - 1)]
+            ))
+            .show_ui(ui, |ui| {
+                for i in 0..N {
+                    ui.selectable_value(
+                        &mut view.joint,
+                        i,
+                        format!("q{i} {}", crate::sim::JOINT_NAMES[i]),
+                    );
+                }
+            });
+    });
+    let j = view.joint.min(N - 1);
+    let color = super::plots::JOINT_COLORS[j];
+    let line = |e: &Entry, k: usize| {
+        egui_plot::Line::new(
+            format!("{} #{}", ["A", "B"][k], e.id),
+            egui_plot::PlotPoints::new(
+                e.trace
+                    .iter()
+                    .map(|p| [p.t_s, p.error[j].to_degrees()])
+                    .collect(),
+            ),
+        )
+        .color(color)
+        .style(super::plots::run_line_style(k))
+        .width(1.5)
+    };
+    egui_plot::Plot::new("history overlay")
+        .height(180.0)
+        .legend(egui_plot::Legend::default())
+        .x_axis_label("t since the run's start [s]")
+        .y_axis_label(format!("e{j} [deg]"))
+        .allow_scroll(false)
+        .show(ui, |p| {
+            p.line(line(a, 0));
+            p.line(line(b, 1));
+        });
+    action
+}
+
+impl super::GaitlabApp {
+    /// The Run history window, when open (H toggles it).
+    pub(super) fn history_window(&mut self, ctx: &egui::Context) {
+        let mut open = self.show_history;
+        let mut action = None;
+        egui::Window::new("Run history")
+            .open(&mut open)
+            .default_width(640.0)
+            .default_height(ctx.content_rect().height() * 0.7)
+            .max_height(ctx.content_rect().height() * 0.85)
+            .show(ctx, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    action = history_ui(ui, &self.history, &mut self.history_view);
+                });
+            });
+        self.show_history = open;
+        match action {
+            Some(HistoryAction::Restore(id)) | Some(HistoryAction::Rerun(id)) => {
+                let Some(e) = self.history.get(id) else {
+                    return;
+                };
+                let mut config = e.config;
+                if self.settings.endless {
+                    config.simulation.steps = super::ENDLESS_STEPS;
+                }
+                if action == Some(HistoryAction::Rerun(id)) {
+                    self.load_config(config, &format!("run #{id} from the history"));
+                    self.set_playing(true);
+                } else {
+                    self.config = config;
+                    self.send_config_if_valid();
+                    self.say(format!("restored the parameters of run #{id}"), false);
+                }
+            }
+            Some(HistoryAction::Save) => {
+                let dir = std::path::PathBuf::from(self.history_view.folder.trim());
+                match save_dir(&dir, self.history.entries()) {
+                    Ok(n) => self.say(format!("saved {n} runs to {}", dir.display()), false),
+                    Err(e) => self.say(format!("cannot save the history: {e:#}"), true),
+                }
+            }
+            Some(HistoryAction::Load) => {
+                let dir = std::path::PathBuf::from(self.history_view.folder.trim());
+                match load_dir(&dir) {
+                    Ok(entries) => {
+                        let n = entries.len();
+                        for e in entries {
+                            let id = self.history.next_id();
+                            self.history.push(Entry { id, ..e });
+                        }
+                        self.say(format!("loaded {n} runs from {}", dir.display()), false);
+                    }
+                    Err(e) => self.say(format!("cannot load the history: {e:#}"), true),
+                }
+            }
+            Some(HistoryAction::Clear) => {
+                self.history.clear();
+                self.history_view.a = None;
+                self.history_view.b = None;
+            }
+            None => {}
+        }
+    }
+}

@@ -1,0 +1,186 @@
+//! What a plot reads out and writes: the 1-2-5 tick steps, the compared runs' line
+//! styles, the hover readout of the sample nearest the pointer, and a plot's data as
+//! CSV.
+
+use crate::sim::{JOINT_NAMES, Sample};
+
+/// The smallest of 1, 2, 5 × 10ᵏ at least `x` (x > 0).
+pub fn nice_step(x: f64) -> f64 {
+    if !(x.is_finite() && x > 0.0) {
+        return 1.0;
+    }
+    let p = 10f64.powf(x.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * p)
+        .find(|&s| s >= x * (1.0 - 1e-9))
+        .unwrap_or(10.0 * p)
+}
+
+/// Grid steps on the 1-2-5 sequence: fine lines at the smallest nice step the plot
+/// allows, labelled lines `label_factor` times further apart (so labels do not
+/// crowd: egui_plot hides labels closer than 20 px on y, 60 px on x), and strong
+/// lines five times further still. egui_plot's default, powers of ten, labels only
+/// 0 on a 70 px torque plot of ±400 N·m.
+pub fn grid_steps(base_step: f64, label_factor: f64) -> [f64; 3] {
+    let fine = nice_step(base_step);
+    let labelled = nice_step(fine * label_factor);
+    [fine, labelled, nice_step(labelled * 4.0)]
+}
+
+/// The line style of the `k`-th run of a comparison (main solid): the joints keep
+/// their colours and the runs differ by style.
+pub fn run_line_style(k: usize) -> egui_plot::LineStyle {
+    match k % 4 {
+        0 => egui_plot::LineStyle::Solid,
+        1 => egui_plot::LineStyle::Dashed { length: 8.0 },
+        2 => egui_plot::LineStyle::Dotted { spacing: 5.0 },
+        _ => egui_plot::LineStyle::Dashed { length: 3.0 },
+    }
+}
+
+/// The sample of `points` (in time order) nearest to `t_s`.
+pub fn nearest_sample<'s>(points: &[&'s Sample], t_s: f64) -> Option<&'s Sample> {
+    let i = points.partition_point(|s| s.t_s < t_s);
+    let after = points.get(i);
+    let before = i.checked_sub(1).and_then(|k| points.get(k));
+    match (before, after) {
+        (Some(b), Some(a)) => Some(if t_s - b.t_s <= a.t_s - t_s { b } else { a }),
+        (b, a) => b.or(a).copied(),
+    }
+}
+
+/// The hover readout: the time of the sample nearest the pointer and the value of
+/// each shown series at it, e.g. `t = 1.234 s` then `q0 ankle  +0.123 deg` per line.
+pub fn readout(
+    points: &[&Sample],
+    t_s: f64,
+    rows: &[usize],
+    value: &dyn Fn(&Sample, usize) -> f64,
+    unit: &str,
+) -> Option<String> {
+    let s = nearest_sample(points, t_s)?;
+    let mut text = format!("t = {:.3} s", s.t_s);
+    for &i in rows {
+        text.push_str(&format!(
+            "\nq{i} {:<12} {:+.4} {unit}",
+            JOINT_NAMES[i],
+            value(s, i)
+        ));
+    }
+    Some(text)
+}
+
+/// The data a plot shows: `t_s` then one column per series (`q0_ankle_N·m` ...), one
+/// row per point, numbers in shortest round-trip form.
+pub fn plot_csv(
+    points: &[&Sample],
+    rows: &[usize],
+    value: &dyn Fn(&Sample, usize) -> f64,
+    unit: &str,
+) -> String {
+    let unit = unit.replace(' ', "");
+    let mut out = String::from("t_s");
+    for &i in rows {
+        out.push_str(&format!(
+            ",q{i}_{}_{unit}",
+            JOINT_NAMES[i].replace(' ', "_")
+        ));
+    }
+    out.push('\n');
+    for s in points {
+        out.push_str(&s.t_s.to_string());
+        for &i in rows {
+            out.push(',');
+            out.push_str(&value(s, i).to_string());
+        }
+        out.push('\n');
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The hover readout names the sample nearest the pointer (ties to the earlier
+    /// one, past the ends the end samples) and the value of every shown series there.
+    #[test]
+    fn the_readout_gives_the_nearest_samples_values() {
+        let base = crate::sim::Simulation::from_config(&crate::sim::Config::default())
+            .unwrap()
+            .sample();
+        let samples: Vec<Sample> = (0..5)
+            .map(|i| {
+                let mut s = base;
+                s.t_s = 1.0 + 0.01 * i as f64;
+                s.tau = [i as f64, -2.0 * i as f64, 0.5, 0.0, 1e-3 * i as f64];
+                s
+            })
+            .collect();
+        let refs: Vec<&Sample> = samples.iter().collect();
+        let near = |t: f64| nearest_sample(&refs, t).map(|s| s.t_s);
+        assert_eq!(near(1.012), Some(1.01));
+        assert_eq!(near(1.016), Some(1.02));
+        assert_eq!(near(1.015), Some(1.01), "a tie goes to the earlier sample");
+        assert_eq!(near(-5.0), Some(1.0));
+        assert_eq!(near(9.0), Some(1.04));
+        assert_eq!(nearest_sample(&[], 1.0).map(|s| s.t_s), None);
+        let text = readout(&refs, 1.031, &[1, 4], &|s, i| s.tau[i], "N·m").unwrap();
+        assert_eq!(
+            text,
+            "t = 1.030 s\nq1 stance knee  -6.0000 N·m\nq4 swing knee   +0.0030 N·m"
+        );
+    }
+
+    /// A plot's CSV: a header naming each series with its unit, one row per point,
+    /// numbers that read back to the same values.
+    #[test]
+    fn a_plots_csv_holds_what_it_shows() {
+        let base = crate::sim::Simulation::from_config(&crate::sim::Config::default())
+            .unwrap()
+            .sample();
+        let samples: Vec<Sample> = (0..3)
+            .map(|i| {
+                let mut s = base;
+                s.t_s = 0.1 * i as f64;
+                s.tau = [1.0 / 3.0 * i as f64, -2.5, 0.0, 0.0, 7.0];
+                s
+            })
+            .collect();
+        let refs: Vec<&Sample> = samples.iter().collect();
+        let text = plot_csv(&refs, &[0, 4], &|s, i| s.tau[i], "N·m");
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines[0], "t_s,q0_ankle_N·m,q4_swing_knee_N·m");
+        assert_eq!(lines.len(), 4);
+        let last: Vec<f64> = lines[3].split(',').map(|x| x.parse().unwrap()).collect();
+        assert_eq!(last, vec![0.2, 2.0 / 3.0, 7.0]);
+    }
+
+    /// Grid steps follow 1-2-5 and grow by the asked-for factor at least.
+    #[test]
+    fn grid_steps_are_nice_and_spaced() {
+        assert_eq!(nice_step(0.13), 0.2);
+        assert_eq!(nice_step(3.0), 5.0);
+        assert_eq!(nice_step(5.0), 5.0);
+        assert_eq!(nice_step(7.0), 10.0);
+        assert_eq!(nice_step(1e-4), 1e-4);
+        assert_eq!(nice_step(-1.0), 1.0);
+        let [a, b, c] = grid_steps(7.3, 4.0);
+        assert_eq!([a, b, c], [10.0, 50.0, 200.0]);
+        assert!(b >= 4.0 * a && c >= 4.0 * b);
+    }
+
+    /// Compared runs keep the joints' colours and differ by line style: four runs, four
+    /// styles.
+    #[test]
+    fn compared_runs_have_distinct_line_styles() {
+        let styles: Vec<_> = (0..4).map(run_line_style).collect();
+        for a in 0..4 {
+            for b in a + 1..4 {
+                assert_ne!(styles[a], styles[b]);
+            }
+        }
+        assert_eq!(styles[0], egui_plot::LineStyle::Solid);
+    }
+}
