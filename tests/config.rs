@@ -250,6 +250,33 @@ fn type_errors_name_the_key() {
     assert!(e.starts_with("line 1: gait: invalid type"), "{e}");
 }
 
+/// The innermost key around the error is named, however deep the inline tables nest
+/// (the smallest span wins over the tables that hold it), and a key that toml's
+/// message already names is not named twice.
+#[test]
+fn the_innermost_key_is_named_once() {
+    let e = error_of(
+        "model = { shank = { mass_kg = \"x\", length_m = 0.37, com_m = 0.19, inertia_kgm2 = 0.28 } }\n",
+    );
+    assert!(
+        e.starts_with("line 1: model.shank.mass_kg: invalid type"),
+        "{e}"
+    );
+    let e = error_of("controller = { kp = [1.0, 2.0, 3.0, [4.0], 5.0] }\n");
+    assert!(
+        e.starts_with("line 1: controller.kp[3]: invalid type"),
+        "{e}"
+    );
+    let e = error_of("[gait]\nstep_length_m = 1.0\n[model.thigh]\nmass_kg = \"6.5\"\n");
+    assert!(
+        e.starts_with("line 4: model.thigh.mass_kg: invalid type"),
+        "{e}"
+    );
+    // toml already says `gaits`: the key is not put in front again
+    let e = error_of("gaits = 3\n");
+    assert!(e.starts_with("line 1: unknown field `gaits`"), "{e}");
+}
+
 /// A field that is not in the file but whose default no longer fits says so.
 #[test]
 fn a_default_that_does_not_fit_is_named_as_not_in_the_file() {

@@ -660,6 +660,50 @@ fn recorded_runs_are_bounded_by_their_sample_count() {
     assert!(out[0].error.is_some());
 }
 
+/// The limit is inclusive: a run of exactly `MAX_RECORDED_SAMPLES` samples (one step of
+/// one integrator step each, plus t = 0) is kept, alone and side by side; one more
+/// sample is refused. The count is the run's own: `recorded_samples` equals the
+/// number of samples a short run keeps.
+#[test]
+fn recorded_runs_may_hold_exactly_the_limit() {
+    use gaitlab::sim::run::{MAX_RECORDED_SAMPLES, recorded_samples};
+    let mut config = Config::preset("case1").unwrap();
+    config.simulation.steps = 2;
+    config.simulation.dt_s = 0.01;
+    let valid = config.validated().unwrap();
+    let out = gaitlab::sim::run(&config).unwrap();
+    assert!(out.error.is_none());
+    assert_eq!(out.samples.len(), 201);
+    assert_eq!(recorded_samples(&valid), out.samples.len());
+
+    // dt = T_c: one integrator step per walking step; the run stops at once as diverged
+    config.simulation.dt_s = config.gait.step_period_s;
+    config.simulation.max_joint_speed_radps = 1e-3;
+    config.simulation.steps = MAX_RECORDED_SAMPLES - 1;
+    assert_eq!(
+        recorded_samples(&config.validated().unwrap()),
+        MAX_RECORDED_SAMPLES
+    );
+    assert!(gaitlab::sim::run(&config).unwrap().error.is_some());
+    assert!(
+        gaitlab::sim::compare::run_in_lock_step(&[config]).unwrap()[0]
+            .error
+            .is_some()
+    );
+    config.simulation.steps = MAX_RECORDED_SAMPLES;
+    for e in [
+        gaitlab::sim::run(&config).unwrap_err(),
+        gaitlab::sim::compare::run_in_lock_step(&[config]).unwrap_err(),
+    ] {
+        assert_eq!(e.field, "simulation.steps");
+        assert!(
+            e.message
+                .starts_with(&format!("{} samples", MAX_RECORDED_SAMPLES + 1)),
+            "{e}"
+        );
+    }
+}
+
 /// The actuator limit clamps beyond it and only beyond it: a torque exactly at ±limit
 /// passes unchanged and is not counted as saturated.
 #[test]

@@ -3,27 +3,20 @@
 
 use super::config::Config;
 use super::error::ParamError;
-use super::run::{MAX_RECORDED_SAMPLES, Recorder, RunOutput, run_in_lock_step_streaming};
+use super::run::{
+    Recorder, RunOutput, check_recordable, recorded_samples, run_in_lock_step_streaming,
+};
 
 /// Runs every configuration for its `simulation.steps`, in lock step, keeping every
-/// sample (at most [`MAX_RECORDED_SAMPLES`] per run).
+/// sample (at most [`super::run::MAX_RECORDED_SAMPLES`] per run, checked for every run
+/// before any runs).
 pub fn run_in_lock_step(configs: &[Config]) -> Result<Vec<RunOutput>, ParamError> {
     let valid = configs
         .iter()
         .map(Config::validated)
         .collect::<Result<Vec<_>, _>>()?;
     for v in &valid {
-        let c = v.config();
-        let n = (c.gait.step_period_s / c.simulation.dt_s).ceil() * c.simulation.steps as f64;
-        if n > MAX_RECORDED_SAMPLES as f64 {
-            return Err(ParamError::new(
-                "simulation.steps",
-                format!(
-                    "about {n:.0} samples per run are too many to keep in memory (at most \
-                     {MAX_RECORDED_SAMPLES}); stream the comparison instead"
-                ),
-            ));
-        }
+        check_recordable(recorded_samples(v), "stream the comparison instead")?;
     }
     let mut recorders = vec![Recorder::default(); valid.len()];
     let ends = run_in_lock_step_streaming(&valid, &mut recorders).expect("recorders never fail");

@@ -166,10 +166,10 @@ fn syntax_message(src: &str, e: &toml::de::Error) -> String {
 fn key_at(src: &str, offset: usize) -> Option<String> {
     use toml::Spanned;
     use toml::de::{DeTable, DeValue};
+    // a key or a value spans at least one byte (toml has no empty key or value)
     fn within<T>(s: &Spanned<T>, offset: usize) -> Option<usize> {
         let r = s.span();
-        (r.start <= offset && (offset < r.end || r.is_empty() && offset == r.start))
-            .then(|| r.len())
+        (r.start <= offset && offset < r.end).then(|| r.len())
     }
     fn walk_value(
         v: &Spanned<DeValue>,
@@ -221,18 +221,18 @@ fn locate_field(src: &str, field: &str) -> Option<usize> {
     let root = DeTable::parse(src).ok()?;
     let mut table = root.get_ref();
     let mut best: Option<usize> = None;
-    let parts: Vec<&str> = field.split('.').collect();
-    for (k, part) in parts.iter().enumerate() {
+    for part in field.split('.') {
         let (key, index) = match part.split_once('[') {
             Some((key, rest)) => (key, rest.trim_end_matches(']').parse::<usize>().ok()),
-            None => (*part, None),
+            None => (part, None),
         };
         let Some((name, value)) = table.get_key_value(key) else {
             break;
         };
         best = Some(name.span().start);
         match value.get_ref() {
-            DeValue::Table(t) if k + 1 < parts.len() => table = t,
+            // a table at the last part ends the loop as well: the field is the table
+            DeValue::Table(t) => table = t,
             DeValue::Array(a) => {
                 if let Some(item) = index.and_then(|i| a.get(i)) {
                     best = Some(item.span().start);

@@ -236,24 +236,38 @@ impl RunOutput {
 /// At most this many samples are kept by [`run`] (about 260 MB); longer runs stream.
 pub const MAX_RECORDED_SAMPLES: usize = 600_000;
 
+/// The samples a recorded run of `valid` keeps: the one at t = 0 and one per
+/// integrator step, `substeps_per_step · steps + 1` (saturating).
+pub fn recorded_samples(valid: &ValidConfig) -> usize {
+    super::params::substeps_per_step(valid.gait().period(), valid.config().simulation.dt_s)
+        .saturating_mul(valid.config().simulation.steps)
+        .saturating_add(1)
+}
+
+/// Refuses, as `simulation.steps`, a recording of more than [`MAX_RECORDED_SAMPLES`]
+/// samples; `instead` says what to do (stream the run, or the comparison).
+pub fn check_recordable(samples: usize, instead: &str) -> Result<(), ParamError> {
+    if samples > MAX_RECORDED_SAMPLES {
+        return Err(ParamError::new(
+            "simulation.steps",
+            format!(
+                "{samples} samples are too many to keep in memory (at most \
+                 {MAX_RECORDED_SAMPLES}); {instead}"
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// Runs a configuration and keeps every sample. Refuses a run longer than
 /// [`MAX_RECORDED_SAMPLES`] samples: stream those with [`run_streaming`].
 pub fn run(config: &Config) -> Result<RunOutput, ParamError> {
     let valid = config.validated()?;
-    let sim = Simulation::new(&valid);
-    let total = sim
-        .substeps_per_step()
-        .saturating_mul(config.simulation.steps)
-        .saturating_add(1);
-    if total > MAX_RECORDED_SAMPLES {
-        return Err(ParamError::new(
-            "simulation.steps",
-            format!(
-                "{total} samples are too many to keep in memory (at most {MAX_RECORDED_SAMPLES}); \
-                 stream the run instead (gaitlab run streams its CSV)"
-            ),
-        ));
-    }
+    let total = recorded_samples(&valid);
+    check_recordable(
+        total,
+        "stream the run instead (gaitlab run streams its CSV)",
+    )?;
     let mut rec = Recorder {
         samples: Vec::with_capacity(total),
         step_ends: Vec::new(),
