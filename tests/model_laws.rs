@@ -668,6 +668,11 @@ fn run_bounds_are_exact() {
             "T = {t}, dt = {dt}: n = {n} is not the least"
         );
     }
+    // absurd values saturate instead of overflowing or wrapping
+    assert_eq!(substeps_per_step(1.0, 1e-300), usize::MAX);
+    assert_eq!(substeps_per_step(1.0, 0.0), usize::MAX);
+    assert_eq!(substeps_per_step(1.0, f64::NAN), 1);
+    assert_eq!(substeps_per_step(1.0, 1e300), 1);
 }
 
 /// Relabeling (eq. 13) moves every per-leg plant parameter with its leg: the link

@@ -151,12 +151,9 @@ impl SimParams {
 }
 
 /// Integrator steps per walking step for a requested dt: dt is rounded down so that a
-/// whole number of steps fills T_c. Saturates (rather than overflowing) for absurd dt.
+/// whole number of steps fills T_c. Saturates (rather than overflowing) for absurd dt:
+/// a float's `as usize` gives `usize::MAX` for +∞ and anything above it, and `max(1.0)`
+/// has already turned a NaN into 1.
 pub fn substeps_per_step(step_period_s: f64, dt_s: f64) -> usize {
-    let n = ((step_period_s / dt_s) - 1e-9).ceil().max(1.0);
-    if n.is_finite() && n < usize::MAX as f64 {
-        n as usize
-    } else {
-        usize::MAX
-    }
+    ((step_period_s / dt_s) - 1e-9).ceil().max(1.0) as usize
 }
