@@ -166,6 +166,34 @@ mod tests {
         ));
     }
 
+    /// The limits are what they say: a speed exactly at the limit runs on, and the hip
+    /// is above the ground by eq. 2, h = L₁ cos θ₁ + L₂ cos θ₂ with θ₂ = q₀ − q₁: a
+    /// micro-radian either side of h = 0 decides, and a hip exactly at the ground
+    /// (links of length 0) has not fallen.
+    #[test]
+    fn the_speed_limit_and_the_ground_are_where_eq_2_puts_them() {
+        let links = ModelParams::default().links();
+        let mut x = [0.0; 3 * N];
+        x[N + 2] = -100.0;
+        assert!(check_state(&x, 100.0, &links, AT).is_ok());
+        let (l1, l2) = (links[0].length_m, links[1].length_m);
+        let q0: f64 = 1.0;
+        let q1_ground = q0 - (-l1 * q0.cos() / l2).acos();
+        x[N + 2] = 0.0;
+        x[0] = q0;
+        x[1] = q1_ground + 1e-6;
+        assert!(check_state(&x, 100.0, &links, AT).is_ok());
+        x[1] = q1_ground - 1e-6;
+        let Err(SimError::Fell { hip_height_m, .. }) = check_state(&x, 100.0, &links, AT) else {
+            panic!("the hip a micro-radian below the ground must stop the run")
+        };
+        assert!(hip_height_m < 0.0 && hip_height_m > -1e-6, "{hip_height_m}");
+        let mut flat = links;
+        flat[0].length_m = 0.0;
+        flat[1].length_m = 0.0;
+        assert!(check_state(&x, 100.0, &flat, AT).is_ok());
+    }
+
     #[test]
     fn a_singular_inertia_is_blamed_on_the_state_then_on_the_pivot() {
         let mut x = [0.0; 3 * N];
