@@ -2,8 +2,11 @@
 //! changes follow the physical legs, the closed loop converges at the integrator's
 //! order, and the cached evaluation behind each sample is never stale.
 
+use std::io;
+
 use gaitlab::sim::{
-    self, Config, Integrator, N, Quantity, Recorder, SimError, Simulation, run_streaming,
+    self, Config, Integrator, N, Quantity, Recorder, Sample, SampleSink, SimError, Simulation,
+    StepEnd, run_in_lock_step_streaming, run_streaming,
 };
 
 fn preset(name: &str) -> Config {
@@ -146,14 +149,18 @@ fn final_q(integrator: Integrator, dt: f64) -> [f64; N] {
     sim.state().q
 }
 
-/// The product's integrator, through the whole closed loop, converges at its order:
-/// halving dt divides the error by about 2⁴ for RK4 and 2 for semi-implicit Euler.
+/// The product's integrator, through the whole closed loop, converges at the order
+/// it states: halving dt divides the error by about 2^order (2⁴ for RK4, 2 for
+/// semi-implicit Euler), within 25 % for RK4 (its error at these steps still carries
+/// the next order's term) and 15 % for Euler.
 #[test]
 fn closed_loop_converges_at_the_integrators_order() {
-    for (integrator, lo, hi) in [
-        (Integrator::Rk4, 12.0, 20.0),
-        (Integrator::SemiImplicitEuler, 1.7, 2.3),
+    for (integrator, margin) in [
+        (Integrator::Rk4, 0.25),
+        (Integrator::SemiImplicitEuler, 0.15),
     ] {
+        let expected = 2f64.powi(integrator.order() as i32);
+        let (lo, hi) = (expected * (1.0 - margin), expected * (1.0 + margin));
         let exact = final_q(Integrator::Rk4, 1.0 / 4000.0);
         let err = |dt: f64| {
             let q = final_q(integrator, dt);
@@ -168,7 +175,8 @@ fn closed_loop_converges_at_the_integrators_order() {
         println!("{integrator:?}: errors {coarse:e} -> {fine:e}, ratio {ratio:.2}");
         assert!(
             (lo..hi).contains(&ratio),
-            "{integrator:?}: error ratio {ratio} for half the step"
+            "{integrator:?}: error ratio {ratio} for half the step, 2^{} expected",
+            integrator.order()
         );
     }
 }
@@ -233,4 +241,78 @@ fn a_divergence_names_the_joint_and_the_quantity() {
             .iter()
             .all(|s| s.q.iter().all(|v| v.is_finite()))
     );
+}
+
+/// A sink that has what it needs after `wanted` samples, counting what it hears.
+struct FirstSamples {
+    wanted: usize,
+    samples: usize,
+    step_ends: usize,
+}
+
+impl FirstSamples {
+    fn new(wanted: usize) -> Self {
+        Self {
+            wanted,
+            samples: 0,
+            step_ends: 0,
+        }
+    }
+}
+
+impl SampleSink for FirstSamples {
+    fn on_sample(&mut self, _: &Sample) -> io::Result<()> {
+        self.samples += 1;
+        Ok(())
+    }
+    fn on_step_end(&mut self, _: &StepEnd) -> io::Result<()> {
+        self.step_ends += 1;
+        Ok(())
+    }
+    fn done(&self) -> bool {
+        self.samples >= self.wanted
+    }
+}
+
+/// Sinks compose: a pair hears every sample and every step end, through references
+/// too, and a run stops when both of its sinks are done, not when one is.
+#[test]
+fn a_pair_of_sinks_hears_everything_and_stops_when_both_are_done() {
+    let mut config = preset("case1");
+    config.simulation.steps = 3;
+    let valid = config.validated().unwrap();
+
+    let mut rec = Recorder::default();
+    let mut early = FirstSamples::new(100);
+    let end = run_streaming(&valid, &mut (&mut rec, &mut early)).unwrap();
+    assert_eq!(end.samples, 3001, "a recorder is never done");
+    assert_eq!((rec.samples.len(), rec.step_ends.len()), (3001, 3));
+    assert_eq!((early.samples, early.step_ends), (3001, 3));
+
+    let (mut first, mut second) = (FirstSamples::new(100), FirstSamples::new(1500));
+    let end = run_streaming(&valid, &mut (&mut first, &mut second)).unwrap();
+    assert_eq!(end.samples, 1500);
+    assert_eq!((first.samples, second.samples), (1500, 1500));
+    assert_eq!((first.step_ends, second.step_ends), (1, 1));
+}
+
+/// Runs in lock step report how many samples each handed its own sink, runs of
+/// different lengths included.
+#[test]
+fn lock_step_runs_count_their_own_samples() {
+    let valid: Vec<_> = [1, 2]
+        .map(|steps| {
+            let mut config = preset("case2-smc");
+            config.simulation.steps = steps;
+            config.validated().unwrap()
+        })
+        .into();
+    let mut sinks = [Recorder::default(), Recorder::default()];
+    let ends = run_in_lock_step_streaming(&valid, &mut sinks).unwrap();
+    assert_eq!(ends.len(), 2);
+    for (end, sink) in ends.iter().zip(&sinks) {
+        assert_eq!(end.samples, sink.samples.len());
+        assert!(end.error.is_none());
+    }
+    assert_eq!((ends[0].samples, ends[1].samples), (1001, 2001));
 }

@@ -482,6 +482,51 @@ fn bad_gaits_are_refused_with_the_parameter_to_change() {
     );
 }
 
+/// The swing leg out of reach at the step's start, where its hip-to-tip span is
+/// L_SL/2 − x_hip across and H down: when the horizontal span fits the leg with room
+/// (under 95 % of L₄ + L₅), a lower hip brings the tip within reach and the error names
+/// hip_height_m; when the step alone is too wide for the leg, it names step_length_m.
+#[test]
+fn a_swing_leg_out_of_reach_blames_the_hip_or_the_step_by_its_horizontal_span() {
+    let model = BipedModel::paper();
+    let leg = model.links[3].length_m + model.links[4].length_m;
+    let d = GaitParams::default();
+    // across 0.7 − 0.2 = 0.5 m, down 0.836 m: 0.97 m, beyond the 0.89 m leg
+    let high_hip = GaitParams {
+        step_length_m: 1.4,
+        hip_half_travel_m: 0.2,
+        ..d
+    };
+    let across = high_hip.step_length_m / 2.0 - high_hip.hip_half_travel_m;
+    assert!(across < 0.95 * leg && across.hypot(high_hip.hip_height_m) > leg);
+    let e = high_hip.build(&model).unwrap_err();
+    assert_eq!(e.field, "gait.hip_height_m", "{}", e.message);
+    assert!(
+        e.message.contains("the swing leg") && e.message.contains("t = 0.000 s"),
+        "{}",
+        e.message
+    );
+    // the change it names works: with the hip at 0.7 m the span is 0.86 m
+    GaitParams {
+        hip_height_m: 0.7,
+        ..high_hip
+    }
+    .build(&model)
+    .unwrap();
+
+    // across 0.875 m, more than 95 % of the leg: no hip height would do
+    let wide = GaitParams {
+        step_length_m: 1.75,
+        hip_half_travel_m: 0.0,
+        ..d
+    };
+    let across = wide.step_length_m / 2.0;
+    assert!(across >= 0.95 * leg && wide.step_length_m <= 2.0 * leg);
+    let e = wide.build(&model).unwrap_err();
+    assert_eq!(e.field, "gait.step_length_m", "{}", e.message);
+    assert!(e.message.contains("the swing leg"), "{}", e.message);
+}
+
 /// Bad model parameters are refused by name.
 #[test]
 fn bad_models_are_refused_with_the_parameter_to_change() {

@@ -442,3 +442,48 @@ fn the_live_accumulator_does_not_grow() {
     );
     assert_eq!(live.peak_power_w(), full.peak_power_w());
 }
+
+/// Chattering is the torques' total variation over the time the samples span, from
+/// the first sample to the last: Σⱼ Σₖ |τⱼ(tₖ₊₁) − τⱼ(tₖ)| / (t_last − t_first), also
+/// for samples that start mid-run; one sample or none spans no time and chatters 0.
+#[test]
+fn chattering_is_variation_over_the_time_spanned() {
+    let mut config = preset("case2-smc");
+    config.simulation.steps = 1;
+    let out = sim::run(&config).unwrap();
+    let window = &out.samples[400..=900];
+    let (t0, t1) = (window[0].t_s, window[window.len() - 1].t_s);
+    assert!(t0 > 0.3 && t1 - t0 > 0.45, "{t0} {t1}");
+    let mut acc = sim::MetricsAccumulator::default();
+    let mut variation = [0.0; N];
+    for (k, s) in window.iter().enumerate() {
+        acc.add(s);
+        if k > 0 {
+            for j in 0..N {
+                variation[j] += (s.tau[j] - window[k - 1].tau[j]).abs();
+            }
+        }
+    }
+    assert!(variation.iter().all(|&v| v > 0.0), "{variation:?}");
+    let per_joint = acc.metrics().effort.chattering_nm_per_s;
+    for j in 0..N {
+        assert_relative_eq!(per_joint[j], variation[j] / (t1 - t0), max_relative = 1e-12);
+    }
+    let total = variation.iter().sum::<f64>() / (t1 - t0);
+    assert_relative_eq!(acc.chattering_total_nm_per_s(), total, max_relative = 1e-12);
+    assert_relative_eq!(
+        acc.metrics().effort.chattering_total_nm_per_s,
+        total,
+        max_relative = 1e-12
+    );
+
+    let empty = sim::MetricsAccumulator::default();
+    let mut one = sim::MetricsAccumulator::default();
+    one.add(&window[0]);
+    for (what, acc) in [("no sample", empty), ("one sample", one)] {
+        let m = acc.metrics();
+        assert_eq!(acc.chattering_total_nm_per_s(), 0.0, "{what}");
+        assert_eq!(m.effort.chattering_nm_per_s, [0.0; N], "{what}");
+        assert_eq!(m.effort.chattering_total_nm_per_s, 0.0, "{what}");
+    }
+}

@@ -169,6 +169,55 @@ fn center_of_mass_is_the_mass_weighted_mean_of_the_links() {
 }
 
 /// K = Σ ½ mᵢ |vᵢ|² + ½ Iᵢ θ̇ᵢ² (eq. 55) = ½ q̇ᵀ D_q q̇ (eq. 11), P = g Σ mᵢ yᵢ (eq. 57).
+/// The joints of a posture follow the links from the stance foot (Fig. 1, eq. 4):
+/// the stance links and the torso point up along (sin θ, cos θ), the swing links down
+/// along (sin θ, −cos θ); the same from θ or from its sines and cosines.
+#[test]
+fn joint_positions_follow_the_links_from_the_foot() {
+    let model = ModelParams::default().build().unwrap();
+    let l = table2_links().map(|k| k.1);
+    for th in postures() {
+        let at = |from: [f64; 2], j: usize, up: bool| {
+            along(
+                Pv {
+                    p: from,
+                    v: [0.0; 2],
+                },
+                l[j],
+                up,
+                th[j],
+                0.0,
+            )
+            .p
+        };
+        let knee = at([0.0; 2], 0, true);
+        let hip = at(knee, 1, true);
+        let head = at(hip, 2, true);
+        let swing_knee = at(hip, 3, false);
+        let tip = at(swing_knee, 4, false);
+        let sin = th.map(f64::sin);
+        let cos = th.map(f64::cos);
+        for pose in [model.pose(&th), model.pose_from_trig(&sin, &cos)] {
+            assert_eq!(pose.stance_foot, [0.0; 2]);
+            for (name, got, want) in [
+                ("stance knee", pose.stance_knee, knee),
+                ("hip", pose.hip, hip),
+                ("head", pose.head, head),
+                ("swing knee", pose.swing_knee, swing_knee),
+                ("swing tip", pose.swing_tip, tip),
+            ] {
+                for c in 0..2 {
+                    assert!(
+                        close(got[c], want[c], 1e-14),
+                        "{name} {th:?}: {got:?} vs {want:?}"
+                    );
+                }
+            }
+        }
+        assert_eq!(model.swing_tip(&th), model.pose(&th).swing_tip);
+    }
+}
+
 #[test]
 fn total_energy_is_kinetic_plus_potential_from_the_geometry() {
     let m = BipedModel::paper();
@@ -492,6 +541,16 @@ fn nominal_means_the_plant_is_the_model() {
             "{pp:?}"
         );
     }
+    // a torso whose m·d / m rounds off d (44.07 kg with its COM at 0.37 m): without a
+    // payload the plant keeps it bit for bit, no lumping computed
+    let mut odd = ModelParams::default();
+    odd.torso.com_m = 0.37;
+    let m = odd.torso.mass_kg;
+    assert_ne!((m * 0.37) / m, 0.37);
+    assert_eq!(
+        PlantParams::default().build(&odd).unwrap(),
+        odd.build().unwrap()
+    );
 }
 
 /// The documented plant bounds: 0 ≤ payload ≤ MAX_MASS, 0 ≤ h ≤ L_torso, percentages

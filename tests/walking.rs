@@ -627,3 +627,73 @@ fn step_ends_hold_the_last_instant_of_each_step() {
         );
     }
 }
+
+/// The desired posture drawn beside the walker is the posture of q_d at the current
+/// time: the same angles as the sample's q_des, and its hip and swing tip are the
+/// gait's Cartesian paths (the IK round trip), at every substep checked.
+#[test]
+fn the_desired_pose_is_the_posture_of_q_d_now() {
+    let mut config = preset("case1");
+    config.simulation.steps = 2;
+    let model = config.model.build().unwrap();
+    let mut sim = sim::Simulation::from_config(&config).unwrap();
+    let mut checked = 0;
+    let mut k = 0;
+    while !sim.finished() {
+        if k % 37 == 0 || sim.state().substep <= 1 {
+            let s = sim.sample();
+            let pose = sim.desired_pose();
+            assert_eq!(
+                pose,
+                model.pose(&coords::theta_from_q(&s.q_des)),
+                "t = {}",
+                s.t_s
+            );
+            for c in 0..2 {
+                let hip = s.hip_des_world[c] - if c == 0 { s.stance_x_m } else { 0.0 };
+                let tip = s.swing_tip_des_world[c] - if c == 0 { s.stance_x_m } else { 0.0 };
+                assert!((pose.hip[c] - hip).abs() < 1e-9, "t = {}", s.t_s);
+                assert!((pose.swing_tip[c] - tip).abs() < 1e-9, "t = {}", s.t_s);
+            }
+            checked += 1;
+        }
+        sim.advance().unwrap();
+        k += 1;
+    }
+    // every 37th of the 2000 steps (55), and the first substeps of the two steps
+    // (k = 1 and 1001; k = 0 is a 37th)
+    assert_eq!(checked, 57);
+}
+
+/// A step records every joint that is at its torque limit during the step, at the
+/// step's start time: a step that starts at the limit (the sample before it) has
+/// that joint's last saturation at the sample's time, also where the torque leaves
+/// the limit within the step.
+#[test]
+fn a_step_that_starts_at_a_limit_records_its_time() {
+    let mut config = preset("case1");
+    config.actuators.torque_limit_nm = [300.0, 200.0, f64::INFINITY, f64::INFINITY, f64::INFINITY];
+    let mut sim = sim::Simulation::from_config(&config).unwrap();
+    let (mut checked, mut leaves) = (0, 0);
+    while !sim.finished() {
+        let before = sim.sample();
+        sim.advance().unwrap();
+        let after = sim.sample();
+        for i in 0..N {
+            if before.saturated[i] {
+                let last = sim.state().last_saturation_s[i];
+                assert!(
+                    (last - before.t_s).abs() < 1e-12,
+                    "joint {i} at t = {}: {last}",
+                    before.t_s
+                );
+                checked += 1;
+                leaves += !after.saturated[i] as usize;
+            }
+        }
+    }
+    assert!(
+        checked > 10 && leaves > 0,
+        "{checked} steps at a limit, {leaves} leaving it"
+    );
+}

@@ -384,7 +384,7 @@ impl Gait {
         for i in 0..=CHECK_SAMPLES {
             let t = tc * i as f64 / CHECK_SAMPLES as f64;
             let y = self.swing_y.eval(t, 0);
-            if y < -1e-12 {
+            if below_ground(y) {
                 return Err(ParamError::new(
                     "gait.max_clearance_time_s",
                     format!(
@@ -441,7 +441,7 @@ impl Gait {
                 self.lengths[3],
             ),
         };
-        dx.abs() < 0.95 * (lower + upper)
+        spans_horizontally(dx, lower, upper)
     }
 
     /// Step period T_c in s.
@@ -473,16 +473,16 @@ impl Gait {
         std::array::from_fn(|i| end[i] - start[i])
     }
 
-    /// When the gait does not repeat from step to step (a reference jump above 0.01°
-    /// at the step change): the joint with the largest jump, the jump in degrees, and
-    /// the hip half-travel x_hip = L_SL / 4 that removes it (the other parameters
-    /// kept; the condition of the default gait).
+    /// When the gait does not repeat from step to step (a reference jump above
+    /// `PERIODIC_JUMP_DEG` = 0.01° at the step change): the joint with the largest
+    /// jump, the jump in degrees, and the hip half-travel x_hip = L_SL / 4 that removes
+    /// it (the other parameters kept; the condition of the default gait).
     pub fn periodicity_defect(&self) -> Option<PeriodicityDefect> {
         let jump = self.step_change_jump();
         let (joint, worst) = (0..N)
             .map(|i| (i, jump[i]))
             .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()))?;
-        (worst.abs().to_degrees() > 0.01).then(|| PeriodicityDefect {
+        breaks_period(worst.to_degrees()).then(|| PeriodicityDefect {
             joint,
             jump_deg: worst.to_degrees(),
             hip_half_travel_m: self.params.step_length_m / 4.0,
@@ -539,4 +539,60 @@ impl Gait {
 enum Leg {
     Stance,
     Swing,
+}
+
+/// How far below the ground the swing tip may be by rounding alone, in m: Y_SL is 0 at
+/// both ends of the step, where the quintic evaluates to about 1e-16.
+const GROUND_ROUNDING_M: f64 = 1e-12;
+
+/// Share of a leg's length (L_thigh + L_shank) a horizontal span may take for lowering
+/// the hip alone to bring the tip within reach (the vertical span then takes the rest).
+const HORIZONTAL_REACH_SHARE: f64 = 0.95;
+
+/// Largest reference jump at the step change, in degrees, of a gait that repeats.
+const PERIODIC_JUMP_DEG: f64 = 0.01;
+
+/// Whether a swing-tip height y (m) is below the ground, beyond rounding.
+fn below_ground(y: f64) -> bool {
+    y < -GROUND_ROUNDING_M
+}
+
+/// Whether a horizontal hip-to-tip distance dx (m) leaves room for a hip low enough
+/// to reach the tip with links `lower` and `upper` (m).
+fn spans_horizontally(dx: f64, lower: f64, upper: f64) -> bool {
+    dx.abs() < HORIZONTAL_REACH_SHARE * (lower + upper)
+}
+
+/// Whether a reference jump at the step change (degrees, either sign) breaks the
+/// gait's periodicity.
+fn breaks_period(jump_deg: f64) -> bool {
+    jump_deg.abs() > PERIODIC_JUMP_DEG
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Each tolerance admits its bound and refuses the next float past it.
+    #[test]
+    fn tolerances_hold_at_their_bounds() {
+        assert!(!below_ground(0.0));
+        assert!(!below_ground(-GROUND_ROUNDING_M));
+        assert!(below_ground((-GROUND_ROUNDING_M).next_down()));
+        assert!(below_ground(-1e-3));
+
+        let (lower, upper) = (0.37, 0.52);
+        let bound = HORIZONTAL_REACH_SHARE * (lower + upper);
+        for sign in [1.0, -1.0] {
+            assert!(spans_horizontally(sign * bound.next_down(), lower, upper));
+            assert!(!spans_horizontally(sign * bound, lower, upper));
+        }
+        assert!(spans_horizontally(0.0, lower, upper));
+
+        for sign in [1.0, -1.0] {
+            assert!(!breaks_period(sign * PERIODIC_JUMP_DEG));
+            assert!(breaks_period(sign * PERIODIC_JUMP_DEG.next_up()));
+        }
+        assert!(!breaks_period(0.0));
+    }
 }

@@ -46,15 +46,16 @@ pub const RK4: Tableau<4> = Tableau {
 };
 
 impl<const S: usize> Tableau<S> {
-    /// Whether the tableau is consistent: Σ bⱼ = 1 and cᵢ = Σⱼ aᵢⱼ (row sums).
+    /// Whether the tableau is consistent and explicit: Σ bⱼ = 1, cᵢ = Σⱼ aᵢⱼ (row
+    /// sums), and aᵢⱼ = 0 for j ≥ i.
     pub fn is_consistent(&self) -> bool {
-        let b: f64 = self.b_numerators.iter().sum::<f64>() / self.b_denominator;
+        // the numerators are integers, so their sum in floating point is exact
+        let weights = self.b_numerators.iter().sum::<f64>() == self.b_denominator;
         let rows = (0..S).all(|i| {
             let sum: f64 = self.a[i].iter().sum();
-            (sum - self.c_half_steps[i] as f64 / 2.0).abs() < 1e-15
-                && self.a[i][i..].iter().all(|&v| v == 0.0)
+            row_sum_matches(sum, self.c_half_steps[i]) && self.a[i][i..].iter().all(|&v| v == 0.0)
         });
-        (b - 1.0).abs() < 1e-15 && rows
+        weights && rows
     }
 
     /// One step of the explicit scheme from `x0`, with `k1` = f(0, x0) given.
@@ -90,6 +91,15 @@ impl<const S: usize> Tableau<S> {
             x0[m] + scale * sum
         }))
     }
+}
+
+/// How far a row sum of a may be from its node: rounding of coefficients printed as
+/// decimals (RK4's are exact).
+const ROW_SUM_TOLERANCE: f64 = 1e-15;
+
+/// Whether a row sum of a equals the node c = `c_half_steps` / 2, to rounding.
+fn row_sum_matches(sum: f64, c_half_steps: usize) -> bool {
+    (sum - c_half_steps as f64 / 2.0).abs() < ROW_SUM_TOLERANCE
 }
 
 /// The integration scheme of a run.
@@ -163,7 +173,48 @@ mod tests {
         assert!(RK4.is_consistent());
         let mut bad = RK4;
         bad.b_numerators[0] = 2.0;
-        assert!(!bad.is_consistent());
+        assert!(!bad.is_consistent(), "Σ b = 7/6");
+        // a row sum off its node, the tableau still explicit
+        let mut bad = RK4;
+        bad.a[2][0] = 0.1;
+        assert!(!bad.is_consistent(), "row 3 sums to 0.6, c₃ = 0.5");
+        // an implicit entry on the diagonal, the row sum still c₂ = 0.5
+        let mut bad = RK4;
+        bad.a[1] = [0.25, 0.25, 0.0, 0.0];
+        assert!(!bad.is_consistent(), "a₂₂ ≠ 0");
+        // the row-sum tolerance admits rounding and nothing from its bound on
+        assert!(row_sum_matches(0.5 + f64::EPSILON / 4.0, 1));
+        assert!(row_sum_matches(ROW_SUM_TOLERANCE.next_down(), 0));
+        assert!(!row_sum_matches(ROW_SUM_TOLERANCE, 0));
+        assert!(!row_sum_matches(-ROW_SUM_TOLERANCE, 0));
+    }
+
+    /// A scheme makes `stages()` evaluations a step: k₁, given, and one call of f for
+    /// each further stage.
+    #[test]
+    fn stages_count_the_evaluations_of_a_step() {
+        for scheme in Integrator::ALL {
+            let mut calls = 0;
+            let x0 = [1.0; STATE_LEN];
+            scheme
+                .step(&x0, &x0, 0.1, |_, x| -> Result<StateVector, ()> {
+                    calls += 1;
+                    Ok(*x)
+                })
+                .unwrap();
+            assert_eq!(1 + calls, scheme.stages(), "{scheme:?}");
+        }
+    }
+
+    /// The label a user reads is the name a preset file gives the scheme
+    /// (`integrator = "semi-implicit-euler"`), up to case and spaces.
+    #[test]
+    fn labels_are_the_preset_names() {
+        for scheme in Integrator::ALL {
+            let name = serde_json::to_string(&scheme).unwrap();
+            let label = scheme.label().to_lowercase().replace(' ', "-");
+            assert_eq!(format!("\"{label}\""), name);
+        }
     }
 
     /// ẏ = y on every component: one step is the Taylor polynomial of eʰ to the
@@ -178,19 +229,24 @@ mod tests {
         assert!(x1.iter().all(|v| (v - taylor4).abs() < 1e-15));
     }
 
+    /// q̇₁ = q̇₀ + h q̈₀, q₁ = q₀ + h q̇₁ and ∫e₁ = ∫e₀ + h e₀ on every joint, each
+    /// from its own entries (distinct values, so a swapped index shows).
     #[test]
     fn semi_implicit_euler_uses_the_new_velocity() {
-        // q̈ = −q (a harmonic oscillator), from q = 1, q̇ = 0
-        let mut x0 = [0.0; STATE_LEN];
-        x0[0] = 1.0;
-        let mut k1 = [0.0; STATE_LEN];
-        k1[N] = -1.0;
+        let h = 0.1;
+        let x0: StateVector = std::array::from_fn(|m| 1.0 + m as f64);
+        let k1: StateVector = std::array::from_fn(|m| -3.0 - 2.0 * m as f64);
         let x1 = Integrator::SemiImplicitEuler
-            .step(&x0, &k1, 0.1, |_, _| -> Result<StateVector, ()> {
+            .step(&x0, &k1, h, |_, _| -> Result<StateVector, ()> {
                 unreachable!("one stage")
             })
             .unwrap();
-        assert!((x1[N] - -0.1).abs() < 1e-15);
-        assert!((x1[0] - (1.0 - 0.01)).abs() < 1e-15);
+        for i in 0..N {
+            let v1 = x0[N + i] + h * k1[N + i];
+            assert!((x1[N + i] - v1).abs() < 1e-14, "q̇{i}");
+            assert!((x1[i] - (x0[i] + h * v1)).abs() < 1e-14, "q{i}");
+            let e1 = x0[2 * N + i] + h * k1[2 * N + i];
+            assert!((x1[2 * N + i] - e1).abs() < 1e-14, "∫e{i}");
+        }
     }
 }

@@ -208,11 +208,11 @@ impl MetricsAccumulator {
         self.count
     }
 
+    /// Time from the first sample to the last, s: 0 with one sample or none. A run's
+    /// clock only goes forward, so it is never negative; the callers take a duration
+    /// ≤ 0 (or NaN) as none.
     fn duration_s(&self) -> f64 {
-        match self.previous {
-            Some(p) if self.count > 1 && p.t_s > self.first_t_s => p.t_s - self.first_t_s,
-            _ => 0.0,
-        }
+        self.previous.map_or(0.0, |p| p.t_s - self.first_t_s)
     }
 
     /// max |e| per joint so far, rad.

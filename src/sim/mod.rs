@@ -57,7 +57,7 @@ pub use params::SimParams;
 pub use plant::{ActuatorParams, PlantParams};
 pub use run::{
     Recorder, RunEnd, RunOutput, RunStats, SampleSink, run, run_in_lock_step_streaming,
-    run_streaming, state_at,
+    run_streaming,
 };
 pub use state::{Sample, SimState, StepEnd};
 pub use walking::Simulation;

@@ -52,11 +52,6 @@ impl PlantParams {
             && self.inertia_error_pct == [0.0; N]
     }
 
-    /// Whether any friction acts.
-    pub fn has_friction(&self) -> bool {
-        self.viscous_friction_nms != [0.0; N] || self.coulomb_friction_nm != [0.0; N]
-    }
-
     /// Checks the values against the model.
     pub fn validate(&self, model: &ModelParams) -> Result<(), ParamError> {
         if !self.payload_kg.is_finite() || self.payload_kg < 0.0 {

@@ -52,12 +52,12 @@ impl ReferenceTable {
     }
 
     /// The reference at local time `half_index` · dt/2, clamped to [0, T_c]: borrowed
-    /// from the table (no copy) or computed.
+    /// from the table (no copy), or computed where there is no table or, defensively,
+    /// past its end (the stages reach half step 2n, the table's last, at most).
     #[inline]
     pub fn at(&self, half_index: usize) -> Cow<'_, Reference> {
         match self.table.get(half_index) {
             Some(r) => Cow::Borrowed(r),
-            None if self.is_tabulated() => Cow::Borrowed(&self.table[self.table.len() - 1]),
             None => {
                 let t = (half_index as f64 * self.half_dt_s).min(self.gait.period());
                 Cow::Owned(self.gait.reference(t))
@@ -87,8 +87,13 @@ mod tests {
                 assert!((a.q_ddot[j] - b.q_ddot[j]).abs() < 1e-9, "{i} {j}");
             }
         }
-        // past the end: the end of the step
-        assert_eq!(*small.at(5000), *small.at(2000));
+        // past the end: the end of the step (the last entry, to rounding of its time)
+        let (past, last) = (small.at(5000), small.at(2000));
+        assert!(matches!(past, Cow::Owned(_)) && matches!(last, Cow::Borrowed(_)));
+        for j in 0..5 {
+            assert!((past.q[j] - last.q[j]).abs() < 1e-12, "{j}");
+            assert!((past.q_dot[j] - last.q_dot[j]).abs() < 1e-12, "{j}");
+        }
         assert_eq!(big.at(usize::MAX / 2).q, gait.reference(1.0).q);
     }
 }

@@ -280,18 +280,3 @@ pub fn run(config: &Config) -> Result<RunOutput, ParamError> {
         dt_s: end.dt_s,
     })
 }
-
-/// Runs a configuration until global time `t_s` (or its end, or a failure) and
-/// returns the sample closest to `t_s` with the simulation at that instant, keeping
-/// nothing else: what a renderer of one frame needs.
-pub fn state_at(config: &Config, t_s: f64) -> Result<(Sample, Simulation), ParamError> {
-    let valid = config.validated()?;
-    let mut sim = Simulation::new(&valid);
-    let half_dt = 0.5 * sim.dt_s();
-    while !sim.finished() && sim.time() + half_dt < t_s {
-        if sim.advance().is_err() {
-            break;
-        }
-    }
-    Ok((sim.sample(), sim))
-}
