@@ -15,11 +15,11 @@ const LEFT_OUT: [(&str, &str); 5] = [
     ),
     (
         "sweep",
-        "the batch grid of src/sweep.rs, outside src/sim, with child processes",
+        "the batch grid of src/sweep/, outside src/sim, with child processes",
     ),
     (
         "tune",
-        "the auto-tuner of src/tune.rs, outside src/sim, with child processes",
+        "the auto-tuner of src/tune/, outside src/sim, with child processes",
     ),
     ("suites", "this file: it tests the test files, not the core"),
 ];

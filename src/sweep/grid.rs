@@ -1,0 +1,365 @@
+//! The grid of a sweep: one or two axes over numeric fields of the base
+//! configuration, the configuration of each cell, and its CSV row.
+
+use std::fmt::Write as _;
+
+use super::cell::{METRICS, Status};
+use super::shard::{PartInfo, Shard};
+use crate::config_keys::{FieldPath, resolve, set, to_table};
+use crate::sim::Config;
+
+/// Most points on one axis.
+pub const MAX_POINTS: usize = 1000;
+/// Most cells of one sweep.
+pub const MAX_CELLS: usize = 1_000_000;
+
+/// One axis: `KEY=FROM:TO:N`, N points from FROM to TO inclusive.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Axis {
+    /// The parameter's path, e.g. `controller.lambda[3]`.
+    pub key: String,
+    /// First value.
+    pub from: f64,
+    /// Last value.
+    pub to: f64,
+    /// Number of points, 1 to [`MAX_POINTS`] (1: FROM alone).
+    pub n: usize,
+}
+
+impl Axis {
+    /// Parses `KEY=FROM:TO:N` (the key is checked against a configuration later, by
+    /// [`Sweep::new`]).
+    pub fn parse(s: &str) -> Result<Self, String> {
+        let form = "must be KEY=FROM:TO:N, e.g. controller.k=0:40:32";
+        let (key, range) = s.split_once('=').ok_or_else(|| form.to_string())?;
+        let key = key.trim();
+        if key.is_empty() {
+            return Err(format!("{form} (the key is missing)"));
+        }
+        let parts: Vec<&str> = range.split(':').collect();
+        let [from, to, n] = parts[..] else {
+            return Err(format!("{form} (got '{range}' after the '=')"));
+        };
+        let number = |what: &str, t: &str| -> Result<f64, String> {
+            match t.trim().parse::<f64>() {
+                Ok(v) if v.is_finite() => Ok(v),
+                _ => Err(format!("{form}: {what} '{t}' is not a finite number")),
+            }
+        };
+        let (from, to) = (number("FROM", from)?, number("TO", to)?);
+        let n = match n.trim().parse::<usize>() {
+            Ok(v) if (1..=MAX_POINTS).contains(&v) => v,
+            _ => {
+                return Err(format!(
+                    "{form}: N '{n}' must be a whole number from 1 to {MAX_POINTS}"
+                ));
+            }
+        };
+        Ok(Self {
+            key: key.to_string(),
+            from,
+            to,
+            n,
+        })
+    }
+
+    /// The i-th value: FROM·(1 − t) + TO·t with t = i / (N − 1), so both ends are exact.
+    pub fn value(&self, i: usize) -> f64 {
+        if self.n <= 1 {
+            return self.from;
+        }
+        let t = i as f64 / (self.n - 1) as f64;
+        self.from * (1.0 - t) + self.to * t
+    }
+
+    /// Every value, in order.
+    pub fn values(&self) -> Vec<f64> {
+        (0..self.n).map(|i| self.value(i)).collect()
+    }
+
+    /// `KEY=FROM:TO:N`, numbers in shortest round-trip form.
+    pub fn spec(&self) -> String {
+        format!("{}={}:{}:{}", self.key, self.from, self.to, self.n)
+    }
+}
+
+/// Which flag an axis came from, for messages.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Which {
+    /// `--x`.
+    X,
+    /// `--y`.
+    Y,
+}
+
+impl Which {
+    /// `--x` or `--y`.
+    pub fn flag(self) -> &'static str {
+        match self {
+            Self::X => "--x",
+            Self::Y => "--y",
+        }
+    }
+}
+
+/// A sweep that cannot be set up, with the flag to blame.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SweepError {
+    /// `--x`, `--y`.
+    pub flag: &'static str,
+    /// Why.
+    pub message: String,
+}
+
+impl std::fmt::Display for SweepError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}: {}", self.flag, self.message)
+    }
+}
+
+impl std::error::Error for SweepError {}
+
+/// A grid of configurations: the base one with one or two fields swept.
+#[derive(Clone, Debug)]
+pub struct Sweep {
+    base: toml::Table,
+    base_hash: u64,
+    x: (Axis, FieldPath),
+    y: Option<(Axis, FieldPath)>,
+}
+
+/// FNV-1a, 64 bits: a fingerprint of the base configuration in shard files.
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {
+        (h ^ u64::from(b)).wrapping_mul(0x0000_0100_0000_01b3)
+    })
+}
+
+impl Sweep {
+    /// Checks the keys against `base` and the grid's size; the corner cells must
+    /// validate (a cell inside that does not is run as `invalid`).
+    pub fn new(base: &Config, x: Axis, y: Option<Axis>) -> Result<Self, SweepError> {
+        let table = to_table(base);
+        let field = |which: Which, axis: &Axis| -> Result<FieldPath, SweepError> {
+            let err = |message| SweepError {
+                flag: which.flag(),
+                message,
+            };
+            let path = resolve(&table, base, &axis.key).map_err(err)?;
+            if path.is_integer() {
+                for v in axis.values() {
+                    if v.fract() != 0.0 || !(0.0..=9.0e15).contains(&v) {
+                        return Err(err(format!(
+                            "{} is a whole number; {} gives {v} (make (TO − FROM)/(N − 1) whole)",
+                            axis.key,
+                            axis.spec()
+                        )));
+                    }
+                }
+            }
+            Ok(path)
+        };
+        let xf = field(Which::X, &x)?;
+        let yf = match &y {
+            Some(axis) => {
+                if axis.key == x.key {
+                    return Err(SweepError {
+                        flag: "--y",
+                        message: format!("'{}' is swept by --x already", axis.key),
+                    });
+                }
+                Some(field(Which::Y, axis)?)
+            }
+            None => None,
+        };
+        let cells = x.n * y.as_ref().map_or(1, |a| a.n);
+        if cells > MAX_CELLS {
+            return Err(SweepError {
+                flag: if y.is_some() { "--y" } else { "--x" },
+                message: format!("{cells} cells are too many (at most {MAX_CELLS})"),
+            });
+        }
+        let sweep = Self {
+            base_hash: fnv1a(base.to_toml_string().as_bytes()),
+            base: table,
+            x: (x, xf),
+            y: y.zip(yf),
+        };
+        let (nx, ny) = sweep.shape();
+        let both = if ny > 1 { "--x and --y" } else { "--x" };
+        for (ix, iy, flag) in [
+            (0, 0, "--x"),
+            (nx - 1, 0, "--x"),
+            (0, ny - 1, "--y"),
+            (nx - 1, ny - 1, both),
+        ] {
+            let cell = iy * nx + ix;
+            let bad = |message: String| SweepError { flag, message };
+            let config = sweep.config(cell).map_err(bad)?;
+            config.validated().map_err(|e| {
+                bad(format!(
+                    "the cell at {} is not a valid configuration: {e}",
+                    sweep.describe(cell)
+                ))
+            })?;
+        }
+        Ok(sweep)
+    }
+
+    /// (nx, ny), ny = 1 without a y axis.
+    pub fn shape(&self) -> (usize, usize) {
+        (self.x.0.n, self.y.as_ref().map_or(1, |y| y.0.n))
+    }
+
+    /// Number of cells.
+    pub fn cells(&self) -> usize {
+        let (nx, ny) = self.shape();
+        nx * ny
+    }
+
+    /// The x axis.
+    pub fn x(&self) -> &Axis {
+        &self.x.0
+    }
+
+    /// The y axis, if any.
+    pub fn y(&self) -> Option<&Axis> {
+        self.y.as_ref().map(|y| &y.0)
+    }
+
+    /// The swept values of a cell: (x, y).
+    pub fn values(&self, cell: usize) -> (f64, Option<f64>) {
+        let nx = self.x.0.n;
+        (
+            self.x.0.value(cell % nx),
+            self.y.as_ref().map(|y| y.0.value(cell / nx)),
+        )
+    }
+
+    /// `controller.k = 20, controller.lambda = 5`.
+    pub fn describe(&self, cell: usize) -> String {
+        let (x, y) = self.values(cell);
+        let mut s = format!("{} = {x}", self.x.0.key);
+        if let (Some(axis), Some(y)) = (self.y(), y) {
+            let _ = write!(s, ", {} = {y}", axis.key);
+        }
+        s
+    }
+
+    /// The configuration of a cell (not yet validated).
+    pub fn config(&self, cell: usize) -> Result<Config, String> {
+        let (x, y) = self.values(cell);
+        let mut t = self.base.clone();
+        set(&mut t, &self.x.1, x);
+        if let (Some((_, path)), Some(y)) = (&self.y, y) {
+            set(&mut t, path, y);
+        }
+        crate::config_keys::from_table(t).map_err(|e| format!("at {}: {e}", self.describe(cell)))
+    }
+
+    /// The CSV header (no newline).
+    pub fn header(&self) -> String {
+        let mut h = format!("cell,{}", self.x.0.key);
+        if let Some(y) = self.y() {
+            let _ = write!(h, ",{}", y.key);
+        }
+        for (name, _, _) in METRICS {
+            let _ = write!(h, ",{name}");
+        }
+        h.push_str(",status");
+        h
+    }
+
+    /// A cell's CSV row (no newline); `metrics` is None for an invalid cell (empty
+    /// metric fields).
+    pub fn row(
+        &self,
+        cell: usize,
+        metrics: Option<&[f64; METRICS.len()]>,
+        status: Status,
+    ) -> String {
+        let (x, y) = self.values(cell);
+        let mut r = format!("{cell},{x}");
+        if let Some(y) = y {
+            let _ = write!(r, ",{y}");
+        }
+        match metrics {
+            Some(m) => m.iter().for_each(|v| {
+                let _ = write!(r, ",{v}");
+            }),
+            None => METRICS.iter().for_each(|_| r.push(',')),
+        }
+        let _ = write!(r, ",{}", status.label());
+        r
+    }
+
+    /// What a shard's comment line says (see [`PartInfo`]).
+    pub fn part_info(&self, shard: Shard) -> PartInfo {
+        PartInfo {
+            shard,
+            cells: self.cells(),
+            x: self.x.0.spec(),
+            y: self.y().map(Axis::spec),
+            config: format!("{:016x}", self.base_hash),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::config_keys::numeric_keys;
+    use crate::sim::N;
+
+    fn smc() -> Config {
+        Config::preset("case2-smc").unwrap()
+    }
+
+    #[test]
+    fn axes_parse_and_space_linearly_with_exact_ends() {
+        let a = Axis::parse("controller.k=0.1:0.7:7").unwrap();
+        assert_eq!(a.values().first(), Some(&0.1));
+        assert_eq!(a.values().last(), Some(&0.7));
+        assert_eq!(a.spec(), "controller.k=0.1:0.7:7");
+        assert_eq!(Axis::parse("a=3:9:1").unwrap().values(), vec![3.0]);
+        for bad in [
+            "k",
+            "=1:2:3",
+            "k=1:2",
+            "k=1:2:0",
+            "k=1:2:1001",
+            "k=x:2:3",
+            "k=1:inf:3",
+        ] {
+            assert!(Axis::parse(bad).is_err(), "{bad}");
+        }
+    }
+
+    #[test]
+    fn keys_set_one_element_or_all_and_unknown_keys_get_suggestions() {
+        let base = smc();
+        let s = Sweep::new(
+            &base,
+            Axis::parse("controller.k=5:15:3").unwrap(),
+            Some(Axis::parse("controller.lambda[3]=2:4:2").unwrap()),
+        )
+        .unwrap();
+        let c = s.config(5).unwrap();
+        assert_eq!(c.controller.k, [15.0; N]);
+        assert_eq!(c.controller.lambda, [10.0, 10.0, 10.0, 4.0, 10.0]);
+        let e =
+            Sweep::new(&base, Axis::parse("controller.lamda=1:2:2").unwrap(), None).unwrap_err();
+        assert_eq!(e.flag, "--x");
+        assert!(e.message.contains("controller.lambda"), "{}", e.message);
+        let e = Sweep::new(
+            &base,
+            Axis::parse("disturbance.enabled=1:2:2").unwrap(),
+            None,
+        )
+        .unwrap_err();
+        assert!(e.message.contains("not a numeric"), "{}", e.message);
+        let e = Sweep::new(&base, Axis::parse("controller.k[5]=1:2:2").unwrap(), None).unwrap_err();
+        assert!(e.message.contains("[4]"), "{}", e.message);
+        assert!(numeric_keys(&base).contains(&"plant.payload_kg".to_string()));
+    }
+}
