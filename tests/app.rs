@@ -902,3 +902,47 @@ fn the_lesson_folder_row_opens_a_teachers_folder() {
         vec![LessonAction::OpenFolder, LessonAction::BuiltIn]
     );
 }
+
+/// At the widths the plots panel has in a 1024x640 window (678 points) and a 1280x800
+/// one (934), nothing of it lies past its right edge: the rows of controls wrap whole
+/// widgets (a slider with its value and label, a combo box with its label), and the
+/// three plots share the panel's width. Before, at 1024x640, the plot window's slider
+/// ran past the edge and the third plot was cut.
+#[test]
+fn the_plots_panel_fits_its_width() {
+    use egui_kittest::kittest::NodeT;
+    let mut config = Config::preset("case1").unwrap();
+    config.simulation.steps = 3;
+    let out = sim::run(&config).unwrap();
+    for width in [678.0f32, 934.0] {
+        let mut buffer = PlotBuffer::default();
+        buffer.extend(out.samples.iter().copied());
+        let mut harness = Harness::new_ui_state(
+            move |ui, (settings, right): &mut (panels::UiSettings, f32)| {
+                *right = ui.max_rect().right();
+                gaitlab::app::plots::plots_ui(ui, &buffer, None, &[], settings);
+            },
+            (panels::UiSettings::default(), 0.0),
+        );
+        harness.set_size(egui::vec2(width + 16.0, 315.0));
+        // a compound widget learns its width in the first frame
+        harness.run_steps(3);
+        let right = harness.state().1;
+        assert!((right - width).abs() < 20.0, "the panel's edge at {right}");
+        let mut seen = 0;
+        for node in harness.root().children_recursive() {
+            let Some(b) = node.accesskit_node().bounding_box() else {
+                continue;
+            };
+            seen += 1;
+            assert!(
+                b.x1 as f32 <= right + 0.5,
+                "at {width} points, {:?} {:?} ends at {} past the edge {right}",
+                node.accesskit_node().role(),
+                node.accesskit_node().label(),
+                b.x1
+            );
+        }
+        assert!(seen > 10, "{seen} nodes");
+    }
+}

@@ -388,6 +388,31 @@ fn joint_plot_one(
     );
 }
 
+/// In a wrapping row, adds a compound widget (a slider with its value and label, a
+/// combo box with its label) so that it moves to the next row as a whole when it would
+/// not fit. egui wraps a single widget, but lays a compound one out in what is left of
+/// the row and lets it run past the panel's edge (at 1024x640 the plot window's slider
+/// was cut, and the row widened what the plots below were sized from). The widget's
+/// width is the one it had in the last frame.
+fn keep_together<R>(ui: &mut Ui, id: &str, add: impl FnOnce(&mut Ui) -> R) -> R {
+    let key = ui.make_persistent_id(("keep together", id));
+    let width: Option<f32> = ui.data(|d| d.get_temp(key));
+    let at_row_start = ui.cursor().min.x <= ui.max_rect().min.x + 0.5;
+    if let Some(w) = width
+        && !at_row_start
+        && ui.available_size_before_wrap().x < w
+    {
+        ui.end_row();
+    }
+    let x0 = ui.cursor().min.x;
+    let inner = add(ui);
+    let w = ui.cursor().min.x - x0 - ui.spacing().item_spacing.x;
+    if w > 0.0 {
+        ui.data_mut(|d| d.insert_temp(key, w));
+    }
+    inner
+}
+
 /// The plots panel; with compared runs, their curves are overlaid in their colours and
 /// a live table compares them.
 pub fn plots_ui(
@@ -401,6 +426,8 @@ pub fn plots_ui(
     // the panel keeps its size only if its contents fill it: they are laid out in
     // what is left, and a panel shrinks to its contents
     ui.set_min_height(ui.available_height());
+    // the plots are sized from the panel's width, not from what a row above took
+    let panel_width = ui.available_width();
     // the live table: each run's errors and effort so far
     let mut all: Vec<&TrackView<'_>> = main.into_iter().collect();
     all.extend(others.iter());
@@ -427,50 +454,56 @@ pub fn plots_ui(
             .on_hover_text(format!("Show q{i} ({}) in the plots", JOINT_NAMES[i]));
         }
         ui.separator();
-        ui.add(
-            egui::Slider::new(&mut settings.plot_window_s, 1.0..=MAX_WINDOW_S)
-                .text("window [s]")
-                .logarithmic(true),
-        )
-        .on_hover_text("How many seconds the plots show");
+        keep_together(ui, "plot window", |ui| {
+            ui.add(
+                egui::Slider::new(&mut settings.plot_window_s, 1.0..=MAX_WINDOW_S)
+                    .text("window [s]")
+                    .logarithmic(true),
+            )
+            .on_hover_text("How many seconds the plots show");
+        });
         ui.checkbox(&mut settings.per_joint_plots, "one plot per joint")
             .on_hover_text(
                 "Each joint in its own small plot on its own scale: a 10 N·m switching \
                  is as visible as the ankle's 300 N·m",
             );
         ui.separator();
-        egui::ComboBox::from_label("third plot")
-            .selected_text(
-                [
-                    "q vs q_d",
-                    "sliding surface s",
-                    "disturbance τ_dist",
-                    "feasibility (CoP, friction)",
-                ][settings.third_plot.min(3)],
-            )
-            .show_ui(ui, |ui| {
-                ui.selectable_value(&mut settings.third_plot, 0, "q vs q_d");
-                ui.selectable_value(&mut settings.third_plot, 1, "sliding surface s");
-                ui.selectable_value(&mut settings.third_plot, 2, "disturbance τ_dist");
-                ui.selectable_value(&mut settings.third_plot, 3, "feasibility (CoP, friction)")
-                    .on_hover_text(crate::app::menu::FEASIBILITY_HELP);
-            });
-        if settings.third_plot == 0 {
-            egui::ComboBox::from_label("joint")
-                .selected_text(format!(
-                    "q{} {}",
-                    settings.tracking_joint,
-                    JOINT_NAMES[settings.tracking_joint.min(N - 1)]
-                ))
+        keep_together(ui, "third plot", |ui| {
+            egui::ComboBox::from_label("third plot")
+                .selected_text(
+                    [
+                        "q vs q_d",
+                        "sliding surface s",
+                        "disturbance τ_dist",
+                        "feasibility (CoP, friction)",
+                    ][settings.third_plot.min(3)],
+                )
                 .show_ui(ui, |ui| {
-                    for i in 0..N {
-                        ui.selectable_value(
-                            &mut settings.tracking_joint,
-                            i,
-                            format!("q{i} {}", JOINT_NAMES[i]),
-                        );
-                    }
+                    ui.selectable_value(&mut settings.third_plot, 0, "q vs q_d");
+                    ui.selectable_value(&mut settings.third_plot, 1, "sliding surface s");
+                    ui.selectable_value(&mut settings.third_plot, 2, "disturbance τ_dist");
+                    ui.selectable_value(&mut settings.third_plot, 3, "feasibility (CoP, friction)")
+                        .on_hover_text(crate::app::menu::FEASIBILITY_HELP);
                 });
+        });
+        if settings.third_plot == 0 {
+            keep_together(ui, "tracked joint", |ui| {
+                egui::ComboBox::from_label("joint")
+                    .selected_text(format!(
+                        "q{} {}",
+                        settings.tracking_joint,
+                        JOINT_NAMES[settings.tracking_joint.min(N - 1)]
+                    ))
+                    .show_ui(ui, |ui| {
+                        for i in 0..N {
+                            ui.selectable_value(
+                                &mut settings.tracking_joint,
+                                i,
+                                format!("q{i} {}", JOINT_NAMES[i]),
+                            );
+                        }
+                    });
+            });
         }
     });
     if !others.is_empty() {
@@ -515,8 +548,9 @@ pub fn plots_ui(
     let height = (ui.available_height() - 2.0).max(80.0);
     let gap = ui.spacing().item_spacing.x;
     // narrower than three readable plots: the row scrolls sideways instead of
-    // clipping the third
-    let width = ((ui.available_width() - 2.0 * gap) / 3.0).max(170.0);
+    // clipping the third; 10 points are left on the right for the half of the last
+    // time label that lies past the plot's frame
+    let width = ((panel_width - 2.0 * gap - 10.0) / 3.0).max(170.0);
     egui::ScrollArea::horizontal()
         .id_salt("plots row")
         .show(ui, |ui| {
