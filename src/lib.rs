@@ -19,6 +19,7 @@ pub mod app;
 pub mod cli;
 pub mod config_keys;
 pub mod export;
+pub mod flag_error;
 pub mod lessons;
 #[cfg(feature = "gui")]
 pub mod render;

@@ -7,15 +7,16 @@
 //! The job ([`MapJob`]) and the form ([`MapSpec`]) need no window; [`gain_map_ui`]
 //! draws the window's contents from plain state ([`GainMapState`]).
 
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
-use std::thread::JoinHandle;
 
 use egui::{Color32, FontId, Pos2, Rect, Sense, Stroke, Vec2};
 use rayon::prelude::*;
 
 use crate::sim::Config;
 use crate::sweep::{self, Axis, CellResult, METRICS, Status, Sweep};
+
+pub use super::background_job::JobState;
+use super::background_job::{BackgroundJob, Shared};
 
 /// Most cells of a map in the app (a 100 × 100 grid): a bigger one is not readable
 /// on a screen; `gaitlab sweep` runs up to [`sweep::MAX_CELLS`].
@@ -139,30 +140,13 @@ pub enum CellView {
     Value(f64),
 }
 
-/// Where a job is.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum JobState {
-    /// Cells are running.
-    Running,
-    /// Every cell ran.
-    Done,
-    /// Cancel stopped it: some cells did not run.
-    Cancelled,
-}
-
-struct MapShared {
-    stop: AtomicBool,
-    done: AtomicUsize,
-    finished: AtomicBool,
-    /// One slot per cell, filled as the cells finish (at most [`MAX_MAP_CELLS`]).
-    cells: Mutex<Vec<Option<CellResult>>>,
-}
+/// One slot per cell, filled as the cells finish (at most [`MAX_MAP_CELLS`]).
+type Cells = Mutex<Vec<Option<CellResult>>>;
 
 /// A gain map running (or run) on a background thread. Dropping it cancels it.
 pub struct MapJob {
     sweep: Arc<Sweep>,
-    shared: Arc<MapShared>,
-    handle: Mutex<Option<JoinHandle<()>>>,
+    job: BackgroundJob<Cells>,
 }
 
 impl MapJob {
@@ -172,36 +156,25 @@ impl MapJob {
     pub fn start(sweep: Sweep, notify: impl Fn() + Send + Sync + 'static) -> Result<Self, String> {
         let cells = sweep.cells();
         let sweep = Arc::new(sweep);
-        let shared = Arc::new(MapShared {
-            stop: AtomicBool::new(false),
-            done: AtomicUsize::new(0),
-            finished: AtomicBool::new(false),
-            cells: Mutex::new(vec![None; cells]),
-        });
-        let (s, sh) = (sweep.clone(), shared.clone());
-        let handle = std::thread::Builder::new()
-            .name("gain-map".into())
-            .spawn(move || {
-                super::tools::on_background_pool(|| {
-                    (0..cells).into_par_iter().for_each(|cell| {
-                        if let Some(r) = sweep::run_cell(&s, cell, &sh.stop) {
-                            if let Ok(mut c) = sh.cells.lock() {
-                                c[cell] = Some(r);
-                            }
-                            sh.done.fetch_add(1, Ordering::Relaxed);
-                            notify();
+        let notify = Arc::new(notify);
+        let (s, n) = (sweep.clone(), notify.clone());
+        let job = BackgroundJob::start(
+            "gain-map",
+            Mutex::new(vec![None; cells]),
+            move |sh: &Shared<Cells>| {
+                (0..cells).into_par_iter().for_each(|cell| {
+                    if let Some(r) = sweep::run_cell(&s, cell, sh.stop()) {
+                        if let Ok(mut c) = sh.results.lock() {
+                            c[cell] = Some(r);
                         }
-                    })
-                });
-                sh.finished.store(true, Ordering::Release);
-                notify();
-            })
-            .map_err(|e| format!("cannot start the map: {e}"))?;
-        Ok(Self {
-            sweep,
-            shared,
-            handle: Mutex::new(Some(handle)),
-        })
+                        sh.count_one();
+                        n();
+                    }
+                })
+            },
+            move || notify(),
+        )?;
+        Ok(Self { sweep, job })
     }
 
     /// The grid.
@@ -211,37 +184,28 @@ impl MapJob {
 
     /// Asks the cells to stop: the running ones are abandoned, the others not started.
     pub fn cancel(&self) {
-        self.shared.stop.store(true, Ordering::Relaxed);
+        self.job.cancel();
     }
 
     /// (cells done, cells in all).
     pub fn progress(&self) -> (usize, usize) {
-        (self.shared.done.load(Ordering::Relaxed), self.sweep.cells())
+        (self.job.done(), self.sweep.cells())
     }
 
     /// Running, done or cancelled.
     pub fn state(&self) -> JobState {
-        if !self.shared.finished.load(Ordering::Acquire) {
-            JobState::Running
-        } else if self.progress().0 == self.sweep.cells() {
-            JobState::Done
-        } else {
-            JobState::Cancelled
-        }
+        self.job.state(|| self.job.done() == self.sweep.cells())
     }
 
     /// Blocks until the thread has ended (for tests and scripts).
     pub fn wait(&self) {
-        let handle = self.handle.lock().ok().and_then(|mut h| h.take());
-        if let Some(h) = handle {
-            let _ = h.join();
-        }
+        self.job.wait();
     }
 
     /// Each cell's result so far, in cell order (None: not run).
     pub fn results(&self) -> Vec<Option<CellResult>> {
-        self.shared
-            .cells
+        self.job
+            .results()
             .lock()
             .map(|c| c.clone())
             .unwrap_or_default()
@@ -250,7 +214,7 @@ impl MapJob {
     /// Each cell as the map draws it for `metric`.
     pub fn views(&self, metric: &str) -> Vec<CellView> {
         let col = METRICS.iter().position(|m| m.0 == metric);
-        let Ok(cells) = self.shared.cells.lock() else {
+        let Ok(cells) = self.job.results().lock() else {
             return Vec::new();
         };
         cells
@@ -264,12 +228,6 @@ impl MapJob {
                 },
             })
             .collect()
-    }
-}
-
-impl Drop for MapJob {
-    fn drop(&mut self) {
-        self.cancel();
     }
 }
 

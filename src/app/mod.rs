@@ -12,6 +12,7 @@
 //! `script` (scripted run, frame benchmark).
 
 pub mod animation;
+pub mod background_job;
 mod controls;
 mod files;
 pub mod gain_map;

@@ -7,9 +7,7 @@
 //! The job ([`TuneJob`]) and the form ([`TuneSpec`]) need no window; [`tune_ui`] draws
 //! the window's contents from plain state ([`TuneState`]).
 
-use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
-use std::thread::JoinHandle;
 
 use egui::Color32;
 
@@ -17,7 +15,8 @@ use crate::sim::Config;
 use crate::sweep::METRICS;
 use crate::tune::{self, Bound, Evaluation, Objective, Outcome, Tuning};
 
-use super::gain_map::{JobState, short};
+use super::background_job::{BackgroundJob, JobState, Shared};
+use super::gain_map::short;
 
 /// The keys offered first (others can be added).
 pub const DEFAULT_KEYS: [&str; 5] = [
@@ -176,10 +175,9 @@ impl TuneSpec {
     }
 }
 
-struct TuneShared {
-    stop: AtomicBool,
-    done: AtomicUsize,
-    finished: AtomicBool,
+/// What the search has found so far.
+#[derive(Default)]
+struct Found {
     /// The best feasible evaluation so far (lowest objective, earliest of equals).
     best: Mutex<Option<Evaluation>>,
     outcome: Mutex<Option<Outcome>>,
@@ -188,8 +186,7 @@ struct TuneShared {
 /// A tuning running (or run) on a background thread. Dropping it cancels it.
 pub struct TuneJob {
     tuning: Arc<Tuning>,
-    shared: Arc<TuneShared>,
-    handle: Mutex<Option<JoinHandle<()>>>,
+    job: BackgroundJob<Found>,
 }
 
 impl TuneJob {
@@ -200,52 +197,41 @@ impl TuneJob {
         notify: impl Fn() + Send + Sync + 'static,
     ) -> Result<Self, String> {
         let tuning = Arc::new(tuning);
-        let shared = Arc::new(TuneShared {
-            stop: AtomicBool::new(false),
-            done: AtomicUsize::new(0),
-            finished: AtomicBool::new(false),
-            best: Mutex::new(None),
-            outcome: Mutex::new(None),
-        });
-        let (t, sh) = (tuning.clone(), shared.clone());
-        let handle = std::thread::Builder::new()
-            .name("tune".into())
-            .spawn(move || {
-                let outcome = super::tools::on_background_pool(|| {
-                    t.run(&sh.stop, &|e: &Evaluation| {
-                        sh.done.fetch_add(1, Ordering::Relaxed);
-                        if e.feasible()
-                            && let Ok(mut b) = sh.best.lock()
-                        {
-                            let better = match &*b {
-                                None => true,
-                                Some(b) => {
-                                    e.objective < b.objective
-                                        || (e.objective == b.objective && e.index < b.index)
-                                }
-                            };
-                            if better {
-                                *b = Some(e.clone());
+        let notify = Arc::new(notify);
+        let (t, n) = (tuning.clone(), notify.clone());
+        let job = BackgroundJob::start(
+            "tune",
+            Found::default(),
+            move |sh: &Shared<Found>| {
+                let found = &sh.results;
+                let outcome = t.run(sh.stop(), &|e: &Evaluation| {
+                    sh.count_one();
+                    if e.feasible()
+                        && let Ok(mut b) = found.best.lock()
+                    {
+                        let better = match &*b {
+                            None => true,
+                            Some(b) => {
+                                e.objective < b.objective
+                                    || (e.objective == b.objective && e.index < b.index)
                             }
+                        };
+                        if better {
+                            *b = Some(e.clone());
                         }
-                        notify();
-                    })
+                    }
+                    n();
                 });
-                if let Ok(mut b) = sh.best.lock() {
+                if let Ok(mut b) = found.best.lock() {
                     *b = outcome.best().cloned();
                 }
-                if let Ok(mut o) = sh.outcome.lock() {
+                if let Ok(mut o) = found.outcome.lock() {
                     *o = Some(outcome);
                 }
-                sh.finished.store(true, Ordering::Release);
-                notify();
-            })
-            .map_err(|e| format!("cannot start the tuning: {e}"))?;
-        Ok(Self {
-            tuning,
-            shared,
-            handle: Mutex::new(Some(handle)),
-        })
+            },
+            move || notify(),
+        )?;
+        Ok(Self { tuning, job })
     }
 
     /// The problem.
@@ -255,49 +241,43 @@ impl TuneJob {
 
     /// Asks it to stop (the runs in flight are abandoned).
     pub fn cancel(&self) {
-        self.shared.stop.store(true, Ordering::Relaxed);
+        self.job.cancel();
     }
 
     /// (evaluations done, evaluations the budget runs).
     pub fn progress(&self) -> (usize, usize) {
-        (
-            self.shared.done.load(Ordering::Relaxed),
-            self.tuning.budget().evaluations(),
-        )
+        (self.job.done(), self.tuning.budget().evaluations())
     }
 
     /// Running, done or cancelled.
     pub fn state(&self) -> JobState {
-        if !self.shared.finished.load(Ordering::Acquire) {
-            JobState::Running
-        } else if self
-            .shared
-            .outcome
-            .lock()
-            .is_ok_and(|o| o.as_ref().is_some_and(|o| !o.interrupted))
-        {
-            JobState::Done
-        } else {
-            JobState::Cancelled
-        }
+        self.job.state(|| {
+            self.job
+                .results()
+                .outcome
+                .lock()
+                .is_ok_and(|o| o.as_ref().is_some_and(|o| !o.interrupted))
+        })
     }
 
     /// Blocks until the thread has ended (for tests and scripts).
     pub fn wait(&self) {
-        let handle = self.handle.lock().ok().and_then(|mut h| h.take());
-        if let Some(h) = handle {
-            let _ = h.join();
-        }
+        self.job.wait();
     }
 
     /// The best feasible evaluation so far.
     pub fn best(&self) -> Option<Evaluation> {
-        self.shared.best.lock().ok().and_then(|b| b.clone())
+        self.job.results().best.lock().ok().and_then(|b| b.clone())
     }
 
     /// The whole search, once it has ended.
     pub fn outcome(&self) -> Option<Outcome> {
-        self.shared.outcome.lock().ok().and_then(|o| o.clone())
+        self.job
+            .results()
+            .outcome
+            .lock()
+            .ok()
+            .and_then(|o| o.clone())
     }
 
     /// The best configuration so far (its steps those of the search) and its
@@ -306,12 +286,6 @@ impl TuneJob {
         let best = self.best()?;
         let config = self.tuning.config(&best.values).ok()?;
         Some((config, best))
-    }
-}
-
-impl Drop for TuneJob {
-    fn drop(&mut self) {
-        self.cancel();
     }
 }
 

@@ -102,22 +102,8 @@ impl Which {
     }
 }
 
-/// A sweep that cannot be set up, with the flag to blame.
-#[derive(Clone, Debug, PartialEq)]
-pub struct SweepError {
-    /// `--x`, `--y`.
-    pub flag: &'static str,
-    /// Why.
-    pub message: String,
-}
-
-impl std::fmt::Display for SweepError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{}: {}", self.flag, self.message)
-    }
-}
-
-impl std::error::Error for SweepError {}
+/// A sweep that cannot be set up, with the flag to blame (`--x`, `--y`).
+pub type SweepError = crate::flag_error::FlagError;
 
 /// A grid of configurations: the base one with one or two fields swept.
 #[derive(Clone, Debug)]

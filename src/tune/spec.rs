@@ -15,22 +15,8 @@ pub const DEFAULT_OBJECTIVE: &str = "rms_e=1";
 /// Most fields tuned at once.
 pub const MAX_PARAMS: usize = 32;
 
-/// A refused tuning, with the flag to blame.
-#[derive(Clone, Debug, PartialEq)]
-pub struct TuneError {
-    /// `--params`, `--bounds`, ...
-    pub flag: &'static str,
-    /// Why, and what to change.
-    pub message: String,
-}
-
-impl std::fmt::Display for TuneError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{}: {}", self.flag, self.message)
-    }
-}
-
-impl std::error::Error for TuneError {}
+/// A refused tuning, with the flag to blame (`--params`, `--bounds`, ...).
+pub type TuneError = crate::flag_error::FlagError;
 
 /// What is minimised: Σ weight · metric over the terms, summed in their order from 0.
 #[derive(Clone, Debug, PartialEq)]
