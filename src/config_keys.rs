@@ -113,6 +113,27 @@ fn distance(a: &str, b: &str) -> usize {
     row[b.len()]
 }
 
+/// Why sweeping or tuning `key` changes nothing: it is a controller gain that the
+/// configuration's law does not read ([`crate::sim::ControllerKind::gains`]). The
+/// message names the law and the gains it reads. None for any other key.
+pub fn unused_gain(config: &Config, key: &str) -> Option<String> {
+    let field = key.strip_prefix("controller.")?.split('[').next()?;
+    let kind = config.controller.kind;
+    let read = kind.gains();
+    let is_gain = crate::sim::ControllerKind::ALL
+        .iter()
+        .any(|k| k.gains().contains(&field));
+    if !is_gain || read.contains(&field) {
+        return None;
+    }
+    let reads: Vec<String> = read.iter().map(|g| format!("controller.{g}")).collect();
+    Some(format!(
+        "{} does not read controller.{field}: every value gives the same run (it reads {})",
+        kind.label(),
+        reads.join(", ")
+    ))
+}
+
 /// The valid keys closest to `key` (at most 6), for messages: those that contain it
 /// first, then by edit distance (of the whole path, or of the field's name), those in
 /// the same table before others.

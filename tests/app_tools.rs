@@ -283,3 +283,135 @@ fn the_tune_window_runs_and_applies_the_best() {
         "{what}"
     );
 }
+
+/// The tools open on gains the run's law reads: on the paper's default case (CTC) the
+/// map sweeps K_p × K_d and the tuner tunes them, on SMC k with λ or φ. A form that
+/// sweeps what the law ignores says so, and its button puts the law's gains in.
+#[test]
+fn the_tools_start_from_the_gains_the_law_reads() {
+    let ctc = Config::default();
+    assert_eq!(ctc.controller.kind, gaitlab::sim::ControllerKind::Ctc);
+    let map = MapSpec::new(&ctc);
+    assert_eq!(
+        (map.x.key.as_str(), map.y.key.as_str()),
+        ("controller.kp", "controller.kd")
+    );
+    assert_eq!(
+        (map.x.from, map.x.to),
+        (25.0, 200.0),
+        "a quarter to twice K_p = 100"
+    );
+    assert!(map.unused_keys(&ctc).is_empty());
+    let flat = MapSpec::default().unused_keys(&ctc);
+    assert_eq!(flat.len(), 2, "{flat:?}");
+    assert!(
+        flat[0].starts_with("CTC does not read controller.k:"),
+        "{flat:?}"
+    );
+    assert!(MapSpec::default().unused_keys(&smc()).is_empty());
+    let mut sign = smc();
+    sign.controller.kind = gaitlab::sim::ControllerKind::SmcSign;
+    let map = MapSpec::new(&sign);
+    assert_eq!(
+        (map.x.key.as_str(), map.y.key.as_str()),
+        ("controller.k", "controller.lambda")
+    );
+    assert_eq!(
+        MapSpec::default().unused_keys(&sign).len(),
+        1,
+        "sign() has no φ"
+    );
+
+    let tuned = |spec: &TuneSpec| -> Vec<String> {
+        spec.params
+            .iter()
+            .filter(|p| p.on)
+            .map(|p| p.key.clone())
+            .collect()
+    };
+    assert_eq!(
+        tuned(&TuneSpec::new(&ctc)),
+        ["controller.kp", "controller.kd"]
+    );
+    assert_eq!(
+        tuned(&TuneSpec::new(&smc())),
+        ["controller.k", "controller.lambda"]
+    );
+    assert!(TuneSpec::new(&ctc).unused_keys(&ctc).is_empty());
+    assert_eq!(TuneSpec::new(&smc()).unused_keys(&ctc).len(), 2);
+
+    // an untouched map form follows the law; an edited one is kept
+    let mut state = GainMapState::default();
+    state.follow_law(&ctc);
+    assert_eq!(state.spec, MapSpec::new(&ctc));
+    state.follow_law(&smc());
+    assert_eq!(state.spec, MapSpec::default());
+    state.spec.x.n = 3;
+    state.follow_law(&ctc);
+    assert_eq!(state.spec.x.key, "controller.k");
+
+    // the window: the note, and the button that puts the law's gains in
+    let state = GainMapState {
+        open: true,
+        spec: tiny(),
+        ..Default::default()
+    };
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(900.0, 700.0))
+        .build_ui_state(
+            |ui, (state, base, action): &mut MapUi| {
+                if let Some(a) = gain_map::gain_map_ui(ui, state, base) {
+                    *action = Some(a);
+                }
+            },
+            (state, ctc, None),
+        );
+    harness.run();
+    assert!(
+        harness
+            .query_by_label_contains("CTC does not read controller.phi")
+            .is_some()
+    );
+    harness
+        .get_by_label("Sweep controller.kp × controller.kd")
+        .click();
+    harness.run();
+    let spec = &harness.state().0.spec;
+    assert_eq!(
+        (spec.x.key.as_str(), spec.y.key.as_str()),
+        ("controller.kp", "controller.kd")
+    );
+    assert_eq!(
+        spec.steps,
+        tiny().steps,
+        "the steps and the metric are kept"
+    );
+    assert!(harness.query_by_label_contains("does not read").is_none());
+
+    let mut tune = TuneState::new(&smc());
+    tune.open = true;
+    let mut harness = Harness::builder()
+        .with_size(egui::vec2(900.0, 900.0))
+        .build_ui_state(
+            |ui, (state, base, action): &mut TuneUi| {
+                if let Some(a) = tune_ui(ui, state, base) {
+                    *action = Some(a);
+                }
+            },
+            (tune, ctc, None),
+        );
+    harness.run();
+    assert!(
+        harness
+            .query_by_label_contains("CTC does not read controller.lambda")
+            .is_some()
+    );
+    harness
+        .get_by_label("Tune controller.kp and controller.kd")
+        .click();
+    harness.run();
+    assert_eq!(
+        tuned(&harness.state().0.spec),
+        ["controller.kp", "controller.kd"]
+    );
+}

@@ -438,3 +438,44 @@ fn png_is_refused_without_the_gui_feature() {
     assert_eq!(out.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&out.stderr).contains("--png"));
 }
+
+/// A gain the run's law does not read is swept as asked, with a warning that names
+/// the law and the gains it reads, and its map is flat: every cell the same run. A
+/// gain the law reads gives no warning.
+#[test]
+fn a_gain_the_law_ignores_is_warned_of_and_its_map_is_flat() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv = dir.path().join("flat.csv");
+    let sweep = |x: &str| {
+        gaitlab(&[
+            "sweep",
+            "--preset",
+            "case1",
+            "--steps",
+            "1",
+            "--x",
+            x,
+            "--csv",
+            s(&csv),
+        ])
+    };
+    let out = sweep("controller.k=10:30:3");
+    ok(&out);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        stderr.contains(
+            "warning: --x: CTC does not read controller.k: every value gives the same run \
+             (it reads controller.kp, controller.kd)"
+        ),
+        "{stderr}"
+    );
+    let (header, rows) = read_csv(&csv);
+    assert_eq!(rows.len(), 3);
+    let col = header.iter().position(|h| h == "rms_tau").unwrap();
+    assert!(rows.iter().all(|r| r[col] == rows[0][col]), "{rows:?}");
+    let out = sweep("controller.kp=50:200:3");
+    ok(&out);
+    assert!(!String::from_utf8_lossy(&out.stderr).contains("warning"));
+    let (_, rows) = read_csv(&csv);
+    assert_ne!(rows[0][col], rows[2][col], "K_p changes CTC's torques");
+}

@@ -419,3 +419,31 @@ fn ctrl_c_writes_the_best_so_far() {
         .fold(0.0, |a, b| a + b);
     assert_eq!((0.0 + 1.0 * rms_e).to_string(), best);
 }
+
+/// Tuning a gain the run's law does not read is warned of, naming the flag and the
+/// gains the law reads.
+#[test]
+fn tuning_a_gain_the_law_ignores_is_warned_of() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("t.toml");
+    let run = gaitlab(&[
+        "tune",
+        "--preset",
+        "case1",
+        "--steps",
+        "1",
+        "--params",
+        "controller.kp,controller.phi",
+        "--budget",
+        "4",
+        "--out",
+        s(&out),
+    ]);
+    ok(&run);
+    let stderr = String::from_utf8_lossy(&run.stderr);
+    assert!(
+        stderr.contains("warning: --params: CTC does not read controller.phi:"),
+        "{stderr}"
+    );
+    assert!(!stderr.contains("controller.kp:"), "K_p is read: {stderr}");
+}

@@ -38,6 +38,28 @@ pub struct AxisSpec {
 }
 
 impl AxisSpec {
+    /// `key` from a quarter to twice its value on `base` (its first element for an
+    /// array; 0 to 1 where the value is 0 or the key unknown), 8 points.
+    pub fn around(base: &Config, key: &str) -> Self {
+        let table = crate::config_keys::to_table(base);
+        let v = crate::config_keys::resolve(&table, base, key)
+            .map(|p| p.values(&table))
+            .ok()
+            .and_then(|v| v.first().copied())
+            .unwrap_or(0.0);
+        let (from, to) = if v != 0.0 {
+            (v / 4.0, v * 2.0)
+        } else {
+            (0.0, 1.0)
+        };
+        Self {
+            key: key.into(),
+            from,
+            to,
+            n: 8,
+        }
+    }
+
     fn axis(&self) -> Axis {
         Axis {
             key: self.key.clone(),
@@ -86,6 +108,35 @@ impl Default for MapSpec {
 }
 
 impl MapSpec {
+    /// The default form on `base`: two gains its law reads
+    /// ([`crate::sim::ControllerKind::gains`]), so that the map is not flat: K_p × K_d
+    /// for CTC, k × λ for SMC with sign(), and k × φ with the boundary layer (the
+    /// [`Default`] form, the paper's case 2).
+    pub fn new(base: &Config) -> Self {
+        use crate::sim::ControllerKind;
+        let (x, y) = match base.controller.kind {
+            ControllerKind::Ctc => ("controller.kp", "controller.kd"),
+            ControllerKind::SmcSign => ("controller.k", "controller.lambda"),
+            ControllerKind::SmcBoundaryLayer => return Self::default(),
+        };
+        Self {
+            x: AxisSpec::around(base, x),
+            y: AxisSpec::around(base, y),
+            ..Self::default()
+        }
+    }
+
+    /// Why a swept key changes nothing on `base` (a gain its law does not read), one
+    /// line per such key.
+    pub fn unused_keys(&self, base: &Config) -> Vec<String> {
+        let y = self.use_y.then_some(&self.y.key);
+        [Some(&self.x.key), y]
+            .into_iter()
+            .flatten()
+            .filter_map(|k| crate::config_keys::unused_gain(base, k))
+            .collect()
+    }
+
     /// The grid on `base` (its steps replaced by [`MapSpec::steps`]), checked by
     /// [`Sweep::new`] (keys, whole-number fields, corner cells valid, at most
     /// [`sweep::MAX_POINTS`] points an axis) and refused above [`MAX_MAP_CELLS`].
@@ -258,6 +309,22 @@ pub struct GainMapState {
     pub selected: Option<usize>,
 }
 
+impl GainMapState {
+    /// An untouched form (the default of some law, nothing run) follows the law of
+    /// `base`: opened on a CTC run it sweeps K_p × K_d, on an SMC run k and λ or φ.
+    pub fn follow_law(&mut self, base: &Config) {
+        let untouched = self.job.is_none()
+            && crate::sim::ControllerKind::ALL.iter().any(|&kind| {
+                let mut c = *base;
+                c.controller.kind = kind;
+                self.spec == MapSpec::new(&c)
+            });
+        if untouched {
+            self.spec = MapSpec::new(base);
+        }
+    }
+}
+
 /// 3 significant digits, without an exponent for ordinary magnitudes.
 pub fn short(v: f64) -> String {
     let a = v.abs();
@@ -284,17 +351,8 @@ fn axis_form(ui: &mut egui::Ui, name: &str, axis: &mut AxisSpec, keys: &[String]
             });
         if axis.key != before {
             // a new key starts from a range around its current value
-            let table = crate::config_keys::to_table(base);
-            let v = crate::config_keys::resolve(&table, base, &axis.key)
-                .map(|p| p.values(&table))
-                .ok()
-                .and_then(|v| v.first().copied())
-                .unwrap_or(0.0);
-            (axis.from, axis.to) = if v != 0.0 {
-                (v / 4.0, v * 2.0)
-            } else {
-                (0.0, 1.0)
-            };
+            let around = AxisSpec::around(base, &axis.key);
+            (axis.from, axis.to) = (around.from, around.to);
         }
     });
     ui.horizontal(|ui| {
@@ -342,6 +400,25 @@ pub fn gain_map_ui(
             );
         });
     });
+    let unused = state.spec.unused_keys(base);
+    if !unused.is_empty() {
+        for why in &unused {
+            ui.colored_label(Color32::from_rgb(230, 160, 40), why);
+        }
+        let (x, y) = {
+            let s = MapSpec::new(base);
+            (s.x.key, s.y.key)
+        };
+        if ui
+            .add_enabled(!running, egui::Button::new(format!("Sweep {x} × {y}")))
+            .on_hover_text("Two gains the current controller reads, around their values")
+            .clicked()
+        {
+            let keep = (state.spec.steps, state.spec.metric.clone());
+            state.spec = MapSpec::new(base);
+            (state.spec.steps, state.spec.metric) = keep;
+        }
+    }
     ui.horizontal(|ui| {
         egui::ComboBox::from_label("metric")
             .selected_text(state.spec.metric.as_str())

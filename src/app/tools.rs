@@ -31,6 +31,7 @@ impl GaitlabApp {
             .on_hover_text("Sweep one or two keys over a grid and see a metric as a heat map")
             .clicked()
         {
+            self.gain_map.follow_law(&self.config);
             self.gain_map.open = true;
         }
         if ui
@@ -64,24 +65,9 @@ impl GaitlabApp {
         if !self.gain_map.open {
             return;
         }
-        let mut open = true;
-        let mut action = None;
-        egui::Window::new("Gain map")
-            .open(&mut open)
-            .default_pos([340.0, 30.0])
-            .resizable(false)
-            .constrain_to(ctx.content_rect())
-            // the default 420 px would cap the scroll area below
-            .default_height(ctx.content_rect().height() * 0.9)
-            .show(ctx, |ui| {
-                // the window follows its contents, up to most of the screen
-                let tall = ctx.content_rect().height() * 0.85;
-                egui::ScrollArea::vertical()
-                    .max_height(tall)
-                    .show(ui, |ui| {
-                        action = gain_map_ui(ui, &mut self.gain_map, &self.config);
-                    });
-            });
+        let (open, action) = tool_window(ctx, "Gain map", [340.0, 30.0], |ui| {
+            gain_map_ui(ui, &mut self.gain_map, &self.config)
+        });
         self.gain_map.open = open;
         if let Some(MapAction::Load { config, what }) = action {
             self.load_from_tool(*config, &what);
@@ -92,26 +78,40 @@ impl GaitlabApp {
         let Some(tune) = self.tune.as_mut().filter(|t| t.open) else {
             return;
         };
-        let mut open = true;
-        let mut action = None;
-        egui::Window::new("Auto-tune")
-            .open(&mut open)
-            .default_pos([360.0, 40.0])
-            .resizable(false)
-            .constrain_to(ctx.content_rect())
-            // the default 420 px would cap the scroll area below
-            .default_height(ctx.content_rect().height() * 0.9)
-            .show(ctx, |ui| {
-                let tall = ctx.content_rect().height() * 0.85;
-                egui::ScrollArea::vertical()
-                    .max_height(tall)
-                    .show(ui, |ui| {
-                        action = tune_ui(ui, tune, &self.config);
-                    });
-            });
+        let config = &self.config;
+        let (open, action) = tool_window(ctx, "Auto-tune", [360.0, 40.0], |ui| {
+            tune_ui(ui, tune, config)
+        });
         tune.open = open;
         if let Some(TuneAction::Apply { config, what }) = action {
             self.load_from_tool(*config, &what);
         }
     }
+}
+
+/// A tool's window at `pos`: as tall as its contents up to most of the screen (they
+/// scroll beyond), closed by its ×. Returns whether it is still open and what its
+/// contents returned.
+fn tool_window<R>(
+    ctx: &egui::Context,
+    title: &str,
+    pos: [f32; 2],
+    contents: impl FnOnce(&mut egui::Ui) -> Option<R>,
+) -> (bool, Option<R>) {
+    let mut open = true;
+    let mut out = None;
+    egui::Window::new(title)
+        .open(&mut open)
+        .default_pos(pos)
+        .resizable(false)
+        .constrain_to(ctx.content_rect())
+        // the default 420 px would cap the scroll area below
+        .default_height(ctx.content_rect().height() * 0.9)
+        .show(ctx, |ui| {
+            let tall = ctx.content_rect().height() * 0.85;
+            egui::ScrollArea::vertical()
+                .max_height(tall)
+                .show(ui, |ui| out = contents(ui));
+        });
+    (open, out)
 }

@@ -65,17 +65,17 @@ fn range_of(base: &Config, key: &str) -> (f64, f64) {
 }
 
 impl TuneSpec {
-    /// The default form on `base`: the keys of [`DEFAULT_KEYS`] (k and λ tuned) with
-    /// the CLI's default ranges, `rms_e` weighted 1, a budget of 40, seed 0, 1 step.
+    /// The default form on `base`: the keys of [`DEFAULT_KEYS`] with the CLI's default
+    /// ranges, two gains of its law tuned (K_p and K_d for CTC, k and λ for SMC; see
+    /// [`TuneSpec::tune_the_law`]), `rms_e` weighted 1, a budget of 40, seed 0, 1 step.
     pub fn new(base: &Config) -> Self {
         let params = DEFAULT_KEYS
             .iter()
-            .enumerate()
-            .map(|(i, k)| {
+            .map(|k| {
                 let (lo, hi) = range_of(base, k);
                 TuneParam {
                     key: k.to_string(),
-                    on: i < 2,
+                    on: false,
                     lo,
                     hi,
                 }
@@ -85,13 +85,38 @@ impl TuneSpec {
         if let Some(i) = METRICS.iter().position(|m| m.0 == "rms_e") {
             weights[i] = 1.0;
         }
-        Self {
+        let mut spec = Self {
             params,
             weights,
             budget: 40,
             seed: 0,
             steps: 1,
+        };
+        spec.tune_the_law(base);
+        spec
+    }
+
+    /// Tunes the first two gains that the law of `base` reads
+    /// ([`crate::sim::ControllerKind::gains`]: K_p and K_d for CTC, λ and k for both
+    /// SMC laws) and no other key: tuning a gain the law ignores finds nothing.
+    pub fn tune_the_law(&mut self, base: &Config) {
+        let gains = &base.controller.kind.gains()[..2];
+        for g in gains {
+            self.add_key(base, &format!("controller.{g}"));
         }
+        for p in &mut self.params {
+            p.on = gains.iter().any(|g| p.key == format!("controller.{g}"));
+        }
+    }
+
+    /// Why a tuned key changes nothing on `base` (a gain its law does not read), one
+    /// line per such key.
+    pub fn unused_keys(&self, base: &Config) -> Vec<String> {
+        self.params
+            .iter()
+            .filter(|p| p.on)
+            .filter_map(|p| crate::config_keys::unused_gain(base, &p.key))
+            .collect()
     }
 
     /// Adds `key`, tuned, with its default range, unless it is listed already.
@@ -388,6 +413,23 @@ pub fn tune_ui(ui: &mut egui::Ui, state: &mut TuneState, base: &Config) -> Optio
                 state.spec.reset_ranges(base);
             }
         });
+        let unused = state.spec.unused_keys(base);
+        if !unused.is_empty() {
+            for why in &unused {
+                ui.colored_label(Color32::from_rgb(230, 160, 40), why);
+            }
+            let gains: Vec<String> = base.controller.kind.gains()[..2]
+                .iter()
+                .map(|g| format!("controller.{g}"))
+                .collect();
+            if ui
+                .button(format!("Tune {}", gains.join(" and ")))
+                .on_hover_text("Tunes two gains the current controller reads, and no other key")
+                .clicked()
+            {
+                state.spec.tune_the_law(base);
+            }
+        }
         ui.label(egui::RichText::new("Objective: the sum of weight x metric").strong());
         egui::Grid::new("tune-weights")
             .num_columns(4)

@@ -132,6 +132,16 @@ pub(crate) fn configure(args: &SweepArgs) -> Result<Option<Plan>> {
         config.simulation.steps = steps;
     }
     config.validated().context("invalid parameters")?;
+    // a gain the law ignores gives a flat map: said, not refused (it may be the point)
+    let keys = [
+        ("--x", Some(&x.key)),
+        ("--y", args.y.as_ref().map(|y| &y.key)),
+    ];
+    for (flag, key) in keys {
+        if let Some(why) = key.and_then(|k| crate::config_keys::unused_gain(&config, k)) {
+            eprintln!("warning: {flag}: {why}");
+        }
+    }
     let sweep = Sweep::new(&config, x, args.y.clone()).map_err(|e| usage(e.to_string()))?;
     if let Some(shard) = args.shard {
         if shard.n > sweep.cells() {

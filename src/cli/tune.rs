@@ -106,6 +106,11 @@ pub(crate) fn configure(args: &TuneArgs) -> Result<Plan> {
         args.seed,
     )
     .map_err(|e| UsageError(e.to_string()))?;
+    for key in &keys {
+        if let Some(why) = crate::config_keys::unused_gain(&config, key) {
+            eprintln!("warning: --params: {why}");
+        }
+    }
     let csv = args.csv.clone().unwrap_or_else(|| beside(&out, "csv"));
     let png = match &args.png {
         Some(p) => Some(p.clone()),

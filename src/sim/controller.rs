@@ -35,6 +35,18 @@ impl ControllerKind {
             Self::SmcBoundaryLayer => "SMC boundary layer",
         }
     }
+
+    /// The gains of [`ControllerParams`] this law reads, by their names in a preset
+    /// file: K_p and K_d for CTC (eq. 34-37); λ and k for SMC with sign() (eq. 44-45);
+    /// λ, k and φ with the boundary layer (eq. 48). The others change nothing of its
+    /// motion or torques (λ still gives the sliding surface that a CTC run plots).
+    pub fn gains(self) -> &'static [&'static str] {
+        match self {
+            Self::Ctc => &["kp", "kd"],
+            Self::SmcSign => &["lambda", "k"],
+            Self::SmcBoundaryLayer => &["lambda", "k", "phi"],
+        }
+    }
 }
 
 /// Controller parameters, per joint q0..q4. Defaults: the paper's Case 1 / Case 2.
