@@ -903,18 +903,20 @@ fn the_lesson_folder_row_opens_a_teachers_folder() {
     );
 }
 
-/// At the widths the plots panel has in a 1024x640 window (678 points) and a 1280x800
-/// one (934), nothing of it lies past its right edge: the rows of controls wrap whole
-/// widgets (a slider with its value and label, a combo box with its label), and the
-/// three plots share the panel's width. Before, at 1024x640, the plot window's slider
-/// ran past the edge and the third plot was cut.
+/// At the widths the plots panel has in a 1024x640 window (678 points), a 1280x800
+/// one (934) and a 1024x640 one in presenter mode (446), nothing of its controls lies
+/// past its right edge: the rows wrap whole widgets (a slider with its value and
+/// label, a combo box with its label), and on the narrow panel the joints go by
+/// number. The plots that fit (three, or two at 446) share the width; the others lie
+/// wholly past the edge, in the row that scrolls, none cut. Before, at 1024x640, the
+/// plot window's slider ran past the edge and the third plot was cut.
 #[test]
 fn the_plots_panel_fits_its_width() {
     use egui_kittest::kittest::NodeT;
     let mut config = Config::preset("case1").unwrap();
     config.simulation.steps = 3;
     let out = sim::run(&config).unwrap();
-    for width in [678.0f32, 934.0] {
+    for (width, plots_in_view) in [(678.0f32, 3), (934.0, 3), (446.0, 2)] {
         let mut buffer = PlotBuffer::default();
         buffer.extend(out.samples.iter().copied());
         let mut harness = Harness::new_ui_state(
@@ -929,20 +931,42 @@ fn the_plots_panel_fits_its_width() {
         harness.run_steps(3);
         let right = harness.state().1;
         assert!((right - width).abs() < 20.0, "the panel's edge at {right}");
-        let mut seen = 0;
+        let short = width < gaitlab::app::plots::NARROW_PANEL;
+        assert_eq!(harness.query_by_label("q1 stance knee").is_none(), short);
+        assert_eq!(harness.query_by_label("q1").is_some(), short);
+        let plots_top = harness.get_by_label_contains("Tracking error").rect().top();
+        let (mut controls, mut in_view, mut past) = (0, 0, 0);
         for node in harness.root().children_recursive() {
-            let Some(b) = node.accesskit_node().bounding_box() else {
+            let ak = node.accesskit_node();
+            let Some(b) = ak.bounding_box() else {
                 continue;
             };
-            seen += 1;
-            assert!(
-                b.x1 as f32 <= right + 0.5,
-                "at {width} points, {:?} {:?} ends at {} past the edge {right}",
-                node.accesskit_node().role(),
-                node.accesskit_node().label(),
-                b.x1
-            );
+            let what = format!("{:?} {:?} ends at {}", ak.role(), ak.label(), b.x1);
+            if (b.y1 as f32) <= plots_top {
+                controls += 1;
+                assert!(
+                    b.x1 as f32 <= right + 0.5,
+                    "at {width} points, {what} past {right}"
+                );
+            } else if b.y1 - b.y0 > 100.0 {
+                // a plot's frame
+                if b.x1 as f32 <= right + 0.5 {
+                    in_view += 1;
+                } else {
+                    // its y axis, 48 points left of its frame, too
+                    assert!(
+                        b.x0 as f32 - 48.0 >= right,
+                        "at {width} points, a plot is cut: {what}"
+                    );
+                    past += 1;
+                }
+            }
         }
-        assert!(seen > 10, "{seen} nodes");
+        assert!(controls > 8, "{controls} controls");
+        assert_eq!(
+            (in_view, past),
+            (plots_in_view, 3 - plots_in_view),
+            "at {width}"
+        );
     }
 }

@@ -388,6 +388,14 @@ fn joint_plot_one(
     );
 }
 
+/// The narrowest a plot of the panel gets, in points: its y axis takes 48 of them.
+pub const MIN_PLOT_WIDTH: f32 = 170.0;
+/// Room left right of each plot, in points, for the half of its last time label that
+/// lies past its frame.
+const LABEL_MARGIN: f32 = 10.0;
+/// Below this width, in points, the plots panel names the joints by number only.
+pub const NARROW_PANEL: f32 = 560.0;
+
 /// In a wrapping row, adds a compound widget (a slider with its value and label, a
 /// combo box with its label) so that it moves to the next row as a whole when it would
 /// not fit. egui wraps a single widget, but lays a compound one out in what is left of
@@ -444,12 +452,21 @@ pub fn plots_ui(
                     .show(ui, |ui| comparison_table_ui(ui, &all));
             });
     }
+    // on a narrow panel (presenter mode on a projector: 446 points at 1024x640) the
+    // joints go by number, their names on hover, so that the controls take fewer rows
+    // and the plots keep their height
+    let short_names = panel_width < NARROW_PANEL;
     ui.horizontal_wrapped(|ui| {
         ui.label("Joints:");
         for i in 0..N {
+            let name = if short_names {
+                format!("q{i}")
+            } else {
+                format!("q{i} {}", JOINT_NAMES[i])
+            };
             ui.checkbox(
                 &mut settings.joints_shown[i],
-                egui::RichText::new(format!("q{i} {}", JOINT_NAMES[i])).color(JOINT_COLORS[i]),
+                egui::RichText::new(name).color(JOINT_COLORS[i]),
             )
             .on_hover_text(format!("Show q{i} ({}) in the plots", JOINT_NAMES[i]));
         }
@@ -547,14 +564,20 @@ pub fn plots_ui(
     let title_h = ui.text_style_height(&egui::TextStyle::Body) + ui.spacing().item_spacing.y;
     let height = (ui.available_height() - 2.0).max(80.0);
     let gap = ui.spacing().item_spacing.x;
-    // narrower than three readable plots: the row scrolls sideways instead of
-    // clipping the third; 10 points are left on the right for the half of the last
-    // time label that lies past the plot's frame
-    let width = ((panel_width - 2.0 * gap - 10.0) / 3.0).max(170.0);
+    // as many plots as fit at a readable width (three, or fewer on a narrow panel)
+    // share the panel, and the row scrolls sideways to the others: none is shown cut
+    // at the edge; 10 points are left on the right for the half of the last time
+    // label that lies past the plot's frame
+    // (after each plot, so that the next one, scrolled to, starts past the edge)
+    let room = panel_width - LABEL_MARGIN;
+    let pitch_gap = gap + LABEL_MARGIN;
+    let fit = (((room + pitch_gap) / (MIN_PLOT_WIDTH + pitch_gap)).floor() as usize).clamp(1, 3);
+    let width = ((room - (fit - 1) as f32 * pitch_gap) / fit as f32).max(MIN_PLOT_WIDTH);
     egui::ScrollArea::horizontal()
         .id_salt("plots row")
         .show(ui, |ui| {
             ui.horizontal(|ui| {
+                ui.spacing_mut().item_spacing.x = pitch_gap;
                 ui.vertical(|ui| {
                     ui.set_width(width);
                     ui.add(egui::Label::new("Tracking error e = q − q_d").truncate());
