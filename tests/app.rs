@@ -970,3 +970,39 @@ fn the_plots_panel_fits_its_width() {
         );
     }
 }
+
+/// On a short plots panel (presenter mode at 1024x640) the plots' controls start
+/// folded under "Plot options", so that the plots keep their height; unfolded, they
+/// are all there. A panel of ordinary height shows them without a header.
+#[test]
+fn a_short_plots_panel_folds_its_controls() {
+    let mut config = Config::preset("case1").unwrap();
+    config.simulation.steps = 2;
+    let out = sim::run(&config).unwrap();
+    for (height, short) in [(200.0f32, true), (320.0, false)] {
+        let mut buffer = PlotBuffer::default();
+        buffer.extend(out.samples.iter().copied());
+        let mut harness = Harness::new_ui_state(
+            move |ui, settings: &mut panels::UiSettings| {
+                gaitlab::app::plots::plots_ui(ui, &buffer, None, &[], settings);
+            },
+            panels::UiSettings::default(),
+        );
+        harness.set_size(egui::vec2(700.0, height + 16.0));
+        harness.run();
+        assert_eq!(harness.query_by_label("Plot options").is_some(), short);
+        assert_eq!(
+            harness.query_by_label("one plot per joint").is_none(),
+            short
+        );
+        let plot_top = harness.get_by_label_contains("Tracking error").rect().top();
+        if short {
+            assert!(plot_top < 60.0, "the plots start high: {plot_top}");
+            harness.get_by_label("Plot options").click();
+            harness.run();
+            harness.get_by_label("one plot per joint").click();
+            harness.run();
+            assert!(harness.state().per_joint_plots);
+        }
+    }
+}

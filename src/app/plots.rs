@@ -393,6 +393,9 @@ pub const MIN_PLOT_WIDTH: f32 = 170.0;
 /// Room left right of each plot, in points, for the half of its last time label that
 /// lies past its frame.
 const LABEL_MARGIN: f32 = 10.0;
+/// Below this height left for the controls and the plots, in points, the controls
+/// fold under a header.
+pub const SHORT_PANEL: f32 = 240.0;
 /// Below this width, in points, the plots panel names the joints by number only.
 pub const NARROW_PANEL: f32 = 560.0;
 
@@ -421,40 +424,11 @@ fn keep_together<R>(ui: &mut Ui, id: &str, add: impl FnOnce(&mut Ui) -> R) -> R 
     inner
 }
 
-/// The plots panel; with compared runs, their curves are overlaid in their colours and
-/// a live table compares them.
-pub fn plots_ui(
-    ui: &mut Ui,
-    buffer: &PlotBuffer,
-    main: Option<&TrackView<'_>>,
-    others: &[TrackView<'_>],
-    settings: &mut UiSettings,
-) -> Option<PlotFileRequest> {
-    let mut out = None;
-    // the panel keeps its size only if its contents fill it: they are laid out in
-    // what is left, and a panel shrinks to its contents
-    ui.set_min_height(ui.available_height());
-    // the plots are sized from the panel's width, not from what a row above took
-    let panel_width = ui.available_width();
-    // the live table: each run's errors and effort so far
-    let mut all: Vec<&TrackView<'_>> = main.into_iter().collect();
-    all.extend(others.iter());
-    if !all.is_empty() {
-        // on a short panel (a projector at 1024x640 in presenter mode) the table starts
-        // folded, so that the plots keep their room
-        let roomy = ui.available_height() > 300.0;
-        egui::CollapsingHeader::new("Live table")
-            .id_salt("live table")
-            .default_open(roomy)
-            .show(ui, |ui| {
-                egui::ScrollArea::horizontal()
-                    .id_salt("comparison table scroll")
-                    .show(ui, |ui| comparison_table_ui(ui, &all));
-            });
-    }
-    // on a narrow panel (presenter mode on a projector: 446 points at 1024x640) the
-    // joints go by number, their names on hover, so that the controls take fewer rows
-    // and the plots keep their height
+/// The plots' controls: the joints shown, the time window, one plot per joint, the
+/// third plot and its joint. On a narrow panel (presenter mode on a projector: 446
+/// points at 1024x640) the joints go by number, their names on hover, so that the
+/// controls take fewer rows.
+fn plot_controls(ui: &mut Ui, settings: &mut UiSettings, panel_width: f32) {
     let short_names = panel_width < NARROW_PANEL;
     ui.horizontal_wrapped(|ui| {
         ui.label("Joints:");
@@ -523,6 +497,49 @@ pub fn plots_ui(
             });
         }
     });
+}
+
+/// The plots panel; with compared runs, their curves are overlaid in their colours and
+/// a live table compares them.
+pub fn plots_ui(
+    ui: &mut Ui,
+    buffer: &PlotBuffer,
+    main: Option<&TrackView<'_>>,
+    others: &[TrackView<'_>],
+    settings: &mut UiSettings,
+) -> Option<PlotFileRequest> {
+    let mut out = None;
+    // the panel keeps its size only if its contents fill it: they are laid out in
+    // what is left, and a panel shrinks to its contents
+    ui.set_min_height(ui.available_height());
+    // the plots are sized from the panel's width, not from what a row above took
+    let panel_width = ui.available_width();
+    // the live table: each run's errors and effort so far
+    let mut all: Vec<&TrackView<'_>> = main.into_iter().collect();
+    all.extend(others.iter());
+    if !all.is_empty() {
+        // on a short panel (a projector at 1024x640 in presenter mode) the table starts
+        // folded, so that the plots keep their room
+        let roomy = ui.available_height() > 300.0;
+        egui::CollapsingHeader::new("Live table")
+            .id_salt("live table")
+            .default_open(roomy)
+            .show(ui, |ui| {
+                egui::ScrollArea::horizontal()
+                    .id_salt("comparison table scroll")
+                    .show(ui, |ui| comparison_table_ui(ui, &all));
+            });
+    }
+    // on a short panel (presenter mode at 1024x640 leaves 165 points below the
+    // table) the controls fold under one header, so that the plots keep their height
+    if ui.available_height() < SHORT_PANEL {
+        egui::CollapsingHeader::new("Plot options")
+            .id_salt("plot options")
+            .default_open(false)
+            .show(ui, |ui| plot_controls(ui, settings, panel_width));
+    } else {
+        plot_controls(ui, settings, panel_width);
+    }
     if !others.is_empty() {
         // which line style is which run (the joints keep their colours)
         ui.horizontal_wrapped(|ui| {
