@@ -1,6 +1,8 @@
 //! `gaitlab sweep`, run as a user would: its cells are single runs, its shards merge
 //! into the unsharded file byte for byte, bad input is refused, failures are cells.
 
+mod common;
+
 use std::path::Path;
 use std::process::{Command, Output};
 
@@ -334,8 +336,8 @@ fn a_failing_cell_is_a_status_and_the_sweep_goes_on() {
 fn ctrl_c_writes_the_finished_cells_in_order() {
     let dir = tempfile::tempdir().unwrap();
     let csv = dir.path().join("map.csv");
-    let child = Command::new(env!("CARGO_BIN_EXE_gaitlab"))
-        .args([
+    let out = common::gaitlab_interrupted(
+        &[
             "sweep",
             "--preset",
             "case2-smc",
@@ -345,21 +347,10 @@ fn ctrl_c_writes_the_finished_cells_in_order() {
             "controller.k=10:30:1000",
             "--csv",
             s(&csv),
-        ])
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .unwrap();
-    // the temporary CSV is made just before the handler is set
-    let start = std::time::Instant::now();
-    while std::fs::read_dir(dir.path()).unwrap().count() == 0 {
-        assert!(start.elapsed().as_secs() < 60, "the sweep never started");
-        std::thread::sleep(std::time::Duration::from_millis(10));
-    }
-    std::thread::sleep(std::time::Duration::from_millis(1500));
-    // SAFETY: a signal to our own child.
-    unsafe { libc::kill(child.id() as i32, libc::SIGINT) };
-    let out = child.wait_with_output().unwrap();
+        ],
+        dir.path(),
+        std::time::Duration::from_millis(1500),
+    );
     let err = String::from_utf8_lossy(&out.stderr);
     assert_eq!(out.status.code(), Some(130), "{err}");
     let text = std::fs::read_to_string(&csv).unwrap();

@@ -3,6 +3,8 @@
 //! same seed gives the same bytes on one thread or two, infeasible runs are never the
 //! best, bad input exits 2, and Ctrl+C writes the best so far.
 
+mod common;
+
 use std::path::Path;
 use std::process::{Command, Output};
 
@@ -368,8 +370,8 @@ fn ctrl_c_writes_the_best_so_far() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("tuned.toml");
     let csv = dir.path().join("c.csv");
-    let child = Command::new(env!("CARGO_BIN_EXE_gaitlab"))
-        .args([
+    let o = common::gaitlab_interrupted(
+        &[
             "tune",
             "--preset",
             "case2-smc",
@@ -383,21 +385,10 @@ fn ctrl_c_writes_the_best_so_far() {
             s(&out),
             "--csv",
             s(&csv),
-        ])
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .unwrap();
-    // the temporary files are made just before the handler is set
-    let start = std::time::Instant::now();
-    while std::fs::read_dir(dir.path()).unwrap().count() == 0 {
-        assert!(start.elapsed().as_secs() < 60, "the tuning never started");
-        std::thread::sleep(std::time::Duration::from_millis(10));
-    }
-    std::thread::sleep(std::time::Duration::from_millis(2500));
-    // SAFETY: a signal to our own child.
-    unsafe { libc::kill(child.id() as i32, libc::SIGINT) };
-    let o = child.wait_with_output().unwrap();
+        ],
+        dir.path(),
+        std::time::Duration::from_millis(2500),
+    );
     let err = String::from_utf8_lossy(&o.stderr);
     assert_eq!(o.status.code(), Some(130), "{err}");
     let stdout = String::from_utf8_lossy(&o.stdout);

@@ -57,3 +57,27 @@ pub fn skip(test: &str, need: Need, why: &str, how: &str) {
     }
     say(&format!("SKIPPED: {test}: {why}; {how}"));
 }
+
+/// Runs `gaitlab ARGS` and presses Ctrl+C: once it has made its first file in `dir`
+/// (made just before its handler is set), it is left to work for `after`, then sent
+/// SIGINT. Returns what it printed and its exit status.
+#[cfg(unix)]
+pub fn gaitlab_interrupted(
+    args: &[&str],
+    dir: &std::path::Path,
+    after: Duration,
+) -> std::process::Output {
+    let child = std::process::Command::new(env!("CARGO_BIN_EXE_gaitlab"))
+        .args(args)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .expect("gaitlab starts");
+    wait_until("its first file", Duration::from_secs(60), || {
+        std::fs::read_dir(dir).is_ok_and(|mut d| d.next().is_some())
+    });
+    std::thread::sleep(after);
+    // SAFETY: a signal to our own child.
+    unsafe { libc::kill(child.id() as i32, libc::SIGINT) };
+    child.wait_with_output().expect("gaitlab ends")
+}
