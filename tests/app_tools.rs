@@ -181,6 +181,18 @@ fn tune_forms_are_checked() {
 
 type MapUi = (GainMapState, Config, Option<MapAction>);
 
+/// The Gain map window's contents on `base`, what they ask for kept.
+fn map_harness(state: GainMapState, base: Config, size: egui::Vec2) -> Harness<'static, MapUi> {
+    Harness::builder().with_size(size).build_ui_state(
+        |ui, (state, base, action): &mut MapUi| {
+            if let Some(a) = gain_map::gain_map_ui(ui, state, base) {
+                *action = Some(a);
+            }
+        },
+        (state, base, None),
+    )
+}
+
 #[test]
 fn the_gain_map_window_runs_draws_and_loads_a_cell() {
     let state = GainMapState {
@@ -188,16 +200,7 @@ fn the_gain_map_window_runs_draws_and_loads_a_cell() {
         spec: tiny(),
         ..Default::default()
     };
-    let mut harness = Harness::builder()
-        .with_size(egui::vec2(900.0, 1100.0))
-        .build_ui_state(
-            |ui, (state, base, action): &mut MapUi| {
-                if let Some(a) = gain_map::gain_map_ui(ui, state, base) {
-                    *action = Some(a);
-                }
-            },
-            (state, smc(), None),
-        );
+    let mut harness = map_harness(state, smc(), egui::vec2(900.0, 1100.0));
     harness.run();
     assert!(
         harness.query_by_label("Gain map").is_none(),
@@ -239,22 +242,25 @@ fn the_gain_map_window_runs_draws_and_loads_a_cell() {
 
 type TuneUi = (TuneState, Config, Option<TuneAction>);
 
+/// The Auto-tune window's contents on `base`, what they ask for kept.
+fn tune_harness(state: TuneState, base: Config, size: egui::Vec2) -> Harness<'static, TuneUi> {
+    Harness::builder().with_size(size).build_ui_state(
+        |ui, (state, base, action): &mut TuneUi| {
+            if let Some(a) = tune_ui(ui, state, base) {
+                *action = Some(a);
+            }
+        },
+        (state, base, None),
+    )
+}
+
 #[test]
 fn the_tune_window_runs_and_applies_the_best() {
     let base = smc();
     let mut state = TuneState::new(&base);
     state.open = true;
     state.spec.budget = 4;
-    let mut harness = Harness::builder()
-        .with_size(egui::vec2(900.0, 900.0))
-        .build_ui_state(
-            |ui, (state, base, action): &mut TuneUi| {
-                if let Some(a) = tune_ui(ui, state, base) {
-                    *action = Some(a);
-                }
-            },
-            (state, base, None),
-        );
+    let mut harness = tune_harness(state, base, egui::vec2(900.0, 900.0));
     harness.run();
     // tick phi too, then run
     harness.get_by_label("controller.phi").click();
@@ -356,16 +362,7 @@ fn the_tools_start_from_the_gains_the_law_reads() {
         spec: tiny(),
         ..Default::default()
     };
-    let mut harness = Harness::builder()
-        .with_size(egui::vec2(900.0, 700.0))
-        .build_ui_state(
-            |ui, (state, base, action): &mut MapUi| {
-                if let Some(a) = gain_map::gain_map_ui(ui, state, base) {
-                    *action = Some(a);
-                }
-            },
-            (state, ctc, None),
-        );
+    let mut harness = map_harness(state, ctc, egui::vec2(900.0, 700.0));
     harness.run();
     assert!(
         harness
@@ -390,16 +387,7 @@ fn the_tools_start_from_the_gains_the_law_reads() {
 
     let mut tune = TuneState::new(&smc());
     tune.open = true;
-    let mut harness = Harness::builder()
-        .with_size(egui::vec2(900.0, 900.0))
-        .build_ui_state(
-            |ui, (state, base, action): &mut TuneUi| {
-                if let Some(a) = tune_ui(ui, state, base) {
-                    *action = Some(a);
-                }
-            },
-            (tune, ctc, None),
-        );
+    let mut harness = tune_harness(tune, ctc, egui::vec2(900.0, 900.0));
     harness.run();
     assert!(
         harness
