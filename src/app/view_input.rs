@@ -138,40 +138,21 @@ impl GaitlabApp {
     pub(super) fn hud(&self) -> (Vec<String>, Option<String>) {
         match &self.latest {
             Some(l) => {
-                let s = self.shown_sample();
-                let mut hud = vec![format!(
-                    "t {:.3} s  step {}",
-                    s.map(|s| s.t_s).unwrap_or(0.0),
-                    s.map(|s| s.step + 1).unwrap_or(1)
-                )];
-                if self.timeline.cursor.is_some() {
-                    hud[0].push_str(if self.timeline.replay {
-                        "  · replay"
-                    } else {
-                        "  · timeline"
-                    });
-                }
-                if let Some(s) = s {
-                    // the phase, and a flash for the first 0.3 s of each step after the
-                    // first: what the relabeling of eq. (13) just did
-                    hud.push(format!(
-                        "single support · stance leg {}",
-                        ["A", "B"][s.stance_leg.min(1)]
-                    ));
-                    let into_step = s.t_s - s.step as f64 * l.applied.gait.step_period_s;
-                    if s.step > 0 && into_step < 0.3 {
-                        hud.push("relabeled (eq. 13): legs swap, q̇ reset".into());
-                    }
-                }
-                if let Some(s) = s {
-                    for i in 0..N {
-                        hud.push(format!(
-                            "e{i} {:+7.3}°  {}",
-                            s.error[i].to_degrees(),
-                            JOINT_NAMES[i]
-                        ));
-                    }
-                }
+                let timeline = match (self.timeline.cursor, self.timeline.replay) {
+                    (None, _) => HudMode::Live,
+                    (Some(_), false) => HudMode::Timeline,
+                    (Some(_), true) => HudMode::Replay,
+                };
+                // a narrow viewport (presenter mode at 1024x640: 445 points) gets the
+                // short lines, so that the HUD keeps clear of the figure
+                let width = self.viewport_rect.width();
+                let compact = width > 0.0 && width < COMPACT_HUD_BELOW;
+                let hud = hud_lines(
+                    self.shown_sample().as_ref(),
+                    l.applied.gait.step_period_s,
+                    timeline,
+                    compact,
+                );
                 let warning = match &l.status {
                     RunStatus::Failed(m) => Some(m.clone()),
                     _ => None,
@@ -200,5 +181,121 @@ impl GaitlabApp {
                 v
             })
             .unwrap_or_default()
+    }
+}
+
+/// Below this viewport width, in points, the HUD's lines are the short ones.
+pub const COMPACT_HUD_BELOW: f32 = 560.0;
+
+/// What the figure shows: the running simulation, or the timeline's cursor.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum HudMode {
+    /// The running simulation.
+    Live,
+    /// A paused instant of the record.
+    Timeline,
+    /// The record played back.
+    Replay,
+}
+
+/// The HUD's lines for `sample` (none before the first): the time and step, the
+/// phase (and, for 0.3 s after each step change, what the relabeling of eq. 13 did),
+/// and each joint's error. `compact` drops the joints' names and shortens the
+/// phase, for a narrow viewport; the numbers are the same.
+pub fn hud_lines(
+    sample: Option<&crate::sim::Sample>,
+    step_period_s: f64,
+    mode: HudMode,
+    compact: bool,
+) -> Vec<String> {
+    let mut hud = vec![format!(
+        "t {:.3} s  step {}",
+        sample.map_or(0.0, |s| s.t_s),
+        sample.map_or(1, |s| s.step + 1)
+    )];
+    match mode {
+        HudMode::Live => {}
+        HudMode::Timeline => hud[0].push_str("  · timeline"),
+        HudMode::Replay => hud[0].push_str("  · replay"),
+    }
+    let Some(s) = sample else {
+        return hud;
+    };
+    let leg = ["A", "B"][s.stance_leg.min(1)];
+    hud.push(if compact {
+        format!("stance leg {leg}")
+    } else {
+        format!("single support · stance leg {leg}")
+    });
+    let into_step = s.t_s - s.step as f64 * step_period_s;
+    if s.step > 0 && into_step < 0.3 {
+        hud.push(if compact {
+            "relabeled (eq. 13)".into()
+        } else {
+            "relabeled (eq. 13): legs swap, q̇ reset".into()
+        });
+    }
+    for i in 0..N {
+        let e = format!("e{i} {:+7.3}°", s.error[i].to_degrees());
+        hud.push(if compact {
+            e
+        } else {
+            format!("{e}  {}", JOINT_NAMES[i])
+        });
+    }
+    hud
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The HUD says the time, step, stance leg and each error; the compact lines say
+    /// the same numbers in at most 22 characters, and the relabeling flashes for the
+    /// first 0.3 s of each step after the first.
+    #[test]
+    fn the_hud_says_the_same_numbers_long_or_short() {
+        let config = crate::sim::Config::default();
+        let mut s = crate::sim::Simulation::from_config(&config)
+            .unwrap()
+            .sample();
+        s.t_s = 3.1;
+        s.step = 3;
+        s.stance_leg = 1;
+        s.error = [0.001, -0.002, 0.003, -0.004, 0.0123];
+        let long = hud_lines(Some(&s), 1.0, HudMode::Timeline, false);
+        let short = hud_lines(Some(&s), 1.0, HudMode::Timeline, true);
+        assert_eq!(long[0], "t 3.100 s  step 4  · timeline");
+        assert_eq!(long[1], "single support · stance leg B");
+        assert_eq!(short[1], "stance leg B");
+        assert_eq!(long[2], "relabeled (eq. 13): legs swap, q̇ reset");
+        assert_eq!(short[2], "relabeled (eq. 13)");
+        assert_eq!(long[7], "e4  +0.705°  swing knee");
+        assert_eq!(short[7], "e4  +0.705°");
+        assert_eq!(long.len(), 8);
+        assert_eq!(short.len(), 8);
+        for (l, c) in long.iter().zip(&short) {
+            assert!(
+                l.starts_with(c.as_str()) || c.starts_with("stance") || c.starts_with("relabeled")
+            );
+        }
+        assert!(
+            short[1..].iter().all(|l| l.chars().count() <= 22),
+            "{short:?}"
+        );
+        // past 0.3 s into the step, or in the first step, no flash
+        s.t_s = 3.31;
+        assert_eq!(hud_lines(Some(&s), 1.0, HudMode::Live, true).len(), 7);
+        s.step = 0;
+        s.t_s = 0.1;
+        assert_eq!(
+            hud_lines(Some(&s), 1.0, HudMode::Replay, true)[0],
+            "t 0.100 s  step 1  · replay"
+        );
+        assert_eq!(hud_lines(Some(&s), 1.0, HudMode::Live, true).len(), 7);
+        assert_eq!(
+            hud_lines(None, 1.0, HudMode::Live, false),
+            ["t 0.000 s  step 1"]
+        );
     }
 }
