@@ -10,7 +10,7 @@ use crate::sim::{JOINT_NAMES, N};
 use super::panels::UiSettings;
 pub use super::plot_buffer::{MAX_WINDOW_S, PlotBuffer};
 pub use super::plot_values::{
-    grid_steps, nearest_sample, nice_step, plot_csv, readout, run_line_style,
+    grid_steps, nearest_sample, nice_step, plot_csv, readout, run_line_style, y_label_rule,
 };
 use crate::sim::MetricsAccumulator;
 
@@ -116,18 +116,23 @@ fn series(points: &[&Sample], f: impl Fn(&Sample) -> f64) -> PlotPoints<'static>
 
 /// A plot against time with the app's conventions: numeric ticks on the 1-2-5
 /// sequence, and the time cursor drawn on every plot of the panel at once.
+/// A short plot labels its y axis more densely ([`y_label_rule`]).
 fn time_plot<'a>(id: &'a str, y_label: &'a str, height: f32) -> Plot<'a> {
+    let (label_factor, spacing) = y_label_rule(height);
+    let y_axis = egui_plot::AxisHints::new_y()
+        .label(y_label)
+        .min_thickness(48.0)
+        .label_spacing(spacing);
     Plot::new(id)
         .height(height)
         .x_grid_spacer(egui_plot::uniform_grid_spacer(|g| {
             grid_steps(g.base_step_size, 10.0)
         }))
-        .y_grid_spacer(egui_plot::uniform_grid_spacer(|g| {
-            grid_steps(g.base_step_size, 4.0)
+        .y_grid_spacer(egui_plot::uniform_grid_spacer(move |g| {
+            grid_steps(g.base_step_size, label_factor)
         }))
         .x_axis_label("t [s]")
-        .y_axis_label(y_label)
-        .y_axis_min_width(48.0)
+        .custom_y_axes(vec![y_axis])
         .allow_scroll(false)
         .link_cursor(egui::Id::unique("gaitlab time cursor"), [true, false])
 }
