@@ -215,6 +215,7 @@ impl GaitlabApp {
                 let total = job.total.max(1);
                 let mut cancel = false;
                 egui::Window::new("Exporting the animation")
+                    .constrain_to(self.windows_area)
                     .collapsible(false)
                     .resizable(false)
                     .show(ctx, |ui| {
@@ -238,6 +239,7 @@ impl GaitlabApp {
         let mut open = true;
         let mut export = false;
         egui::Window::new("Export animation")
+            .constrain_to(self.windows_area)
             .open(&mut open)
             .resizable(false)
             .show(ctx, |ui| {

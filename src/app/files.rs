@@ -314,6 +314,7 @@ impl GaitlabApp {
         let mut open = true;
         let mut request = None;
         egui::Window::new("Save and open by path")
+            .constrain_to(self.windows_area)
             .default_width(560.0)
             .open(&mut open)
             .resizable(true)

@@ -91,6 +91,7 @@ impl GaitlabApp {
         }
         let mut open = self.show_help;
         egui::Window::new("What am I looking at?")
+            .constrain_to(self.windows_area)
             .open(&mut open)
             .default_width(560.0)
             .max_height(ctx.content_rect().height() * 0.8)

@@ -218,6 +218,7 @@ impl super::GaitlabApp {
         let mut open = self.show_history;
         let mut action = None;
         egui::Window::new("Run history")
+            .constrain_to(self.windows_area)
             .open(&mut open)
             .default_width(640.0)
             .default_height(ctx.content_rect().height() * 0.7)

@@ -107,6 +107,7 @@ impl GaitlabApp {
         let mut open = self.show_lessons;
         let mut action = None;
         egui::Window::new("Lessons")
+            .constrain_to(self.windows_area)
             .open(&mut open)
             .default_width(520.0)
             .max_height(ctx.content_rect().height() * 0.8)

@@ -78,6 +78,7 @@ impl GaitlabApp {
             .map(|g| g.clone())
             .unwrap_or((0.0, String::new()));
         egui::Window::new("Generating the report")
+            .constrain_to(self.windows_area)
             .collapsible(false)
             .resizable(false)
             .show(ctx, |ui| {

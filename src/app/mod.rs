@@ -90,6 +90,8 @@ pub struct GaitlabApp {
     latest: Option<sim_thread::Shared>,
     camera: ViewControl,
     viewport_rect: egui::Rect,
+    /// Where windows may go: the window below the menu bar, which they must not hide.
+    windows_area: egui::Rect,
     message: Option<(String, bool, Instant)>,
     /// The folder default paths are in: the working folder, then the last one written.
     export_dir: std::path::PathBuf,
@@ -246,6 +248,7 @@ impl GaitlabApp {
             latest: None,
             camera: ViewControl::default(),
             viewport_rect: egui::Rect::NOTHING,
+            windows_area: egui::Rect::EVERYTHING,
             message: startup_note.map(|n| (n, true, Instant::now())),
             export_dir: export_dir.clone(),
             paths_form: None,
@@ -332,7 +335,8 @@ impl eframe::App for GaitlabApp {
             }
         }
         let fps = self.fps();
-        egui::Panel::top("menu").show(ui, |ui| self.menu_bar(ui));
+        let menu = egui::Panel::top("menu").show(ui, |ui| self.menu_bar(ui));
+        self.windows_area = ctx.content_rect().with_min_y(menu.response.rect.bottom());
         egui::Panel::bottom("status").show(ui, |ui| self.status_bar(ui, fps));
         // the controls take at most 30% of a narrow window (a projector at 1024x640
         // with presenter mode's 1.4 scale is 731 points wide); laid out afresh when the

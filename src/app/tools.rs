@@ -65,7 +65,8 @@ impl GaitlabApp {
         if !self.gain_map.open {
             return;
         }
-        let (open, action) = tool_window(ctx, "Gain map", [340.0, 30.0], |ui| {
+        let area = self.windows_area;
+        let (open, action) = tool_window(ctx, area, "Gain map", [340.0, 30.0], |ui| {
             gain_map_ui(ui, &mut self.gain_map, &self.config)
         });
         self.gain_map.open = open;
@@ -78,8 +79,8 @@ impl GaitlabApp {
         let Some(tune) = self.tune.as_mut().filter(|t| t.open) else {
             return;
         };
-        let config = &self.config;
-        let (open, action) = tool_window(ctx, "Auto-tune", [360.0, 40.0], |ui| {
+        let (config, area) = (&self.config, self.windows_area);
+        let (open, action) = tool_window(ctx, area, "Auto-tune", [360.0, 40.0], |ui| {
             tune_ui(ui, tune, config)
         });
         tune.open = open;
@@ -89,11 +90,12 @@ impl GaitlabApp {
     }
 }
 
-/// A tool's window at `pos`: as tall as its contents up to most of the screen (they
-/// scroll beyond), closed by its ×. Returns whether it is still open and what its
-/// contents returned.
+/// A tool's window at `pos`, within `area`: as tall as its contents up to most of it
+/// (they scroll beyond), closed by its ×. Returns whether it is still open and what
+/// its contents returned.
 fn tool_window<R>(
     ctx: &egui::Context,
+    area: egui::Rect,
     title: &str,
     pos: [f32; 2],
     contents: impl FnOnce(&mut egui::Ui) -> Option<R>,
@@ -104,11 +106,11 @@ fn tool_window<R>(
         .open(&mut open)
         .default_pos(pos)
         .resizable(false)
-        .constrain_to(ctx.content_rect())
+        .constrain_to(area)
         // the default 420 px would cap the scroll area below
-        .default_height(ctx.content_rect().height() * 0.9)
+        .default_height(area.height() * 0.9)
         .show(ctx, |ui| {
-            let tall = ctx.content_rect().height() * 0.85;
+            let tall = area.height() * 0.85;
             egui::ScrollArea::vertical()
                 .max_height(tall)
                 .show(ui, |ui| out = contents(ui));
