@@ -85,7 +85,9 @@ impl GaitlabApp {
                 self.sim.send(SimCommand::Reset);
             }
         });
-        ui.horizontal(|ui| {
+        // wrapped rows: in a narrow panel (presenter mode at 1024x640) they break
+        // instead of widening the panel past its 30% of the window
+        ui.horizontal_wrapped(|ui| {
             let mut speed_changed = ui
                 .add_enabled(
                     !self.settings.max_speed,
@@ -108,7 +110,7 @@ impl GaitlabApp {
                     }));
             }
         });
-        ui.horizontal(|ui| {
+        ui.horizontal_wrapped(|ui| {
             changed |= ui.checkbox(&mut self.settings.endless, "Endless").changed();
             if ui
                 .checkbox(&mut self.settings.pause_at_step, "Pause at step change")
