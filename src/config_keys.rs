@@ -128,7 +128,8 @@ pub fn unused_gain(config: &Config, key: &str) -> Option<String> {
     }
     let reads: Vec<String> = read.iter().map(|g| format!("controller.{g}")).collect();
     Some(format!(
-        "{} does not read controller.{field}: every value gives the same run (it reads {})",
+        "{} does not read controller.{field}: every value gives the same motion and torques \
+         (it reads {})",
         kind.label(),
         reads.join(", ")
     ))

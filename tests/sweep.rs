@@ -455,7 +455,7 @@ fn a_gain_the_law_ignores_is_warned_of_and_its_map_is_flat() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(
         stderr.contains(
-            "warning: --x: CTC does not read controller.k: every value gives the same run \
+            "warning: --x: CTC does not read controller.k: every value gives the same motion and torques \
              (it reads controller.kp, controller.kd)"
         ),
         "{stderr}"
