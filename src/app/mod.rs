@@ -514,3 +514,14 @@ pub fn run_app(options: AppOptions) -> Result<()> {
     }
     Ok(())
 }
+
+/// The initial sample of the paper's default case, at time `t_s`: what the app's unit
+/// tests build their samples from.
+#[cfg(test)]
+pub(crate) fn test_sample(t_s: f64) -> crate::sim::Sample {
+    let mut s = crate::sim::Simulation::from_config(&crate::sim::Config::default())
+        .expect("the default case builds")
+        .sample();
+    s.t_s = t_s;
+    s
+}

@@ -145,9 +145,7 @@ mod tests {
     /// and the current step found across chunk boundaries.
     #[test]
     fn shared_chunks_behave_like_a_flat_buffer() {
-        let base = crate::sim::Simulation::from_config(&crate::sim::Config::default())
-            .unwrap()
-            .sample();
+        let base = crate::app::test_sample(0.0);
         let make = |i: usize| {
             let mut s = base;
             s.t_s = i as f64 * 0.05;

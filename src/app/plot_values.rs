@@ -123,9 +123,7 @@ mod tests {
     /// one, past the ends the end samples) and the value of every shown series there.
     #[test]
     fn the_readout_gives_the_nearest_samples_values() {
-        let base = crate::sim::Simulation::from_config(&crate::sim::Config::default())
-            .unwrap()
-            .sample();
+        let base = crate::app::test_sample(0.0);
         let samples: Vec<Sample> = (0..5)
             .map(|i| {
                 let mut s = base;
@@ -153,9 +151,7 @@ mod tests {
     /// numbers that read back to the same values.
     #[test]
     fn a_plots_csv_holds_what_it_shows() {
-        let base = crate::sim::Simulation::from_config(&crate::sim::Config::default())
-            .unwrap()
-            .sample();
+        let base = crate::app::test_sample(0.0);
         let samples: Vec<Sample> = (0..3)
             .map(|i| {
                 let mut s = base;

@@ -267,11 +267,7 @@ mod tests {
     use super::*;
 
     fn sample(t: f64) -> Sample {
-        let mut s = crate::sim::Simulation::from_config(&crate::sim::Config::default())
-            .unwrap()
-            .sample();
-        s.t_s = t;
-        s
+        crate::app::test_sample(t)
     }
 
     /// Every 10 ms of the last 120 s, no more, whatever the run's length.

@@ -255,11 +255,7 @@ mod tests {
     /// first 0.3 s of each step after the first.
     #[test]
     fn the_hud_says_the_same_numbers_long_or_short() {
-        let config = crate::sim::Config::default();
-        let mut s = crate::sim::Simulation::from_config(&config)
-            .unwrap()
-            .sample();
-        s.t_s = 3.1;
+        let mut s = crate::app::test_sample(3.1);
         s.step = 3;
         s.stance_leg = 1;
         s.error = [0.001, -0.002, 0.003, -0.004, 0.0123];
