@@ -72,18 +72,26 @@ pub fn metrics_table(summary: &Summary) -> (Vec<String>, Vec<Vec<String>>) {
     ]
     .map(String::from)
     .to_vec();
-    let rows = (0..N)
-        .map(|i| {
-            vec![
-                format!("q{i} {}", JOINT_NAMES[i]),
-                deg(m.max_abs_error_rad[i]),
-                deg(m.rms_error_rad[i]),
-                format!("{:.2}", m.max_abs_torque_nm[i]),
-                deg(m.final_error_rad[i]),
-            ]
-        })
-        .collect();
+    let rows = joint_rows(|i| {
+        vec![
+            deg(m.max_abs_error_rad[i]),
+            deg(m.rms_error_rad[i]),
+            format!("{:.2}", m.max_abs_torque_nm[i]),
+            deg(m.final_error_rad[i]),
+        ]
+    });
     (head, rows)
+}
+
+/// A table's rows, one per joint: its name (`q0 ankle`), then `cells`.
+fn joint_rows(cells: impl Fn(usize) -> Vec<String>) -> Vec<Vec<String>> {
+    (0..N)
+        .map(|i| {
+            let mut row = vec![format!("q{i} {}", JOINT_NAMES[i])];
+            row.extend(cells(i));
+            row
+        })
+        .collect()
 }
 
 /// The handout's blocks, in order.
@@ -109,22 +117,15 @@ pub fn blocks(runs: &[CaseRun], figures: &Figures, claim: &Claim) -> Vec<Block> 
          desired trajectory while SMC rejects the disturbance."
             .into(),
     ));
-    let claim_rows = (0..N)
-        .map(|i| {
-            vec![
-                format!("q{i} {}", JOINT_NAMES[i]),
-                deg(claim.ctc_rms[i]),
-                deg(claim.smc_rms[i]),
-                format!("{:.2}", claim.smc_rms[i] / claim.ctc_rms[i]),
-                if claim.smc_rms[i] < claim.ctc_rms[i] {
-                    "yes"
-                } else {
-                    "no"
-                }
-                .into(),
-            ]
-        })
-        .collect();
+    let claim_rows = joint_rows(|i| {
+        let (ctc, smc) = (claim.ctc_rms[i], claim.smc_rms[i]);
+        vec![
+            deg(ctc),
+            deg(smc),
+            format!("{:.2}", smc / ctc),
+            if smc < ctc { "yes" } else { "no" }.into(),
+        ]
+    });
     blocks.push(Block::Table(
         [
             "joint",
