@@ -126,7 +126,9 @@ pub fn viewport_ui(
             size_points: [rect.width(), rect.height()],
         },
     ));
-    // distance labels under the ground, every 0.5 m
+    // distance labels under the ground, every 0.5 m, as close to it as a short
+    // viewport needs (1024x640 leaves 22 points under the ground), never cut
+    let ruler = RulerLayout::for_room(rect.bottom() - screen([0.0, 0.0]).y);
     let text = rgba(palette.ground);
     let (left, right) = camera.visible_x_m(size);
     let step = if camera.scale_px_per_m > 250.0 {
@@ -135,12 +137,18 @@ pub fn viewport_ui(
         1.0
     };
     let mut x = (left / step).floor() * step;
-    while x <= right && (right - left) / step < 200.0 {
+    while ruler.labels && x <= right && (right - left) / step < 200.0 {
+        // a label that the viewport's edge would cut is left out
+        let at = screen([x, 0.0]);
+        if at.x - 20.0 < rect.left() || at.x + 20.0 > rect.right() {
+            x += step;
+            continue;
+        }
         painter.text(
-            screen([x, 0.0]) + egui::vec2(0.0, 16.0),
+            at + egui::vec2(0.0, ruler.label_dy),
             egui::Align2::CENTER_TOP,
             format!("{x:.1} m"),
-            egui::FontId::proportional(12.0),
+            egui::FontId::proportional(RulerLayout::LABEL_SIZE),
             text,
         );
         x += step;
@@ -263,12 +271,103 @@ pub fn viewport_ui(
         painter.rect_filled(backing, 4.0, rgba(palette.background).gamma_multiply(0.9));
         painter.galley(top_left, galley, Color32::from_rgb(240, 80, 80));
     }
+    // the hint at the bottom, under the labels; where they leave no room, just above
+    // the ground at the left
+    let hint_at = if ruler.hint_below {
+        rect.left_bottom() + egui::vec2(8.0, -6.0)
+    } else {
+        Pos2::new(rect.left() + 8.0, screen([0.0, 0.0]).y - 4.0)
+    };
     painter.text(
-        rect.left_bottom() + egui::vec2(8.0, -6.0),
+        hint_at,
         egui::Align2::LEFT_BOTTOM,
         "wheel: zoom · drag: pan · double-click: reset view",
-        egui::FontId::proportional(11.0),
+        egui::FontId::proportional(RulerLayout::HINT_SIZE),
         text.gamma_multiply(0.7),
     );
     rect
+}
+
+/// Where the distance labels and the hint go, given the `room` in points between the
+/// ground line and the viewport's bottom.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RulerLayout {
+    /// Whether the labels fit at all (presenter mode at 1024x640 leaves 15 points:
+    /// the ticks stay, the numbers go).
+    pub labels: bool,
+    /// How far under the ground the labels' tops are (16 points where there is room).
+    pub label_dy: f32,
+    /// Whether the hint fits under the labels.
+    pub hint_below: bool,
+}
+
+impl RulerLayout {
+    /// The labels' font size, in points.
+    pub const LABEL_SIZE: f32 = 12.0;
+    /// The hint's.
+    pub const HINT_SIZE: f32 = 11.0;
+
+    /// Labels 16 points under the ground where they fit, closer (down to 8, clear of
+    /// the ticks) on a short viewport, none where even that would be cut; the hint
+    /// under them only if it fits too.
+    pub fn for_room(room: f32) -> Self {
+        let label_dy = (room - Self::LABEL_SIZE - 4.0).clamp(Self::MIN_LABEL_DY, 16.0);
+        let labels_end = label_dy + Self::LABEL_SIZE + 2.0;
+        Self {
+            labels: labels_end <= room,
+            label_dy,
+            hint_below: room - labels_end >= Self::HINT_SIZE + 6.0,
+        }
+    }
+
+    /// The closest the labels come to the ground, in points: the ticks reach 7 below.
+    pub const MIN_LABEL_DY: f32 = 8.0;
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The labels sit 16 points under the ground with room to spare, closer on a short
+    /// viewport and never past its bottom where 22 points are left (1024x640), and not
+    /// at all where even that would cut them; the hint goes under them only where it
+    /// fits.
+    #[test]
+    fn the_ruler_fits_the_room_under_the_ground() {
+        let roomy = RulerLayout::for_room(60.0);
+        assert_eq!(
+            roomy,
+            RulerLayout {
+                labels: true,
+                label_dy: 16.0,
+                hint_below: true
+            }
+        );
+        for room in [22.0f32, 25.0, 30.0, 37.0, 60.0] {
+            let r = RulerLayout::for_room(room);
+            assert!(r.labels, "{room}: {r:?}");
+            assert!(r.label_dy >= RulerLayout::MIN_LABEL_DY, "{room}: {r:?}");
+            assert!(
+                r.label_dy + RulerLayout::LABEL_SIZE <= room,
+                "{room}: labels cut, {r:?}"
+            );
+            if r.hint_below {
+                let labels_end = r.label_dy + RulerLayout::LABEL_SIZE;
+                assert!(
+                    room - labels_end >= RulerLayout::HINT_SIZE + 6.0,
+                    "{room}: {r:?}"
+                );
+            }
+        }
+        let short = RulerLayout::for_room(22.0);
+        assert_eq!(short.label_dy, 8.0);
+        assert!(!short.hint_below);
+        // presenter mode at 1024x640: no room for numbers that would not be cut
+        for room in [10.0f32, 15.0, 21.9] {
+            let r = RulerLayout::for_room(room);
+            assert!(!r.labels && !r.hint_below, "{room}: {r:?}");
+        }
+        assert!(!RulerLayout::for_room(37.0).hint_below);
+        assert!(RulerLayout::for_room(50.0).hint_below);
+    }
 }
