@@ -24,6 +24,7 @@ mod menu;
 pub mod panels;
 pub mod paths_window;
 pub mod plot_buffer;
+pub mod plot_controls;
 pub mod plot_values;
 pub mod plots;
 pub mod sample_ring;

@@ -9,6 +9,8 @@ use crate::sim::{JOINT_NAMES, N};
 
 use super::panels::UiSettings;
 pub use super::plot_buffer::{MAX_WINDOW_S, PlotBuffer};
+pub use super::plot_controls::NARROW_PANEL;
+use super::plot_controls::plot_controls;
 pub use super::plot_values::{
     grid_steps, nearest_sample, nice_step, plot_csv, readout, run_line_style, y_label_rule,
 };
@@ -401,109 +403,6 @@ const LABEL_MARGIN: f32 = 10.0;
 /// Below this height left for the controls and the plots, in points, the controls
 /// fold under a header.
 pub const SHORT_PANEL: f32 = 240.0;
-/// Below this width, in points, the plots panel names the joints by number only.
-pub const NARROW_PANEL: f32 = 560.0;
-
-/// In a wrapping row, adds a compound widget (a slider with its value and label, a
-/// combo box with its label) so that it moves to the next row as a whole when it would
-/// not fit. egui wraps a single widget, but lays a compound one out in what is left of
-/// the row and lets it run past the panel's edge (at 1024x640 the plot window's slider
-/// was cut, and the row widened what the plots below were sized from). The widget's
-/// width is the one it had in the last frame.
-fn keep_together<R>(ui: &mut Ui, id: &str, add: impl FnOnce(&mut Ui) -> R) -> R {
-    let key = ui.make_persistent_id(("keep together", id));
-    let width: Option<f32> = ui.data(|d| d.get_temp(key));
-    let at_row_start = ui.cursor().min.x <= ui.max_rect().min.x + 0.5;
-    if let Some(w) = width
-        && !at_row_start
-        && ui.available_size_before_wrap().x < w
-    {
-        ui.end_row();
-    }
-    let x0 = ui.cursor().min.x;
-    let inner = add(ui);
-    let w = ui.cursor().min.x - x0 - ui.spacing().item_spacing.x;
-    if w > 0.0 {
-        ui.data_mut(|d| d.insert_temp(key, w));
-    }
-    inner
-}
-
-/// The plots' controls: the joints shown, the time window, one plot per joint, the
-/// third plot and its joint. On a narrow panel (presenter mode on a projector: 446
-/// points at 1024x640) the joints go by number, their names on hover, so that the
-/// controls take fewer rows.
-fn plot_controls(ui: &mut Ui, settings: &mut UiSettings, panel_width: f32) {
-    let short_names = panel_width < NARROW_PANEL;
-    ui.horizontal_wrapped(|ui| {
-        ui.label("Joints:");
-        for i in 0..N {
-            let name = if short_names {
-                format!("q{i}")
-            } else {
-                format!("q{i} {}", JOINT_NAMES[i])
-            };
-            ui.checkbox(
-                &mut settings.joints_shown[i],
-                egui::RichText::new(name).color(JOINT_COLORS[i]),
-            )
-            .on_hover_text(format!("Show q{i} ({}) in the plots", JOINT_NAMES[i]));
-        }
-        ui.separator();
-        keep_together(ui, "plot window", |ui| {
-            ui.add(
-                egui::Slider::new(&mut settings.plot_window_s, 1.0..=MAX_WINDOW_S)
-                    .text("window [s]")
-                    .logarithmic(true),
-            )
-            .on_hover_text("How many seconds the plots show");
-        });
-        ui.checkbox(&mut settings.per_joint_plots, "one plot per joint")
-            .on_hover_text(
-                "Each joint in its own small plot on its own scale: a 10 N·m switching \
-                 is as visible as the ankle's 300 N·m",
-            );
-        ui.separator();
-        keep_together(ui, "third plot", |ui| {
-            egui::ComboBox::from_label("third plot")
-                .selected_text(
-                    [
-                        "q vs q_d",
-                        "sliding surface s",
-                        "disturbance τ_dist",
-                        "feasibility (CoP, friction)",
-                    ][settings.third_plot.min(3)],
-                )
-                .show_ui(ui, |ui| {
-                    ui.selectable_value(&mut settings.third_plot, 0, "q vs q_d");
-                    ui.selectable_value(&mut settings.third_plot, 1, "sliding surface s");
-                    ui.selectable_value(&mut settings.third_plot, 2, "disturbance τ_dist");
-                    ui.selectable_value(&mut settings.third_plot, 3, "feasibility (CoP, friction)")
-                        .on_hover_text(crate::app::menu::FEASIBILITY_HELP);
-                });
-        });
-        if settings.third_plot == 0 {
-            keep_together(ui, "tracked joint", |ui| {
-                egui::ComboBox::from_label("joint")
-                    .selected_text(format!(
-                        "q{} {}",
-                        settings.tracking_joint,
-                        JOINT_NAMES[settings.tracking_joint.min(N - 1)]
-                    ))
-                    .show_ui(ui, |ui| {
-                        for i in 0..N {
-                            ui.selectable_value(
-                                &mut settings.tracking_joint,
-                                i,
-                                format!("q{i} {}", JOINT_NAMES[i]),
-                            );
-                        }
-                    });
-            });
-        }
-    });
-}
-
 /// The plots panel; with compared runs, their curves are overlaid in their colours and
 /// a live table compares them.
 pub fn plots_ui(
