@@ -156,39 +156,23 @@ pub fn blocks(runs: &[CaseRun], figures: &Figures, claim: &Claim) -> Vec<Block> 
         "A posture every {STICK_EVERY_S} s, leg A orange and leg B blue (they swap roles at each step); \
          the desired swing-tip path is dashed green, the actual one solid magenta."
     )));
-    for StickFigure {
-        case,
-        steps,
-        file: name,
-        poses,
-    } in &figures.sticks
-    {
-        if *steps == 1 {
-            blocks.push(Block::Figure(
-                name.display().to_string(),
-                format!(
-                    "{} ({}): one step, {poses} postures",
-                    case.title, case.stick_figure
-                ),
-            ));
-        }
+    for s in figures.sticks.iter().filter(|s| s.steps == 1) {
+        blocks.push(Block::Figure(
+            s.file.display().to_string(),
+            format!(
+                "{} ({}): one step, {} postures",
+                s.case.title, s.case.stick_figure, s.poses
+            ),
+        ));
     }
     blocks.push(Block::Para(
         "Four steps: the legs swap roles at each relabeling (eq. 13).".into(),
     ));
-    for StickFigure {
-        case,
-        steps,
-        file: name,
-        poses,
-    } in &figures.sticks
-    {
-        if *steps > 1 {
-            blocks.push(Block::Figure(
-                name.display().to_string(),
-                format!("{}: {steps} steps, {poses} postures", case.title),
-            ));
-        }
+    for s in figures.sticks.iter().filter(|s| s.steps > 1) {
+        blocks.push(Block::Figure(
+            s.file.display().to_string(),
+            format!("{}: {} steps, {} postures", s.case.title, s.steps, s.poses),
+        ));
     }
     blocks.push(Block::Heading(
         2,
