@@ -291,3 +291,28 @@ fn a_default_that_does_not_fit_is_named_as_not_in_the_file() {
         "{e}"
     );
 }
+
+/// An error in a value names its key as the file writes it: bare where TOML allows
+/// (letters, digits, `_`, `-`), quoted otherwise. The fuzz test found a value under
+/// `[controller.kind]` with the key `"kp "`, named `controller.kind.kp ` before.
+#[test]
+fn a_quoted_key_is_named_quoted() {
+    let msg = |src: &str| match Config::from_toml_str(src) {
+        Err(e) => e.to_string(),
+        Ok(_) => panic!("{src} was accepted"),
+    };
+    for (key, named) in [
+        ("\"kp \"", "\"kp \""),
+        ("\"\"", "\"\""),
+        ("\"a.b\"", "\"a.b\""),
+        ("\"é\"", "\"é\""),
+        ("a-b_1", "a-b_1"),
+        ("Zz9", "Zz9"),
+    ] {
+        let m = msg(&format!("[controller.kind]\n{key} = 1.0\n"));
+        assert!(
+            m.contains(&format!("line 2: controller.kind.{named}: ")),
+            "{key}: {m}"
+        );
+    }
+}

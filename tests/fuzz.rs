@@ -617,7 +617,11 @@ fn line_and_key(msg: &str) -> Option<(usize, Option<&str>)> {
     let key = rest
         .split_once(": ")
         .map(|(k, _)| k)
-        .filter(|k| !k.is_empty() && !k.contains(' '));
+        // a quoted part of the key (`controller.kind."kp "`) may hold spaces
+        .filter(|k| {
+            let bare: String = k.split('"').step_by(2).collect();
+            !k.is_empty() && !bare.contains(' ')
+        });
     Some((n.parse().ok()?, key))
 }
 

@@ -196,9 +196,9 @@ fn key_at(src: &str, offset: usize) -> Option<String> {
     fn walk_table(t: &DeTable, prefix: &str, offset: usize, best: &mut Option<(usize, String)>) {
         for (k, v) in t.iter() {
             let path = if prefix.is_empty() {
-                k.get_ref().to_string()
+                key_segment(k.get_ref())
             } else {
-                format!("{prefix}.{}", k.get_ref())
+                format!("{prefix}.{}", key_segment(k.get_ref()))
             };
             for len in [within(k, offset), within(v, offset)].into_iter().flatten() {
                 if best.as_ref().is_none_or(|(l, _)| len <= *l) {
@@ -212,6 +212,19 @@ fn key_at(src: &str, offset: usize) -> Option<String> {
     let mut best = None;
     walk_table(root.get_ref(), "", offset, &mut best);
     best.map(|(_, path)| path)
+}
+
+/// A key as a preset file writes it: bare where TOML allows (A-Z, a-z, 0-9, `_`,
+/// `-`), quoted otherwise, so that a key `"kp "` is not named as `kp `.
+fn key_segment(k: &str) -> String {
+    if !k.is_empty()
+        && k.bytes()
+            .all(|b| b.is_ascii_alphanumeric() || b == b'_' || b == b'-')
+    {
+        k.to_string()
+    } else {
+        format!("{k:?}")
+    }
 }
 
 /// Finds the line of a dotted field like `gait.hip_height_m`, `controller.kp[2]` or
