@@ -3,28 +3,31 @@
 //! The model, gait and controllers come from Kumar & Hote, "Modeling, Simulation and
 //! Control of Lower Limb Exoskeleton for Walking on a Flat Surface" (the paper).
 //!
-//! - [`sim`] is the simulation core: no GUI or GPU types, driven by the CLI, the tests,
-//!   the benchmarks and (later) the desktop app alike.
+//! The layers are crates of one workspace, each in its folder under `src/`:
+//! - [`sim`] (`gaitlab-sim`, `src/sim`) is the simulation core: no GUI, GPU or command
+//!   line in it, driven by the CLI, the tests, the benchmarks and the app alike;
+//! - [`sweep`], [`tune`], [`feasible_step`], [`config_keys`] and [`flag_error`]
+//!   (`gaitlab-study`, `src/study`) are the studies of many runs: gain maps, the
+//!   auto-tuner, the longest feasible step, and fields set by their path;
+//! - [`render`] (`gaitlab-render`, `src/render`, feature `gui`) draws the stick figure
+//!   with wgpu, in the window and offscreen, and encodes GIFs.
+//!
+//! This crate, `gaitlab`, is the top floor:
 //! - [`cli`] is the command line (`gaitlab run`, `model`, `compare`, ...), one module
-//!   per command; the binary's `main` only calls [`cli::main`].
-//! - [`export`] writes what a run produced (CSV, JSON summary) atomically.
-//! - [`render`] (feature `gui`) draws the stick figure with wgpu, in the window and
-//!   offscreen; [`app`] (feature `gui`) is the desktop app; [`report`] (feature `gui`)
-//!   reproduces the paper's figures and writes a lab handout.
-//! - [`sweep`] runs gain maps (`gaitlab sweep`), [`tune`] tunes gains with a particle
-//!   swarm (`gaitlab tune`), both setting fields by path with [`config_keys`]; [`lessons`] holds the guided lessons
+//!   per command; the binary's `main` only calls [`cli::main`];
+//! - [`export`] writes what a run produced (CSV, JSON summary) atomically;
+//! - [`app`] (feature `gui`) is the desktop app; [`report`] (feature `gui`) reproduces
+//!   the paper's figures and writes a lab handout; [`lessons`] holds the guided lessons
 //!   of teaching mode (`assets/lessons/`).
 #[cfg(feature = "gui")]
 pub mod app;
 pub mod cli;
-pub mod config_keys;
 pub mod export;
-pub mod flag_error;
 pub mod lessons;
 #[cfg(feature = "gui")]
-pub mod render;
-#[cfg(feature = "gui")]
 pub mod report;
-pub mod sim;
-pub mod sweep;
-pub mod tune;
+
+#[cfg(feature = "gui")]
+pub use gaitlab_render as render;
+pub use gaitlab_sim as sim;
+pub use gaitlab_study::{config_keys, feasible_step, flag_error, sweep, tune};

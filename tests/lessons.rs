@@ -2,8 +2,9 @@
 //! validates, a bad lesson is refused with a message that says what to change, and
 //! what each lesson tells the class to watch and to try is what the simulation does.
 
+use gaitlab::feasible_step as feasibility;
 use gaitlab::lessons::{self, Lesson, LessonError};
-use gaitlab::sim::feasibility::{self, FeasibilityParams};
+use gaitlab::sim::feasibility::FeasibilityParams;
 use gaitlab::sim::{self, Config, ControllerKind, RunOutput};
 
 fn lesson(n: usize) -> Lesson {

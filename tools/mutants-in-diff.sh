@@ -15,7 +15,7 @@ base="${1:-$(git merge-base HEAD main)}"
 max="${2:-0}"
 diff="$(mktemp)"
 git diff "$base" -- src/sim > "$diff"
-n=$(cargo mutants --list --in-diff "$diff" 2>/dev/null | grep -c . || true)
+n=$(cargo mutants -p gaitlab-sim --list --in-diff "$diff" 2>/dev/null | grep -c . || true)
 if [ "$n" -eq 0 ]; then
   echo "mutants: no mutant in what src/sim changed since ${base:0:12}"
   exit 0
@@ -29,7 +29,7 @@ else
   echo "mutants: $n in what src/sim changed since ${base:0:12}; testing all"
 fi
 set +e
-cargo mutants -j1 --in-diff "$diff" "${shard[@]}"
+cargo mutants -p gaitlab-sim -j1 --in-diff "$diff" "${shard[@]}"
 rc=$?
 set -e
 # cargo-mutants exits 3 when a mutant timed out even if another was missed: judge by

@@ -18,7 +18,7 @@ from first principles:
   * closed-loop simulations (computed torque control, sliding mode control)
     integrated with fixed-step classic RK4.
 
-Output: tests/data/reference.json (relative to the repository root), all
+Output: src/sim/tests/data/reference.json (relative to the repository root), all
 numbers as full-precision doubles (Python's repr, round-trip exact).
 
 Run:  python3 tools/reference.py        (needs sympy and numpy)
@@ -638,7 +638,7 @@ result = {
 }
 
 here = os.path.dirname(os.path.abspath(__file__))
-out_path = os.path.join(here, "..", "tests", "data", "reference.json")
+out_path = os.path.join(here, "..", "src", "sim", "tests", "data", "reference.json")
 os.makedirs(os.path.dirname(out_path), exist_ok=True)
 with open(out_path, "w") as fh:
     json.dump(result, fh, indent=1)

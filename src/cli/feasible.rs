@@ -7,7 +7,7 @@ use std::process::ExitCode;
 use anyhow::{Context, Result};
 
 use super::load_config;
-use crate::sim::feasibility::{longest_feasible_step, periodic_gait_config, run_feasibility};
+use crate::feasible_step::{longest_feasible_step, periodic_gait_config, run_feasibility};
 
 #[derive(clap::Args, Debug, Default)]
 pub(crate) struct FeasibleStepArgs {
@@ -49,7 +49,7 @@ fn parse_search_steps(s: &str) -> Result<usize, String> {
 pub(crate) fn configure(args: &FeasibleStepArgs) -> Result<crate::sim::Config> {
     let mut config = load_config(args.preset.as_deref(), args.config.as_ref())?;
     config.simulation.steps = args.steps;
-    crate::sim::feasibility::check_search(args.from, args.to, args.grid, args.resolution)
+    crate::feasible_step::check_search(args.from, args.to, args.grid, args.resolution)
         .context("invalid search (--from, --to, --grid, --resolution)")?;
     config.validated().context("invalid parameters")?;
     Ok(config)

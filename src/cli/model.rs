@@ -9,7 +9,7 @@ use nalgebra::{Matrix5, Vector5};
 use serde::Serialize;
 
 use super::{UsageError, load_config};
-use crate::sim::{BipedModel, Config, N, coords};
+use crate::sim::{BipedModel, Config, N};
 
 #[derive(clap::Args, Debug)]
 pub(crate) struct ModelArgs {
@@ -119,7 +119,7 @@ pub(crate) fn model(args: ModelArgs) -> Result<ExitCode> {
         model,
     } = configure(&args)?;
     let abs = model.dynamics_theta(&theta, &theta_dot);
-    let rel = coords::to_relative(&abs);
+    let rel = abs.to_relative();
     let theta_ddot = match tau {
         Some(tau) => Some(
             model

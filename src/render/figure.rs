@@ -3,7 +3,7 @@
 
 use glam::DVec2;
 
-use crate::sim::model::Pose;
+pub use super::pose::WorldPose;
 
 use super::camera::Camera;
 use super::scene::{Rgba, Scene};
@@ -75,7 +75,7 @@ pub struct Overlays {
     pub com: bool,
     /// The ground's force on the stance foot as an arrow from the centre of pressure,
     /// the sole as a bar from heel to toe, and the centre of pressure as a dot on it
-    /// (red where a real foot could not hold it: [`crate::sim::feasibility`]).
+    /// (red where a real foot could not hold it: [`gaitlab_sim::feasibility`]).
     pub ground_reaction: bool,
     /// Each joint angle q as an arc at its joint ([`super::joints`]).
     #[serde(default)]
@@ -129,48 +129,6 @@ pub const FEASIBLE: Rgba = [0.20, 0.78, 0.35, 1.0];
 /// Colour of what it could not.
 pub const INFEASIBLE: Rgba = [0.95, 0.18, 0.18, 1.0];
 
-/// One posture in the world frame, with which physical leg is the stance leg.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct WorldPose {
-    /// Joint positions in the world, m.
-    pub pose: Pose,
-    /// Physical leg (0 or 1) on the ground.
-    pub stance_leg: usize,
-}
-
-impl WorldPose {
-    /// Shifts a stance-frame pose by the stance foot's world x.
-    pub fn from_stance_frame(pose: &Pose, stance_x_m: f64, stance_leg: usize) -> Self {
-        Self {
-            pose: *pose,
-            stance_leg,
-        }
-        .translated(DVec2::new(stance_x_m, 0.0))
-    }
-
-    /// The posture moved by `offset` metres.
-    pub fn translated(&self, offset: DVec2) -> Self {
-        let s = |p: [f64; 2]| (DVec2::from(p) + offset).to_array();
-        let q = &self.pose;
-        Self {
-            pose: Pose {
-                stance_foot: s(q.stance_foot),
-                stance_knee: s(q.stance_knee),
-                hip: s(q.hip),
-                head: s(q.head),
-                swing_knee: s(q.swing_knee),
-                swing_tip: s(q.swing_tip),
-            },
-            stance_leg: self.stance_leg,
-        }
-    }
-
-    /// The posture moved down by `dy` metres.
-    pub fn lowered(&self, dy: f64) -> Self {
-        self.translated(DVec2::new(0.0, -dy))
-    }
-}
-
 /// What one frame shows.
 #[derive(Clone, Debug, Default)]
 pub struct FigureInput {
@@ -194,7 +152,7 @@ pub struct FigureInput {
     pub ground: Option<GroundOverlay>,
     /// The main biped's joint torques and disturbance torques, N·m (for the torque
     /// indicators).
-    pub joint_torques: Option<([f64; crate::sim::N], [f64; crate::sim::N])>,
+    pub joint_torques: Option<([f64; gaitlab_sim::N], [f64; gaitlab_sim::N])>,
 }
 
 /// A compared biped: its posture, a tint for its torso, and a vertical offset (lanes).
@@ -393,7 +351,10 @@ fn add_ground_reaction(scene: &mut Scene, g: &GroundOverlay, px: f64, palette: &
 }
 
 /// The ground-reaction overlay of a sample, judged against the foot `p`.
-pub fn ground_overlay(s: &crate::sim::Sample, p: &crate::sim::FeasibilityParams) -> GroundOverlay {
+pub fn ground_overlay(
+    s: &gaitlab_sim::Sample,
+    p: &gaitlab_sim::FeasibilityParams,
+) -> GroundOverlay {
     let g = s.ground_reaction();
     GroundOverlay {
         ankle_x_m: s.stance_x_m,

@@ -5,7 +5,7 @@
 
 use anyhow::{Context, Result, bail};
 
-use crate::sim;
+use gaitlab_sim as sim;
 
 /// What a clip shows.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -19,7 +19,7 @@ pub struct GifOptions {
     /// Width and height in pixels.
     pub size: [u32; 2],
     /// Colours.
-    pub palette: crate::render::Palette,
+    pub palette: crate::Palette,
     /// The ground reaction overlay, judged against this foot.
     pub foot: Option<sim::FeasibilityParams>,
     /// The joint-angle arcs and torque rings.
@@ -57,7 +57,7 @@ pub fn gif_bytes(
         size,
         ..
     } = *opts;
-    use crate::render::headless::Headless;
+    use crate::headless::Headless;
     use image::codecs::gif::{GifEncoder, Repeat};
     let valid = config.validated()?;
     let frames = gif_frame_count(from, to, fps);
@@ -119,19 +119,19 @@ struct GifFrames<'a, W: std::io::Write> {
     window: Vec<sim::Sample>,
     seen_in_step: usize,
     size: [u32; 2],
-    palette: crate::render::Palette,
+    palette: crate::Palette,
     foot: Option<sim::FeasibilityParams>,
     joints: bool,
     progress: &'a mut dyn FnMut(usize, usize) -> bool,
     cancelled: bool,
-    gpu: &'a mut crate::render::headless::Headless,
+    gpu: &'a mut crate::headless::Headless,
     encoder: image::codecs::gif::GifEncoder<W>,
     error: Option<anyhow::Error>,
 }
 
 impl<W: std::io::Write> GifFrames<'_, W> {
     fn frame(&mut self) -> Result<()> {
-        use crate::render::stick;
+        use crate::stick;
         let size = [self.size[0] as f64, self.size[1] as f64];
         let index = self.window.len() - 1;
         let scene = stick::frame_scene_with(

@@ -21,9 +21,9 @@
 
 use glam::DVec2;
 
-use super::figure::WorldPose;
+use super::pose::WorldPose;
 use super::scene::{Rgba, Scene};
-use crate::sim::N;
+use gaitlab_sim::N;
 
 /// Arc colour.
 pub const ANGLE_COLOR: Rgba = [0.55, 0.85, 1.0, 0.95];
@@ -159,13 +159,13 @@ mod tests {
     /// sweep is the joint's q: the table in the module's doc is right.
     #[test]
     fn each_arc_sweeps_its_joint_angle() {
-        let mut c = crate::sim::Config::preset("case2-smc").unwrap();
+        let mut c = gaitlab_sim::Config::preset("case2-smc").unwrap();
         c.simulation.steps = 2;
-        let out = crate::sim::run(&c).unwrap();
+        let out = gaitlab_sim::run(&c).unwrap();
         let model = c.model.build().unwrap();
         let mut checked = 0;
         for s in out.samples.iter().step_by(37) {
-            let pose = crate::render::stick::world_pose(&model, s, false);
+            let pose = crate::stick::world_pose(&model, s, false);
             let arcs = joint_arcs(&pose);
             for i in 0..N {
                 assert!(

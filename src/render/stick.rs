@@ -4,8 +4,8 @@
 use anyhow::{Result, bail};
 use glam::DVec2;
 
-use crate::sim::coords;
-use crate::sim::{BipedModel, Sample};
+use gaitlab_sim::coords;
+use gaitlab_sim::{BipedModel, Sample};
 
 use super::camera::Camera;
 pub use super::camera::{VIEW_CENTER_Y_M, VIEW_HEIGHT_M};
@@ -80,7 +80,7 @@ pub fn frame_scene_with(
     index: usize,
     size_px: [f64; 2],
     palette: &Palette,
-    foot: Option<&crate::sim::FeasibilityParams>,
+    foot: Option<&gaitlab_sim::FeasibilityParams>,
     joints: bool,
 ) -> Result<Scene> {
     let Some(s) = samples.get(index) else {

@@ -347,8 +347,14 @@ pub fn feasibility(out: &Path, runs: &[CaseRun]) -> Result<Feasibility> {
     )?;
     let mut search_config = Config::preset("case1")?;
     search_config.simulation.steps = 2;
-    let longest =
-        sim::feasibility::longest_feasible_step(&search_config, 0.02, 1.2, 0.01, 0.0005)?.longest_m;
+    let longest = gaitlab_study::feasible_step::longest_feasible_step(
+        &search_config,
+        0.02,
+        1.2,
+        0.01,
+        0.0005,
+    )?
+    .longest_m;
 
     Ok(Feasibility {
         rows: feasibility_rows,

@@ -304,7 +304,7 @@ impl ClosedLoop {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::{Config, GaitParams, ModelParams};
+    use crate::{Config, GaitParams, ModelParams};
 
     /// The structured solve equals the general one at states away from the gait, for
     /// CTC, SMC with sign and boundary layer, with and without disturbance and friction.
@@ -317,7 +317,7 @@ mod tests {
             ([-0.2, 0.3, -0.4, -0.2, 0.3], [0.5, -1.0, 0.2, 1.5, -2.0]),
             ([0.1, 0.05, -0.1, 0.3, 0.6], [-0.3, 0.4, 0.1, -0.7, 1.1]),
         ];
-        for kind in crate::sim::ControllerKind::ALL {
+        for kind in crate::ControllerKind::ALL {
             for (dist, fric) in [(false, 0.0), (true, 0.0), (true, 1.5)] {
                 let mut controller = base.controller;
                 controller.kind = kind;

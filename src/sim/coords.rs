@@ -6,7 +6,6 @@
 
 use nalgebra::Matrix5;
 
-use super::dynamics::Dynamics;
 use super::model::N;
 
 /// T_qθ of eq. (8): q = T_qθ θ.
@@ -88,17 +87,6 @@ pub fn relabel(q: &[f64; N]) -> [f64; N] {
 /// Relabels absolute angles: θ₁ ← −θ₅, θ₂ ← −θ₄, θ₃ ← θ₃, θ₄ ← −θ₂, θ₅ ← −θ₁.
 pub fn relabel_theta(theta: &[f64; N]) -> [f64; N] {
     [-theta[4], -theta[3], theta[2], -theta[1], -theta[0]]
-}
-
-/// D_q = T⁻ᵀ D T⁻¹, C_q = T⁻ᵀ C T⁻¹, G_q = T⁻ᵀ G (eq. 11a-c).
-pub fn to_relative(d: &Dynamics) -> Dynamics {
-    let ti = t_theta_q();
-    let tit = ti.transpose();
-    Dynamics {
-        mass_matrix: tit * d.mass_matrix * ti,
-        coriolis_matrix: tit * d.coriolis_matrix * ti,
-        gravity: tit * d.gravity,
-    }
 }
 
 #[cfg(test)]

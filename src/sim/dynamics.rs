@@ -159,7 +159,7 @@ impl BipedModel {
     pub fn dynamics_q(&self, q: &[f64; N], q_dot: &[f64; N]) -> Dynamics {
         let theta = coords::theta_from_q(q);
         let theta_dot = coords::theta_from_q(q_dot);
-        coords::to_relative(&self.dynamics_theta(&theta, &theta_dot))
+        self.dynamics_theta(&theta, &theta_dot).to_relative()
     }
 
     /// Kinetic energy K = ½ θ̇ᵀ D θ̇ (eq. 55), in J.
@@ -286,4 +286,18 @@ pub fn solve_equations_of_motion(
     let v = Vector5::from_column_slice(velocity);
     let rhs = Vector5::from_column_slice(tau) - dyn_.coriolis_matrix * v - dyn_.gravity;
     solve_spd(&dyn_.mass_matrix, &rhs)
+}
+
+impl Dynamics {
+    /// The same dynamics in relative joint angles q: D_q = T⁻ᵀ D T⁻¹,
+    /// C_q = T⁻ᵀ C T⁻¹, G_q = T⁻ᵀ G (eq. 11a-c), with T⁻¹ = [`coords::t_theta_q`].
+    pub fn to_relative(&self) -> Dynamics {
+        let ti = coords::t_theta_q();
+        let tit = ti.transpose();
+        Dynamics {
+            mass_matrix: tit * self.mass_matrix * ti,
+            coriolis_matrix: tit * self.coriolis_matrix * ti,
+            gravity: tit * self.gravity,
+        }
+    }
 }

@@ -131,7 +131,7 @@ pub fn blame_saturation(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::ModelParams;
+    use crate::ModelParams;
 
     const AT: At = At { t_s: 0.5, step: 1 };
 

@@ -14,7 +14,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::error::ParamError;
-use super::params::{MAX_GRAVITY_MPS2, MAX_INERTIA_KGM2, MAX_LENGTH_M, MAX_MASS_KG};
+use super::limits::{MAX_GRAVITY_MPS2, MAX_INERTIA_KGM2, MAX_LENGTH_M, MAX_MASS_KG};
 
 /// Number of links and of generalized coordinates.
 pub const N: usize = 5;

@@ -13,18 +13,9 @@ pub const MAX_SUBSTEPS_PER_STEP: usize = 10_000_000;
 /// At most this many walking steps per run (about 11 simulated days at T_c = 1 s).
 pub const MAX_STEPS: usize = 1_000_000;
 
-// Physical bounds. Far beyond any person or exoskeleton (a hundred times Table II and
-// more), they keep every product of the equations of motion finite in double
-// precision, so that a valid configuration never feeds NaN or inf to a run.
+// The model's physical bounds, also named here with the other limits.
+pub use super::limits::{MAX_GRAVITY_MPS2, MAX_INERTIA_KGM2, MAX_LENGTH_M, MAX_MASS_KG};
 
-/// Heaviest link (and torso payload), kg.
-pub const MAX_MASS_KG: f64 = 1e4;
-/// Longest link, m.
-pub const MAX_LENGTH_M: f64 = 10.0;
-/// Largest link inertia about its centre of mass, kg·m².
-pub const MAX_INERTIA_KGM2: f64 = 1e4;
-/// Strongest gravity, m/s² (about 100 g).
-pub const MAX_GRAVITY_MPS2: f64 = 1e3;
 /// Shortest and longest step period T_c, s: the time polynomials of Section III are
 /// fitted in seconds, and t⁵ must stay well inside double precision.
 pub const STEP_PERIOD_RANGE_S: (f64, f64) = (0.01, 100.0);

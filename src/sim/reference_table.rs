@@ -69,7 +69,7 @@ impl ReferenceTable {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::{GaitParams, ModelParams};
+    use crate::{GaitParams, ModelParams};
 
     #[test]
     fn the_table_and_the_analytic_reference_agree() {

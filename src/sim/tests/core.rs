@@ -4,7 +4,8 @@
 
 use std::io;
 
-use gaitlab::sim::{
+use gaitlab_sim as sim;
+use gaitlab_sim::{
     self, Config, Integrator, N, Quantity, Recorder, Sample, SampleSink, SimError, Simulation,
     StepEnd, run_in_lock_step_streaming, run_streaming,
 };
@@ -231,7 +232,7 @@ fn a_divergence_names_the_joint_and_the_quantity() {
         }) => {
             assert_eq!(quantity, Quantity::Speed, "{what}");
             assert!(what.contains("speed"), "{what}");
-            assert!(gaitlab::sim::JOINT_NAMES.contains(&joint));
+            assert!(gaitlab_sim::JOINT_NAMES.contains(&joint));
         }
         other => panic!("expected a divergence, got {other:?}"),
     }

@@ -41,8 +41,8 @@ pub use spec::{
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::sim::Config;
     use crate::sweep::METRICS;
+    use gaitlab_sim::Config;
 
     #[test]
     fn objectives_parse_and_sum_in_order() {

@@ -2,10 +2,10 @@
 
 use approx::assert_relative_eq;
 
-use gaitlab::sim::coords;
-use gaitlab::sim::gait::{Gait, GaitParams, leg_ik};
-use gaitlab::sim::model::{BipedModel, ModelParams, N};
-use gaitlab::sim::poly::{Condition, Polynomial};
+use gaitlab_sim::coords;
+use gaitlab_sim::gait::{Gait, GaitParams, leg_ik};
+use gaitlab_sim::model::{BipedModel, ModelParams, N};
+use gaitlab_sim::poly::{Condition, Polynomial};
 
 fn paper_gait() -> Gait {
     GaitParams::default().build(&BipedModel::paper()).unwrap()
@@ -197,7 +197,7 @@ fn leg_ik_handles_obtuse_angle_at_the_foot() {
 /// |L_upper − L_lower| + 1e-9.
 #[test]
 fn leg_ik_reach_limits_hold_at_their_bounds() {
-    use gaitlab::sim::gait::{IkFailure, MIN_KNEE_FLEXION_RAD};
+    use gaitlab_sim::gait::{IkFailure, MIN_KNEE_FLEXION_RAD};
     let (lower, upper) = (0.37f64, 0.52f64);
     let max =
         (lower * lower + upper * upper + 2.0 * lower * upper * MIN_KNEE_FLEXION_RAD.cos()).sqrt();
@@ -292,7 +292,7 @@ fn gait_bounds_hold_exactly_at_their_limits() {
         }
     }
     // X_F within 1 mm of the cubic's X_SL(T_F) = 0 is accepted, beyond refused
-    let tol = gaitlab::sim::gait::X_F_TOLERANCE_M;
+    let tol = gaitlab_sim::gait::X_F_TOLERANCE_M;
     for (x_f, ok) in [
         (0.999 * tol, true),
         (-0.999 * tol, true),
@@ -358,7 +358,7 @@ fn gait_bounds_hold_exactly_at_their_limits() {
     }
     // the period range is closed: its ends are accepted (see tests/config.rs), just
     // past them refused
-    let (lo, hi) = gaitlab::sim::params::STEP_PERIOD_RANGE_S;
+    let (lo, hi) = gaitlab_sim::params::STEP_PERIOD_RANGE_S;
     for tc in [lo * (1.0 - 1e-9), hi * (1.0 + 1e-9)] {
         let e = build(GaitParams {
             step_period_s: tc,
@@ -622,7 +622,7 @@ fn a_gait_at_the_edge_of_reach_gives_a_finite_reference_everywhere() {
 /// value does remove it. The default gait has none.
 #[test]
 fn a_gait_that_does_not_repeat_is_named_with_its_fix() {
-    use gaitlab::sim::{self, Config};
+    use gaitlab_sim::{self as sim, Config};
     assert!(paper_gait().periodicity_defect().is_none());
     assert!(
         paper_gait()

@@ -1,7 +1,7 @@
 //! Presets and configuration files.
 
-use gaitlab::sim::config::{PRESETS, preset_source};
-use gaitlab::sim::{Config, ConfigError, ControllerKind};
+use gaitlab_sim::config::{PRESETS, preset_source};
+use gaitlab_sim::{Config, ConfigError, ControllerKind};
 
 #[test]
 fn every_preset_loads_and_matches_the_paper_case() {
@@ -31,7 +31,10 @@ fn every_preset_loads_and_matches_the_paper_case() {
     }
     // the files on disk are the ones compiled in
     for (name, src) in PRESETS {
-        let path = format!("{}/assets/presets/{name}.toml", env!("CARGO_MANIFEST_DIR"));
+        let path = format!(
+            "{}/../../assets/presets/{name}.toml",
+            env!("CARGO_MANIFEST_DIR")
+        );
         assert_eq!(std::fs::read_to_string(path).unwrap(), src);
     }
 }

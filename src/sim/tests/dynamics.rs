@@ -4,8 +4,8 @@ use approx::assert_relative_eq;
 use nalgebra::{Matrix5, Vector5};
 use proptest::prelude::*;
 
-use gaitlab::sim::coords::{self, t_q_theta, t_theta_q};
-use gaitlab::sim::{BipedModel, Integrator, N};
+use gaitlab_sim::coords::{self, t_q_theta, t_theta_q};
+use gaitlab_sim::{BipedModel, Integrator, N};
 
 fn arr(v: &Vector5<f64>) -> [f64; N] {
     [v[0], v[1], v[2], v[3], v[4]]
@@ -393,7 +393,7 @@ type State = [f64; 2 * N];
 /// One step of the product's RK4 ([`Integrator::Rk4`], its tableau as data) on a
 /// (position, velocity) system; the integrator's third block (∫e) stays zero.
 fn rk4(f: &dyn Fn(&State) -> State, x: &State, h: f64) -> State {
-    use gaitlab::sim::integrator::{STATE_LEN, StateVector};
+    use gaitlab_sim::integrator::{STATE_LEN, StateVector};
     let widen =
         |x: &State| -> StateVector { std::array::from_fn(|i| if i < 2 * N { x[i] } else { 0.0 }) };
     let g = |x: &StateVector| -> StateVector { widen(&f(&std::array::from_fn(|i| x[i]))) };
@@ -492,7 +492,7 @@ proptest! {
         let model = BipedModel::paper();
         let d = model.dynamics_theta(&theta, &[0.0; N]).mass_matrix;
         let bv = Vector5::from_column_slice(&b);
-        let x = gaitlab::sim::dynamics::solve_spd(&d, &bv).unwrap();
+        let x = gaitlab_sim::dynamics::solve_spd(&d, &bv).unwrap();
         let reference = d.cholesky().unwrap().solve(&bv);
         let residual = d * Vector5::from_column_slice(&x) - bv;
         for i in 0..N {
@@ -507,15 +507,15 @@ proptest! {
 fn ldlt_refuses_an_indefinite_matrix_by_row() {
     let mut d = Matrix5::<f64>::identity();
     d[(2, 2)] = -1.0;
-    let e = gaitlab::sim::dynamics::solve_spd(&d, &Vector5::zeros()).unwrap_err();
-    assert_eq!(e, gaitlab::sim::SimError::SingularInertia { pivot: 2 });
+    let e = gaitlab_sim::dynamics::solve_spd(&d, &Vector5::zeros()).unwrap_err();
+    assert_eq!(e, gaitlab_sim::SimError::SingularInertia { pivot: 2 });
     // positive diagonal but indefinite: the failure shows at the second pivot
     let mut d = Matrix5::<f64>::identity();
     d[(0, 1)] = 2.0;
     d[(1, 0)] = 2.0;
-    let e = gaitlab::sim::dynamics::solve_spd(&d, &Vector5::zeros()).unwrap_err();
-    assert_eq!(e, gaitlab::sim::SimError::SingularInertia { pivot: 1 });
+    let e = gaitlab_sim::dynamics::solve_spd(&d, &Vector5::zeros()).unwrap_err();
+    assert_eq!(e, gaitlab_sim::SimError::SingularInertia { pivot: 1 });
     d[(0, 1)] = f64::NAN;
     d[(1, 0)] = f64::NAN;
-    assert!(gaitlab::sim::dynamics::solve_spd(&d, &Vector5::zeros()).is_err());
+    assert!(gaitlab_sim::dynamics::solve_spd(&d, &Vector5::zeros()).is_err());
 }

@@ -11,6 +11,7 @@ pub mod gif;
 pub mod headless;
 pub mod joints;
 pub mod pipeline;
+pub mod pose;
 pub mod scene;
 pub mod stick;
 

@@ -1,9 +1,8 @@
 //! Every WGSL shader parses and validates with naga (no GPU needed).
-#![cfg(feature = "gui")]
 
 #[test]
 fn every_shader_parses_and_validates() {
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("shaders");
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shaders");
     let mut count = 0;
     for entry in std::fs::read_dir(&dir).unwrap() {
         let path = entry.unwrap().path();
@@ -34,7 +33,7 @@ fn every_shader_parses_and_validates() {
     assert!(count >= 1, "no shader found in {}", dir.display());
     // the pipeline embeds the same file
     assert_eq!(
-        gaitlab::render::pipeline::STICK_SHADER,
+        gaitlab_render::pipeline::STICK_SHADER,
         std::fs::read_to_string(dir.join("stick.wgsl")).unwrap()
     );
 }

@@ -2,11 +2,11 @@
 //! what the paper's equations or Newton's laws require and checks the code against a
 //! value computed independently, never against a recorded output of the code.
 
-use gaitlab::sim::closed_loop::{ClosedLoop, control_torque};
-use gaitlab::sim::controller::{ControllerKind, ControllerParams, sat, sign, sliding_surface};
-use gaitlab::sim::coords;
-use gaitlab::sim::params::{MAX_DISTURBANCE, MAX_GAIN};
-use gaitlab::sim::{
+use gaitlab_sim::closed_loop::{ClosedLoop, control_torque};
+use gaitlab_sim::controller::{ControllerKind, ControllerParams, sat, sign, sliding_surface};
+use gaitlab_sim::coords;
+use gaitlab_sim::params::{MAX_DISTURBANCE, MAX_GAIN};
+use gaitlab_sim::{
     ActuatorParams, BipedModel, Config, DisturbanceParams, ModelParams, N, PlantParams, Reference,
 };
 
@@ -214,7 +214,7 @@ fn tracking_error_band_grows_with_the_boundary_layer() {
         let mut config = Config::preset("case2-smc").unwrap();
         config.simulation.steps = 2;
         config.controller.phi = [phi; N];
-        let out = gaitlab::sim::run(&config).unwrap();
+        let out = gaitlab_sim::run(&config).unwrap();
         assert_eq!(out.error, None);
         let later: Vec<_> = out.samples.iter().filter(|s| s.step == 1).collect();
         assert!(later.len() > 900);
@@ -613,7 +613,7 @@ fn set_controller_acts_at_once() {
     let mut config = Config::preset("case1").unwrap();
     config.simulation.initial_q_deg[1] += 3.0; // off the reference, so the gains matter
     config.simulation.initial_q_dot_radps[2] = 0.4;
-    let mut sim = gaitlab::sim::Simulation::from_config(&config).unwrap();
+    let mut sim = gaitlab_sim::Simulation::from_config(&config).unwrap();
     let stiffer = ControllerParams {
         kp: [400.0; N],
         kd: [40.0; N],
@@ -622,7 +622,7 @@ fn set_controller_acts_at_once() {
     sim.set_controller(stiffer).unwrap();
     assert_eq!(*sim.controller(), stiffer);
     config.controller = stiffer;
-    let fresh = gaitlab::sim::Simulation::from_config(&config).unwrap();
+    let fresh = gaitlab_sim::Simulation::from_config(&config).unwrap();
     assert_eq!(sim.sample().tau, fresh.sample().tau);
     let before = sim.sample().tau;
     let bad = ControllerParams {
@@ -648,15 +648,15 @@ fn recorded_runs_are_bounded_by_their_sample_count() {
         config.gait.step_period_s / config.simulation.dt_s,
         per_step as f64
     );
-    config.simulation.steps = gaitlab::sim::run::MAX_RECORDED_SAMPLES / per_step + 1;
+    config.simulation.steps = gaitlab_sim::run::MAX_RECORDED_SAMPLES / per_step + 1;
     assert!(config.validate().is_ok());
-    let e = gaitlab::sim::compare::run_in_lock_step(&[config, config]).unwrap_err();
+    let e = gaitlab_sim::compare::run_in_lock_step(&[config, config]).unwrap_err();
     assert_eq!(e.field, "simulation.steps");
-    let e = gaitlab::sim::run(&config).unwrap_err();
+    let e = gaitlab_sim::run(&config).unwrap_err();
     assert_eq!(e.field, "simulation.steps");
     // the same short-lived run, one step long, runs (and stops as diverged)
     config.simulation.steps = 1;
-    let out = gaitlab::sim::compare::run_in_lock_step(&[config]).unwrap();
+    let out = gaitlab_sim::compare::run_in_lock_step(&[config]).unwrap();
     assert!(out[0].error.is_some());
 }
 
@@ -666,12 +666,12 @@ fn recorded_runs_are_bounded_by_their_sample_count() {
 /// number of samples a short run keeps.
 #[test]
 fn recorded_runs_may_hold_exactly_the_limit() {
-    use gaitlab::sim::run::{MAX_RECORDED_SAMPLES, recorded_samples};
+    use gaitlab_sim::run::{MAX_RECORDED_SAMPLES, recorded_samples};
     let mut config = Config::preset("case1").unwrap();
     config.simulation.steps = 2;
     config.simulation.dt_s = 0.01;
     let valid = config.validated().unwrap();
-    let out = gaitlab::sim::run(&config).unwrap();
+    let out = gaitlab_sim::run(&config).unwrap();
     assert!(out.error.is_none());
     assert_eq!(out.samples.len(), 201);
     assert_eq!(recorded_samples(&valid), out.samples.len());
@@ -684,16 +684,16 @@ fn recorded_runs_may_hold_exactly_the_limit() {
         recorded_samples(&config.validated().unwrap()),
         MAX_RECORDED_SAMPLES
     );
-    assert!(gaitlab::sim::run(&config).unwrap().error.is_some());
+    assert!(gaitlab_sim::run(&config).unwrap().error.is_some());
     assert!(
-        gaitlab::sim::compare::run_in_lock_step(&[config]).unwrap()[0]
+        gaitlab_sim::compare::run_in_lock_step(&[config]).unwrap()[0]
             .error
             .is_some()
     );
     config.simulation.steps = MAX_RECORDED_SAMPLES;
     for e in [
-        gaitlab::sim::run(&config).unwrap_err(),
-        gaitlab::sim::compare::run_in_lock_step(&[config]).unwrap_err(),
+        gaitlab_sim::run(&config).unwrap_err(),
+        gaitlab_sim::compare::run_in_lock_step(&[config]).unwrap_err(),
     ] {
         assert_eq!(e.field, "simulation.steps");
         assert!(
@@ -720,17 +720,16 @@ fn torque_limits_clamp_only_beyond_the_limit() {
 /// Each law reads the gains it names and no other: on case 2 (the disturbance of
 /// eq. 50 keeps the errors away from 0), scaling a gain it reads changes the torques
 /// of one step, and scaling any other leaves every torque and angle bit for bit as it
-/// was. `config_keys::unused_gain` says so for exactly the others.
+/// was.
 #[test]
 fn each_law_reads_its_own_gains_and_no_other() {
-    use gaitlab::config_keys::unused_gain;
     let all = ["kp", "kd", "lambda", "k", "phi"];
     let mut checked = 0;
     for kind in ControllerKind::ALL {
         let mut base = Config::preset("case2-smc").unwrap();
         base.controller.kind = kind;
         base.simulation.steps = 1;
-        let reference = gaitlab::sim::run(&base).unwrap().samples;
+        let reference = gaitlab_sim::run(&base).unwrap().samples;
         for gain in all {
             let mut c = base;
             let g = &mut c.controller;
@@ -742,7 +741,7 @@ fn each_law_reads_its_own_gains_and_no_other() {
                 _ => &mut g.phi,
             };
             field.iter_mut().for_each(|v| *v *= 1.5);
-            let run = gaitlab::sim::run(&c).unwrap().samples;
+            let run = gaitlab_sim::run(&c).unwrap().samples;
             assert_eq!(run.len(), reference.len());
             let same = run
                 .iter()
@@ -750,33 +749,7 @@ fn each_law_reads_its_own_gains_and_no_other() {
                 .all(|(a, b)| a.tau == b.tau && a.q == b.q);
             let read = kind.gains().contains(&gain);
             assert_eq!(same, !read, "{} and {gain}", kind.label());
-            let key = format!("controller.{gain}");
-            let said = unused_gain(&c, &key);
-            assert_eq!(
-                said.is_some(),
-                !read,
-                "{} and {key}: {said:?}",
-                kind.label()
-            );
-            assert_eq!(unused_gain(&c, &format!("{key}[2]")).is_some(), !read);
-            if let Some(m) = said {
-                assert!(
-                    m.starts_with(&format!("{} does not read {key}:", kind.label())),
-                    "{m}"
-                );
-                for g in kind.gains() {
-                    assert!(m.contains(&format!("controller.{g}")), "{m}");
-                }
-            }
             checked += 1;
-        }
-        // not a gain, or not the controller's: nothing to say
-        for key in [
-            "gait.step_length_m",
-            "controller.ankle_actuated",
-            "model.kp",
-        ] {
-            assert_eq!(unused_gain(&base, key), None, "{key}");
         }
     }
     assert_eq!(checked, 15);

@@ -3,8 +3,8 @@
 //! and each field's map between its range and the swarm's unit coordinate.
 
 use crate::config_keys::{self, FieldPath};
-use crate::sim::Config;
 use crate::sweep::METRICS;
+use gaitlab_sim::Config;
 
 /// Evaluations when `--budget` is not given.
 pub const DEFAULT_BUDGET: usize = 200;

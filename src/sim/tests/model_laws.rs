@@ -3,13 +3,13 @@
 //! payload (parallel-axis theorem) and the documented parameter bounds. Every expected
 //! value is computed here from first principles, not recorded from the code.
 
-use gaitlab::sim::dynamics::solve_spd;
-use gaitlab::sim::params::{
+use gaitlab_sim::dynamics::solve_spd;
+use gaitlab_sim::params::{
     MAX_GRAVITY_MPS2, MAX_INERTIA_KGM2, MAX_INITIAL_ANGLE_DEG, MAX_JOINT_SPEED_RADPS, MAX_LENGTH_M,
     MAX_MASS_KG, MAX_STEPS, substeps_per_step,
 };
-use gaitlab::sim::plant::ERROR_PCT_RANGE;
-use gaitlab::sim::{
+use gaitlab_sim::plant::ERROR_PCT_RANGE;
+use gaitlab_sim::{
     ActuatorParams, BipedModel, LinkParams, ModelParams, N, PlantParams, SimError, SimParams,
 };
 use nalgebra::{Matrix5, Vector5};
@@ -739,7 +739,7 @@ fn run_bounds_are_exact() {
 /// ankle kept, and relabeling twice gives the plant back.
 #[test]
 fn relabeling_moves_the_plant_parameters_with_their_legs() {
-    let p = gaitlab::sim::PlantParams {
+    let p = gaitlab_sim::PlantParams {
         payload_kg: 3.0,
         payload_height_m: 0.2,
         mass_error_pct: [1.0, 2.0, 3.0, 4.0, 5.0],
@@ -760,8 +760,8 @@ fn relabeling_moves_the_plant_parameters_with_their_legs() {
 /// with the field, keeping the old.
 #[test]
 fn run_limits_are_set_together_and_checked() {
-    let config = gaitlab::sim::Config::default();
-    let mut sim = gaitlab::sim::Simulation::from_config(&config).unwrap();
+    let config = gaitlab_sim::Config::default();
+    let mut sim = gaitlab_sim::Simulation::from_config(&config).unwrap();
     sim.set_run_limits(7, 123.0).unwrap();
     assert_eq!(
         (sim.params().steps, sim.params().max_joint_speed_radps),

@@ -3,7 +3,7 @@
 
 use std::fmt::Write as _;
 
-use super::grid::{Axis, MAX_CELLS};
+use super::axis::{Axis, MAX_CELLS};
 
 /// Part K of N (K from 1): the cells with `cell % N == K − 1`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

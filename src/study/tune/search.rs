@@ -16,8 +16,8 @@ use super::spec::{
     Bound, Budget, MAX_BUDGET, MAX_PARAMS, Objective, Param, TuneError, default_bounds,
 };
 use crate::config_keys;
-use crate::sim::Config;
 use crate::sweep::{self, METRICS, Status};
+use gaitlab_sim::Config;
 
 /// A checked tuning problem: the base configuration, the fields and their ranges, the
 /// objective, the budget and the seed.

@@ -5,7 +5,7 @@
 //! `controller.lambda[3]`, `gait.step_length_m`): the configuration is serialized to a
 //! TOML value, the field at that path is set (every element of an array without an
 //! index, one element with `[i]`), and the value is deserialized back, so every
-//! numeric field of [`Config`](crate::sim::Config) can be swept without a list of
+//! numeric field of [`Config`](gaitlab_sim::Config) can be swept without a list of
 //! them here.
 //!
 //! # The CSV
@@ -26,18 +26,18 @@
 //!
 //! # The modules
 //!
-//! [`cell`] runs one cell and names its metric columns and status; [`grid`] is the
+//! [`axis`] is one swept parameter (`KEY=FROM:TO:N`); [`cell`] runs one cell; [`columns`] names its metric columns and status; [`grid`] is the
 //! grid of configurations (the axes, the keys they set, the CSV rows); [`shard`]
 //! splits a sweep into parts and merges their CSVs back.
 
+pub mod axis;
 pub mod cell;
+pub mod columns;
 pub mod grid;
 pub mod shard;
 
 pub use crate::config_keys::{close_keys, numeric_keys};
-pub use cell::{
-    CellResult, DEFAULT_METRIC, METRICS, Status, cell_metrics, metric_unit, metric_values,
-    run_cell, run_until_stopped,
-};
+pub use cell::{CellResult, run_cell, run_until_stopped};
+pub use columns::{DEFAULT_METRIC, METRICS, Status, cell_metrics, metric_unit, metric_values};
 pub use grid::{Axis, MAX_CELLS, MAX_POINTS, Sweep, SweepError, Which};
 pub use shard::{INTERRUPTED_PREFIX, Merged, PartInfo, Shard, csv_text, merge};

@@ -5,7 +5,7 @@
 //! element with `[i]`), and the table deserialized back ([`from_table`]), so every
 //! numeric field of [`Config`] can be set without a list of them here.
 
-use crate::sim::Config;
+use gaitlab_sim::Config;
 
 /// A numeric field of the configuration found by its path ([`resolve`]).
 #[derive(Clone, Debug, PartialEq)]
@@ -114,13 +114,13 @@ fn distance(a: &str, b: &str) -> usize {
 }
 
 /// Why sweeping or tuning `key` changes nothing: it is a controller gain that the
-/// configuration's law does not read ([`crate::sim::ControllerKind::gains`]). The
+/// configuration's law does not read ([`gaitlab_sim::ControllerKind::gains`]). The
 /// message names the law and the gains it reads. None for any other key.
 pub fn unused_gain(config: &Config, key: &str) -> Option<String> {
     let field = key.strip_prefix("controller.")?.split('[').next()?;
     let kind = config.controller.kind;
     let read = kind.gains();
-    let is_gain = crate::sim::ControllerKind::ALL
+    let is_gain = gaitlab_sim::ControllerKind::ALL
         .iter()
         .any(|k| k.gains().contains(&field));
     if !is_gain || read.contains(&field) {

@@ -33,6 +33,7 @@ pub mod failure;
 pub mod feasibility;
 pub mod gait;
 pub mod integrator;
+pub mod limits;
 pub mod metrics;
 pub mod model;
 pub mod params;

@@ -1,14 +1,13 @@
 //! gaitlab against an independent reference: `tools/reference.py` derives the model
 //! symbolically with sympy from eq. (2) and the Lagrangian, solves the IK by Newton
 //! iteration and simulates the closed loop with its own RK4. Its output is
-//! `tests/data/reference.json`; regenerate it with `python3 tools/reference.py`.
+//! `src/sim/tests/data/reference.json`; regenerate it with `python3 tools/reference.py`.
 
 use serde_json::Value;
 
-use gaitlab::sim::coords;
-use gaitlab::sim::gait::GaitParams;
-use gaitlab::sim::metrics::Metrics;
-use gaitlab::sim::{self, BipedModel, Config, ControllerKind, N};
+use gaitlab_sim::gait::GaitParams;
+use gaitlab_sim::metrics::Metrics;
+use gaitlab_sim::{self as sim, BipedModel, Config, ControllerKind, N};
 
 fn reference() -> Value {
     let text = include_str!("data/reference.json");
@@ -45,7 +44,7 @@ fn model_matrices_match_the_symbolic_reference() {
         let w = vec5(&case["theta_dot"]);
         let tau = vec5(&case["tau_theta"]);
         let abs = model.dynamics_theta(&theta, &w);
-        let rel = coords::to_relative(&abs);
+        let rel = abs.to_relative();
         for (label, m, want) in [
             ("D", abs.mass_matrix, mat5(&case["D"])),
             ("C", abs.coriolis_matrix, mat5(&case["C"])),
