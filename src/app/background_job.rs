@@ -1,6 +1,6 @@
 //! A tool's work on a background thread: Tools > Gain map's cells and Tools >
 //! Auto-tune's search. The thread runs the work on a pool that leaves a core to the
-//! window ([`super::tools::on_background_pool`]), counts what it has done, can be
+//! window ([`on_background_pool`]), counts what it has done, can be
 //! cancelled, and says when it has ended; dropping the job cancels it.
 
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -66,7 +66,7 @@ impl<T: Send + Sync + 'static> BackgroundJob<T> {
         let handle = std::thread::Builder::new()
             .name(name.into())
             .spawn(move || {
-                super::tools::on_background_pool(|| work(&sh));
+                on_background_pool(|| work(&sh));
                 sh.finished.store(true, Ordering::Release);
                 notify();
             })
@@ -123,6 +123,22 @@ impl<T> BackgroundJob<T> {
 impl<T> Drop for BackgroundJob<T> {
     fn drop(&mut self) {
         self.cancel();
+    }
+}
+
+/// Runs `work` on a rayon pool that leaves one core to the window and the simulation
+/// thread (all cores on a one-core machine), so that a gain map or a tune in the
+/// background does not stall the frames; rayon's global pool if the pool cannot be
+/// built.
+pub fn on_background_pool<R: Send>(work: impl FnOnce() -> R + Send) -> R {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    match rayon::ThreadPoolBuilder::new()
+        .num_threads(cores.saturating_sub(1).max(1))
+        .thread_name(|i| format!("tool-{i}"))
+        .build()
+    {
+        Ok(pool) => pool.install(work),
+        Err(_) => work(),
     }
 }
 

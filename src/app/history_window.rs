@@ -184,7 +184,7 @@ pub fn history_ui(
             });
     });
     let j = view.joint.min(N - 1);
-    let color = super::plots::JOINT_COLORS[j];
+    let color = super::colors::JOINT_COLORS[j];
     let line = |e: &Entry, k: usize| {
         egui_plot::Line::new(
             format!("{} #{}", ["A", "B"][k], e.id),

@@ -13,6 +13,7 @@
 
 pub mod animation;
 pub mod background_job;
+mod colors;
 mod controls;
 mod files;
 pub mod gain_map;

@@ -6,9 +6,9 @@ use egui::Ui;
 
 use crate::sim::{JOINT_NAMES, N};
 
+use super::colors::JOINT_COLORS;
 use super::panels::UiSettings;
 use super::plot_buffer::MAX_WINDOW_S;
-use super::plots::JOINT_COLORS;
 
 /// Below this width, in points, the plots panel names the joints by number only.
 pub const NARROW_PANEL: f32 = 560.0;

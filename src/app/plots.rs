@@ -94,14 +94,7 @@ pub fn comparison_table_ui(ui: &mut Ui, tracks: &[&TrackView<'_>]) {
         });
 }
 
-/// Joint colours in the plots.
-pub const JOINT_COLORS: [Color32; N] = [
-    Color32::from_rgb(230, 85, 70),
-    Color32::from_rgb(90, 180, 90),
-    Color32::from_rgb(80, 150, 240),
-    Color32::from_rgb(240, 180, 40),
-    Color32::from_rgb(190, 100, 220),
-];
+pub use super::colors::JOINT_COLORS;
 
 /// Samples where joint i is at its torque limit, as plot points (t, τ).
 fn saturation_points(points: &[&Sample], i: usize) -> Vec<[f64; 2]> {

@@ -8,22 +8,6 @@ use super::GaitlabApp;
 use super::gain_map::{MapAction, gain_map_ui};
 use super::tune_window::{TuneAction, tune_ui};
 
-/// Runs `work` on a rayon pool that leaves one core to the window and the simulation
-/// thread (all cores on a one-core machine), so that a gain map or a tune in the
-/// background does not stall the frames; rayon's global pool if the pool cannot be
-/// built.
-pub fn on_background_pool<R: Send>(work: impl FnOnce() -> R + Send) -> R {
-    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
-    match rayon::ThreadPoolBuilder::new()
-        .num_threads(cores.saturating_sub(1).max(1))
-        .thread_name(|i| format!("tool-{i}"))
-        .build()
-    {
-        Ok(pool) => pool.install(work),
-        Err(_) => work(),
-    }
-}
-
 impl GaitlabApp {
     pub(super) fn tools_menu(&mut self, ui: &mut egui::Ui) {
         if ui

@@ -3,6 +3,8 @@
 //! Every table and field is optional (missing ones take the paper's defaults);
 //! unknown fields, wrong types and bad values are errors that give the line.
 
+use std::sync::{Arc, OnceLock};
+
 use serde::{Deserialize, Serialize};
 use thiserror::Error;
 
@@ -14,8 +16,9 @@ use super::gait::Gait;
 use super::gait::GaitParams;
 use super::model::BipedModel;
 use super::model::ModelParams;
-use super::params::SimParams;
+use super::params::{SimParams, substeps_per_step};
 use super::plant::{ActuatorParams, PlantParams};
+use super::reference_table::ReferenceTable;
 
 /// One parameter struct per concern.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -128,6 +131,7 @@ impl Config {
             model,
             gait,
             plant,
+            reference: OnceLock::new(),
         })
     }
 
@@ -259,13 +263,28 @@ fn locate_field(src: &str, field: &str) -> Option<usize> {
 }
 
 /// A configuration whose every parameter was checked, with the model, gait and plant
-/// the checks built. Only [`Config::validated`] makes one.
-#[derive(Clone, Debug, PartialEq)]
+/// the checks built. Only [`Config::validated`] and [`ValidConfig::with_config`] make
+/// one.
+#[derive(Clone, Debug)]
 pub struct ValidConfig {
     config: Config,
     model: BipedModel,
     gait: Gait,
     plant: BipedModel,
+    /// Step 0's reference at the integrator's stage times, built on first use and
+    /// shared with the configurations made from this one that keep its gait and dt.
+    reference: OnceLock<Arc<ReferenceTable>>,
+}
+
+/// Equal when the configurations are (what they built follows from them; the
+/// reference, built or not, is a cache).
+impl PartialEq for ValidConfig {
+    fn eq(&self, other: &Self) -> bool {
+        self.config == other.config
+            && self.model == other.model
+            && self.gait == other.gait
+            && self.plant == other.plant
+    }
 }
 
 impl ValidConfig {
@@ -313,11 +332,71 @@ impl ValidConfig {
         &self.plant
     }
 
+    /// Step 0's gait at the stage times of the integrator at dt ([`ReferenceTable`]),
+    /// built on the first call and shared after it.
+    pub fn reference_table(&self) -> Arc<ReferenceTable> {
+        Arc::clone(self.reference.get_or_init(|| {
+            let substeps = substeps_per_step(self.gait.period(), self.config.simulation.dt_s);
+            Arc::new(ReferenceTable::new(self.gait.clone(), substeps))
+        }))
+    }
+
+    /// `config.validated()`, reusing what this configuration built where `config`
+    /// keeps the parameters it was built from: the model where the model parameters
+    /// are the same, the gait where the gait's are too, the plant where the model's
+    /// and the plant's are, and the reference table where the gait and dt are (once
+    /// built here). The checks run in [`Config::validated`]'s order, so the result,
+    /// error included, is the one `config.validated()` gives; what is reused was built
+    /// from equal parameters by the same code. A gain map's cells are made this way
+    /// (a cell that changes gains alone rebuilds nothing).
+    pub fn with_config(&self, config: Config) -> Result<Self, ParamError> {
+        let same_model = config.model == self.config.model;
+        let same_gait = same_model && config.gait == self.config.gait;
+        let model = if same_model {
+            self.model.clone()
+        } else {
+            config.model.build()?
+        };
+        let gait = if same_gait {
+            self.gait.clone()
+        } else {
+            config.gait.build(&model)?
+        };
+        let plant = if same_model && config.plant == self.config.plant {
+            self.plant.clone()
+        } else {
+            config.plant.build(&config.model)?
+        };
+        config.actuators.validate()?;
+        config.controller.validate()?;
+        config.disturbance.validate()?;
+        config.feasibility.validate()?;
+        config.simulation.validate(gait.period())?;
+        let reference = OnceLock::new();
+        if same_gait
+            && config.simulation.dt_s == self.config.simulation.dt_s
+            && let Some(table) = self.reference.get()
+        {
+            let _ = reference.set(Arc::clone(table));
+        }
+        Ok(ValidConfig {
+            config,
+            model,
+            gait,
+            plant,
+            reference,
+        })
+    }
+
     /// The same configuration with other integration and run parameters (dt, steps,
     /// initial state), checked against the gait; the model, gait and plant are kept.
     pub fn with_simulation(&self, simulation: SimParams) -> Result<Self, ParamError> {
         simulation.validate(self.gait.period())?;
         let mut valid = self.clone();
+        if simulation.dt_s != self.config.simulation.dt_s {
+            // another dt has other stage times
+            valid.reference = OnceLock::new();
+        }
         valid.config.simulation = simulation;
         Ok(valid)
     }

@@ -12,6 +12,8 @@
 //! another physical joint), and the stance foot moves forward in the world to where
 //! the old swing tip was.
 
+use std::sync::Arc;
+
 use super::closed_loop::{ClosedLoop, Evaluation};
 use super::config::ValidConfig;
 use super::controller::{ControllerParams, tracking_error};
@@ -49,7 +51,7 @@ struct Current {
 #[derive(Clone, Debug, PartialEq)]
 pub struct Simulation {
     lp: ClosedLoop,
-    reference: ReferenceTable,
+    reference: Arc<ReferenceTable>,
     model_params: ModelParams,
     params: SimParams,
     state: SimState,
@@ -103,7 +105,7 @@ impl Simulation {
         let mut sim = Self {
             lp,
             dt_s: gait.period() / substeps as f64,
-            reference: ReferenceTable::new(gait, substeps),
+            reference: valid.reference_table(),
             model_params: config.model,
             params: config.simulation,
             state,
@@ -328,7 +330,7 @@ impl Simulation {
                 "a new step period takes effect on reset, not during a run",
             ));
         }
-        self.reference = ReferenceTable::new(gait, self.substeps_per_step);
+        self.reference = Arc::new(ReferenceTable::new(gait, self.substeps_per_step));
         self.refresh();
         Ok(())
     }
@@ -482,7 +484,7 @@ impl Simulation {
             self.model_params = p.model;
             self.substeps_per_step = substeps_per_step(p.gait.period(), self.params.dt_s);
             self.dt_s = p.gait.period() / self.substeps_per_step as f64;
-            self.reference = ReferenceTable::new(p.gait, self.substeps_per_step);
+            self.reference = Arc::new(ReferenceTable::new(p.gait, self.substeps_per_step));
         } else {
             // the legs swap roles: per-leg plant parameters follow the physical leg
             let swapped = self.lp.plant_params.relabeled();

@@ -248,3 +248,118 @@ pub fn from_table(table: toml::Table) -> Result<Config, String> {
         .try_into::<Config>()
         .map_err(|e| e.message().trim().to_string())
 }
+
+/// A numeric field of a [`Config`], borrowed to be set.
+enum Slot<'a> {
+    Real(&'a mut f64),
+    Reals(&'a mut [f64]),
+    Count(&'a mut usize),
+}
+
+/// The field of `config` at the dotted key `key`, for the numeric keys of the preset
+/// file ([`numeric_keys`]; a test holds the two lists equal).
+fn slot<'a>(config: &'a mut Config, key: &str) -> Option<Slot<'a>> {
+    use Slot::{Count, Real, Reals};
+    let c = config;
+    let link = |name: &str| match name {
+        "shank" => Some(0),
+        "thigh" => Some(1),
+        "torso" => Some(2),
+        _ => None,
+    };
+    if let Some(rest) = key.strip_prefix("model.") {
+        if rest == "gravity_mps2" {
+            return Some(Real(&mut c.model.gravity_mps2));
+        }
+        let (name, field) = rest.split_once('.')?;
+        let l = match link(name)? {
+            0 => &mut c.model.shank,
+            1 => &mut c.model.thigh,
+            _ => &mut c.model.torso,
+        };
+        return Some(Real(match field {
+            "mass_kg" => &mut l.mass_kg,
+            "length_m" => &mut l.length_m,
+            "com_m" => &mut l.com_m,
+            "inertia_kgm2" => &mut l.inertia_kgm2,
+            _ => return None,
+        }));
+    }
+    Some(match key {
+        "gait.step_length_m" => Real(&mut c.gait.step_length_m),
+        "gait.step_period_s" => Real(&mut c.gait.step_period_s),
+        "gait.max_clearance_m" => Real(&mut c.gait.max_clearance_m),
+        "gait.max_clearance_time_s" => Real(&mut c.gait.max_clearance_time_s),
+        "gait.max_clearance_x_m" => Real(&mut c.gait.max_clearance_x_m),
+        "gait.hip_half_travel_m" => Real(&mut c.gait.hip_half_travel_m),
+        "gait.hip_height_m" => Real(&mut c.gait.hip_height_m),
+        "controller.kp" => Reals(&mut c.controller.kp),
+        "controller.kd" => Reals(&mut c.controller.kd),
+        "controller.lambda" => Reals(&mut c.controller.lambda),
+        "controller.k" => Reals(&mut c.controller.k),
+        "controller.phi" => Reals(&mut c.controller.phi),
+        "disturbance.amplitude_nm" => Real(&mut c.disturbance.amplitude_nm),
+        "disturbance.frequency_hz" => Real(&mut c.disturbance.frequency_hz),
+        "plant.payload_kg" => Real(&mut c.plant.payload_kg),
+        "plant.payload_height_m" => Real(&mut c.plant.payload_height_m),
+        "plant.mass_error_pct" => Reals(&mut c.plant.mass_error_pct),
+        "plant.inertia_error_pct" => Reals(&mut c.plant.inertia_error_pct),
+        "plant.viscous_friction_nms" => Reals(&mut c.plant.viscous_friction_nms),
+        "plant.coulomb_friction_nm" => Reals(&mut c.plant.coulomb_friction_nm),
+        "actuators.torque_limit_nm" => Reals(&mut c.actuators.torque_limit_nm),
+        "simulation.dt_s" => Real(&mut c.simulation.dt_s),
+        "simulation.steps" => Count(&mut c.simulation.steps),
+        "simulation.initial_q_deg" => Reals(&mut c.simulation.initial_q_deg),
+        "simulation.initial_q_dot_radps" => Reals(&mut c.simulation.initial_q_dot_radps),
+        "simulation.max_joint_speed_radps" => Real(&mut c.simulation.max_joint_speed_radps),
+        "feasibility.friction_coefficient" => Real(&mut c.feasibility.friction_coefficient),
+        "feasibility.heel_m" => Real(&mut c.feasibility.heel_m),
+        "feasibility.toe_m" => Real(&mut c.feasibility.toe_m),
+        _ => return None,
+    })
+}
+
+/// Sets the field at `path` to `v` on `config` itself, as [`set`] sets it in the
+/// configuration's table and [`from_table`] reads it back (a whole number for an
+/// integer field, every element of an array without an index); false, with `config`
+/// unchanged, where the path is not a typed field or the value is one the table would
+/// refuse (a negative count), so that the caller goes by the table and its message.
+pub fn set_field(config: &mut Config, path: &FieldPath, v: f64) -> bool {
+    let key = if path.tables.is_empty() {
+        path.field.clone()
+    } else {
+        format!("{}.{}", path.tables.join("."), path.field)
+    };
+    match (slot(config, &key), path.index) {
+        (Some(Slot::Real(x)), None) if !path.integer => *x = v,
+        (Some(Slot::Reals(a)), None) if !path.integer => a.fill(v),
+        (Some(Slot::Reals(a)), Some(i)) if !path.integer && i < a.len() => a[i] = v,
+        (Some(Slot::Count(n)), None) if path.integer && v as i64 >= 0 => *n = v as i64 as usize,
+        _ => return false,
+    }
+    true
+}
+
+/// `base` with each field of `values` set, as `from_table` of `table` (the base's,
+/// [`to_table`]) with each set would give it: on the configuration itself where every
+/// path is a typed field ([`set_field`]: no table is cloned or read back), by the table
+/// otherwise.
+pub fn with_fields<'a>(
+    base: &Config,
+    table: &toml::Table,
+    values: impl IntoIterator<Item = (&'a FieldPath, f64)> + Clone,
+) -> Result<Config, String> {
+    let mut c = *base;
+    if values
+        .clone()
+        .into_iter()
+        .all(|(p, v)| set_field(&mut c, p, v))
+    {
+        return Ok(c);
+    }
+    let mut t = table.clone();
+    for (p, v) in values {
+        set(&mut t, p, v);
+    }
+    from_table(t)
+}

@@ -63,8 +63,8 @@ pub fn run_cell(sweep: &Sweep, cell: usize, stop: &AtomicBool) -> Option<CellRes
     if stop.load(Ordering::Relaxed) {
         return None;
     }
-    let valid = match sweep.config(cell).map(|c| c.validated()) {
-        Ok(Ok(v)) => v,
+    let valid = match sweep.validated(cell) {
+        Ok(v) => v,
         _ => {
             return Some(CellResult {
                 status: Status::Invalid,

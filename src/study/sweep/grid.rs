@@ -5,8 +5,8 @@ use std::fmt::Write as _;
 
 use super::columns::{METRICS, Status};
 use super::shard::{PartInfo, Shard};
-use crate::config_keys::{FieldPath, resolve, set, to_table};
-use gaitlab_sim::Config;
+use crate::config_keys::{FieldPath, resolve, to_table, with_fields};
+use gaitlab_sim::{Config, ValidConfig};
 
 pub use super::axis::{Axis, MAX_CELLS, MAX_POINTS, Which};
 
@@ -17,6 +17,10 @@ pub type SweepError = crate::flag_error::FlagError;
 #[derive(Clone, Debug)]
 pub struct Sweep {
     base: toml::Table,
+    base_config: Config,
+    /// The base validated, when it is valid: each cell's configuration is made from
+    /// it ([`ValidConfig::with_config`]), sharing what the swept fields leave alone.
+    base_valid: Option<ValidConfig>,
     base_hash: u64,
     x: (Axis, FieldPath),
     y: Option<(Axis, FieldPath)>,
@@ -73,9 +77,16 @@ impl Sweep {
                 message: format!("{cells} cells are too many (at most {MAX_CELLS})"),
             });
         }
+        let base_valid = base.validated().ok();
+        if let Some(v) = &base_valid {
+            // built once here, shared by every cell that keeps the gait and dt
+            v.reference_table();
+        }
         let sweep = Self {
             base_hash: fnv1a(base.to_toml_string().as_bytes()),
             base: table,
+            base_config: *base,
+            base_valid,
             x: (x, xf),
             y: y.zip(yf),
         };
@@ -140,15 +151,27 @@ impl Sweep {
         s
     }
 
-    /// The configuration of a cell (not yet validated).
+    /// The configuration of a cell (not yet validated): the base with the swept fields
+    /// set.
     pub fn config(&self, cell: usize) -> Result<Config, String> {
         let (x, y) = self.values(cell);
-        let mut t = self.base.clone();
-        set(&mut t, &self.x.1, x);
-        if let (Some((_, path)), Some(y)) = (&self.y, y) {
-            set(&mut t, path, y);
+        let fields = std::iter::once((&self.x.1, x))
+            .chain(self.y.as_ref().zip(y).map(|((_, path), y)| (path, y)));
+        with_fields(&self.base_config, &self.base, fields)
+            .map_err(|e| format!("at {}: {e}", self.describe(cell)))
+    }
+
+    /// The configuration of a cell, validated: what `config(cell)?.validated()` gives,
+    /// made from the validated base where there is one, so that what the swept fields
+    /// leave alone (the model, the gait, the plant, the reference table) is built once
+    /// for the whole map.
+    pub fn validated(&self, cell: usize) -> Result<ValidConfig, String> {
+        let config = self.config(cell)?;
+        match &self.base_valid {
+            Some(base) => base.with_config(config),
+            None => config.validated(),
         }
-        crate::config_keys::from_table(t).map_err(|e| format!("at {}: {e}", self.describe(cell)))
+        .map_err(|e| e.to_string())
     }
 
     /// The CSV header (no newline).

@@ -67,3 +67,55 @@ fn each_law_reads_its_own_gains_and_no_other() {
     }
     assert_eq!(checked, 15);
 }
+
+/// Every numeric key of every preset is a typed field, and setting it there gives the
+/// configuration that the table route gives (set in the TOML table, read back), for
+/// every element of an array and for all of them, valid values or not.
+#[test]
+fn typed_fields_cover_every_key_and_agree_with_the_table() {
+    use gaitlab_study::config_keys::{
+        from_table, numeric_keys, resolve, set, set_field, to_table, with_fields,
+    };
+    for (name, _) in sim::config::PRESETS {
+        let base = Config::preset(name).unwrap();
+        let table = to_table(&base);
+        let keys = numeric_keys(&base);
+        assert!(keys.len() >= 41, "{name}: {} keys", keys.len());
+        for key in keys {
+            let whole = resolve(&table, &base, &key).unwrap();
+            let n = whole.values(&table).len();
+            let mut paths = vec![(key.clone(), whole.clone())];
+            if n > 1 {
+                for i in 0..n {
+                    let k = format!("{key}[{i}]");
+                    paths.push((k.clone(), resolve(&table, &base, &k).unwrap()));
+                }
+            }
+            let values: &[f64] = if whole.is_integer() {
+                &[0.0, 3.0, 17.0]
+            } else {
+                &[0.37, -2.5, 1e3]
+            };
+            for (k, path) in &paths {
+                for &v in values {
+                    let mut typed = base;
+                    assert!(set_field(&mut typed, path, v), "{name}: {k} is not typed");
+                    let mut t = table.clone();
+                    set(&mut t, path, v);
+                    let by_table = from_table(t).unwrap();
+                    assert_eq!(typed, by_table, "{name}: {k} = {v}");
+                    assert_eq!(with_fields(&base, &table, [(path, v)]).unwrap(), by_table);
+                }
+            }
+        }
+    }
+    // a count the table refuses goes by the table, and its message
+    let base = Config::preset("case1").unwrap();
+    let table = to_table(&base);
+    let steps = resolve(&table, &base, "simulation.steps").unwrap();
+    let mut c = base;
+    assert!(!set_field(&mut c, &steps, -1.0));
+    assert_eq!(c, base);
+    let e = with_fields(&base, &table, [(&steps, -1.0)]).unwrap_err();
+    assert!(e.contains("-1"), "{e}");
+}

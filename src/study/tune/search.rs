@@ -163,11 +163,12 @@ impl Tuning {
     /// The configuration with the fields at `values` (set in `--params` order; not
     /// yet validated).
     pub fn config(&self, values: &[f64]) -> Result<Config, String> {
-        let mut t = self.table.clone();
-        for (p, &v) in self.params.iter().zip(values) {
-            config_keys::set(&mut t, &p.path, v);
-        }
-        config_keys::from_table(t)
+        let fields = self
+            .params
+            .iter()
+            .map(|p| &p.path)
+            .zip(values.iter().copied());
+        config_keys::with_fields(&self.base, &self.table, fields)
     }
 
     /// Runs the configuration at `values`; None when `stop` cut it short.
