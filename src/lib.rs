@@ -16,6 +16,7 @@
 //! - [`cli`] is the command line (`gaitlab run`, `model`, `compare`, ...), one module
 //!   per command; the binary's `main` only calls [`cli::main`];
 //! - [`export`] writes what a run produced (CSV, JSON summary) atomically;
+//!   [`gif_export`] (feature `gui`) streams a run into an animated GIF;
 //! - [`app`] (feature `gui`) is the desktop app; [`report`] (feature `gui`) reproduces
 //!   the paper's figures and writes a lab handout; [`lessons`] holds the guided lessons
 //!   of teaching mode (`assets/lessons/`).
@@ -23,6 +24,8 @@
 pub mod app;
 pub mod cli;
 pub mod export;
+#[cfg(feature = "gui")]
+pub mod gif_export;
 pub mod lessons;
 #[cfg(feature = "gui")]
 pub mod report;

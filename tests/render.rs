@@ -48,7 +48,13 @@ fn frame_shows_the_links_where_forward_kinematics_puts_them() {
     let model = config.model.build().unwrap();
     let out = sim::run(&config).unwrap();
     let s = &out.samples[300];
-    let pose = stick::world_pose(&model, s, false);
+    // forward kinematics of q (eq. 2), not the sample's own pose
+    let pose = fk_world_pose(&model, s);
+    assert_eq!(
+        pose,
+        stick::world_pose(s, false),
+        "the simulation's pose is q's"
+    );
     let cam = scene.camera;
     let at = |p: [f64; 2]| {
         let q = cam.to_pixels(p, size);
@@ -99,8 +105,7 @@ fn stick_diagram_holds_the_requested_number_of_poses() {
     let (w, h) = (1000u32, 500u32);
     let palette = Palette::LIGHT;
     let (scene, poses) =
-        stick::stick_diagram_scene(&model, &out.samples, 0.1, [w as f64, h as f64], &palette)
-            .unwrap();
+        stick::stick_diagram_scene(&out.samples, 0.1, [w as f64, h as f64], &palette).unwrap();
     // 1001 samples every 100 samples: t = 0, 0.1, ..., 1.0
     assert_eq!(poses, 11);
     let img = gpu.render(&scene, w, h).unwrap();
@@ -108,7 +113,7 @@ fn stick_diagram_holds_the_requested_number_of_poses() {
     let size = [w as f64, h as f64];
     let mut seen = 0;
     for s in out.samples.iter().step_by(100) {
-        let p = stick::world_pose(&model, s, false).pose;
+        let p = fk_world_pose(&model, s).pose;
         let top = [
             p.hip[0] + 0.9 * (p.head[0] - p.hip[0]),
             p.hip[1] + 0.9 * (p.head[1] - p.hip[1]),
@@ -207,7 +212,8 @@ fn a_gif_clip_has_its_frames_and_is_deterministic() {
     let mut config = Config::preset("case1").unwrap();
     config.simulation.steps = 5;
     let palette = Palette::DARK;
-    use gaitlab::render::gif::{GifOptions, gif_bytes};
+    use gaitlab::gif_export::gif_bytes;
+    use gaitlab::render::gif::GifOptions;
     let opts = GifOptions {
         from: 0.0,
         to: 4.0,
@@ -383,4 +389,10 @@ fn the_apps_animation_export_writes_the_clip_and_can_be_cancelled() {
     };
     assert!(outcome.unwrap_err().contains("cancelled"));
     assert!(!other.exists());
+}
+
+/// The posture of `s` by forward kinematics of its q (eq. 2), in the world.
+fn fk_world_pose(model: &sim::BipedModel, s: &sim::Sample) -> gaitlab::render::WorldPose {
+    let pose = model.pose(&sim::coords::theta_from_q(&s.q));
+    gaitlab::render::WorldPose::from_stance_frame(&pose, s.stance_x_m, s.stance_leg)
 }

@@ -126,7 +126,7 @@ impl AnimationJob {
         std::thread::Builder::new()
             .name("animation".into())
             .spawn(move || {
-                let outcome = gif::gif_bytes(&config, &opts, &mut |k, _| {
+                let outcome = crate::gif_export::gif_bytes(&config, &opts, &mut |k, _| {
                     d.store(k, Ordering::Relaxed);
                     repaint();
                     !c.load(Ordering::Relaxed)

@@ -63,15 +63,11 @@ impl GaitlabApp {
     }
 
     fn absorb(&mut self, new: Pending) {
-        let model = self.config.model.build().ok();
         for s in new.iter() {
             self.timeline_buffer.push(s);
             self.segment.add(s);
-            if s.t_s - self.trail_last_t >= self.settings.trail_every_ms / 1000.0 - 1e-9
-                && let Some(m) = &model
-            {
-                self.trail
-                    .push(crate::render::stick::world_pose(m, s, false));
+            if s.t_s - self.trail_last_t >= self.settings.trail_every_ms / 1000.0 - 1e-9 {
+                self.trail.push(crate::render::stick::world_pose(s, false));
                 self.trail_last_t = s.t_s;
                 if self.trail.len() > 400 {
                     self.trail.remove(0);

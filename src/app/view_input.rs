@@ -5,7 +5,7 @@ use anyhow::Result;
 
 use crate::render::stick::world_pose;
 use crate::render::{Companion, FigureInput};
-use crate::sim::{BipedModel, GaitParams, JOINT_NAMES, ModelParams, N, coords};
+use crate::sim::{BipedModel, GaitParams, JOINT_NAMES, ModelParams, N};
 
 use super::sim_thread::RunStatus;
 use super::{GaitlabApp, LANE_M, TRACK_COLORS};
@@ -60,16 +60,11 @@ impl GaitlabApp {
         let Ok(model) = self.latest_model() else {
             return FigureInput::default();
         };
-        let actual = world_pose(&model, &latest, false);
-        let desired = world_pose(&model, &latest, true);
-        let com = model.center_of_mass(&coords::theta_from_q(&latest.q));
         let desired_swing_path = local_path
             .iter()
             .map(|p| [p[0] + latest.stance_x_m, p[1]])
             .collect();
         FigureInput {
-            actual: Some(actual),
-            desired: Some(desired),
             desired_swing_path,
             actual_swing_path: match self.timeline.cursor {
                 // scrubbing: the swing tip's path so far in the shown step
@@ -88,17 +83,16 @@ impl GaitlabApp {
             },
             hip_path: self.buffer.iter().map(|s| s.hip_world).collect(),
             trail: self.trail.clone(),
-            com: Some([com[0] + latest.stance_x_m, com[1]]),
-            companions: self.companions(&model),
+            companions: self.companions(),
             ground: Some(crate::render::figure::ground_overlay(
                 &latest,
                 &self.config.feasibility,
             )),
-            joint_torques: Some((latest.tau, latest.disturbance)),
+            ..crate::render::stick::figure_of(&model, &latest)
         }
     }
 
-    fn companions(&self, model: &BipedModel) -> Vec<Companion> {
+    fn companions(&self) -> Vec<Companion> {
         let Some(l) = &self.latest else {
             return Vec::new();
         };
@@ -111,7 +105,7 @@ impl GaitlabApp {
                     None => t.latest?,
                 };
                 Some(Companion {
-                    pose: world_pose(model, &s, false),
+                    pose: world_pose(&s, false),
                     tint: TRACK_COLORS[(k + 1) % TRACK_COLORS.len()],
                     lane_offset_m: if self.settings.lanes {
                         (k + 1) as f64 * LANE_M

@@ -150,7 +150,8 @@ pub(crate) fn render(args: RenderArgs) -> Result<ExitCode> {
             foot: args.ground.then_some(config.feasibility),
             joints: args.joints,
         };
-        let (frames, bytes, adapter) = gif::gif_bytes(&config, &opts, &mut |_, _| true)?;
+        let (frames, bytes, adapter) =
+            crate::gif_export::gif_bytes(&config, &opts, &mut |_, _| true)?;
         export::write_atomically(gif, &bytes)
             .with_context(|| format!("writing {}", gif.display()))?;
         println!(
@@ -167,12 +168,11 @@ pub(crate) fn render(args: RenderArgs) -> Result<ExitCode> {
     }
     let png = args.png.clone().expect("clap requires --png without --gif");
     let (scene, note) = if args.stick_diagram {
-        let (model, samples, error) = stick_samples(&config, args.every)?;
+        let (samples, error) = stick_samples(&config, args.every)?;
         if let Some(e) = &error {
             eprintln!("warning: {e}");
         }
-        let (scene, poses) =
-            stick::stick_diagram_scene(&model, &samples, args.every, size, &palette)?;
+        let (scene, poses) = stick::stick_diagram_scene(&samples, args.every, size, &palette)?;
         (scene, format!("stick diagram, {poses} poses"))
     } else {
         let (model, samples, index) = frame_samples(&config, args.time)?;
@@ -213,10 +213,10 @@ pub fn frame_samples(
     time_s: f64,
 ) -> Result<(sim::BipedModel, Vec<sim::Sample>, usize)> {
     let valid = config.validated()?;
-    let substeps = (config.gait.step_period_s / config.simulation.dt_s).ceil() as usize;
+    let substeps = valid.substeps_per_step();
     let mut window = FrameWindow {
         time_s,
-        half_dt_s: 0.5 * config.gait.step_period_s / substeps.max(1) as f64,
+        half_dt_s: 0.5 * valid.dt_s(),
         stride: substeps.div_ceil(gif::FRAME_WINDOW_SAMPLES).max(1),
         samples: Vec::new(),
         index: None,
@@ -283,12 +283,10 @@ pub const STICK_SAMPLES: usize = 50_000;
 pub fn stick_samples(
     config: &sim::Config,
     every_s: f64,
-) -> Result<(sim::BipedModel, Vec<sim::Sample>, Option<sim::SimError>)> {
+) -> Result<(Vec<sim::Sample>, Option<sim::SimError>)> {
     let valid = config.validated()?;
-    let substeps = (config.gait.step_period_s / config.simulation.dt_s)
-        .ceil()
-        .max(1.0);
-    let dt = config.gait.step_period_s / substeps;
+    let substeps = valid.substeps_per_step() as f64;
+    let dt = valid.dt_s();
     let total = substeps * config.simulation.steps as f64;
     let stride = ((every_s / dt).round() as usize).max(1);
     let k = (1..=stride)
@@ -300,7 +298,7 @@ pub fn stick_samples(
         samples: Vec::new(),
     };
     let end = sim::run_streaming(&valid, &mut keep)?;
-    Ok((valid.model().clone(), keep.samples, end.error))
+    Ok((keep.samples, end.error))
 }
 
 /// Keeps every k-th sample.

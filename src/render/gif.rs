@@ -37,80 +37,15 @@ pub fn gif_frame_count(from: f64, to: f64, fps: u32) -> usize {
 /// Samples kept of the frame's step: a decimated path is enough to draw it.
 pub const FRAME_WINDOW_SAMPLES: usize = 4000;
 
-/// An animated GIF of `config`'s walk from `from` to `to` s at `fps`, rendered offscreen
-/// frame by frame through the window's pipeline as the run streams (memory holds one
-/// step's samples and the encoded bytes): the frame count, the bytes and the adapter.
-/// The same input gives the same bytes (the renderer and the quantizer are
-/// deterministic on a given adapter).
-///
-/// `progress(done, total)` is called after each frame; returning false cancels the
-/// clip (an error that says so).
-pub fn gif_bytes(
-    config: &sim::Config,
-    opts: &GifOptions,
-    progress: &mut dyn FnMut(usize, usize) -> bool,
-) -> Result<(usize, Vec<u8>, String)> {
-    let GifOptions {
-        from,
-        to,
-        fps,
-        size,
-        ..
-    } = *opts;
-    use crate::headless::Headless;
-    use image::codecs::gif::{GifEncoder, Repeat};
-    let valid = config.validated()?;
-    let frames = gif_frame_count(from, to, fps);
-    let substeps = (config.gait.step_period_s / config.simulation.dt_s).ceil() as usize;
-    let mut gpu = Headless::new()?;
-    let adapter = gpu.adapter_info.clone();
-    let mut bytes = Vec::new();
-    {
-        let mut encoder = GifEncoder::new_with_speed(&mut bytes, 10);
-        encoder.set_repeat(Repeat::Infinite)?;
-        let mut sink = GifFrames {
-            model: valid.model().clone(),
-            from,
-            fps,
-            frames,
-            next: 0,
-            half_dt_s: 0.5 * config.gait.step_period_s / substeps.max(1) as f64,
-            stride: substeps.div_ceil(FRAME_WINDOW_SAMPLES).max(1),
-            window: Vec::new(),
-            seen_in_step: 0,
-            size,
-            palette: opts.palette,
-            foot: opts.foot,
-            joints: opts.joints,
-            progress,
-            cancelled: false,
-            gpu: &mut gpu,
-            encoder,
-            error: None,
-        };
-        let end = sim::run_streaming(&valid, &mut sink)?;
-        if let Some(e) = sink.error.take() {
-            return Err(e);
-        }
-        if sink.cancelled {
-            bail!("cancelled after {} of {frames} frames", sink.next);
-        }
-        if sink.next < frames {
-            let last = sink.window.last().map(|s| s.t_s).unwrap_or(0.0);
-            match end.error {
-                Some(e) => bail!("the run stopped at t = {last:.3} s, before --to {to} s: {e}"),
-                None => bail!("--to {to} s is after the run's end ({last:.3} s); raise --steps"),
-            }
-        }
-    }
-    Ok((frames, bytes, adapter))
-}
-
 /// A sink that renders and encodes a frame each time the run passes the next frame's
-/// time, keeping the samples of the current step (decimated) for the swing paths.
-struct GifFrames<'a, W: std::io::Write> {
+/// time, keeping the samples of the current step (decimated) for the swing paths. The
+/// caller runs the simulation into it ([`gaitlab_sim::run_streaming`]) and then
+/// [`GifFrames::finish`]es the clip: this crate draws the samples it is given and runs
+/// nothing.
+pub struct GifFrames<'a, W: std::io::Write> {
     model: sim::BipedModel,
     from: f64,
+    to: f64,
     fps: u32,
     frames: usize,
     next: usize,
@@ -129,7 +64,69 @@ struct GifFrames<'a, W: std::io::Write> {
     error: Option<anyhow::Error>,
 }
 
-impl<W: std::io::Write> GifFrames<'_, W> {
+impl<'a, W: std::io::Write> GifFrames<'a, W> {
+    /// A clip of `opts` for a run whose steps take `substeps` integrator steps of
+    /// `dt_s` ([`gaitlab_sim::ValidConfig::substeps_per_step`] and `dt_s`), drawn
+    /// with `model` (the controller's, for the centre of mass) on `gpu` and encoded
+    /// into `writer`. `progress(done, total)` is called after each frame; returning
+    /// false cancels the clip.
+    pub fn new(
+        model: sim::BipedModel,
+        opts: &GifOptions,
+        substeps: usize,
+        dt_s: f64,
+        progress: &'a mut dyn FnMut(usize, usize) -> bool,
+        gpu: &'a mut crate::headless::Headless,
+        writer: W,
+    ) -> Result<Self> {
+        use image::codecs::gif::{GifEncoder, Repeat};
+        let mut encoder = GifEncoder::new_with_speed(writer, 10);
+        encoder.set_repeat(Repeat::Infinite)?;
+        Ok(Self {
+            model,
+            from: opts.from,
+            to: opts.to,
+            fps: opts.fps,
+            frames: gif_frame_count(opts.from, opts.to, opts.fps),
+            next: 0,
+            half_dt_s: 0.5 * dt_s,
+            stride: substeps.div_ceil(FRAME_WINDOW_SAMPLES).max(1),
+            window: Vec::new(),
+            seen_in_step: 0,
+            size: opts.size,
+            palette: opts.palette,
+            foot: opts.foot,
+            joints: opts.joints,
+            progress,
+            cancelled: false,
+            gpu,
+            encoder,
+            error: None,
+        })
+    }
+
+    /// Ends the clip once the run has ended (`run_error`: why it stopped early, if it
+    /// did): the number of frames, or why the clip is short (a frame that failed, a
+    /// cancel, a run that stopped or ended before `to`). The encoder writes the GIF's
+    /// trailer as it is dropped here.
+    pub fn finish(mut self, run_error: Option<sim::SimError>) -> Result<usize> {
+        let (frames, to) = (self.frames, self.to);
+        if let Some(e) = self.error.take() {
+            return Err(e);
+        }
+        if self.cancelled {
+            bail!("cancelled after {} of {frames} frames", self.next);
+        }
+        if self.next < frames {
+            let last = self.window.last().map(|s| s.t_s).unwrap_or(0.0);
+            match run_error {
+                Some(e) => bail!("the run stopped at t = {last:.3} s, before --to {to} s: {e}"),
+                None => bail!("--to {to} s is after the run's end ({last:.3} s); raise --steps"),
+            }
+        }
+        Ok(frames)
+    }
+
     fn frame(&mut self) -> Result<()> {
         use crate::stick;
         let size = [self.size[0] as f64, self.size[1] as f64];

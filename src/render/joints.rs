@@ -162,10 +162,9 @@ mod tests {
         let mut c = gaitlab_sim::Config::preset("case2-smc").unwrap();
         c.simulation.steps = 2;
         let out = gaitlab_sim::run(&c).unwrap();
-        let model = c.model.build().unwrap();
         let mut checked = 0;
         for s in out.samples.iter().step_by(37) {
-            let pose = crate::stick::world_pose(&model, s, false);
+            let pose = crate::stick::world_pose(s, false);
             let arcs = joint_arcs(&pose);
             for i in 0..N {
                 assert!(

@@ -4,6 +4,7 @@
 //!
 //! Render-side geometry is `glam` (`DVec2`, `DAffine2`); the simulation's `[f64; 2]`
 //! points convert where they come in.
+#![warn(missing_docs)]
 
 pub mod camera;
 pub mod figure;

@@ -12,11 +12,26 @@ pub use super::camera::{VIEW_CENTER_Y_M, VIEW_HEIGHT_M};
 use super::figure::{FigureInput, Overlays, Palette, WorldPose, build_scene};
 use super::scene::Scene;
 
-/// The world posture of a recorded sample (actual, or desired with `desired`).
-pub fn world_pose(model: &BipedModel, s: &Sample, desired: bool) -> WorldPose {
-    let q = if desired { &s.q_des } else { &s.q };
-    let pose = model.pose(&coords::theta_from_q(q));
-    WorldPose::from_stance_frame(&pose, s.stance_x_m, s.stance_leg)
+/// The world posture of a recorded sample (actual, or desired with `desired`): the
+/// simulation's own ([`Sample::pose`], [`Sample::pose_des`]), moved to the stance foot.
+pub fn world_pose(s: &Sample, desired: bool) -> WorldPose {
+    let pose = if desired { &s.pose_des } else { &s.pose };
+    WorldPose::from_stance_frame(pose, s.stance_x_m, s.stance_leg)
+}
+
+/// What the figure shows of one sample, whoever draws it (the window, `gaitlab
+/// render`, the GIF): the actual and desired postures, the centre of mass (of the
+/// controller's `model`) and the joint torques; the paths, the trail, the companions
+/// and the ground are the caller's to add.
+pub fn figure_of(model: &BipedModel, s: &Sample) -> FigureInput {
+    let com_stance = model.center_of_mass(&coords::theta_from_q(&s.q));
+    FigureInput {
+        actual: Some(world_pose(s, false)),
+        desired: Some(world_pose(s, true)),
+        com: Some([com_stance[0] + s.stance_x_m, com_stance[1]]),
+        joint_torques: Some((s.tau, s.disturbance)),
+        ..FigureInput::default()
+    }
 }
 
 /// The figure input at sample `index` of a run: the postures, this step's swing paths
@@ -33,10 +48,7 @@ pub fn figure_at(model: &BipedModel, samples: &[Sample], index: usize) -> Figure
         .position(|x| x.step != s.step)
         .map(|i| index + i)
         .unwrap_or(samples.len());
-    let com_stance = model.center_of_mass(&coords::theta_from_q(&s.q));
     FigureInput {
-        actual: Some(world_pose(model, s, false)),
-        desired: Some(world_pose(model, s, true)),
         desired_swing_path: samples[step_start..step_end]
             .iter()
             .map(|x| x.swing_tip_des_world)
@@ -46,11 +58,7 @@ pub fn figure_at(model: &BipedModel, samples: &[Sample], index: usize) -> Figure
             .map(|x| x.swing_tip_world)
             .collect(),
         hip_path: samples[..=index].iter().map(|x| x.hip_world).collect(),
-        trail: Vec::new(),
-        com: Some([com_stance[0] + s.stance_x_m, com_stance[1]]),
-        companions: Vec::new(),
-        ground: None,
-        joint_torques: Some((s.tau, s.disturbance)),
+        ..figure_of(model, s)
     }
 }
 
@@ -107,7 +115,6 @@ pub fn frame_scene_with(
 /// A stick diagram: postures every `every_s` seconds over the recorded samples, with the
 /// desired swing-tip path dashed and the actual one solid, framed to fit.
 pub fn stick_diagram_scene(
-    model: &BipedModel,
     samples: &[Sample],
     every_s: f64,
     size_px: [f64; 2],
@@ -124,7 +131,7 @@ pub fn stick_diagram_scene(
     let trail: Vec<WorldPose> = samples
         .iter()
         .step_by(stride)
-        .map(|s| world_pose(model, s, false))
+        .map(|s| world_pose(s, false))
         .collect();
     let poses = trail.len();
     let mut min = DVec2::MAX;

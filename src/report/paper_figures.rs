@@ -84,10 +84,8 @@ pub fn stick_diagrams(out: &Path, runs: &[CaseRun]) -> Result<Vec<StickFigure>> 
     for case in CASES {
         for steps in STEP_COUNTS {
             let r = run(case.id, steps);
-            let model = r.config.model.build()?;
             let (w, h) = if steps == 1 { (1200, 700) } else { (1800, 520) };
             let (scene, poses) = stick::stick_diagram_scene(
-                &model,
                 &r.output.samples,
                 STICK_EVERY_S,
                 [w as f64, h as f64],

@@ -19,6 +19,10 @@ pub fn run_in_lock_step(configs: &[Config]) -> Result<Vec<RunOutput>, ParamError
         check_recordable(recorded_samples(v), "stream the comparison instead")?;
     }
     let mut recorders = vec![Recorder::default(); valid.len()];
+    #[allow(
+        clippy::expect_used,
+        reason = "a Recorder's on_sample never returns an error"
+    )]
     let ends = run_in_lock_step_streaming(&valid, &mut recorders).expect("recorders never fail");
     Ok(recorders
         .into_iter()

@@ -136,6 +136,10 @@ impl Config {
     }
 
     /// The configuration as TOML.
+    #[allow(
+        clippy::expect_used,
+        reason = "every field of a Config is a number, a bool, an enum or an array of them: TOML holds them all"
+    )]
     pub fn to_toml_string(&self) -> String {
         toml::to_string(self).expect("a Config always serializes")
     }
@@ -332,12 +336,26 @@ impl ValidConfig {
         &self.plant
     }
 
+    /// Integrator steps per walking step: dt rounded down so that a whole number of
+    /// them fills T_c ([`substeps_per_step`]), as the simulation steps.
+    pub fn substeps_per_step(&self) -> usize {
+        substeps_per_step(self.gait.period(), self.config.simulation.dt_s)
+    }
+
+    /// The integrator's step, s: T_c over [`Self::substeps_per_step`] (at most the
+    /// configuration's dt).
+    pub fn dt_s(&self) -> f64 {
+        self.gait.period() / self.substeps_per_step() as f64
+    }
+
     /// Step 0's gait at the stage times of the integrator at dt ([`ReferenceTable`]),
     /// built on the first call and shared after it.
     pub fn reference_table(&self) -> Arc<ReferenceTable> {
         Arc::clone(self.reference.get_or_init(|| {
-            let substeps = substeps_per_step(self.gait.period(), self.config.simulation.dt_s);
-            Arc::new(ReferenceTable::new(self.gait.clone(), substeps))
+            Arc::new(ReferenceTable::new(
+                self.gait.clone(),
+                self.substeps_per_step(),
+            ))
         }))
     }
 

@@ -26,7 +26,7 @@ use serde::{Deserialize, Serialize};
 
 use super::coords;
 use super::error::ParamError;
-use super::model::{BipedModel, N};
+use super::model::{BipedModel, N, Pose, directions, pose_of_links};
 use super::params::STEP_PERIOD_RANGE_S;
 use super::poly::{Condition, Polynomial};
 
@@ -190,6 +190,9 @@ pub struct Reference {
     pub swing_tip: [f64; 2],
     /// Knee flexion of the stance and swing legs, rad.
     pub knee_flexion: [f64; 2],
+    /// The desired posture: the joints for q_d in the stance frame, m (as
+    /// [`BipedModel::pose`] gives them for θ of q_d, eq. 2 and 6).
+    pub pose: Pose,
 }
 
 /// Why a gait does not repeat from step to step ([`Gait::periodicity_defect`]).
@@ -524,13 +527,16 @@ impl Gait {
         let theta = theta_of(stance.angle, swing.angle);
         let theta_dot = theta_of(stance.rate, swing.rate);
         let theta_ddot = theta_of(stance.accel, swing.accel);
+        let q = coords::q_from_theta(&theta);
         Ok(Reference {
-            q: coords::q_from_theta(&theta),
+            q,
             q_dot: coords::q_from_theta(&theta_dot),
             q_ddot: coords::q_from_theta(&theta_ddot),
             hip: hip[0],
             swing_tip: tip[0],
             knee_flexion: [stance.knee_flexion, swing.knee_flexion],
+            // from q_d itself, as a sample's posture is drawn from q
+            pose: pose_of_links(&l, &directions(&coords::theta_from_q(&q))),
         })
     }
 }

@@ -218,6 +218,10 @@ impl BipedModel {
     }
 
     /// Table II, validated.
+    #[allow(
+        clippy::expect_used,
+        reason = "Table II's values are constants that validate (tested)"
+    )]
     pub fn paper() -> Self {
         ModelParams::default()
             .build()
@@ -262,21 +266,7 @@ impl BipedModel {
     }
 
     fn pose_from_directions(&self, e: &[[f64; 2]; N]) -> Pose {
-        let l = self.links.map(|k| k.length_m);
-        let add = |a: [f64; 2], j: usize| [a[0] + l[j] * e[j][0], a[1] + l[j] * e[j][1]];
-        let stance_knee = add([0.0, 0.0], 0);
-        let hip = add(stance_knee, 1);
-        let head = add(hip, 2);
-        let swing_knee = add(hip, 3);
-        let swing_tip = add(swing_knee, 4);
-        Pose {
-            stance_foot: [0.0, 0.0],
-            stance_knee,
-            hip,
-            head,
-            swing_knee,
-            swing_tip,
-        }
+        pose_of_links(&self.links.map(|k| k.length_m), e)
     }
 
     /// Swing-leg tip, eq. (4).
@@ -294,6 +284,26 @@ impl BipedModel {
         }
         let m = self.total_mass_kg();
         [c[0] / m, c[1] / m]
+    }
+}
+
+/// The joint positions of links of lengths `l` (L₁..L₅) pointing along the unit
+/// directions `e` (`[sin θⱼ, ±cos θⱼ]`, [`directions`]), from the stance foot at the
+/// origin: eq. (2)'s chain of links, ends instead of centres of mass.
+pub fn pose_of_links(l: &[f64; N], e: &[[f64; 2]; N]) -> Pose {
+    let add = |a: [f64; 2], j: usize| [a[0] + l[j] * e[j][0], a[1] + l[j] * e[j][1]];
+    let stance_knee = add([0.0, 0.0], 0);
+    let hip = add(stance_knee, 1);
+    let head = add(hip, 2);
+    let swing_knee = add(hip, 3);
+    let swing_tip = add(swing_knee, 4);
+    Pose {
+        stance_foot: [0.0, 0.0],
+        stance_knee,
+        hip,
+        head,
+        swing_knee,
+        swing_tip,
     }
 }
 

@@ -272,6 +272,10 @@ pub fn run(config: &Config) -> Result<RunOutput, ParamError> {
         samples: Vec::with_capacity(total),
         step_ends: Vec::new(),
     };
+    #[allow(
+        clippy::expect_used,
+        reason = "a Recorder's on_sample never returns an error"
+    )]
     let end = run_streaming(&valid, &mut rec).expect("a recorder never fails");
     Ok(RunOutput {
         samples: rec.samples,

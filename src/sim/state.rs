@@ -3,7 +3,7 @@
 
 use serde::Serialize;
 
-use super::model::N;
+use super::model::{N, Pose};
 
 /// The mutable state of a run.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -66,6 +66,11 @@ pub struct Sample {
     pub hip_des_world: [f64; 2],
     /// Desired swing tip in the world frame, m.
     pub swing_tip_des_world: [f64; 2],
+    /// The plant's posture: its joints in the stance frame, m (the stance foot at the
+    /// origin; add `stance_x_m` for the world). What the figure draws.
+    pub pose: Pose,
+    /// The desired posture (the joints for q_d) in the stance frame, m.
+    pub pose_des: Pose,
     /// Total mechanical energy K + P of the plant, J.
     pub energy_j: f64,
     /// The ground's force on the stance foot, world frame (x forward, y up), N

@@ -81,8 +81,7 @@ impl Simulation {
     /// The initial state of a validated configuration.
     pub fn new(valid: &ValidConfig) -> Self {
         let config = valid.config();
-        let gait = valid.gait().clone();
-        let substeps = substeps_per_step(gait.period(), config.simulation.dt_s);
+        let substeps = valid.substeps_per_step();
         let state = SimState {
             step: 0,
             substep: 0,
@@ -104,7 +103,7 @@ impl Simulation {
         );
         let mut sim = Self {
             lp,
-            dt_s: gait.period() / substeps as f64,
+            dt_s: valid.dt_s(),
             reference: valid.reference_table(),
             model_params: config.model,
             params: config.simulation,
@@ -259,6 +258,8 @@ impl Simulation {
             stance_x_m: s.stance_x_m,
             hip_des_world: world(r.hip),
             swing_tip_des_world: world(r.swing_tip),
+            pose,
+            pose_des: r.pose,
             energy_j: self.lp.energy(ev),
             grf_n: ground.force_n,
             cop_x_m: ground.cop_x_m,
@@ -489,6 +490,10 @@ impl Simulation {
             // the legs swap roles: per-leg plant parameters follow the physical leg
             let swapped = self.lp.plant_params.relabeled();
             if swapped != self.lp.plant_params {
+                #[allow(
+                    clippy::expect_used,
+                    reason = "the relabeled plant swaps the per-leg errors of a plant that validated; the bounds are the same for both legs"
+                )]
                 let plant = swapped
                     .build(&self.model_params)
                     .expect("a relabeled valid plant is valid");

@@ -90,6 +90,10 @@ fn is_number(v: &toml::Value) -> bool {
 }
 
 /// The configuration as a TOML table, to set fields in by path.
+#[allow(
+    clippy::expect_used,
+    reason = "every field of a Config is a number, a bool, an enum or an array of them: TOML holds them all"
+)]
 pub fn to_table(config: &Config) -> toml::Table {
     match toml::Value::try_from(config).expect("a Config always serializes") {
         toml::Value::Table(t) => t,

@@ -9,6 +9,10 @@
 //! - [`config_keys`] sets a configuration's fields by their path in the preset file, as
 //!   the sweep and the tuner do; [`flag_error`] is the error they give, naming the flag
 //!   to blame.
+#![warn(missing_docs)]
+// A library a run depends on must not panic on what it is given: unwrap and expect are
+// refused outside tests; an invariant says why where it allows one.
+#![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used))]
 
 pub mod config_keys;
 pub mod feasible_step;

@@ -420,3 +420,25 @@ fn with_simulation_keeps_the_reference_table_only_for_the_same_dt() {
         .reference_table()
     );
 }
+
+/// Two validated configurations are equal when their configurations are, whether
+/// their reference tables were built or not, and not when any parameter differs.
+#[test]
+fn validated_configurations_compare_by_their_parameters_not_their_cache() {
+    let c = Config::preset("case2-smc").unwrap();
+    let a = c.validated().unwrap();
+    let b = c.validated().unwrap();
+    a.reference_table();
+    assert_eq!(a, b, "one with its table built, one without");
+    for change in [
+        (|c: &mut Config| c.controller.k[0] += 1.0) as fn(&mut Config),
+        |c| c.simulation.steps += 1,
+        |c| c.plant.payload_kg = 5.0,
+        |c| c.gait.step_length_m *= 0.9,
+    ] {
+        let mut other = c;
+        change(&mut other);
+        assert_ne!(a, other.validated().unwrap());
+        assert_ne!(a, a.with_config(other).unwrap());
+    }
+}

@@ -30,6 +30,7 @@ fn reference() -> Reference {
         hip: [0.0; 2],
         swing_tip: [0.0; 2],
         knee_flexion: [0.0; 2],
+        pose: BipedModel::paper().pose(&[0.0; N]),
     }
 }
 

@@ -663,3 +663,31 @@ fn a_step_that_starts_at_a_limit_records_its_time() {
         "{checked} steps at a limit, {leaves} leaving it"
     );
 }
+
+/// The postures a sample carries are forward kinematics (eq. 2) of its q and q_d, on
+/// the links' lengths (which a payload or a mass error leaves alone), in the stance
+/// frame; the hip and swing tip recorded in the world are theirs, moved to the foot.
+#[test]
+fn a_samples_postures_are_the_kinematics_of_q_and_q_des() {
+    let mut config = preset("case2-smc");
+    config.simulation.steps = 2;
+    config.plant.payload_kg = 15.0;
+    config.plant.mass_error_pct = [10.0, -5.0, 20.0, 0.0, 5.0];
+    let model = config.model.build().unwrap();
+    let out = sim::run(&config).unwrap();
+    for s in out.samples.iter().step_by(97) {
+        assert_eq!(
+            s.pose,
+            model.pose(&coords::theta_from_q(&s.q)),
+            "t = {}",
+            s.t_s
+        );
+        assert_eq!(s.pose_des, model.pose(&coords::theta_from_q(&s.q_des)));
+        assert_eq!(s.pose.stance_foot, [0.0, 0.0]);
+        assert_eq!(s.hip_world, [s.stance_x_m + s.pose.hip[0], s.pose.hip[1]]);
+        assert_eq!(
+            s.swing_tip_world,
+            [s.stance_x_m + s.pose.swing_tip[0], s.pose.swing_tip[1]]
+        );
+    }
+}

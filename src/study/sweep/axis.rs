@@ -20,7 +20,7 @@ pub struct Axis {
 
 impl Axis {
     /// Parses `KEY=FROM:TO:N` (the key is checked against a configuration later, by
-    /// [`Sweep::new`]).
+    /// [`Sweep::new`](super::Sweep::new)).
     pub fn parse(s: &str) -> Result<Self, String> {
         let form = "must be KEY=FROM:TO:N, e.g. controller.k=0:40:32";
         let (key, range) = s.split_once('=').ok_or_else(|| form.to_string())?;

@@ -40,6 +40,10 @@ pub fn run_until_stopped(valid: &ValidConfig, stop: &AtomicBool) -> Option<(Metr
         stop,
         cut: Cell::new(false),
     };
+    #[allow(
+        clippy::expect_used,
+        reason = "StoppableSink's on_sample never returns an error"
+    )]
     let end = gaitlab_sim::run_streaming(valid, &mut sink).expect("the sink never fails");
     if sink.cut.get() {
         return None;
