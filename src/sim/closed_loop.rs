@@ -301,6 +301,33 @@ impl ClosedLoop {
     }
 }
 
+impl Evaluation {
+    /// A placeholder evaluation, replaced by a real one before any use (the
+    /// simulation's first refresh).
+    pub(crate) fn placeholder() -> Self {
+        use super::controller::Command;
+        use super::dynamics::EomTerms;
+        Evaluation {
+            command: Command {
+                accel: [0.0; N],
+                switching: [0.0; N],
+                sliding_surface: [0.0; N],
+            },
+            tau: [0.0; N],
+            saturated: [false; N],
+            friction: [0.0; N],
+            disturbance: [0.0; N],
+            plant: EomTerms {
+                mass_matrix: nalgebra::Matrix5::identity(),
+                bias: nalgebra::Vector5::zeros(),
+            },
+            sin: [0.0; N],
+            cos: [1.0; N],
+            theta_dot: [0.0; N],
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

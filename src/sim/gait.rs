@@ -26,13 +26,12 @@ use serde::{Deserialize, Serialize};
 
 use super::coords;
 use super::error::ParamError;
+use super::gait_tolerances::{below_ground, breaks_period, spans_horizontally};
+use super::leg_ik::leg_ik_unchecked;
+pub use super::leg_ik::{IkFailure, LegAngles, MIN_KNEE_FLEXION_RAD, leg_ik};
 use super::model::{BipedModel, N, Pose, directions, pose_of_links};
 use super::params::STEP_PERIOD_RANGE_S;
 use super::poly::{Condition, Polynomial};
-
-/// Smallest knee flexion accepted anywhere on the gait, in rad (1°). A straight knee
-/// makes the leg Jacobian singular and is where a knee would reverse (condition 2).
-pub const MIN_KNEE_FLEXION_RAD: f64 = std::f64::consts::PI / 180.0;
 
 /// How far X_F may be from the cubic's X_SL(T_F), in m.
 pub const X_F_TOLERANCE_M: f64 = 1e-3;
@@ -74,104 +73,6 @@ impl Default for GaitParams {
             hip_half_travel_m: 0.284011,
             hip_height_m: 0.835659,
         }
-    }
-}
-
-/// Angles of one leg from the inverse kinematics, in the stance-like form: a chain
-/// from a ground point up to the hip, lower link then upper link, both pointing up
-/// along (sin φ, cos φ).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct LegAngles {
-    /// φ of the lower link and of the upper link, in rad.
-    pub angle: [f64; 2],
-    /// φ̇, in rad/s.
-    pub rate: [f64; 2],
-    /// φ̈, in rad/s².
-    pub accel: [f64; 2],
-    /// Knee flexion θ_k = φ_lower − φ_upper, in rad (eq. 23).
-    pub knee_flexion: f64,
-    /// Distance L₀ from the ground point to the hip, in m.
-    pub reach: f64,
-}
-
-/// Why a leg cannot reach.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub enum IkFailure {
-    /// L₀ ≥ L_lower + L_upper − margin: the leg would have to straighten or more.
-    TooFar,
-    /// L₀ ≤ |L_upper − L_lower|: the hip is too close to the tip.
-    TooClose,
-}
-
-/// Geometric inverse kinematics of one leg (eq. 23-27, corrected), with analytic
-/// rates. `r` is the vector from the ground point (foot or swing tip) to the hip.
-// (r, ṙ, r̈) => φ, φ̇, φ̈
-pub fn leg_ik(
-    r: [f64; 2],
-    r_dot: [f64; 2],
-    r_ddot: [f64; 2],
-    lower: f64,
-    upper: f64,
-) -> Result<LegAngles, IkFailure> {
-    let reach = r[0].hypot(r[1]);
-    let max_reach =
-        (lower * lower + upper * upper + 2.0 * lower * upper * MIN_KNEE_FLEXION_RAD.cos()).sqrt();
-    if reach.is_nan() || reach >= max_reach {
-        return Err(IkFailure::TooFar);
-    }
-    if reach <= (upper - lower).abs() + 1e-9 {
-        return Err(IkFailure::TooClose);
-    }
-    Ok(leg_ik_unchecked(r, r_dot, r_ddot, lower, upper))
-}
-
-/// [`leg_ik`] without the reach checks: the cosines are clamped, so a reach just past
-/// the limits gives the nearest posture.
-fn leg_ik_unchecked(
-    r: [f64; 2],
-    r_dot: [f64; 2],
-    r_ddot: [f64; 2],
-    lower: f64,
-    upper: f64,
-) -> LegAngles {
-    let reach = r[0].hypot(r[1]);
-    // eq. (25), corrected: angle of the ground-to-hip line from the vertical.
-    let alpha = r[0].atan2(r[1]);
-    // eq. (23): knee flexion from the cosine rule.
-    let cos_k =
-        ((reach * reach - lower * lower - upper * upper) / (2.0 * lower * upper)).clamp(-1.0, 1.0);
-    let knee = cos_k.acos();
-    // eq. (24): angle at the ground point between the lower link and the line.
-    let cos_b =
-        ((lower * lower + reach * reach - upper * upper) / (2.0 * lower * reach)).clamp(-1.0, 1.0);
-    let beta = cos_b.acos();
-    // eq. (26)-(27): φ_lower = α + β (knee forward), φ_upper = φ_lower − θ_k.
-    let p1 = alpha + beta;
-    let p2 = p1 - knee;
-    let (s1, c1) = p1.sin_cos();
-    let (s2, c2) = p2.sin_cos();
-    // r = a (sin φ₁, cos φ₁) + b (sin φ₂, cos φ₂); J = ∂r/∂φ.
-    let j = [[lower * c1, upper * c2], [-lower * s1, -upper * s2]];
-    let det = j[0][0] * j[1][1] - j[0][1] * j[1][0];
-    let solve = |v: [f64; 2]| {
-        [
-            (j[1][1] * v[0] - j[0][1] * v[1]) / det,
-            (-j[1][0] * v[0] + j[0][0] * v[1]) / det,
-        ]
-    };
-    let rate = solve(r_dot);
-    // J̇ φ̇ = ∂²r/∂φ² terms.
-    let jdot_rate = [
-        -lower * s1 * rate[0] * rate[0] - upper * s2 * rate[1] * rate[1],
-        -lower * c1 * rate[0] * rate[0] - upper * c2 * rate[1] * rate[1],
-    ];
-    let accel = solve([r_ddot[0] - jdot_rate[0], r_ddot[1] - jdot_rate[1]]);
-    LegAngles {
-        angle: [p1, p2],
-        rate,
-        accel,
-        knee_flexion: knee,
-        reach,
     }
 }
 
@@ -545,60 +446,4 @@ impl Gait {
 enum Leg {
     Stance,
     Swing,
-}
-
-/// How far below the ground the swing tip may be by rounding alone, in m: Y_SL is 0 at
-/// both ends of the step, where the quintic evaluates to about 1e-16.
-const GROUND_ROUNDING_M: f64 = 1e-12;
-
-/// Share of a leg's length (L_thigh + L_shank) a horizontal span may take for lowering
-/// the hip alone to bring the tip within reach (the vertical span then takes the rest).
-const HORIZONTAL_REACH_SHARE: f64 = 0.95;
-
-/// Largest reference jump at the step change, in degrees, of a gait that repeats.
-const PERIODIC_JUMP_DEG: f64 = 0.01;
-
-/// Whether a swing-tip height y (m) is below the ground, beyond rounding.
-fn below_ground(y: f64) -> bool {
-    y < -GROUND_ROUNDING_M
-}
-
-/// Whether a horizontal hip-to-tip distance dx (m) leaves room for a hip low enough
-/// to reach the tip with links `lower` and `upper` (m).
-fn spans_horizontally(dx: f64, lower: f64, upper: f64) -> bool {
-    dx.abs() < HORIZONTAL_REACH_SHARE * (lower + upper)
-}
-
-/// Whether a reference jump at the step change (degrees, either sign) breaks the
-/// gait's periodicity.
-fn breaks_period(jump_deg: f64) -> bool {
-    jump_deg.abs() > PERIODIC_JUMP_DEG
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// Each tolerance admits its bound and refuses the next float past it.
-    #[test]
-    fn tolerances_hold_at_their_bounds() {
-        assert!(!below_ground(0.0));
-        assert!(!below_ground(-GROUND_ROUNDING_M));
-        assert!(below_ground((-GROUND_ROUNDING_M).next_down()));
-        assert!(below_ground(-1e-3));
-
-        let (lower, upper) = (0.37, 0.52);
-        let bound = HORIZONTAL_REACH_SHARE * (lower + upper);
-        for sign in [1.0, -1.0] {
-            assert!(spans_horizontally(sign * bound.next_down(), lower, upper));
-            assert!(!spans_horizontally(sign * bound, lower, upper));
-        }
-        assert!(spans_horizontally(0.0, lower, upper));
-
-        for sign in [1.0, -1.0] {
-            assert!(!breaks_period(sign * PERIODIC_JUMP_DEG));
-            assert!(breaks_period(sign * PERIODIC_JUMP_DEG.next_up()));
-        }
-        assert!(!breaks_period(0.0));
-    }
 }

@@ -164,6 +164,24 @@ impl Integrator {
     }
 }
 
+/// The integrated state as the integrator's vector: q, q̇ and ∫e, one after the other.
+pub(crate) fn pack(q: &[f64; N], q_dot: &[f64; N], e_int: &[f64; N]) -> StateVector {
+    std::array::from_fn(|i| match i / N {
+        0 => q[i],
+        1 => q_dot[i - N],
+        _ => e_int[i - 2 * N],
+    })
+}
+
+/// [`pack`] undone: q, q̇ and ∫e.
+pub(crate) fn unpack(x: &StateVector) -> ([f64; N], [f64; N], [f64; N]) {
+    (
+        std::array::from_fn(|i| x[i]),
+        std::array::from_fn(|i| x[N + i]),
+        std::array::from_fn(|i| x[2 * N + i]),
+    )
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

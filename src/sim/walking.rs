@@ -23,7 +23,7 @@ use super::error::{ParamError, SimError};
 use super::failure::{self, At};
 use super::feasibility;
 use super::gait::Gait;
-use super::integrator::StateVector;
+use super::integrator::{pack, unpack};
 use super::model::{BipedModel, ModelParams, N, Pose};
 use super::params::{SimParams, substeps_per_step};
 use super::plant::{ActuatorParams, PlantParams};
@@ -61,22 +61,6 @@ pub struct Simulation {
     current: Current,
 }
 
-fn pack(q: &[f64; N], q_dot: &[f64; N], e_int: &[f64; N]) -> StateVector {
-    std::array::from_fn(|i| match i / N {
-        0 => q[i],
-        1 => q_dot[i - N],
-        _ => e_int[i - 2 * N],
-    })
-}
-
-fn unpack(x: &StateVector) -> ([f64; N], [f64; N], [f64; N]) {
-    (
-        std::array::from_fn(|i| x[i]),
-        std::array::from_fn(|i| x[N + i]),
-        std::array::from_fn(|i| x[2 * N + i]),
-    )
-}
-
 impl Simulation {
     /// The initial state of a validated configuration.
     pub fn new(valid: &ValidConfig) -> Self {
@@ -111,7 +95,7 @@ impl Simulation {
             substeps_per_step: substeps,
             pending: None,
             current: Current {
-                ev: empty_evaluation(),
+                ev: Evaluation::placeholder(),
                 q_ddot: Ok([0.0; N]),
             },
         };
@@ -511,29 +495,5 @@ impl Simulation {
         s.substep = 0;
         s.stance_leg = new_stance_leg;
         self.refresh();
-    }
-}
-
-/// A placeholder evaluation, replaced by [`Simulation::refresh`] before any use.
-fn empty_evaluation() -> Evaluation {
-    use super::controller::Command;
-    use super::dynamics::EomTerms;
-    Evaluation {
-        command: Command {
-            accel: [0.0; N],
-            switching: [0.0; N],
-            sliding_surface: [0.0; N],
-        },
-        tau: [0.0; N],
-        saturated: [false; N],
-        friction: [0.0; N],
-        disturbance: [0.0; N],
-        plant: EomTerms {
-            mass_matrix: nalgebra::Matrix5::identity(),
-            bias: nalgebra::Vector5::zeros(),
-        },
-        sin: [0.0; N],
-        cos: [1.0; N],
-        theta_dot: [0.0; N],
     }
 }
