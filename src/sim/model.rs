@@ -167,8 +167,10 @@ pub const UP: [f64; N] = [1.0, 1.0, 1.0, -1.0, -1.0];
 ///
 /// Every COM is a linear combination of the link direction vectors
 /// eⱼ(θⱼ) = (sin θⱼ, sⱼ cos θⱼ) with sⱼ = [`UP`]ⱼ:  p_COMᵢ = Σⱼ cᵢⱼ eⱼ(θⱼ)  (eq. 2),
-/// which is all the structure the dynamics use.
+/// which is all the structure the dynamics use. Its fields are read anywhere but set
+/// only here (`non_exhaustive`): a model is made by a validating build.
 #[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
 pub struct BipedModel {
     /// The links 1..5 (paper order).
     pub links: [LinkParams; N],
@@ -183,8 +185,10 @@ pub struct BipedModel {
 }
 
 impl BipedModel {
-    /// Builds the constants from five links (no validation: use [`ModelParams::build`]).
-    pub fn new(links: [LinkParams; N], gravity_mps2: f64) -> Self {
+    /// Builds the constants from five links, once they are checked: a model is made
+    /// only by [`ModelParams::build`] (and the plant's `PlantParams::build`), which
+    /// validate what they are given.
+    pub(crate) fn new(links: [LinkParams; N], gravity_mps2: f64) -> Self {
         let l = links.map(|k| k.length_m);
         let d = links.map(|k| k.com_m);
         let m = links.map(|k| k.mass_kg);
