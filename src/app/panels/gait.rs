@@ -1,0 +1,145 @@
+//! The gait panel (Section III).
+
+use super::widgets::{number_marked, reset_and_error};
+use crate::sim::{GaitParams, JOINT_NAMES};
+use egui::{RichText, Ui};
+
+/// Gait parameters (Section III); shows why an invalid gait is refused. With
+/// `periodic` on (the default), x_hip follows L_SL/4, the condition for the relabeled
+/// gait to repeat; off, or with a gait that breaks it, a warning gives the jump and a
+/// button the fix (`model` builds the gait for that check).
+pub fn gait_ui(
+    ui: &mut Ui,
+    gait: &mut GaitParams,
+    model: &crate::sim::ModelParams,
+    periodic: &mut bool,
+    error: Option<&str>,
+    last_valid: Option<&GaitParams>,
+) -> bool {
+    let mut changed = false;
+    // the field a refusal names (by its symbol, the refusal's first word)
+    let refused = |symbol: &str| error.is_some_and(|e| e.starts_with(&format!("{symbol} (")));
+    let lock_changed = ui
+        .checkbox(periodic, "Periodic: x_hip = L_SL/4")
+        .on_hover_text(
+            "Keeps the hip half-travel at a quarter of the step length, so that the relabeling \
+             of eq. (13) maps the end of each step onto the start of the next (no jump in the \
+             reference at the step change)",
+        )
+        .changed();
+    let length_changed = number_marked(
+        ui,
+        "L_SL",
+        &mut gait.step_length_m,
+        0.05..=1.6,
+        "m",
+        "Step length L_SL, eq. (15); paper default 1.136045 m = 4 x_hip",
+        refused("L_SL"),
+    );
+    changed |= length_changed;
+    // the lock acts on an edit of L_SL or when it is turned on (the paper's defaults
+    // are 6-digit roundings of L_SL = 4 x_hip and are left as they are)
+    if *periodic && (length_changed || lock_changed) {
+        gait.hip_half_travel_m = gait.step_length_m / 4.0;
+        changed = true;
+    }
+    changed |= number_marked(
+        ui,
+        "T_c",
+        &mut gait.step_period_s,
+        0.3..=3.0,
+        "s",
+        "Single-support period T_c, eq. (14)",
+        refused("T_c"),
+    );
+    changed |= number_marked(
+        ui,
+        "H_F",
+        &mut gait.max_clearance_m,
+        0.005..=0.3,
+        "m",
+        "Maximum swing-tip clearance H_F, eq. (18)",
+        refused("H_F"),
+    );
+    changed |= number_marked(
+        ui,
+        "T_F",
+        &mut gait.max_clearance_time_s,
+        0.01..=2.9,
+        "s",
+        "Time of maximum clearance T_F, eq. (18), 0 < T_F < T_c",
+        refused("T_F"),
+    );
+    changed |= number_marked(
+        ui,
+        "X_F",
+        &mut gait.max_clearance_x_m,
+        -0.8..=0.8,
+        "m",
+        "Position of maximum clearance X_F, eq. (18); must equal the cubic X_SL(T_F)",
+        refused("X_F"),
+    );
+    ui.add_enabled_ui(!*periodic, |ui| {
+        changed |= number_marked(
+            ui,
+            "x_hip",
+            &mut gait.hip_half_travel_m,
+            0.0..=0.6,
+            "m",
+            "Hip half-travel x_hip, eq. (21); paper default 0.284011 m (L_SL/4 while \
+             'Periodic' is on)",
+            refused("x_hip"),
+        );
+    });
+
+    changed |= number_marked(
+        ui,
+        "H_hip",
+        &mut gait.hip_height_m,
+        0.3..=0.95,
+        "m",
+        "Hip height H_hip, eq. (22); paper default 0.835659 m",
+        refused("H_hip"),
+    );
+    if reset_and_error(
+        ui,
+        "Paper gait",
+        "Reset the gait to the defaults of Section III",
+        error,
+    ) {
+        *gait = GaitParams::default();
+        changed = true;
+    }
+    if let (Some(_), Some(valid)) = (error, last_valid)
+        && ui
+            .button("Restore the last valid gait")
+            .on_hover_text("The gait the simulation is walking: the values before the refused edit")
+            .clicked()
+    {
+        *gait = *valid;
+        changed = true;
+    }
+    let defect = model
+        .build()
+        .and_then(|m| gait.build(&m))
+        .ok()
+        .and_then(|g| g.periodicity_defect());
+    if let Some(d) = defect {
+        ui.label(
+            RichText::new(format!(
+                "The reference jumps {:+.1}° at q{} ({}) at every step change: x_hip ≠ L_SL/4.",
+                d.jump_deg, d.joint, JOINT_NAMES[d.joint]
+            ))
+            .color(egui::Color32::from_rgb(235, 160, 60)),
+        );
+        if ui
+            .button(format!("Set x_hip = {:.6} m", d.hip_half_travel_m))
+            .on_hover_text(format!("gait.hip_half_travel_m = {}", d.hip_half_travel_m))
+            .clicked()
+        {
+            gait.hip_half_travel_m = d.hip_half_travel_m;
+            changed = true;
+        }
+    }
+    changed
+}

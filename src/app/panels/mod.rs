@@ -1,0 +1,23 @@
+//! The control panels: sliders with units and a text field for exact values, and
+//! tooltips that quote the paper's symbol and equation. One file per panel
+//! (`controller`, `disturbance`, `gait`, `model`, `plant`), their shared widgets
+//! (`widgets`), the check before a configuration is sent (`check`) and the UI's own
+//! settings (`settings`).
+
+mod check;
+mod controller;
+mod disturbance;
+mod gait;
+mod model;
+mod plant;
+mod settings;
+mod widgets;
+
+pub use check::{EditCheck, check_edit, panel_symbol, refusal_text};
+pub use controller::gains_ui;
+pub use disturbance::disturbance_ui;
+pub use gait::gait_ui;
+pub use model::model_ui;
+pub use plant::plant_ui;
+pub use settings::UiSettings;
+pub use widgets::{angle_deg, number, number_marked};

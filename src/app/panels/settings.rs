@@ -1,0 +1,85 @@
+//! [`UiSettings`]: the UI's own settings, remembered between runs.
+
+use crate::sim::N;
+
+/// Settings of the UI itself (remembered between runs).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(default)]
+pub struct UiSettings {
+    /// Dark theme (true) or light.
+    pub dark: bool,
+    /// UI scale (zoom factor), for projectors.
+    pub ui_scale: f32,
+    /// Overlays in the viewport.
+    pub overlays: crate::render::Overlays,
+    /// Camera follows the hip (true) or stays where it was put.
+    pub follow: bool,
+    /// Plot window in seconds.
+    pub plot_window_s: f64,
+    /// Joints shown in the error and torque plots.
+    pub joints_shown: [bool; N],
+    /// Joint of the q vs q_d plot.
+    pub tracking_joint: usize,
+    /// Which third plot: 0 q vs q_d, 1 sliding surface, 2 disturbance, 3 feasibility
+    /// (centre of pressure and friction ratio against the foot's limits).
+    pub third_plot: usize,
+    /// Walk without end (true) or `config.simulation.steps` steps.
+    pub endless: bool,
+    /// One value for all joints in the gains panel.
+    pub same_gains: bool,
+    /// Speed factor (ignored when `max_speed`).
+    pub speed: f64,
+    /// As fast as possible.
+    pub max_speed: bool,
+    /// Trail: a posture every this many ms.
+    pub trail_every_ms: f64,
+    /// Compared bipeds in lanes (true) or overlaid.
+    pub lanes: bool,
+    /// The gait panel keeps x_hip = L_SL/4 (a periodic gait).
+    pub periodic_gait: bool,
+    /// Pause at every step change (for a class: the relabeling, seen).
+    pub pause_at_step: bool,
+    /// Presenter mode: large, high-contrast light theme.
+    pub presenter: bool,
+    /// The error, torque, s and disturbance plots as one small plot per joint, each
+    /// on its own scale.
+    pub per_joint_plots: bool,
+    /// The plots' share of the window's height (0.2 to 0.7).
+    pub plots_fraction: f32,
+    /// The foot the feasibility plot judges against (the running configuration's,
+    /// set by the app each frame; not saved).
+    #[serde(skip)]
+    pub foot: crate::sim::FeasibilityParams,
+    /// The timeline's cursor, drawn on every plot while scrubbing (set by the app
+    /// each frame; not saved).
+    #[serde(skip)]
+    pub time_cursor: Option<f64>,
+}
+
+impl Default for UiSettings {
+    fn default() -> Self {
+        Self {
+            dark: true,
+            ui_scale: 1.0,
+            overlays: Default::default(),
+            follow: true,
+            plot_window_s: 5.0,
+            joints_shown: [true; N],
+            tracking_joint: 3,
+            third_plot: 0,
+            endless: true,
+            same_gains: true,
+            speed: 1.0,
+            max_speed: false,
+            trail_every_ms: 100.0,
+            lanes: false,
+            periodic_gait: true,
+            per_joint_plots: false,
+            plots_fraction: 0.4,
+            time_cursor: None,
+            pause_at_step: false,
+            presenter: false,
+            foot: Default::default(),
+        }
+    }
+}

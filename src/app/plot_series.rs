@@ -1,0 +1,300 @@
+//! The plots of the plots panel: a plot against time with the app's conventions,
+//! a joint plot (shared or one per joint), its right-click menu.
+
+use super::colors::JOINT_COLORS;
+use super::plot_values::{grid_steps, plot_csv, readout, run_line_style, y_label_rule};
+use crate::sim::{JOINT_NAMES, N, Sample};
+use egui::{Color32, Ui};
+use egui_plot::{Line, Plot, PlotPoints};
+
+/// Samples where joint i is at its torque limit, as plot points (t, τ).
+pub(super) fn saturation_points(points: &[&Sample], i: usize) -> Vec<[f64; 2]> {
+    points
+        .iter()
+        .filter(|s| s.saturated[i])
+        .map(|s| [s.t_s, s.tau[i]])
+        .collect()
+}
+
+pub(super) fn series(points: &[&Sample], f: impl Fn(&Sample) -> f64) -> PlotPoints<'static> {
+    PlotPoints::new(points.iter().map(|s| [s.t_s, f(s)]).collect())
+}
+
+/// A plot against time with the app's conventions: numeric ticks on the 1-2-5
+/// sequence, and the time cursor drawn on every plot of the panel at once.
+/// A short plot labels its y axis more densely ([`y_label_rule`]).
+pub(super) fn time_plot<'a>(id: &'a str, y_label: &'a str, height: f32) -> Plot<'a> {
+    let (label_factor, spacing) = y_label_rule(height);
+    let y_axis = egui_plot::AxisHints::new_y()
+        .label(y_label)
+        .min_thickness(48.0)
+        .label_spacing(spacing);
+    Plot::new(id)
+        .height(height)
+        .x_grid_spacer(egui_plot::uniform_grid_spacer(|g| {
+            grid_steps(g.base_step_size, 10.0)
+        }))
+        .y_grid_spacer(egui_plot::uniform_grid_spacer(move |g| {
+            grid_steps(g.base_step_size, label_factor)
+        }))
+        .x_axis_label("t [s]")
+        .custom_y_axes(vec![y_axis])
+        .allow_scroll(false)
+        .link_cursor(egui::Id::unique("gaitlab time cursor"), [true, false])
+}
+
+/// A plot's right-click menu asks for a file.
+#[derive(Clone, Debug, PartialEq)]
+pub enum PlotFileRequest {
+    /// The plot as shown, cropped from a screenshot (rect in points).
+    Png {
+        /// Where the plot is on the screen.
+        rect: egui::Rect,
+        /// File stem, e.g. `torque-plot`.
+        stem: String,
+    },
+    /// The plot's data.
+    Csv {
+        /// File stem.
+        stem: String,
+        /// The CSV text.
+        text: String,
+    },
+}
+
+/// The right-click menu of a plot: save it as PNG or its data as CSV.
+pub(super) fn plot_menu(
+    response: &egui::Response,
+    stem: &str,
+    csv: impl FnOnce() -> String,
+    out: &mut Option<PlotFileRequest>,
+) {
+    let mut want = None;
+    response.context_menu(|ui| {
+        if ui.button("Save plot as PNG").clicked() {
+            want = Some(0);
+            ui.close();
+        }
+        if ui.button("Save plot data as CSV").clicked() {
+            want = Some(1);
+            ui.close();
+        }
+    });
+    *out = match want {
+        // the plot's frame holds the data; its tick labels and axis titles lie left
+        // of it and below
+        Some(0) => Some(PlotFileRequest::Png {
+            rect: egui::Rect::from_min_max(
+                response.rect.min - egui::vec2(72.0, 4.0),
+                response.rect.max + egui::vec2(4.0, 36.0),
+            ),
+            stem: stem.to_string(),
+        }),
+        Some(_) => Some(PlotFileRequest::Csv {
+            stem: stem.to_string(),
+            text: csv(),
+        }),
+        None => out.take(),
+    };
+}
+
+/// How the joints of a joint plot are laid out.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum JointLayout {
+    /// One plot with every shown joint on one scale.
+    Shared,
+    /// One small plot per shown joint, each on its own scale (a 10 N·m switching is
+    /// as tall as the ankle's 300 N·m), the time axes linked.
+    PerJoint,
+}
+
+/// What a joint plot shows.
+pub(super) struct JointSeries<'a, 'p> {
+    id: &'a str,
+    unit: &'a str,
+    points: &'a [&'p Sample],
+    shown: &'a [bool; N],
+    others: &'a [(String, Color32, Vec<&'p Sample>)],
+    /// Whether this plot draws the time axis (the lowest of small multiples does).
+    x_axis: bool,
+    /// The timeline's cursor, drawn as a vertical line.
+    cursor: Option<f64>,
+}
+
+#[allow(clippy::too_many_arguments)]
+pub(super) fn joint_plot(
+    ui: &mut Ui,
+    id: &str,
+    y_label: &str,
+    points: &[&Sample],
+    shown: &[bool; N],
+    value: impl Fn(&Sample, usize) -> f64,
+    height: f32,
+    others: &[(String, Color32, Vec<&Sample>)],
+    layout: JointLayout,
+    cursor: Option<f64>,
+    out: &mut Option<PlotFileRequest>,
+) {
+    let unit = y_label
+        .split_once('[')
+        .and_then(|(_, u)| u.strip_suffix(']'))
+        .unwrap_or("");
+    let series_of = JointSeries {
+        id,
+        unit,
+        points,
+        shown,
+        others,
+        x_axis: true,
+        cursor,
+    };
+    let joints: Vec<usize> = (0..N).filter(|&i| shown[i]).collect();
+    match layout {
+        JointLayout::PerJoint if joints.len() > 1 => {
+            let spacing = ui.spacing().item_spacing.y;
+            // the lowest plot also holds the time axis
+            let axis_h = 30.0;
+            let n = joints.len() as f32;
+            let each = ((height - axis_h - spacing * (n - 1.0)) / n).max(30.0);
+            for (k, &j) in joints.iter().enumerate() {
+                let mut only = [false; N];
+                only[j] = true;
+                // the unit is in the column's title; the joint names the plot
+                let label = format!("q{j}");
+                let last = k + 1 == joints.len();
+                let sub_id = format!("{id} q{j}");
+                joint_plot_one(
+                    ui,
+                    &JointSeries {
+                        id: &sub_id,
+                        shown: &only,
+                        x_axis: last,
+                        ..series_of
+                    },
+                    &label,
+                    &value,
+                    if last { each + axis_h } else { each },
+                    out,
+                );
+            }
+        }
+        _ => joint_plot_one(ui, &series_of, y_label, &value, height, out),
+    }
+}
+
+/// The timeline's cursor on a plot.
+pub(super) fn cursor_line(p: &mut egui_plot::PlotUi<'_>, cursor: Option<f64>) {
+    if let Some(t) = cursor {
+        p.vline(
+            egui_plot::VLine::new("timeline", t)
+                .color(Color32::from_rgb(250, 250, 120))
+                .width(1.5),
+        );
+    }
+}
+
+/// Small multiples share one time axis, drawn under the lowest.
+pub(super) fn axes(plot: Plot<'_>, x_axis: bool) -> Plot<'_> {
+    if x_axis {
+        plot
+    } else {
+        plot.show_axes([false, true])
+    }
+}
+
+pub(super) fn joint_plot_one(
+    ui: &mut Ui,
+    s: &JointSeries<'_, '_>,
+    y_label: &str,
+    value: &dyn Fn(&Sample, usize) -> f64,
+    height: f32,
+    out: &mut Option<PlotFileRequest>,
+) {
+    let rows: Vec<usize> = (0..N).filter(|&i| s.shown[i]).collect();
+    let stem = s.id.replace(' ', "-");
+    let unit = s.unit;
+    if !s.others.is_empty() {
+        // the joints keep their colours, the runs differ by line style (the row
+        // above the plots says which is which); the readout names run and joint
+        let others = s.others;
+        let r = axes(time_plot(s.id, y_label, height), s.x_axis)
+            .label_formatter(|pos| {
+                let t = match pos {
+                    egui_plot::HoverPosition::NearDataPoint { position, .. }
+                    | egui_plot::HoverPosition::Elsewhere { position } => position.x,
+                };
+                let mut text = String::new();
+                for (label, _, pts) in others {
+                    let r = readout(pts, t, &rows, value, unit)?;
+                    if text.is_empty() {
+                        text = r.lines().next().unwrap_or_default().to_string();
+                    }
+                    for line in r.lines().skip(1) {
+                        text.push_str(&format!("\n{label}: {line}"));
+                    }
+                }
+                Some(text)
+            })
+            .show(ui, |p| {
+                cursor_line(p, s.cursor);
+                for (k, (label, _, pts)) in s.others.iter().enumerate() {
+                    for &i in &rows {
+                        p.line(
+                            Line::new(format!("{label} · q{i}"), series(pts, |x| value(x, i)))
+                                .color(JOINT_COLORS[i])
+                                .style(run_line_style(k))
+                                .width(1.5),
+                        );
+                    }
+                }
+            });
+        let first = &s.others[0].2;
+        plot_menu(
+            &r.response,
+            &stem,
+            || plot_csv(first, &rows, value, unit),
+            out,
+        );
+        return;
+    }
+    let mark_saturation = s.id.starts_with("torque plot");
+    let points = s.points;
+    let r = axes(time_plot(s.id, y_label, height), s.x_axis)
+        .label_formatter(|pos| {
+            let t = match pos {
+                egui_plot::HoverPosition::NearDataPoint { position, .. }
+                | egui_plot::HoverPosition::Elsewhere { position } => position.x,
+            };
+            readout(points, t, &rows, value, unit)
+        })
+        .show(ui, |p| {
+            cursor_line(p, s.cursor);
+            for &i in &rows {
+                if mark_saturation {
+                    let sat = saturation_points(points, i);
+                    if !sat.is_empty() {
+                        p.points(
+                            egui_plot::Points::new(format!("q{i} saturated"), sat)
+                                .color(Color32::from_rgb(255, 60, 60))
+                                .shape(egui_plot::MarkerShape::Cross)
+                                .radius(3.0),
+                        );
+                    }
+                }
+                p.line(
+                    Line::new(
+                        format!("q{i} {}", JOINT_NAMES[i]),
+                        series(points, |x| value(x, i)),
+                    )
+                    .color(JOINT_COLORS[i])
+                    .width(1.5),
+                );
+            }
+        });
+    plot_menu(
+        &r.response,
+        &stem,
+        || plot_csv(points, &rows, value, unit),
+        out,
+    );
+}
