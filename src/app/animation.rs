@@ -10,7 +10,7 @@ use std::sync::{Arc, Mutex};
 use crate::render::gif::{self, GifOptions};
 use crate::sim::Config;
 
-use super::GaitlabApp;
+use super::window::{AppWindow, WindowContext};
 
 /// The export window's fields.
 #[derive(Clone, Debug, PartialEq)]
@@ -196,26 +196,46 @@ pub fn animation_form_ui(ui: &mut egui::Ui, form: &mut AnimationForm) -> bool {
     ui.button("Export").clicked()
 }
 
-impl GaitlabApp {
+/// File > Export animation: the form, whether it is open, the clip being rendered.
+#[derive(Default)]
+pub(super) struct AnimationWindow {
+    form: AnimationForm,
+    open: bool,
+    job: Option<AnimationJob>,
+}
+
+impl AppWindow for AnimationWindow {
+    fn title(&self) -> &str {
+        "Export animation"
+    }
+
+    fn is_open(&self) -> bool {
+        self.open
+    }
+
+    fn set_open(&mut self, open: bool) {
+        self.open = open;
+    }
+
     /// The Export animation window (File menu) and the running job's progress.
-    pub(super) fn animation_window(&mut self, ctx: &egui::Context) {
-        if let Some(job) = &self.animation_job {
+    fn ui(&mut self, ctx: &egui::Context, app: &mut WindowContext<'_>) {
+        if let Some(job) = &self.job {
             if let Some(outcome) = job.finished() {
                 let path = job.path.clone();
-                self.animation_job = None;
+                self.job = None;
                 match outcome {
-                    Ok(bytes) => self.say(
+                    Ok(bytes) => app.say(
                         format!("animation: {} ({} kB)", path.display(), bytes / 1024),
                         false,
                     ),
-                    Err(e) => self.say(format!("animation not written: {e}"), true),
+                    Err(e) => app.say(format!("animation not written: {e}"), true),
                 }
             } else {
                 let done = job.done.load(Ordering::Relaxed);
                 let total = job.total.max(1);
                 let mut cancel = false;
                 egui::Window::new("Exporting the animation")
-                    .constrain_to(self.windows_area)
+                    .constrain_to(app.area)
                     .collapsible(false)
                     .resizable(false)
                     .show(ctx, |ui| {
@@ -233,44 +253,42 @@ impl GaitlabApp {
                 return;
             }
         }
-        if !self.show_animation {
+        if !self.open {
             return;
         }
         let mut open = true;
         let mut export = false;
-        egui::Window::new("Export animation")
-            .constrain_to(self.windows_area)
+        egui::Window::new(self.title())
+            .constrain_to(app.area)
             .open(&mut open)
             .resizable(false)
             .show(ctx, |ui| {
-                export = animation_form_ui(ui, &mut self.animation_form);
+                export = animation_form_ui(ui, &mut self.form);
             });
-        self.show_animation = open;
+        self.open = open;
         if !export {
             return;
         }
-        let palette = if self.settings.dark {
+        let palette = if app.settings.dark {
             crate::render::Palette::DARK
         } else {
             crate::render::Palette::LIGHT
         };
-        let checked = self
-            .animation_form
-            .check(&self.config, palette, &self.settings.overlays);
+        let checked = self.form.check(app.config, palette, &app.settings.overlays);
         match checked {
-            Err(e) => self.say(format!("cannot export the animation: {e}"), true),
+            Err(e) => app.say(format!("cannot export the animation: {e}"), true),
             Ok((opts, run)) => {
-                let mut path = PathBuf::from(self.animation_form.path.trim());
+                let mut path = PathBuf::from(self.form.path.trim());
                 if path.is_relative() {
-                    path = PathBuf::from(&self.export_dir).join(path);
+                    path = PathBuf::from(app.export_dir).join(path);
                 }
                 let repaint = ctx.clone();
                 match AnimationJob::start(run, opts, path, move || repaint.request_repaint()) {
                     Ok(job) => {
-                        self.animation_job = Some(job);
-                        self.show_animation = false;
+                        self.job = Some(job);
+                        self.open = false;
                     }
-                    Err(e) => self.say(format!("cannot start the export: {e}"), true),
+                    Err(e) => app.say(format!("cannot start the export: {e}"), true),
                 }
             }
         }

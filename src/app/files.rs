@@ -11,7 +11,7 @@ use crate::export;
 use crate::sim::Config;
 
 use super::GaitlabApp;
-use super::paths_window::{PathRequest, PathsForm, paths_form_ui};
+use super::paths_window::{PathRequest, PathsForm};
 use super::save_paths::{self, FileAction, SaveContext};
 
 /// What a screenshot covers.
@@ -158,7 +158,7 @@ impl GaitlabApp {
     /// Opens the paths window on `action`, its free default path filled in.
     pub(super) fn open_paths_window(&mut self, action: FileAction) {
         let form = PathsForm::new(action, &self.export_dir, &self.save_context());
-        self.paths_form = Some(form);
+        self.windows.paths.form = Some(form);
     }
 
     /// A File menu action: the native dialog (which asks before replacing the file
@@ -178,7 +178,7 @@ impl GaitlabApp {
         if existing.is_empty() {
             self.perform(ctx, &PathRequest { action, path });
         } else {
-            self.paths_form = Some(PathsForm::confirming(action, path, existing));
+            self.windows.paths.form = Some(PathsForm::confirming(action, path, existing));
         }
     }
 
@@ -207,6 +207,8 @@ impl GaitlabApp {
     pub(super) fn quick_save(&mut self, ctx: &egui::Context, action: FileAction) {
         let save = self.save_context();
         let base = self
+            .windows
+            .paths
             .last_paths
             .get(&action)
             .cloned()
@@ -249,9 +251,9 @@ impl GaitlabApp {
         }
         let default_name = self.save_context().default_name(action);
         if save_paths::is_numbered_default(&path, &default_name) {
-            self.last_paths.remove(&action);
+            self.windows.paths.last_paths.remove(&action);
         } else {
-            self.last_paths.insert(action, path);
+            self.windows.paths.last_paths.insert(action, path);
         }
     }
 
@@ -302,30 +304,6 @@ impl GaitlabApp {
         {
             Ok(c) => self.load_config(c, &path.display().to_string()),
             Err(e) => self.say(format!("cannot load preset: {e:#}"), true),
-        }
-    }
-
-    /// The "Save and open by path" window ([`paths_form_ui`]).
-    pub(super) fn paths_window(&mut self, ctx: &egui::Context) {
-        let Some(mut form) = self.paths_form.take() else {
-            return;
-        };
-        let save = self.save_context();
-        let mut open = true;
-        let mut request = None;
-        egui::Window::new("Save and open by path")
-            .constrain_to(self.windows_area)
-            .default_width(560.0)
-            .open(&mut open)
-            .resizable(true)
-            .show(ctx, |ui| request = paths_form_ui(ui, &mut form, &save));
-        if open {
-            self.paths_form = Some(form);
-        }
-        // accepted: done, like a dialog (the status bar says how it went)
-        if let Some(r) = request {
-            self.paths_form = None;
-            self.perform(ctx, &r);
         }
     }
 }

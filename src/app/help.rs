@@ -2,6 +2,7 @@
 //! read from the projector.
 
 use super::GaitlabApp;
+use super::window::{AppWindow, WindowContext};
 
 /// The shortcuts, as the Help window lists them.
 pub const SHORTCUTS: [(&str, &str); 12] = [
@@ -83,15 +84,33 @@ pub const WHAT_AM_I_LOOKING_AT: [(&str, &str); 6] = [
     ),
 ];
 
-impl GaitlabApp {
+/// Help > What am I looking at (F1): the window and whether it is open.
+#[derive(Default)]
+pub(super) struct HelpWindow {
+    open: bool,
+}
+
+impl AppWindow for HelpWindow {
+    fn title(&self) -> &str {
+        "What am I looking at?"
+    }
+
+    fn is_open(&self) -> bool {
+        self.open
+    }
+
+    fn set_open(&mut self, open: bool) {
+        self.open = open;
+    }
+
     /// The Help window, when open (F1 toggles it).
-    pub(super) fn help_window(&mut self, ctx: &egui::Context) {
+    fn ui(&mut self, ctx: &egui::Context, app: &mut WindowContext<'_>) {
         if ctx.input(|i| i.key_pressed(egui::Key::F1)) {
-            self.show_help = !self.show_help;
+            self.open = !self.open;
         }
-        let mut open = self.show_help;
-        egui::Window::new("What am I looking at?")
-            .constrain_to(self.windows_area)
+        let mut open = self.open;
+        egui::Window::new(self.title())
+            .constrain_to(app.area)
             .open(&mut open)
             .default_width(560.0)
             .max_height(ctx.content_rect().height() * 0.8)
@@ -113,15 +132,17 @@ impl GaitlabApp {
                     });
                 });
             });
-        self.show_help = open;
+        self.open = open;
     }
+}
 
+impl GaitlabApp {
     pub(super) fn help_menu(&mut self, ui: &mut egui::Ui) {
         if ui.button("What am I looking at?  (F1)").clicked() {
-            self.show_help = true;
+            self.windows.help.set_open(true);
         }
         if ui.button("Lessons  (L)").clicked() {
-            self.show_lessons = true;
+            self.windows.lessons.set_open(true);
         }
         ui.separator();
         ui.label(egui::RichText::new("Shortcuts").strong());

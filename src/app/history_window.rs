@@ -5,6 +5,7 @@
 use crate::sim::N;
 
 use super::history::{Entry, History, METRICS, config_diff, load_dir, save_dir};
+use super::window::{AppRequest, AppWindow, WindowContext};
 
 /// What the history window shows: the two entries held against each other, the
 /// joint of the overlay, and the folder to save to or load from.
@@ -212,66 +213,99 @@ pub fn history_ui(
     action
 }
 
-impl super::GaitlabApp {
+/// Tools > Run history (H): what it shows and whether it is open.
+pub(super) struct HistoryWindow {
+    open: bool,
+    view: HistoryView,
+}
+
+impl HistoryWindow {
+    /// A closed window whose Save / Load folder is `folder`.
+    pub(super) fn new(folder: String) -> Self {
+        Self {
+            open: false,
+            view: HistoryView {
+                folder,
+                ..Default::default()
+            },
+        }
+    }
+}
+
+impl AppWindow for HistoryWindow {
+    fn title(&self) -> &str {
+        "Run history"
+    }
+
+    fn is_open(&self) -> bool {
+        self.open
+    }
+
+    fn set_open(&mut self, open: bool) {
+        self.open = open;
+    }
+
     /// The Run history window, when open (H toggles it).
-    pub(super) fn history_window(&mut self, ctx: &egui::Context) {
-        let mut open = self.show_history;
+    fn ui(&mut self, ctx: &egui::Context, app: &mut WindowContext<'_>) {
+        let mut open = self.open;
         let mut action = None;
-        egui::Window::new("Run history")
-            .constrain_to(self.windows_area)
+        egui::Window::new(self.title())
+            .constrain_to(app.area)
             .open(&mut open)
             .default_width(640.0)
             .default_height(ctx.content_rect().height() * 0.7)
             .max_height(ctx.content_rect().height() * 0.85)
             .show(ctx, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
-                    action = history_ui(ui, &self.history, &mut self.history_view);
+                    action = history_ui(ui, app.history, &mut self.view);
                 });
             });
-        self.show_history = open;
+        self.open = open;
         match action {
             Some(HistoryAction::Restore(id)) | Some(HistoryAction::Rerun(id)) => {
-                let Some(e) = self.history.get(id) else {
+                let Some(e) = app.history.get(id) else {
                     return;
                 };
                 let mut config = e.config;
-                if self.settings.endless {
+                if app.settings.endless {
                     config.simulation.steps = super::ENDLESS_STEPS;
                 }
                 if action == Some(HistoryAction::Rerun(id)) {
-                    self.load_config(config, &format!("run #{id} from the history"));
-                    self.set_playing(true);
+                    app.requests.push(AppRequest::LoadConfig(
+                        Box::new(config),
+                        format!("run #{id} from the history"),
+                    ));
+                    app.requests.push(AppRequest::Play);
                 } else {
-                    self.config = config;
-                    self.send_config_if_valid();
-                    self.say(format!("restored the parameters of run #{id}"), false);
+                    app.requests.push(AppRequest::SetConfig(Box::new(config)));
+                    app.say(format!("restored the parameters of run #{id}"), false);
                 }
             }
             Some(HistoryAction::Save) => {
-                let dir = std::path::PathBuf::from(self.history_view.folder.trim());
-                match save_dir(&dir, self.history.entries()) {
-                    Ok(n) => self.say(format!("saved {n} runs to {}", dir.display()), false),
-                    Err(e) => self.say(format!("cannot save the history: {e:#}"), true),
+                let dir = std::path::PathBuf::from(self.view.folder.trim());
+                match save_dir(&dir, app.history.entries()) {
+                    Ok(n) => app.say(format!("saved {n} runs to {}", dir.display()), false),
+                    Err(e) => app.say(format!("cannot save the history: {e:#}"), true),
                 }
             }
             Some(HistoryAction::Load) => {
-                let dir = std::path::PathBuf::from(self.history_view.folder.trim());
+                let dir = std::path::PathBuf::from(self.view.folder.trim());
                 match load_dir(&dir) {
                     Ok(entries) => {
                         let n = entries.len();
                         for e in entries {
-                            let id = self.history.next_id();
-                            self.history.push(Entry { id, ..e });
+                            let id = app.history.next_id();
+                            app.history.push(Entry { id, ..e });
                         }
-                        self.say(format!("loaded {n} runs from {}", dir.display()), false);
+                        app.say(format!("loaded {n} runs from {}", dir.display()), false);
                     }
-                    Err(e) => self.say(format!("cannot load the history: {e:#}"), true),
+                    Err(e) => app.say(format!("cannot load the history: {e:#}"), true),
                 }
             }
             Some(HistoryAction::Clear) => {
-                self.history.clear();
-                self.history_view.a = None;
-                self.history_view.b = None;
+                app.history.clear();
+                self.view.a = None;
+                self.view.b = None;
             }
             None => {}
         }

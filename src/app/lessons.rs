@@ -4,7 +4,7 @@
 
 use crate::lessons::Lesson;
 
-use super::GaitlabApp;
+use super::window::{AppRequest, AppWindow, WindowContext};
 
 /// What the lesson page asks for.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -101,53 +101,30 @@ pub fn lesson_folder_ui(ui: &mut egui::Ui, folder: &mut String) -> Option<Lesson
     action
 }
 
-impl GaitlabApp {
-    /// The Lessons window, when open (L toggles it).
-    pub(super) fn lessons_window(&mut self, ctx: &egui::Context) {
-        let mut open = self.show_lessons;
-        let mut action = None;
-        egui::Window::new("Lessons")
-            .constrain_to(self.windows_area)
-            .open(&mut open)
-            .default_width(520.0)
-            .max_height(ctx.content_rect().height() * 0.8)
-            .show(ctx, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    action = lesson_ui(ui, &self.lessons, &mut self.lesson_index);
-                    if let Some(a) = lesson_folder_ui(ui, &mut self.lesson_folder) {
-                        action = Some(a);
-                    }
-                });
-            });
-        self.show_lessons = open;
-        match action {
-            Some(LessonAction::Start(i)) => self.start_lesson(i),
-            Some(LessonAction::OpenFolder) => {
-                let dir = std::path::PathBuf::from(self.lesson_folder.trim());
-                match crate::lessons::from_dir(&dir) {
-                    Ok(l) => {
-                        let n = l.len();
-                        self.lessons = l;
-                        self.lesson_index = 0;
-                        self.say(format!("{n} lessons from {}", dir.display()), false);
-                    }
-                    Err(e) => self.say(format!("cannot open the lessons: {e}"), true),
-                }
-            }
-            Some(LessonAction::BuiltIn) => match crate::lessons::builtin() {
-                Ok(l) => {
-                    self.lessons = l;
-                    self.lesson_index = 0;
-                    self.say("the built-in lessons", false);
-                }
-                Err(e) => self.say(format!("{e}"), true),
-            },
-            None => {}
+/// Help > Lessons (L): the lessons, the page shown, the folder typed under them, and
+/// whether the window is open.
+pub(super) struct LessonsWindow {
+    open: bool,
+    lessons: Vec<Lesson>,
+    index: usize,
+    /// The folder typed under the lessons.
+    folder: String,
+}
+
+impl LessonsWindow {
+    /// The window on `lessons`, open when `open`.
+    pub(super) fn new(lessons: Vec<Lesson>, open: bool) -> Self {
+        Self {
+            open,
+            lessons,
+            index: 0,
+            folder: "assets/lessons".into(),
         }
     }
 
-    /// Loads lesson `i` (0-based): its configuration, its third plot, and walks.
-    pub(super) fn start_lesson(&mut self, i: usize) {
+    /// Loads lesson `i` (0-based): asks for its configuration (for `endless` runs,
+    /// endless), its third plot, and a walk.
+    pub(super) fn start(&mut self, i: usize, endless: bool, out: &mut Vec<AppRequest>) {
         let Some(lesson) = self.lessons.get(i) else {
             return;
         };
@@ -155,17 +132,81 @@ impl GaitlabApp {
         let third_plot = lesson.third_plot;
         match lesson.config() {
             Ok(mut config) => {
-                if self.settings.endless {
+                if endless {
                     config.simulation.steps = super::ENDLESS_STEPS;
                 }
                 if let Some(k) = third_plot {
-                    self.settings.third_plot = k;
+                    out.push(AppRequest::ThirdPlot(k));
                 }
-                self.lesson_index = i;
-                self.load_config(config, &format!("lesson {}: {title}", i + 1));
-                self.set_playing(true);
+                self.index = i;
+                out.push(AppRequest::LoadConfig(
+                    Box::new(config),
+                    format!("lesson {}: {title}", i + 1),
+                ));
+                out.push(AppRequest::Play);
             }
-            Err(e) => self.say(format!("cannot start lesson {}: {e}", i + 1), true),
+            Err(e) => out.push(AppRequest::Say(
+                format!("cannot start lesson {}: {e}", i + 1),
+                true,
+            )),
+        }
+    }
+}
+
+impl AppWindow for LessonsWindow {
+    fn title(&self) -> &str {
+        "Lessons"
+    }
+
+    fn is_open(&self) -> bool {
+        self.open
+    }
+
+    fn set_open(&mut self, open: bool) {
+        self.open = open;
+    }
+
+    /// The Lessons window, when open (L toggles it).
+    fn ui(&mut self, ctx: &egui::Context, app: &mut WindowContext<'_>) {
+        let mut open = self.open;
+        let mut action = None;
+        egui::Window::new(self.title())
+            .constrain_to(app.area)
+            .open(&mut open)
+            .default_width(520.0)
+            .max_height(ctx.content_rect().height() * 0.8)
+            .show(ctx, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    action = lesson_ui(ui, &self.lessons, &mut self.index);
+                    if let Some(a) = lesson_folder_ui(ui, &mut self.folder) {
+                        action = Some(a);
+                    }
+                });
+            });
+        self.open = open;
+        match action {
+            Some(LessonAction::Start(i)) => self.start(i, app.settings.endless, &mut app.requests),
+            Some(LessonAction::OpenFolder) => {
+                let dir = std::path::PathBuf::from(self.folder.trim());
+                match crate::lessons::from_dir(&dir) {
+                    Ok(l) => {
+                        let n = l.len();
+                        self.lessons = l;
+                        self.index = 0;
+                        app.say(format!("{n} lessons from {}", dir.display()), false);
+                    }
+                    Err(e) => app.say(format!("cannot open the lessons: {e}"), true),
+                }
+            }
+            Some(LessonAction::BuiltIn) => match crate::lessons::builtin() {
+                Ok(l) => {
+                    self.lessons = l;
+                    self.index = 0;
+                    app.say("the built-in lessons", false);
+                }
+                Err(e) => app.say(format!("{e}"), true),
+            },
+            None => {}
         }
     }
 }

@@ -2,94 +2,19 @@
 //! thread, with its progress window.
 
 use std::path::PathBuf;
-use std::sync::{Arc, Mutex};
 
 use crate::sim::{Config, ControllerKind};
 
 use super::save_paths::FileAction;
+use super::window::AppWindow;
 use super::{GaitlabApp, apply_theme};
-
-/// A report being generated on its own thread.
-pub(super) struct ReportJob {
-    out: PathBuf,
-    progress: Arc<Mutex<(f32, String)>>,
-    result: Arc<Mutex<Option<std::result::Result<usize, String>>>>,
-}
 
 impl GaitlabApp {
     /// Starts `gaitlab reproduce` into `out` on a background thread.
     pub fn start_report(&mut self, ctx: &egui::Context, out: PathBuf) {
-        if self.report_job.is_some() {
-            self.say("a report is already being generated", true);
-            return;
+        if let Err(e) = self.windows.report.start(ctx, out) {
+            self.say(e, true);
         }
-        let progress = Arc::new(Mutex::new((0.0, "starting".to_string())));
-        let result = Arc::new(Mutex::new(None));
-        let (p, r, dir, repaint) = (progress.clone(), result.clone(), out.clone(), ctx.clone());
-        let spawned = std::thread::Builder::new()
-            .name("report".into())
-            .spawn(move || {
-                let outcome = crate::report::reproduce(&dir, &|f, what| {
-                    if let Ok(mut g) = p.lock() {
-                        *g = (f, what.to_string());
-                    }
-                    repaint.request_repaint();
-                });
-                if let Ok(mut g) = r.lock() {
-                    *g = Some(
-                        outcome
-                            .map(|rep| rep.files.len())
-                            .map_err(|e| format!("{e:#}")),
-                    );
-                }
-                repaint.request_repaint();
-            });
-        match spawned {
-            Ok(_) => {
-                self.report_job = Some(ReportJob {
-                    out,
-                    progress,
-                    result,
-                })
-            }
-            Err(e) => self.say(format!("cannot start the report: {e}"), true),
-        }
-    }
-
-    /// The report's progress window; says how it went when it is done.
-    pub(super) fn report_window(&mut self, ctx: &egui::Context) {
-        let Some(job) = &self.report_job else { return };
-        let done = job.result.lock().ok().and_then(|mut g| g.take());
-        if let Some(done) = done {
-            let out = job.out.clone();
-            self.report_job = None;
-            match done {
-                Ok(n) => self.say(
-                    format!("report: {n} files in {} (open report.html)", out.display()),
-                    false,
-                ),
-                Err(e) => self.say(format!("report failed: {e}"), true),
-            }
-            return;
-        }
-        let (fraction, what) = job
-            .progress
-            .lock()
-            .map(|g| g.clone())
-            .unwrap_or((0.0, String::new()));
-        egui::Window::new("Generating the report")
-            .constrain_to(self.windows_area)
-            .collapsible(false)
-            .resizable(false)
-            .show(ctx, |ui| {
-                ui.label(format!("into {}", job.out.display()));
-                ui.add(
-                    egui::ProgressBar::new(fraction)
-                        .show_percentage()
-                        .desired_width(360.0),
-                );
-                ui.label(what);
-            });
     }
 
     pub(super) fn menu_bar(&mut self, ui: &mut egui::Ui) {
@@ -119,7 +44,7 @@ impl GaitlabApp {
             .on_hover_text("An animated GIF of the walk, with the overlays that are on")
             .clicked()
         {
-            self.show_animation = true;
+            self.windows.animation.set_open(true);
         }
         if ui
             .button("Export CSV…  (Ctrl+E)")

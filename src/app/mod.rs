@@ -32,6 +32,7 @@ pub mod plot_controls;
 mod plot_series;
 pub mod plot_values;
 pub mod plots;
+mod report_window;
 pub mod sample_ring;
 pub mod save_paths;
 mod script;
@@ -48,6 +49,9 @@ mod tools;
 pub mod tune_window;
 mod view_input;
 pub mod viewport;
+mod window;
+mod window_requests;
+mod windows;
 
 use std::time::Instant;
 
@@ -58,12 +62,13 @@ use crate::render::{ViewControl, WorldPose};
 use crate::sim::{Config, ControllerKind, ControllerParams};
 
 use files::PendingShot;
-use menu::ReportJob;
+use lessons::LessonsWindow;
 use panels::UiSettings;
 use plots::PlotBuffer;
 use sim_thread::{RunStatus, SimCommand, SimHandle, Speed};
 use state::Persisted;
 use view_input::SwingPathCache;
+use windows::Windows;
 
 pub use files::{ShotKind, save_color_image};
 pub use script::print_frame_stats;
@@ -102,18 +107,6 @@ pub struct GaitlabApp {
     message: Option<(String, bool, Instant)>,
     /// The folder default paths are in: the working folder, then the last one written.
     export_dir: std::path::PathBuf,
-    /// The "Save and open by path" window, when open.
-    paths_form: Option<paths_window::PathsForm>,
-    /// The path each action last wrote (Ctrl+S and Ctrl+E number on from it).
-    last_paths: std::collections::HashMap<save_paths::FileAction, std::path::PathBuf>,
-    /// The Help window is open.
-    show_help: bool,
-    /// The lessons (Help > Lessons), the page shown, and whether the window is open.
-    lessons: Vec<crate::lessons::Lesson>,
-    lesson_index: usize,
-    show_lessons: bool,
-    /// The folder typed under the lessons.
-    lesson_folder: String,
     pending_shots: Vec<PendingShot>,
     options: AppOptions,
     script_stage: u8,
@@ -123,7 +116,6 @@ pub struct GaitlabApp {
     trail: Vec<WorldPose>,
     trail_last_t: f64,
     persist: bool,
-    report_job: Option<ReportJob>,
     /// Controllers running beside the main one.
     comparisons: Vec<(String, ControllerParams)>,
     track_cursors: Vec<u64>,
@@ -134,25 +126,17 @@ pub struct GaitlabApp {
     timeline: timeline::Timeline,
     timeline_buffer: timeline::TimelineBuffer,
     track_timelines: Vec<timeline::TimelineBuffer>,
-    /// The closed runs, the run being recorded (since the last reset or parameter
-    /// change: what the live table shows), and the history window.
+    /// The closed runs, and the run being recorded (since the last reset or parameter
+    /// change: what the live table shows).
     history: history::History,
     segment: history::Segment,
-    history_view: history_window::HistoryView,
-    show_history: bool,
-    /// File › Export animation: the form, whether it is open, the clip being rendered.
-    animation_form: animation::AnimationForm,
-    show_animation: bool,
-    animation_job: Option<animation::AnimationJob>,
     /// The window height the plots panel was laid out for, and that layout's number.
     plots_layout: (f32, u64),
     /// The same for the controls panel and the window's width.
     controls_layout: (f32, u64),
     soak: Option<soak::Soak>,
-    /// Tools > Gain map and Tools > Auto-tune: their forms, jobs and windows.
-    gain_map: gain_map::GainMapState,
-    /// Made on first opening, its ranges from the configuration of that moment.
-    tune: Option<tune_window::TuneState>,
+    /// The windows: lessons, history, tools, export, help, paths, report.
+    windows: Windows,
 }
 
 impl GaitlabApp {
@@ -258,13 +242,6 @@ impl GaitlabApp {
             windows_area: egui::Rect::EVERYTHING,
             message: startup_note.map(|n| (n, true, Instant::now())),
             export_dir: export_dir.clone(),
-            paths_form: None,
-            last_paths: Default::default(),
-            show_help: false,
-            lessons,
-            lesson_index: 0,
-            lesson_folder: "assets/lessons".into(),
-            show_lessons: start_lesson.is_some(),
             pending_shots: Vec::new(),
             options,
             script_stage: 0,
@@ -274,7 +251,6 @@ impl GaitlabApp {
             trail: Vec::new(),
             trail_last_t: f64::NEG_INFINITY,
             persist: !scripted,
-            report_job: None,
             comparisons,
             track_cursors: Vec::new(),
             track_buffers: Vec::new(),
@@ -284,22 +260,16 @@ impl GaitlabApp {
             timeline: timeline::Timeline::new(),
             history: Default::default(),
             segment: history::Segment::new(config, 0),
-            history_view: history_window::HistoryView {
-                folder: export_dir.join("gaitlab-history").display().to_string(),
-                ..Default::default()
-            },
-            show_history: false,
-            animation_form: Default::default(),
-            show_animation: false,
-            animation_job: None,
             timeline_buffer: Default::default(),
             track_timelines: Vec::new(),
             soak,
-            gain_map: Default::default(),
-            tune: None,
+            windows: Windows::new(
+                LessonsWindow::new(lessons, start_lesson.is_some()),
+                export_dir.join("gaitlab-history").display().to_string(),
+            ),
         };
         if let Some(i) = start_lesson {
-            app.start_lesson(i);
+            app.start_lesson(&cc.egui_ctx, i);
         }
         Ok(app)
     }
@@ -396,14 +366,7 @@ impl eframe::App for GaitlabApp {
                 &labels,
             );
         });
-        self.paths_window(&ctx);
-        self.help_window(&ctx);
-        self.lessons_window(&ctx);
-        self.history_window(&ctx);
-        self.animation_window(&ctx);
-        self.report_window(&ctx);
-        self.gain_map_window(&ctx);
-        self.tune_window(&ctx);
+        self.draw_windows(&ctx);
         self.run_script(&ctx);
         self.run_bench(&ctx);
         self.run_soak(&ctx);

@@ -4,7 +4,11 @@
 
 use std::path::PathBuf;
 
+use std::collections::HashMap;
+
+pub use super::save_paths::PathRequest;
 use super::save_paths::{self, FileAction, SaveContext};
+use super::window::{AppRequest, AppWindow, WindowContext};
 
 /// The form's state.
 #[derive(Clone, Debug, PartialEq)]
@@ -56,15 +60,6 @@ pub fn default_path_text(
         path
     };
     path.display().to_string()
-}
-
-/// What the form asks for once a path is accepted (and replacing confirmed).
-#[derive(Clone, Debug, PartialEq)]
-pub struct PathRequest {
-    /// What to do.
-    pub action: FileAction,
-    /// The file (in compare mode, the CSV base the runs' names derive from).
-    pub path: PathBuf,
 }
 
 /// Draws the form; returns the request once a path is accepted.
@@ -186,4 +181,54 @@ fn confirm_ui(
         }
     });
     request
+}
+
+/// File > Paths: the "Save and open by path" form when open, and the path each
+/// action last wrote (Ctrl+S and Ctrl+E number on from it).
+#[derive(Default)]
+pub(super) struct PathsWindow {
+    /// The form, when the window is open.
+    pub form: Option<PathsForm>,
+    /// The path each action last wrote.
+    pub last_paths: HashMap<FileAction, PathBuf>,
+}
+
+impl AppWindow for PathsWindow {
+    fn title(&self) -> &str {
+        "Save and open by path"
+    }
+
+    fn is_open(&self) -> bool {
+        self.form.is_some()
+    }
+
+    /// Closes the form (it is opened on an action, by [`PathsForm::new`]).
+    fn set_open(&mut self, open: bool) {
+        if !open {
+            self.form = None;
+        }
+    }
+
+    /// The "Save and open by path" window ([`paths_form_ui`]).
+    fn ui(&mut self, ctx: &egui::Context, app: &mut WindowContext<'_>) {
+        let Some(mut form) = self.form.take() else {
+            return;
+        };
+        let mut open = true;
+        let mut request = None;
+        egui::Window::new(self.title())
+            .constrain_to(app.area)
+            .default_width(560.0)
+            .open(&mut open)
+            .resizable(true)
+            .show(ctx, |ui| request = paths_form_ui(ui, &mut form, app.save));
+        if open {
+            self.form = Some(form);
+        }
+        // accepted: done, like a dialog (the status bar says how it went)
+        if let Some(r) = request {
+            self.form = None;
+            app.requests.push(AppRequest::Perform(r));
+        }
+    }
 }

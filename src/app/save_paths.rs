@@ -7,6 +7,15 @@ use std::path::{Path, PathBuf};
 
 use crate::sim::Sample;
 
+/// What the form asks for once a path is accepted (and replacing confirmed).
+#[derive(Clone, Debug, PartialEq)]
+pub struct PathRequest {
+    /// What to do.
+    pub action: FileAction,
+    /// The file (in compare mode, the CSV base the runs' names derive from).
+    pub path: PathBuf,
+}
+
 /// What the File menu, the shortcuts and the paths window can do with a file.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum FileAction {

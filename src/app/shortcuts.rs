@@ -8,6 +8,7 @@ use egui::{Key, KeyboardShortcut, Modifiers};
 use super::GaitlabApp;
 use super::save_paths::FileAction;
 use super::sim_thread::SimCommand;
+use super::window::AppWindow;
 
 impl GaitlabApp {
     pub(super) fn shortcuts(&mut self, ctx: &egui::Context) {
@@ -38,10 +39,12 @@ impl GaitlabApp {
             self.timeline_key(right, left, shift, home);
         }
         if l {
-            self.show_lessons = !self.show_lessons;
+            let open = self.windows.lessons.is_open();
+            self.windows.lessons.set_open(!open);
         }
         if ctx.input(|i| i.key_pressed(Key::H) && i.modifiers.is_none()) {
-            self.show_history = !self.show_history;
+            let open = self.windows.history.is_open();
+            self.windows.history.set_open(!open);
         }
         if space {
             self.timeline.to_end();

@@ -5,8 +5,9 @@
 use crate::sim::Config;
 
 use super::GaitlabApp;
-use super::gain_map::{MapAction, gain_map_ui};
-use super::tune_window::{TuneAction, tune_ui};
+use super::gain_map::{GainMapState, MapAction, gain_map_ui};
+use super::tune_window::{TuneAction, TuneState, tune_ui};
+use super::window::{AppRequest, AppWindow, WindowContext};
 
 impl GaitlabApp {
     pub(super) fn tools_menu(&mut self, ui: &mut egui::Ui) {
@@ -15,18 +16,15 @@ impl GaitlabApp {
             .on_hover_text("Sweep one or two keys over a grid and see a metric as a heat map")
             .clicked()
         {
-            self.gain_map.follow_law(&self.config);
-            self.gain_map.open = true;
+            self.windows.gain_map.follow_law(&self.config);
+            self.windows.gain_map.open = true;
         }
         if ui
             .button("Auto-tune...")
             .on_hover_text("A particle swarm searches gains for the lowest weighted metrics")
             .clicked()
         {
-            let config = self.config;
-            self.tune
-                .get_or_insert_with(|| super::tune_window::TuneState::new(&config))
-                .open = true;
+            self.windows.tune.show(&self.config);
         }
         ui.separator();
         if ui
@@ -34,42 +32,88 @@ impl GaitlabApp {
             .on_hover_text("Every closed run: A/B overlay, parameter diff, metric deltas, restore")
             .clicked()
         {
-            self.show_history = true;
+            self.windows.history.set_open(true);
         }
     }
+}
 
-    /// Loads a configuration a tool produced, keeping the app's steps (the tools run
-    /// their own).
-    fn load_from_tool(&mut self, mut config: Config, what: &str) {
-        config.simulation.steps = self.config.simulation.steps;
-        self.load_config(config, what);
+/// Tools > Auto-tune: its state, made on first opening, its ranges from the
+/// configuration of that moment.
+#[derive(Default)]
+pub(super) struct TuneWindow {
+    state: Option<TuneState>,
+}
+
+impl TuneWindow {
+    /// Opens the window, made on `config` if it is the first time.
+    pub(super) fn show(&mut self, config: &Config) {
+        self.state
+            .get_or_insert_with(|| TuneState::new(config))
+            .open = true;
+    }
+}
+
+/// A configuration a tool produced, keeping the app's steps (the tools run their
+/// own): loaded with a note.
+fn load_from_tool(mut config: Config, what: &str, app: &mut WindowContext<'_>) {
+    config.simulation.steps = app.config.simulation.steps;
+    app.requests
+        .push(AppRequest::LoadConfig(Box::new(config), what.to_string()));
+}
+
+impl AppWindow for GainMapState {
+    fn title(&self) -> &str {
+        "Gain map"
     }
 
-    pub(super) fn gain_map_window(&mut self, ctx: &egui::Context) {
-        if !self.gain_map.open {
+    fn is_open(&self) -> bool {
+        self.open
+    }
+
+    fn set_open(&mut self, open: bool) {
+        self.open = open;
+    }
+
+    fn ui(&mut self, ctx: &egui::Context, app: &mut WindowContext<'_>) {
+        if !self.open {
             return;
         }
-        let area = self.windows_area;
-        let (open, action) = tool_window(ctx, area, "Gain map", [340.0, 30.0], |ui| {
-            gain_map_ui(ui, &mut self.gain_map, &self.config)
+        let (open, action) = tool_window(ctx, app.area, "Gain map", [340.0, 30.0], |ui| {
+            gain_map_ui(ui, self, app.config)
         });
-        self.gain_map.open = open;
+        self.open = open;
         if let Some(MapAction::Load { config, what }) = action {
-            self.load_from_tool(*config, &what);
+            load_from_tool(*config, &what, app);
+        }
+    }
+}
+
+impl AppWindow for TuneWindow {
+    fn title(&self) -> &str {
+        "Auto-tune"
+    }
+
+    fn is_open(&self) -> bool {
+        self.state.as_ref().is_some_and(|t| t.open)
+    }
+
+    /// Opens or closes it, once made ([`TuneWindow::show`] makes it).
+    fn set_open(&mut self, open: bool) {
+        if let Some(t) = &mut self.state {
+            t.open = open;
         }
     }
 
-    pub(super) fn tune_window(&mut self, ctx: &egui::Context) {
-        let Some(tune) = self.tune.as_mut().filter(|t| t.open) else {
+    fn ui(&mut self, ctx: &egui::Context, app: &mut WindowContext<'_>) {
+        let Some(tune) = self.state.as_mut().filter(|t| t.open) else {
             return;
         };
-        let (config, area) = (&self.config, self.windows_area);
-        let (open, action) = tool_window(ctx, area, "Auto-tune", [360.0, 40.0], |ui| {
-            tune_ui(ui, tune, config)
+        let (open, action) = tool_window(ctx, app.area, "Auto-tune", [360.0, 40.0], |ui| {
+            tune_ui(ui, tune, app.config)
         });
         tune.open = open;
         if let Some(TuneAction::Apply { config, what }) = action {
-            self.load_from_tool(*config, &what);
+            load_from_tool(*config, &what, app);
         }
     }
 }

@@ -1,0 +1,67 @@
+//! The app's windows behind one trait ([`AppWindow`]): each owns its state and draws
+//! itself from what the app lends it for the frame ([`WindowContext`]); what it asks
+//! of the app ([`AppRequest`]) the app does right after, in order.
+
+use std::path::Path;
+
+use crate::sim::Config;
+
+use super::history::History;
+use super::panels::UiSettings;
+use super::save_paths::{PathRequest, SaveContext};
+
+/// One of the app's windows (lessons, history, a tool's, ...): it owns its state and
+/// draws itself.
+pub(super) trait AppWindow {
+    /// The window's title.
+    fn title(&self) -> &str;
+    /// Whether it is shown.
+    fn is_open(&self) -> bool;
+    /// Shows or hides it.
+    fn set_open(&mut self, open: bool);
+    /// Draws it (called every frame, open or not: a window may also watch its job or
+    /// its shortcut), asking the app for what it cannot do itself through `app`.
+    fn ui(&mut self, ctx: &egui::Context, app: &mut WindowContext<'_>);
+}
+
+/// What a window is lent of the app for a frame, and what it asks of it.
+pub(super) struct WindowContext<'a> {
+    /// Where windows may go: below the menu bar.
+    pub area: egui::Rect,
+    /// The configuration being edited.
+    pub config: &'a Config,
+    /// The UI's settings.
+    pub settings: &'a UiSettings,
+    /// The folder default paths are in.
+    pub export_dir: &'a Path,
+    /// The labels that name the files (the paths window's).
+    pub save: &'a SaveContext,
+    /// The closed runs.
+    pub history: &'a mut History,
+    /// What the window asks the app to do, in order.
+    pub requests: Vec<AppRequest>,
+}
+
+impl WindowContext<'_> {
+    /// Asks the app to show `text` in the status bar (an error when `error`).
+    pub fn say(&mut self, text: impl Into<String>, error: bool) {
+        self.requests.push(AppRequest::Say(text.into(), error));
+    }
+}
+
+/// What a window asks the app to do.
+#[derive(Clone, Debug, PartialEq)]
+pub(super) enum AppRequest {
+    /// Show this in the status bar (an error when true).
+    Say(String, bool),
+    /// Load this configuration and reset, with a note for the status bar.
+    LoadConfig(Box<Config>, String),
+    /// Edit the configuration to this one (applied as an edit, no reset).
+    SetConfig(Box<Config>),
+    /// Walk.
+    Play,
+    /// Show this third plot.
+    ThirdPlot(usize),
+    /// Do what the paths window accepted.
+    Perform(PathRequest),
+}
