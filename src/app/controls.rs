@@ -17,7 +17,8 @@ impl GaitlabApp {
         egui::CollapsingHeader::new(RichText::new("Controller and gains").strong())
             .default_open(true)
             .show(ui, |ui| {
-                changed |= panels::gains_ui(ui, &mut self.config, &mut self.settings.same_gains);
+                changed |=
+                    panels::gains_ui(ui, &mut self.link.config, &mut self.settings.same_gains);
                 ui.small("Gains, controller and disturbance apply at once.");
             });
         egui::CollapsingHeader::new(RichText::new("Compare").strong())
@@ -26,13 +27,13 @@ impl GaitlabApp {
         egui::CollapsingHeader::new(RichText::new("Disturbance (eq. 50)").strong())
             .default_open(true)
             .show(ui, |ui| {
-                changed |= panels::disturbance_ui(ui, &mut self.config);
+                changed |= panels::disturbance_ui(ui, &mut self.link.config);
             });
         egui::CollapsingHeader::new(RichText::new("Plant and actuators").strong())
             .default_open(false)
             .show(ui, |ui| {
                 ui.small("What the real biped has that the controller's model does not. Plant: from the next step; limits: at once.");
-                changed |= panels::plant_ui(ui, &mut self.config);
+                changed |= panels::plant_ui(ui, &mut self.link.config);
             });
         egui::CollapsingHeader::new(RichText::new("Gait (Section III)").strong())
             .default_open(false)
@@ -40,19 +41,22 @@ impl GaitlabApp {
                 ui.small("Applies from the next step.");
                 changed |= panels::gait_ui(
                     ui,
-                    &mut self.config.gait,
-                    &self.config.model,
+                    &mut self.link.config.gait,
+                    &self.link.config.model,
                     &mut self.settings.periodic_gait,
-                    self.gait_error.as_deref(),
-                    Some(&self.last_sent.gait),
+                    self.link.gait_error.as_deref(),
+                    Some(&self.link.last_sent.gait),
                 );
             });
         egui::CollapsingHeader::new(RichText::new("Model (Table II)").strong())
             .default_open(false)
             .show(ui, |ui| {
                 ui.small("Applies from the next step.");
-                changed |=
-                    panels::model_ui(ui, &mut self.config.model, self.model_error.as_deref());
+                changed |= panels::model_ui(
+                    ui,
+                    &mut self.link.config.model,
+                    self.link.model_error.as_deref(),
+                );
             });
         egui::CollapsingHeader::new(RichText::new("Presets").strong())
             .default_open(true)
@@ -82,7 +86,7 @@ impl GaitlabApp {
                 .on_hover_text("Back to the initial state (R)")
                 .clicked()
             {
-                self.sim.send(SimCommand::Reset);
+                self.link.sim.send(SimCommand::Reset);
             }
         });
         // wrapped rows: in a narrow panel (presenter mode at 1024x640) they break
@@ -102,7 +106,8 @@ impl GaitlabApp {
                 .on_hover_text("As fast as possible")
                 .changed();
             if speed_changed {
-                self.sim
+                self.link
+                    .sim
                     .send(SimCommand::SetSpeed(if self.settings.max_speed {
                         Speed::AsFastAsPossible
                     } else {
@@ -120,11 +125,12 @@ impl GaitlabApp {
                 )
                 .changed()
             {
-                self.sim
+                self.link
+                    .sim
                     .send(SimCommand::PauseAtStepChange(self.settings.pause_at_step));
             }
             if !self.settings.endless {
-                let mut steps = self.config.simulation.steps.min(10_000) as u32;
+                let mut steps = self.link.config.simulation.steps.min(10_000) as u32;
                 if ui
                     .add(
                         egui::DragValue::new(&mut steps)
@@ -134,12 +140,12 @@ impl GaitlabApp {
                     .on_hover_text("Steps to walk")
                     .changed()
                 {
-                    self.config.simulation.steps = steps as usize;
+                    self.link.config.simulation.steps = steps as usize;
                     changed = true;
                 }
             }
         });
-        let mut dt_ms = self.config.simulation.dt_s * 1000.0;
+        let mut dt_ms = self.link.config.simulation.dt_s * 1000.0;
         if panels::number(
             ui,
             "dt",
@@ -148,12 +154,12 @@ impl GaitlabApp {
             "ms",
             "Integrator time step; applies on reset (default 1 ms)",
         ) {
-            self.config.simulation.dt_s = dt_ms / 1000.0;
+            self.link.config.simulation.dt_s = dt_ms / 1000.0;
             changed = true;
         }
         ui.horizontal(|ui| {
             ui.label("integrator");
-            let current = self.config.simulation.integrator;
+            let current = self.link.config.simulation.integrator;
             egui::ComboBox::from_id_salt("integrator")
                 .selected_text(current.label())
                 .show_ui(ui, |ui| {
@@ -168,7 +174,7 @@ impl GaitlabApp {
                             .clicked()
                             && current != kind
                         {
-                            self.config.simulation.integrator = kind;
+                            self.link.config.simulation.integrator = kind;
                             changed = true;
                         }
                     }
@@ -188,11 +194,11 @@ impl GaitlabApp {
                     .button(format!("+ {}", kind.label()))
                     .on_hover_text("Add this law (with the gains above) to the comparison")
                     .clicked()
-                    && self.comparisons.len() < TRACK_COLORS.len() - 1
+                    && self.link.comparisons.len() < TRACK_COLORS.len() - 1
                 {
-                    let mut c = self.config.controller;
+                    let mut c = self.link.config.controller;
                     c.kind = kind;
-                    let mut list = self.comparisons.clone();
+                    let mut list = self.link.comparisons.clone();
                     list.push((kind.label().to_string(), c));
                     self.set_comparisons(list);
                 }
@@ -204,13 +210,13 @@ impl GaitlabApp {
                 .on_hover_text("Main: CTC; beside it: SMC with boundary layer")
                 .clicked()
             {
-                self.config.controller.kind = ControllerKind::Ctc;
+                self.link.config.controller.kind = ControllerKind::Ctc;
                 self.send_config_if_valid();
-                let mut smc = self.config.controller;
+                let mut smc = self.link.config.controller;
                 smc.kind = ControllerKind::SmcBoundaryLayer;
                 self.set_comparisons(vec![("SMC boundary layer".into(), smc)]);
             }
-            if !self.comparisons.is_empty() && ui.button("Clear").clicked() {
+            if !self.link.comparisons.is_empty() && ui.button("Clear").clicked() {
                 self.set_comparisons(Vec::new());
             }
             ui.checkbox(&mut self.settings.lanes, "lanes")

@@ -45,7 +45,7 @@ impl GaitlabApp {
             repaint.request_repaint();
         });
         let ppp = ctx.pixels_per_point();
-        let r = self.viewport_rect;
+        let r = self.layout.viewport_rect;
         self.pending_shots.push(PendingShot {
             kind,
             path,
@@ -115,14 +115,14 @@ impl GaitlabApp {
 
     /// Writes the recorded run as CSV (same columns as `gaitlab run --csv`).
     pub fn export_csv(&mut self, path: &Path) -> Result<usize> {
-        let samples = self.sim.recorded();
+        let samples = self.link.sim.recorded();
         export::write_csv(path, &samples)?;
         Ok(samples.len())
     }
 
     /// Writes the current parameters as a preset file.
     pub fn save_preset(&mut self, path: &Path) -> Result<()> {
-        let mut c = self.config;
+        let mut c = self.link.config;
         if self.settings.endless {
             c.simulation.steps = 1;
         }
@@ -138,14 +138,14 @@ impl GaitlabApp {
     /// The labels the default names and the compare export use: the main run's
     /// controller and the runs beside it.
     pub(super) fn save_context(&self) -> SaveContext {
-        match &self.latest {
+        match &self.link.latest {
             Some(l) => SaveContext {
                 main_label: l.applied.controller.kind.label().to_string(),
                 compared_labels: l.tracks.iter().map(|t| t.label.clone()).collect(),
             },
             None => SaveContext {
-                main_label: self.config.controller.kind.label().to_string(),
-                compared_labels: self.comparisons.iter().map(|c| c.0.clone()).collect(),
+                main_label: self.link.config.controller.kind.label().to_string(),
+                compared_labels: self.link.comparisons.iter().map(|c| c.0.clone()).collect(),
             },
         }
     }
@@ -261,10 +261,10 @@ impl GaitlabApp {
     /// per run ([`save_paths::run_csv_paths`]).
     pub fn export_csvs(&mut self, path: &Path) -> Result<Vec<(PathBuf, usize)>> {
         let save = self.save_context();
-        let mut runs = vec![self.sim.recorded()];
+        let mut runs = vec![self.link.sim.recorded()];
         if save.comparing() {
             let n = save.compared_labels.len();
-            runs.extend(self.sim.read_tracks_since(&vec![0; n]));
+            runs.extend(self.link.sim.read_tracks_since(&vec![0; n]));
         }
         let mut paths = save.targets(FileAction::Csv, path);
         // (a comparison changing between the two reads: the runs both know)

@@ -12,6 +12,7 @@
 //! `script` (scripted run, frame benchmark).
 
 pub mod animation;
+mod automation;
 pub mod background_job;
 mod colors;
 mod comparison_table;
@@ -22,6 +23,7 @@ mod help;
 pub mod history;
 pub mod history_window;
 mod job_controls;
+mod layout;
 pub mod lessons;
 mod menu;
 mod number_text;
@@ -32,11 +34,13 @@ pub mod plot_controls;
 mod plot_series;
 pub mod plot_values;
 pub mod plots;
+mod recording;
 mod report_window;
 pub mod sample_ring;
 pub mod save_paths;
 mod script;
 mod shortcuts;
+mod sim_link;
 pub mod sim_messages;
 pub mod sim_thread;
 mod sim_worker;
@@ -58,16 +62,18 @@ use std::time::Instant;
 use anyhow::{Context, Result};
 
 use crate::render::pipeline::StickRenderer;
-use crate::render::{ViewControl, WorldPose};
 use crate::sim::{Config, ControllerKind, ControllerParams};
 
+use automation::Automation;
 use files::PendingShot;
+use layout::Layout;
 use lessons::LessonsWindow;
 use panels::UiSettings;
 use plots::PlotBuffer;
+use recording::{Recording, Runs};
+use sim_link::SimLink;
 use sim_thread::{RunStatus, SimCommand, SimHandle, Speed};
 use state::Persisted;
-use view_input::SwingPathCache;
 use windows::Windows;
 
 pub use files::{ShotKind, save_color_image};
@@ -90,51 +96,25 @@ pub const TRACK_COLORS: [[f32; 4]; 4] = [
 
 /// The gaitlab window.
 pub struct GaitlabApp {
-    sim: SimHandle,
-    config: Config,
+    /// The simulation thread, the configuration and what was sent of it.
+    link: SimLink,
     settings: UiSettings,
-    last_sent: Config,
-    gait_error: Option<String>,
-    model_error: Option<String>,
-    cursor: u64,
-    generation: u64,
-    buffer: PlotBuffer,
-    latest: Option<sim_thread::Shared>,
-    camera: ViewControl,
-    viewport_rect: egui::Rect,
-    /// Where windows may go: the window below the menu bar, which they must not hide.
-    windows_area: egui::Rect,
+    /// The recent samples plotted and drawn.
+    recording: Recording,
+    /// The closed runs and the one being recorded.
+    runs: Runs,
+    /// The camera, the viewport and the panels' layout.
+    layout: Layout,
     message: Option<(String, bool, Instant)>,
     /// The folder default paths are in: the working folder, then the last one written.
     export_dir: std::path::PathBuf,
     pending_shots: Vec<PendingShot>,
     options: AppOptions,
-    script_stage: u8,
-    frame_times: Vec<f64>,
-    last_frame: Option<Instant>,
+    /// The scripted run, the frame benchmark, the soak.
+    automation: Automation,
     playing: bool,
-    trail: Vec<WorldPose>,
-    trail_last_t: f64,
-    persist: bool,
-    /// Controllers running beside the main one.
-    comparisons: Vec<(String, ControllerParams)>,
-    track_cursors: Vec<u64>,
-    track_buffers: Vec<PlotBuffer>,
-    swing_path_cache: Option<SwingPathCache>,
-    /// The timeline's cursor, and every 10 ms of the last 120 s of the main run and
-    /// of each compared one.
+    /// The timeline's cursor.
     timeline: timeline::Timeline,
-    timeline_buffer: timeline::TimelineBuffer,
-    track_timelines: Vec<timeline::TimelineBuffer>,
-    /// The closed runs, and the run being recorded (since the last reset or parameter
-    /// change: what the live table shows).
-    history: history::History,
-    segment: history::Segment,
-    /// The window height the plots panel was laid out for, and that layout's number.
-    plots_layout: (f32, u64),
-    /// The same for the controls panel and the window's width.
-    controls_layout: (f32, u64),
-    soak: Option<soak::Soak>,
     /// The windows: lessons, history, tools, export, help, paths, report.
     windows: Windows,
 }
@@ -227,42 +207,27 @@ impl GaitlabApp {
         let start_lesson = options.lesson;
         let export_dir = std::env::current_dir().unwrap_or_else(|_| ".".into());
         let mut app = Self {
-            sim,
-            last_sent: config,
-            config,
+            link: SimLink::new(sim, config, comparisons),
             settings,
-            gait_error: None,
-            model_error: None,
-            cursor: 0,
-            generation: 0,
-            buffer: PlotBuffer::default(),
-            latest: None,
-            camera: ViewControl::default(),
-            viewport_rect: egui::Rect::NOTHING,
-            windows_area: egui::Rect::EVERYTHING,
+            recording: Recording::new(),
+            runs: Runs {
+                history: Default::default(),
+                segment: history::Segment::new(config, 0),
+            },
+            layout: Layout::default(),
             message: startup_note.map(|n| (n, true, Instant::now())),
             export_dir: export_dir.clone(),
             pending_shots: Vec::new(),
             options,
-            script_stage: 0,
-            frame_times: Vec::new(),
-            last_frame: None,
+            automation: Automation {
+                script_stage: 0,
+                frame_times: Vec::new(),
+                last_frame: None,
+                soak,
+                persist: !scripted,
+            },
             playing: true,
-            trail: Vec::new(),
-            trail_last_t: f64::NEG_INFINITY,
-            persist: !scripted,
-            comparisons,
-            track_cursors: Vec::new(),
-            track_buffers: Vec::new(),
-            swing_path_cache: None,
-            plots_layout: (0.0, 0),
-            controls_layout: (0.0, 0),
             timeline: timeline::Timeline::new(),
-            history: Default::default(),
-            segment: history::Segment::new(config, 0),
-            timeline_buffer: Default::default(),
-            track_timelines: Vec::new(),
-            soak,
             windows: Windows::new(
                 LessonsWindow::new(lessons, start_lesson.is_some()),
                 export_dir.join("gaitlab-history").display().to_string(),
@@ -291,7 +256,7 @@ impl eframe::App for GaitlabApp {
         let ctx = ui.ctx().clone();
         self.record_frame_time();
         self.sync_from_sim();
-        if let Some(status) = self.latest.as_ref().map(|l| l.status.clone()) {
+        if let Some(status) = self.link.latest.as_ref().map(|l| l.status.clone()) {
             self.playing = matches!(status, RunStatus::Playing);
         }
         self.shortcuts(&ctx);
@@ -301,7 +266,7 @@ impl eframe::App for GaitlabApp {
         }
         let frame_s = ctx.input(|i| i.stable_dt as f64).min(0.1);
         self.timeline
-            .advance_replay(frame_s, self.timeline_buffer.range());
+            .advance_replay(frame_s, self.recording.timeline_buffer.range());
         if self.timeline.replay {
             ctx.request_repaint();
         }
@@ -313,16 +278,19 @@ impl eframe::App for GaitlabApp {
         }
         let fps = self.fps();
         let menu = egui::Panel::top("menu").show(ui, |ui| self.menu_bar(ui));
-        self.windows_area = ctx.content_rect().with_min_y(menu.response.rect.bottom());
+        self.layout.windows_area = ctx.content_rect().with_min_y(menu.response.rect.bottom());
         egui::Panel::bottom("status").show(ui, |ui| self.status_bar(ui, fps));
         // the controls take at most 30% of a narrow window (a projector at 1024x640
         // with presenter mode's 1.4 scale is 731 points wide); laid out afresh when the
         // window changes size, like the plots below
         let content = ctx.content_rect();
-        if (content.width() - self.controls_layout.0).abs() > 0.5 {
-            self.controls_layout = (content.width(), self.controls_layout.1.wrapping_add(1));
+        if (content.width() - self.layout.controls_layout.0).abs() > 0.5 {
+            self.layout.controls_layout = (
+                content.width(),
+                self.layout.controls_layout.1.wrapping_add(1),
+            );
         }
-        egui::Panel::left(("controls", self.controls_layout.1))
+        egui::Panel::left(("controls", self.layout.controls_layout.1))
             .default_size((0.3 * content.width()).clamp(220.0, 330.0))
             .resizable(true)
             .show(ui, |ui| {
@@ -332,11 +300,11 @@ impl eframe::App for GaitlabApp {
         // changes it) and keep it when the window is resized: a resize opens the panel
         // afresh at the remembered fraction
         let content_h = ctx.content_rect().height();
-        if (content_h - self.plots_layout.0).abs() > 0.5 {
-            self.plots_layout = (content_h, self.plots_layout.1.wrapping_add(1));
+        if (content_h - self.layout.plots_layout.0).abs() > 0.5 {
+            self.layout.plots_layout = (content_h, self.layout.plots_layout.1.wrapping_add(1));
         }
         let fraction = self.settings.plots_fraction.clamp(0.2, 0.7);
-        let plots = egui::Panel::bottom(("plots", self.plots_layout.1))
+        let plots = egui::Panel::bottom(("plots", self.layout.plots_layout.1))
             .default_size(
                 (fraction * content_h)
                     .max(300.0f32.min(0.45 * content_h))
@@ -356,11 +324,11 @@ impl eframe::App for GaitlabApp {
         let (hud, warning) = self.hud();
         let labels = self.run_labels();
         egui::CentralPanel::default().show(ui, |ui| {
-            self.viewport_rect = viewport::viewport_ui(
+            self.layout.viewport_rect = viewport::viewport_ui(
                 ui,
                 &input,
                 &self.settings,
-                &mut self.camera,
+                &mut self.layout.camera,
                 &hud,
                 warning.as_deref(),
                 &labels,
@@ -373,8 +341,8 @@ impl eframe::App for GaitlabApp {
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        if self.persist {
-            Persisted::save(storage, self.config, &self.settings);
+        if self.automation.persist {
+            Persisted::save(storage, self.link.config, &self.settings);
         }
     }
 }
@@ -385,19 +353,25 @@ impl GaitlabApp {
         if timeline::timeline_ui(
             ui,
             &mut self.timeline,
-            self.timeline_buffer.range(),
+            self.recording.timeline_buffer.range(),
             self.playing,
         ) == Some(timeline::TimelineRequest::Live)
         {
             self.set_playing(true);
         }
         let mut others: Vec<plots::TrackView<'_>> = Vec::new();
-        if let Some(l) = &self.latest {
-            for (k, (t, b)) in l.tracks.iter().zip(&self.track_buffers).enumerate() {
+        if let Some(l) = &self.link.latest {
+            for (k, (t, b)) in l
+                .tracks
+                .iter()
+                .zip(&self.recording.track_buffers)
+                .enumerate()
+            {
                 others.push(plots::TrackView {
                     label: t.label.clone(),
                     buffer: b,
                     running: self
+                        .runs
                         .segment
                         .tracks
                         .get(k)
@@ -408,20 +382,26 @@ impl GaitlabApp {
                 });
             }
         }
-        let main = self.latest.as_ref().map(|l| plots::TrackView {
+        let main = self.link.latest.as_ref().map(|l| plots::TrackView {
             label: l.applied.controller.kind.label().to_string(),
-            buffer: &self.buffer,
-            running: self.segment.metrics.clone(),
+            buffer: &self.recording.buffer,
+            running: self.runs.segment.metrics.clone(),
             failed: match &l.status {
                 RunStatus::Failed(m) => Some(m.clone()),
                 _ => None,
             },
             color: TRACK_COLORS[0],
         });
-        self.settings.foot = self.config.feasibility;
+        self.settings.foot = self.link.config.feasibility;
         self.settings.time_cursor = self.timeline.cursor;
         let Some(t) = self.timeline.cursor else {
-            return plots::plots_ui(ui, &self.buffer, main.as_ref(), &others, &mut self.settings);
+            return plots::plots_ui(
+                ui,
+                &self.recording.buffer,
+                main.as_ref(),
+                &others,
+                &mut self.settings,
+            );
         };
         // scrubbing: the plots show the window around the cursor, from the timeline
         let window = self.settings.plot_window_s;
@@ -430,8 +410,9 @@ impl GaitlabApp {
             p.extend(b.around(t, window));
             p
         };
-        let main_buf = around(&self.timeline_buffer);
-        let track_bufs: Vec<PlotBuffer> = self.track_timelines.iter().map(around).collect();
+        let main_buf = around(&self.recording.timeline_buffer);
+        let track_bufs: Vec<PlotBuffer> =
+            self.recording.track_timelines.iter().map(around).collect();
         let main = main.map(|m| plots::TrackView {
             buffer: &main_buf,
             ..m

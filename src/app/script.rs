@@ -14,19 +14,27 @@ impl GaitlabApp {
     /// Records the time since the previous frame.
     pub(super) fn record_frame_time(&mut self) {
         let now = Instant::now();
-        if let Some(last) = self.last_frame {
-            self.frame_times
+        if let Some(last) = self.automation.last_frame {
+            self.automation
+                .frame_times
                 .push(now.duration_since(last).as_secs_f64());
-            if self.frame_times.len() > MAX_FRAME_TIMES {
-                self.frame_times.drain(..MAX_FRAME_TIMES / 2);
+            if self.automation.frame_times.len() > MAX_FRAME_TIMES {
+                self.automation.frame_times.drain(..MAX_FRAME_TIMES / 2);
             }
         }
-        self.last_frame = Some(now);
+        self.automation.last_frame = Some(now);
     }
 
     /// Frames per second over the last 30 frames.
     pub(super) fn fps(&self) -> f64 {
-        let recent: Vec<f64> = self.frame_times.iter().rev().take(30).copied().collect();
+        let recent: Vec<f64> = self
+            .automation
+            .frame_times
+            .iter()
+            .rev()
+            .take(30)
+            .copied()
+            .collect();
         if recent.is_empty() {
             0.0
         } else {
@@ -40,44 +48,46 @@ impl GaitlabApp {
             return;
         };
         let t = self
+            .link
             .latest
             .as_ref()
             .and_then(|l| l.latest)
             .map(|s| s.t_s)
             .unwrap_or(0.0);
         let failed = self
+            .link
             .latest
             .as_ref()
             .is_some_and(|l| matches!(l.status, RunStatus::Failed(_) | RunStatus::Finished));
-        match self.script_stage {
+        match self.automation.script_stage {
             0 if t + 1e-9 >= target || failed => {
                 self.set_playing(false);
-                self.script_stage = 1;
+                self.automation.script_stage = 1;
             }
             1 => {
                 // one more frame so the paused state is on screen
                 if let Some(path) = self.options.screenshot.clone() {
                     self.request_screenshot(ctx, ShotKind::Window, path);
                 }
-                self.script_stage = 1;
+                self.automation.script_stage = 1;
                 if self.options.viewport_screenshot.is_some() {
-                    self.script_stage = 4; // the viewport shot comes next
+                    self.automation.script_stage = 4; // the viewport shot comes next
                 }
                 if let Some(path) = self.options.csv.clone() {
                     self.csv_to(&path);
                 }
-                if self.script_stage == 1 {
-                    self.script_stage = 2;
+                if self.automation.script_stage == 1 {
+                    self.automation.script_stage = 2;
                 }
             }
             4 if self.pending_shots.is_empty() => {
                 if let Some(path) = self.options.viewport_screenshot.clone() {
                     self.request_screenshot(ctx, ShotKind::Viewport, path);
                 }
-                self.script_stage = 2;
+                self.automation.script_stage = 2;
             }
             2 if self.pending_shots.is_empty() => {
-                self.script_stage = 3;
+                self.automation.script_stage = 3;
                 ctx.send_viewport_cmd(egui::ViewportCommand::Close);
             }
             _ => {}
@@ -91,10 +101,12 @@ impl GaitlabApp {
         let Some(n) = self.options.bench_frames else {
             return;
         };
-        if self.frame_times.len() >= n && self.script_stage < 3 {
-            self.script_stage = 3;
-            print_frame_stats(&self.frame_times[self.frame_times.len() - n..]);
-            if let Some(l) = &self.latest {
+        if self.automation.frame_times.len() >= n && self.automation.script_stage < 3 {
+            self.automation.script_stage = 3;
+            print_frame_stats(
+                &self.automation.frame_times[self.automation.frame_times.len() - n..],
+            );
+            if let Some(l) = &self.link.latest {
                 println!(
                     "simulation: real-time factor {:.1} (t = {:.2} s simulated)",
                     l.real_time_factor,

@@ -51,7 +51,7 @@ impl GaitlabApp {
             self.set_playing(!self.playing);
         }
         if r {
-            self.sim.send(SimCommand::Reset);
+            self.link.sim.send(SimCommand::Reset);
         }
     }
 
@@ -62,11 +62,12 @@ impl GaitlabApp {
         if self.playing {
             self.set_playing(false);
         }
-        let range = self.timeline_buffer.range();
+        let range = self.recording.timeline_buffer.range();
         let step_s = self
+            .link
             .latest
             .as_ref()
-            .map_or(self.config.gait.step_period_s, |l| {
+            .map_or(self.link.config.gait.step_period_s, |l| {
                 l.applied.gait.step_period_s
             });
         let by = if shift {
@@ -89,12 +90,15 @@ impl GaitlabApp {
             && !shift
         {
             let rk4 = self
+                .link
                 .latest
                 .as_ref()
-                .map_or(self.config.simulation.dt_s, |l| l.applied.simulation.dt_s);
+                .map_or(self.link.config.simulation.dt_s, |l| {
+                    l.applied.simulation.dt_s
+                });
             let n = (dt / rk4).round().clamp(1.0, 100.0) as usize;
             for _ in 0..n {
-                self.sim.send(SimCommand::Step);
+                self.link.sim.send(SimCommand::Step);
             }
         }
     }

@@ -270,14 +270,14 @@ impl SoakReport {
 impl GaitlabApp {
     /// One frame of the soak: sample, and at the end report and close.
     pub(super) fn run_soak(&mut self, ctx: &egui::Context) {
-        let Some(soak) = self.soak.as_mut() else {
+        let Some(soak) = self.automation.soak.as_mut() else {
             return;
         };
         ctx.request_repaint();
         if soak.done {
             return;
         }
-        let latest = self.latest.as_ref();
+        let latest = self.link.latest.as_ref();
         let t = latest.and_then(|l| l.latest).map(|s| s.t_s).unwrap_or(0.0);
         let stopped =
             latest.is_some_and(|l| matches!(l.status, RunStatus::Failed(_) | RunStatus::Finished));
@@ -285,10 +285,10 @@ impl GaitlabApp {
         // warm-up: the first 5% of the run (start-up, first allocations) is not judged
         if !soak.warmed_up && t >= 0.05 * target {
             soak.warmed_up = true;
-            self.sim.handoff.reset();
+            self.link.sim.handoff.reset();
         }
         if soak.warmed_up
-            && let Some(&dt) = self.frame_times.last()
+            && let Some(&dt) = self.automation.frame_times.last()
         {
             soak.frames.push(dt);
         }
@@ -310,7 +310,7 @@ impl GaitlabApp {
                     .push((t, now.duration_since(soak.started).as_secs_f64(), kb));
             }
             let runs = 1 + latest.map(|l| l.tracks.len()).unwrap_or(0);
-            let report = soak.report(runs, &self.sim.handoff, t);
+            let report = soak.report(runs, &self.link.sim.handoff, t);
             for line in report.lines() {
                 println!("{line}");
             }

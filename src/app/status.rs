@@ -10,7 +10,7 @@ impl GaitlabApp {
     pub(super) fn status_bar(&mut self, ui: &mut egui::Ui, fps: f64) {
         // wraps on a narrow window rather than cutting the message off
         ui.horizontal_wrapped(|ui| {
-            if let Some(l) = &self.latest {
+            if let Some(l) = &self.link.latest {
                 let s = l.latest;
                 let status = match &l.status {
                     RunStatus::Playing => "playing".to_string(),

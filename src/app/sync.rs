@@ -12,44 +12,47 @@ impl GaitlabApp {
     /// Pulls what the simulation published since the last frame.
     pub(super) fn sync_from_sim(&mut self) {
         // never waits: the latest snapshot is loaded without a lock
-        let read = self.sim.read_all(self.cursor, &self.track_cursors);
+        let read = self
+            .link
+            .sim
+            .read_all(self.link.cursor, &self.link.track_cursors);
         let shared = read.shared;
-        let tracks_changed = self.track_buffers.len() != shared.tracks.len();
-        if shared.generation != self.generation || tracks_changed {
+        let tracks_changed = self.recording.track_buffers.len() != shared.tracks.len();
+        if shared.generation != self.link.generation || tracks_changed {
             // a reset or new comparisons: start over from the first sample next frame
-            self.generation = shared.generation;
-            self.buffer.clear();
-            self.trail.clear();
-            self.trail_last_t = f64::NEG_INFINITY;
-            self.cursor = 0;
-            self.track_cursors = vec![0; shared.tracks.len()];
-            self.track_buffers = (0..shared.tracks.len())
+            self.link.generation = shared.generation;
+            self.recording.buffer.clear();
+            self.recording.trail.clear();
+            self.recording.trail_last_t = f64::NEG_INFINITY;
+            self.link.cursor = 0;
+            self.link.track_cursors = vec![0; shared.tracks.len()];
+            self.recording.track_buffers = (0..shared.tracks.len())
                 .map(|_| PlotBuffer::default())
                 .collect();
-            self.timeline_buffer.clear();
+            self.recording.timeline_buffer.clear();
             self.close_segment(shared.applied, shared.tracks.len());
-            self.track_timelines = vec![Default::default(); shared.tracks.len()];
+            self.recording.track_timelines = vec![Default::default(); shared.tracks.len()];
             self.timeline.to_end();
-            self.latest = Some(shared);
+            self.link.latest = Some(shared);
             return;
         }
-        if shared.applied != self.segment.config {
+        if shared.applied != self.runs.segment.config {
             // a parameter change closes the run into the history
             self.close_segment(shared.applied, shared.tracks.len());
         }
         for (k, new_t) in read.tracks.into_iter().enumerate() {
             if let (Some(cursor), Some(buf), Some(t)) = (
-                self.track_cursors.get_mut(k),
-                self.track_buffers.get_mut(k),
+                self.link.track_cursors.get_mut(k),
+                self.recording.track_buffers.get_mut(k),
                 shared.tracks.get(k),
             ) {
                 *cursor = (*cursor).max(t.first_seq) + new_t.len() as u64;
-                if let Some(tl) = self.track_timelines.get_mut(k) {
+                if let Some(tl) = self.recording.track_timelines.get_mut(k) {
                     for s in new_t.iter() {
                         tl.push(s);
                     }
                 }
-                if let Some(acc) = self.segment.tracks.get_mut(k) {
+                if let Some(acc) = self.runs.segment.tracks.get_mut(k) {
                     for s in new_t.iter() {
                         acc.add(s);
                     }
@@ -57,59 +60,60 @@ impl GaitlabApp {
                 buf.extend_shared(new_t);
             }
         }
-        self.cursor = self.cursor.max(shared.first_seq) + read.main.len() as u64;
+        self.link.cursor = self.link.cursor.max(shared.first_seq) + read.main.len() as u64;
         self.absorb(read.main);
-        self.latest = Some(shared);
+        self.link.latest = Some(shared);
     }
 
     fn absorb(&mut self, new: Pending) {
-        let model = self.config.model.build().ok();
+        let model = self.link.config.model.build().ok();
         for s in new.iter() {
-            self.timeline_buffer.push(s);
-            self.segment.add(s);
-            if s.t_s - self.trail_last_t >= self.settings.trail_every_ms / 1000.0 - 1e-9
+            self.recording.timeline_buffer.push(s);
+            self.runs.segment.add(s);
+            if s.t_s - self.recording.trail_last_t >= self.settings.trail_every_ms / 1000.0 - 1e-9
                 && let Some(m) = &model
             {
-                self.trail
+                self.recording
+                    .trail
                     .push(crate::render::stick::world_pose(m, s, false));
-                self.trail_last_t = s.t_s;
-                if self.trail.len() > 400 {
-                    self.trail.remove(0);
+                self.recording.trail_last_t = s.t_s;
+                if self.recording.trail.len() > 400 {
+                    self.recording.trail.remove(0);
                 }
             }
         }
-        self.buffer.extend_shared(new);
+        self.recording.buffer.extend_shared(new);
     }
 
     /// Validates the edited parameters and sends them if they changed and are valid.
     pub(super) fn send_config_if_valid(&mut self) {
-        let mut c = self.config;
+        let mut c = self.link.config;
         c.simulation.steps = if self.settings.endless {
             ENDLESS_STEPS
         } else {
-            self.config.simulation.steps.max(1)
+            self.link.config.simulation.steps.max(1)
         };
-        self.config.simulation.steps = c.simulation.steps;
+        self.link.config.simulation.steps = c.simulation.steps;
         let check = panels::check_edit(&c);
-        self.model_error = check.model_error.clone();
-        self.gait_error = check.gait_error.clone();
+        self.link.model_error = check.model_error.clone();
+        self.link.gait_error = check.gait_error.clone();
         if let Some(e) = &check.other_error {
             self.say(format!("not applied: {e}"), true);
         }
         if !check.ok() {
             return;
         }
-        if c != self.last_sent {
-            self.sim.send(SimCommand::SetConfig(Box::new(c)));
-            self.last_sent = c;
+        if c != self.link.last_sent {
+            self.link.sim.send(SimCommand::SetConfig(Box::new(c)));
+            self.link.last_sent = c;
         }
     }
 
     /// Takes `config` as the edited parameters, applies it and resets the run.
     pub(super) fn load_config(&mut self, config: Config, what: &str) {
-        self.config = config;
+        self.link.config = config;
         self.send_config_if_valid();
-        self.sim.send(SimCommand::Reset);
+        self.link.sim.send(SimCommand::Reset);
         self.say(format!("loaded {what}"), false);
     }
 
@@ -117,29 +121,29 @@ impl GaitlabApp {
     /// starts recording `config`.
     pub(super) fn close_segment(&mut self, config: Config, tracks: usize) {
         let done = std::mem::replace(
-            &mut self.segment,
+            &mut self.runs.segment,
             super::history::Segment::new(config, tracks),
         );
-        let id = self.history.next_id();
+        let id = self.runs.history.next_id();
         if let Some(entry) = done.close(id) {
-            self.history.push(entry);
+            self.runs.history.push(entry);
         }
     }
 
     pub(super) fn set_playing(&mut self, on: bool) {
         self.playing = on;
-        self.sim.send(SimCommand::Play(on));
+        self.link.sim.send(SimCommand::Play(on));
     }
 
     /// Pauses and advances one RK4 step.
     pub(super) fn single_step(&mut self) {
         self.playing = false;
-        self.sim.send(SimCommand::Step);
+        self.link.sim.send(SimCommand::Step);
     }
 
     /// Sets the controllers that run beside the main one (resets every run).
     pub fn set_comparisons(&mut self, list: Vec<(String, ControllerParams)>) {
-        self.comparisons = list.clone();
-        self.sim.send(SimCommand::SetComparisons(list));
+        self.link.comparisons = list.clone();
+        self.link.sim.send(SimCommand::SetComparisons(list));
     }
 }

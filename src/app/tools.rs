@@ -16,7 +16,7 @@ impl GaitlabApp {
             .on_hover_text("Sweep one or two keys over a grid and see a metric as a heat map")
             .clicked()
         {
-            self.windows.gain_map.follow_law(&self.config);
+            self.windows.gain_map.follow_law(&self.link.config);
             self.windows.gain_map.open = true;
         }
         if ui
@@ -24,7 +24,7 @@ impl GaitlabApp {
             .on_hover_text("A particle swarm searches gains for the lowest weighted metrics")
             .clicked()
         {
-            self.windows.tune.show(&self.config);
+            self.windows.tune.show(&self.link.config);
         }
         ui.separator();
         if ui

@@ -17,11 +17,11 @@ impl GaitlabApp {
     /// The desired swing-tip path of a whole step in the stance frame, rebuilt only
     /// when the gait or the model changes (building a gait checks it along the path).
     fn desired_swing_path_local(&mut self) -> Vec<[f64; 2]> {
-        let Some(applied) = self.latest.as_ref().map(|l| l.applied) else {
+        let Some(applied) = self.link.latest.as_ref().map(|l| l.applied) else {
             return Vec::new();
         };
         let key = (applied.gait, applied.model);
-        if let Some((k, path)) = &self.swing_path_cache
+        if let Some((k, path)) = &self.recording.swing_path_cache
             && *k == key
         {
             return path.clone();
@@ -38,7 +38,7 @@ impl GaitlabApp {
                     .collect()
             })
             .unwrap_or_default();
-        self.swing_path_cache = Some((key, path.clone()));
+        self.recording.swing_path_cache = Some((key, path.clone()));
         path
     }
 
@@ -46,8 +46,8 @@ impl GaitlabApp {
     /// the latest.
     pub(super) fn shown_sample(&self) -> Option<crate::sim::Sample> {
         match self.timeline.cursor {
-            Some(t) => self.timeline_buffer.nearest(t).copied(),
-            None => self.latest.as_ref().and_then(|l| l.latest),
+            Some(t) => self.recording.timeline_buffer.nearest(t).copied(),
+            None => self.link.latest.as_ref().and_then(|l| l.latest),
         }
     }
 
@@ -74,6 +74,7 @@ impl GaitlabApp {
             actual_swing_path: match self.timeline.cursor {
                 // scrubbing: the swing tip's path so far in the shown step
                 Some(t) => self
+                    .recording
                     .timeline_buffer
                     .around(t, crate::app::timeline::TIMELINE_S)
                     .iter()
@@ -81,25 +82,26 @@ impl GaitlabApp {
                     .map(|s| s.swing_tip_world)
                     .collect(),
                 None => self
+                    .recording
                     .buffer
                     .current_step()
                     .map(|s| s.swing_tip_world)
                     .collect(),
             },
-            hip_path: self.buffer.iter().map(|s| s.hip_world).collect(),
-            trail: self.trail.clone(),
+            hip_path: self.recording.buffer.iter().map(|s| s.hip_world).collect(),
+            trail: self.recording.trail.clone(),
             com: Some([com[0] + latest.stance_x_m, com[1]]),
             companions: self.companions(&model),
             ground: Some(crate::render::figure::ground_overlay(
                 &latest,
-                &self.config.feasibility,
+                &self.link.config.feasibility,
             )),
             joint_torques: Some((latest.tau, latest.disturbance)),
         }
     }
 
     fn companions(&self, model: &BipedModel) -> Vec<Companion> {
-        let Some(l) = &self.latest else {
+        let Some(l) = &self.link.latest else {
             return Vec::new();
         };
         l.tracks
@@ -107,7 +109,7 @@ impl GaitlabApp {
             .enumerate()
             .filter_map(|(k, t)| {
                 let s = match self.timeline.cursor {
-                    Some(at) => *self.track_timelines.get(k)?.nearest(at)?,
+                    Some(at) => *self.recording.track_timelines.get(k)?.nearest(at)?,
                     None => t.latest?,
                 };
                 Some(Companion {
@@ -127,16 +129,17 @@ impl GaitlabApp {
     /// The model the simulation runs (the edited one before the first publication).
     fn latest_model(&self) -> Result<BipedModel> {
         let model = self
+            .link
             .latest
             .as_ref()
             .map(|l| l.applied.model)
-            .unwrap_or(self.config.model);
+            .unwrap_or(self.link.config.model);
         Ok(model.build()?)
     }
 
     /// The viewport's HUD lines (time, step, joint errors) and the failure warning.
     pub(super) fn hud(&self) -> (Vec<String>, Option<String>) {
-        match &self.latest {
+        match &self.link.latest {
             Some(l) => {
                 let timeline = match (self.timeline.cursor, self.timeline.replay) {
                     (None, _) => HudMode::Live,
@@ -145,7 +148,7 @@ impl GaitlabApp {
                 };
                 // a narrow viewport (presenter mode at 1024x640: 445 points) gets the
                 // short lines, so that the HUD keeps clear of the figure
-                let width = self.viewport_rect.width();
+                let width = self.layout.viewport_rect.width();
                 let compact = width > 0.0 && width < COMPACT_HUD_BELOW;
                 let hud = hud_lines(
                     self.shown_sample().as_ref(),
@@ -165,7 +168,8 @@ impl GaitlabApp {
 
     /// Labels above the compared bipeds (main first); none when running alone.
     pub(super) fn run_labels(&self) -> Vec<(String, [f32; 4])> {
-        self.latest
+        self.link
+            .latest
             .as_ref()
             .map(|l| {
                 let mut v = Vec::new();

@@ -17,12 +17,12 @@ impl GaitlabApp {
                 SaveContext::default()
             };
             let mut app = WindowContext {
-                area: self.windows_area,
-                config: &self.config,
+                area: self.layout.windows_area,
+                config: &self.link.config,
                 settings: &self.settings,
                 export_dir: &self.export_dir,
                 save: &save,
-                history: &mut self.history,
+                history: &mut self.runs.history,
                 requests: Vec::new(),
             };
             self.windows.get_mut(k).ui(ctx, &mut app);
@@ -38,7 +38,7 @@ impl GaitlabApp {
                 AppRequest::Say(text, error) => self.say(text, error),
                 AppRequest::LoadConfig(config, what) => self.load_config(*config, &what),
                 AppRequest::SetConfig(config) => {
-                    self.config = *config;
+                    self.link.config = *config;
                     self.send_config_if_valid();
                 }
                 AppRequest::Play => self.set_playing(true),
