@@ -1,9 +1,11 @@
 //! The live comparison table of the plots panel, and [`TrackView`]: one run as the
 //! plots see it.
 
-use super::plot_buffer::PlotBuffer;
-use crate::sim::{MetricsAccumulator, N};
 use egui::{Color32, Ui};
+
+use crate::sim::{MetricsAccumulator, N};
+
+use super::plot_buffer::PlotBuffer;
 
 /// One run as the plots see it (the main run or a compared one).
 pub struct TrackView<'a> {

@@ -2,14 +2,19 @@
 //! live plots below, a status bar. The simulation runs on its own thread
 //! ([`sim_thread`]); the UI only reads what it publishes.
 //!
-//! [`GaitlabApp`] is built here and lays out each frame; its other jobs live in their
-//! own modules: `state` (start options, what is remembered), `sync` (to and from the
-//! simulation thread), `view_input` (what the viewport is given), `files`
-//! (screenshots, CSV, presets; `save_paths` names the files, `paths_window` asks
-//! for them without a file dialog), `menu` (menu bar, report), `controls` (left panel),
-//! `status` (status bar), `tools` (the gain map and auto-tune windows), `timeline`,
-//! `history` (run history), `lessons`, `animation` (GIF export), `shortcuts` and
-//! `script` (scripted run, frame benchmark).
+//! [`GaitlabApp`] is built here and lays out each frame; its state is grouped by job:
+//! `sim_link` (the simulation thread, the configuration, what was sent and read),
+//! `recording` (the recent samples, the runs), `layout` (camera, viewport, panels),
+//! `automation` (scripted run, frame benchmark, soak) and `windows` (every window,
+//! each behind the one trait of `window`, what they ask done by `window_requests`).
+//! Its other jobs live in their own modules: `state` (start options, what is
+//! remembered), `sync` (to and from the simulation thread), `view_input` (what the
+//! viewport is given), `files` (screenshots, CSV, presets; `save_paths` names the
+//! files, `paths_window` asks for them without a file dialog), `menu` (menu bar),
+//! `report_window` (the report), `controls` (left panel; `panels` draws each
+//! section), `status` (status bar), `tools` (the gain map and auto-tune windows, whose
+//! run row is `job_controls`), `timeline`, `history` (run history), `lessons`,
+//! `animation` (GIF export), `shortcuts` and `script` (scripted run, frame benchmark).
 
 pub mod animation;
 mod automation;

@@ -1,11 +1,13 @@
 //! The plots of the plots panel: a plot against time with the app's conventions,
 //! a joint plot (shared or one per joint), its right-click menu.
 
-use super::colors::JOINT_COLORS;
-use super::plot_values::{grid_steps, plot_csv, readout, run_line_style, y_label_rule};
-use crate::sim::{JOINT_NAMES, N, Sample};
 use egui::{Color32, Ui};
 use egui_plot::{Line, Plot, PlotPoints};
+
+use crate::sim::{JOINT_NAMES, N, Sample};
+
+use super::colors::JOINT_COLORS;
+use super::plot_values::{grid_steps, plot_csv, readout, run_line_style, y_label_rule};
 
 /// Samples where joint i is at its torque limit, as plot points (t, τ).
 pub(super) fn saturation_points(points: &[&Sample], i: usize) -> Vec<[f64; 2]> {

@@ -1,6 +1,11 @@
 //! Live plots (egui_plot): tracking errors and torques per joint over a scrolling
 //! window, q against q_d, the sliding surface, the disturbance. The buffer is bounded.
 
+use egui::{Color32, Ui};
+use egui_plot::{Legend, Line};
+
+use crate::sim::{JOINT_NAMES, N, Sample};
+
 pub use super::colors::JOINT_COLORS;
 use super::comparison_table::color32;
 pub use super::comparison_table::{TrackView, comparison_table_ui};
@@ -13,9 +18,6 @@ use super::plot_series::{cursor_line, joint_plot, series, time_plot};
 pub use super::plot_values::{
     grid_steps, nearest_sample, nice_step, plot_csv, readout, run_line_style, y_label_rule,
 };
-use crate::sim::{JOINT_NAMES, N, Sample};
-use egui::{Color32, Ui};
-use egui_plot::{Legend, Line};
 
 pub const MIN_PLOT_WIDTH: f32 = 170.0;
 /// Room left right of each plot, in points, for the half of its last time label that

@@ -1,16 +1,19 @@
 //! The simulation thread's loop ([`Worker`]): it owns the [`Simulation`], takes
 //! commands, steps in real time × a speed factor, and publishes snapshots.
 
-use super::sample_ring::{HandoffStats, MAX_CHUNK, SampleRing, publish_timed};
-use super::sim_messages::{
-    MAX_COMPARE_RECORDED, MAX_RECORDED, RunStatus, Shared, SimCommand, Speed, Track,
-};
-use crate::sim::{Config, ControllerParams, MetricsAccumulator, Sample, Simulation};
-use arc_swap::ArcSwap;
 use std::collections::VecDeque;
 use std::sync::Arc;
 use std::sync::mpsc::{self, Receiver, RecvTimeoutError};
 use std::time::{Duration, Instant};
+
+use arc_swap::ArcSwap;
+
+use crate::sim::{Config, ControllerParams, MetricsAccumulator, Sample, Simulation};
+
+use super::sample_ring::{HandoffStats, MAX_CHUNK, SampleRing, publish_timed};
+use super::sim_messages::{
+    MAX_COMPARE_RECORDED, MAX_RECORDED, RunStatus, Shared, SimCommand, Speed, Track,
+};
 
 /// A comparison run inside the worker.
 struct CompareRun {

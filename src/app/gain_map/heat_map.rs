@@ -1,10 +1,12 @@
 //! The heat map: viridis cells, failed ones grey with a cross, tick labels and a
 //! colour bar.
 
-use super::job::CellView;
+use egui::{Color32, FontId, Pos2, Rect, Sense, Stroke, Vec2};
+
 use crate::app::number_text::short;
 use crate::sweep::{self, Sweep};
-use egui::{Color32, FontId, Pos2, Rect, Sense, Stroke, Vec2};
+
+use super::job::CellView;
 
 fn viridis(t: f64) -> Color32 {
     let c = colorous::VIRIDIS.eval_continuous(t.clamp(0.0, 1.0));

@@ -1,11 +1,13 @@
 //! A gain map running on a background thread ([`MapJob`]) and its cells as the map
 //! draws them ([`CellView`]).
 
+use std::sync::{Arc, Mutex};
+
+use rayon::prelude::*;
+
 use crate::app::background_job::{BackgroundJob, JobState, Shared};
 use crate::app::job_controls::ToolJob;
 use crate::sweep::{self, CellResult, METRICS, Status, Sweep};
-use rayon::prelude::*;
-use std::sync::{Arc, Mutex};
 
 /// A cell as the map draws it.
 #[derive(Clone, Copy, Debug, PartialEq)]

@@ -1,9 +1,10 @@
 //! The Gain map window's state ([`GainMapState`]) and what it asks of the app
 //! ([`MapAction`]).
 
+use crate::sim::Config;
+
 use super::job::MapJob;
 use super::spec::MapSpec;
-use crate::sim::Config;
 
 /// What the window asks the app to do.
 #[derive(Clone, Debug, PartialEq)]

@@ -1,16 +1,18 @@
 //! The Gain map window's contents ([`gain_map_ui`]): the form, the run row, the map
 //! and the hovered cell.
 
-use super::heat_map::heat_map;
-use super::job::{CellView, MapJob};
-use super::spec::{AxisSpec, MAX_MAP_STEPS, MapSpec};
-use super::state::{GainMapState, MapAction};
+use egui::Color32;
+
 use crate::app::background_job::JobState;
 use crate::app::job_controls::job_controls;
 use crate::app::number_text::short;
 use crate::sim::Config;
 use crate::sweep::{self, METRICS, Sweep};
-use egui::Color32;
+
+use super::heat_map::heat_map;
+use super::job::{CellView, MapJob};
+use super::spec::{AxisSpec, MAX_MAP_STEPS, MapSpec};
+use super::state::{GainMapState, MapAction};
 
 fn axis_form(ui: &mut egui::Ui, name: &str, axis: &mut AxisSpec, keys: &[String], base: &Config) {
     ui.horizontal(|ui| {

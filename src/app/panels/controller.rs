@@ -1,8 +1,10 @@
 //! The controller panel: the law, ankle actuation and gains.
 
-use super::widgets::per_joint;
-use crate::sim::{Config, ControllerKind};
 use egui::Ui;
+
+use crate::sim::{Config, ControllerKind};
+
+use super::widgets::per_joint;
 
 /// Controller choice, ankle actuation and gains. Returns true on a change.
 pub fn gains_ui(ui: &mut Ui, config: &mut Config, same: &mut bool) -> bool {

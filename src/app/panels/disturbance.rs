@@ -1,8 +1,10 @@
 //! The disturbance panel (eq. (50)).
 
-use super::widgets::number;
-use crate::sim::{Config, JOINT_NAMES, N};
 use egui::Ui;
+
+use crate::sim::{Config, JOINT_NAMES, N};
+
+use super::widgets::number;
 
 /// The disturbance of eq. (50). Returns true on a change.
 pub fn disturbance_ui(ui: &mut Ui, config: &mut Config) -> bool {

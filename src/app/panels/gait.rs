@@ -1,8 +1,10 @@
 //! The gait panel (Section III).
 
-use super::widgets::{number_marked, reset_and_error};
-use crate::sim::{GaitParams, JOINT_NAMES};
 use egui::{RichText, Ui};
+
+use crate::sim::{GaitParams, JOINT_NAMES};
+
+use super::widgets::{number_marked, reset_and_error};
 
 /// Gait parameters (Section III); shows why an invalid gait is refused. With
 /// `periodic` on (the default), x_hip follows L_SL/4, the condition for the relabeled

@@ -1,8 +1,10 @@
 //! The model panel (Table II).
 
-use super::widgets::{number, reset_and_error};
-use crate::sim::{LinkParams, ModelParams};
 use egui::{RichText, Ui};
+
+use crate::sim::{LinkParams, ModelParams};
+
+use super::widgets::{number, reset_and_error};
 
 fn link_ui(ui: &mut Ui, name: &str, link: &mut LinkParams) -> bool {
     let mut changed = false;

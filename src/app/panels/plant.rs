@@ -1,8 +1,10 @@
 //! The plant panel: mismatch with the model, actuator limits.
 
-use super::widgets::number;
-use crate::sim::{Config, JOINT_NAMES, N};
 use egui::{RichText, Ui};
+
+use crate::sim::{Config, JOINT_NAMES, N};
+
+use super::widgets::number;
 
 /// The plant's mismatch with the model and the actuator limits; shows both parameter
 /// sets and their difference. Returns true on a change.

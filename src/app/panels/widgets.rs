@@ -1,8 +1,9 @@
 //! The panels' shared widgets: a number with its unit, an angle, a value per joint,
 //! a reset button with the reason a section is not applied.
 
-use crate::sim::{JOINT_NAMES, N};
 use egui::{RichText, Ui};
+
+use crate::sim::{JOINT_NAMES, N};
 
 /// A slider plus an exact-value field, with a unit and a tooltip.
 pub fn number(

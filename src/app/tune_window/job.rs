@@ -1,10 +1,11 @@
 //! A tuning running on a background thread ([`TuneJob`]).
 
+use std::sync::{Arc, Mutex};
+
 use crate::app::background_job::{BackgroundJob, JobState, Shared};
 use crate::app::job_controls::ToolJob;
 use crate::sim::Config;
 use crate::tune::{Evaluation, Outcome, Tuning};
-use std::sync::{Arc, Mutex};
 
 /// What the search has found so far.
 #[derive(Default)]

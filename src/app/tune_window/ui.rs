@@ -1,14 +1,16 @@
 //! The Auto-tune window's state ([`TuneState`]) and contents ([`tune_ui`]).
 
-use super::job::TuneJob;
-use super::spec::{MAX_TUNE_STEPS, TuneSpec};
+use egui::Color32;
+
 use crate::app::background_job::JobState;
 use crate::app::job_controls::job_controls;
 use crate::app::number_text::short;
 use crate::sim::Config;
 use crate::sweep::METRICS;
 use crate::tune::{self, Evaluation, Tuning};
-use egui::Color32;
+
+use super::job::TuneJob;
+use super::spec::{MAX_TUNE_STEPS, TuneSpec};
 
 /// What the window asks the app to do.
 #[derive(Clone, Debug, PartialEq)]
