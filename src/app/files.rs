@@ -11,7 +11,7 @@ use crate::export;
 use crate::sim::Config;
 
 use super::GaitlabApp;
-use super::paths_window::{PathRequest, PathsForm, paths_form_ui};
+use super::paths_window::{PathRequest, PathsForm};
 use super::save_paths::{self, FileAction, SaveContext};
 
 /// What a screenshot covers.
@@ -45,7 +45,7 @@ impl GaitlabApp {
             repaint.request_repaint();
         });
         let ppp = ctx.pixels_per_point();
-        let r = self.viewport_rect;
+        let r = self.layout.viewport_rect;
         self.pending_shots.push(PendingShot {
             kind,
             path,
@@ -115,14 +115,14 @@ impl GaitlabApp {
 
     /// Writes the recorded run as CSV (same columns as `gaitlab run --csv`).
     pub fn export_csv(&mut self, path: &Path) -> Result<usize> {
-        let samples = self.sim.recorded();
+        let samples = self.link.sim.recorded();
         export::write_csv(path, &samples)?;
         Ok(samples.len())
     }
 
     /// Writes the current parameters as a preset file.
     pub fn save_preset(&mut self, path: &Path) -> Result<()> {
-        let mut c = self.config;
+        let mut c = self.link.config;
         if self.settings.endless {
             c.simulation.steps = 1;
         }
@@ -138,14 +138,14 @@ impl GaitlabApp {
     /// The labels the default names and the compare export use: the main run's
     /// controller and the runs beside it.
     pub(super) fn save_context(&self) -> SaveContext {
-        match &self.latest {
+        match &self.link.latest {
             Some(l) => SaveContext {
                 main_label: l.applied.controller.kind.label().to_string(),
                 compared_labels: l.tracks.iter().map(|t| t.label.clone()).collect(),
             },
             None => SaveContext {
-                main_label: self.config.controller.kind.label().to_string(),
-                compared_labels: self.comparisons.iter().map(|c| c.0.clone()).collect(),
+                main_label: self.link.config.controller.kind.label().to_string(),
+                compared_labels: self.link.comparisons.iter().map(|c| c.0.clone()).collect(),
             },
         }
     }
@@ -158,7 +158,7 @@ impl GaitlabApp {
     /// Opens the paths window on `action`, its free default path filled in.
     pub(super) fn open_paths_window(&mut self, action: FileAction) {
         let form = PathsForm::new(action, &self.export_dir, &self.save_context());
-        self.paths_form = Some(form);
+        self.windows.paths.form = Some(form);
     }
 
     /// A File menu action: the native dialog (which asks before replacing the file
@@ -178,7 +178,7 @@ impl GaitlabApp {
         if existing.is_empty() {
             self.perform(ctx, &PathRequest { action, path });
         } else {
-            self.paths_form = Some(PathsForm::confirming(action, path, existing));
+            self.windows.paths.form = Some(PathsForm::confirming(action, path, existing));
         }
     }
 
@@ -207,6 +207,8 @@ impl GaitlabApp {
     pub(super) fn quick_save(&mut self, ctx: &egui::Context, action: FileAction) {
         let save = self.save_context();
         let base = self
+            .windows
+            .paths
             .last_paths
             .get(&action)
             .cloned()
@@ -249,9 +251,9 @@ impl GaitlabApp {
         }
         let default_name = self.save_context().default_name(action);
         if save_paths::is_numbered_default(&path, &default_name) {
-            self.last_paths.remove(&action);
+            self.windows.paths.last_paths.remove(&action);
         } else {
-            self.last_paths.insert(action, path);
+            self.windows.paths.last_paths.insert(action, path);
         }
     }
 
@@ -259,10 +261,10 @@ impl GaitlabApp {
     /// per run ([`save_paths::run_csv_paths`]).
     pub fn export_csvs(&mut self, path: &Path) -> Result<Vec<(PathBuf, usize)>> {
         let save = self.save_context();
-        let mut runs = vec![self.sim.recorded()];
+        let mut runs = vec![self.link.sim.recorded()];
         if save.comparing() {
             let n = save.compared_labels.len();
-            runs.extend(self.sim.read_tracks_since(&vec![0; n]));
+            runs.extend(self.link.sim.read_tracks_since(&vec![0; n]));
         }
         let mut paths = save.targets(FileAction::Csv, path);
         // (a comparison changing between the two reads: the runs both know)
@@ -302,30 +304,6 @@ impl GaitlabApp {
         {
             Ok(c) => self.load_config(c, &path.display().to_string()),
             Err(e) => self.say(format!("cannot load preset: {e:#}"), true),
-        }
-    }
-
-    /// The "Save and open by path" window ([`paths_form_ui`]).
-    pub(super) fn paths_window(&mut self, ctx: &egui::Context) {
-        let Some(mut form) = self.paths_form.take() else {
-            return;
-        };
-        let save = self.save_context();
-        let mut open = true;
-        let mut request = None;
-        egui::Window::new("Save and open by path")
-            .constrain_to(self.windows_area)
-            .default_width(560.0)
-            .open(&mut open)
-            .resizable(true)
-            .show(ctx, |ui| request = paths_form_ui(ui, &mut form, &save));
-        if open {
-            self.paths_form = Some(form);
-        }
-        // accepted: done, like a dialog (the status bar says how it went)
-        if let Some(r) = request {
-            self.paths_form = None;
-            self.perform(ctx, &r);
         }
     }
 }

@@ -2,38 +2,53 @@
 //! live plots below, a status bar. The simulation runs on its own thread
 //! ([`sim_thread`]); the UI only reads what it publishes.
 //!
-//! [`GaitlabApp`] is built here and lays out each frame; its other jobs live in their
-//! own modules: `state` (start options, what is remembered), `sync` (to and from the
-//! simulation thread), `view_input` (what the viewport is given), `files`
-//! (screenshots, CSV, presets; `save_paths` names the files, `paths_window` asks
-//! for them without a file dialog), `menu` (menu bar, report), `controls` (left panel),
-//! `status` (status bar), `tools` (the gain map and auto-tune windows), `timeline`,
-//! `history` (run history), `lessons`, `animation` (GIF export), `shortcuts` and
-//! `script` (scripted run, frame benchmark).
+//! [`GaitlabApp`] is built here and lays out each frame; its state is grouped by job:
+//! `sim_link` (the simulation thread, the configuration, what was sent and read),
+//! `recording` (the recent samples, the runs), `layout` (camera, viewport, panels),
+//! `automation` (scripted run, frame benchmark, soak) and `windows` (every window,
+//! each behind the one trait of `window`, what they ask done by `window_requests`).
+//! Its other jobs live in their own modules: `state` (start options, what is
+//! remembered), `sync` (to and from the simulation thread), `view_input` (what the
+//! viewport is given), `files` (screenshots, CSV, presets; `save_paths` names the
+//! files, `paths_window` asks for them without a file dialog), `menu` (menu bar),
+//! `report_window` (the report), `controls` (left panel; `panels` draws each
+//! section), `status` (status bar), `tools` (the gain map and auto-tune windows, whose
+//! run row is `job_controls`), `timeline`, `history` (run history), `lessons`,
+//! `animation` (GIF export), `shortcuts` and `script` (scripted run, frame benchmark).
 
 pub mod animation;
+mod automation;
 pub mod background_job;
 mod colors;
+mod comparison_table;
 mod controls;
 mod files;
 pub mod gain_map;
 mod help;
 pub mod history;
 pub mod history_window;
+mod job_controls;
+mod layout;
 pub mod lessons;
 mod menu;
+mod number_text;
 pub mod panels;
 pub mod paths_window;
 pub mod plot_buffer;
 pub mod plot_controls;
+mod plot_series;
 pub mod plot_values;
 pub mod plots;
+mod recording;
+mod report_window;
 pub mod sample_ring;
 pub mod save_paths;
 mod script;
 mod shortcuts;
+mod sim_link;
 pub mod sim_messages;
 pub mod sim_thread;
+mod sim_worker;
 pub mod soak;
 mod state;
 mod status;
@@ -43,22 +58,28 @@ mod tools;
 pub mod tune_window;
 mod view_input;
 pub mod viewport;
+mod window;
+mod window_requests;
+mod windows;
 
 use std::time::Instant;
 
 use anyhow::{Context, Result};
 
 use crate::render::pipeline::StickRenderer;
-use crate::render::{ViewControl, WorldPose};
 use crate::sim::{Config, ControllerKind, ControllerParams};
 
+use automation::Automation;
 use files::PendingShot;
-use menu::ReportJob;
+use layout::Layout;
+use lessons::LessonsWindow;
 use panels::UiSettings;
 use plots::PlotBuffer;
+use recording::{Recording, Runs};
+use sim_link::SimLink;
 use sim_thread::{RunStatus, SimCommand, SimHandle, Speed};
 use state::Persisted;
-use view_input::SwingPathCache;
+use windows::Windows;
 
 pub use files::{ShotKind, save_color_image};
 pub use script::print_frame_stats;
@@ -80,74 +101,27 @@ pub const TRACK_COLORS: [[f32; 4]; 4] = [
 
 /// The gaitlab window.
 pub struct GaitlabApp {
-    sim: SimHandle,
-    config: Config,
+    /// The simulation thread, the configuration and what was sent of it.
+    link: SimLink,
     settings: UiSettings,
-    last_sent: Config,
-    gait_error: Option<String>,
-    model_error: Option<String>,
-    cursor: u64,
-    generation: u64,
-    buffer: PlotBuffer,
-    latest: Option<sim_thread::Shared>,
-    camera: ViewControl,
-    viewport_rect: egui::Rect,
-    /// Where windows may go: the window below the menu bar, which they must not hide.
-    windows_area: egui::Rect,
+    /// The recent samples plotted and drawn.
+    recording: Recording,
+    /// The closed runs and the one being recorded.
+    runs: Runs,
+    /// The camera, the viewport and the panels' layout.
+    layout: Layout,
     message: Option<(String, bool, Instant)>,
     /// The folder default paths are in: the working folder, then the last one written.
     export_dir: std::path::PathBuf,
-    /// The "Save and open by path" window, when open.
-    paths_form: Option<paths_window::PathsForm>,
-    /// The path each action last wrote (Ctrl+S and Ctrl+E number on from it).
-    last_paths: std::collections::HashMap<save_paths::FileAction, std::path::PathBuf>,
-    /// The Help window is open.
-    show_help: bool,
-    /// The lessons (Help > Lessons), the page shown, and whether the window is open.
-    lessons: Vec<crate::lessons::Lesson>,
-    lesson_index: usize,
-    show_lessons: bool,
-    /// The folder typed under the lessons.
-    lesson_folder: String,
     pending_shots: Vec<PendingShot>,
     options: AppOptions,
-    script_stage: u8,
-    frame_times: Vec<f64>,
-    last_frame: Option<Instant>,
+    /// The scripted run, the frame benchmark, the soak.
+    automation: Automation,
     playing: bool,
-    trail: Vec<WorldPose>,
-    trail_last_t: f64,
-    persist: bool,
-    report_job: Option<ReportJob>,
-    /// Controllers running beside the main one.
-    comparisons: Vec<(String, ControllerParams)>,
-    track_cursors: Vec<u64>,
-    track_buffers: Vec<PlotBuffer>,
-    swing_path_cache: Option<SwingPathCache>,
-    /// The timeline's cursor, and every 10 ms of the last 120 s of the main run and
-    /// of each compared one.
+    /// The timeline's cursor.
     timeline: timeline::Timeline,
-    timeline_buffer: timeline::TimelineBuffer,
-    track_timelines: Vec<timeline::TimelineBuffer>,
-    /// The closed runs, the run being recorded (since the last reset or parameter
-    /// change: what the live table shows), and the history window.
-    history: history::History,
-    segment: history::Segment,
-    history_view: history_window::HistoryView,
-    show_history: bool,
-    /// File › Export animation: the form, whether it is open, the clip being rendered.
-    animation_form: animation::AnimationForm,
-    show_animation: bool,
-    animation_job: Option<animation::AnimationJob>,
-    /// The window height the plots panel was laid out for, and that layout's number.
-    plots_layout: (f32, u64),
-    /// The same for the controls panel and the window's width.
-    controls_layout: (f32, u64),
-    soak: Option<soak::Soak>,
-    /// Tools > Gain map and Tools > Auto-tune: their forms, jobs and windows.
-    gain_map: gain_map::GainMapState,
-    /// Made on first opening, its ranges from the configuration of that moment.
-    tune: Option<tune_window::TuneState>,
+    /// The windows: lessons, history, tools, export, help, paths, report.
+    windows: Windows,
 }
 
 impl GaitlabApp {
@@ -238,63 +212,34 @@ impl GaitlabApp {
         let start_lesson = options.lesson;
         let export_dir = std::env::current_dir().unwrap_or_else(|_| ".".into());
         let mut app = Self {
-            sim,
-            last_sent: config,
-            config,
+            link: SimLink::new(sim, config, comparisons),
             settings,
-            gait_error: None,
-            model_error: None,
-            cursor: 0,
-            generation: 0,
-            buffer: PlotBuffer::default(),
-            latest: None,
-            camera: ViewControl::default(),
-            viewport_rect: egui::Rect::NOTHING,
-            windows_area: egui::Rect::EVERYTHING,
+            recording: Recording::new(),
+            runs: Runs {
+                history: Default::default(),
+                segment: history::Segment::new(config, 0),
+            },
+            layout: Layout::default(),
             message: startup_note.map(|n| (n, true, Instant::now())),
             export_dir: export_dir.clone(),
-            paths_form: None,
-            last_paths: Default::default(),
-            show_help: false,
-            lessons,
-            lesson_index: 0,
-            lesson_folder: "assets/lessons".into(),
-            show_lessons: start_lesson.is_some(),
             pending_shots: Vec::new(),
             options,
-            script_stage: 0,
-            frame_times: Vec::new(),
-            last_frame: None,
-            playing: true,
-            trail: Vec::new(),
-            trail_last_t: f64::NEG_INFINITY,
-            persist: !scripted,
-            report_job: None,
-            comparisons,
-            track_cursors: Vec::new(),
-            track_buffers: Vec::new(),
-            swing_path_cache: None,
-            plots_layout: (0.0, 0),
-            controls_layout: (0.0, 0),
-            timeline: timeline::Timeline::new(),
-            history: Default::default(),
-            segment: history::Segment::new(config, 0),
-            history_view: history_window::HistoryView {
-                folder: export_dir.join("gaitlab-history").display().to_string(),
-                ..Default::default()
+            automation: Automation {
+                script_stage: 0,
+                frame_times: Vec::new(),
+                last_frame: None,
+                soak,
+                persist: !scripted,
             },
-            show_history: false,
-            animation_form: Default::default(),
-            show_animation: false,
-            animation_job: None,
-            timeline_buffer: Default::default(),
-            track_timelines: Vec::new(),
-            soak,
-            gain_map: Default::default(),
-            tune: None,
+            playing: true,
+            timeline: timeline::Timeline::new(),
+            windows: Windows::new(
+                LessonsWindow::new(lessons, start_lesson.is_some()),
+                export_dir.join("gaitlab-history").display().to_string(),
+            ),
         };
         if let Some(i) = start_lesson {
-            app.start_lesson(i);
+            app.start_lesson(&cc.egui_ctx, i);
         }
         Ok(app)
     }
@@ -316,7 +261,7 @@ impl eframe::App for GaitlabApp {
         let ctx = ui.ctx().clone();
         self.record_frame_time();
         self.sync_from_sim();
-        if let Some(status) = self.latest.as_ref().map(|l| l.status.clone()) {
+        if let Some(status) = self.link.latest.as_ref().map(|l| l.status.clone()) {
             self.playing = matches!(status, RunStatus::Playing);
         }
         self.shortcuts(&ctx);
@@ -326,7 +271,7 @@ impl eframe::App for GaitlabApp {
         }
         let frame_s = ctx.input(|i| i.stable_dt as f64).min(0.1);
         self.timeline
-            .advance_replay(frame_s, self.timeline_buffer.range());
+            .advance_replay(frame_s, self.recording.timeline_buffer.range());
         if self.timeline.replay {
             ctx.request_repaint();
         }
@@ -338,16 +283,19 @@ impl eframe::App for GaitlabApp {
         }
         let fps = self.fps();
         let menu = egui::Panel::top("menu").show(ui, |ui| self.menu_bar(ui));
-        self.windows_area = ctx.content_rect().with_min_y(menu.response.rect.bottom());
+        self.layout.windows_area = ctx.content_rect().with_min_y(menu.response.rect.bottom());
         egui::Panel::bottom("status").show(ui, |ui| self.status_bar(ui, fps));
         // the controls take at most 30% of a narrow window (a projector at 1024x640
         // with presenter mode's 1.4 scale is 731 points wide); laid out afresh when the
         // window changes size, like the plots below
         let content = ctx.content_rect();
-        if (content.width() - self.controls_layout.0).abs() > 0.5 {
-            self.controls_layout = (content.width(), self.controls_layout.1.wrapping_add(1));
+        if (content.width() - self.layout.controls_layout.0).abs() > 0.5 {
+            self.layout.controls_layout = (
+                content.width(),
+                self.layout.controls_layout.1.wrapping_add(1),
+            );
         }
-        egui::Panel::left(("controls", self.controls_layout.1))
+        egui::Panel::left(("controls", self.layout.controls_layout.1))
             .default_size((0.3 * content.width()).clamp(220.0, 330.0))
             .resizable(true)
             .show(ui, |ui| {
@@ -357,11 +305,11 @@ impl eframe::App for GaitlabApp {
         // changes it) and keep it when the window is resized: a resize opens the panel
         // afresh at the remembered fraction
         let content_h = ctx.content_rect().height();
-        if (content_h - self.plots_layout.0).abs() > 0.5 {
-            self.plots_layout = (content_h, self.plots_layout.1.wrapping_add(1));
+        if (content_h - self.layout.plots_layout.0).abs() > 0.5 {
+            self.layout.plots_layout = (content_h, self.layout.plots_layout.1.wrapping_add(1));
         }
         let fraction = self.settings.plots_fraction.clamp(0.2, 0.7);
-        let plots = egui::Panel::bottom(("plots", self.plots_layout.1))
+        let plots = egui::Panel::bottom(("plots", self.layout.plots_layout.1))
             .default_size(
                 (fraction * content_h)
                     .max(300.0f32.min(0.45 * content_h))
@@ -381,32 +329,25 @@ impl eframe::App for GaitlabApp {
         let (hud, warning) = self.hud();
         let labels = self.run_labels();
         egui::CentralPanel::default().show(ui, |ui| {
-            self.viewport_rect = viewport::viewport_ui(
+            self.layout.viewport_rect = viewport::viewport_ui(
                 ui,
                 &input,
                 &self.settings,
-                &mut self.camera,
+                &mut self.layout.camera,
                 &hud,
                 warning.as_deref(),
                 &labels,
             );
         });
-        self.paths_window(&ctx);
-        self.help_window(&ctx);
-        self.lessons_window(&ctx);
-        self.history_window(&ctx);
-        self.animation_window(&ctx);
-        self.report_window(&ctx);
-        self.gain_map_window(&ctx);
-        self.tune_window(&ctx);
+        self.draw_windows(&ctx);
         self.run_script(&ctx);
         self.run_bench(&ctx);
         self.run_soak(&ctx);
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
-        if self.persist {
-            Persisted::save(storage, self.config, &self.settings);
+        if self.automation.persist {
+            Persisted::save(storage, self.link.config, &self.settings);
         }
     }
 }
@@ -417,19 +358,25 @@ impl GaitlabApp {
         if timeline::timeline_ui(
             ui,
             &mut self.timeline,
-            self.timeline_buffer.range(),
+            self.recording.timeline_buffer.range(),
             self.playing,
         ) == Some(timeline::TimelineRequest::Live)
         {
             self.set_playing(true);
         }
         let mut others: Vec<plots::TrackView<'_>> = Vec::new();
-        if let Some(l) = &self.latest {
-            for (k, (t, b)) in l.tracks.iter().zip(&self.track_buffers).enumerate() {
+        if let Some(l) = &self.link.latest {
+            for (k, (t, b)) in l
+                .tracks
+                .iter()
+                .zip(&self.recording.track_buffers)
+                .enumerate()
+            {
                 others.push(plots::TrackView {
                     label: t.label.clone(),
                     buffer: b,
                     running: self
+                        .runs
                         .segment
                         .tracks
                         .get(k)
@@ -440,20 +387,26 @@ impl GaitlabApp {
                 });
             }
         }
-        let main = self.latest.as_ref().map(|l| plots::TrackView {
+        let main = self.link.latest.as_ref().map(|l| plots::TrackView {
             label: l.applied.controller.kind.label().to_string(),
-            buffer: &self.buffer,
-            running: self.segment.metrics.clone(),
+            buffer: &self.recording.buffer,
+            running: self.runs.segment.metrics.clone(),
             failed: match &l.status {
                 RunStatus::Failed(m) => Some(m.clone()),
                 _ => None,
             },
             color: TRACK_COLORS[0],
         });
-        self.settings.foot = self.config.feasibility;
+        self.settings.foot = self.link.config.feasibility;
         self.settings.time_cursor = self.timeline.cursor;
         let Some(t) = self.timeline.cursor else {
-            return plots::plots_ui(ui, &self.buffer, main.as_ref(), &others, &mut self.settings);
+            return plots::plots_ui(
+                ui,
+                &self.recording.buffer,
+                main.as_ref(),
+                &others,
+                &mut self.settings,
+            );
         };
         // scrubbing: the plots show the window around the cursor, from the timeline
         let window = self.settings.plot_window_s;
@@ -462,8 +415,9 @@ impl GaitlabApp {
             p.extend(b.around(t, window));
             p
         };
-        let main_buf = around(&self.timeline_buffer);
-        let track_bufs: Vec<PlotBuffer> = self.track_timelines.iter().map(around).collect();
+        let main_buf = around(&self.recording.timeline_buffer);
+        let track_bufs: Vec<PlotBuffer> =
+            self.recording.track_timelines.iter().map(around).collect();
         let main = main.map(|m| plots::TrackView {
             buffer: &main_buf,
             ..m

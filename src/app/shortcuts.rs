@@ -8,6 +8,7 @@ use egui::{Key, KeyboardShortcut, Modifiers};
 use super::GaitlabApp;
 use super::save_paths::FileAction;
 use super::sim_thread::SimCommand;
+use super::window::AppWindow;
 
 impl GaitlabApp {
     pub(super) fn shortcuts(&mut self, ctx: &egui::Context) {
@@ -38,17 +39,19 @@ impl GaitlabApp {
             self.timeline_key(right, left, shift, home);
         }
         if l {
-            self.show_lessons = !self.show_lessons;
+            let open = self.windows.lessons.is_open();
+            self.windows.lessons.set_open(!open);
         }
         if ctx.input(|i| i.key_pressed(Key::H) && i.modifiers.is_none()) {
-            self.show_history = !self.show_history;
+            let open = self.windows.history.is_open();
+            self.windows.history.set_open(!open);
         }
         if space {
             self.timeline.to_end();
             self.set_playing(!self.playing);
         }
         if r {
-            self.sim.send(SimCommand::Reset);
+            self.link.sim.send(SimCommand::Reset);
         }
     }
 
@@ -59,11 +62,12 @@ impl GaitlabApp {
         if self.playing {
             self.set_playing(false);
         }
-        let range = self.timeline_buffer.range();
+        let range = self.recording.timeline_buffer.range();
         let step_s = self
+            .link
             .latest
             .as_ref()
-            .map_or(self.config.gait.step_period_s, |l| {
+            .map_or(self.link.config.gait.step_period_s, |l| {
                 l.applied.gait.step_period_s
             });
         let by = if shift {
@@ -86,12 +90,15 @@ impl GaitlabApp {
             && !shift
         {
             let rk4 = self
+                .link
                 .latest
                 .as_ref()
-                .map_or(self.config.simulation.dt_s, |l| l.applied.simulation.dt_s);
+                .map_or(self.link.config.simulation.dt_s, |l| {
+                    l.applied.simulation.dt_s
+                });
             let n = (dt / rk4).round().clamp(1.0, 100.0) as usize;
             for _ in 0..n {
-                self.sim.send(SimCommand::Step);
+                self.link.sim.send(SimCommand::Step);
             }
         }
     }
