@@ -1,50 +1,25 @@
-//! `config_keys::unused_gain` names exactly the gains a law does not read, checked
-//! against runs: a gain read changes the torques, any other changes nothing bit for bit.
+//! Fields set by their path: `unused_gain` names exactly the gains a law ignores, and
+//! the typed fields agree with the TOML table route for every key.
 
 use gaitlab_sim::{self as sim, Config, ControllerKind};
 use gaitlab_study::config_keys::unused_gain;
 
-/// Each law reads the gains it names and no other: on case 2 (the disturbance of
-/// eq. 50 keeps the errors away from 0), scaling a gain it reads changes the torques
-/// of one step, and scaling any other leaves every torque and angle bit for bit as it
-/// was. `config_keys::unused_gain` says so for exactly the others.
+/// `unused_gain` names exactly the gains a law does not read: [`ControllerKind::gains`],
+/// which `gaitlab-sim`'s control-law suite holds against runs (a gain read changes the
+/// torques, any other changes nothing bit for bit), for every law, every gain, one
+/// joint's or all; and it says nothing of keys that are not a controller's gains.
 #[test]
-fn each_law_reads_its_own_gains_and_no_other() {
-    let all = ["kp", "kd", "lambda", "k", "phi"];
+fn unused_gain_names_exactly_the_gains_a_law_ignores() {
     let mut checked = 0;
     for kind in ControllerKind::ALL {
         let mut base = Config::preset("case2-smc").unwrap();
         base.controller.kind = kind;
-        base.simulation.steps = 1;
-        let reference = sim::run(&base).unwrap().samples;
-        for gain in all {
-            let mut c = base;
-            let g = &mut c.controller;
-            let field = match gain {
-                "kp" => &mut g.kp,
-                "kd" => &mut g.kd,
-                "lambda" => &mut g.lambda,
-                "k" => &mut g.k,
-                _ => &mut g.phi,
-            };
-            field.iter_mut().for_each(|v| *v *= 1.5);
-            let run = sim::run(&c).unwrap().samples;
-            assert_eq!(run.len(), reference.len());
-            let same = run
-                .iter()
-                .zip(&reference)
-                .all(|(a, b)| a.tau == b.tau && a.q == b.q);
+        for gain in ["kp", "kd", "lambda", "k", "phi"] {
             let read = kind.gains().contains(&gain);
-            assert_eq!(same, !read, "{} and {gain}", kind.label());
             let key = format!("controller.{gain}");
-            let said = unused_gain(&c, &key);
-            assert_eq!(
-                said.is_some(),
-                !read,
-                "{} and {key}: {said:?}",
-                kind.label()
-            );
-            assert_eq!(unused_gain(&c, &format!("{key}[2]")).is_some(), !read);
+            let said = unused_gain(&base, &key);
+            assert_eq!(said.is_some(), !read, "{} and {key}: {said:?}", kind.label());
+            assert_eq!(unused_gain(&base, &format!("{key}[2]")).is_some(), !read);
             if let Some(m) = said {
                 assert!(
                     m.starts_with(&format!("{} does not read {key}:", kind.label())),
@@ -56,7 +31,6 @@ fn each_law_reads_its_own_gains_and_no_other() {
             }
             checked += 1;
         }
-        // not a gain, or not the controller's: nothing to say
         for key in [
             "gait.step_length_m",
             "controller.ankle_actuated",
