@@ -1,0 +1,103 @@
+#!/usr/bin/env python3
+"""Import circles between the files of a crate: `tools/import-circles.py DIR...`.
+
+DIR is a crate's source root (the folder of its lib.rs or of the root crate's src/).
+A file imports another when it names it by path (`crate::a::b`, `super::b`, or a
+module inside `use crate::{...}` / `use super::{...}`); the test modules at the end of a
+file (`#[cfg(test)]`) and the tests/ and benches/ folders are left out, and so are the
+folders of other crates nested in DIR (a Cargo.toml of their own). Prints each circle
+(a strongly connected set of two or more files) and exits 1 when there is one.
+"""
+import os
+import re
+import sys
+
+
+def modules(root):
+    found = {}
+    for dirpath, dirnames, filenames in os.walk(root):
+        rel = os.path.relpath(dirpath, root)
+        if rel != "." and os.path.exists(os.path.join(dirpath, "Cargo.toml")):
+            dirnames[:] = []
+            continue
+        dirnames[:] = [d for d in dirnames if d not in ("tests", "benches")]
+        for f in filenames:
+            if f.endswith(".rs"):
+                path = os.path.join(dirpath, f)
+                name = os.path.relpath(path, root)[:-3].replace(os.sep, "::")
+                name = re.sub(r"(^|::)(mod|lib|main)$", "", name)
+                text = open(path, encoding="utf-8").read()
+                cut = text.find("#[cfg(test)]")
+                found[name] = re.sub(r"//.*", "", text if cut < 0 else text[:cut])
+    return found
+
+
+def edges(mods):
+    out = {m: set() for m in mods}
+    for m, text in mods.items():
+        parent = "::".join(m.split("::")[:-1])
+
+        def add(path, base):
+            parts = path.split("::")
+            for k in range(len(parts), 0, -1):
+                c = "::".join(([base] if base else []) + parts[:k])
+                if c in mods and c != m and c != "":
+                    out[m].add(c)
+                    return
+
+        for p in re.findall(r"\bcrate::([a-z_]+(?:::[a-z_]+)*)", text):
+            add(p, "")
+        for p in re.findall(r"\bsuper::([a-z_]+(?:::[a-z_]+)*)", text):
+            add(p, parent)
+        for group in re.findall(r"\bcrate::\{([^}]*)\}", text):
+            for p in re.findall(r"\b([a-z_]+)\b", group):
+                add(p, "")
+        for group in re.findall(r"\bsuper::\{([^}]*)\}", text):
+            for p in re.findall(r"\b([a-z_]+)\b", group):
+                add(p, parent)
+    return out
+
+
+def circles(graph):
+    index, low, stack, on, found = {}, {}, [], set(), []
+    counter = [0]
+    sys.setrecursionlimit(10000)
+
+    def visit(v):
+        index[v] = low[v] = counter[0]
+        counter[0] += 1
+        stack.append(v)
+        on.add(v)
+        for w in graph[v]:
+            if w not in index:
+                visit(w)
+                low[v] = min(low[v], low[w])
+            elif w in on:
+                low[v] = min(low[v], index[w])
+        if low[v] == index[v]:
+            comp = []
+            while True:
+                w = stack.pop()
+                on.discard(w)
+                comp.append(w)
+                if w == v:
+                    break
+            if len(comp) > 1:
+                found.append(sorted(comp))
+
+    for v in graph:
+        if v and v not in index:
+            visit(v)
+    return found
+
+
+status = 0
+for root in sys.argv[1:]:
+    mods = modules(root)
+    found = circles(edges(mods))
+    for c in found:
+        print(f"{root}: circle: {' <-> '.join(c)}")
+        status = 1
+    if not found:
+        print(f"{root}: no import circle between its {len(mods)} files")
+sys.exit(status)
