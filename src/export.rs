@@ -180,13 +180,14 @@ pub fn csv_row(s: &Sample) -> Vec<String> {
     r
 }
 
-/// Writes CSV rows as samples arrive, through one reused buffer: the run's sink for
+/// Writes CSV rows as samples arrive, through the `csv` crate's writer (numbers in
+/// Rust's shortest round-trip form, formatted in one reused buffer): the run's sink for
 /// `--csv`. Rows are exactly those of [`csv_bytes_with`].
 pub struct CsvSink<W: Write> {
-    out: W,
+    out: csv::Writer<W>,
     effort: bool,
     feasibility: bool,
-    line: String,
+    field: String,
 }
 
 impl<W: Write> CsvSink<W> {
@@ -198,7 +199,7 @@ impl<W: Write> CsvSink<W> {
     /// Writes the header to `out`: the [`csv_header`] columns, then the
     /// [`effort_header`] ones when `effort`, then the [`FEASIBILITY_HEADER`] ones when
     /// `feasibility`.
-    pub fn with_columns(mut out: W, effort: bool, feasibility: bool) -> std::io::Result<Self> {
+    pub fn with_columns(out: W, effort: bool, feasibility: bool) -> std::io::Result<Self> {
         let mut header = csv_header();
         if effort {
             header.extend(effort_header());
@@ -206,42 +207,46 @@ impl<W: Write> CsvSink<W> {
         if feasibility {
             header.extend(FEASIBILITY_HEADER.iter().map(|s| s.to_string()));
         }
-        writeln!(out, "{}", header.join(","))?;
+        let mut out = csv::WriterBuilder::new().from_writer(out);
+        out.write_record(&header)?;
         Ok(Self {
             out,
             effort,
             feasibility,
-            line: String::with_capacity(1024),
+            field: String::with_capacity(32),
         })
     }
 
     /// The writer, flushed.
     pub fn finish(mut self) -> std::io::Result<W> {
         self.out.flush()?;
-        Ok(self.out)
+        self.out.into_inner().map_err(|e| e.into_error())
     }
 }
 
 impl<W: Write> SampleSink for CsvSink<W> {
     fn on_sample(&mut self, s: &Sample) -> std::io::Result<()> {
         use std::fmt::Write as _;
-        let line = &mut self.line;
-        line.clear();
-        let mut first = true;
+        let (out, field) = (&mut self.out, &mut self.field);
+        let mut written = Ok(());
         let mut k = 0;
         row_values(s, self.effort, self.feasibility, |x| {
-            if !first {
-                line.push(',');
-            }
-            first = false;
-            let _ = write!(line, "{x}");
+            let mut put = |v: &dyn std::fmt::Display| {
+                field.clear();
+                let _ = write!(field, "{v}");
+                if written.is_ok() {
+                    written = out.write_field(field.as_bytes());
+                }
+            };
+            put(&x);
             if k == 0 {
-                let _ = write!(line, ",{}", s.step);
+                put(&s.step);
             }
             k += 1;
         });
-        line.push('\n');
-        self.out.write_all(line.as_bytes())
+        written?;
+        // an empty record ends the one the fields above began
+        Ok(out.write_record(std::iter::empty::<&[u8]>())?)
     }
 }
 

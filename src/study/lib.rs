@@ -8,13 +8,14 @@
 //!   (`gaitlab feasible`);
 //! - [`config_keys`] sets a configuration's fields by their path in the preset file, as
 //!   the sweep and the tuner do; [`flag_error`] is the error they give, naming the flag
-//!   to blame.
+//!   to blame; [`csv_record`] writes and reads their CSV records.
 #![warn(missing_docs)]
 // A library a run depends on must not panic on what it is given: unwrap and expect are
 // refused outside tests; an invariant says why where it allows one.
 #![cfg_attr(not(test), deny(clippy::unwrap_used, clippy::expect_used))]
 
 pub mod config_keys;
+pub mod csv_record;
 pub mod feasible_step;
 pub mod flag_error;
 pub mod sweep;

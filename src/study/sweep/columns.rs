@@ -1,6 +1,7 @@
 //! The columns of a sweep's CSV that a cell fills: its metrics (name, unit, meaning),
 //! its status, and the metric read back from a CSV row.
 
+use crate::csv_record;
 use gaitlab_sim::metrics::Metrics;
 use gaitlab_sim::{N, SimError};
 
@@ -116,20 +117,19 @@ pub fn metric_values(
     rows: &[String],
     metric: &str,
 ) -> Result<Vec<Option<f64>>, String> {
-    let columns: Vec<&str> = header.split(',').collect();
+    let columns = csv_record::fields(header)?;
     let col = columns
         .iter()
-        .position(|c| *c == metric)
+        .position(|c| c == metric)
         .ok_or_else(|| format!("no column '{metric}'"))?;
     let status = columns.len() - 1;
-    Ok(rows
-        .iter()
+    rows.iter()
         .map(|r| {
-            let f: Vec<&str> = r.split(',').collect();
-            (f.get(status) == Some(&"ok"))
+            let f = csv_record::fields(r)?;
+            Ok((f.get(status).map(String::as_str) == Some("ok"))
                 .then(|| f.get(col).and_then(|v| v.parse::<f64>().ok()))
                 .flatten()
-                .filter(|v| v.is_finite())
+                .filter(|v| v.is_finite()))
         })
-        .collect())
+        .collect()
 }

@@ -6,6 +6,7 @@ use std::fmt::Write as _;
 use super::columns::{METRICS, Status};
 use super::shard::{PartInfo, Shard};
 use crate::config_keys::{FieldPath, resolve, to_table, with_fields};
+use crate::csv_record;
 use gaitlab_sim::{Config, ValidConfig};
 
 pub use super::axis::{Axis, MAX_CELLS, MAX_POINTS, Which};
@@ -176,15 +177,12 @@ impl Sweep {
 
     /// The CSV header (no newline).
     pub fn header(&self) -> String {
-        let mut h = format!("cell,{}", self.x.0.key);
-        if let Some(y) = self.y() {
-            let _ = write!(h, ",{}", y.key);
-        }
-        for (name, _, _) in METRICS {
-            let _ = write!(h, ",{name}");
-        }
-        h.push_str(",status");
-        h
+        let keys = std::iter::once(self.x.0.key.as_str()).chain(self.y().map(|y| y.key.as_str()));
+        let columns = std::iter::once("cell")
+            .chain(keys)
+            .chain(METRICS.iter().map(|(name, _, _)| *name))
+            .chain(["status"]);
+        csv_record::line(columns)
     }
 
     /// A cell's CSV row (no newline); `metrics` is None for an invalid cell (empty
@@ -196,18 +194,14 @@ impl Sweep {
         status: Status,
     ) -> String {
         let (x, y) = self.values(cell);
-        let mut r = format!("{cell},{x}");
-        if let Some(y) = y {
-            let _ = write!(r, ",{y}");
-        }
+        let mut fields = vec![cell.to_string(), x.to_string()];
+        fields.extend(y.map(|y| y.to_string()));
         match metrics {
-            Some(m) => m.iter().for_each(|v| {
-                let _ = write!(r, ",{v}");
-            }),
-            None => METRICS.iter().for_each(|_| r.push(',')),
+            Some(m) => fields.extend(m.iter().map(f64::to_string)),
+            None => fields.extend(METRICS.iter().map(|_| String::new())),
         }
-        let _ = write!(r, ",{}", status.label());
-        r
+        fields.push(status.label().to_string());
+        csv_record::line(fields)
     }
 
     /// What a shard's comment line says (see [`PartInfo`]).

@@ -4,6 +4,7 @@
 use std::fmt::Write as _;
 
 use super::axis::{Axis, MAX_CELLS};
+use crate::csv_record;
 
 /// Part K of N (K from 1): the cells with `cell % N == K − 1`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -185,15 +186,15 @@ pub fn merge(parts: &[(String, String)]) -> Result<Merged, String> {
                 info.shard.k, info.shard.n
             ));
         }
-        let columns = header.split(',').count();
+        let columns = csv_record::fields(&header)?.len();
         for (i, line) in lines.enumerate() {
             let at = || format!("{name} line {}", i + 3);
-            let cell = line
-                .split(',')
-                .next()
+            let fields = csv_record::fields(line).map_err(|e| format!("{}: {e}", at()))?;
+            let cell = fields
+                .first()
                 .and_then(|c| c.parse::<usize>().ok())
                 .ok_or_else(|| format!("{}: no cell index", at()))?;
-            if line.split(',').count() != columns {
+            if fields.len() != columns {
                 return Err(format!("{}: not {columns} fields", at()));
             }
             if cell >= rows.len() || !info.shard.holds(cell) {

@@ -18,7 +18,12 @@ fn unused_gain_names_exactly_the_gains_a_law_ignores() {
             let read = kind.gains().contains(&gain);
             let key = format!("controller.{gain}");
             let said = unused_gain(&base, &key);
-            assert_eq!(said.is_some(), !read, "{} and {key}: {said:?}", kind.label());
+            assert_eq!(
+                said.is_some(),
+                !read,
+                "{} and {key}: {said:?}",
+                kind.label()
+            );
             assert_eq!(unused_gain(&base, &format!("{key}[2]")).is_some(), !read);
             if let Some(m) = said {
                 assert!(

@@ -16,6 +16,7 @@ use super::spec::{
     Bound, Budget, MAX_BUDGET, MAX_PARAMS, Objective, Param, TuneError, default_bounds,
 };
 use crate::config_keys;
+use crate::csv_record;
 use crate::sweep::{self, METRICS, Status};
 use gaitlab_sim::Config;
 
@@ -301,15 +302,12 @@ impl Tuning {
     /// The convergence CSV's header (no newline): `evaluation,objective,best`, the
     /// tuned keys, the metrics, `status`.
     pub fn csv_header(&self) -> String {
-        let mut h = String::from("evaluation,objective,best");
-        for p in &self.params {
-            let _ = write!(h, ",{}", p.key);
-        }
-        for (name, _, _) in METRICS {
-            let _ = write!(h, ",{name}");
-        }
-        h.push_str(",status");
-        h
+        let columns = ["evaluation", "objective", "best"]
+            .into_iter()
+            .chain(self.params.iter().map(|p| p.key.as_str()))
+            .chain(METRICS.iter().map(|(name, _, _)| *name))
+            .chain(["status"]);
+        csv_record::line(columns)
     }
 
     /// The convergence CSV: one row per evaluation in index order; `objective` and
@@ -318,13 +316,7 @@ impl Tuning {
     pub fn csv(&self, outcome: &Outcome) -> String {
         let mut rows = Vec::with_capacity(outcome.evaluations.len());
         let mut best = f64::INFINITY;
-        let number = |v: f64| {
-            if v.is_finite() {
-                v.to_string()
-            } else {
-                String::new()
-            }
-        };
+        let number = csv_record::number;
         for e in &outcome.evaluations {
             if e.feasible() && e.objective < best {
                 best = e.objective;
@@ -334,18 +326,14 @@ impl Tuning {
             } else {
                 f64::INFINITY
             };
-            let mut r = format!("{},{},{}", e.index, number(objective), number(best));
-            for v in &e.values {
-                let _ = write!(r, ",{v}");
-            }
+            let mut fields = vec![e.index.to_string(), number(objective), number(best)];
+            fields.extend(e.values.iter().map(f64::to_string));
             match &e.metrics {
-                Some(m) => m.iter().for_each(|v| {
-                    let _ = write!(r, ",{v}");
-                }),
-                None => METRICS.iter().for_each(|_| r.push(',')),
+                Some(m) => fields.extend(m.iter().map(f64::to_string)),
+                None => fields.extend(METRICS.iter().map(|_| String::new())),
             }
-            let _ = write!(r, ",{}", e.verdict.label());
-            rows.push(r);
+            fields.push(e.verdict.label().to_string());
+            rows.push(csv_record::line(fields));
         }
         let interrupted = outcome.interrupted.then(|| {
             format!(
