@@ -181,13 +181,14 @@ pub fn csv_row(s: &Sample) -> Vec<String> {
 }
 
 /// Writes CSV rows as samples arrive, through the `csv` crate's writer (numbers in
-/// Rust's shortest round-trip form, formatted in one reused buffer): the run's sink for
+/// Rust's shortest round-trip form, formatted into one reused record): the run's sink for
 /// `--csv`. Rows are exactly those of [`csv_bytes_with`].
 pub struct CsvSink<W: Write> {
     out: csv::Writer<W>,
     effort: bool,
     feasibility: bool,
     field: String,
+    record: csv::ByteRecord,
 }
 
 impl<W: Write> CsvSink<W> {
@@ -207,13 +208,18 @@ impl<W: Write> CsvSink<W> {
         if feasibility {
             header.extend(FEASIBILITY_HEADER.iter().map(|s| s.to_string()));
         }
-        let mut out = csv::WriterBuilder::new().from_writer(out);
+        // every field is a column name or a number: none needs quotes, so the writer
+        // need not look for what would
+        let mut out = csv::WriterBuilder::new()
+            .quote_style(csv::QuoteStyle::Never)
+            .from_writer(out);
         out.write_record(&header)?;
         Ok(Self {
             out,
             effort,
             feasibility,
             field: String::with_capacity(32),
+            record: csv::ByteRecord::new(),
         })
     }
 
@@ -227,26 +233,21 @@ impl<W: Write> CsvSink<W> {
 impl<W: Write> SampleSink for CsvSink<W> {
     fn on_sample(&mut self, s: &Sample) -> std::io::Result<()> {
         use std::fmt::Write as _;
-        let (out, field) = (&mut self.out, &mut self.field);
-        let mut written = Ok(());
+        let (record, field) = (&mut self.record, &mut self.field);
+        record.clear();
         let mut k = 0;
         row_values(s, self.effort, self.feasibility, |x| {
-            let mut put = |v: &dyn std::fmt::Display| {
-                field.clear();
-                let _ = write!(field, "{v}");
-                if written.is_ok() {
-                    written = out.write_field(field.as_bytes());
-                }
-            };
-            put(&x);
+            field.clear();
+            let _ = write!(field, "{x}");
+            record.push_field(field.as_bytes());
             if k == 0 {
-                put(&s.step);
+                field.clear();
+                let _ = write!(field, "{}", s.step);
+                record.push_field(field.as_bytes());
             }
             k += 1;
         });
-        written?;
-        // an empty record ends the one the fields above began
-        Ok(out.write_record(std::iter::empty::<&[u8]>())?)
+        Ok(self.out.write_byte_record(record)?)
     }
 }
 
