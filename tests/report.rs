@@ -198,19 +198,22 @@ fn reproduce_writes_a_consistent_reproducible_report() {
     }
 }
 
-/// Every departure listed for the report appears in the README's section too.
+/// Every departure listed for the report appears in the guide's section too.
 #[test]
-fn readme_lists_every_departure() {
-    let readme =
-        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/README.md")).unwrap();
-    let section = readme
+fn guide_lists_every_departure() {
+    let guide = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/docs/src/how-it-works.md"
+    ))
+    .unwrap();
+    let section = guide
         .split("## Where we depart from the printed paper")
         .nth(1)
         .unwrap();
     for d in gaitlab::sim::departures::DEPARTURES {
         assert!(
             section.contains(&format!("**{}**", d.equation)),
-            "README lacks {}",
+            "guide lacks {}",
             d.equation
         );
     }

@@ -13,7 +13,7 @@
 
 use nalgebra::Vector5;
 
-use super::controller::{Command, ControllerParams};
+use super::controller::{Command, ControllerKind, ControllerParams, adaptive};
 use super::coords;
 use super::disturbance::DisturbanceParams;
 use super::dynamics::{EomTerms, solve_spd};
@@ -21,6 +21,7 @@ use super::error::SimError;
 use super::gait::Reference;
 use super::model::{BipedModel, N};
 use super::plant::{ActuatorParams, PlantParams};
+use super::regressor::{self, NUM_PARAMS};
 
 /// Everything the loop evaluates at one state (one RK4 stage, or one sample).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -43,6 +44,8 @@ pub struct Evaluation {
     pub cos: [f64; N],
     /// θ̇ of the state.
     pub theta_dot: [f64; N],
+    /// The adaptive law's p̂̇ (zero for the other laws).
+    pub estimate_rate: [f64; NUM_PARAMS],
 }
 
 /// The control law and the plant of one run.
@@ -167,7 +170,9 @@ impl ClosedLoop {
     }
 
     /// Controller, limits, disturbance and plant terms at one state, at global time
-    /// `t_s` (for the disturbance) with reference `r`.
+    /// `t_s` (for the disturbance) with reference `r`; the adaptive law's estimate is
+    /// its initial one, the controller model's parameters (see
+    /// [`Self::evaluate_with_estimate`]).
     // (t, q, q̇, ∫e, ref) => τ, τ_dist, τ_f, D, Cθ̇ + G
     #[inline]
     pub fn evaluate(
@@ -178,6 +183,27 @@ impl ClosedLoop {
         q_dot: &[f64; N],
         e_int: &[f64; N],
     ) -> Evaluation {
+        let estimate = self.initial_estimate();
+        self.evaluate_with_estimate(t_s, r, q, q_dot, e_int, &estimate)
+    }
+
+    /// The adaptive law's initial estimate p̂(0): the controller model's parameters.
+    pub fn initial_estimate(&self) -> [f64; NUM_PARAMS] {
+        regressor::physical_parameters(&self.controller_model)
+    }
+
+    /// [`Self::evaluate`] with the adaptive law's estimate p̂ (read only by that law).
+    // (t, q, q̇, ∫e, p̂, ref) => τ, τ_dist, τ_f, D, Cθ̇ + G, p̂̇
+    #[inline]
+    pub fn evaluate_with_estimate(
+        &self,
+        t_s: f64,
+        r: &Reference,
+        q: &[f64; N],
+        q_dot: &[f64; N],
+        e_int: &[f64; N],
+        estimate: &[f64; NUM_PARAMS],
+    ) -> Evaluation {
         let theta = coords::theta_from_q(q);
         let theta_dot = coords::theta_from_q(q_dot);
         let mut sin = [0.0; N];
@@ -185,16 +211,35 @@ impl ClosedLoop {
         for j in 0..N {
             (sin[j], cos[j]) = theta[j].sin_cos();
         }
-        let model_terms = self
-            .controller_model
-            .eom_terms_from_trig(&sin, &cos, &theta_dot);
-        let (command, mut tau) = control_torque(&self.controller, &model_terms, q, q_dot, e_int, r);
+        let (command, mut tau, estimate_rate, plant) =
+            if self.controller.kind == ControllerKind::Adaptive {
+                let (command, tau, rate) = adaptive::control(
+                    &self.controller,
+                    &self.controller_model,
+                    estimate,
+                    &sin,
+                    &cos,
+                    &theta_dot,
+                    q,
+                    q_dot,
+                    r,
+                );
+                let plant = self.plant.eom_terms_from_trig(&sin, &cos, &theta_dot);
+                (command, tau, rate, plant)
+            } else {
+                let model_terms = self
+                    .controller_model
+                    .eom_terms_from_trig(&sin, &cos, &theta_dot);
+                let (command, tau) =
+                    control_torque(&self.controller, &model_terms, q, q_dot, e_int, r);
+                let plant = if self.plant_is_model {
+                    model_terms
+                } else {
+                    self.plant.eom_terms_from_trig(&sin, &cos, &theta_dot)
+                };
+                (command, tau, [0.0; NUM_PARAMS], plant)
+            };
         let saturated = self.actuators.apply(&mut tau);
-        let plant = if self.plant_is_model {
-            model_terms
-        } else {
-            self.plant.eom_terms_from_trig(&sin, &cos, &theta_dot)
-        };
         Evaluation {
             command,
             tau,
@@ -205,7 +250,37 @@ impl ClosedLoop {
             sin,
             cos,
             theta_dot,
+            estimate_rate,
         }
+    }
+
+    /// Whether the applied torque is the model's inverse dynamics of the command (less
+    /// the switching term): every law but the adaptive one, whose Y p̂ is not.
+    #[inline]
+    fn exact_inverse_dynamics(&self) -> bool {
+        self.controller.kind != ControllerKind::Adaptive
+    }
+
+    /// q̈, the saturated joints and the adaptive law's p̂̇ at an integrator stage with
+    /// estimate p̂: [`Self::stage_accelerations`] for the laws that read no estimate.
+    // (t, q, q̇, ∫e, p̂, ref) => q̈, saturated, p̂̇
+    #[allow(clippy::type_complexity)]
+    #[inline]
+    pub fn stage_derivative(
+        &self,
+        t_s: f64,
+        r: &Reference,
+        q: &[f64; N],
+        q_dot: &[f64; N],
+        e_int: &[f64; N],
+        estimate: &[f64; NUM_PARAMS],
+    ) -> Result<([f64; N], [bool; N], [f64; NUM_PARAMS]), SimError> {
+        if self.exact_inverse_dynamics() {
+            let (q_ddot, sat) = self.stage_accelerations(t_s, r, q, q_dot, e_int)?;
+            return Ok((q_ddot, sat, [0.0; NUM_PARAMS]));
+        }
+        let ev = self.evaluate_with_estimate(t_s, r, q, q_dot, e_int, estimate);
+        Ok((self.accelerations(&ev)?, ev.saturated, ev.estimate_rate))
     }
 
     /// Whether a stage may skip what only a sample needs: the plant is the model, the
@@ -213,6 +288,7 @@ impl ClosedLoop {
     #[inline]
     fn lean_stages(&self) -> bool {
         self.plant_is_model
+            && self.exact_inverse_dynamics()
             && self.controller.ankle_actuated
             && self
                 .actuators
@@ -269,6 +345,7 @@ impl ClosedLoop {
     #[inline]
     pub fn accelerations(&self, ev: &Evaluation) -> Result<[f64; N], SimError> {
         let shortcut = self.plant_is_model
+            && self.exact_inverse_dynamics()
             && self.controller.ankle_actuated
             && !ev.saturated.iter().any(|&s| s);
         if !shortcut {
@@ -324,6 +401,7 @@ impl Evaluation {
             sin: [0.0; N],
             cos: [1.0; N],
             theta_dot: [0.0; N],
+            estimate_rate: [0.0; NUM_PARAMS],
         }
     }
 }

@@ -3,12 +3,24 @@
 //! Error convention: e = q − q_d (so ė = q̇ − q̇_d). The paper writes its CTC servo
 //! law (eq. 32, 37) with E = q_d − q and plus signs; with e = q − q_d the same law reads
 //! τ′ = q̈_d − K_d ė − K_p e. The SMC equations (42)-(44) already use e = q − q_d.
+//!
+//! A controller is one seam: a [`ControllerKind`], its gains in [`ControllerParams`]
+//! (with their preset keys in [`ControllerKind::gains`]), and one file under
+//! `controller/` whose `command` turns the error into a [`Command`]: `ctc.rs`,
+//! `smc.rs` (sign and boundary layer), `adaptive.rs` (Slotine-Li, which also owns its
+//! torque and its estimate law). [`ControllerParams::command`] is the one `match`
+//! that picks the file.
 
-use serde::{Deserialize, Serialize};
+use serde::{Deserialize, Deserializer, Serialize};
 
 use super::error::ParamError;
 use super::gait::Reference;
 use super::model::N;
+use super::regressor::NUM_PARAMS;
+
+pub mod adaptive;
+mod ctc;
+mod smc;
 
 /// Which control law drives the joints.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -21,11 +33,19 @@ pub enum ControllerKind {
     SmcSign,
     /// Sliding mode control with a boundary layer, sat(s/φ), eq. (47)-(48).
     SmcBoundaryLayer,
+    /// Adaptive control (Slotine and Li): τ = Y p̂ − K_D s, p̂̇ = −Γ Yᵀ s
+    /// ([`adaptive`]), the paper's future work.
+    Adaptive,
 }
 
 impl ControllerKind {
     /// All kinds, for menus.
-    pub const ALL: [ControllerKind; 3] = [Self::Ctc, Self::SmcSign, Self::SmcBoundaryLayer];
+    pub const ALL: [ControllerKind; 4] = [
+        Self::Ctc,
+        Self::SmcSign,
+        Self::SmcBoundaryLayer,
+        Self::Adaptive,
+    ];
 
     /// Short label.
     pub fn label(self) -> &'static str {
@@ -33,18 +53,22 @@ impl ControllerKind {
             Self::Ctc => "CTC",
             Self::SmcSign => "SMC sign",
             Self::SmcBoundaryLayer => "SMC boundary layer",
+            Self::Adaptive => "Adaptive (Slotine-Li)",
         }
     }
 
     /// The gains of [`ControllerParams`] this law reads, by their names in a preset
     /// file: K_p and K_d for CTC (eq. 34-37); λ and k for SMC with sign() (eq. 44-45);
-    /// λ, k and φ with the boundary layer (eq. 48). The others change nothing of its
-    /// motion or torques (λ still gives the sliding surface that a CTC run plots).
+    /// λ, k and φ with the boundary layer (eq. 48); Λ (`lambda`), K_D (`damping`), Γ
+    /// (`adaptation_gain`) and the robust term's k (`robust_k`) and φ for the adaptive
+    /// law. The others change nothing of its motion or torques (λ still gives the
+    /// sliding surface that a CTC run plots).
     pub fn gains(self) -> &'static [&'static str] {
         match self {
             Self::Ctc => &["kp", "kd"],
             Self::SmcSign => &["lambda", "k"],
             Self::SmcBoundaryLayer => &["lambda", "k", "phi"],
+            Self::Adaptive => &["lambda", "damping", "adaptation_gain", "robust_k", "phi"],
         }
     }
 }
@@ -68,6 +92,37 @@ pub struct ControllerParams {
     /// Whether the ankle q0 is actuated (default true, as in the paper). When false,
     /// τ_q0 = 0 whatever the law asks for.
     pub ankle_actuated: bool,
+    /// Adaptive law: K_D, the damping of s = ė + Λe, N·m·s/rad (default 60).
+    pub damping: [f64; N],
+    /// Adaptive law: the adaptation gain γ of each of the fifteen parameters
+    /// ([`super::regressor`]), relative: Γᵢ = γᵢ p₀ᵢ² with p₀ the controller model's
+    /// value, so that γ is the rate of the relative estimate p̂ᵢ/p₀ᵢ per unit of its
+    /// torque's work on s (default 2). One number in a preset sets all fifteen.
+    #[serde(deserialize_with = "one_or_many")]
+    pub adaptation_gain: [f64; NUM_PARAMS],
+    /// Adaptive law: the gain k of the optional robust term −k sat(s/φ) (eq. 48's
+    /// boundary layer, φ from `phi`), N·m (default 0: off).
+    pub robust_k: [f64; N],
+    /// Adaptive law: the lower bound of each estimate, as a fraction of the controller
+    /// model's value (default 0.2; 0 < ratio ≤ 1). An estimate at a bound is held there.
+    pub estimate_min_ratio: f64,
+    /// Adaptive law: the upper bound of each estimate, as a multiple of the model's
+    /// value (default 5; 1 ≤ ratio ≤ 1000).
+    pub estimate_max_ratio: f64,
+}
+
+/// `adaptation_gain = 2.0` or `adaptation_gain = [..15 values..]`.
+fn one_or_many<'de, D: Deserializer<'de>>(d: D) -> Result<[f64; NUM_PARAMS], D::Error> {
+    #[derive(Deserialize)]
+    #[serde(untagged)]
+    enum OneOrMany {
+        One(f64),
+        Many([f64; NUM_PARAMS]),
+    }
+    Ok(match OneOrMany::deserialize(d)? {
+        OneOrMany::One(v) => [v; NUM_PARAMS],
+        OneOrMany::Many(a) => a,
+    })
 }
 
 impl Default for ControllerParams {
@@ -80,6 +135,11 @@ impl Default for ControllerParams {
             k: [20.0; N],
             phi: [1.0; N],
             ankle_actuated: true,
+            damping: [60.0; N],
+            adaptation_gain: [2.0; NUM_PARAMS],
+            robust_k: [0.0; N],
+            estimate_min_ratio: 0.2,
+            estimate_max_ratio: 5.0,
         }
     }
 }
@@ -87,12 +147,17 @@ impl Default for ControllerParams {
 impl ControllerParams {
     /// Checks the gains.
     pub fn validate(&self) -> Result<(), ParamError> {
-        let groups: [(&str, &[f64; N], bool); 5] = [
+        let adaptive = self.kind == ControllerKind::Adaptive;
+        let groups: [(&str, &[f64], bool); 8] = [
             ("kp", &self.kp, false),
             ("kd", &self.kd, false),
-            ("lambda", &self.lambda, false),
+            // Λ of s = ė + Λe must be > 0 for the adaptive law (s = 0 must make e decay)
+            ("lambda", &self.lambda, adaptive),
             ("k", &self.k, false),
             ("phi", &self.phi, true),
+            ("damping", &self.damping, true),
+            ("adaptation_gain", &self.adaptation_gain, true),
+            ("robust_k", &self.robust_k, false),
         ];
         for (name, values, strictly_positive) in groups {
             for (i, &v) in values.iter().enumerate() {
@@ -113,7 +178,7 @@ impl ControllerParams {
                 )?;
             }
         }
-        Ok(())
+        adaptive::validate_bounds(self.estimate_min_ratio, self.estimate_max_ratio)
     }
 }
 
@@ -176,33 +241,12 @@ impl ControllerParams {
         r: &Reference,
     ) -> Command {
         let (e, e_dot) = tracking_error(q, q_dot, r);
-        let s = sliding_surface(&self.lambda, &e, &e_dot, e_int);
         match self.kind {
-            // eq. (34)-(37): τ = D_q (q̈_d − K_d ė − K_p e) + C_q q̇ + G_q
-            ControllerKind::Ctc => Command {
-                accel: std::array::from_fn(|i| {
-                    r.q_ddot[i] - self.kd[i] * e_dot[i] - self.kp[i] * e[i]
-                }),
-                switching: [0.0; N],
-                sliding_surface: s,
-            },
-            // eq. (44)-(45): τ = D_q (q̈_d − 2λė − λ²e) + C_q q̇ + G_q − k sgn(s)
-            // eq. (48):      τ = D_q (q̈_d − 2λė − λ²e) + C_q q̇ + G_q − k sat(s/φ)
-            ControllerKind::SmcSign | ControllerKind::SmcBoundaryLayer => Command {
-                accel: std::array::from_fn(|i| {
-                    let l = self.lambda[i];
-                    r.q_ddot[i] - 2.0 * l * e_dot[i] - l * l * e[i]
-                }),
-                switching: std::array::from_fn(|i| {
-                    let u = if self.kind == ControllerKind::SmcSign {
-                        sign(s[i])
-                    } else {
-                        sat(s[i] / self.phi[i])
-                    };
-                    self.k[i] * u
-                }),
-                sliding_surface: s,
-            },
+            ControllerKind::Ctc => ctc::command(self, &e, &e_dot, e_int, r),
+            ControllerKind::SmcSign | ControllerKind::SmcBoundaryLayer => {
+                smc::command(self, &e, &e_dot, e_int, r)
+            }
+            ControllerKind::Adaptive => adaptive::command(self, &e, &e_dot, r),
         }
     }
 

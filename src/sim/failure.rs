@@ -138,7 +138,7 @@ mod tests {
     #[test]
     fn blame_names_the_quantity_and_the_joint() {
         let links = ModelParams::default().links();
-        let mut x = [0.0; 3 * N];
+        let mut x = [0.0; crate::integrator::STATE_LEN];
         x[2 * N + 3] = f64::NAN;
         let Err(SimError::Diverged {
             index, quantity, ..
@@ -173,7 +173,7 @@ mod tests {
     #[test]
     fn the_speed_limit_and_the_ground_are_where_eq_2_puts_them() {
         let links = ModelParams::default().links();
-        let mut x = [0.0; 3 * N];
+        let mut x = [0.0; crate::integrator::STATE_LEN];
         x[N + 2] = -100.0;
         assert!(check_state(&x, 100.0, &links, AT).is_ok());
         let (l1, l2) = (links[0].length_m, links[1].length_m);
@@ -196,7 +196,7 @@ mod tests {
 
     #[test]
     fn a_singular_inertia_is_blamed_on_the_state_then_on_the_pivot() {
-        let mut x = [0.0; 3 * N];
+        let mut x = [0.0; crate::integrator::STATE_LEN];
         x[N + 4] = f64::INFINITY;
         let e = blame_singular(SimError::SingularInertia { pivot: 0 }, &x, AT);
         assert!(matches!(
@@ -207,7 +207,7 @@ mod tests {
                 ..
             }
         ));
-        let e = blame_singular(SimError::SingularInertia { pivot: 2 }, &[0.0; 3 * N], AT);
+        let e = blame_singular(SimError::SingularInertia { pivot: 2 }, &[0.0; crate::integrator::STATE_LEN], AT);
         assert!(matches!(
             e,
             SimError::Diverged {

@@ -1,5 +1,6 @@
 //! The one integrator of the product: fixed-step schemes on the closed-loop state
-//! x = (q, q̇, ∫e), with their Butcher tableaux as data.
+//! x = (q, q̇, ∫e, p̂), with their Butcher tableaux as data (p̂, the adaptive law's
+//! estimate, is constant under the other laws).
 //!
 //! Every scheme evaluates the closed loop first at the current state (k₁); the caller
 //! passes that evaluation in, so that the one it already made for recording a sample
@@ -10,11 +11,12 @@
 use serde::{Deserialize, Serialize};
 
 use super::model::N;
+use super::regressor::NUM_PARAMS;
 
-/// Length of the integrated state (q, q̇, ∫e).
-pub const STATE_LEN: usize = 3 * N;
+/// Length of the integrated state (q, q̇, ∫e, p̂).
+pub const STATE_LEN: usize = 3 * N + NUM_PARAMS;
 
-/// The integrated state, or its time derivative (q̇, q̈, e).
+/// The integrated state, or its time derivative (q̇, q̈, e, p̂̇).
 pub type StateVector = [f64; STATE_LEN];
 
 /// An explicit Runge-Kutta tableau with S stages. The weights are kept as integer
@@ -164,21 +166,30 @@ impl Integrator {
     }
 }
 
-/// The integrated state as the integrator's vector: q, q̇ and ∫e, one after the other.
-pub(crate) fn pack(q: &[f64; N], q_dot: &[f64; N], e_int: &[f64; N]) -> StateVector {
+/// The integrated state as the integrator's vector: q, q̇, ∫e and p̂, one after the
+/// other.
+pub(crate) fn pack(
+    q: &[f64; N],
+    q_dot: &[f64; N],
+    e_int: &[f64; N],
+    estimate: &[f64; NUM_PARAMS],
+) -> StateVector {
     std::array::from_fn(|i| match i / N {
         0 => q[i],
         1 => q_dot[i - N],
-        _ => e_int[i - 2 * N],
+        2 => e_int[i - 2 * N],
+        _ => estimate[i - 3 * N],
     })
 }
 
-/// [`pack`] undone: q, q̇ and ∫e.
-pub(crate) fn unpack(x: &StateVector) -> ([f64; N], [f64; N], [f64; N]) {
+/// [`pack`] undone: q, q̇, ∫e and p̂.
+#[allow(clippy::type_complexity)]
+pub(crate) fn unpack(x: &StateVector) -> ([f64; N], [f64; N], [f64; N], [f64; NUM_PARAMS]) {
     (
         std::array::from_fn(|i| x[i]),
         std::array::from_fn(|i| x[N + i]),
         std::array::from_fn(|i| x[2 * N + i]),
+        std::array::from_fn(|i| x[3 * N + i]),
     )
 }
 

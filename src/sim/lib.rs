@@ -19,7 +19,8 @@
 //!   (Section IV), [`DisturbanceParams`] (eq. 50), [`plant`] (mismatch, friction,
 //!   limits), [`params`] (integration and run, and their limits), [`config`] (all of
 //!   them as one preset file, validated once into a [`ValidConfig`]);
-//! - equations: [`coords`] (θ ↔ q, eq. 6-13), [`dynamics`] (D, C, G), [`poly`];
+//! - equations: [`coords`] (θ ↔ q, eq. 6-13), [`dynamics`] (D, C, G), [`regressor`]
+//!   (D a + C v + G = Y p, for the adaptive law), [`poly`];
 //! - the loop: [`closed_loop`], [`integrator`], [`reference_table`], the failures of a
 //!   run ([`SimError`]), the state ([`SimState`], [`Sample`]) and the walking
 //!   [`Simulation`];
@@ -52,6 +53,7 @@ pub mod model;
 pub mod params;
 pub mod plant;
 pub mod poly;
+pub mod regressor;
 pub mod reference_table;
 pub mod run;
 mod state;

@@ -4,6 +4,7 @@
 use serde::Serialize;
 
 use super::model::{N, Pose};
+use super::regressor::NUM_PARAMS;
 
 /// The mutable state of a run.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -18,6 +19,10 @@ pub struct SimState {
     pub q_dot: [f64; N],
     /// ∫e over the current step, rad·s.
     pub error_integral: [f64; N],
+    /// The adaptive law's estimate p̂ of the links' parameters
+    /// ([`super::regressor`]; for the current roles of the legs). The controller
+    /// model's values under the other laws.
+    pub estimate: [f64; NUM_PARAMS],
     /// World x of the stance foot in m.
     pub stance_x_m: f64,
     /// Which physical leg (0 or 1) is the stance leg; it flips at each relabeling.
@@ -79,6 +84,8 @@ pub struct Sample {
     /// The centre of pressure a flat stance foot needs, m from the stance ankle,
     /// positive forward ([`super::feasibility`]).
     pub cop_x_m: f64,
+    /// The adaptive law's estimate p̂ ([`SimState::estimate`]).
+    pub estimate: [f64; NUM_PARAMS],
 }
 
 impl Sample {

@@ -16,19 +16,22 @@ use std::sync::Arc;
 
 use super::closed_loop::{ClosedLoop, Evaluation};
 use super::config::ValidConfig;
+use super::controller::adaptive::EstimateLaw;
 use super::controller::{ControllerParams, tracking_error};
 use super::coords;
 use super::disturbance::DisturbanceParams;
 use super::error::{ParamError, SimError};
 use super::failure::{self, At};
-use super::feasibility;
 use super::gait::Gait;
 use super::integrator::{pack, unpack};
 use super::model::{BipedModel, ModelParams, N, Pose};
 use super::params::{SimParams, substeps_per_step};
 use super::plant::{ActuatorParams, PlantParams};
 use super::reference_table::ReferenceTable;
-use super::state::{Sample, SimState, StepEnd};
+use super::regressor;
+use super::state::{SimState, StepEnd};
+
+mod sample;
 
 /// Model, plant and gait that take over at the next relabeling. The plant's per-leg
 /// values are given as in a preset: for the labeling of step 0 (leg A on the ground).
@@ -72,6 +75,7 @@ impl Simulation {
             q: config.simulation.initial_q_deg.map(f64::to_radians),
             q_dot: config.simulation.initial_q_dot_radps,
             error_integral: [0.0; N],
+            estimate: regressor::physical_parameters(valid.model()),
             stance_x_m: 0.0,
             stance_leg: 0,
             step_start_s: 0.0,
@@ -115,7 +119,9 @@ impl Simulation {
         let r = self.reference.at(half_index);
         let t = self.time();
         // written in place: the evaluation is large
-        self.current.ev = self.lp.evaluate(t, &r, &s.q, &s.q_dot, &s.error_integral);
+        self.current.ev =
+            self.lp
+                .evaluate_with_estimate(t, &r, &s.q, &s.q_dot, &s.error_integral, &s.estimate);
         self.current.q_ddot = self.lp.accelerations(&self.current.ev);
     }
 
@@ -149,6 +155,12 @@ impl Simulation {
     /// The plant (the real biped), for the current labeling of the legs.
     pub fn plant(&self) -> &BipedModel {
         &self.lp.plant
+    }
+
+    /// The plant's link parameters p ([`regressor`]), for the current roles of the
+    /// legs: what the adaptive law's estimate ([`SimState::estimate`]) tries to learn.
+    pub fn plant_parameters(&self) -> [f64; regressor::NUM_PARAMS] {
+        regressor::physical_parameters(&self.lp.plant)
     }
 
     /// The model the controller uses.
@@ -200,54 +212,6 @@ impl Simulation {
     /// Whether the requested number of steps has been walked.
     pub fn finished(&self) -> bool {
         self.state.step + 1 >= self.params.steps && self.state.substep >= self.substeps_per_step
-    }
-
-    /// What the CSV records at the current state (no new evaluation of the loop).
-    pub fn sample(&self) -> Sample {
-        let s = &self.state;
-        let ev = &self.current.ev;
-        let r = self.reference.at(2 * s.substep);
-        let (error, _) = tracking_error(&s.q, &s.q_dot, &r);
-        let pose = self.lp.plant.pose_from_trig(&ev.sin, &ev.cos);
-        let world = |p: [f64; 2]| [s.stance_x_m + p[0], p[1]];
-        // the ground reaction from the integrated state's accelerations (NaN where the
-        // inertia matrix could not be solved: the run stops there anyway)
-        let theta_ddot = match &self.current.q_ddot {
-            Ok(q_ddot) => coords::theta_from_q(q_ddot),
-            Err(_) => [f64::NAN; N],
-        };
-        let ground = feasibility::ground_reaction_from_trig(
-            &self.lp.plant,
-            &ev.sin,
-            &ev.cos,
-            &ev.theta_dot,
-            &theta_ddot,
-            ev.tau[0] + ev.disturbance[0] + ev.friction[0],
-        );
-        Sample {
-            t_s: self.time(),
-            step: s.step,
-            stance_leg: s.stance_leg,
-            q: s.q,
-            q_des: r.q,
-            q_dot: s.q_dot,
-            error,
-            tau: ev.tau,
-            saturated: ev.saturated,
-            friction: ev.friction,
-            disturbance: ev.disturbance,
-            sliding_surface: ev.command.sliding_surface,
-            hip_world: world(pose.hip),
-            swing_tip_world: world(pose.swing_tip),
-            stance_x_m: s.stance_x_m,
-            hip_des_world: world(r.hip),
-            swing_tip_des_world: world(r.swing_tip),
-            pose,
-            pose_des: r.pose,
-            energy_j: self.lp.energy(ev),
-            grf_n: ground.force_n,
-            cop_x_m: ground.cop_x_m,
-        }
     }
 
     /// The plant's joint positions in the stance frame.
@@ -357,7 +321,7 @@ impl Simulation {
             t_s: self.time(),
             step: s.step,
         };
-        let x0 = pack(&s.q, &s.q_dot, &s.error_integral);
+        let x0 = pack(&s.q, &s.q_dot, &s.error_integral, &s.estimate);
         let q_ddot0 = self
             .current
             .q_ddot
@@ -369,6 +333,7 @@ impl Simulation {
             &s.q_dot,
             &q_ddot0,
             &std::array::from_fn(|i| s.q[i] - r0.q[i]),
+            &self.current.ev.estimate_rate,
         );
         let mut saturated = self.current.ev.saturated;
         let lp = &self.lp;
@@ -377,16 +342,16 @@ impl Simulation {
             .params
             .integrator
             .step(&x0, &k1, h, |c, x| {
-                let (q, qd, ei) = unpack(x);
+                let (q, qd, ei, est) = unpack(x);
                 let r = reference.at(i0 + c);
                 let t = s.step_start_s + (i0 + c) as f64 * 0.5 * h;
-                let (qdd, sat) = lp
-                    .stage_accelerations(t, &r, &q, &qd, &ei)
+                let (qdd, sat, est_rate) = lp
+                    .stage_derivative(t, &r, &q, &qd, &ei, &est)
                     .map_err(|e| failure::blame_singular(e, x, at))?;
                 for (acc, now) in saturated.iter_mut().zip(sat) {
                     *acc |= now;
                 }
-                Ok(pack(&qd, &qdd, &std::array::from_fn(|i| q[i] - r.q[i])))
+                Ok(pack(&qd, &qdd, &std::array::from_fn(|i| q[i] - r.q[i]), &est_rate))
             })
             .map_err(|e| self.blame_saturation(e))?;
         // the step's saturations count for the blame of a failure in this very step
@@ -416,10 +381,15 @@ impl Simulation {
                 at,
             )
         })?;
-        let (q, q_dot, e_int) = unpack(&x1);
+        let (q, q_dot, e_int, estimate) = unpack(&x1);
         self.state.q = q;
         self.state.q_dot = q_dot;
         self.state.error_integral = e_int;
+        if self.lp.controller.kind == super::ControllerKind::Adaptive {
+            // the projection stops a rate at a bound; a step may still overshoot it
+            self.state.estimate = EstimateLaw::new(&self.lp.controller, &self.lp.controller_model)
+                .clamp(&estimate);
+        }
         self.state.last_saturation_s = last_saturation_s;
         self.state.substep += 1;
         self.refresh();
@@ -491,6 +461,7 @@ impl Simulation {
         s.q = coords::relabel(&s.q);
         s.q_dot = [0.0; N];
         s.error_integral = [0.0; N];
+        s.estimate = regressor::relabel(&s.estimate);
         s.step += 1;
         s.substep = 0;
         s.stance_leg = new_stance_leg;

@@ -87,7 +87,8 @@ fn sign_is_zero_at_zero_and_sat_is_identity_inside_the_unit_band() {
     }
 }
 
-/// Eq. (42): s = ė + 2λe + λ²∫e for the command's surface, whatever the law.
+/// Eq. (42): s = ė + 2λe + λ²∫e for the command's surface, whatever the law but the
+/// adaptive one, whose s is Slotine and Li's ė + Λe.
 #[test]
 fn sliding_surface_is_eq_42() {
     let (q, q_dot, e_int) = state_with_surface();
@@ -102,7 +103,12 @@ fn sliding_surface_is_eq_42() {
     );
     for kind in ControllerKind::ALL {
         let cmd = smc(kind, 1.0).command(&q, &q_dot, &e_int, &r);
-        assert_all_close("command s", &cmd.sliding_surface, &S, 1e-12);
+        if kind == ControllerKind::Adaptive {
+            let s: [f64; N] = std::array::from_fn(|i| e_dot[i] + LAMBDA[i] * e[i]);
+            assert_all_close("adaptive s", &cmd.sliding_surface, &s, 1e-12);
+        } else {
+            assert_all_close("command s", &cmd.sliding_surface, &S, 1e-12);
+        }
     }
 }
 
@@ -724,21 +730,35 @@ fn torque_limits_clamp_only_beyond_the_limit() {
 /// was.
 #[test]
 fn each_law_reads_its_own_gains_and_no_other() {
-    let all = ["kp", "kd", "lambda", "k", "phi"];
+    let all = [
+        "kp",
+        "kd",
+        "lambda",
+        "k",
+        "phi",
+        "damping",
+        "adaptation_gain",
+        "robust_k",
+    ];
     let mut checked = 0;
     for kind in ControllerKind::ALL {
         let mut base = Config::preset("case2-smc").unwrap();
         base.controller.kind = kind;
+        // the adaptive law's robust term is off by default: on, so that φ counts
+        base.controller.robust_k = [5.0; N];
         base.simulation.steps = 1;
         let reference = gaitlab_sim::run(&base).unwrap().samples;
         for gain in all {
             let mut c = base;
             let g = &mut c.controller;
-            let field = match gain {
+            let field: &mut [f64] = match gain {
                 "kp" => &mut g.kp,
                 "kd" => &mut g.kd,
                 "lambda" => &mut g.lambda,
                 "k" => &mut g.k,
+                "damping" => &mut g.damping,
+                "adaptation_gain" => &mut g.adaptation_gain,
+                "robust_k" => &mut g.robust_k,
                 _ => &mut g.phi,
             };
             field.iter_mut().for_each(|v| *v *= 1.5);
@@ -753,5 +773,5 @@ fn each_law_reads_its_own_gains_and_no_other() {
             checked += 1;
         }
     }
-    assert_eq!(checked, 15);
+    assert_eq!(checked, 32);
 }

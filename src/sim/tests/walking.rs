@@ -540,10 +540,18 @@ fn textbook_torque(
     let ed: [f64; N] = std::array::from_fn(|i| q_dot[i] - r.q_dot[i]);
     let mut accel = [0.0; N];
     let mut switching = [0.0; N];
+    // C multiplies q̇, or q̇_r = q̇_d − Λe for the adaptive law (Slotine-Li, at p̂ = p₀)
+    let mut velocity = *q_dot;
     for i in 0..N {
         let l = ctl.lambda[i];
         let s = ed[i] + 2.0 * l * e[i] + l * l * e_int[i];
         match ctl.kind {
+            Adaptive => {
+                let s = ed[i] + l * e[i];
+                accel[i] = r.q_ddot[i] - l * ed[i];
+                velocity[i] = r.q_dot[i] - l * e[i];
+                switching[i] = ctl.damping[i] * s + ctl.robust_k[i] * (s / ctl.phi[i]).clamp(-1.0, 1.0);
+            }
             Ctc => accel[i] = r.q_ddot[i] - ctl.kd[i] * ed[i] - ctl.kp[i] * e[i],
             SmcSign | SmcBoundaryLayer => {
                 accel[i] = r.q_ddot[i] - 2.0 * l * ed[i] - l * l * e[i];
@@ -563,7 +571,7 @@ fn textbook_torque(
         }
     }
     let a = nalgebra::Vector5::from_column_slice(&accel);
-    let v = nalgebra::Vector5::from_column_slice(q_dot);
+    let v = nalgebra::Vector5::from_column_slice(&velocity);
     let tau = dyn_q.mass_matrix * a + dyn_q.coriolis_matrix * v + dyn_q.gravity;
     std::array::from_fn(|i| tau[i] - switching[i])
 }

@@ -14,7 +14,16 @@ fn unused_gain_names_exactly_the_gains_a_law_ignores() {
     for kind in ControllerKind::ALL {
         let mut base = Config::preset("case2-smc").unwrap();
         base.controller.kind = kind;
-        for gain in ["kp", "kd", "lambda", "k", "phi"] {
+        for gain in [
+            "kp",
+            "kd",
+            "lambda",
+            "k",
+            "phi",
+            "damping",
+            "adaptation_gain",
+            "robust_k",
+        ] {
             let read = kind.gains().contains(&gain);
             let key = format!("controller.{gain}");
             let said = unused_gain(&base, &key);
@@ -44,7 +53,7 @@ fn unused_gain_names_exactly_the_gains_a_law_ignores() {
             assert_eq!(unused_gain(&base, key), None, "{key}");
         }
     }
-    assert_eq!(checked, 15);
+    assert_eq!(checked, 32);
 }
 
 /// Every numeric key of every preset is a typed field, and setting it there gives the
