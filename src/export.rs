@@ -6,9 +6,9 @@ use std::path::Path;
 use anyhow::{Context, Result};
 use serde::Serialize;
 
-use crate::sim::Config;
 use crate::sim::metrics::Metrics;
 use crate::sim::model::N;
+use crate::sim::{Config, ControllerKind};
 use crate::sim::{RunOutput, RunStats, Sample, SampleSink, SimError, StepEnd};
 
 /// The folder a file at `path` lives in ("." for a bare name).
@@ -137,7 +137,13 @@ pub fn csv_header() -> Vec<String> {
 }
 
 /// The values of one CSV row, in [`csv_header`] order (then the effort columns).
-fn row_values(s: &Sample, effort: bool, feasibility: bool, mut put: impl FnMut(f64)) {
+fn row_values(
+    s: &Sample,
+    effort: bool,
+    feasibility: bool,
+    estimates: bool,
+    mut put: impl FnMut(f64),
+) {
     put(s.t_s);
     for v in [
         &s.q,
@@ -170,12 +176,25 @@ fn row_values(s: &Sample, effort: bool, feasibility: bool, mut put: impl FnMut(f
             put(x);
         }
     }
+    if estimates {
+        s.estimate.iter().for_each(|&x| put(x));
+    }
+}
+
+/// Extra columns of an adaptive run: the estimate p̂ of each link parameter,
+/// `phat_stance_shank_mass` (kg), `phat_stance_shank_first_moment` (kg·m),
+/// `phat_stance_shank_inertia` (kg·m², about the link's lower end), … for the five
+/// links in θ order, by the legs' current roles ([`crate::sim::regressor`]).
+pub fn estimate_header() -> Vec<String> {
+    (0..crate::sim::regressor::NUM_PARAMS)
+        .map(|m| format!("phat_{}", crate::sim::regressor::parameter_name(m)))
+        .collect()
 }
 
 /// One CSV row of a sample, full double precision (shortest round-trip form).
 pub fn csv_row(s: &Sample) -> Vec<String> {
     let mut r = Vec::with_capacity(2 + 8 * N);
-    row_values(s, false, false, |x| r.push(x.to_string()));
+    row_values(s, false, false, false, |x| r.push(x.to_string()));
     r.insert(1, s.step.to_string());
     r
 }
@@ -187,6 +206,7 @@ pub struct CsvSink<W: Write> {
     out: csv::Writer<W>,
     effort: bool,
     feasibility: bool,
+    estimates: bool,
     field: String,
     record: csv::ByteRecord,
 }
@@ -201,12 +221,26 @@ impl<W: Write> CsvSink<W> {
     /// [`effort_header`] ones when `effort`, then the [`FEASIBILITY_HEADER`] ones when
     /// `feasibility`.
     pub fn with_columns(out: W, effort: bool, feasibility: bool) -> std::io::Result<Self> {
+        Self::with_all_columns(out, effort, feasibility, false)
+    }
+
+    /// [`Self::with_columns`], then the [`estimate_header`] ones when `estimates` (an
+    /// adaptive run).
+    pub fn with_all_columns(
+        out: W,
+        effort: bool,
+        feasibility: bool,
+        estimates: bool,
+    ) -> std::io::Result<Self> {
         let mut header = csv_header();
         if effort {
             header.extend(effort_header());
         }
         if feasibility {
             header.extend(FEASIBILITY_HEADER.iter().map(|s| s.to_string()));
+        }
+        if estimates {
+            header.extend(estimate_header());
         }
         // every field is a column name or a number: none needs quotes, so the writer
         // need not look for what would
@@ -218,6 +252,7 @@ impl<W: Write> CsvSink<W> {
             out,
             effort,
             feasibility,
+            estimates,
             field: String::with_capacity(32),
             record: csv::ByteRecord::new(),
         })
@@ -236,7 +271,7 @@ impl<W: Write> SampleSink for CsvSink<W> {
         let (record, field) = (&mut self.record, &mut self.field);
         record.clear();
         let mut k = 0;
-        row_values(s, self.effort, self.feasibility, |x| {
+        row_values(s, self.effort, self.feasibility, self.estimates, |x| {
             field.clear();
             let _ = write!(field, "{x}");
             record.push_field(field.as_bytes());
@@ -284,6 +319,17 @@ pub fn write_csv(path: &Path, samples: &[Sample]) -> Result<()> {
     write_csv_with(path, samples, false)
 }
 
+/// Writes the CSV of a run to `path`, atomically, with the estimate columns of an
+/// adaptive run when `estimates` ([`estimate_header`]).
+pub fn write_run_csv(path: &Path, samples: &[Sample], estimates: bool) -> Result<()> {
+    let mut sink = CsvSink::with_all_columns(Vec::new(), false, false, estimates)?;
+    for s in samples {
+        sink.on_sample(s)?;
+    }
+    write_atomically(path, &sink.finish()?)
+        .with_context(|| format!("writing CSV {}", path.display()))
+}
+
 /// Writes the CSV, with the effort columns when `effort`.
 pub fn write_csv_with(path: &Path, samples: &[Sample], effort: bool) -> Result<()> {
     write_atomically(path, &csv_bytes_with(samples, effort)?)
@@ -320,6 +366,10 @@ pub struct Summary {
     /// Whether a real foot would hold the run (with `--feasibility`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub feasibility: Option<FeasibilityReport>,
+    /// What the adaptive law learnt: initial, final and true value of every estimate
+    /// (adaptive runs only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub adaptive: Option<crate::sim::estimates::EstimateReport>,
     /// The parameters used.
     pub config: Config,
 }
@@ -398,6 +448,12 @@ impl Summary {
             hip_x_end_m: last.map(|s| s.hip_world[0]).unwrap_or(f64::NAN),
             joints: crate::sim::JOINT_NAMES,
             feasibility: None,
+            adaptive: match (first, last) {
+                (Some(a), Some(b)) if config.controller.kind == ControllerKind::Adaptive => {
+                    crate::sim::estimates::EstimateReport::new(config, a, b).ok()
+                }
+                _ => None,
+            },
             config: *config,
         }
     }
@@ -431,7 +487,12 @@ pub fn run_to_files_with(
         Some(path) => {
             let file = AtomicFile::create(path)?;
             let mut sink = (
-                CsvSink::with_columns(file, effort, feasibility)?,
+                CsvSink::with_all_columns(
+                    file,
+                    effort,
+                    feasibility,
+                    valid.config().controller.kind == ControllerKind::Adaptive,
+                )?,
                 &mut stats,
             );
             let end = crate::sim::run_streaming(valid, &mut sink)

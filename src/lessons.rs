@@ -8,7 +8,7 @@
 //! title = "Sliding mode control and its sliding surface"
 //! text = "What the class reads."
 //! preset = "case2-smc"          # a built-in preset the lesson starts from
-//! third_plot = 1                # optional: 0 q vs q_d, 1 s, 2 τ_dist, 3 feasibility
+//! third_plot = 1                # optional: 0 q vs q_d, 1 s, 2 τ_dist, 3 feasibility, 4 estimates
 //! watch = "What to look at."
 //! try = "What to change next."
 //! [set]                         # optional: preset keys changed from the preset
@@ -28,15 +28,16 @@ use crate::sim::Config;
 use crate::sim::config::{ConfigError, preset_source};
 
 /// The third plot's choices, as [`Lesson::third_plot`] names them.
-pub const THIRD_PLOTS: [&str; 4] = [
+pub const THIRD_PLOTS: [&str; 5] = [
     "q vs q_d",
     "sliding surface s",
     "disturbance τ_dist",
     "feasibility (CoP, friction)",
+    "estimates (adaptive)",
 ];
 
 /// The lessons shipped with gaitlab, in order: file name and text.
-pub const BUILTIN: [(&str, &str); 7] = [
+pub const BUILTIN: [(&str, &str); 8] = [
     ("1-ctc.toml", include_str!("../assets/lessons/1-ctc.toml")),
     (
         "2-disturbance.toml",
@@ -55,6 +56,10 @@ pub const BUILTIN: [(&str, &str); 7] = [
     (
         "7-real-foot.toml",
         include_str!("../assets/lessons/7-real-foot.toml"),
+    ),
+    (
+        "8-adaptive-pack.toml",
+        include_str!("../assets/lessons/8-adaptive-pack.toml"),
     ),
 ];
 
@@ -131,12 +136,14 @@ impl Lesson {
             return Err(LessonError::File {
                 file: file.into(),
                 message: format!(
-                    "third_plot = {k}: there are {} (0 {}, 1 {}, 2 {}, 3 {})",
+                    "third_plot = {k}: there are {} ({})",
                     THIRD_PLOTS.len(),
-                    THIRD_PLOTS[0],
-                    THIRD_PLOTS[1],
-                    THIRD_PLOTS[2],
-                    THIRD_PLOTS[3]
+                    THIRD_PLOTS
+                        .iter()
+                        .enumerate()
+                        .map(|(i, name)| format!("{i} {name}"))
+                        .collect::<Vec<_>>()
+                        .join(", ")
                 ),
             });
         }

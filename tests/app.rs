@@ -127,8 +127,13 @@ fn invalid_gait_is_refused_with_a_message() {
 
 #[test]
 fn presets_load_into_the_panels() {
-    for (name, _) in gaitlab::sim::config::PRESETS {
-        let config = Config::preset(name).unwrap();
+    let mut adaptive = Config::default();
+    adaptive.controller.kind = ControllerKind::Adaptive;
+    let configs = gaitlab::sim::config::PRESETS
+        .iter()
+        .map(|(name, _)| (*name, Config::preset(name).unwrap()))
+        .chain([("adaptive", adaptive)]);
+    for (name, config) in configs {
         assert!(check_edit(&config).ok(), "{name}");
         let mut harness = Harness::new_ui_state(
             |ui, (c, same): &mut (Config, bool)| {
@@ -145,6 +150,14 @@ fn presets_load_into_the_panels() {
             ControllerKind::SmcBoundaryLayer => {
                 assert!(shown("φ [rad/s]") && shown("k [N·m]"), "{name}")
             }
+            ControllerKind::Adaptive => assert!(
+                shown("K_D [N·m·s/rad]")
+                    && shown("Γ (γ) [rel.]")
+                    && shown("Λ [1/s]")
+                    && !shown("Kp [1/s²]")
+                    && !shown("φ [rad/s]"),
+                "{name}"
+            ),
         }
     }
 }

@@ -81,9 +81,9 @@ fn bad_lessons_are_refused_with_what_to_change() {
     let e = err(&ok.replace("preset = \"case1\"", "preset = \"case9\""));
     assert!(e.contains("case9") && e.contains("case2-smc"), "{e}");
     // a third plot that does not exist lists those that do
-    let e = err(&format!("{ok}\nthird_plot = 4\n"));
+    let e = err(&format!("{ok}\nthird_plot = 5\n"));
     assert!(
-        e.contains("third_plot = 4") && e.contains("3 feasibility"),
+        e.contains("third_plot = 5") && e.contains("4 estimates"),
         "{e}"
     );
     // a [set] value the configuration refuses: the field and why

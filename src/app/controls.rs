@@ -216,6 +216,18 @@ impl GaitlabApp {
                 smc.kind = ControllerKind::SmcBoundaryLayer;
                 self.set_comparisons(vec![("SMC boundary layer".into(), smc)]);
             }
+            if ui
+                .button("CTC vs SMC vs Adaptive")
+                .on_hover_text(
+                    "Main: CTC; beside it: SMC with boundary layer and the adaptive law \
+                     (Slotine-Li), which learns what the model does not know",
+                )
+                .clicked()
+            {
+                self.link.config.controller.kind = ControllerKind::Ctc;
+                self.send_config_if_valid();
+                self.set_comparisons(three_laws(&self.link.config.controller));
+            }
             if !self.link.comparisons.is_empty() && ui.button("Clear").clicked() {
                 self.set_comparisons(Vec::new());
             }
@@ -249,4 +261,19 @@ impl GaitlabApp {
             }
         });
     }
+}
+
+/// SMC with boundary layer and the adaptive law beside a main CTC run, with the gains
+/// of `controller`.
+pub(super) fn three_laws(
+    controller: &crate::sim::ControllerParams,
+) -> Vec<(String, crate::sim::ControllerParams)> {
+    [ControllerKind::SmcBoundaryLayer, ControllerKind::Adaptive]
+        .into_iter()
+        .map(|kind| {
+            let mut c = *controller;
+            c.kind = kind;
+            (kind.label().to_string(), c)
+        })
+        .collect()
 }

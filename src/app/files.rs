@@ -116,7 +116,8 @@ impl GaitlabApp {
     /// Writes the recorded run as CSV (same columns as `gaitlab run --csv`).
     pub fn export_csv(&mut self, path: &Path) -> Result<usize> {
         let samples = self.link.sim.recorded();
-        export::write_csv(path, &samples)?;
+        let adaptive = self.link.config.controller.kind == crate::sim::ControllerKind::Adaptive;
+        export::write_run_csv(path, &samples, adaptive)?;
         Ok(samples.len())
     }
 

@@ -167,6 +167,11 @@ pub fn label_for(c: &Config) -> String {
             parts.push(show("λ", &g.lambda));
             parts.push(show("φ", &g.phi));
         }
+        K::Adaptive => {
+            parts.push(show("Λ", &g.lambda));
+            parts.push(show("K_D", &g.damping));
+            parts.push(format!("γ {}", g.adaptation_gain[0]));
+        }
     }
     if c.disturbance.enabled {
         parts.push(format!("dist {} N·m", c.disturbance.amplitude_nm));

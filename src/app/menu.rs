@@ -96,6 +96,23 @@ impl GaitlabApp {
             self.set_comparisons(vec![("SMC boundary layer".into(), smc)]);
         }
         if ui
+            .button("Lab: a pack the adaptive law learns")
+            .on_hover_text(
+                "Case 1's gait, a 20 kg pack 0.3 m above the hip that no controller knows \
+                 about: CTC, SMC boundary layer and the adaptive law (Slotine-Li) side by \
+                 side, 20 steps, the estimates plot shown",
+            )
+            .clicked()
+        {
+            let mut c = Config::default();
+            c.plant.payload_kg = 20.0;
+            c.plant.payload_height_m = 0.3;
+            c.simulation.steps = 20;
+            self.load_config(c, "CTC vs SMC vs Adaptive with a 20 kg pack");
+            self.set_comparisons(super::controls::three_laws(&c.controller));
+            self.settings.third_plot = 4;
+        }
+        if ui
             .button("Generate report…")
             .on_hover_text(
                 "Run every case and write the figures, CSVs and report.html into a folder",

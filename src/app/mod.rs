@@ -398,6 +398,8 @@ impl GaitlabApp {
             color: TRACK_COLORS[0],
         });
         self.settings.foot = self.link.config.feasibility;
+        self.settings.plant_first_moments = plant_first_moments(&self.link.config);
+        self.settings.link_lengths_m = self.link.config.model.links().map(|k| k.length_m);
         self.settings.time_cursor = self.timeline.cursor;
         let Some(t) = self.timeline.cursor else {
             return plots::plots_ui(
@@ -480,4 +482,18 @@ pub(crate) fn test_sample(t_s: f64) -> crate::sim::Sample {
         .sample();
     s.t_s = t_s;
     s
+}
+
+/// The plant's first moments μⱼ with leg A and with leg B on the ground (zero where
+/// the plant does not build: the panels say why).
+fn plant_first_moments(config: &crate::sim::Config) -> [[f64; crate::sim::N]; 2] {
+    let lengths = config.model.links().map(|k| k.length_m);
+    let mut out = [[0.0; crate::sim::N]; 2];
+    for (leg, plant) in [config.plant, config.plant.relabeled()].iter().enumerate() {
+        if let Ok(p) = plant.build(&config.model) {
+            let p = crate::sim::regressor::physical_parameters(&p);
+            out[leg] = crate::sim::regressor::base_parameters(&lengths, &p).first_moment;
+        }
+    }
+    out
 }

@@ -81,7 +81,8 @@ pub fn plot_controls(ui: &mut Ui, settings: &mut UiSettings, panel_width: f32) {
                         "sliding surface s",
                         "disturbance τ_dist",
                         "feasibility (CoP, friction)",
-                    ][settings.third_plot.min(3)],
+                        "estimates (adaptive)",
+                    ][settings.third_plot.min(4)],
                 )
                 .show_ui(ui, |ui| {
                     ui.selectable_value(&mut settings.third_plot, 0, "q vs q_d");
@@ -89,6 +90,11 @@ pub fn plot_controls(ui: &mut Ui, settings: &mut UiSettings, panel_width: f32) {
                     ui.selectable_value(&mut settings.third_plot, 2, "disturbance τ_dist");
                     ui.selectable_value(&mut settings.third_plot, 3, "feasibility (CoP, friction)")
                         .on_hover_text(crate::app::menu::FEASIBILITY_HELP);
+                    ui.selectable_value(&mut settings.third_plot, 4, "estimates (adaptive)")
+                        .on_hover_text(
+                            "The adaptive law's estimates of the first moments μ (the \
+                             constants of G), each against the plant's value, dashed",
+                        );
                 });
         });
         if settings.third_plot == 0 {

@@ -203,6 +203,14 @@ pub fn plots_ui(
                                 &mut out,
                             );
                         }
+                        4 => estimates_plot(
+                            ui,
+                            learning_run(&points, &overlay),
+                            &settings.plant_first_moments,
+                            &settings.link_lengths_m,
+                            cursor,
+                            height - title_h,
+                        ),
                         3 => {
                             let foot = settings.foot;
                             ui.add(
@@ -267,4 +275,65 @@ pub fn plots_ui(
             });
         });
     out
+}
+
+/// The samples of the first run whose estimates move (an adaptive one): the main run,
+/// or a compared one; the main run where none does.
+fn learning_run<'a>(
+    main: &'a [&'a Sample],
+    overlay: &'a [(String, Color32, Vec<&'a Sample>)],
+) -> &'a [&'a Sample] {
+    let moves = |p: &[&Sample]| p.iter().any(|s| s.estimate != p[0].estimate);
+    if moves(main) {
+        return main;
+    }
+    overlay
+        .iter()
+        .map(|(_, _, p)| p.as_slice())
+        .find(|p| moves(p))
+        .unwrap_or(main)
+}
+
+/// The adaptive law's estimates μ̂ⱼ of the first moments (the constants of G, kg·m),
+/// each in its link's colour, with the plant's value dashed in the same colour.
+fn estimates_plot(
+    ui: &mut Ui,
+    points: &[&Sample],
+    truth: &[[f64; N]; 2],
+    lengths: &[f64; N],
+    cursor: Option<f64>,
+    height: f32,
+) {
+    use crate::sim::model::LINK_NAMES;
+    ui.add(egui::Label::new("Estimates μ̂ (solid) against the plant's μ (dashed)").truncate());
+    let leg = points.last().map_or(0, |s| s.stance_leg.min(1));
+    let (t0, t1) = points
+        .first()
+        .zip(points.last())
+        .map_or((0.0, 1.0), |(a, b)| (a.t_s, b.t_s.max(a.t_s + 1e-3)));
+    time_plot("estimates plot", "μ [kg·m]", height)
+        .legend(Legend::default())
+        .show(ui, |p| {
+            cursor_line(p, cursor);
+            for j in 0..N {
+                let name = format!("μ{} {}", j + 1, LINK_NAMES[j]);
+                p.line(
+                    Line::new(
+                        name.clone(),
+                        series(points, |s| {
+                            crate::sim::regressor::base_parameters(lengths, &s.estimate)
+                                .first_moment[j]
+                        }),
+                    )
+                    .color(JOINT_COLORS[j])
+                    .width(1.5),
+                );
+                p.line(
+                    Line::new(name, vec![[t0, truth[leg][j]], [t1, truth[leg][j]]])
+                        .color(JOINT_COLORS[j])
+                        .style(egui_plot::LineStyle::dashed_loose())
+                        .width(1.5),
+                );
+            }
+        });
 }

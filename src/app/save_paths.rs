@@ -309,7 +309,8 @@ fn counter_base(stem: &str) -> (&str, u32) {
 }
 
 /// Writes one CSV per run at `paths` (same columns as `gaitlab run --csv`, each
-/// atomically); returns each file with its number of rows.
+/// atomically; the estimate columns for a run whose estimates moved: an adaptive
+/// one); returns each file with its number of rows.
 pub fn write_run_csvs(
     paths: &[PathBuf],
     runs: &[Vec<Sample>],
@@ -317,7 +318,8 @@ pub fn write_run_csvs(
     anyhow::ensure!(paths.len() == runs.len(), "one path per run");
     let mut written = Vec::with_capacity(runs.len());
     for (path, samples) in paths.iter().zip(runs) {
-        crate::export::write_csv(path, samples)?;
+        let adaptive = samples.iter().any(|s| s.estimate != samples[0].estimate);
+        crate::export::write_run_csv(path, samples, adaptive)?;
         written.push((path.clone(), samples.len()));
     }
     Ok(written)

@@ -85,11 +85,17 @@ pub(crate) fn compare(args: CompareArgs) -> Result<ExitCode> {
     }
     // streamed, in lock step: each run's CSV is written as it goes
     let mut sinks = Vec::new();
-    for (label, _) in &labelled {
+    for (label, config) in &labelled {
         let csv = match &args.csv_dir {
             Some(dir) => {
                 let file = export::AtomicFile::create(&dir.join(format!("{label}.csv")))?;
-                Some(export::CsvSink::new(file, args.effort)?)
+                let adaptive = config.controller.kind == sim::ControllerKind::Adaptive;
+                Some(export::CsvSink::with_all_columns(
+                    file,
+                    args.effort,
+                    false,
+                    adaptive,
+                )?)
             }
             None => None,
         };

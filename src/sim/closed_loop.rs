@@ -211,34 +211,34 @@ impl ClosedLoop {
         for j in 0..N {
             (sin[j], cos[j]) = theta[j].sin_cos();
         }
-        let (command, mut tau, estimate_rate, plant) =
-            if self.controller.kind == ControllerKind::Adaptive {
-                let (command, tau, rate) = adaptive::control(
-                    &self.controller,
-                    &self.controller_model,
-                    estimate,
-                    &sin,
-                    &cos,
-                    &theta_dot,
-                    q,
-                    q_dot,
-                    r,
-                );
-                let plant = self.plant.eom_terms_from_trig(&sin, &cos, &theta_dot);
-                (command, tau, rate, plant)
+        let (command, mut tau, estimate_rate, plant) = if self.controller.kind
+            == ControllerKind::Adaptive
+        {
+            let (command, tau, rate) = adaptive::control(
+                &self.controller,
+                &self.controller_model,
+                estimate,
+                &sin,
+                &cos,
+                &theta_dot,
+                q,
+                q_dot,
+                r,
+            );
+            let plant = self.plant.eom_terms_from_trig(&sin, &cos, &theta_dot);
+            (command, tau, rate, plant)
+        } else {
+            let model_terms = self
+                .controller_model
+                .eom_terms_from_trig(&sin, &cos, &theta_dot);
+            let (command, tau) = control_torque(&self.controller, &model_terms, q, q_dot, e_int, r);
+            let plant = if self.plant_is_model {
+                model_terms
             } else {
-                let model_terms = self
-                    .controller_model
-                    .eom_terms_from_trig(&sin, &cos, &theta_dot);
-                let (command, tau) =
-                    control_torque(&self.controller, &model_terms, q, q_dot, e_int, r);
-                let plant = if self.plant_is_model {
-                    model_terms
-                } else {
-                    self.plant.eom_terms_from_trig(&sin, &cos, &theta_dot)
-                };
-                (command, tau, [0.0; NUM_PARAMS], plant)
+                self.plant.eom_terms_from_trig(&sin, &cos, &theta_dot)
             };
+            (command, tau, [0.0; NUM_PARAMS], plant)
+        };
         let saturated = self.actuators.apply(&mut tau);
         Evaluation {
             command,

@@ -207,7 +207,11 @@ mod tests {
                 ..
             }
         ));
-        let e = blame_singular(SimError::SingularInertia { pivot: 2 }, &[0.0; crate::integrator::STATE_LEN], AT);
+        let e = blame_singular(
+            SimError::SingularInertia { pivot: 2 },
+            &[0.0; crate::integrator::STATE_LEN],
+            AT,
+        );
         assert!(matches!(
             e,
             SimError::Diverged {

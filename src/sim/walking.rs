@@ -351,7 +351,12 @@ impl Simulation {
                 for (acc, now) in saturated.iter_mut().zip(sat) {
                     *acc |= now;
                 }
-                Ok(pack(&qd, &qdd, &std::array::from_fn(|i| q[i] - r.q[i]), &est_rate))
+                Ok(pack(
+                    &qd,
+                    &qdd,
+                    &std::array::from_fn(|i| q[i] - r.q[i]),
+                    &est_rate,
+                ))
             })
             .map_err(|e| self.blame_saturation(e))?;
         // the step's saturations count for the blame of a failure in this very step
@@ -387,8 +392,8 @@ impl Simulation {
         self.state.error_integral = e_int;
         if self.lp.controller.kind == super::ControllerKind::Adaptive {
             // the projection stops a rate at a bound; a step may still overshoot it
-            self.state.estimate = EstimateLaw::new(&self.lp.controller, &self.lp.controller_model)
-                .clamp(&estimate);
+            self.state.estimate =
+                EstimateLaw::new(&self.lp.controller, &self.lp.controller_model).clamp(&estimate);
         }
         self.state.last_saturation_s = last_saturation_s;
         self.state.substep += 1;

@@ -96,14 +96,15 @@ impl Default for MapSpec {
 impl MapSpec {
     /// The default form on `base`: two gains its law reads
     /// ([`crate::sim::ControllerKind::gains`]), so that the map is not flat: K_p × K_d
-    /// for CTC, k × λ for SMC with sign(), and k × φ with the boundary layer (the
-    /// [`Default`] form, the paper's case 2).
+    /// for CTC, k × λ for SMC with sign(), k × φ with the boundary layer (the
+    /// [`Default`] form, the paper's case 2), K_D × Γ for the adaptive law.
     pub fn new(base: &Config) -> Self {
         use crate::sim::ControllerKind;
         let (x, y) = match base.controller.kind {
             ControllerKind::Ctc => ("controller.kp", "controller.kd"),
             ControllerKind::SmcSign => ("controller.k", "controller.lambda"),
             ControllerKind::SmcBoundaryLayer => return Self::default(),
+            ControllerKind::Adaptive => ("controller.damping", "controller.adaptation_gain"),
         };
         Self {
             x: AxisSpec::around(base, x),

@@ -21,7 +21,8 @@ pub struct UiSettings {
     /// Joint of the q vs q_d plot.
     pub tracking_joint: usize,
     /// Which third plot: 0 q vs q_d, 1 sliding surface, 2 disturbance, 3 feasibility
-    /// (centre of pressure and friction ratio against the foot's limits).
+    /// (centre of pressure and friction ratio against the foot's limits), 4 the
+    /// adaptive law's estimates of the first moments μⱼ against the plant's.
     pub third_plot: usize,
     /// Walk without end (true) or `config.simulation.steps` steps.
     pub endless: bool,
@@ -50,6 +51,15 @@ pub struct UiSettings {
     /// set by the app each frame; not saved).
     #[serde(skip)]
     pub foot: crate::sim::FeasibilityParams,
+    /// The plant's first moments μⱼ (kg·m, θ order) with leg A and with leg B on the
+    /// ground, that the estimates plot draws dashed (set by the app each frame; not
+    /// saved).
+    #[serde(skip)]
+    pub plant_first_moments: [[f64; N]; 2],
+    /// The model's link lengths, m, that turn an estimate into first moments (set by
+    /// the app each frame; not saved).
+    #[serde(skip)]
+    pub link_lengths_m: [f64; N],
     /// The timeline's cursor, drawn on every plot while scrubbing (set by the app
     /// each frame; not saved).
     #[serde(skip)]
@@ -80,6 +90,10 @@ impl Default for UiSettings {
             pause_at_step: false,
             presenter: false,
             foot: Default::default(),
+            plant_first_moments: [[0.0; N]; 2],
+            link_lengths_m: crate::sim::ModelParams::default()
+                .links()
+                .map(|k| k.length_m),
         }
     }
 }

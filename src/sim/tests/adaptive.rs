@@ -125,7 +125,11 @@ fn base_parameters_are_the_models_constants() {
             let mu = model.gravity_moment[j];
             assert!((beta.first_moment[j] - mu).abs() < 1e-12 * mu, "μ{j}");
             for k in (j + 1)..N {
-                let expect = if carries(j, k) { l[j] * mu_of(&model, k) } else { 0.0 };
+                let expect = if carries(j, k) {
+                    l[j] * mu_of(&model, k)
+                } else {
+                    0.0
+                };
                 assert!((model.coupling[j][k] - expect).abs() < 1e-12, "M{j}{k}");
             }
         }
@@ -179,12 +183,18 @@ fn ten_of_the_fifteen_parameters_are_identifiable() {
         }
     }
     let sv = stacked_base.singular_values();
-    assert!(sv.min() > 1e-3 * sv.max(), "base regressor rank-deficient: {sv:?}");
+    assert!(
+        sv.min() > 1e-3 * sv.max(),
+        "base regressor rank-deficient: {sv:?}"
+    );
     let sv = stacked.singular_values();
     let mut sorted: Vec<f64> = sv.iter().copied().collect();
     sorted.sort_by(|a, b| b.partial_cmp(a).unwrap());
     assert!(sorted[9] > 1e-3 * sorted[0], "{sorted:?}");
-    assert!(sorted[10] < 1e-9 * sorted[0], "five directions never enter: {sorted:?}");
+    assert!(
+        sorted[10] < 1e-9 * sorted[0],
+        "five directions never enter: {sorted:?}"
+    );
 }
 
 /// The estimates swap with the legs as the plant's per-leg values do: p of a plant
@@ -257,17 +267,30 @@ fn lyapunov_function_never_increases_and_the_pack_is_learnt() {
             lyapunov(&c, &plant, &truth, &w[0]),
             lyapunov(&c, &plant, &truth, &w[1]),
         );
-        assert!(v1 <= v0 + 1e-9 * v0.max(1e-6), "V rose {v0} -> {v1} at {}", w[1].t_s);
+        assert!(
+            v1 <= v0 + 1e-9 * v0.max(1e-6),
+            "V rose {v0} -> {v1} at {}",
+            w[1].t_s
+        );
         rises += (v1 > v0) as usize;
     }
-    assert!(rises < out.samples.len() / 100, "{rises} rises within rounding");
+    assert!(
+        rises < out.samples.len() / 100,
+        "{rises} rises within rounding"
+    );
     let v_start = lyapunov(&c, &plant, &truth, &out.samples[1]);
     let v_end = lyapunov(&c, &plant, &truth, out.samples.last().unwrap());
     assert!(v_end < 0.5 * v_start, "V {v_start} -> {v_end}");
 
     let ctc = gaitlab_sim::run(&pack_case(ControllerKind::Ctc, steps)).unwrap();
-    let (adaptive_rms, ctc_rms) = (rms_last_steps(&out.samples, 1), rms_last_steps(&ctc.samples, 1));
-    assert!(adaptive_rms < ctc_rms / 5.0, "{adaptive_rms} vs CTC {ctc_rms}");
+    let (adaptive_rms, ctc_rms) = (
+        rms_last_steps(&out.samples, 1),
+        rms_last_steps(&ctc.samples, 1),
+    );
+    assert!(
+        adaptive_rms < ctc_rms / 5.0,
+        "{adaptive_rms} vs CTC {ctc_rms}"
+    );
 
     let l = c.model.links().map(|k| k.length_m);
     let est = base_parameters(&l, &out.samples.last().unwrap().estimate);
@@ -275,7 +298,13 @@ fn lyapunov_function_never_increases_and_the_pack_is_learnt() {
     let start = base_parameters(&l, &out.samples[0].estimate);
     for j in [0, 1] {
         let rel = (est.first_moment[j] / tru.first_moment[j] - 1.0).abs();
-        assert!(rel < 0.05, "μ{} {} vs {}", j + 1, est.first_moment[j], tru.first_moment[j]);
+        assert!(
+            rel < 0.05,
+            "μ{} {} vs {}",
+            j + 1,
+            est.first_moment[j],
+            tru.first_moment[j]
+        );
         // and it moved there from Table II's, 25 % or more away
         assert!((start.first_moment[j] / tru.first_moment[j] - 1.0).abs() > 0.2);
     }
@@ -318,8 +347,14 @@ fn estimates_at_a_bound_are_clamped() {
 fn bad_adaptive_gains_are_refused_naming_the_key() {
     let base = pack_case(ControllerKind::Adaptive, 1);
     let cases: Vec<(Box<dyn Fn(&mut Config)>, &str)> = vec![
-        (Box::new(|c| c.controller.damping[2] = 0.0), "controller.damping[2]"),
-        (Box::new(|c| c.controller.damping[0] = f64::NAN), "controller.damping[0]"),
+        (
+            Box::new(|c| c.controller.damping[2] = 0.0),
+            "controller.damping[2]",
+        ),
+        (
+            Box::new(|c| c.controller.damping[0] = f64::NAN),
+            "controller.damping[0]",
+        ),
         (
             Box::new(|c| c.controller.adaptation_gain[7] = -1.0),
             "controller.adaptation_gain[7]",
@@ -328,8 +363,14 @@ fn bad_adaptive_gains_are_refused_naming_the_key() {
             Box::new(|c| c.controller.adaptation_gain[0] = f64::INFINITY),
             "controller.adaptation_gain[0]",
         ),
-        (Box::new(|c| c.controller.lambda[4] = 0.0), "controller.lambda[4]"),
-        (Box::new(|c| c.controller.robust_k[1] = -2.0), "controller.robust_k[1]"),
+        (
+            Box::new(|c| c.controller.lambda[4] = 0.0),
+            "controller.lambda[4]",
+        ),
+        (
+            Box::new(|c| c.controller.robust_k[1] = -2.0),
+            "controller.robust_k[1]",
+        ),
         (
             Box::new(|c| c.controller.estimate_min_ratio = 1.2),
             "controller.estimate_min_ratio",
@@ -364,7 +405,10 @@ fn adaptation_gain_is_one_number_or_fifteen() {
     assert_eq!(one.controller.adaptation_gain, [3.5; NUM_PARAMS]);
     let many = format!(
         "[controller]\nadaptation_gain = [{}]\n",
-        (0..15).map(|i| format!("{}.0", i + 1)).collect::<Vec<_>>().join(", ")
+        (0..15)
+            .map(|i| format!("{}.0", i + 1))
+            .collect::<Vec<_>>()
+            .join(", ")
     );
     let many: Config = toml::from_str(&many).unwrap();
     assert_eq!(many.controller.adaptation_gain[14], 15.0);
@@ -414,7 +458,10 @@ fn adaptive_torque_is_the_textbook_law() {
             let expect = full[i]
                 - ctl.damping[i] * s[i]
                 - ctl.robust_k[i] * (s[i] / ctl.phi[i]).clamp(-1.0, 1.0);
-            assert!((ev.tau[i] - expect).abs() < 1e-9 * (1.0 + expect.abs()), "τ{i}");
+            assert!(
+                (ev.tau[i] - expect).abs() < 1e-9 * (1.0 + expect.abs()),
+                "τ{i}"
+            );
         }
         assert_eq!(ev.command.sliding_surface, s);
         // Y_q = Tᵀ Y(θ, θ̇, T⁻¹ q̇_r, T⁻¹ q̈_r), formed, then −Γ Y_qᵀ s
@@ -437,7 +484,10 @@ fn adaptive_torque_is_the_textbook_law() {
             let yq = gaitlab_sim::coords::tau_q_from_theta(&col);
             let expect = -law.gain[m] * (0..N).map(|j| yq[j] * s[j]).sum::<f64>();
             let got = ev.estimate_rate[m];
-            assert!((got - expect).abs() < 1e-9 * (1.0 + expect.abs()), "p̂̇{m}: {got} vs {expect}");
+            assert!(
+                (got - expect).abs() < 1e-9 * (1.0 + expect.abs()),
+                "p̂̇{m}: {got} vs {expect}"
+            );
         }
     }
 }

@@ -550,7 +550,8 @@ fn textbook_torque(
                 let s = ed[i] + l * e[i];
                 accel[i] = r.q_ddot[i] - l * ed[i];
                 velocity[i] = r.q_dot[i] - l * e[i];
-                switching[i] = ctl.damping[i] * s + ctl.robust_k[i] * (s / ctl.phi[i]).clamp(-1.0, 1.0);
+                switching[i] =
+                    ctl.damping[i] * s + ctl.robust_k[i] * (s / ctl.phi[i]).clamp(-1.0, 1.0);
             }
             Ctc => accel[i] = r.q_ddot[i] - ctl.kd[i] * ed[i] - ctl.kp[i] * e[i],
             SmcSign | SmcBoundaryLayer => {

@@ -57,5 +57,4 @@ impl Simulation {
             estimate: s.estimate,
         }
     }
-
 }
