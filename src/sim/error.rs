@@ -109,6 +109,27 @@ pub enum SimError {
         /// The failure itself.
         failure: String,
     },
+    /// A failure of a run under the adaptive law: the failure itself, and what to
+    /// change of that law.
+    #[error(
+        "{failure}; with the adaptive law, lower controller.adaptation_gain or \
+         controller.lambda, raise controller.damping, or narrow the estimates' bounds \
+         (controller.estimate_min_ratio, controller.estimate_max_ratio)"
+    )]
+    Adaptive {
+        /// The failure, as any law's run reports it.
+        failure: Box<SimError>,
+    },
+}
+
+impl SimError {
+    /// The failure itself, whichever law's advice wraps it.
+    pub fn root(&self) -> &SimError {
+        match self {
+            Self::Adaptive { failure } => failure.root(),
+            other => other,
+        }
+    }
 }
 
 /// The part of the state that a failure is blamed on.

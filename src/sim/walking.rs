@@ -308,6 +308,17 @@ impl Simulation {
     /// and more remain. Returns the step's end record when this step completed one.
     /// Does nothing once [`Self::finished`].
     pub fn advance(&mut self) -> Result<Option<StepEnd>, SimError> {
+        let adaptive = self.lp.controller.kind == super::ControllerKind::Adaptive;
+        self.advance_one().map_err(|failure| match failure {
+            e @ SimError::Adaptive { .. } => e,
+            e if adaptive => SimError::Adaptive {
+                failure: Box::new(e),
+            },
+            e => e,
+        })
+    }
+
+    fn advance_one(&mut self) -> Result<Option<StepEnd>, SimError> {
         if self.finished() {
             return Ok(None);
         }

@@ -100,12 +100,13 @@ impl Status {
 
     /// The status of a run that ended with `error`.
     pub fn of(error: Option<&SimError>) -> Self {
-        match error {
+        match error.map(SimError::root) {
             None => Self::Ok,
             Some(SimError::Diverged { .. }) => Self::Diverged,
             Some(SimError::Fell { .. }) => Self::Fell,
             Some(SimError::SingularInertia { .. }) => Self::SingularInertia,
             Some(SimError::Saturated { .. }) => Self::Saturated,
+            Some(SimError::Adaptive { .. }) => unreachable!("root() unwraps the advice"),
         }
     }
 }
