@@ -17,14 +17,17 @@
 //! inertia errors; no disturbance, no friction, no torque limit, the ankle actuated).
 //! The plant is D_q q̈ + C_q q̇ + G_q = τ, and Y p = D_q q̈_r + C_q q̇_r + G_q, so
 //! D_q ṡ = D_q q̈ − D_q q̈_r = τ − C_q q̇ − G_q − D_q q̈_r = Y p̃ − C_q s − K_D s − k sat(s/φ).
-//! Then V̇ = sᵀD_q ṡ + ½ sᵀḊ_q s + p̃ᵀΓ⁻¹p̂̇ = −sᵀK_D s − k sᵀsat(s/φ)
-//! + ½ sᵀ(Ḋ_q − 2C_q)s + p̃ᵀ(Yᵀs + Γ⁻¹p̂̇). Ḋ_q − 2C_q is skew-symmetric (tested in the
-//! dynamics suite), and the law makes the last bracket zero, so V̇ = −sᵀK_D s −
-//! k sᵀsat(s/φ) ≤ 0. The projection only stops a component that would leave its bound
-//! [p_min, p_max] outward, and leaves the term p̃ᵢ(Yᵀs)ᵢ in V̇: at the upper bound
-//! p̃ᵢ ≥ 0 (the plant's pᵢ lies inside the bounds) and the stopped rate −Γᵢ(Yᵀs)ᵢ > 0, so
-//! the term is ≤ 0; likewise at the lower bound. The projected V̇ is at most −sᵀK_D s. V bounded gives s and p̃ bounded, V̈ bounded gives
-//! (Barbalat) s → 0, and s = ė + Λe → 0 gives e → 0: tracking, whether or not p̂
+//! Then V̇ = sᵀD_q ṡ + ½ sᵀḊ_q s + p̃ᵀΓ⁻¹p̂̇, that is
+//!
+//!   V̇ = −sᵀK_D s − k sᵀsat(s/φ) + ½ sᵀ(Ḋ_q − 2C_q)s + p̃ᵀ(Yᵀs + Γ⁻¹p̂̇).
+//!
+//! Ḋ_q − 2C_q is skew-symmetric (tested in the dynamics suite), and the law makes the
+//! last bracket zero, so V̇ = −sᵀK_D s − k sᵀsat(s/φ) ≤ 0. The projection only stops a
+//! component that would leave its bound [p_min, p_max] outward, and leaves the term
+//! p̃ᵢ(Yᵀs)ᵢ in V̇: at the upper bound p̃ᵢ ≥ 0 (the plant's pᵢ lies inside the bounds)
+//! and the stopped rate −Γᵢ(Yᵀs)ᵢ > 0, so the term is ≤ 0; likewise at the lower bound.
+//! The projected V̇ is at most −sᵀK_D s. V bounded gives s and p̃ bounded, V̈ bounded
+//! gives (Barbalat) s → 0, and s = ė + Λe → 0 gives e → 0: tracking, whether or not p̂
 //! reaches p (it does where the gait excites the parameter).
 //!
 //! At relabeling (eq. 13) the velocities reset to zero as for every law, so V jumps

@@ -346,7 +346,8 @@ fn estimates_at_a_bound_are_clamped() {
 #[test]
 fn bad_adaptive_gains_are_refused_naming_the_key() {
     let base = pack_case(ControllerKind::Adaptive, 1);
-    let cases: Vec<(Box<dyn Fn(&mut Config)>, &str)> = vec![
+    type Edit = Box<dyn Fn(&mut Config)>;
+    let cases: Vec<(Edit, &str)> = vec![
         (
             Box::new(|c| c.controller.damping[2] = 0.0),
             "controller.damping[2]",
