@@ -570,3 +570,37 @@ fn render_gif_refuses_bad_clips() {
     ]);
     assert_eq!(out.status.code(), Some(2));
 }
+
+/// The user guide's key reference is what `gaitlab preset --keys --markdown` prints
+/// (regenerate it with that command when a key changes), and the plain list names
+/// every key with its default.
+#[test]
+fn the_guides_key_reference_is_generated_from_the_code() {
+    let out = gaitlab(&["preset", "--keys", "--markdown"]);
+    assert!(out.status.success());
+    let page = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/docs/src/reference/keys.md"
+    ))
+    .unwrap();
+    assert!(
+        String::from_utf8_lossy(&out.stdout) == page,
+        "docs/src/reference/keys.md is stale: gaitlab preset --keys --markdown > docs/src/reference/keys.md"
+    );
+    let plain = gaitlab(&["preset", "--keys"]);
+    let text = String::from_utf8_lossy(&plain.stdout);
+    assert!(
+        text.contains("controller.kp = 100 (each of 5) [1/s²]"),
+        "{text}"
+    );
+    assert!(
+        text.contains("controller.adaptation_gain = 2 (each of 15)"),
+        "{text}"
+    );
+    assert!(text.contains("gait.step_period_s = 1 [s]"), "{text}");
+    // a name and --keys together are refused
+    assert_eq!(
+        gaitlab(&["preset", "case1", "--keys"]).status.code(),
+        Some(2)
+    );
+}

@@ -19,6 +19,8 @@ pub(crate) enum Controller {
     SmcSign,
     /// Sliding mode control with a boundary layer, sat(s/φ).
     SmcBoundaryLayer,
+    /// Adaptive control (Slotine-Li): learns the links' parameters online.
+    Adaptive,
 }
 
 impl From<Controller> for ControllerKind {
@@ -27,6 +29,7 @@ impl From<Controller> for ControllerKind {
             Controller::Ctc => Self::Ctc,
             Controller::SmcSign => Self::SmcSign,
             Controller::SmcBoundaryLayer => Self::SmcBoundaryLayer,
+            Controller::Adaptive => Self::Adaptive,
         }
     }
 }

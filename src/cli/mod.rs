@@ -79,7 +79,15 @@ enum Command {
     /// Print a built-in preset (TOML) to copy and edit; without a name, list them.
     Preset {
         /// case1, case2-ctc, case2-smc or case2-smc-sign.
+        #[arg(conflicts_with = "keys")]
         name: Option<String>,
+        /// Print every key a preset file takes, with its default, unit and meaning.
+        #[arg(long)]
+        keys: bool,
+        /// With --keys: as the Markdown page of the user guide
+        /// (docs/src/reference/keys.md is this output).
+        #[arg(long, requires = "keys")]
+        markdown: bool,
     },
     /// Open the desktop app (the default with no command).
     #[cfg(feature = "gui")]
@@ -110,10 +118,12 @@ impl Cli {
             Some(Command::Sweep(args)) => sweep::configure(args).map(|_| ()),
             Some(Command::Tune(args)) => tune::configure(args).map(|_| ()),
             Some(Command::Lessons(args)) => lessons::configure(args).map(|_| ()),
-            Some(Command::Preset { name: Some(name) }) => sim::config::preset_source(name)
+            Some(Command::Preset {
+                name: Some(name), ..
+            }) => sim::config::preset_source(name)
                 .map(|_| ())
                 .ok_or_else(|| sim::ConfigError::UnknownPreset(name.clone()).into()),
-            Some(Command::Preset { name: None }) => Ok(()),
+            Some(Command::Preset { name: None, .. }) => Ok(()),
             #[cfg(feature = "gui")]
             Some(Command::App(args)) => app::configure(args).map(|_| ()),
             #[cfg(feature = "gui")]
@@ -132,7 +142,17 @@ pub fn main() -> ExitCode {
     let result = match cli.command {
         Some(Command::Run(args)) => run::run(args),
         Some(Command::Model(args)) => model::model(args),
-        Some(Command::Preset { name }) => preset::preset(name),
+        Some(Command::Preset {
+            name,
+            keys,
+            markdown,
+        }) => {
+            if keys {
+                preset::keys(markdown)
+            } else {
+                preset::preset(name)
+            }
+        }
         Some(Command::Compare(args)) => compare::compare(args),
         Some(Command::FeasibleStep(args)) => feasible::feasible_step(args),
         Some(Command::Sweep(args)) => sweep::sweep(*args),

@@ -47,6 +47,7 @@ pub mod feasibility;
 pub mod gait;
 mod gait_tolerances;
 pub mod integrator;
+pub mod keys;
 mod leg_ik;
 mod limits;
 pub mod metrics;

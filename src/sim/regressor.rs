@@ -71,6 +71,10 @@ pub fn parameter_unit(index: usize) -> &'static str {
     QUANTITIES[index % 3].1
 }
 
+/// Whether link j points up from its lower joint (stance shank, stance thigh, torso),
+/// [`UP`] as a flag.
+const POINTS_UP: [bool; N] = [true, true, true, false, false];
+
 /// Whether link `k` is carried by link `j` (its lower chain): k is one of the
 /// descendants of j in the tree pinned at the stance foot.
 #[inline]
@@ -114,7 +118,7 @@ pub fn base_parameters(l: &[f64; N], p: &[f64; NUM_PARAMS]) -> BaseParameters {
     for j in 0..N {
         let carried: f64 = (0..N).filter(|&k| carries(j, k)).map(mass).sum();
         let (m, h, jj) = (p[3 * j], p[3 * j + 1], p[3 * j + 2]);
-        if UP[j] > 0.0 {
+        if POINTS_UP[j] {
             first_moment[j] = h + l[j] * carried;
             inertia[j] = jj + l[j] * l[j] * carried;
         } else {
@@ -170,7 +174,8 @@ impl RegressorState<'_> {
                 - self.gravity_mps2 * UP[j] * beta.first_moment[j] * self.sin[j];
         }
         for j in 0..N {
-            for k in (j + 1)..N {
+            // every pair once: link j carries k only where k > j
+            for k in 0..N {
                 if !carries(j, k) {
                     continue;
                 }
@@ -192,7 +197,8 @@ impl RegressorState<'_> {
             y[j][N + j] = -self.gravity_mps2 * UP[j] * self.sin[j];
         }
         for j in 0..N {
-            for k in (j + 1)..N {
+            // every pair once: link j carries k only where k > j
+            for k in 0..N {
                 if !carries(j, k) {
                     continue;
                 }
@@ -236,7 +242,8 @@ impl RegressorState<'_> {
             wmu[j] = -self.gravity_mps2 * UP[j] * self.sin[j] * w[j];
         }
         for j in 0..N {
-            for k in (j + 1)..N {
+            // every pair once: link j carries k only where k > j
+            for k in 0..N {
                 if !carries(j, k) {
                     continue;
                 }
@@ -256,7 +263,7 @@ impl RegressorState<'_> {
                 .filter(|&j| carries(j, i))
                 .map(|j| l[j] * wmu[j] + l[j] * l[j] * wj[j])
                 .sum();
-            if UP[i] > 0.0 {
+            if POINTS_UP[i] {
                 out[3 * i] = carriers;
                 out[3 * i + 1] = wmu[i];
             } else {
@@ -266,5 +273,18 @@ impl RegressorState<'_> {
             out[3 * i + 2] = wj[i];
         }
         out
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The flag is the sign of [`UP`].
+    #[test]
+    fn points_up_is_the_sign_of_up() {
+        for j in 0..N {
+            assert_eq!(POINTS_UP[j], UP[j] > 0.0, "link {j}");
+        }
     }
 }

@@ -126,9 +126,13 @@ impl EstimateLaw {
     ) -> [f64; NUM_PARAMS] {
         std::array::from_fn(|i| {
             let r = -self.gain[i] * regressor_t_s[i];
-            let outward = (estimate[i] >= self.upper[i] && r > 0.0)
-                || (estimate[i] <= self.lower[i] && r < 0.0);
-            if outward { 0.0 } else { r }
+            if estimate[i] >= self.upper[i] {
+                r.min(0.0)
+            } else if estimate[i] <= self.lower[i] {
+                r.max(0.0)
+            } else {
+                r
+            }
         })
     }
 }
@@ -170,4 +174,85 @@ pub fn control(
     let yts = y.transpose_apply(&v, &a, &coords::theta_from_q(&s));
     let rate = EstimateLaw::new(controller, model).rate(estimate, &yts);
     (command, tau, rate)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn law() -> EstimateLaw {
+        EstimateLaw::new(&ControllerParams::default(), &BipedModel::paper())
+    }
+
+    /// Inside its bounds a rate is −Γ Yᵀ s; at a bound (exactly at it, or beyond) the
+    /// outward part is stopped and the inward part kept.
+    #[test]
+    fn the_projection_stops_only_the_outward_rate_at_a_bound() {
+        let l = law();
+        let m = 4; // the stance thigh's first moment
+        let (lo, hi, mid) = (l.lower[m], l.upper[m], l.initial[m]);
+        let push = |v: f64| {
+            let mut y = [0.0; NUM_PARAMS];
+            y[m] = v;
+            y
+        };
+        let at = |v: f64| {
+            let mut p = l.initial;
+            p[m] = v;
+            p
+        };
+        // Yᵀs = −1: the raw rate is +Γ, upward; +1: downward
+        let up = l.gain[m];
+        assert_eq!(l.rate(&at(mid), &push(-1.0))[m], up);
+        assert_eq!(l.rate(&at(mid), &push(1.0))[m], -up);
+        for upper in [hi, hi * 1.01] {
+            assert_eq!(l.rate(&at(upper), &push(-1.0))[m], 0.0, "held at the top");
+            assert_eq!(l.rate(&at(upper), &push(1.0))[m], -up, "free to come down");
+        }
+        for lower in [lo, lo * 0.99] {
+            assert_eq!(l.rate(&at(lower), &push(1.0))[m], 0.0, "held at the bottom");
+            assert_eq!(l.rate(&at(lower), &push(-1.0))[m], up, "free to go up");
+        }
+        // the other components are untouched
+        assert!(
+            l.rate(&at(hi), &push(-1.0))
+                .iter()
+                .enumerate()
+                .all(|(i, &r)| i == m || r == 0.0)
+        );
+    }
+
+    /// The bounds are the ratios times the model's values, Γ is γ p₀², and a clamp
+    /// holds an estimate within the bounds (and leaves one inside as it is).
+    #[test]
+    fn bounds_gains_and_clamp() {
+        let l = law();
+        let p0 = crate::regressor::physical_parameters(&BipedModel::paper());
+        for i in 0..NUM_PARAMS {
+            assert_eq!(l.initial[i], p0[i]);
+            assert_eq!(l.lower[i], 0.2 * p0[i]);
+            assert_eq!(l.upper[i], 5.0 * p0[i]);
+            assert_eq!(l.gain[i], 2.0 * p0[i] * p0[i]);
+        }
+        let mut p = p0;
+        p[0] = 100.0 * p0[0];
+        p[1] = 0.01 * p0[1];
+        let c = l.clamp(&p);
+        assert_eq!(c[0], l.upper[0]);
+        assert_eq!(c[1], l.lower[1]);
+        assert_eq!(&c[2..], &p0[2..]);
+    }
+
+    /// The bounds must hold the model's own values: ratios at 1 pass, beyond fail.
+    #[test]
+    fn bounds_that_exclude_the_model_are_refused() {
+        assert!(validate_bounds(1.0, 1.0).is_ok());
+        assert!(validate_bounds(0.2, MAX_RATIO).is_ok());
+        assert!(validate_bounds(1.0 + 1e-12, 5.0).is_err());
+        assert!(validate_bounds(0.0, 5.0).is_err());
+        assert!(validate_bounds(f64::NAN, 5.0).is_err());
+        assert!(validate_bounds(0.2, 1.0 - 1e-12).is_err());
+        assert!(validate_bounds(0.2, MAX_RATIO * 1.001).is_err());
+        assert!(validate_bounds(0.2, f64::INFINITY).is_err());
+    }
 }

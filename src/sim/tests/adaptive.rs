@@ -653,3 +653,53 @@ fn measurements() {
         );
     }
 }
+
+/// The summary's report: initial and final estimates are the first and last samples',
+/// the truth is the plant's with the legs as they stand at the last sample (a plant
+/// whose legs differ, so that the swap shows), and the first moments and inertias are
+/// the base parameters of each.
+#[test]
+fn the_estimate_report_holds_the_runs_start_end_and_truth() {
+    use gaitlab_sim::estimates::{EstimateReport, plant_parameters_at};
+    let mut c = pack_case(ControllerKind::Adaptive, 2);
+    c.plant.mass_error_pct = [10.0, -20.0, 0.0, 30.0, -15.0];
+    let out = gaitlab_sim::run(&c).unwrap();
+    let (first, last) = (&out.samples[0], out.samples.last().unwrap());
+    assert_eq!(last.stance_leg, 1, "two steps: leg B stands at the end");
+    let truth_b = physical_parameters(&c.plant.relabeled().build(&c.model).unwrap());
+    let truth_a = physical_parameters(&c.plant.build(&c.model).unwrap());
+    assert_eq!(plant_parameters_at(&c, last).unwrap(), truth_b);
+    assert_eq!(plant_parameters_at(&c, first).unwrap(), truth_a);
+    assert_ne!(truth_a, truth_b);
+    let r = EstimateReport::new(&c, first, last).unwrap();
+    assert_eq!(r.parameters.len(), NUM_PARAMS);
+    let l = c.model.links().map(|k| k.length_m);
+    let (b0, b1, bt) = (
+        base_parameters(&l, &first.estimate),
+        base_parameters(&l, &last.estimate),
+        base_parameters(&l, &truth_b),
+    );
+    for (m, p) in r.parameters.iter().enumerate() {
+        assert_eq!(p.name, regressor::parameter_name(m));
+        assert_eq!(p.unit, ["kg", "kg·m", "kg·m²"][m % 3]);
+        assert_eq!(
+            (p.estimate.initial, p.estimate.r#final, p.estimate.r#true),
+            (first.estimate[m], last.estimate[m], truth_b[m])
+        );
+    }
+    for j in 0..N {
+        let mu = r.first_moments[j];
+        assert_eq!(
+            (mu.initial, mu.r#final, mu.r#true),
+            (b0.first_moment[j], b1.first_moment[j], bt.first_moment[j])
+        );
+        let ji = r.inertias[j];
+        assert_eq!(
+            (ji.initial, ji.r#final, ji.r#true),
+            (b0.inertia[j], b1.inertia[j], bt.inertia[j])
+        );
+    }
+    assert_eq!(regressor::parameter_name(0), "stance_shank_mass");
+    assert_eq!(regressor::parameter_name(7), "torso_first_moment");
+    assert_eq!(regressor::parameter_name(14), "swing_shank_inertia");
+}

@@ -442,3 +442,42 @@ fn validated_configurations_compare_by_their_parameters_not_their_cache() {
         assert_ne!(a, a.with_config(other).unwrap());
     }
 }
+
+/// The key reference (`gaitlab preset --keys`) names every key a configuration writes,
+/// each once, with a meaning; and no key that is not one.
+#[test]
+fn the_key_reference_lists_every_key_once() {
+    fn walk(t: &toml::Table, prefix: &str, out: &mut Vec<String>) {
+        for (k, v) in t {
+            let path = if prefix.is_empty() {
+                k.clone()
+            } else {
+                format!("{prefix}.{k}")
+            };
+            match v {
+                toml::Value::Table(t) => walk(t, &path, out),
+                _ => out.push(path),
+            }
+        }
+    }
+    let table: toml::Table = toml::from_str(&toml::to_string(&Config::default()).unwrap()).unwrap();
+    let mut written = Vec::new();
+    walk(&table, "", &mut written);
+    let mut documented: Vec<String> = gaitlab_sim::keys::KEYS
+        .iter()
+        .map(|k| k.key.to_string())
+        .collect();
+    documented.sort();
+    written.sort();
+    assert_eq!(documented, written);
+    assert!(
+        gaitlab_sim::keys::KEYS
+            .iter()
+            .all(|k| !k.meaning.is_empty())
+    );
+    assert_eq!(
+        gaitlab_sim::keys::key_doc("controller.damping").map(|k| k.unit),
+        Some("N·m·s/rad")
+    );
+    assert!(gaitlab_sim::keys::key_doc("controller.dampng").is_none());
+}
