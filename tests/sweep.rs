@@ -49,7 +49,7 @@ fn f64s(v: &Value) -> Vec<f64> {
         .collect()
 }
 
-/// The metric columns as the README defines them, from `run --summary`'s JSON.
+/// The metric columns as the user guide defines them (docs/src/headless.md), from `run --summary`'s JSON.
 fn metrics_of_summary(s: &Value) -> Vec<(String, f64)> {
     let m = &s["metrics"];
     let e = &m["effort"];

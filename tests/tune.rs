@@ -67,7 +67,7 @@ fn summary(dir: &Path, source: &[&str], name: &str) -> Value {
     serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap()
 }
 
-/// rms_e · 1 + chatter · 1e-5, from the summary as the README defines the metrics,
+/// rms_e · 1 + chatter · 1e-5, from the summary as the user guide defines the metrics,
 /// summed in the objective's order from 0.
 fn objective(summary: &Value) -> f64 {
     let m = &summary["metrics"];

@@ -168,6 +168,7 @@ pub(crate) fn app(args: AppArgs) -> Result<ExitCode> {
     init_logging();
     let config = configure(&args)?;
     let (lessons, lesson) = lessons(&args)?;
+    check_display(|name| std::env::var_os(name))?;
     crate::app::run_app(crate::app::AppOptions {
         preset: args.preset,
         config,
@@ -191,6 +192,26 @@ pub(crate) fn app(args: AppArgs) -> Result<ExitCode> {
         }),
     })?;
     Ok(ExitCode::SUCCESS)
+}
+
+/// What a machine without a display gets, in gaitlab's words rather than the windowing
+/// library's, with the way out and the commands that need no window.
+pub(crate) const NO_DISPLAY: &str = "no display was found (DISPLAY, WAYLAND_DISPLAY and \
+WAYLAND_SOCKET are all unset): the app needs a window. Start it from a desktop session, \
+or on a headless machine under a virtual display: `xvfb-run -a gaitlab app` (Debian: \
+apt-get install xvfb xauth). Without a display these work: `gaitlab run`, `compare`, \
+`sweep`, `tune`, `feasible-step`, `render`, `reproduce` (see `gaitlab --help`)";
+
+/// Refuses to open a window where no display server can be reached (Linux and the
+/// other Unix desktops that use X11 or Wayland); `var` reads the environment.
+pub(crate) fn check_display(var: impl Fn(&str) -> Option<std::ffi::OsString>) -> Result<()> {
+    if cfg!(all(unix, not(target_os = "macos"))) {
+        let set = |name: &str| var(name).is_some_and(|v| !v.is_empty());
+        if !set("DISPLAY") && !set("WAYLAND_DISPLAY") && !set("WAYLAND_SOCKET") {
+            anyhow::bail!(NO_DISPLAY);
+        }
+    }
+    Ok(())
 }
 
 /// `[LEVEL] message` lines on stderr; RUST_LOG filters, `warn,gaitlab=info` without it.

@@ -57,26 +57,42 @@ pub struct Cli {
 #[derive(Subcommand, Debug)]
 enum Command {
     /// Simulate a configuration and print per-joint metrics.
+    #[command(
+        after_help = "Example: gaitlab run --preset case2-smc --steps 4 --csv smc.csv --summary smc.json"
+    )]
     Run(run::RunArgs),
     /// Print D, C, G (absolute angles) and D_q, C_q, G_q (relative) at one state, as JSON.
+    #[command(after_help = "Example: gaitlab model --theta=-0.1,0.2,0.0,-0.3,0.1")]
     Model(model::ModelArgs),
     /// Run several configurations side by side (in lock step) and compare them.
+    #[command(
+        after_help = "Example: gaitlab compare --preset case2-ctc --preset case2-smc --steps 4"
+    )]
     Compare(compare::CompareArgs),
     /// Find the longest step whose gait a real foot could hold (no lift, no slip, the
     /// centre of pressure under the sole on every sample).
+    #[command(after_help = "Example: gaitlab feasible-step --preset case1 --out stands.toml")]
     FeasibleStep(feasible::FeasibleStepArgs),
     /// A gain map: run every cell of a grid of one or two parameters (on every core)
     /// and write one CSV row of metrics per cell, and a heat map with --png; `sweep
     /// merge` joins the parts of a sweep sharded with --shard.
+    #[command(
+        after_help = "Example: gaitlab sweep --preset case2-smc --x controller.k=0:40:32 --y controller.lambda=2:20:32 --csv map.csv --png map.png"
+    )]
     Sweep(Box<sweep::SweepArgs>),
     /// Tune gains: a particle swarm searches the ranges of the given fields (on every
     /// core) for the lowest weighted sum of summary metrics, and writes the best as a
     /// preset, with the search's convergence (CSV, PNG).
+    #[command(
+        after_help = "Example: gaitlab tune --preset case2-smc --steps 1 --params controller.k,controller.lambda --out tuned.toml"
+    )]
     Tune(Box<tune::TuneArgs>),
     /// List the lessons of the app's Help > Lessons, or print lesson N (its text, or
     /// with --toml the configuration it starts from).
+    #[command(after_help = "Example: gaitlab lessons 8 --toml > lesson8.toml")]
     Lessons(lessons::LessonsArgs),
     /// Print a built-in preset (TOML) to copy and edit; without a name, list them.
+    #[command(after_help = "Examples: gaitlab preset case1 > mine.toml; gaitlab preset --keys")]
     Preset {
         /// case1, case2-ctc, case2-smc or case2-smc-sign.
         #[arg(conflicts_with = "keys")]
@@ -91,17 +107,35 @@ enum Command {
     },
     /// Open the desktop app (the default with no command).
     #[cfg(feature = "gui")]
+    #[command(
+        after_help = "Example: gaitlab app --preset case2-smc --compare ctc,adaptive --lanes"
+    )]
     App(app::AppArgs),
     /// Render a frame, or a stick diagram, offscreen to a PNG (no window).
     #[cfg(feature = "gui")]
+    #[command(
+        after_help = "Example: gaitlab render --preset case1 --gif walk.gif --from 0 --to 4 --fps 25"
+    )]
     Render(render::RenderArgs),
     /// Run the paper's cases and write figures, CSVs and a report (report.md, report.html).
     #[cfg(feature = "gui")]
+    #[command(after_help = "Example: gaitlab reproduce --out report/")]
     Reproduce {
         /// Output folder (created if missing).
         #[arg(long)]
         out: PathBuf,
     },
+    /// Print a shell completion script for bash, zsh, fish, elvish or powershell.
+    #[command(
+        after_help = "Example: gaitlab completions bash > ~/.local/share/bash-completion/completions/gaitlab"
+    )]
+    Completions {
+        /// The shell.
+        shell: clap_complete::Shell,
+    },
+    /// Print the manual page (roff), generated from these flags.
+    #[command(after_help = "Example: gaitlab man > gaitlab.1 && man ./gaitlab.1")]
+    Man,
 }
 
 impl Cli {
@@ -130,7 +164,7 @@ impl Cli {
             Some(Command::Render(args)) => render::configure(args).map(|_| ()),
             #[cfg(feature = "gui")]
             Some(Command::Reproduce { .. }) => Ok(()),
-            None => Ok(()),
+            Some(Command::Completions { .. } | Command::Man) | None => Ok(()),
         }
     }
 }
@@ -164,6 +198,23 @@ pub fn main() -> ExitCode {
         Some(Command::Render(args)) => render::render(args),
         #[cfg(feature = "gui")]
         Some(Command::Reproduce { out }) => reproduce::reproduce(&out),
+        Some(Command::Completions { shell }) => {
+            use clap::CommandFactory;
+            clap_complete::generate(
+                shell,
+                &mut Cli::command(),
+                "gaitlab",
+                &mut std::io::stdout(),
+            );
+            Ok(ExitCode::SUCCESS)
+        }
+        Some(Command::Man) => {
+            use clap::CommandFactory;
+            clap_mangen::Man::new(Cli::command())
+                .render(&mut std::io::stdout())
+                .context("writing the manual page")
+                .map(|_| ExitCode::SUCCESS)
+        }
         #[cfg(feature = "gui")]
         None => app::app(app::AppArgs {
             bench_frames: cli.bench_frames,

@@ -42,7 +42,7 @@ pub(crate) struct SweepArgs {
     /// chatter, peak_power, energy.
     #[arg(long, default_value = sweep::DEFAULT_METRIC, value_parser = parse_metric)]
     pub metric: String,
-    /// The CSV to write: one row per cell (see the README's "Gain maps").
+    /// The CSV to write: one row per cell (see the user guide, docs/src/headless.md, "Gain maps").
     #[arg(long, required = true)]
     pub csv: Option<PathBuf>,
     /// Also draw the map to this PNG (builds with the `gui` feature); not with --shard

@@ -218,7 +218,7 @@ pub fn blocks(runs: &[CaseRun], figures: &Figures, claim: &Claim) -> Vec<Block> 
         "The model pins the stance foot; a real foot can only push (F_y > 0), only within friction \
          (|F_x| ≤ μ F_y, μ = {}), and carries the ankle torque only while the centre of pressure \
          x_cop = −τ_ankle / F_y lies under the sole ({} m behind to {} m ahead of the ankle). \
-         F = M a_com − M g comes from the integrated accelerations (see the README). Percentages \
+         F = M a_com − M g comes from the integrated accelerations (see the user guide, docs/src/feasibility.md). Percentages \
          are of the run's samples.",
         foot.friction_coefficient, foot.heel_m, foot.toe_m
     )));

@@ -7,6 +7,45 @@
 //! [`Simulation`] step by step or with [`run_streaming`] into a [`SampleSink`]; each
 //! [`Sample`] carries the state, the reference, the torques and the poses.
 //!
+//! Where to start: a [`Config`] (the paper's defaults, a built-in preset or a preset
+//! file), [`Config::validated`] into a [`ValidConfig`] (every bad value refused with
+//! the key that has it), then a [`Simulation`] stepped by hand or [`run_streaming`]
+//! into a [`SampleSink`] ([`RunStats`] for the summary, [`Recorder`] to keep the
+//! samples):
+//!
+//! ```
+//! use gaitlab_sim::{Config, ControllerKind, RunStats, Simulation, run_streaming};
+//!
+//! // the paper's Case 2 with sliding mode control, two steps
+//! let mut config = Config::preset("case2-smc")?;
+//! config.simulation.steps = 2;
+//! let valid = config.validated()?;
+//!
+//! // step by step: one RK4 step at a time, a sample of the state after each
+//! let mut sim = Simulation::new(&valid);
+//! while !sim.finished() {
+//!     sim.advance()?;
+//! }
+//! let last = sim.sample();
+//! assert_eq!(last.step, 1);
+//! assert!(last.error.iter().all(|e| e.abs() < 0.05), "SMC tracks within 3 degrees");
+//! assert!(last.hip_world[0] > 0.8, "two steps of 0.57 m from x = −0.28 m");
+//!
+//! // or streamed into a sink, in constant memory: here the summary's statistics
+//! let mut stats = RunStats::default();
+//! let end = run_streaming(&valid, &mut stats)?;
+//! assert!(end.error.is_none());
+//! assert_eq!(end.samples, 2001);
+//! let rms = stats.metrics.rms_error_rad();
+//! assert!(rms.iter().all(|&e| e < 0.02), "RMS below about one degree");
+//!
+//! // a bad value is refused with its key
+//! config.controller.kind = ControllerKind::Adaptive;
+//! config.controller.damping[1] = -1.0;
+//! assert!(config.validated().unwrap_err().to_string().contains("controller.damping[1]"));
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
 //! Data flow of one integrator stage:
 //! `(t) => q_d, q̇_d, q̈_d` ([`gait`], [`reference_table`]) → `(q, q̇) => D, C θ̇ + G`
 //! ([`dynamics`]) → `(state, ref) => τ` ([`controller`], [`closed_loop`]) →
@@ -21,6 +60,9 @@
 //!   them as one preset file, validated once into a [`ValidConfig`]);
 //! - equations: [`coords`] (θ ↔ q, eq. 6-13), [`dynamics`] (D, C, G), [`regressor`]
 //!   (D a + C v + G = Y p, for the adaptive law), [`poly`];
+//! - the controllers: [`controller`] (one file per law under `controller/`: CTC, SMC,
+//!   the adaptive law), what the adaptive law learnt ([`estimates`]);
+//! - the preset keys and what they mean: [`keys`];
 //! - the loop: [`closed_loop`], [`integrator`], [`reference_table`], the failures of a
 //!   run ([`SimError`]), the state ([`SimState`], [`Sample`]) and the walking
 //!   [`Simulation`];

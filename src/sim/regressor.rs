@@ -34,8 +34,8 @@
 //!
 //!   Jⱼ* aⱼ + Σ_{k ≠ j} Mⱼₖ (gⱼₖ aₖ − εⱼₖ θ̇ₖ vₖ) − g sⱼ μⱼ sin θⱼ,
 //!
-//! which is Y_β β with the columns of [`regressor_base`]; Y = Y_β K with K the
-//! constant 10×15 map of [`base_parameters`] ([`regressor`]). Five combinations of p do
+//! which is Y_β β with the columns of [`RegressorState::regressor_base`]; Y = Y_β K with
+//! K the constant 10×15 map of [`base_parameters`] ([`RegressorState::regressor`]). Five combinations of p do
 //! not enter at all (the stance shank's mass, pinned at the foot, and for each other
 //! link the trade of its mass against its carriers' first moments and inertias): the
 //! identifiable set is β, ten numbers. The adaptive law estimates p, not β, because the
