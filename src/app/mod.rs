@@ -269,9 +269,9 @@ impl eframe::App for GaitlabApp {
         if self.playing {
             self.timeline.to_end();
         }
-        let frame_s = ctx.input(|i| i.stable_dt as f64).min(0.1);
+        let now_s = ctx.input(|i| i.time);
         self.timeline
-            .advance_replay(frame_s, self.recording.timeline_buffer.range());
+            .advance_replay(now_s, self.recording.timeline_buffer.range());
         if self.timeline.replay {
             ctx.request_repaint();
         }

@@ -111,7 +111,13 @@ pub struct Timeline {
     pub replay: bool,
     /// Replay speed, × real time.
     pub replay_speed: f64,
+    /// The clock at the last replayed frame, s (None: the next frame starts the clock).
+    replay_clock: Option<f64>,
 }
+
+/// The most wall time one replayed frame may cover, s: after a stall (a hidden window,
+/// a busy machine) the replay goes on from where it was instead of jumping ahead.
+pub const MAX_REPLAY_FRAME_S: f64 = 1.0;
 
 /// What a key or the timeline row asks of the app besides moving the cursor.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -129,6 +135,7 @@ impl Timeline {
             cursor: None,
             replay: false,
             replay_speed: 1.0,
+            replay_clock: None,
         }
     }
 
@@ -167,12 +174,19 @@ impl Timeline {
         self.replay = false;
     }
 
-    /// Replay: moves the cursor by `frame_s` × speed; at the end it goes live and
-    /// stops.
-    pub fn advance_replay(&mut self, frame_s: f64, range: Option<(f64, f64)>) {
+    /// Replay at the clock `now_s` (s, any origin: egui's input time): moves the cursor
+    /// by the wall time since the last frame (at most [`MAX_REPLAY_FRAME_S`]) × speed,
+    /// so that the replay keeps its rate whatever the frame rate; at the end it goes
+    /// live and stops.
+    pub fn advance_replay(&mut self, now_s: f64, range: Option<(f64, f64)>) {
         if !self.replay {
+            self.replay_clock = None;
             return;
         }
+        let frame_s = self
+            .replay_clock
+            .map_or(0.0, |then| (now_s - then).clamp(0.0, MAX_REPLAY_FRAME_S));
+        self.replay_clock = Some(now_s);
         let Some((first, last)) = range else {
             return;
         };
@@ -214,9 +228,12 @@ pub fn timeline_ui(
         ui.spacing_mut().slider_width = width;
         let r = ui
             .add(
+                // three decimals shown, none rounded: a slider that rounds its value
+                // reports a change each frame the replayed cursor is not on a
+                // millisecond (0.1 + 0.1 + 0.1), which stopped the replay at 0.3 s
                 egui::Slider::new(&mut t, first..=last.max(first + 1e-6))
                     .suffix(" s")
-                    .fixed_decimals(3)
+                    .custom_formatter(|v, _| format!("{v:.3}"))
                     .clamping(egui::SliderClamping::Always),
             )
             .on_hover_text(
@@ -326,10 +343,83 @@ mod tests {
         assert_eq!(t.cursor, Some(10.0));
         t.replay = true;
         t.replay_speed = 2.0;
-        t.advance_replay(0.5, range);
+        t.advance_replay(100.0, range);
+        assert_eq!(t.cursor, Some(10.0), "the first frame starts the clock");
+        t.advance_replay(100.5, range);
         assert_eq!(t.cursor, Some(11.0));
-        t.advance_replay(10.0, range);
-        assert_eq!((t.cursor, t.replay), (None, false));
+        t.advance_replay(110.5, range);
+        assert_eq!(
+            t.cursor,
+            Some(13.0),
+            "a stall covers at most MAX_REPLAY_FRAME_S"
+        );
+        for k in 1..=4 {
+            t.advance_replay(110.5 + k as f64, range);
+        }
+        assert_eq!(
+            (t.cursor, t.replay),
+            (None, false),
+            "at the end it goes live"
+        );
         assert_eq!(t.step(1.0, None), None);
+    }
+
+    /// Replay keeps its rate whatever the frame rate: with a fake clock at 1 and at 60
+    /// frames per second, at 1× and 4×, the cursor is where the wall time says after
+    /// 5 s of frames, and the replay is still on.
+    #[test]
+    fn replay_keeps_its_rate_at_any_frame_rate() {
+        for fps in [1.0, 60.0] {
+            for speed in [1.0, 4.0] {
+                let range = Some((0.0, 120.0));
+                let mut t = Timeline::new();
+                t.replay = true;
+                t.replay_speed = speed;
+                t.cursor = Some(2.0);
+                let frames = (5.0 * fps) as usize;
+                for k in 0..=frames {
+                    t.advance_replay(1000.0 + k as f64 / fps, range);
+                }
+                let want = 2.0 + 5.0 * speed;
+                assert!(t.replay, "{fps} fps {speed}x");
+                assert!(
+                    (t.cursor.unwrap() - want).abs() < 1e-9,
+                    "{fps} fps {speed}x: {:?}",
+                    t.cursor
+                );
+            }
+        }
+        // stopped, the clock restarts: no jump when replay starts again later
+        let mut t = Timeline::new();
+        t.cursor = Some(1.0);
+        t.replay = true;
+        t.advance_replay(0.0, Some((0.0, 10.0)));
+        t.replay = false;
+        t.advance_replay(5.0, Some((0.0, 10.0)));
+        t.replay = true;
+        t.advance_replay(50.0, Some((0.0, 10.0)));
+        assert_eq!(t.cursor, Some(1.0));
+    }
+
+    /// The timeline row leaves a replayed cursor as it is (a slider that rounded it to
+    /// its three decimals reported a change, and the change stopped the replay), frame
+    /// after frame, at cursors that are not on a millisecond.
+    #[test]
+    fn the_timeline_row_does_not_stop_a_replay() {
+        let mut harness = egui_kittest::Harness::new_ui_state(
+            |ui, t: &mut Timeline| {
+                timeline_ui(ui, t, Some((0.0, 30.0)), false);
+            },
+            Timeline::new(),
+        );
+        let mut cursor = 0.0;
+        for _ in 0..20 {
+            cursor += 0.1;
+            harness.state_mut().replay = true;
+            harness.state_mut().cursor = Some(cursor);
+            harness.run();
+            assert!(harness.state().replay, "replay stopped at {cursor}");
+            assert_eq!(harness.state().cursor, Some(cursor));
+        }
     }
 }
