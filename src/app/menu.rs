@@ -21,7 +21,14 @@ impl GaitlabApp {
         egui::MenuBar::new().ui(ui, |ui| {
             ui.menu_button("File", |ui| self.file_menu(ui));
             ui.menu_button("Paper", |ui| self.paper_menu(ui));
-            ui.menu_button("View", |ui| self.view_menu(ui));
+            // the View menu stays open on a click inside it: its checkboxes and the UI
+            // scale's field (a click to type into it closed the menu) are edited there
+            egui::containers::menu::MenuButton::new("View")
+                .config(
+                    egui::containers::menu::MenuConfig::new()
+                        .close_behavior(egui::PopupCloseBehavior::CloseOnClickOutside),
+                )
+                .ui(ui, |ui| self.view_menu(ui));
             ui.menu_button("Tools", |ui| self.tools_menu(ui));
             ui.menu_button("Help", |ui| self.help_menu(ui));
         });
@@ -183,10 +190,7 @@ impl GaitlabApp {
             .on_hover_text("For a projector: UI scale 1.4, a high-contrast light theme")
             .changed()
         {
-            if self.settings.presenter {
-                self.settings.dark = false;
-                self.settings.ui_scale = self.settings.ui_scale.max(1.4);
-            }
+            self.settings.presenter_switched();
             apply_theme(ui.ctx(), self.settings.dark);
             apply_presenter(ui.ctx(), self.settings.presenter);
             ui.ctx().set_zoom_factor(self.settings.ui_scale);

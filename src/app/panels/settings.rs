@@ -51,6 +51,8 @@ pub struct UiSettings {
     /// set by the app each frame; not saved).
     #[serde(skip)]
     pub foot: crate::sim::FeasibilityParams,
+    /// The UI scale and theme before presenter mode, given back when it is switched off.
+    pub before_presenter: Option<(f32, bool)>,
     /// The plant's first moments μⱼ (kg·m, θ order) with leg A and with leg B on the
     /// ground, that the estimates plot draws dashed (set by the app each frame; not
     /// saved).
@@ -90,10 +92,55 @@ impl Default for UiSettings {
             pause_at_step: false,
             presenter: false,
             foot: Default::default(),
+            before_presenter: None,
             plant_first_moments: [[0.0; N]; 2],
             link_lengths_m: crate::sim::ModelParams::default()
                 .links()
                 .map(|k| k.length_m),
+        }
+    }
+}
+
+/// The UI scale presenter mode sets.
+pub const PRESENTER_SCALE: f32 = 1.4;
+
+impl UiSettings {
+    /// After the presenter checkbox changed: on, the scale becomes
+    /// [`PRESENTER_SCALE`] and the theme light, the scale and theme before kept; off,
+    /// both given back.
+    pub fn presenter_switched(&mut self) {
+        if self.presenter {
+            self.before_presenter = Some((self.ui_scale, self.dark));
+            self.ui_scale = PRESENTER_SCALE;
+            self.dark = false;
+        } else if let Some((scale, dark)) = self.before_presenter.take() {
+            self.ui_scale = scale;
+            self.dark = dark;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Presenter mode sets 1.4 whatever the scale before (2.0 or 1.0) and the light
+    /// theme, and gives both back when switched off.
+    #[test]
+    fn presenter_mode_sets_its_scale_and_gives_the_old_one_back() {
+        for (scale, dark) in [(2.0, true), (1.0, false), (1.4, true)] {
+            let mut s = UiSettings {
+                ui_scale: scale,
+                dark,
+                ..UiSettings::default()
+            };
+            s.presenter = true;
+            s.presenter_switched();
+            assert_eq!((s.ui_scale, s.dark), (PRESENTER_SCALE, false));
+            s.presenter = false;
+            s.presenter_switched();
+            assert_eq!((s.ui_scale, s.dark), (scale, dark));
+            assert_eq!(s.before_presenter, None);
         }
     }
 }
