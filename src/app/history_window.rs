@@ -203,8 +203,16 @@ pub fn history_ui(
     egui_plot::Plot::new("history overlay")
         .height(180.0)
         .legend(egui_plot::Legend::default())
-        .x_axis_label("t since the run's start [s]")
-        .y_axis_label(format!("e{j} [deg]"))
+        .custom_x_axes(vec![
+            egui_plot::AxisHints::new_x()
+                .label("t since the run's start [s]")
+                .formatter(|m, _| super::plot_values::tick_label(m.value, m.step_size)),
+        ])
+        .custom_y_axes(vec![
+            egui_plot::AxisHints::new_y()
+                .label(format!("e{j} [deg]"))
+                .formatter(|m, _| super::plot_values::tick_label(m.value, m.step_size)),
+        ])
         .allow_scroll(false)
         .show(ui, |p| {
             p.line(line(a, 0));

@@ -7,7 +7,7 @@ use egui_plot::{Line, Plot, PlotPoints};
 use crate::sim::{JOINT_NAMES, N, Sample};
 
 use super::colors::JOINT_COLORS;
-use super::plot_values::{grid_steps, plot_csv, readout, run_line_style, y_label_rule};
+use super::plot_values::{grid_steps, plot_csv, readout, run_line_style, tick_label, y_label_rule};
 
 /// Samples where joint i is at its torque limit, as plot points (t, τ).
 pub(super) fn saturation_points(points: &[&Sample], i: usize) -> Vec<[f64; 2]> {
@@ -30,7 +30,11 @@ pub(super) fn time_plot<'a>(id: &'a str, y_label: &'a str, height: f32) -> Plot<
     let y_axis = egui_plot::AxisHints::new_y()
         .label(y_label)
         .min_thickness(48.0)
-        .label_spacing(spacing);
+        .label_spacing(spacing)
+        .formatter(|m, _| tick_label(m.value, m.step_size));
+    let x_axis = egui_plot::AxisHints::new_x()
+        .label("t [s]")
+        .formatter(|m, _| tick_label(m.value, m.step_size));
     Plot::new(id)
         .height(height)
         .x_grid_spacer(egui_plot::uniform_grid_spacer(|g| {
@@ -39,7 +43,7 @@ pub(super) fn time_plot<'a>(id: &'a str, y_label: &'a str, height: f32) -> Plot<
         .y_grid_spacer(egui_plot::uniform_grid_spacer(move |g| {
             grid_steps(g.base_step_size, label_factor)
         }))
-        .x_axis_label("t [s]")
+        .custom_x_axes(vec![x_axis])
         .custom_y_axes(vec![y_axis])
         .allow_scroll(false)
         .link_cursor(egui::Id::unique("gaitlab time cursor"), [true, false])

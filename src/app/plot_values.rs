@@ -17,6 +17,35 @@ pub fn nice_step(x: f64) -> f64 {
         .unwrap_or(10.0 * p)
 }
 
+/// The label of a tick at `value` on a grid of `step` (every plot of the app): as many
+/// decimals as the step needs (0.5 → one, 0.25 → two, 2 → none: egui_plot's default
+/// rounds −log₁₀ of the step, so a 0.5 step got none and 0.5 read "0" or "1"), in
+/// scientific notation where the step is below 1e-3 or the value reaches 1e5
+/// (`2.5e-4`), and never "-0".
+pub fn tick_label(value: f64, step: f64) -> String {
+    if !(value.is_finite() && step.is_finite() && step > 0.0) {
+        return format!("{value}");
+    }
+    // a tick at zero computed as −1e-17 is zero
+    let value = if value.abs() < step * 1e-6 {
+        0.0
+    } else {
+        value
+    };
+    if value == 0.0 {
+        return "0".into();
+    }
+    let step_exp = step.log10();
+    if step < 1e-3 || value.abs() >= 1e5 {
+        let value_exp = value.abs().log10().floor();
+        let digits = (value_exp - (step_exp - 1e-9).ceil()).max(0.0) as usize;
+        let digits = digits.max(((-step_exp + value_exp) - 1e-9).ceil().max(0.0) as usize);
+        return format!("{value:.digits$e}");
+    }
+    let decimals = (-step_exp - 1e-9).ceil().max(0.0) as usize;
+    format!("{value:.decimals$}")
+}
+
 /// Grid steps on the 1-2-5 sequence: fine lines at the smallest nice step the plot
 /// allows, labelled lines `label_factor` times further apart (so labels do not
 /// crowd: egui_plot hides labels closer than 20 px on y, 60 px on x), and strong
@@ -228,5 +257,52 @@ mod tests {
             }
         }
         assert_eq!(styles[0], egui_plot::LineStyle::Solid);
+    }
+
+    /// Tick labels by rule, over random ranges from 1e-9 to 1e6 on the 1-2-5 grid:
+    /// consecutive ticks never read the same, none reads "-0", each reads back within a
+    /// hundredth of its step, and a label stays short (at most 10 characters).
+    #[test]
+    fn tick_labels_tell_every_tick_apart() {
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut uniform = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for _ in 0..20_000 {
+            let span = 10f64.powf(-9.0 + 15.0 * uniform());
+            let centre = (uniform() - 0.5) * 4.0 * span * 10f64.powf(3.0 * uniform());
+            let step = nice_step(span / (2.0 + 8.0 * uniform()));
+            let first = ((centre - span / 2.0) / step).floor() as i64;
+            let labels: Vec<(f64, String)> = (first..first + 12)
+                .map(|k| (k as f64 * step, tick_label(k as f64 * step, step)))
+                .collect();
+            for w in labels.windows(2) {
+                assert_ne!(
+                    w[0].1, w[1].1,
+                    "step {step}: {} and {} read alike",
+                    w[0].0, w[1].0
+                );
+            }
+            for (v, l) in &labels {
+                assert_ne!(l, "-0", "{v}");
+                let back: f64 = l.parse().unwrap();
+                assert!((back - v).abs() <= step * 0.01, "{v} on {step} reads {l}");
+                assert!(l.len() <= 10, "{v} on {step} reads {l}");
+            }
+        }
+        // the ones the issue saw, and the notation's switch points
+        assert_eq!(tick_label(0.5, 0.5), "0.5");
+        assert_eq!(tick_label(-0.5, 0.5), "-0.5");
+        assert_eq!(tick_label(1.0, 0.5), "1.0");
+        assert_eq!(tick_label(-1e-17, 0.5), "0");
+        assert_eq!(tick_label(0.25, 0.05), "0.25");
+        assert_eq!(tick_label(400.0, 200.0), "400");
+        assert_eq!(tick_label(0.0004, 0.0002), "4e-4");
+        assert_eq!(tick_label(0.0015, 0.0005), "1.5e-3");
+        assert_eq!(tick_label(0.001, 0.001), "0.001");
+        assert_eq!(tick_label(200_000.0, 100_000.0), "2e5");
     }
 }

@@ -147,7 +147,7 @@ fn adaptive_ui(ui: &mut Ui, c: &mut crate::sim::ControllerParams, same: bool) ->
     }
     changed |= number(
         ui,
-        "p̂ min",
+        "min estimate",
         &mut c.estimate_min_ratio,
         0.01..=1.0,
         "× model",
@@ -155,7 +155,7 @@ fn adaptive_ui(ui: &mut Ui, c: &mut crate::sim::ControllerParams, same: bool) ->
     );
     changed |= number(
         ui,
-        "p̂ max",
+        "max estimate",
         &mut c.estimate_max_ratio,
         1.0..=20.0,
         "× model",
