@@ -19,7 +19,11 @@ pub(super) fn saturation_points(points: &[&Sample], i: usize) -> Vec<[f64; 2]> {
 }
 
 pub(super) fn series(points: &[&Sample], f: impl Fn(&Sample) -> f64) -> PlotPoints<'static> {
-    PlotPoints::new(points.iter().map(|s| [s.t_s, f(s)]).collect())
+    let all: Vec<[f64; 2]> = points.iter().map(|s| [s.t_s, f(s)]).collect();
+    PlotPoints::new(super::plot_values::decimate(
+        all,
+        super::plot_values::DRAWN_COLUMNS,
+    ))
 }
 
 /// A plot against time with the app's conventions: numeric ticks on the 1-2-5

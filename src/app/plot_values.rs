@@ -46,6 +46,53 @@ pub fn tick_label(value: f64, step: f64) -> String {
     format!("{value:.decimals$}")
 }
 
+/// Most columns a plot's line is drawn in ([`decimate`]): two points a column keep
+/// every peak of a plot up to this many pixels wide.
+pub const DRAWN_COLUMNS: usize = 800;
+
+/// Min-max decimation, as oscilloscopes draw: the time span cut into `columns` equal
+/// columns, and of the points in each only the lowest and the highest kept, in their
+/// order (plus the first and last point of all). What is drawn has, in every column,
+/// the same lowest and highest value as the data, so no peak is lost, in at most
+/// 2 · columns + 2 points: 5 s at 1 ms is 5,000 points a series, 15 series a frame.
+/// Points with fewer than that are returned as they are.
+pub fn decimate(points: Vec<[f64; 2]>, columns: usize) -> Vec<[f64; 2]> {
+    let n = points.len();
+    if columns == 0 || n <= 2 * columns + 2 {
+        return points;
+    }
+    let (t0, t1) = (points[0][0], points[n - 1][0]);
+    let width = (t1 - t0) / columns as f64;
+    if !(width.is_finite() && width > 0.0) {
+        return points;
+    }
+    let column = |t: f64| (((t - t0) / width) as usize).min(columns - 1);
+    let mut out = Vec::with_capacity(2 * columns + 2);
+    out.push(points[0]);
+    let mut i = 1;
+    while i < n - 1 {
+        let c = column(points[i][0]);
+        let (mut lo, mut hi) = (i, i);
+        let mut j = i + 1;
+        while j < n - 1 && column(points[j][0]) == c {
+            if points[j][1] < points[lo][1] {
+                lo = j;
+            }
+            if points[j][1] > points[hi][1] {
+                hi = j;
+            }
+            j += 1;
+        }
+        out.push(points[lo.min(hi)]);
+        if hi != lo {
+            out.push(points[lo.max(hi)]);
+        }
+        i = j;
+    }
+    out.push(points[n - 1]);
+    out
+}
+
 /// Grid steps on the 1-2-5 sequence: fine lines at the smallest nice step the plot
 /// allows, labelled lines `label_factor` times further apart (so labels do not
 /// crowd: egui_plot hides labels closer than 20 px on y, 60 px on x), and strong
@@ -304,5 +351,78 @@ mod tests {
         assert_eq!(tick_label(0.0015, 0.0005), "1.5e-3");
         assert_eq!(tick_label(0.001, 0.001), "0.001");
         assert_eq!(tick_label(200_000.0, 100_000.0), "2e5");
+    }
+
+    /// Decimation keeps, in every column, the lowest and the highest value of the
+    /// data (so the drawn envelope contains every sample), draws a subsequence of the
+    /// data in time order, with the first and last points, in at most 2 · columns + 2
+    /// points; short data is drawn whole.
+    #[test]
+    fn decimation_keeps_every_columns_envelope() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut uniform = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for case in 0..200 {
+            let n = 500 + (uniform() * 9000.0) as usize;
+            let columns = 20 + (uniform() * 400.0) as usize;
+            let t0 = uniform() * 100.0;
+            // a smooth wave, spikes and noise: the peaks a plot must not lose
+            let points: Vec<[f64; 2]> = (0..n)
+                .map(|k| {
+                    let t = t0 + k as f64 * 0.001;
+                    let spike = if uniform() < 0.002 {
+                        50.0 * (uniform() - 0.5)
+                    } else {
+                        0.0
+                    };
+                    [t, (t * 7.0).sin() + spike + 0.1 * uniform()]
+                })
+                .collect();
+            let drawn = decimate(points.clone(), columns);
+            if n <= 2 * columns + 2 {
+                assert_eq!(drawn, points);
+                continue;
+            }
+            assert!(
+                drawn.len() <= 2 * columns + 2,
+                "case {case}: {}",
+                drawn.len()
+            );
+            assert_eq!(
+                (drawn[0], drawn[drawn.len() - 1]),
+                (points[0], points[n - 1])
+            );
+            // a subsequence, in order
+            let mut k = 0;
+            for d in &drawn {
+                while points[k] != *d {
+                    k += 1;
+                }
+            }
+            let (a, b) = (points[0][0], points[n - 1][0]);
+            let col = |t: f64| (((t - a) / ((b - a) / columns as f64)) as usize).min(columns - 1);
+            let mut lo = vec![f64::INFINITY; columns];
+            let mut hi = vec![f64::NEG_INFINITY; columns];
+            for d in &drawn {
+                lo[col(d[0])] = lo[col(d[0])].min(d[1]);
+                hi[col(d[0])] = hi[col(d[0])].max(d[1]);
+            }
+            for p in &points {
+                let c = col(p[0]);
+                assert!(
+                    lo[c] <= p[1] && p[1] <= hi[c],
+                    "case {case}: {p:?} outside column {c}"
+                );
+            }
+        }
+        // at most the drawn columns: a 5 s window at 1 ms becomes 1,602 points
+        let five_s: Vec<[f64; 2]> = (0..5001)
+            .map(|k| [k as f64 * 0.001, (k as f64).sin()])
+            .collect();
+        assert!(decimate(five_s, DRAWN_COLUMNS).len() <= 2 * DRAWN_COLUMNS + 2);
     }
 }
