@@ -173,20 +173,35 @@ impl RegressorState<'_> {
             out[j] = beta.inertia[j] * a[j]
                 - self.gravity_mps2 * UP[j] * beta.first_moment[j] * self.sin[j];
         }
-        for j in 0..N {
-            // every pair once: link j carries k only where k > j
-            for k in 0..N {
-                if !carries(j, k) {
-                    continue;
-                }
-                let m = self.lengths[j] * beta.first_moment[k];
-                let (g_jk, eps_jk) = self.geometry(j, k);
-                let (_, eps_kj) = self.geometry(k, j);
-                out[j] += m * (g_jk * a[k] - eps_jk * self.theta_dot[k] * v[k]);
-                out[k] += m * (g_jk * a[j] - eps_kj * self.theta_dot[j] * v[j]);
-            }
+        for (j, k, row_j, row_k) in self.couplings(v, a) {
+            out[j] += beta.first_moment[k] * row_j;
+            out[k] += beta.first_moment[k] * row_k;
         }
         out
+    }
+
+    /// The coupling terms of the μₖ columns, once for each pair (j, k) where link j
+    /// carries link k: (j, k, Lⱼ(gⱼₖ aₖ − εⱼₖ θ̇ₖ vₖ), Lⱼ(gⱼₖ aⱼ − εₖⱼ θ̇ⱼ vⱼ)), the entries of
+    /// rows j and k (Mⱼₖ = Lⱼ μₖ, module doc).
+    fn couplings<'s>(
+        &'s self,
+        v: &'s [f64; N],
+        a: &'s [f64; N],
+    ) -> impl Iterator<Item = (usize, usize, f64, f64)> + 's {
+        (0..N)
+            .flat_map(|j| (0..N).map(move |k| (j, k)))
+            .filter(|&(j, k)| carries(j, k))
+            .map(move |(j, k)| {
+                let l = self.lengths[j];
+                let (g_jk, eps_jk) = self.geometry(j, k);
+                let (_, eps_kj) = self.geometry(k, j);
+                (
+                    j,
+                    k,
+                    l * (g_jk * a[k] - eps_jk * self.theta_dot[k] * v[k]),
+                    l * (g_jk * a[j] - eps_kj * self.theta_dot[j] * v[j]),
+                )
+            })
     }
 
     /// The ten columns of Y_β (rows: the five equations; columns: J₁*..J₅*, μ₁..μ₅).
@@ -196,18 +211,9 @@ impl RegressorState<'_> {
             y[j][j] = a[j];
             y[j][N + j] = -self.gravity_mps2 * UP[j] * self.sin[j];
         }
-        for j in 0..N {
-            // every pair once: link j carries k only where k > j
-            for k in 0..N {
-                if !carries(j, k) {
-                    continue;
-                }
-                let l = self.lengths[j];
-                let (g_jk, eps_jk) = self.geometry(j, k);
-                let (_, eps_kj) = self.geometry(k, j);
-                y[j][N + k] += l * (g_jk * a[k] - eps_jk * self.theta_dot[k] * v[k]);
-                y[k][N + k] += l * (g_jk * a[j] - eps_kj * self.theta_dot[j] * v[j]);
-            }
+        for (j, k, row_j, row_k) in self.couplings(v, a) {
+            y[j][N + k] += row_j;
+            y[k][N + k] += row_k;
         }
         y
     }
@@ -241,19 +247,8 @@ impl RegressorState<'_> {
             wj[j] = a[j] * w[j];
             wmu[j] = -self.gravity_mps2 * UP[j] * self.sin[j] * w[j];
         }
-        for j in 0..N {
-            // every pair once: link j carries k only where k > j
-            for k in 0..N {
-                if !carries(j, k) {
-                    continue;
-                }
-                let l = self.lengths[j];
-                let (g_jk, eps_jk) = self.geometry(j, k);
-                let (_, eps_kj) = self.geometry(k, j);
-                wmu[k] += l
-                    * ((g_jk * a[k] - eps_jk * self.theta_dot[k] * v[k]) * w[j]
-                        + (g_jk * a[j] - eps_kj * self.theta_dot[j] * v[j]) * w[k]);
-            }
+        for (j, k, row_j, row_k) in self.couplings(v, a) {
+            wmu[k] += row_j * w[j] + row_k * w[k];
         }
         // Kᵀ: parameter m of link i enters μ and J* of link i and of its carriers
         let l = self.lengths;
