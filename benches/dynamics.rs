@@ -35,7 +35,7 @@ fn benches(c: &mut Criterion) {
         let config = Config::preset(preset).unwrap();
         // a long walk stepped continuously, as a simulator is used (and as MuJoCo's
         // mj_step is timed in tools/mujoco): time per step in steady state
-        let mut long = config;
+        let mut long = config.clone();
         long.simulation.steps = sim::params::MAX_STEPS;
         let walker = sim::Simulation::from_config(&long).unwrap();
         let mut group = c.benchmark_group(format!("rk4 step with controller ({preset})"));
@@ -74,7 +74,7 @@ fn benches(c: &mut Criterion) {
         });
         group.finish();
         // the whole `gaitlab run` path over ten simulated seconds (set-up included)
-        let mut ten = config;
+        let mut ten = config.clone();
         ten.simulation.steps = 10;
         let valid = ten.validated().unwrap();
         let mut group = c.benchmark_group(format!("ten simulated seconds ({preset})"));

@@ -454,7 +454,7 @@ impl Summary {
                 }
                 _ => None,
             },
-            config: *config,
+            config: config.clone(),
         }
     }
 

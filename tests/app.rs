@@ -80,7 +80,7 @@ fn invalid_gait_is_refused_with_a_message() {
         move |ui, gait: &mut gaitlab::sim::GaitParams| {
             let mut periodic = true;
             let refused = panels::check_edit(&Config {
-                gait: *gait,
+                gait: gait.clone(),
                 ..Config::default()
             })
             .gait_error;
@@ -105,7 +105,7 @@ fn invalid_gait_is_refused_with_a_message() {
     assert_eq!(harness.state().hip_height_m, 0.95);
     harness.get_by_label("Restore the last valid gait").click();
     harness.run();
-    assert_eq!(*harness.state(), last_valid);
+    assert_eq!(*harness.state(), gaitlab::sim::GaitParams::default());
     harness.run();
     assert!(harness.query_by_label_contains("Not applied").is_none());
     assert!(
@@ -139,7 +139,7 @@ fn presets_load_into_the_panels() {
             |ui, (c, same): &mut (Config, bool)| {
                 panels::gains_ui(ui, c, same);
             },
-            (config, true),
+            (config.clone(), true),
         );
         harness.run();
         // each law shows its own gains
@@ -191,23 +191,23 @@ fn the_plots_receive_data_and_stay_bounded() {
 fn sim_thread_applies_gains_at_once_steps_and_pauses_on_divergence() {
     let mut config = Config::default();
     config.simulation.steps = 3;
-    let handle = SimHandle::spawn(config, false, || {}).unwrap();
+    let handle = SimHandle::spawn(config.clone(), false, || {}).unwrap();
     // Step advances exactly one RK4 step while paused
     handle.send(SimCommand::Step);
     wait_until("one step", Duration::from_secs(5), || {
         handle.read_since(0).1.len() == 2
     });
     // a controller change is taken at once
-    let mut smc = config;
+    let mut smc = config.clone();
     smc.controller.kind = ControllerKind::SmcBoundaryLayer;
-    handle.send(SimCommand::SetConfig(Box::new(smc)));
+    handle.send(SimCommand::SetConfig(Box::new(smc.clone())));
     wait_until("the new controller", Duration::from_secs(5), || {
         handle.read_since(u64::MAX).0.applied.controller.kind == ControllerKind::SmcBoundaryLayer
     });
     // a gait change waits for the next step
-    let mut longer = smc;
+    let mut longer = smc.clone();
     longer.gait.max_clearance_m = 0.08;
-    handle.send(SimCommand::SetConfig(Box::new(longer)));
+    handle.send(SimCommand::SetConfig(Box::new(longer.clone())));
     wait_until("the note", Duration::from_secs(5), || {
         handle
             .read_since(u64::MAX)
@@ -250,7 +250,7 @@ fn sim_thread_applies_gains_at_once_steps_and_pauses_on_divergence() {
     );
     assert!((after - 0.08).abs() < 1e-3, "step 2 peaks at {after} m");
     // huge gains with a coarse dt diverge: the thread pauses and says why
-    let mut wild = longer;
+    let mut wild = longer.clone();
     wild.controller.kind = ControllerKind::Ctc;
     wild.controller.kp = [1e9; 5];
     wild.simulation.dt_s = 0.01;
@@ -285,7 +285,7 @@ fn comparison_runs_in_lock_step_and_shows_who_copes() {
     config.plant.payload_kg = 20.0;
     config.plant.payload_height_m = 0.5;
     config.simulation.steps = 2;
-    let handle = SimHandle::spawn(config, false, || {}).unwrap();
+    let handle = SimHandle::spawn(config.clone(), false, || {}).unwrap();
     let mut smc = config.controller;
     smc.kind = ControllerKind::SmcBoundaryLayer;
     handle.send(SimCommand::SetComparisons(vec![("SMC".into(), smc)]));
@@ -448,7 +448,7 @@ fn the_gait_panel_keeps_the_gait_periodic_unless_asked_otherwise() {
 fn the_thread_pauses_at_each_step_change_when_asked() {
     let mut config = Config::default();
     config.simulation.steps = 3;
-    let handle = SimHandle::spawn(config, false, || {}).unwrap();
+    let handle = SimHandle::spawn(config.clone(), false, || {}).unwrap();
     handle.send(SimCommand::PauseAtStepChange(true));
     handle.send(SimCommand::SetSpeed(Speed::AsFastAsPossible));
     for step in 1..=2usize {
@@ -805,7 +805,7 @@ fn compare_mode_exports_one_csv_per_run() {
     use gaitlab::app::save_paths::{self, FileAction, SaveContext};
     let mut config = Config::default();
     config.simulation.steps = 1;
-    let handle = SimHandle::spawn(config, false, || {}).unwrap();
+    let handle = SimHandle::spawn(config.clone(), false, || {}).unwrap();
     let mut smc = config.controller;
     smc.kind = ControllerKind::SmcBoundaryLayer;
     handle.send(SimCommand::SetComparisons(vec![(

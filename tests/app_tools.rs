@@ -362,7 +362,7 @@ fn the_tools_start_from_the_gains_the_law_reads() {
         spec: tiny(),
         ..Default::default()
     };
-    let mut harness = map_harness(state, ctc, egui::vec2(900.0, 700.0));
+    let mut harness = map_harness(state, ctc.clone(), egui::vec2(900.0, 700.0));
     harness.run();
     assert!(
         harness

@@ -576,7 +576,7 @@ impl SampleSink for Probe {
 /// A short run of a valid configuration: its CSV (with the effort columns) has no NaN
 /// and no inf.
 fn short_run(valid: ValidConfig) -> Result<Outcome, String> {
-    let config = *valid.config();
+    let config = valid.config().clone();
     let mut short = config.simulation;
     short.steps = 1;
     let tc = config.gait.step_period_s;

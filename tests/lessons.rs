@@ -55,7 +55,7 @@ fn set_merges_into_the_preset_key_by_key() {
     // everything else is the preset's
     let restored = Config {
         plant: base.plant,
-        ..c
+        ..c.clone()
     };
     assert_eq!(restored, base);
 }
@@ -133,7 +133,7 @@ fn lesson_1_the_swing_hip_error_decays_and_twice_as_fast_with_the_gains_it_sugge
             kd: [40.0; 5],
             ..c.controller
         },
-        ..c
+        ..c.clone()
     };
     let out_fast = run(&fast);
     // e(t) = e0 (1 + ωt) e^(−ωt): the fast run at t is the slow run at 2t
@@ -163,7 +163,7 @@ fn lesson_2_ctc_error_follows_the_disturbance_and_scales_with_it() {
             enabled: false,
             ..c.disturbance
         },
-        ..c
+        ..c.clone()
     });
     let out = run(&c);
     assert!(rms_total(&out) > 3.0 * rms_total(&calm));
@@ -184,7 +184,7 @@ fn lesson_2_ctc_error_follows_the_disturbance_and_scales_with_it() {
             amplitude_nm: 2.0 * c.disturbance.amplitude_nm,
             ..c.disturbance
         },
-        ..c
+        ..c.clone()
     });
     let added = |o: &RunOutput| rms_total(o) - rms_total(&calm);
     let ratio = added(&doubled) / added(&out);
@@ -211,7 +211,7 @@ fn lesson_3_smc_holds_s_in_the_layer_until_k_is_below_the_disturbance() {
             k: [5.0; 5],
             ..c.controller
         },
-        ..c
+        ..c.clone()
     });
     let s_weak = (0..5)
         .map(|j| max_after(&weak, 0.1, |s| s.sliding_surface[j]))
@@ -232,7 +232,7 @@ fn lesson_4_sign_chatters_and_a_thick_layer_costs_tracking() {
             kind: ControllerKind::SmcBoundaryLayer,
             ..c.controller
         },
-        ..c
+        ..c.clone()
     };
     let layer = run(&layer_c);
     let chatter = |o: &RunOutput| o.metrics().effort.chattering_total_nm_per_s;
@@ -270,7 +270,7 @@ fn lesson_5_an_unmodelled_pack_hurts_ctc_and_not_smc() {
             kind: ControllerKind::SmcBoundaryLayer,
             ..c.controller
         },
-        ..c
+        ..c.clone()
     });
     assert!(rms_total(&smc) < 0.5 * rms_total(&packed));
 }

@@ -359,7 +359,7 @@ fn the_apps_animation_export_writes_the_clip_and_can_be_cancelled() {
     };
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("walk.gif");
-    let job = AnimationJob::start(run, opts, path.clone(), || {}).unwrap();
+    let job = AnimationJob::start(run.clone(), opts, path.clone(), || {}).unwrap();
     let outcome = loop {
         if let Some(o) = job.finished() {
             break o;

@@ -123,7 +123,7 @@ impl GaitlabApp {
 
     /// Writes the current parameters as a preset file.
     pub fn save_preset(&mut self, path: &Path) -> Result<()> {
-        let mut c = self.link.config;
+        let mut c = self.link.config.clone();
         if self.settings.endless {
             c.simulation.steps = 1;
         }

@@ -387,10 +387,10 @@ mod tests {
                 steps: seconds.ceil() as usize,
                 ..config.simulation
             },
-            ..config
+            ..config.clone()
         })
         .unwrap();
-        let mut seg = Segment::new(config, 0);
+        let mut seg = Segment::new(config.clone(), 0);
         for s in out.samples.iter().filter(|s| s.t_s <= seconds + 1e-9) {
             seg.add(s);
         }
@@ -402,7 +402,7 @@ mod tests {
     #[test]
     fn a_closed_run_holds_its_metrics_and_trace() {
         let c = Config::preset("case2-smc").unwrap();
-        let seg = segment_of(c, 1.0);
+        let seg = segment_of(c.clone(), 1.0);
         let e = seg.clone().close(7).unwrap();
         let batch = crate::sim::run(&c).unwrap().metrics();
         for i in 0..N {
@@ -429,7 +429,7 @@ mod tests {
     #[test]
     fn the_diff_names_the_keys_that_differ() {
         let a = Config::preset("case2-smc").unwrap();
-        let mut b = a;
+        let mut b = a.clone();
         b.controller.phi[3] = 2.5;
         b.disturbance.amplitude_nm = 12.0;
         let d = config_diff(&a, &b);

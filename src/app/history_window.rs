@@ -274,7 +274,7 @@ impl AppWindow for HistoryWindow {
                 let Some(e) = app.history.get(id) else {
                     return;
                 };
-                let mut config = e.config;
+                let mut config = e.config.clone();
                 if app.settings.endless {
                     config.simulation.steps = super::ENDLESS_STEPS;
                 }

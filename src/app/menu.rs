@@ -97,7 +97,7 @@ impl GaitlabApp {
             let mut c = Config::default();
             c.plant.payload_kg = 20.0;
             c.plant.payload_height_m = 0.5;
-            self.load_config(c, "CTC vs SMC with a 20 kg pack");
+            self.load_config(c.clone(), "CTC vs SMC with a 20 kg pack");
             let mut smc = c.controller;
             smc.kind = ControllerKind::SmcBoundaryLayer;
             self.set_comparisons(vec![("SMC boundary layer".into(), smc)]);
@@ -115,7 +115,7 @@ impl GaitlabApp {
             c.plant.payload_kg = 20.0;
             c.plant.payload_height_m = 0.3;
             c.simulation.steps = 20;
-            self.load_config(c, "CTC vs SMC vs Adaptive with a 20 kg pack");
+            self.load_config(c.clone(), "CTC vs SMC vs Adaptive with a 20 kg pack");
             self.set_comparisons(super::controls::three_laws(&c.controller));
             self.settings.third_plot = 4;
         }

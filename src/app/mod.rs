@@ -134,7 +134,7 @@ impl GaitlabApp {
         // a corrupt remembered state fell back to the defaults: say so in the status bar
         let startup_note = persisted.notes.first().cloned();
         let mut config = match (&options.config, &options.preset) {
-            (Some(c), _) => *c,
+            (Some(c), _) => c.clone(),
             (None, Some(name)) => Config::preset(name)?,
             (None, None) => persisted
                 .config
@@ -177,7 +177,7 @@ impl GaitlabApp {
             info.device_type
         );
         let ctx = cc.egui_ctx.clone();
-        let sim = SimHandle::spawn(config, true, move || ctx.request_repaint())?;
+        let sim = SimHandle::spawn(config.clone(), true, move || ctx.request_repaint())?;
         let speed = if settings.max_speed {
             Speed::AsFastAsPossible
         } else {
@@ -212,7 +212,7 @@ impl GaitlabApp {
         let start_lesson = options.lesson;
         let export_dir = std::env::current_dir().unwrap_or_else(|_| ".".into());
         let mut app = Self {
-            link: SimLink::new(sim, config, comparisons),
+            link: SimLink::new(sim, config.clone(), comparisons),
             settings,
             recording: Recording::new(),
             runs: Runs {
@@ -347,7 +347,7 @@ impl eframe::App for GaitlabApp {
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {
         if self.automation.persist {
-            Persisted::save(storage, self.link.config, &self.settings);
+            Persisted::save(storage, self.link.config.clone(), &self.settings);
         }
     }
 }

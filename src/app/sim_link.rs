@@ -39,8 +39,8 @@ impl SimLink {
     ) -> Self {
         Self {
             sim,
+            last_sent: config.clone(),
             config,
-            last_sent: config,
             gait_error: None,
             model_error: None,
             comparisons,

@@ -49,8 +49,8 @@ impl SimHandle {
                 RunStatus::Paused
             },
             real_time_factor: 0.0,
-            applied: config,
-            requested: config,
+            applied: config.clone(),
+            requested: config.clone(),
             pending_note: None,
             generation: 0,
             dt_s: sim.dt_s(),

@@ -167,7 +167,7 @@ impl Worker {
                 self.comparisons = list
                     .into_iter()
                     .filter_map(|(label, controller)| {
-                        let mut c = self.config;
+                        let mut c = self.config.clone();
                         c.controller = controller;
                         Simulation::from_config(&c).ok().map(|sim| CompareRun {
                             label,
@@ -218,7 +218,7 @@ impl Worker {
 
     fn set_note(&mut self, notes: Vec<&str>) {
         let guard = &mut self.shared;
-        guard.requested = self.config;
+        guard.requested = self.config.clone();
         guard.applied.controller = self.config.controller;
         guard.applied.disturbance = self.config.disturbance;
         guard.pending_note = if notes.is_empty() {
@@ -232,9 +232,9 @@ impl Worker {
         match Simulation::from_config(&self.config) {
             Ok(sim) => {
                 self.sim = sim;
-                let config = self.config;
+                let config = self.config.clone();
                 for c in &mut self.comparisons {
-                    let mut cc = config;
+                    let mut cc = config.clone();
                     cc.controller = c.controller;
                     if let Ok(s) = Simulation::from_config(&cc) {
                         c.sim = s;
@@ -280,7 +280,7 @@ impl Worker {
                 guard.latest = Some(first);
                 guard.generation = self.generation;
                 guard.pending_note = None;
-                guard.applied = self.config;
+                guard.applied = self.config.clone();
                 guard.dt_s = self.sim.dt_s();
                 guard.running = self.running.clone();
                 guard.tracks = tracks;
@@ -429,7 +429,7 @@ impl Worker {
                     .is_some_and(|n| n.starts_with("model/gait changes"))
             {
                 guard.pending_note = None;
-                guard.applied = self.config;
+                guard.applied = self.config.clone();
             }
             guard.dt_s = self.sim.dt_s();
         }

@@ -30,7 +30,7 @@ impl GaitlabApp {
                 .map(|_| PlotBuffer::default())
                 .collect();
             self.recording.timeline_buffer.clear();
-            self.close_segment(shared.applied, shared.tracks.len());
+            self.close_segment(shared.applied.clone(), shared.tracks.len());
             self.recording.track_timelines = vec![Default::default(); shared.tracks.len()];
             self.timeline.to_end();
             self.link.latest = Some(shared);
@@ -38,7 +38,7 @@ impl GaitlabApp {
         }
         if shared.applied != self.runs.segment.config {
             // a parameter change closes the run into the history
-            self.close_segment(shared.applied, shared.tracks.len());
+            self.close_segment(shared.applied.clone(), shared.tracks.len());
         }
         for (k, new_t) in read.tracks.into_iter().enumerate() {
             if let (Some(cursor), Some(buf), Some(t)) = (
@@ -84,7 +84,7 @@ impl GaitlabApp {
 
     /// Validates the edited parameters and sends them if they changed and are valid.
     pub(super) fn send_config_if_valid(&mut self) {
-        let mut c = self.link.config;
+        let mut c = self.link.config.clone();
         c.simulation.steps = if self.settings.endless {
             ENDLESS_STEPS
         } else {
@@ -101,7 +101,9 @@ impl GaitlabApp {
             return;
         }
         if c != self.link.last_sent {
-            self.link.sim.send(SimCommand::SetConfig(Box::new(c)));
+            self.link
+                .sim
+                .send(SimCommand::SetConfig(Box::new(c.clone())));
             self.link.last_sent = c;
         }
     }

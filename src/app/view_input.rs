@@ -17,10 +17,10 @@ impl GaitlabApp {
     /// The desired swing-tip path of a whole step in the stance frame, rebuilt only
     /// when the gait or the model changes (building a gait checks it along the path).
     fn desired_swing_path_local(&mut self) -> Vec<[f64; 2]> {
-        let Some(applied) = self.link.latest.as_ref().map(|l| l.applied) else {
+        let Some(applied) = self.link.latest.as_ref().map(|l| l.applied.clone()) else {
             return Vec::new();
         };
-        let key = (applied.gait, applied.model);
+        let key = (applied.gait.clone(), applied.model);
         if let Some((k, path)) = &self.recording.swing_path_cache
             && *k == key
         {

@@ -71,7 +71,7 @@ pub(crate) fn configure(args: &CompareArgs) -> Result<(Labelled, Vec<ValidConfig
 /// Runs the command.
 pub(crate) fn compare(args: CompareArgs) -> Result<ExitCode> {
     let (labelled, valid) = configure(&args)?;
-    let configs: Vec<Config> = labelled.iter().map(|(_, c)| *c).collect();
+    let configs: Vec<Config> = labelled.iter().map(|(_, c)| c.clone()).collect();
     for (label, c) in &labelled {
         super::warn_if_not_periodic(c, label);
     }

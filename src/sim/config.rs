@@ -21,7 +21,7 @@ use super::plant::{ActuatorParams, PlantParams};
 use super::reference_table::ReferenceTable;
 
 /// One parameter struct per concern.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct Config {
     /// Table II.
@@ -127,7 +127,7 @@ impl Config {
         self.feasibility.validate()?;
         self.simulation.validate(gait.period())?;
         Ok(ValidConfig {
-            config: *self,
+            config: self.clone(),
             model,
             gait,
             plant,

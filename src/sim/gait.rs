@@ -22,6 +22,8 @@
 //! - Velocities and accelerations are analytic: J φ̇ = ṙ, J φ̈ = r̈ − J̇ φ̇ for each leg,
 //!   with J the 2×2 Jacobian of the leg, never finite differences.
 
+use std::sync::Arc;
+
 use serde::{Deserialize, Serialize};
 
 use super::coords;
@@ -29,6 +31,8 @@ use super::error::ParamError;
 use super::gait_tolerances::{below_ground, breaks_period, spans_horizontally};
 use super::leg_ik::leg_ik_unchecked;
 pub use super::leg_ik::{IkFailure, LegAngles, MIN_KNEE_FLEXION_RAD, leg_ik};
+use super::measured::table::CYCLE_RANGE_S;
+use super::measured::{GaitTable, MeasuredGait};
 use super::model::{BipedModel, N, Pose, directions, pose_of_links};
 use super::params::STEP_PERIOD_RANGE_S;
 use super::poly::{Condition, Polynomial};
@@ -41,7 +45,7 @@ const CHECK_SAMPLES: usize = 2000;
 
 /// Gait parameters of Section III. Defaults: the paper's stance posture at t = 0
 /// (q₀ = −10°, q₁ = 15°) and a gait that is periodic under the relabeling.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct GaitParams {
     /// Step length L_SL in m (default 1.136045 = 4 x_hip): the swing tip goes from
@@ -60,6 +64,34 @@ pub struct GaitParams {
     pub hip_half_travel_m: f64,
     /// Hip height H_hip in m (default 0.835659), eq. (22).
     pub hip_height_m: f64,
+    /// Which gait the model walks: `"polynomial"`, the paper's Section III (the
+    /// default, from the fields above), or `"table"`, a measured gait's joint angles
+    /// from `[gait.table]` (then only `step_period_s`, half the cycle time, is read of
+    /// the fields above).
+    #[serde(skip_serializing_if = "GaitSource::is_polynomial")]
+    pub source: GaitSource,
+    /// A measured gait's samples ([`crate::measured`]); kept when `source` is
+    /// `"polynomial"`, so that a preset can switch between the two.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub table: Option<GaitTable>,
+}
+
+/// Where the reference comes from.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum GaitSource {
+    /// The cubic and quintic paths of Section III and their inverse kinematics.
+    #[default]
+    Polynomial,
+    /// A measured gait's table of joint angles ([`crate::measured`]).
+    Table,
+}
+
+impl GaitSource {
+    /// Whether it is the paper's polynomial gait.
+    pub fn is_polynomial(&self) -> bool {
+        *self == Self::Polynomial
+    }
 }
 
 impl Default for GaitParams {
@@ -72,6 +104,8 @@ impl Default for GaitParams {
             max_clearance_x_m: 0.0,
             hip_half_travel_m: 0.284011,
             hip_height_m: 0.835659,
+            source: GaitSource::Polynomial,
+            table: None,
         }
     }
 }
@@ -121,32 +155,120 @@ impl std::fmt::Display for PeriodicityDefect {
     }
 }
 
-/// A validated gait: the polynomials and the leg lengths.
+/// A validated gait: the paper's polynomials or a measured table, and the leg lengths.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Gait {
     /// The parameters it was built from.
     pub params: GaitParams,
+    shape: Shape,
+    /// L₁..L₅ in m.
+    lengths: [f64; N],
+}
+
+/// The paths of Section III.
+#[derive(Clone, Debug, PartialEq)]
+pub struct PolynomialPaths {
     /// X_SL(t), eq. (14a).
     pub swing_x: Polynomial,
     /// Y_SL(t), eq. (14b).
     pub swing_y: Polynomial,
     /// X_hip(t), eq. (20).
     pub hip_x: Polynomial,
-    /// L₁..L₅ in m.
-    lengths: [f64; N],
+}
+
+#[derive(Clone, Debug, PartialEq)]
+enum Shape {
+    Polynomial(PolynomialPaths),
+    Measured(Arc<MeasuredGait>),
 }
 
 impl GaitParams {
     /// Checks the parameters against the model and builds the gait.
     pub fn build(&self, model: &BipedModel) -> Result<Gait, ParamError> {
-        Gait::new(*self, model)
+        Gait::new(self.clone(), model)
     }
 }
 
 impl Gait {
-    /// Fits the polynomials and checks conditions 1 and 2 of Section III along the gait.
+    /// Builds the gait of `params`: [`Self::polynomial_gait`] or, for
+    /// `source = "table"`, [`Self::measured_gait`]. A table is checked whichever the
+    /// source.
     pub fn new(params: GaitParams, model: &BipedModel) -> Result<Self, ParamError> {
-        let p = params;
+        if let Some(table) = &params.table {
+            table.check().map_err(|d| {
+                let at = d.row.map(|r| format!("[{r}]")).unwrap_or_default();
+                ParamError::new(format!("gait.table.{}{at}", d.column), d.message)
+            })?;
+        }
+        match params.source {
+            GaitSource::Polynomial => Self::polynomial_gait(params, model),
+            GaitSource::Table => Self::measured_gait(params, model),
+        }
+    }
+
+    /// A measured gait: the table's splines, T_c = `step_period_s` (half the cycle).
+    fn measured_gait(params: GaitParams, model: &BipedModel) -> Result<Self, ParamError> {
+        let tc = params.step_period_s;
+        let (lo, hi) = (STEP_PERIOD_RANGE_S.0, CYCLE_RANGE_S.1 / 2.0);
+        if !(tc >= lo && tc <= hi) {
+            return Err(ParamError::new(
+                "gait.step_period_s",
+                format!(
+                    "a measured gait's step is half its cycle: T_c must be from {lo} to {hi} s (got {tc}); \
+                     a person's cycle of about 1.1 s makes T_c = 0.55 s"
+                ),
+            ));
+        }
+        let Some(table) = &params.table else {
+            return Err(ParamError::new(
+                "gait.source",
+                "\"table\" needs the samples in [gait.table] (gaitlab gait import FILE.csv writes them)",
+            ));
+        };
+        let lengths = model.links.map(|k| k.length_m);
+        let measured = MeasuredGait::new(table, tc, lengths).ok_or_else(|| {
+            ParamError::new("gait.table.cycle_pct", "the samples do not make a spline")
+        })?;
+        Ok(Self {
+            shape: Shape::Measured(Arc::new(measured)),
+            params,
+            lengths,
+        })
+    }
+
+    /// The paper's polynomial paths (Section III), or `None` for a measured gait.
+    pub fn polynomial(&self) -> Option<&PolynomialPaths> {
+        match &self.shape {
+            Shape::Polynomial(p) => Some(p),
+            Shape::Measured(_) => None,
+        }
+    }
+
+    /// The measured gait, or `None` for the paper's.
+    pub fn measured(&self) -> Option<&MeasuredGait> {
+        match &self.shape {
+            Shape::Polynomial(_) => None,
+            Shape::Measured(m) => Some(m),
+        }
+    }
+
+    /// Whether the joint rates carry across the switch (eq. 13 applied to q̇ as to q):
+    /// a measured gait's, which are not zero at heel strike. The paper's gait has zero
+    /// rates at both ends of a step, and the walk resets q̇ to zero there.
+    pub fn keeps_rates_at_switch(&self) -> bool {
+        self.measured().is_some()
+    }
+
+    fn paths(&self) -> &PolynomialPaths {
+        match &self.shape {
+            Shape::Polynomial(p) => p,
+            Shape::Measured(_) => unreachable!("only the polynomial gait's checks read its paths"),
+        }
+    }
+
+    /// Fits the polynomials and checks conditions 1 and 2 of Section III along the gait.
+    fn polynomial_gait(params: GaitParams, model: &BipedModel) -> Result<Self, ParamError> {
+        let p = &params;
         let finite = [
             ("step_length_m", p.step_length_m),
             ("step_period_s", p.step_period_s),
@@ -274,9 +396,11 @@ impl Gait {
         let lengths = model.links.map(|k| k.length_m);
         let gait = Self {
             params,
-            swing_x,
-            swing_y,
-            hip_x,
+            shape: Shape::Polynomial(PolynomialPaths {
+                swing_x,
+                swing_y,
+                hip_x,
+            }),
             lengths,
         };
         gait.check_along_path()?;
@@ -287,7 +411,7 @@ impl Gait {
         let tc = self.params.step_period_s;
         for i in 0..=CHECK_SAMPLES {
             let t = tc * i as f64 / CHECK_SAMPLES as f64;
-            let y = self.swing_y.eval(t, 0);
+            let y = self.paths().swing_y.eval(t, 0);
             if below_ground(y) {
                 return Err(ParamError::new(
                     "gait.max_clearance_time_s",
@@ -337,10 +461,11 @@ impl Gait {
 
     /// Whether lowering the hip alone would help at time t (the horizontal span fits).
     fn hip_can_fix(&self, t: f64, leg: Leg) -> bool {
+        let paths = self.paths();
         let (dx, lower, upper) = match leg {
-            Leg::Stance => (self.hip_x.eval(t, 0), self.lengths[0], self.lengths[1]),
+            Leg::Stance => (paths.hip_x.eval(t, 0), self.lengths[0], self.lengths[1]),
             Leg::Swing => (
-                self.hip_x.eval(t, 0) - self.swing_x.eval(t, 0),
+                paths.hip_x.eval(t, 0) - paths.swing_x.eval(t, 0),
                 self.lengths[4],
                 self.lengths[3],
             ),
@@ -355,9 +480,13 @@ impl Gait {
 
     /// Hip and swing-tip paths at time t: ([x, y], [ẋ, ẏ], [ẍ, ÿ]) each.
     pub fn cartesian(&self, t: f64) -> ([[f64; 2]; 3], [[f64; 2]; 3]) {
-        let hx = self.hip_x.eval3(t);
-        let sx = self.swing_x.eval3(t);
-        let sy = self.swing_y.eval3(t);
+        let paths = match &self.shape {
+            Shape::Polynomial(p) => p,
+            Shape::Measured(m) => return m.cartesian(t),
+        };
+        let hx = paths.hip_x.eval3(t);
+        let sx = paths.swing_x.eval3(t);
+        let sy = paths.swing_y.eval3(t);
         let hip = [
             [hx[0], self.params.hip_height_m],
             [hx[1], 0.0],
@@ -400,6 +529,9 @@ impl Gait {
     /// extrapolated, a leg just out of reach takes the nearest posture (never a panic).
     // (t) => q_d, q̇_d, q̈_d
     pub fn reference(&self, t: f64) -> Reference {
+        if let Shape::Measured(m) = &self.shape {
+            return m.reference(t);
+        }
         self.try_reference(t).unwrap_or_else(|_| {
             self.reference_with(t, |r, rd, rdd, a, b| Ok(leg_ik_unchecked(r, rd, rdd, a, b)))
                 .unwrap_or_else(|_| unreachable!("the unchecked IK never fails"))

@@ -92,6 +92,7 @@ pub mod integrator;
 pub mod keys;
 mod leg_ik;
 mod limits;
+pub mod measured;
 pub mod metrics;
 pub mod model;
 pub mod params;

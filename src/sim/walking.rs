@@ -434,7 +434,7 @@ impl Simulation {
         )
     }
 
-    /// End of step: eq. (13) on q, q̇ = 0, ∫e = 0, clock restarted, stance foot moved;
+    /// End of step: eq. (13) on q, q̇ = 0 (eq. 13 on q̇ for a measured gait), ∫e = 0, clock restarted, stance foot moved;
     /// per-leg plant values follow the physical legs; scheduled changes take over.
     fn relabel(&mut self) {
         let tip = self.pose().swing_tip;
@@ -472,10 +472,17 @@ impl Simulation {
                 self.lp.set_models(model, plant);
             }
         }
+        let keep_rates = self.gait().keeps_rates_at_switch();
         let s = &mut self.state;
         s.stance_x_m += tip[0];
         s.q = coords::relabel(&s.q);
-        s.q_dot = [0.0; N];
+        // eq. (13) is linear, so it maps q̇ as it maps q: a measured gait's rates at heel
+        // strike are not zero (no impact map, see `Gait::keeps_rates_at_switch`)
+        s.q_dot = if keep_rates {
+            coords::relabel(&s.q_dot)
+        } else {
+            [0.0; N]
+        };
         s.error_integral = [0.0; N];
         s.estimate = regressor::relabel(&s.estimate);
         s.step += 1;

@@ -358,7 +358,7 @@ pub fn with_fields<'a>(
     table: &toml::Table,
     values: impl IntoIterator<Item = (&'a FieldPath, f64)> + Clone,
 ) -> Result<Config, String> {
-    let mut c = *base;
+    let mut c = base.clone();
     if values
         .clone()
         .into_iter()

@@ -12,7 +12,7 @@ use gaitlab_sim::{Config, FeasibilitySummary, ParamError};
 /// (the initial state is q_d(0), q̇_d(0)), so that under CTC on the model the motion
 /// is the gait's own and what the foot needs is the gait's, not a start-up transient's.
 pub fn periodic_gait_config(config: &Config, step_length_m: f64) -> Result<Config, ParamError> {
-    let mut c = *config;
+    let mut c = config.clone();
     c.gait.step_length_m = step_length_m;
     c.gait.hip_half_travel_m = step_length_m / 4.0;
     let model = c.model.build()?;

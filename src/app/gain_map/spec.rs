@@ -154,7 +154,7 @@ impl MapSpec {
         if sweep::metric_unit(&self.metric).is_none() {
             return Err(format!("unknown metric '{}'", self.metric));
         }
-        let mut base = *base;
+        let mut base = base.clone();
         base.simulation.steps = self.steps;
         Sweep::new(&base, self.x.axis(), self.use_y.then(|| self.y.axis())).map_err(|e| {
             let axis = match e.flag {

@@ -39,7 +39,7 @@ impl GainMapState {
     pub fn follow_law(&mut self, base: &Config) {
         let untouched = self.job.is_none()
             && crate::sim::ControllerKind::ALL.iter().any(|&kind| {
-                let mut c = *base;
+                let mut c = base.clone();
                 c.controller.kind = kind;
                 self.spec == MapSpec::new(&c)
             });

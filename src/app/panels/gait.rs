@@ -118,7 +118,7 @@ pub fn gait_ui(
             .on_hover_text("The gait the simulation is walking: the values before the refused edit")
             .clicked()
     {
-        *gait = *valid;
+        *gait = valid.clone();
         changed = true;
     }
     let defect = model

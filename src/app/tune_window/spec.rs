@@ -166,7 +166,7 @@ impl TuneSpec {
             });
         }
         let keys: Vec<String> = on.iter().map(|p| p.key.clone()).collect();
-        let mut base = *base;
+        let mut base = base.clone();
         base.simulation.steps = self.steps;
         Tuning::new(
             &base,

@@ -386,7 +386,7 @@ fn bad_adaptive_gains_are_refused_naming_the_key() {
         ),
     ];
     for (edit, key) in cases {
-        let mut c = base;
+        let mut c = base.clone();
         edit(&mut c);
         let err = c.validated().unwrap_err().to_string();
         assert!(err.contains(key), "{key}: {err}");

@@ -364,7 +364,7 @@ fn with_config_gives_what_validated_gives_and_shares_only_what_is_kept() {
             ("a NaN length", |c| c.model.torso.length_m = f64::NAN, false),
         ];
         for (what, change, shares) in changes {
-            let mut config = base_config;
+            let mut config = base_config.clone();
             change(&mut config);
             let fresh = config.validated();
             let made = base.with_config(config);
@@ -413,7 +413,7 @@ fn with_simulation_keeps_the_reference_table_only_for_the_same_dt() {
         *other.reference_table(),
         *Config {
             simulation: sim,
-            ..*base.config()
+            ..base.config().clone()
         }
         .validated()
         .unwrap()
@@ -436,7 +436,7 @@ fn validated_configurations_compare_by_their_parameters_not_their_cache() {
         |c| c.plant.payload_kg = 5.0,
         |c| c.gait.step_length_m *= 0.9,
     ] {
-        let mut other = c;
+        let mut other = c.clone();
         change(&mut other);
         assert_ne!(a, other.validated().unwrap());
         assert_ne!(a, a.with_config(other).unwrap());

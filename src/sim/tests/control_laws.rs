@@ -657,13 +657,13 @@ fn recorded_runs_are_bounded_by_their_sample_count() {
     );
     config.simulation.steps = gaitlab_sim::run::MAX_RECORDED_SAMPLES / per_step + 1;
     assert!(config.validate().is_ok());
-    let e = gaitlab_sim::compare::run_in_lock_step(&[config, config]).unwrap_err();
+    let e = gaitlab_sim::compare::run_in_lock_step(&[config.clone(), config.clone()]).unwrap_err();
     assert_eq!(e.field, "simulation.steps");
     let e = gaitlab_sim::run(&config).unwrap_err();
     assert_eq!(e.field, "simulation.steps");
     // the same short-lived run, one step long, runs (and stops as diverged)
     config.simulation.steps = 1;
-    let out = gaitlab_sim::compare::run_in_lock_step(&[config]).unwrap();
+    let out = gaitlab_sim::compare::run_in_lock_step(&[config.clone()]).unwrap();
     assert!(out[0].error.is_some());
 }
 
@@ -693,7 +693,7 @@ fn recorded_runs_may_hold_exactly_the_limit() {
     );
     assert!(gaitlab_sim::run(&config).unwrap().error.is_some());
     assert!(
-        gaitlab_sim::compare::run_in_lock_step(&[config]).unwrap()[0]
+        gaitlab_sim::compare::run_in_lock_step(&[config.clone()]).unwrap()[0]
             .error
             .is_some()
     );
@@ -749,7 +749,7 @@ fn each_law_reads_its_own_gains_and_no_other() {
         base.simulation.steps = 1;
         let reference = gaitlab_sim::run(&base).unwrap().samples;
         for gain in all {
-            let mut c = base;
+            let mut c = base.clone();
             let g = &mut c.controller;
             let field: &mut [f64] = match gain {
                 "kp" => &mut g.kp,

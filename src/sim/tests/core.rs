@@ -87,11 +87,11 @@ fn dt_limits_are_errors_and_small_dt_needs_no_table() {
 #[test]
 fn scheduled_plant_changes_land_on_the_named_physical_leg() {
     let base = preset("case1");
-    let mut changed = base;
+    let mut changed = base.clone();
     changed.plant.mass_error_pct = [50.0, 0.0, 0.0, 0.0, 0.0]; // leg A's shank
     changed.plant.viscous_friction_nms = [0.0, 2.0, 0.0, 0.0, 0.0]; // leg A's knee
     for schedule_in_step in [0usize, 1] {
-        let mut config = base;
+        let mut config = base.clone();
         config.simulation.steps = 4;
         let mut sim = Simulation::from_config(&config).unwrap();
         while sim.state().step < schedule_in_step || sim.state().substep < 300 {

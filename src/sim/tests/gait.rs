@@ -25,22 +25,45 @@ fn polynomials_meet_their_boundary_conditions() {
     let eps = 1e-12;
     // eq. (15), (17), (19): X_SL
     assert_relative_eq!(
-        g.swing_x.eval(0.0, 0),
+        g.polynomial().unwrap().swing_x.eval(0.0, 0),
         -p.step_length_m / 2.0,
         epsilon = eps
     );
-    assert_relative_eq!(g.swing_x.eval(tc, 0), p.step_length_m / 2.0, epsilon = eps);
-    assert_relative_eq!(g.swing_x.eval(0.0, 1), 0.0, epsilon = eps);
-    assert_relative_eq!(g.swing_x.eval(tc, 1), 0.0, epsilon = eps);
-    assert_eq!(g.swing_x.coeffs.len(), 4, "X_SL is a cubic (eq. 14a)");
+    assert_relative_eq!(
+        g.polynomial().unwrap().swing_x.eval(tc, 0),
+        p.step_length_m / 2.0,
+        epsilon = eps
+    );
+    assert_relative_eq!(
+        g.polynomial().unwrap().swing_x.eval(0.0, 1),
+        0.0,
+        epsilon = eps
+    );
+    assert_relative_eq!(
+        g.polynomial().unwrap().swing_x.eval(tc, 1),
+        0.0,
+        epsilon = eps
+    );
+    assert_eq!(
+        g.polynomial().unwrap().swing_x.coeffs.len(),
+        4,
+        "X_SL is a cubic (eq. 14a)"
+    );
     // eq. (18a), met by the cubic for T_F = T_c/2, X_F = 0
     assert_relative_eq!(
-        g.swing_x.eval(p.max_clearance_time_s, 0),
+        g.polynomial()
+            .unwrap()
+            .swing_x
+            .eval(p.max_clearance_time_s, 0),
         p.max_clearance_x_m,
         epsilon = eps
     );
     // eq. (16)-(19): Y_SL
-    assert_eq!(g.swing_y.coeffs.len(), 6, "Y_SL is a quintic (eq. 14b)");
+    assert_eq!(
+        g.polynomial().unwrap().swing_y.coeffs.len(),
+        6,
+        "Y_SL is a quintic (eq. 14b)"
+    );
     for (t, d, v) in [
         (0.0, 0, 0.0),
         (tc, 0, 0.0),
@@ -49,18 +72,34 @@ fn polynomials_meet_their_boundary_conditions() {
         (p.max_clearance_time_s, 0, p.max_clearance_m),
         (p.max_clearance_time_s, 1, 0.0),
     ] {
-        assert_relative_eq!(g.swing_y.eval(t, d), v, epsilon = eps);
+        assert_relative_eq!(g.polynomial().unwrap().swing_y.eval(t, d), v, epsilon = eps);
     }
     // H_F is the maximum clearance
     let max_y = times(tc, 1000)
-        .map(|t| g.swing_y.eval(t, 0))
+        .map(|t| g.polynomial().unwrap().swing_y.eval(t, 0))
         .fold(f64::MIN, f64::max);
     assert_relative_eq!(max_y, p.max_clearance_m, epsilon = 1e-9);
     // eq. (21): X_hip; eq. (22): Y_hip constant
-    assert_relative_eq!(g.hip_x.eval(0.0, 0), -p.hip_half_travel_m, epsilon = eps);
-    assert_relative_eq!(g.hip_x.eval(tc, 0), p.hip_half_travel_m, epsilon = eps);
-    assert_relative_eq!(g.hip_x.eval(0.0, 1), 0.0, epsilon = eps);
-    assert_relative_eq!(g.hip_x.eval(tc, 1), 0.0, epsilon = eps);
+    assert_relative_eq!(
+        g.polynomial().unwrap().hip_x.eval(0.0, 0),
+        -p.hip_half_travel_m,
+        epsilon = eps
+    );
+    assert_relative_eq!(
+        g.polynomial().unwrap().hip_x.eval(tc, 0),
+        p.hip_half_travel_m,
+        epsilon = eps
+    );
+    assert_relative_eq!(
+        g.polynomial().unwrap().hip_x.eval(0.0, 1),
+        0.0,
+        epsilon = eps
+    );
+    assert_relative_eq!(
+        g.polynomial().unwrap().hip_x.eval(tc, 1),
+        0.0,
+        epsilon = eps
+    );
     for t in times(tc, 50) {
         let (hip, _) = g.cartesian(t);
         assert_eq!(hip[0][1], p.hip_height_m);
@@ -225,21 +264,21 @@ fn gait_bounds_hold_exactly_at_their_limits() {
             "gait.step_length_m",
             GaitParams {
                 step_length_m: 0.0,
-                ..d
+                ..d.clone()
             },
         ),
         (
             "gait.max_clearance_m",
             GaitParams {
                 max_clearance_m: 0.0,
-                ..d
+                ..d.clone()
             },
         ),
         (
             "gait.hip_height_m",
             GaitParams {
                 hip_height_m: 0.0,
-                ..d
+                ..d.clone()
             },
         ),
     ] {
@@ -252,13 +291,13 @@ fn gait_bounds_hold_exactly_at_their_limits() {
         build(GaitParams {
             hip_half_travel_m: 0.0,
             step_length_m: 0.5,
-            ..d
+            ..d.clone()
         })
         .is_ok()
     );
     let e = build(GaitParams {
         hip_half_travel_m: -1e-9,
-        ..d
+        ..d.clone()
     })
     .unwrap_err();
     assert_eq!(e.field, "gait.hip_half_travel_m");
@@ -267,7 +306,7 @@ fn gait_bounds_hold_exactly_at_their_limits() {
     for tf in [0.0, 1.0] {
         let e = build(GaitParams {
             max_clearance_time_s: tf,
-            ..d
+            ..d.clone()
         })
         .unwrap_err();
         assert_eq!(e.field, "gait.max_clearance_time_s", "T_F = {tf}");
@@ -278,15 +317,17 @@ fn gait_bounds_hold_exactly_at_their_limits() {
     for tf in [1e-9, 1.0 - 1e-9] {
         let x_f = build(GaitParams {
             max_clearance_time_s: 0.5,
-            ..d
+            ..d.clone()
         })
+        .unwrap()
+        .polynomial()
         .unwrap()
         .swing_x
         .eval(tf, 0);
         if let Err(e) = build(GaitParams {
             max_clearance_time_s: tf,
             max_clearance_x_m: x_f,
-            ..d
+            ..d.clone()
         }) {
             assert!(!e.message.contains("strictly between"), "T_F = {tf}: {e}");
         }
@@ -300,7 +341,7 @@ fn gait_bounds_hold_exactly_at_their_limits() {
     ] {
         let r = build(GaitParams {
             max_clearance_x_m: x_f,
-            ..d
+            ..d.clone()
         });
         assert_eq!(r.is_ok(), ok, "X_F = {x_f}: {r:?}");
         if let Err(e) = r {
@@ -315,33 +356,33 @@ fn gait_bounds_hold_exactly_at_their_limits() {
             "gait.hip_half_travel_m",
             GaitParams {
                 hip_half_travel_m: leg,
-                ..d
+                ..d.clone()
             },
             GaitParams {
                 hip_half_travel_m: leg * (1.0 + 1e-12),
-                ..d
+                ..d.clone()
             },
         ),
         (
             "gait.step_length_m",
             GaitParams {
                 step_length_m: 2.0 * leg,
-                ..d
+                ..d.clone()
             },
             GaitParams {
                 step_length_m: 2.0 * leg * (1.0 + 1e-12),
-                ..d
+                ..d.clone()
             },
         ),
         (
             "gait.hip_height_m",
             GaitParams {
                 hip_height_m: leg,
-                ..d
+                ..d.clone()
             },
             GaitParams {
                 hip_height_m: leg * (1.0 + 1e-12),
-                ..d
+                ..d.clone()
             },
         ),
     ] {
@@ -363,7 +404,7 @@ fn gait_bounds_hold_exactly_at_their_limits() {
         let e = build(GaitParams {
             step_period_s: tc,
             max_clearance_time_s: tc / 2.0,
-            ..d
+            ..d.clone()
         })
         .unwrap_err();
         assert_eq!(e.field, "gait.step_period_s", "T_c = {tc}");
@@ -385,7 +426,7 @@ fn bad_gaits_are_refused_with_the_parameter_to_change() {
     assert_eq!(
         refused_field(GaitParams {
             hip_height_m: 0.95,
-            ..d
+            ..d.clone()
         }),
         "gait.hip_height_m"
     );
@@ -394,7 +435,7 @@ fn bad_gaits_are_refused_with_the_parameter_to_change() {
         refused_field(GaitParams {
             step_length_m: 3.6,
             hip_half_travel_m: 0.9,
-            ..d
+            ..d.clone()
         }),
         "gait.hip_half_travel_m"
     );
@@ -402,7 +443,7 @@ fn bad_gaits_are_refused_with_the_parameter_to_change() {
     assert_eq!(
         refused_field(GaitParams {
             step_length_m: 2.4,
-            ..d
+            ..d.clone()
         }),
         "gait.step_length_m"
     );
@@ -412,14 +453,14 @@ fn bad_gaits_are_refused_with_the_parameter_to_change() {
             hip_height_m: 0.1,
             hip_half_travel_m: 0.0,
             step_length_m: 0.01,
-            ..d
+            ..d.clone()
         }),
         "gait.hip_height_m"
     );
     // X_F the cubic cannot meet
     let e = GaitParams {
         max_clearance_x_m: 0.2,
-        ..d
+        ..d.clone()
     }
     .build(&BipedModel::paper())
     .unwrap_err();
@@ -429,14 +470,14 @@ fn bad_gaits_are_refused_with_the_parameter_to_change() {
     assert_eq!(
         refused_field(GaitParams {
             max_clearance_time_s: 1.2,
-            ..d
+            ..d.clone()
         }),
         "gait.max_clearance_time_s"
     );
     // a T_F so early that the quintic dips below the ground (X_F moved to match)
     let early = GaitParams {
         max_clearance_time_s: 0.15,
-        ..d
+        ..d.clone()
     };
     let x_at = early.build(&BipedModel::paper()).err().map(|e| e.field);
     assert_eq!(x_at.as_deref(), Some("gait.max_clearance_x_m"));
@@ -444,17 +485,17 @@ fn bad_gaits_are_refused_with_the_parameter_to_change() {
     let xf = {
         let probe = GaitParams {
             max_clearance_time_s: 0.5,
-            ..d
+            ..d.clone()
         }
         .build(&model)
         .unwrap();
-        probe.swing_x.eval(0.15, 0)
+        probe.polynomial().unwrap().swing_x.eval(0.15, 0)
     };
     assert_eq!(
         refused_field(GaitParams {
             max_clearance_time_s: 0.15,
             max_clearance_x_m: xf,
-            ..d
+            ..d.clone()
         }),
         "gait.max_clearance_time_s"
     );
@@ -462,21 +503,21 @@ fn bad_gaits_are_refused_with_the_parameter_to_change() {
     assert_eq!(
         refused_field(GaitParams {
             step_period_s: 0.0,
-            ..d
+            ..d.clone()
         }),
         "gait.step_period_s"
     );
     assert_eq!(
         refused_field(GaitParams {
             max_clearance_m: -0.01,
-            ..d
+            ..d.clone()
         }),
         "gait.max_clearance_m"
     );
     assert_eq!(
         refused_field(GaitParams {
             hip_height_m: f64::NAN,
-            ..d
+            ..d.clone()
         }),
         "gait.hip_height_m"
     );
@@ -495,7 +536,7 @@ fn a_swing_leg_out_of_reach_blames_the_hip_or_the_step_by_its_horizontal_span() 
     let high_hip = GaitParams {
         step_length_m: 1.4,
         hip_half_travel_m: 0.2,
-        ..d
+        ..d.clone()
     };
     let across = high_hip.step_length_m / 2.0 - high_hip.hip_half_travel_m;
     assert!(across < 0.95 * leg && across.hypot(high_hip.hip_height_m) > leg);
@@ -509,7 +550,7 @@ fn a_swing_leg_out_of_reach_blames_the_hip_or_the_step_by_its_horizontal_span() 
     // the change it names works: with the hip at 0.7 m the span is 0.86 m
     GaitParams {
         hip_height_m: 0.7,
-        ..high_hip
+        ..high_hip.clone()
     }
     .build(&model)
     .unwrap();
@@ -518,7 +559,7 @@ fn a_swing_leg_out_of_reach_blames_the_hip_or_the_step_by_its_horizontal_span() 
     let wide = GaitParams {
         step_length_m: 1.75,
         hip_half_travel_m: 0.0,
-        ..d
+        ..d.clone()
     };
     let across = wide.step_length_m / 2.0;
     assert!(across >= 0.95 * leg && wide.step_length_m <= 2.0 * leg);
@@ -586,9 +627,11 @@ fn a_gait_at_the_edge_of_reach_gives_a_finite_reference_everywhere() {
     let d = GaitParams::default();
     let x_f = GaitParams {
         max_clearance_time_s: tf,
-        ..d
+        ..d.clone()
     }
     .build(&model)
+    .unwrap()
+    .polynomial()
     .unwrap()
     .swing_x
     .eval(tf, 0);
@@ -596,7 +639,7 @@ fn a_gait_at_the_edge_of_reach_gives_a_finite_reference_everywhere() {
         max_clearance_time_s: tf,
         max_clearance_x_m: x_f,
         max_clearance_m: clearance,
-        ..d
+        ..d.clone()
     };
     let (mut ok, mut bad) = (0.05, 0.85);
     while bad - ok > 1e-12 {

@@ -104,6 +104,7 @@ fn reference_gait_params(r: &Value) -> GaitParams {
         max_clearance_x_m: f("X_F"),
         hip_half_travel_m: f("x_hip"),
         hip_height_m: f("H_hip"),
+        ..GaitParams::default()
     }
 }
 

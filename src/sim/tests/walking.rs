@@ -137,7 +137,7 @@ fn assert_restarts_at_rest(config: &Config, samples: &[sim::Sample]) {
         assert_relative_eq!(first.t_s, first.step as f64 * period + dt, epsilon = 1e-9);
         // the new stance foot is where the old swing tip was
         assert_relative_eq!(first.stance_x_m, end.swing_tip_world[0], epsilon = 1e-12);
-        let mut fresh = *config;
+        let mut fresh = config.clone();
         fresh.simulation.initial_q_deg = coords::relabel(&end.q).map(f64::to_degrees);
         fresh.simulation.initial_q_dot_radps = [0.0; N];
         fresh.simulation.steps = 1;
@@ -249,7 +249,7 @@ fn a_new_gait_takes_effect_at_once_and_a_new_period_is_refused() {
     }
     let higher = sim::GaitParams {
         max_clearance_m: 0.08,
-        ..config.gait
+        ..config.gait.clone()
     }
     .build(&model)
     .unwrap();

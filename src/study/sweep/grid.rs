@@ -86,7 +86,7 @@ impl Sweep {
         let sweep = Self {
             base_hash: fnv1a(base.to_toml_string().as_bytes()),
             base: table,
-            base_config: *base,
+            base_config: base.clone(),
             base_valid,
             x: (x, xf),
             y: y.zip(yf),

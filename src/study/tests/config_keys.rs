@@ -86,7 +86,7 @@ fn typed_fields_cover_every_key_and_agree_with_the_table() {
             };
             for (k, path) in &paths {
                 for &v in values {
-                    let mut typed = base;
+                    let mut typed = base.clone();
                     assert!(set_field(&mut typed, path, v), "{name}: {k} is not typed");
                     let mut t = table.clone();
                     set(&mut t, path, v);
@@ -101,7 +101,7 @@ fn typed_fields_cover_every_key_and_agree_with_the_table() {
     let base = Config::preset("case1").unwrap();
     let table = to_table(&base);
     let steps = resolve(&table, &base, "simulation.steps").unwrap();
-    let mut c = base;
+    let mut c = base.clone();
     assert!(!set_field(&mut c, &steps, -1.0));
     assert_eq!(c, base);
     let e = with_fields(&base, &table, [(&steps, -1.0)]).unwrap_err();

@@ -96,7 +96,7 @@ impl Tuning {
             ));
         }
         let tuning = Self {
-            base: *base,
+            base: base.clone(),
             table,
             params,
             objective,
@@ -180,7 +180,7 @@ impl Tuning {
     /// Runs the base configuration itself (`values` empty, `index` 0): for the
     /// comparison the command prints when the base is not among the evaluations.
     pub fn evaluate_base(&self, stop: &AtomicBool) -> Option<Evaluation> {
-        self.evaluate_config(0, &[], Ok(self.base), stop)
+        self.evaluate_config(0, &[], Ok(self.base.clone()), stop)
     }
 
     fn evaluate_config(

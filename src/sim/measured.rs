@@ -1,0 +1,23 @@
+//! A measured human gait as the model's reference (the paper's Section III: "the human
+//! gait data contains the ideal joint trajectories for this type of study").
+//!
+//! - [`table`]: the samples (one leg's clinical sagittal angles over one cycle), as a
+//!   preset's `[gait.table]` holds them, and their checks;
+//! - [`csv_file`]: the clinical CSV file, read with line-and-column errors, and written
+//!   from any gait of the model;
+//! - [`spline`]: the periodic cubic spline that makes the samples a C² reference;
+//! - [`segments`]: clinical angles → segment angles σ → θ → q, and back;
+//! - [`walk`]: q_d(t), q̇_d(t), q̈_d(t) of a table (one step is half a cycle);
+//! - [`check`]: what the gait asks of a biped pinned at its ankle.
+
+pub mod check;
+pub mod csv_file;
+pub mod segments;
+pub mod spline;
+pub mod table;
+pub mod walk;
+
+pub use check::GaitCheck;
+pub use csv_file::{GaitFile, GaitFileError, clinical_table, parse_gait_csv, write_gait_csv};
+pub use table::GaitTable;
+pub use walk::MeasuredGait;
