@@ -18,6 +18,7 @@ mod app;
 mod batch;
 mod compare;
 mod feasible;
+mod gait;
 mod lessons;
 mod model;
 mod preset;
@@ -91,6 +92,10 @@ enum Command {
     /// with --toml the configuration it starts from).
     #[command(after_help = "Example: gaitlab lessons 8 --toml > lesson8.toml")]
     Lessons(lessons::LessonsArgs),
+    /// A measured human gait: check it against the pinned-foot model, import it into a
+    /// preset, or export any gait of the model in the same clinical format.
+    #[command(subcommand)]
+    Gait(gait::GaitCommand),
     /// Print a built-in preset (TOML) to copy and edit; without a name, list them.
     #[command(after_help = "Examples: gaitlab preset case1 > mine.toml; gaitlab preset --keys")]
     Preset {
@@ -152,6 +157,7 @@ impl Cli {
             Some(Command::Sweep(args)) => sweep::configure(args).map(|_| ()),
             Some(Command::Tune(args)) => tune::configure(args).map(|_| ()),
             Some(Command::Lessons(args)) => lessons::configure(args).map(|_| ()),
+            Some(Command::Gait(command)) => gait::check_args(command),
             Some(Command::Preset {
                 name: Some(name), ..
             }) => sim::config::preset_source(name)
@@ -192,6 +198,7 @@ pub fn main() -> ExitCode {
         Some(Command::Sweep(args)) => sweep::sweep(*args),
         Some(Command::Tune(args)) => tune::tune(*args),
         Some(Command::Lessons(args)) => lessons::lessons(args),
+        Some(Command::Gait(command)) => gait::gait(command),
         #[cfg(feature = "gui")]
         Some(Command::App(args)) => app::app(args),
         #[cfg(feature = "gui")]

@@ -75,6 +75,10 @@ pub(crate) fn run(args: RunArgs) -> Result<ExitCode> {
     if let Some(f) = &summary.feasibility {
         print_feasibility(f);
     }
+    if let Some(check) = &summary.gait {
+        println!("measured gait, with the stance ankle pinned:");
+        super::gait::print_check_numbers(check);
+    }
     if let (Some(mut file), Some(path)) = (summary_file, &args.summary) {
         use std::io::Write;
         file.write_all(summary.to_json().as_bytes())

@@ -138,7 +138,7 @@ impl Config {
     /// The configuration as TOML.
     #[allow(
         clippy::expect_used,
-        reason = "every field of a Config is a number, a bool, an enum or an array of them: TOML holds them all"
+        reason = "every field of a Config is a number, a bool, a string, an enum, an array or a table of them: TOML holds them all"
     )]
     pub fn to_toml_string(&self) -> String {
         toml::to_string(self).expect("a Config always serializes")

@@ -85,6 +85,52 @@ pub const KEYS: &[KeyDoc] = &[
     ),
     key("gait.hip_height_m", "m", "hip height H_hip (eq. 22)"),
     key(
+        "gait.source",
+        "",
+        "the gait walked: \"polynomial\" (Section III, the default) or \"table\" (a measured \
+         gait, [gait.table]; then step_period_s is T_c, half its cycle, and the other gait keys \
+         are not read)",
+    ),
+    key(
+        "gait.table.source",
+        "",
+        "where a measured gait's samples come from (free text: a file, a citation)",
+    ),
+    key(
+        "gait.table.cycle_pct",
+        "%",
+        "the samples' instants over one gait cycle of one leg: 0 (its heel strike) to 100 (the \
+         next), increasing, 20 to 10,000 of them; the other leg walks the same curves half a \
+         cycle later",
+    ),
+    key(
+        "gait.table.hip_flexion_deg",
+        "°",
+        "hip flexion at each instant, the thigh forward of the pelvis positive",
+    ),
+    key(
+        "gait.table.knee_flexion_deg",
+        "°",
+        "knee flexion at each instant, the shank behind the thigh's line positive (the knee's q)",
+    ),
+    key(
+        "gait.table.ankle_dorsiflexion_deg",
+        "°",
+        "ankle dorsiflexion, toes up positive (optional; shown and exported, the model has no foot)",
+    ),
+    key(
+        "gait.table.pelvis_tilt_deg",
+        "°",
+        "anterior pelvic tilt (optional, 0 if absent): each thigh's angle from the vertical is \
+         hip flexion minus it",
+    ),
+    key(
+        "gait.table.trunk_tilt_deg",
+        "°",
+        "forward trunk lean from the vertical (optional, upright if absent); the torso takes the \
+         mean of the two legs' rows",
+    ),
+    key(
         "controller.kind",
         "",
         "the law: \"ctc\", \"smc-sign\", \"smc-boundary-layer\" or \"adaptive\"",

@@ -21,3 +21,26 @@ pub use check::GaitCheck;
 pub use csv_file::{GaitFile, GaitFileError, clinical_table, parse_gait_csv, write_gait_csv};
 pub use table::GaitTable;
 pub use walk::MeasuredGait;
+
+use crate::config::Config;
+use crate::error::ParamError;
+use crate::gait::GaitSource;
+
+/// `base` walking the measured gait of `file`: `gait.source = "table"`, the samples in
+/// `gait.table`, T_c = half the cycle time, and the walk starting on its gait
+/// (`simulation.initial_q_deg` = q_d(0), `initial_q_dot_radps` = q̇_d(0)). The other
+/// gait fields are kept (they are read again when `source` goes back to
+/// `"polynomial"`).
+pub fn walking_table(base: &Config, file: &GaitFile) -> Result<Config, ParamError> {
+    let mut config = base.clone();
+    config.gait.source = GaitSource::Table;
+    config.gait.table = Some(file.table.clone());
+    config.gait.step_period_s = file.cycle_s / 2.0;
+    let model = config.model.build()?;
+    let gait = config.gait.build(&model)?;
+    let start = gait.reference(0.0);
+    config.simulation.initial_q_deg = start.q.map(f64::to_degrees);
+    config.simulation.initial_q_dot_radps = start.q_dot;
+    config.validate()?;
+    Ok(config)
+}

@@ -6,6 +6,7 @@
 
 use serde::Serialize;
 
+use crate::config::Config;
 use crate::coords;
 use crate::feasibility::{FeasibilityParams, FeasibilitySummary, ground_reaction};
 use crate::gait::Gait;
@@ -36,8 +37,11 @@ pub struct HeightAt {
 pub struct GaitCheck {
     /// T_c, s.
     pub step_period_s: f64,
-    /// How far the swing ankle lands ahead of the stance ankle, m (the model's step).
+    /// How far the swing ankle lands ahead of the stance ankle, m: the distance the
+    /// stance foot moves each step (for the paper's gait L_SL / 2).
     pub step_length_m: f64,
+    /// How far the swing ankle travels over the step, m (for the paper's gait L_SL).
+    pub swing_travel_m: f64,
     /// The hip's lowest and highest height over the step, m.
     pub hip_height_range_m: [f64; 2],
     /// The hip's x at the step's start and end, m from the stance ankle.
@@ -66,6 +70,15 @@ pub struct GaitCheck {
 }
 
 impl GaitCheck {
+    /// The check of a configuration whose gait is a measured one (`gait.source =
+    /// "table"`); `None` for the paper's gait or a configuration that is not valid.
+    pub fn of_measured(config: &Config) -> Option<Self> {
+        let model = config.model.build().ok()?;
+        let gait = config.gait.build(&model).ok()?;
+        gait.measured()?;
+        Some(Self::of(&gait, &model, &config.feasibility))
+    }
+
     /// Checks `gait` on `model` with the foot `foot`.
     pub fn of(gait: &Gait, model: &BipedModel, foot: &FeasibilityParams) -> Self {
         let tc = gait.period();
@@ -76,6 +89,7 @@ impl GaitCheck {
         let start = gait.reference(0.0);
         let end = gait.reference(tc);
         check.step_length_m = end.swing_tip[0];
+        check.swing_travel_m = end.swing_tip[0] - start.swing_tip[0];
         check.hip_travel_m = [start.hip[0], end.hip[0]];
         check.start_height_m = start.swing_tip[1];
         check.switch_height_m = end.swing_tip[1];
@@ -130,7 +144,11 @@ impl GaitCheck {
         check.hip_height_range_m = hip_range;
         check.lowest_swing_ankle = lowest;
         check.highest_swing_ankle = highest;
-        check.penetration_m = (-lowest.height_m).max(0.0);
+        check.penetration_m = if lowest.height_m < 0.0 {
+            -lowest.height_m
+        } else {
+            0.0
+        };
         check.peak_torque_nm = peak;
         check.warnings = check.judge(foot);
         check

@@ -27,7 +27,7 @@ impl PeriodicSpline {
     /// knots, a non-increasing x or a period too short to hold them.
     pub fn new(knots: &[f64], values: &[f64], period: f64) -> Option<Self> {
         let n = knots.len();
-        if n < 3 || values.len() != n || !(period > 0.0) {
+        if n < 3 || values.len() != n || period.is_nan() || period <= 0.0 {
             return None;
         }
         let next = |i: usize| {
@@ -38,7 +38,7 @@ impl PeriodicSpline {
             }
         };
         let h: Vec<f64> = (0..n).map(|i| next(i) - knots[i]).collect();
-        if h.iter().any(|&hi| !(hi > 0.0)) {
+        if h.iter().any(|&hi| hi.is_nan() || hi <= 0.0) {
             return None;
         }
         let prev = |i: usize| (i + n - 1) % n;
@@ -166,7 +166,7 @@ mod tests {
         let x = uneven_knots(20);
         let y: Vec<f64> = x
             .iter()
-            .map(|v| (v / 100.0 * 6.283).cos() * 10.0 + (v * 0.3).sin())
+            .map(|v| (v / 100.0 * std::f64::consts::TAU).cos() * 10.0 + (v * 0.3).sin())
             .collect();
         let s = PeriodicSpline::new(&x, &y, 100.0).unwrap();
         let eps = 1e-7;

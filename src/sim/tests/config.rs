@@ -460,9 +460,26 @@ fn the_key_reference_lists_every_key_once() {
             }
         }
     }
-    let table: toml::Table = toml::from_str(&toml::to_string(&Config::default()).unwrap()).unwrap();
+    // the defaults, and a measured gait with every optional column
+    let mut measured = Config::default();
+    measured.gait.source = gaitlab_sim::gait::GaitSource::Table;
+    let column = vec![1.0; 3];
+    measured.gait.table = Some(gaitlab_sim::measured::GaitTable {
+        source: "a file".into(),
+        cycle_pct: column.clone(),
+        hip_flexion_deg: column.clone(),
+        knee_flexion_deg: column.clone(),
+        ankle_dorsiflexion_deg: column.clone(),
+        pelvis_tilt_deg: column.clone(),
+        trunk_tilt_deg: column,
+    });
     let mut written = Vec::new();
-    walk(&table, "", &mut written);
+    for config in [Config::default(), measured] {
+        let table: toml::Table = toml::from_str(&toml::to_string(&config).unwrap()).unwrap();
+        walk(&table, "", &mut written);
+    }
+    written.sort();
+    written.dedup();
     let mut documented: Vec<String> = gaitlab_sim::keys::KEYS
         .iter()
         .map(|k| k.key.to_string())
