@@ -9,6 +9,7 @@
 //! text = "What the class reads."
 //! preset = "case2-smc"          # a built-in preset the lesson starts from
 //! third_plot = 1                # optional: 0 q vs q_d, 1 s, 2 τ_dist, 3 feasibility, 4 estimates
+//! gait = "schwartz2008-free"    # optional: a measured gait of assets/gaits to walk
 //! watch = "What to look at."
 //! try = "What to change next."
 //! [set]                         # optional: preset keys changed from the preset
@@ -37,7 +38,7 @@ pub const THIRD_PLOTS: [&str; 5] = [
 ];
 
 /// The lessons shipped with gaitlab, in order: file name and text.
-pub const BUILTIN: [(&str, &str); 8] = [
+pub const BUILTIN: [(&str, &str); 9] = [
     ("1-ctc.toml", include_str!("../assets/lessons/1-ctc.toml")),
     (
         "2-disturbance.toml",
@@ -60,6 +61,10 @@ pub const BUILTIN: [(&str, &str); 8] = [
     (
         "8-adaptive-pack.toml",
         include_str!("../assets/lessons/8-adaptive-pack.toml"),
+    ),
+    (
+        "9-person-gait.toml",
+        include_str!("../assets/lessons/9-person-gait.toml"),
     ),
 ];
 
@@ -86,6 +91,10 @@ pub struct Lesson {
     /// The third plot to show (index into [`THIRD_PLOTS`]); unchanged when absent.
     #[serde(default)]
     pub third_plot: Option<usize>,
+    /// A measured gait shipped in `assets/gaits/` to walk instead of the preset's
+    /// ([`crate::sim::measured::GAITS`]), started on its gait.
+    #[serde(default)]
+    pub gait: Option<String>,
     /// Preset keys changed from the preset.
     #[serde(default)]
     pub set: toml::Table,
@@ -161,7 +170,21 @@ impl Lesson {
         let mut table: toml::Table = toml::from_str(src).expect("a built-in preset parses");
         merge(&mut table, &self.set);
         let merged = toml::to_string(&table).expect("a TOML table serializes");
-        Config::from_toml_str(&merged)
+        let config = Config::from_toml_str(&merged)?;
+        let Some(name) = &self.gait else {
+            return Ok(config);
+        };
+        let names = || crate::sim::measured::GAITS.map(|(n, _)| n).join(", ");
+        let gait = crate::sim::measured::builtin_gait(name)
+            .ok_or_else(|| {
+                ConfigError::Syntax(format!(
+                    "gait = \"{name}\": no such gait; the gaits are {}",
+                    names()
+                ))
+            })?
+            .map_err(|e| ConfigError::Syntax(format!("gait = \"{name}\": {e}")))?;
+        crate::sim::measured::walking_table(&config, &gait)
+            .map_err(|error| ConfigError::Invalid { line: None, error })
     }
 }
 

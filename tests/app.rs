@@ -1019,3 +1019,56 @@ fn a_short_plots_panel_folds_its_controls() {
         }
     }
 }
+
+/// The gait panel with a measured gait: the source offered, the cycle time, the curves'
+/// key, the overlay, and the warning when the swing ankle goes into the ground; the
+/// paper's gait passes the same check with no warning.
+#[test]
+fn the_gait_panel_shows_a_measured_gait_and_its_warning() {
+    use gaitlab::sim::gait::GaitSource;
+    use gaitlab::sim::measured::{builtin_gait, walking_table};
+    let table = builtin_gait("schwartz2008-free").unwrap().unwrap();
+    let person = walking_table(&Config::default(), &table).unwrap();
+    let mut harness = Harness::new_ui_state(
+        |ui, (c, view, switched): &mut (Config, panels::GaitView, bool)| {
+            *switched |= panels::gait_source_ui(ui, &mut c.gait);
+            if c.gait.source == GaitSource::Table {
+                panels::measured_gait_ui(ui, c, view, Some(30.0));
+            }
+        },
+        (person.clone(), panels::GaitView::default(), false),
+    );
+    harness.run();
+    assert!(
+        harness
+            .query_by_label_contains("Measured: schwartz2008-free")
+            .is_some()
+    );
+    assert!(
+        harness
+            .query_by_label_contains("51 samples of hip flexion")
+            .is_some()
+    );
+    assert!(harness.query_by_label("knee flexion").is_some());
+    assert!(
+        harness
+            .query_by_label_contains("Warning: penetration")
+            .is_some(),
+        "the ankle goes into the ground"
+    );
+    let check = harness.state_mut().1.check(&person).unwrap();
+    assert!(check.penetration_m > 0.005, "{check:?}");
+    harness.get_by_label("Overlay the paper's gait").click();
+    harness.run();
+    assert!(harness.state().1.overlay_paper);
+    assert!(harness.query_by_label("dashed: the paper's").is_some());
+    // back to the paper's gait: its own fields, no warning
+    harness.get_by_label("Section III").click();
+    harness.run();
+    assert!(harness.state().2, "the switch is reported");
+    assert_eq!(harness.state().0.gait.source, GaitSource::Polynomial);
+    assert!(harness.state().0.gait.table.is_some(), "the table is kept");
+    assert!(harness.query_by_label_contains("Warning").is_none());
+    let paper = harness.state_mut().1.check(&Config::default()).unwrap();
+    assert!(paper.switch_height_m.abs() < 1e-9 && paper.penetration_m == 0.0);
+}

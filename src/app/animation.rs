@@ -77,7 +77,7 @@ impl AnimationForm {
             return Err("give the GIF a file name".into());
         }
         let mut run = config.clone();
-        let tc = run.gait.step_period_s;
+        let tc = run.gait.period_s();
         run.simulation.steps = ((self.to_s / tc).floor() as usize).saturating_add(1);
         run.validate().map_err(|e| e.to_string())?;
         Ok((

@@ -3,6 +3,7 @@
 
 use egui::RichText;
 
+use crate::sim::gait::GaitSource;
 use crate::sim::{Config, ControllerKind};
 
 use super::sim_thread::{SimCommand, Speed};
@@ -35,18 +36,41 @@ impl GaitlabApp {
                 ui.small("What the real biped has that the controller's model does not. Plant: from the next step; limits: at once.");
                 changed |= panels::plant_ui(ui, &mut self.link.config);
             });
-        egui::CollapsingHeader::new(RichText::new("Gait (Section III)").strong())
+        let open_gait = std::mem::take(&mut self.gait_view.1);
+        let leg_a_pct = self.leg_a_cycle_pct();
+        egui::CollapsingHeader::new(RichText::new("Gait").strong())
             .default_open(false)
+            .open(open_gait.then_some(true))
             .show(ui, |ui| {
-                ui.small("Applies from the next step.");
-                changed |= panels::gait_ui(
-                    ui,
-                    &mut self.link.config.gait,
-                    &self.link.config.model,
-                    &mut self.settings.periodic_gait,
-                    self.link.gait_error.as_deref(),
-                    Some(&self.link.last_sent.gait),
-                );
+                let period = self.link.config.gait.period_s();
+                let switched = panels::gait_source_ui(ui, &mut self.link.config.gait);
+                if self.link.config.gait.source == GaitSource::Table {
+                    changed |= panels::measured_gait_ui(
+                        ui,
+                        &mut self.link.config,
+                        &mut self.gait_view.0,
+                        leg_a_pct,
+                    );
+                } else {
+                    ui.small("Section III; applies from the next step.");
+                    changed |= panels::gait_ui(
+                        ui,
+                        &mut self.link.config.gait,
+                        &self.link.config.model,
+                        &mut self.settings.periodic_gait,
+                        self.link.gait_error.as_deref(),
+                        Some(&self.link.last_sent.gait),
+                    );
+                }
+                // another gait or another step time: walked from its start
+                if switched || self.link.config.gait.period_s() != period {
+                    let mut config = self.link.config.clone();
+                    match crate::sim::measured::start_on_gait(&mut config) {
+                        Ok(()) => self.load_config(config, "the gait, from its start"),
+                        Err(e) => self.say(format!("not applied: {e}"), true),
+                    }
+                    changed = false;
+                }
             });
         egui::CollapsingHeader::new(RichText::new("Model (Table II)").strong())
             .default_open(false)
@@ -64,6 +88,17 @@ impl GaitlabApp {
         if changed {
             self.send_config_if_valid();
         }
+    }
+
+    /// Where leg A is in its gait cycle now, %: its step's share of the cycle's half it
+    /// is in (0-50 % in stance, 50-100 % in swing).
+    fn leg_a_cycle_pct(&self) -> Option<f64> {
+        let l = self.link.latest.as_ref()?;
+        let s = l.latest.as_ref()?;
+        let tc = l.applied.gait.period_s();
+        let into_step = (s.t_s - s.step as f64 * tc).clamp(0.0, tc);
+        let half = 50.0 * into_step / tc;
+        Some(if s.stance_leg == 0 { half } else { half + 50.0 })
     }
 
     /// Play, step, reset, speed, steps and dt; true when the parameters changed.

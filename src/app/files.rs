@@ -190,6 +190,7 @@ impl GaitlabApp {
             FileAction::WindowPng | FileAction::ViewportPng => ("PNG image", "png"),
             FileAction::Csv => ("CSV", "csv"),
             FileAction::SavePreset | FileAction::OpenPreset => ("gaitlab preset", "toml"),
+            FileAction::ImportGait => ("gait: clinical joint angles (CSV)", "csv"),
         };
         let dialog = rfd::FileDialog::new()
             .add_filter(filter, &[ext])
@@ -237,6 +238,10 @@ impl GaitlabApp {
             },
             FileAction::OpenPreset => {
                 self.open_preset_file(&path);
+                return;
+            }
+            FileAction::ImportGait => {
+                self.import_gait_file(&path);
                 return;
             }
         }
@@ -298,6 +303,42 @@ impl GaitlabApp {
         }
     }
 
+    /// Walks the measured gait of a CSV file on the current model and controller (a
+    /// file with no cycle time takes [`DEFAULT_CYCLE_S`], and says so).
+    pub(super) fn import_gait_file(&mut self, path: &Path) {
+        use crate::sim::measured::{parse_gait_csv, walking_table};
+        let bytes = match std::fs::read(path) {
+            Ok(b) => b,
+            Err(e) => return self.say(format!("cannot read {}: {e}", path.display()), true),
+        };
+        let (table, note) = match parse_gait_csv(&bytes, None) {
+            Err(e) if e.message.starts_with("no cycle time") => (
+                parse_gait_csv(&bytes, Some(DEFAULT_CYCLE_S)),
+                format!(
+                    " (no cycle time in the file: {DEFAULT_CYCLE_S} s taken, see the Gait panel)"
+                ),
+            ),
+            other => (other, String::new()),
+        };
+        let mut table = match table {
+            Ok(t) => t,
+            Err(e) => return self.say(format!("cannot import {}: {e}", path.display()), true),
+        };
+        if table.source.is_empty() {
+            table.source = path
+                .file_name()
+                .map(|n| n.to_string_lossy().into_owned())
+                .unwrap_or_default();
+        }
+        match walking_table(&self.link.config, &table) {
+            Ok(c) => {
+                self.load_config(c, &format!("the gait of {}{note}", path.display()));
+                self.gait_view.1 = true;
+            }
+            Err(e) => self.say(format!("cannot walk {}: {e}", path.display()), true),
+        }
+    }
+
     fn open_preset_file(&mut self, path: &Path) {
         match std::fs::read(path)
             .with_context(|| format!("reading {}", path.display()))
@@ -308,6 +349,10 @@ impl GaitlabApp {
         }
     }
 }
+
+/// The cycle time taken for a gait file that gives none, s (an adult's, walking at
+/// a self-selected speed).
+pub const DEFAULT_CYCLE_S: f64 = 1.1;
 
 /// Crops (for the viewport) and writes a screenshot PNG atomically.
 pub fn save_color_image(

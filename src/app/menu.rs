@@ -67,6 +67,16 @@ impl GaitlabApp {
         if ui.button("Save preset…").clicked() {
             self.menu_file(ui.ctx(), FileAction::SavePreset);
         }
+        if ui
+            .button("Import gait…")
+            .on_hover_text(
+                "Walk a person's gait: a CSV of clinical joint angles over one cycle \
+                 (cycle_pct, hip_flexion_deg, knee_flexion_deg; see the user guide)",
+            )
+            .clicked()
+        {
+            self.menu_file(ui.ctx(), FileAction::ImportGait);
+        }
         if ui.button("Paths (no file dialog)…").clicked() {
             self.open_paths_window(FileAction::WindowPng);
         }
@@ -103,6 +113,16 @@ impl GaitlabApp {
             self.set_comparisons(vec![("SMC boundary layer".into(), smc)]);
         }
         if ui
+            .button("Lab: the paper's gait vs a person's")
+            .on_hover_text(
+                "A person's measured gait (Schwartz et al. 2008, 82 children at their own \
+                 speed) on the model, the paper's gait laid over its curves in the Gait panel",
+            )
+            .clicked()
+        {
+            self.person_gait_lab();
+        }
+        if ui
             .button("Lab: a pack the adaptive law learns")
             .on_hover_text(
                 "Case 1's gait, a 20 kg pack 0.3 m above the hip that no controller knows \
@@ -131,6 +151,30 @@ impl GaitlabApp {
                 .pick_folder();
             let out = picked.unwrap_or_else(|| self.default_path("gaitlab-report"));
             self.start_report(ui.ctx(), out);
+        }
+    }
+
+    /// The shipped measured gait on Case 2 (SMC), the Gait panel open with the
+    /// paper's gait overlaid.
+    pub(super) fn person_gait_lab(&mut self) {
+        let name = crate::sim::measured::GAITS[0].0;
+        let built = crate::sim::measured::builtin_gait(name)
+            .map(|t| t.map_err(|e| e.to_string()))
+            .unwrap_or_else(|| Err(format!("no gait {name}")))
+            .and_then(|t| {
+                let base = Config::preset("case2-smc").map_err(|e| e.to_string())?;
+                crate::sim::measured::walking_table(&base, &t).map_err(|e| e.to_string())
+            });
+        match built {
+            Ok(c) => {
+                self.load_config(
+                    c,
+                    "a person's gait (Schwartz et al. 2008) beside the paper's",
+                );
+                self.gait_view.0.overlay_paper = true;
+                self.gait_view.1 = true;
+            }
+            Err(e) => self.say(e, true),
         }
     }
 

@@ -122,6 +122,9 @@ pub struct GaitlabApp {
     timeline: timeline::Timeline,
     /// The windows: lessons, history, tools, export, help, paths, report.
     windows: Windows,
+    /// The gait panel's measured-gait view (its overlay and what it worked out), and
+    /// whether to open the panel on the next frame.
+    gait_view: (panels::GaitView, bool),
 }
 
 impl GaitlabApp {
@@ -211,6 +214,7 @@ impl GaitlabApp {
         };
         let start_lesson = options.lesson;
         let export_dir = std::env::current_dir().unwrap_or_else(|_| ".".into());
+        let measured_gait = config.gait.measured_source();
         let mut app = Self {
             link: SimLink::new(sim, config.clone(), comparisons),
             settings,
@@ -237,6 +241,7 @@ impl GaitlabApp {
                 LessonsWindow::new(lessons, start_lesson.is_some()),
                 export_dir.join("gaitlab-history").display().to_string(),
             ),
+            gait_view: (panels::GaitView::default(), measured_gait),
         };
         if let Some(i) = start_lesson {
             app.start_lesson(&cc.egui_ctx, i);

@@ -29,16 +29,19 @@ pub enum FileAction {
     SavePreset,
     /// Load a preset (TOML).
     OpenPreset,
+    /// Walk a measured gait: clinical joint angles over one cycle (CSV).
+    ImportGait,
 }
 
 impl FileAction {
     /// Every action, in the order the paths window lists them.
-    pub const ALL: [FileAction; 5] = [
+    pub const ALL: [FileAction; 6] = [
         FileAction::WindowPng,
         FileAction::ViewportPng,
         FileAction::Csv,
         FileAction::SavePreset,
         FileAction::OpenPreset,
+        FileAction::ImportGait,
     ];
 
     /// The label of its choice in the paths window.
@@ -49,6 +52,7 @@ impl FileAction {
             FileAction::Csv => "CSV",
             FileAction::SavePreset => "Save preset",
             FileAction::OpenPreset => "Open preset",
+            FileAction::ImportGait => "Import gait",
         }
     }
 
@@ -56,14 +60,14 @@ impl FileAction {
     pub fn extension(self) -> &'static str {
         match self {
             FileAction::WindowPng | FileAction::ViewportPng => "png",
-            FileAction::Csv => "csv",
+            FileAction::Csv | FileAction::ImportGait => "csv",
             FileAction::SavePreset | FileAction::OpenPreset => "toml",
         }
     }
 
-    /// True for the actions that write a file (all but opening a preset).
+    /// True for the actions that write a file (all but opening a preset or a gait).
     pub fn writes(self) -> bool {
-        self != FileAction::OpenPreset
+        !matches!(self, FileAction::OpenPreset | FileAction::ImportGait)
     }
 
     /// The start of its default file name.
@@ -73,6 +77,7 @@ impl FileAction {
             FileAction::ViewportPng => "gaitlab-viewport",
             FileAction::Csv => "gaitlab-run",
             FileAction::SavePreset | FileAction::OpenPreset => "gaitlab-preset",
+            FileAction::ImportGait => "gait",
         }
     }
 }
@@ -124,7 +129,7 @@ impl SaveContext {
     /// mode one CSV per run ([`run_csv_paths`]); nothing for opening a preset.
     pub fn targets(&self, action: FileAction, path: &Path) -> Vec<PathBuf> {
         match action {
-            FileAction::OpenPreset => Vec::new(),
+            FileAction::OpenPreset | FileAction::ImportGait => Vec::new(),
             FileAction::Csv if self.comparing() => run_csv_paths(path, &self.run_labels()),
             _ => vec![path.to_path_buf()],
         }

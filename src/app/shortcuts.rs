@@ -67,8 +67,8 @@ impl GaitlabApp {
             .link
             .latest
             .as_ref()
-            .map_or(self.link.config.gait.step_period_s, |l| {
-                l.applied.gait.step_period_s
+            .map_or(self.link.config.gait.period_s(), |l| {
+                l.applied.gait.period_s()
             });
         let by = if shift {
             step_s

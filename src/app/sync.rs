@@ -110,6 +110,8 @@ impl GaitlabApp {
 
     /// Takes `config` as the edited parameters, applies it and resets the run.
     pub(super) fn load_config(&mut self, config: Config, what: &str) {
+        // a measured gait shows its curves: the Gait panel opens
+        self.gait_view.1 |= config.gait.measured_source();
         self.link.config = config;
         self.send_config_if_valid();
         self.link.sim.send(SimCommand::Reset);

@@ -146,7 +146,7 @@ impl GaitlabApp {
                 let compact = width > 0.0 && width < COMPACT_HUD_BELOW;
                 let hud = hud_lines(
                     self.shown_sample().as_ref(),
-                    l.applied.gait.step_period_s,
+                    l.applied.gait.period_s(),
                     timeline,
                     compact,
                 );

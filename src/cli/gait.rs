@@ -10,7 +10,7 @@ use anyhow::{Context, Result};
 use super::UsageError;
 use crate::export::write_atomically;
 use crate::sim::measured::{
-    GaitCheck, GaitFile, clinical_table, parse_gait_csv, walking_table, write_gait_csv,
+    GaitCheck, GaitTable, clinical_table, parse_gait_csv, walking_table, write_gait_csv,
 };
 use crate::sim::{Config, JOINT_NAMES, N};
 
@@ -116,7 +116,7 @@ fn base_config(base: Option<&str>) -> Result<Config> {
 
 /// The file read and checked, and the base preset walking it: every error a
 /// [`UsageError`] (exit code 2) that names the file, and its line and column.
-pub(crate) fn configure(args: &GaitFileArgs) -> Result<(GaitFile, Config)> {
+pub(crate) fn configure(args: &GaitFileArgs) -> Result<(GaitTable, Config)> {
     let path = args.file.display();
     let bytes =
         std::fs::read(&args.file).map_err(|e| UsageError(format!("cannot read {path}: {e}")))?;
@@ -169,12 +169,12 @@ fn check(args: &CheckArgs) -> Result<ExitCode> {
 }
 
 /// The check as text: the numbers, then the warnings.
-pub(crate) fn print_check(path: &Path, file: &GaitFile, c: &GaitCheck) {
+pub(crate) fn print_check(path: &Path, table: &GaitTable, c: &GaitCheck) {
     println!(
         "{}: {} samples, cycle {} s (one model step T_c = {} s)",
         path.display(),
-        file.table.len(),
-        file.cycle_s,
+        table.len(),
+        table.cycle_s,
         c.step_period_s
     );
     print_check_numbers(c);
@@ -245,7 +245,7 @@ fn import(args: &ImportArgs) -> Result<ExitCode> {
         "# gaitlab: the measured gait of {} ({} samples, cycle {} s), imported by `gaitlab gait import`;\n\
          # [gait] source = \"table\" walks it, \"polynomial\" the paper's Section III gait.\n",
         args.input.file.display(),
-        file.table.len(),
+        file.len(),
         file.cycle_s
     );
     write_atomically(
@@ -256,8 +256,8 @@ fn import(args: &ImportArgs) -> Result<ExitCode> {
     println!(
         "wrote {} ({} samples, T_c = {} s)",
         args.out.display(),
-        file.table.len(),
-        config.gait.step_period_s
+        file.len(),
+        config.gait.period_s()
     );
     for w in &report.warnings {
         println!("warning: {w}");
@@ -287,7 +287,7 @@ fn export(args: &ExportArgs) -> Result<ExitCode> {
         format!("gaitlab gait export: {what}, one leg's cycle: 0-50 % its stance, 50-100 % its swing"),
         "degrees; hip flexion = the thigh's forward angle from the vertical (no pelvis in the model), knee flexion = the knee's q".to_string(),
     ];
-    let text = write_gait_csv(&table, 2.0 * gait.period(), &comments);
+    let text = write_gait_csv(&table, &comments);
     write_atomically(&args.csv, text.as_bytes())
         .with_context(|| format!("writing {}", args.csv.display()))?;
     println!(

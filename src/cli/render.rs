@@ -106,10 +106,10 @@ pub(crate) fn configure(args: &RenderArgs) -> Result<sim::Config> {
             args.time
         };
         // (saturating: a huge ratio is refused below, not wrapped)
-        let needed = ((until / config.gait.step_period_s).floor() as usize).saturating_add(1);
+        let needed = ((until / config.gait.period_s()).floor() as usize).saturating_add(1);
         config.simulation.steps = config.simulation.steps.max(needed);
     }
-    let tc = config.gait.step_period_s;
+    let tc = config.gait.period_s();
     if !args.stick_diagram && config.simulation.steps > MAX_STEPS {
         return Err(UsageError(format!(
             "--time {} s needs {} steps of T_c = {tc} s, more than {MAX_STEPS}; lower --time",

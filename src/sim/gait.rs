@@ -31,7 +31,6 @@ use super::error::ParamError;
 use super::gait_tolerances::{below_ground, breaks_period, spans_horizontally};
 use super::leg_ik::leg_ik_unchecked;
 pub use super::leg_ik::{IkFailure, LegAngles, MIN_KNEE_FLEXION_RAD, leg_ik};
-use super::measured::table::CYCLE_RANGE_S;
 use super::measured::{GaitTable, MeasuredGait};
 use super::model::{BipedModel, N, Pose, directions, pose_of_links};
 use super::params::STEP_PERIOD_RANGE_S;
@@ -66,8 +65,8 @@ pub struct GaitParams {
     pub hip_height_m: f64,
     /// Which gait the model walks: `"polynomial"`, the paper's Section III (the
     /// default, from the fields above), or `"table"`, a measured gait's joint angles
-    /// from `[gait.table]` (then only `step_period_s`, half the cycle time, is read of
-    /// the fields above).
+    /// from `[gait.table]` (then none of the fields above is read: T_c is half the
+    /// table's cycle time, [`GaitParams::period_s`]).
     #[serde(skip_serializing_if = "GaitSource::is_polynomial")]
     pub source: GaitSource,
     /// A measured gait's samples ([`crate::measured`]); kept when `source` is
@@ -183,6 +182,19 @@ enum Shape {
 }
 
 impl GaitParams {
+    /// T_c, s: `step_period_s`, or half the cycle time of a measured gait.
+    pub fn period_s(&self) -> f64 {
+        match (&self.source, &self.table) {
+            (GaitSource::Table, Some(t)) => t.cycle_s / 2.0,
+            _ => self.step_period_s,
+        }
+    }
+
+    /// Whether the measured table is the gait walked.
+    pub fn measured_source(&self) -> bool {
+        self.source == GaitSource::Table && self.table.is_some()
+    }
+
     /// Checks the parameters against the model and builds the gait.
     pub fn build(&self, model: &BipedModel) -> Result<Gait, ParamError> {
         Gait::new(self.clone(), model)
@@ -206,19 +218,10 @@ impl Gait {
         }
     }
 
-    /// A measured gait: the table's splines, T_c = `step_period_s` (half the cycle).
+    /// A measured gait: the table's splines, T_c = half its cycle time (checked with
+    /// the table).
     fn measured_gait(params: GaitParams, model: &BipedModel) -> Result<Self, ParamError> {
-        let tc = params.step_period_s;
-        let (lo, hi) = (STEP_PERIOD_RANGE_S.0, CYCLE_RANGE_S.1 / 2.0);
-        if !(tc >= lo && tc <= hi) {
-            return Err(ParamError::new(
-                "gait.step_period_s",
-                format!(
-                    "a measured gait's step is half its cycle: T_c must be from {lo} to {hi} s (got {tc}); \
-                     a person's cycle of about 1.1 s makes T_c = 0.55 s"
-                ),
-            ));
-        }
+        let tc = params.period_s();
         let Some(table) = &params.table else {
             return Err(ParamError::new(
                 "gait.source",
@@ -475,7 +478,7 @@ impl Gait {
 
     /// Step period T_c in s.
     pub fn period(&self) -> f64 {
-        self.params.step_period_s
+        self.params.period_s()
     }
 
     /// Hip and swing-tip paths at time t: ([x, y], [ẋ, ẏ], [ẍ, ÿ]) each.

@@ -88,13 +88,18 @@ pub const KEYS: &[KeyDoc] = &[
         "gait.source",
         "",
         "the gait walked: \"polynomial\" (Section III, the default) or \"table\" (a measured \
-         gait, [gait.table]; then step_period_s is T_c, half its cycle, and the other gait keys \
-         are not read)",
+         gait, [gait.table]; then the keys above are not read)",
     ),
     key(
         "gait.table.source",
         "",
         "where a measured gait's samples come from (free text: a file, a citation)",
+    ),
+    key(
+        "gait.table.cycle_s",
+        "s",
+        "a measured gait's cycle time, above 0 and at most 10: one model step is half of it \
+         (T_c = cycle_s / 2)",
     ),
     key(
         "gait.table.cycle_pct",

@@ -39,19 +39,10 @@ fn error(line: Option<usize>, column: Option<&str>, message: impl Into<String>) 
     }
 }
 
-/// A parsed gait file: the table and the cycle time, s.
-#[derive(Clone, Debug, PartialEq)]
-pub struct GaitFile {
-    /// The samples.
-    pub table: GaitTable,
-    /// The cycle time, s (from the caller, else the file's `# cycle_s` line).
-    pub cycle_s: f64,
-}
-
 /// Parses and checks a gait file's bytes. `cycle_s` given by the caller (the command
 /// line's `--cycle-s`) wins over the file's `# cycle_s = …` line; one of them must be
 /// there.
-pub fn parse_gait_csv(bytes: &[u8], cycle_s: Option<f64>) -> Result<GaitFile, GaitFileError> {
+pub fn parse_gait_csv(bytes: &[u8], cycle_s: Option<f64>) -> Result<GaitTable, GaitFileError> {
     if bytes.iter().all(u8::is_ascii_whitespace) {
         return Err(error(
             None,
@@ -137,10 +128,6 @@ pub fn parse_gait_csv(bytes: &[u8], cycle_s: Option<f64>) -> Result<GaitFile, Ga
             "no header line: the first line that is not a comment must name the columns (cycle_pct,hip_flexion_deg,knee_flexion_deg)",
         ));
     }
-    table.check().map_err(|d| {
-        let line = d.row.and_then(|r| row_lines.get(r).copied());
-        error(line, Some(d.column), d.message)
-    })?;
     let cycle_s = match (cycle_s, file_cycle_s) {
         (Some(v), _) => {
             check_cycle_s(v).map_err(|m| error(None, Some("--cycle-s"), m))?;
@@ -158,7 +145,12 @@ pub fn parse_gait_csv(bytes: &[u8], cycle_s: Option<f64>) -> Result<GaitFile, Ga
             ));
         }
     };
-    Ok(GaitFile { table, cycle_s })
+    table.cycle_s = cycle_s;
+    table.check().map_err(|d| {
+        let line = d.row.and_then(|r| row_lines.get(r).copied());
+        error(line, Some(d.column), d.message)
+    })?;
+    Ok(table)
 }
 
 fn read_header(line: usize, fields: &[&str]) -> Result<Vec<&'static str>, GaitFileError> {
@@ -213,7 +205,10 @@ fn parse_number(field: &str) -> Result<f64, String> {
 pub fn clinical_table(gait: &Gait, samples: usize) -> GaitTable {
     let samples = samples.max(21);
     let tc = gait.period();
-    let mut table = GaitTable::default();
+    let mut table = GaitTable {
+        cycle_s: 2.0 * tc,
+        ..GaitTable::default()
+    };
     for i in 0..samples {
         let pct = 100.0 * i as f64 / (samples - 1) as f64;
         let (leg, trunk) = if pct <= 50.0 {
@@ -240,10 +235,10 @@ pub fn clinical_table(gait: &Gait, samples: usize) -> GaitTable {
     table
 }
 
-/// The file text of a table: `# cycle_s = …`, `comments` as `#` lines, the header and
+/// The file text of a table: `# cycle_s = …` (its cycle time), `comments` as `#` lines, the header and
 /// the rows (six decimals).
-pub fn write_gait_csv(table: &GaitTable, cycle_s: f64, comments: &[String]) -> String {
-    let mut out = format!("# cycle_s = {cycle_s}\n");
+pub fn write_gait_csv(table: &GaitTable, comments: &[String]) -> String {
+    let mut out = format!("# cycle_s = {}\n", table.cycle_s);
     for c in comments {
         let _ = writeln!(out, "# {c}");
     }

@@ -30,6 +30,9 @@ pub struct GaitTable {
     /// Where the samples come from (free text: a file name, a citation).
     #[serde(skip_serializing_if = "String::is_empty")]
     pub source: String,
+    /// The cycle time, s, above 0 and at most 10: one model step is half of it
+    /// (T_c = cycle_s / 2).
+    pub cycle_s: f64,
     /// The instants, % of the cycle, increasing, 0 to 100.
     pub cycle_pct: Vec<f64>,
     /// Hip flexion, degrees.
@@ -122,6 +125,7 @@ impl GaitTable {
             row,
             message,
         };
+        check_cycle_s(self.cycle_s).map_err(|m| defect("cycle_s", None, m))?;
         let n = self.len();
         if n < MIN_SAMPLES {
             return Err(defect(

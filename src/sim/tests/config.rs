@@ -466,6 +466,7 @@ fn the_key_reference_lists_every_key_once() {
     let column = vec![1.0; 3];
     measured.gait.table = Some(gaitlab_sim::measured::GaitTable {
         source: "a file".into(),
+        cycle_s: 1.0,
         cycle_pct: column.clone(),
         hip_flexion_deg: column.clone(),
         knee_flexion_deg: column.clone(),

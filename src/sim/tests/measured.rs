@@ -10,14 +10,14 @@ use gaitlab_sim::measured::segments::{
     LegAngles, clinical_from_q, segments_of, theta_from_segments,
 };
 use gaitlab_sim::measured::{
-    GaitCheck, GaitFile, clinical_table, parse_gait_csv, walking_table, write_gait_csv,
+    GaitCheck, GaitTable, clinical_table, parse_gait_csv, walking_table, write_gait_csv,
 };
 use gaitlab_sim::model::{BipedModel, N, directions, pose_of_links};
 use gaitlab_sim::{Config, ControllerKind, FeasibilityParams, Simulation};
 
 const SCHWARTZ: &str = include_str!("../../../assets/gaits/schwartz2008-free.csv");
 
-fn schwartz() -> GaitFile {
+fn schwartz() -> GaitTable {
     parse_gait_csv(SCHWARTZ.as_bytes(), None).unwrap()
 }
 
@@ -92,7 +92,7 @@ fn a_hand_made_posture_puts_the_knees_and_ankles_where_the_geometry_says() {
 #[test]
 fn the_reference_passes_the_samples() {
     let file = schwartz();
-    let t = &file.table;
+    let t = &file;
     assert_eq!(t.len(), 51);
     let config = schwartz_config();
     let gait = gait_of(&config);
@@ -150,8 +150,7 @@ fn the_reference_passes_the_samples() {
 fn the_reference_is_twice_continuously_differentiable_across_the_switch() {
     let mut file = schwartz();
     // a trunk that leans and is not the same half a cycle later: its mean is
-    file.table.trunk_tilt_deg = file
-        .table
+    file.trunk_tilt_deg = file
         .cycle_pct
         .iter()
         .map(|p| 4.0 + 2.0 * (p / 100.0 * std::f64::consts::TAU).sin())
@@ -201,7 +200,7 @@ fn the_reference_is_twice_continuously_differentiable_across_the_switch() {
     }
     // no jump in q̈ at the samples (where the cubics meet): the change across an
     // instant shrinks with the interval, as it would not across a jump
-    for p in &file.table.cycle_pct {
+    for p in &file.cycle_pct {
         let t = tc * (p % 50.0) / 50.0;
         for j in 0..N {
             let across =
@@ -237,7 +236,7 @@ fn export_then_import_gives_the_reference_back() {
         let gait = gait_of(&config);
         let table = clinical_table(&gait, 201);
         let cycle_s = 2.0 * gait.period();
-        let text = write_gait_csv(&table, cycle_s, &["a test".into()]);
+        let text = write_gait_csv(&table, &["a test".into()]);
         let file = parse_gait_csv(text.as_bytes(), None).unwrap();
         assert_relative_eq!(file.cycle_s, cycle_s);
         let back = gait_of(&walking_table(&config, &file).unwrap());
