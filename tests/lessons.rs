@@ -315,3 +315,52 @@ fn lesson_7_the_papers_step_tips_and_the_short_step_stands() {
     let p = FeasibilityParams::default();
     assert!(f.cop_min_m > -p.heel_m && f.cop_max_m < p.toe_m);
 }
+
+/// Lesson 9: the person's gait needs far more ankle torque than the paper's under the
+/// same controller, its swing ankle dips below the ground at the switch, the centre of
+/// pressure leaves the sole, and CTC tracks it as well without the disturbance but
+/// worse with it (what the lesson says to watch and try).
+#[test]
+fn lesson_9_a_persons_gait_needs_more_ankle_torque_and_breaks_the_pinned_foot() {
+    let l = lesson(9);
+    let mut c = l.config().unwrap();
+    assert!(
+        c.gait.measured_source(),
+        "the lesson walks the measured gait"
+    );
+    c.simulation.steps = 4;
+    let person = run(&c);
+    let mut paper_config = Config::preset(&l.preset).unwrap();
+    paper_config.simulation.steps = 4;
+    let paper = run(&paper_config);
+    let peak_ankle = |o: &RunOutput| o.metrics().max_abs_torque_nm[0];
+    assert!(
+        peak_ankle(&person) > 2.0 * peak_ankle(&paper),
+        "{} vs {} N·m",
+        peak_ankle(&person),
+        peak_ankle(&paper)
+    );
+    let check = sim::measured::GaitCheck::of_measured(&c).unwrap();
+    assert!(
+        check.switch_height_m < 0.0 && check.penetration_m > 0.005,
+        "{check:?}"
+    );
+    assert!(check.warnings.iter().any(|w| w.starts_with("penetration")));
+    assert!(check.feasibility.tip_samples > 0);
+    // CTC: as good with no disturbance, worse with it
+    let mut ctc = c.clone();
+    ctc.controller.kind = ControllerKind::Ctc;
+    let with = rms_total(&run(&ctc));
+    ctc.disturbance.enabled = false;
+    let without = rms_total(&run(&ctc));
+    assert!(
+        without < 0.1 * rms_total(&person),
+        "{without} vs SMC {}",
+        rms_total(&person)
+    );
+    assert!(
+        with > rms_total(&person),
+        "{with} vs SMC {}",
+        rms_total(&person)
+    );
+}

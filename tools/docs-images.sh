@@ -17,6 +17,7 @@
 #   overlays.png  a frame of Case 1 with the ground reaction and the joint overlays
 #   stick.png     a stick diagram of two steps of Case 1
 #   gain-map.png  a 24 x 24 gain map of case2-smc, k x lambda, the summed RMS error
+#   person-stick.png  a stick diagram of two steps of the shipped measured gait
 set -euo pipefail
 
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -57,6 +58,12 @@ fi
 # A stick diagram of two steps, a posture every 0.1 s.
 "$bin" render --preset case1 --stick-diagram --every 0.1 --steps 2 \
     --png "$out/stick.png" --width 1200 --height 400
+
+# The same of a person's gait (the shipped normative data), a posture every 0.05 s.
+"$bin" gait import "$root/assets/gaits/schwartz2008-free.csv" --base case2-smc \
+    --out "$tmp/person.toml" >/dev/null
+"$bin" render --config "$tmp/person.toml" --stick-diagram --every 0.05 --steps 2 \
+    --png "$out/person-stick.png" --width 1200 --height 400
 
 # A gain map (its CSV is thrown away).
 "$bin" sweep --preset case2-smc --x controller.k=0:40:24 --y controller.lambda=2:20:24 \

@@ -13,7 +13,7 @@ pub struct Departure {
 }
 
 /// Every departure.
-pub const DEPARTURES: [Departure; 10] = [
+pub const DEPARTURES: [Departure; 11] = [
     Departure {
         equation: "eq. (75)-(77)",
         what: "C₁₃, C₂₃, C₃₁, C₃₂ use m₃, not the printed m₂.",
@@ -63,5 +63,10 @@ pub const DEPARTURES: [Departure; 10] = [
         equation: "Section II (ankle torque)",
         what: "All five joints are actuated, the ankle q0 included; `ankle_actuated = false` forces τ_q0 = 0.",
         why: "Section II says τ_q0 = 0 but the paper's simulations track q0; without ankle torque the biped falls.",
+    },
+    Departure {
+        equation: "eq. (13), a measured gait",
+        what: "At the switch q̇ is relabeled by eq. (13) like q, instead of set to zero; the torso of a measured gait takes the mean trunk tilt of the two legs' rows.",
+        why: "A measured gait's joint rates at heel strike are not zero (the paper's are, and keep the reset); the relabeling needs a torso that repeats every half cycle. The paper has no measured gait: Section III calls it ideal.",
     },
 ];
