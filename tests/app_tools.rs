@@ -223,8 +223,10 @@ fn the_gain_map_window_runs_draws_and_loads_a_cell() {
     assert_eq!(*config, job.sweep().config(1).unwrap());
     assert_eq!(config.controller.k, [30.0; 5]);
     assert_eq!(config.controller.phi, [0.5; 5]);
+    // the summed error in degrees, named for what it is (issue 21.6)
     assert!(
-        what.contains("controller.k = 30, controller.phi = 0.5: rms_e = "),
+        what.contains("controller.k = 30, controller.phi = 0.5: Σ RMS e = ")
+            && what.ends_with(" °"),
         "{what}"
     );
     // a grid too big for the app is refused in the window

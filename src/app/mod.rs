@@ -31,6 +31,7 @@ mod job_controls;
 mod layout;
 pub mod lessons;
 mod menu;
+mod metric_text;
 mod number_text;
 pub mod panels;
 pub mod paths_window;

@@ -4,7 +4,7 @@
 use egui::{Color32, FontId, Pos2, Rect, Sense, Stroke, Vec2};
 
 use crate::app::number_text::short;
-use crate::sweep::{self, Sweep};
+use crate::sweep::Sweep;
 
 use super::job::CellView;
 
@@ -142,8 +142,8 @@ pub(super) fn heat_map(
             text,
         );
     }
-    // the colour bar
-    let unit = sweep::metric_unit(metric).unwrap_or("");
+    // the colour bar, angles in degrees
+    let shown = crate::app::metric_text::metric_shown(metric);
     let bar = Rect::from_min_max(
         Pos2::new(plot.right() + 18.0, plot.top()),
         Pos2::new(plot.right() + 34.0, plot.bottom()),
@@ -165,7 +165,7 @@ pub(super) fn heat_map(
         painter.text(
             Pos2::new(bar.right() + 4.0, bar.bottom() - t * bar.height()),
             egui::Align2::LEFT_CENTER,
-            short(v),
+            short(v * shown.scale),
             font.clone(),
             text,
         );
@@ -173,7 +173,7 @@ pub(super) fn heat_map(
     painter.text(
         Pos2::new(bar.center().x, rect.top() + 2.0),
         egui::Align2::CENTER_TOP,
-        format!("{metric} [{unit}]"),
+        crate::app::metric_text::metric_header(metric),
         font,
         text,
     );

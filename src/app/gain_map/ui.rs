@@ -5,7 +5,6 @@ use egui::Color32;
 
 use crate::app::background_job::JobState;
 use crate::app::job_controls::job_controls;
-use crate::app::number_text::short;
 use crate::sim::Config;
 use crate::sweep::{self, METRICS, Sweep};
 
@@ -97,11 +96,12 @@ pub fn gain_map_ui(
     }
     ui.horizontal(|ui| {
         egui::ComboBox::from_label("metric")
-            .selected_text(state.spec.metric.as_str())
+            .selected_text(crate::app::metric_text::metric_header(&state.spec.metric))
             .show_ui(ui, |ui| {
-                for (name, unit, what) in METRICS {
-                    ui.selectable_value(&mut state.spec.metric, name.to_string(), name)
-                        .on_hover_text(format!("{what} [{unit}]"));
+                for (name, _, what) in METRICS {
+                    let shown = crate::app::metric_text::metric_header(name);
+                    ui.selectable_value(&mut state.spec.metric, name.to_string(), shown)
+                        .on_hover_text(format!("{what} (column {name} of the CSV)"));
                 }
             });
     });
@@ -146,11 +146,10 @@ pub fn gain_map_ui(
     })
 }
 
-/// `controller.k = 20, controller.phi = 1: rms_e = 0.0123 rad`.
+/// `controller.k = 20, controller.phi = 1: Σ RMS e = 0.705 °`.
 fn describe_cell(s: &Sweep, views: &[CellView], cell: usize, metric: &str) -> String {
-    let unit = sweep::metric_unit(metric).unwrap_or("");
     let what = match views.get(cell) {
-        Some(CellView::Value(v)) => format!("{metric} = {} {unit}", short(*v)),
+        Some(CellView::Value(v)) => crate::app::metric_text::metric_value(metric, *v, 3),
         Some(CellView::Failed(st)) => format!("failed ({})", st.label()),
         _ => "not run".into(),
     };

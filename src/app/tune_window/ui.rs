@@ -132,16 +132,17 @@ pub fn tune_ui(ui: &mut egui::Ui, state: &mut TuneState, base: &Config) -> Optio
         egui::Grid::new("tune-weights")
             .num_columns(4)
             .show(ui, |ui| {
-                for (i, (name, unit, what)) in METRICS.iter().enumerate() {
+                for (i, (name, _, what)) in METRICS.iter().enumerate() {
+                    let shown = crate::app::metric_text::metric_header(name);
                     ui.add(
                         egui::DragValue::new(&mut state.spec.weights[i])
-                            .prefix(format!("{name} x "))
+                            .prefix(format!("{shown} x "))
                             .range(0.0..=f64::MAX)
                             .speed(0.001)
                             // shortest round-trip: a weight of 0.00001 reads as typed
                             .custom_formatter(|v, _| format!("{v}")),
                     )
-                    .on_hover_text(format!("{what} [{unit}]"));
+                    .on_hover_text(format!("{what} (column {name} of the CSV)"));
                     if i % 4 == 3 {
                         ui.end_row();
                     }
@@ -188,7 +189,7 @@ pub fn tune_ui(ui: &mut egui::Ui, state: &mut TuneState, base: &Config) -> Optio
                     what: format!(
                         "the tuned gains {} (objective {})",
                         describe(job.tuning(), &e),
-                        short(e.objective)
+                        crate::app::metric_text::objective_text(&state.spec.weights, e.objective)
                     ),
                 });
             }
@@ -207,7 +208,7 @@ pub fn tune_ui(ui: &mut egui::Ui, state: &mut TuneState, base: &Config) -> Optio
     match job.best() {
         Some(e) => ui.label(format!(
             "best objective so far: {} at evaluation {}: {}",
-            e.objective,
+            crate::app::metric_text::objective_text(&state.spec.weights, e.objective),
             e.index,
             describe(job.tuning(), &e)
         )),

@@ -46,13 +46,13 @@ pub struct GaitCheck {
     pub hip_height_range_m: [f64; 2],
     /// The hip's x at the step's start and end, m from the stance ankle.
     pub hip_travel_m: [f64; 2],
-    /// The swing ankle's lowest point over the step.
+    /// The swing ankle's lowest point over the step (the earliest of equal ones).
     pub lowest_swing_ankle: HeightAt,
     /// How deep the swing ankle goes into the ground, m (0 when it never does).
     pub penetration_m: f64,
     /// The swing ankle's height at mid-step (t = T_c / 2, 75 % of its cycle).
     pub mid_swing_clearance_m: f64,
-    /// Its highest point over the step.
+    /// Its highest point over the step (the earliest of equal ones).
     pub highest_swing_ankle: HeightAt,
     /// Its height at the step's start (where the model lifts it at once).
     pub start_height_m: f64,

@@ -80,11 +80,6 @@ impl PeriodicSpline {
             (mi * a + mj * b) / h,
         ]
     }
-
-    /// The knots (the samples' x).
-    pub fn knots(&self) -> &[f64] {
-        &self.knots
-    }
 }
 
 /// Solves the cyclic tridiagonal system: row i reads

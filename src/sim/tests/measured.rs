@@ -264,6 +264,8 @@ fn the_paper_gait_is_unchanged_and_a_table_preset_reads_back() {
     );
     let config = schwartz_config();
     assert_eq!(config.gait.source, GaitSource::Table);
+    assert!(config.gait.measured_source());
+    assert!(!Config::default().gait.measured_source());
     let back = Config::from_toml_str(&config.to_toml_string()).unwrap();
     assert_eq!(back, config);
     // the walk starts on the gait
@@ -292,6 +294,7 @@ fn the_paper_gait_is_unchanged_and_a_table_preset_reads_back() {
     // the polynomial source keeps the table but walks the paper's gait
     let mut paper = config.clone();
     paper.gait.source = GaitSource::Polynomial;
+    assert!(!paper.gait.measured_source(), "a table kept is not walked");
     paper.gait.step_period_s = 1.0;
     assert!(gait_of(&paper).polynomial().is_some());
 }
@@ -428,6 +431,9 @@ fn the_check_tells_where_the_pinned_foot_model_breaks() {
         epsilon = 1e-9
     );
     assert!(check.switch_height_m.abs() < 1e-9 && check.penetration_m < 1e-9);
+    // on the ground at both ends: the earliest of the two lowest points is reported
+    assert_eq!(check.lowest_swing_ankle.t_s, 0.0);
+    assert_eq!(check.lowest_swing_ankle.swing_cycle_pct, 50.0);
     assert_relative_eq!(
         check.mid_swing_clearance_m,
         paper.gait.max_clearance_m,
@@ -524,4 +530,22 @@ fn ctc_walks_a_measured_gait_across_the_switch() {
         "worst error {}°",
         worst.to_degrees()
     );
+}
+
+/// The shipped gaits by name, and the check of a configuration that walks one (none
+/// for the paper's gait).
+#[test]
+fn the_shipped_gait_is_found_by_name_and_checked_in_a_configuration() {
+    use gaitlab_sim::measured::{GAITS, builtin_gait};
+    assert_eq!(GAITS.len(), 1);
+    let table = builtin_gait("schwartz2008-free").unwrap().unwrap();
+    assert_eq!(table.source, "schwartz2008-free (assets/gaits)");
+    assert_eq!(table.len(), 51);
+    assert_relative_eq!(table.cycle_s, 1.066);
+    assert!(builtin_gait("nobody").is_none());
+    let config = walking_table(&Config::default(), &table).unwrap();
+    let model = config.model.build().unwrap();
+    let direct = GaitCheck::of(&gait_of(&config), &model, &config.feasibility);
+    assert_eq!(GaitCheck::of_measured(&config), Some(direct));
+    assert_eq!(GaitCheck::of_measured(&Config::default()), None);
 }
