@@ -10,6 +10,7 @@
 //! preset = "case2-smc"          # a built-in preset the lesson starts from
 //! third_plot = 1                # optional: 0 q vs q_d, 1 s, 2 τ_dist, 3 feasibility, 4 estimates
 //! gait = "schwartz2008-free"    # optional: a measured gait of assets/gaits to walk
+//! compare = ["smc-boundary-layer"]  # optional: controllers run beside it, table open
 //! watch = "What to look at."
 //! try = "What to change next."
 //! [set]                         # optional: preset keys changed from the preset
@@ -95,6 +96,10 @@ pub struct Lesson {
     /// ([`crate::sim::measured::GAITS`]), started on its gait.
     #[serde(default)]
     pub gait: Option<String>,
+    /// Controllers run beside the lesson's (compare mode, the live table open), with
+    /// its gains otherwise.
+    #[serde(default)]
+    pub compare: Vec<crate::sim::ControllerKind>,
     /// Preset keys changed from the preset.
     #[serde(default)]
     pub set: toml::Table,

@@ -224,6 +224,8 @@ fn lesson_3_smc_holds_s_in_the_layer_until_k_is_below_the_disturbance() {
 /// costs tracking.
 #[test]
 fn lesson_4_sign_chatters_and_a_thick_layer_costs_tracking() {
+    // the boundary-layer run it compares with walks beside it (issue 21.7)
+    assert_eq!(lesson(4).compare, [ControllerKind::SmcBoundaryLayer]);
     let c = lesson(4).config().unwrap();
     assert_eq!(c.controller.kind, ControllerKind::SmcSign);
     let sign = run(&c);

@@ -138,11 +138,12 @@ fn ground_reaction_overlay_shows_the_cop_and_the_force() {
     let Some(mut gpu) = gpu("ground_reaction_overlay_shows_the_cop_and_the_force") else {
         return;
     };
-    use gaitlab::render::figure::{FEASIBLE, GRF_M_PER_N, INFEASIBLE};
+    use gaitlab::render::figure::GRF_M_PER_N;
     use gaitlab::render::{FigureInput, GroundOverlay, Overlays, build_scene};
     let (w, h) = (800u32, 400u32);
     let size = [w as f64, h as f64];
     let palette = Palette::DARK;
+    let (feasible, infeasible) = (palette.force_ok, palette.infeasible);
     let camera = stick::follow_camera(0.0, size);
     let overlays = Overlays {
         ghost: false,
@@ -175,7 +176,7 @@ fn ground_reaction_overlay_shows_the_cop_and_the_force() {
             *img.get_pixel(q[0].round() as u32, q[1].round() as u32)
         };
         let dot = [0.2 + cop, -7.0 * px];
-        let want = if on_sole { FEASIBLE } else { INFEASIBLE };
+        let want = if on_sole { feasible } else { infeasible };
         assert!(
             close(&at(dot), want, 3),
             "CoP {cop}: dot pixel {:?}",
@@ -183,7 +184,7 @@ fn ground_reaction_overlay_shows_the_cop_and_the_force() {
         );
         // the arrow, halfway along F from the dot
         let mid = [dot[0] + 100.0 * GRF_M_PER_N, dot[1] + 300.0 * GRF_M_PER_N];
-        let arrow = if holds { FEASIBLE } else { INFEASIBLE };
+        let arrow = if holds { feasible } else { infeasible };
         assert!(
             close(&at(mid), arrow, 3),
             "CoP {cop}: arrow pixel {:?}",
@@ -192,7 +193,7 @@ fn ground_reaction_overlay_shows_the_cop_and_the_force() {
         // off the sole, the red line back to the heel
         let back = [0.2 + (cop - 0.07) / 2.0, -7.0 * px];
         assert_eq!(
-            close(&at(back), INFEASIBLE, 3),
+            close(&at(back), infeasible, 3),
             !on_sole,
             "line pixel {:?}",
             at(back)

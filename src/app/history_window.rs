@@ -185,7 +185,12 @@ pub fn history_ui(
             });
     });
     let j = view.joint.min(N - 1);
-    let color = super::colors::JOINT_COLORS[j];
+    // A in the joint's colour, B in its own (and dashed)
+    let dark = ui.visuals().dark_mode;
+    let colors = [
+        super::colors::JOINT_COLORS[j],
+        super::colors::run_b_color(dark),
+    ];
     let line = |e: &Entry, k: usize| {
         egui_plot::Line::new(
             format!("{} #{}", ["A", "B"][k], e.id),
@@ -196,7 +201,7 @@ pub fn history_ui(
                     .collect(),
             ),
         )
-        .color(color)
+        .color(colors[k])
         .style(super::plots::run_line_style(k))
         .width(1.5)
     };

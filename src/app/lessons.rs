@@ -130,6 +130,7 @@ impl LessonsWindow {
         };
         let title = lesson.title.clone();
         let third_plot = lesson.third_plot;
+        let compare = lesson.compare.clone();
         match lesson.config() {
             Ok(mut config) => {
                 if endless {
@@ -143,6 +144,8 @@ impl LessonsWindow {
                     Box::new(config),
                     format!("lesson {}: {title}", i + 1),
                 ));
+                // the runs it compares, or none left from another lesson
+                out.push(AppRequest::Compare(compare));
                 out.push(AppRequest::Play);
             }
             Err(e) => out.push(AppRequest::Say(
@@ -170,8 +173,11 @@ impl AppWindow for LessonsWindow {
     fn ui(&mut self, ctx: &egui::Context, app: &mut WindowContext<'_>) {
         let mut open = self.open;
         let mut action = None;
+        // at the right, clear of the left panel the lessons talk about
         egui::Window::new(self.title())
             .constrain_to(app.area)
+            .pivot(egui::Align2::RIGHT_TOP)
+            .default_pos(app.area.right_top() + egui::vec2(-8.0, 8.0))
             .open(&mut open)
             .default_width(520.0)
             .max_height(ctx.content_rect().height() * 0.8)

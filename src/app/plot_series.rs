@@ -195,9 +195,10 @@ pub(super) fn joint_plot(
 /// The timeline's cursor on a plot.
 pub(super) fn cursor_line(p: &mut egui_plot::PlotUi<'_>, cursor: Option<f64>) {
     if let Some(t) = cursor {
+        let dark = p.ctx().global_style().visuals.dark_mode;
         p.vline(
             egui_plot::VLine::new("timeline", t)
-                .color(Color32::from_rgb(250, 250, 120))
+                .color(super::colors::cursor_color(dark))
                 .width(1.5),
         );
     }

@@ -48,9 +48,11 @@ pub fn plots_ui(
         // on a short panel (a projector at 1024x640 in presenter mode) the table starts
         // folded, so that the plots keep their room
         let roomy = ui.available_height() > 300.0;
+        let unfold = std::mem::take(&mut settings.open_live_table);
         egui::CollapsingHeader::new("Live table")
             .id_salt("live table")
             .default_open(roomy)
+            .open(unfold.then_some(true))
             .show(ui, |ui| {
                 egui::ScrollArea::horizontal()
                     .id_salt("comparison table scroll")

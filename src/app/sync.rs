@@ -94,8 +94,13 @@ impl GaitlabApp {
         let check = panels::check_edit(&c);
         self.link.model_error = check.model_error.clone();
         self.link.gait_error = check.gait_error.clone();
-        if let Some(e) = &check.other_error {
-            self.say(format!("not applied: {e}"), true);
+        match after_edit(
+            self.message.as_ref().map(|m| m.0.as_str()),
+            check.other_error.as_deref(),
+        ) {
+            AfterEdit::Say(text) => self.say(text, true),
+            AfterEdit::Clear => self.message = None,
+            AfterEdit::Keep => {}
         }
         if !check.ok() {
             return;
@@ -146,5 +151,48 @@ impl GaitlabApp {
     pub fn set_comparisons(&mut self, list: Vec<(String, ControllerParams)>) {
         self.link.comparisons = list.clone();
         self.link.sim.send(SimCommand::SetComparisons(list));
+    }
+}
+
+/// What an edit does to the status bar.
+#[derive(Debug, PartialEq)]
+pub(super) enum AfterEdit {
+    /// Say why the edit was refused.
+    Say(String),
+    /// Take away a refusal left by an earlier edit: the value refused while it was
+    /// typed (0 on the way to 0.01) is fixed.
+    Clear,
+    /// Leave the message as it is (not a refusal).
+    Keep,
+}
+
+/// The status bar after an edit, given its `current` message and the edit's
+/// `refusal`, if any.
+pub(super) fn after_edit(current: Option<&str>, refusal: Option<&str>) -> AfterEdit {
+    const REFUSED: &str = "not applied: ";
+    match refusal {
+        Some(e) => AfterEdit::Say(format!("{REFUSED}{e}")),
+        None if current.is_some_and(|m| m.starts_with(REFUSED)) => AfterEdit::Clear,
+        None => AfterEdit::Keep,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Typing 0.01 passes through 0: the refusal of the 0 goes when 0.01 is applied,
+    /// and a message that is not a refusal stays.
+    #[test]
+    fn a_valid_edit_clears_the_refusal_of_the_one_before() {
+        let refusal = "controller.phi[0]: must be > 0 (got 0)";
+        let said = match after_edit(None, Some(refusal)) {
+            AfterEdit::Say(t) => t,
+            other => panic!("{other:?}"),
+        };
+        assert_eq!(said, format!("not applied: {refusal}"));
+        assert_eq!(after_edit(Some(&said), None), AfterEdit::Clear);
+        assert_eq!(after_edit(Some("loaded case1"), None), AfterEdit::Keep);
+        assert_eq!(after_edit(None, None), AfterEdit::Keep);
     }
 }

@@ -198,7 +198,7 @@ pub fn viewport_ui(
                 egui::Align2::CENTER_CENTER,
                 format!("q{i} {:+.1}°", q[i].to_degrees()),
                 egui::FontId::proportional(12.0),
-                rgba(crate::render::joints::ANGLE_COLOR),
+                rgba(palette.angle),
             );
         }
     }
@@ -211,24 +211,15 @@ pub fn viewport_ui(
         ("actual swing path", palette.actual_path),
     ];
     if settings.overlays.ground_reaction && input.ground.is_some() {
-        legend.push((
-            "ground force, CoP on the sole",
-            crate::render::figure::FEASIBLE,
-        ));
-        legend.push((
-            "red: a real foot would slip or tip",
-            crate::render::figure::INFEASIBLE,
-        ));
+        legend.push(("ground force, CoP on the sole", palette.force_ok));
+        legend.push(("red: a real foot would slip or tip", palette.infeasible));
     }
     if settings.overlays.joint_angles {
-        legend.push(("joint angle q (arc)", crate::render::joints::ANGLE_COLOR));
+        legend.push(("joint angle q (arc)", palette.angle));
     }
     if settings.overlays.joint_torques {
-        legend.push(("joint torque τ (ring)", crate::render::joints::TORQUE_COLOR));
-        legend.push((
-            "disturbance τ_dist (thin ring)",
-            crate::render::joints::DISTURBANCE_COLOR,
-        ));
+        legend.push(("joint torque τ (ring)", palette.torque));
+        legend.push(("disturbance τ_dist (thin ring)", palette.disturbance));
     }
     // a narrow viewport keeps the HUD and drops the legend (F1 explains the colours)
     if rect.width() < 560.0 {

@@ -62,6 +62,8 @@ pub(super) enum AppRequest {
     Play,
     /// Show this third plot.
     ThirdPlot(usize),
+    /// Run these controllers beside the main one (compare mode), the live table open.
+    Compare(Vec<crate::sim::ControllerKind>),
     /// Do what the paths window accepted.
     Perform(PathRequest),
 }

@@ -43,6 +43,18 @@ impl GaitlabApp {
                 }
                 AppRequest::Play => self.set_playing(true),
                 AppRequest::ThirdPlot(k) => self.settings.third_plot = k,
+                AppRequest::Compare(kinds) => {
+                    let list = kinds
+                        .iter()
+                        .map(|&kind| {
+                            let mut c = self.link.config.controller;
+                            c.kind = kind;
+                            (kind.label().to_string(), c)
+                        })
+                        .collect();
+                    self.settings.open_live_table = !kinds.is_empty();
+                    self.set_comparisons(list);
+                }
                 AppRequest::Perform(request) => self.perform(ctx, &request),
             }
         }

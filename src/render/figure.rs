@@ -29,34 +29,118 @@ pub struct Palette {
     pub hip_path: Rgba,
     /// Centre of mass.
     pub com: Rgba,
+    /// The ground's force and the centre of pressure where a real foot holds.
+    pub force_ok: Rgba,
+    /// What a real foot could not hold (it would slip or tip).
+    pub infeasible: Rgba,
+    /// The joint-angle arcs and their values.
+    pub angle: Rgba,
+    /// The joint-torque rings.
+    pub torque: Rgba,
+    /// The disturbance rings (eq. 50).
+    pub disturbance: Rgba,
+}
+
+/// sRGB bytes to a colour.
+const fn rgb(r: u8, g: u8, b: u8) -> Rgba {
+    [r as f32 / 255.0, g as f32 / 255.0, b as f32 / 255.0, 1.0]
 }
 
 impl Palette {
-    /// Dark theme (the default, good on projectors).
+    /// Dark theme (the default, good on projectors). One colour per meaning, from
+    /// the Okabe-Ito set (colour-blind safe) and its lighter kin; any two that can be
+    /// on screen together are at least [`MIN_ROLE_DISTANCE`] apart in CIELAB, and each
+    /// at least [`MIN_BACKGROUND_DISTANCE`] from the background (tested).
     pub const DARK: Palette = Palette {
         background: [0.08, 0.09, 0.12, 1.0],
         ground: [0.62, 0.64, 0.68, 1.0],
-        torso: [0.93, 0.93, 0.93, 1.0],
-        legs: [[0.97, 0.55, 0.13, 1.0], [0.18, 0.62, 0.98, 1.0]],
-        stance_marker: [0.92, 0.25, 0.25, 1.0],
-        desired_path: [0.30, 0.85, 0.40, 1.0],
-        actual_path: [0.95, 0.30, 0.80, 1.0],
-        hip_path: [0.95, 0.85, 0.25, 1.0],
-        com: [0.95, 0.20, 0.20, 1.0],
+        torso: rgb(235, 235, 235),
+        legs: [rgb(230, 159, 0), rgb(86, 180, 233)],
+        stance_marker: [0.62, 0.64, 0.68, 1.0],
+        desired_path: rgb(0, 158, 115),
+        actual_path: rgb(204, 121, 167),
+        hip_path: rgb(240, 228, 66),
+        com: rgb(213, 94, 0),
+        force_ok: rgb(150, 130, 255),
+        infeasible: rgb(255, 40, 60),
+        angle: rgb(110, 235, 220),
+        torque: rgb(255, 215, 150),
+        disturbance: rgb(170, 60, 255),
     };
 
-    /// Light theme.
+    /// Light theme (presenter mode's), with the same rules.
     pub const LIGHT: Palette = Palette {
         background: [0.97, 0.97, 0.98, 1.0],
         ground: [0.35, 0.36, 0.40, 1.0],
-        torso: [0.15, 0.16, 0.20, 1.0],
-        legs: [[0.90, 0.45, 0.05, 1.0], [0.08, 0.42, 0.85, 1.0]],
-        stance_marker: [0.80, 0.10, 0.10, 1.0],
-        desired_path: [0.10, 0.60, 0.20, 1.0],
-        actual_path: [0.75, 0.10, 0.60, 1.0],
-        hip_path: [0.70, 0.55, 0.00, 1.0],
-        com: [0.85, 0.10, 0.10, 1.0],
+        torso: rgb(40, 41, 51),
+        legs: [rgb(230, 140, 0), rgb(0, 114, 178)],
+        stance_marker: [0.35, 0.36, 0.40, 1.0],
+        desired_path: rgb(0, 140, 100),
+        actual_path: rgb(190, 80, 150),
+        hip_path: rgb(150, 130, 0),
+        com: rgb(160, 50, 0),
+        force_ok: rgb(70, 70, 230),
+        infeasible: rgb(225, 0, 30),
+        angle: rgb(0, 180, 210),
+        torque: rgb(150, 90, 20),
+        disturbance: rgb(200, 0, 220),
     };
+
+    /// The colours that can be on screen together, by name (the ground and the
+    /// stance marker, one grey, apart).
+    pub fn roles(&self) -> [(&'static str, Rgba); 12] {
+        [
+            ("torso", self.torso),
+            ("leg A", self.legs[0]),
+            ("leg B", self.legs[1]),
+            ("desired swing path", self.desired_path),
+            ("actual swing path", self.actual_path),
+            ("hip path", self.hip_path),
+            ("centre of mass", self.com),
+            ("ground force", self.force_ok),
+            ("infeasible", self.infeasible),
+            ("joint angle", self.angle),
+            ("joint torque", self.torque),
+            ("disturbance", self.disturbance),
+        ]
+    }
+}
+
+/// The least CIELAB distance (CIE76 ΔE) between two colours on screen together: 25,
+/// about twice what tells two flat patches apart at a glance.
+pub const MIN_ROLE_DISTANCE: f64 = 25.0;
+/// The least CIELAB distance of a colour from the background.
+pub const MIN_BACKGROUND_DISTANCE: f64 = 40.0;
+
+/// CIELAB (D65) of an sRGB colour.
+pub fn cielab(c: Rgba) -> [f64; 3] {
+    let lin = |v: f32| {
+        let v = f64::from(v);
+        if v <= 0.04045 {
+            v / 12.92
+        } else {
+            ((v + 0.055) / 1.055).powf(2.4)
+        }
+    };
+    let (r, g, b) = (lin(c[0]), lin(c[1]), lin(c[2]));
+    let x = (0.4124 * r + 0.3576 * g + 0.1805 * b) / 0.95047;
+    let y = 0.2126 * r + 0.7152 * g + 0.0722 * b;
+    let z = (0.0193 * r + 0.1192 * g + 0.9505 * b) / 1.08883;
+    let f = |t: f64| {
+        if t > 216.0 / 24389.0 {
+            t.cbrt()
+        } else {
+            (24389.0 / 27.0 * t + 16.0) / 116.0
+        }
+    };
+    let (fx, fy, fz) = (f(x), f(y), f(z));
+    [116.0 * fy - 16.0, 500.0 * (fx - fy), 200.0 * (fy - fz)]
+}
+
+/// CIE76 ΔE between two colours.
+pub fn delta_e(a: Rgba, b: Rgba) -> f64 {
+    let (p, q) = (cielab(a), cielab(b));
+    ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
 }
 
 /// Which overlays to draw.
@@ -123,11 +207,6 @@ pub struct GroundOverlay {
 /// Metres of arrow per newton of ground reaction (the biped's weight, about 620 N,
 /// is a 0.31 m arrow).
 pub const GRF_M_PER_N: f64 = 0.0005;
-
-/// Colour of what a real foot holds.
-pub const FEASIBLE: Rgba = [0.20, 0.78, 0.35, 1.0];
-/// Colour of what it could not.
-pub const INFEASIBLE: Rgba = [0.95, 0.18, 0.18, 1.0];
 
 /// What one frame shows.
 #[derive(Clone, Debug, Default)]
@@ -299,7 +378,14 @@ pub fn build_scene(
             .filter(|_| overlays.joint_torques)
             .map(|(t, d)| (t, d));
         if overlays.joint_angles || torques.is_some() {
-            super::joints::add_joint_overlays(&mut scene, a, overlays.joint_angles, torques, px);
+            super::joints::add_joint_overlays(
+                &mut scene,
+                a,
+                overlays.joint_angles,
+                torques,
+                px,
+                palette,
+            );
         }
     }
     if overlays.ground_reaction
@@ -327,7 +413,8 @@ fn add_ground_reaction(scene: &mut Scene, g: &GroundOverlay, px: f64, palette: &
         3.0,
         faded(palette.ground, 0.9),
     );
-    let cop_colour = if g.cop_on_sole { FEASIBLE } else { INFEASIBLE };
+    let (ok, bad) = (palette.force_ok, palette.infeasible);
+    let cop_colour = if g.cop_on_sole { ok } else { bad };
     // a CoP far off the sole is drawn at the sole's end plus 0.5 m at most, so that it
     // stays in view
     let cop = g.cop_x_m.clamp(-g.heel_m - 0.5, g.toe_m + 0.5);
@@ -335,9 +422,9 @@ fn add_ground_reaction(scene: &mut Scene, g: &GroundOverlay, px: f64, palette: &
     if !g.cop_on_sole {
         // off the sole: a thin line from the nearest end of the sole to the CoP
         let end = if cop < 0.0 { -g.heel_m } else { g.toe_m };
-        scene.line([x0 + end, y], at, 1.0, INFEASIBLE);
+        scene.line([x0 + end, y], at, 1.0, bad);
     }
-    let arrow_colour = if g.force_holds { FEASIBLE } else { INFEASIBLE };
+    let arrow_colour = if g.force_holds { ok } else { bad };
     let f = DVec2::from(g.force_n) * GRF_M_PER_N;
     if f.length() > 4.0 * px {
         let tip = at + f;

@@ -21,16 +21,11 @@
 
 use glam::DVec2;
 
+use super::figure::Palette;
 use super::pose::WorldPose;
-use super::scene::{Rgba, Scene};
+use super::scene::Scene;
 use gaitlab_sim::N;
 
-/// Arc colour.
-pub const ANGLE_COLOR: Rgba = [0.55, 0.85, 1.0, 0.95];
-/// Torque indicator colour.
-pub const TORQUE_COLOR: Rgba = [1.0, 0.58, 0.12, 0.95];
-/// Disturbance indicator colour.
-pub const DISTURBANCE_COLOR: Rgba = [0.80, 0.45, 1.0, 0.95];
 /// The torque at which an indicator is half of its full 300°, N·m.
 pub const TORQUE_HALF_NM: f64 = 50.0;
 
@@ -112,7 +107,10 @@ pub fn add_joint_overlays(
     angles: bool,
     torque: Option<(&[f64; N], &[f64; N])>,
     px: f64,
+    palette: &Palette,
 ) {
+    let (angle_color, torque_color, disturbance_color) =
+        (palette.angle, palette.torque, palette.disturbance);
     let arcs = joint_arcs(pose);
     if angles {
         for a in &arcs {
@@ -122,12 +120,12 @@ pub fn add_joint_overlays(
                 a.center,
                 [a.center[0] + d.x, a.center[1] + d.y],
                 1.0,
-                ANGLE_COLOR,
+                angle_color,
             );
             scene.polyline(
                 &arc_points(a.center, r, a.from_rad, a.sweep_rad),
                 1.5,
-                ANGLE_COLOR,
+                angle_color,
             );
         }
     }
@@ -137,14 +135,14 @@ pub fn add_joint_overlays(
             let r = if i == 3 { 22.0 } else { 14.0 } * px;
             let t = torque_sweep_rad(tau[i]);
             if t.abs() > 1e-3 {
-                scene.polyline(&arc_points(a.center, r, 0.0, t), 2.5, TORQUE_COLOR);
+                scene.polyline(&arc_points(a.center, r, 0.0, t), 2.5, torque_color);
             }
             let d = torque_sweep_rad(dist[i]);
             if d.abs() > 1e-3 {
                 scene.polyline(
                     &arc_points(a.center, r + 4.0 * px, 0.0, d),
                     1.2,
-                    DISTURBANCE_COLOR,
+                    disturbance_color,
                 );
             }
         }

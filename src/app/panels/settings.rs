@@ -66,6 +66,10 @@ pub struct UiSettings {
     /// each frame; not saved).
     #[serde(skip)]
     pub time_cursor: Option<f64>,
+    /// Unfold the live table on the next frame (a lesson that compares runs asks it;
+    /// not saved).
+    #[serde(skip)]
+    pub open_live_table: bool,
 }
 
 impl Default for UiSettings {
@@ -92,6 +96,7 @@ impl Default for UiSettings {
             pause_at_step: false,
             presenter: false,
             foot: Default::default(),
+            open_live_table: false,
             before_presenter: None,
             plant_first_moments: [[0.0; N]; 2],
             link_lengths_m: crate::sim::ModelParams::default()

@@ -396,6 +396,92 @@ fn bad_files_are_refused_with_the_line_and_the_column() {
         assert_eq!(e.column.as_deref(), column, "{e}");
         assert!(e.to_string().contains(says), "'{e}' should say '{says}'");
     }
+    // the optional columns are checked as the required ones
+    for (column, k) in [
+        ("ankle_dorsiflexion_deg", 3),
+        ("pelvis_tilt_deg", 4),
+        ("trunk_tilt_deg", 5),
+    ] {
+        let rows: Vec<String> = good
+            .iter()
+            .enumerate()
+            .map(|(i, r)| {
+                format!("{r},1,2,3").replacen(
+                    ",1,2,3",
+                    if i == 9 { ",190,190,190" } else { ",1,2,3" },
+                    1,
+                )
+            })
+            .collect();
+        let text = file(
+            &format!("{header},ankle_dorsiflexion_deg,pelvis_tilt_deg,trunk_tilt_deg"),
+            &rows,
+        );
+        let e = parse_gait_csv(text.as_bytes(), None).unwrap_err();
+        // the first column at fault is the ankle; each in turn when the others are fine
+        if k == 3 {
+            assert_eq!(
+                (e.line, e.column.as_deref()),
+                (Some(12), Some(column)),
+                "{e}"
+            );
+        }
+        let only: Vec<String> = good
+            .iter()
+            .enumerate()
+            .map(|(i, r)| {
+                let mut v = vec!["1"; 3];
+                if i == 9 {
+                    v[k - 3] = "190";
+                }
+                format!("{r},{}", v.join(","))
+            })
+            .collect();
+        let text = file(
+            &format!("{header},ankle_dorsiflexion_deg,pelvis_tilt_deg,trunk_tilt_deg"),
+            &only,
+        );
+        let e = parse_gait_csv(text.as_bytes(), None).unwrap_err();
+        assert_eq!(
+            (e.line, e.column.as_deref()),
+            (Some(12), Some(column)),
+            "{e}"
+        );
+        assert!(e.message.contains("±180"), "{e}");
+    }
+    // no more than 20 % of the cycle between two samples, across heel strike too
+    let spaced = |pct: &[f64]| {
+        pct.iter()
+            .map(|p| format!("{p},{},{}", 20.0 * (p / 15.9).sin(), 30.0))
+            .collect::<Vec<_>>()
+    };
+    let inside: Vec<f64> = (0..12)
+        .map(|i| 4.0 * i as f64)
+        .chain((0..12).map(|i| 70.0 + 2.5 * i as f64))
+        .collect();
+    let e = parse_gait_csv(file(header, &spaced(&inside)).as_bytes(), None).unwrap_err();
+    assert_eq!(
+        (e.line, e.column.as_deref()),
+        (Some(14), Some("cycle_pct")),
+        "{e}"
+    );
+    assert!(
+        e.message
+            .contains("26% of the cycle without a sample after 44%"),
+        "{e}"
+    );
+    let across: Vec<f64> = (0..20).map(|i| 12.0 + 4.0 * i as f64).collect();
+    let e = parse_gait_csv(file(header, &spaced(&across)).as_bytes(), None).unwrap_err();
+    assert!(
+        e.message
+            .contains("24% of the cycle without a sample after 88%"),
+        "{e}"
+    );
+    let just: Vec<f64> = (0..21).map(|i| 10.0 + 4.0 * i as f64).collect();
+    assert!(
+        parse_gait_csv(file(header, &spaced(&just)).as_bytes(), None).is_ok(),
+        "a gap of 20 % is allowed"
+    );
     // invalid UTF-8
     let mut bytes = file(header, &good).into_bytes();
     bytes.extend_from_slice(b"\xff\xfe,1,2\n");
@@ -548,4 +634,47 @@ fn the_shipped_gait_is_found_by_name_and_checked_in_a_configuration() {
     let direct = GaitCheck::of(&gait_of(&config), &model, &config.feasibility);
     assert_eq!(GaitCheck::of_measured(&config), Some(direct));
     assert_eq!(GaitCheck::of_measured(&Config::default()), None);
+}
+
+/// The switch-height warning both ways: a knee straighter around heel strike leaves
+/// the swing ankle above the ground at the switch, one bent 10° more below it;
+/// each warning says which and names its number. The highest point is the maximum of
+/// the swing ankle's height over the step.
+#[test]
+fn the_switch_height_warns_above_and_below_the_ground() {
+    let bumped = |amplitude: f64| {
+        let mut t = schwartz();
+        for (k, p) in t.knee_flexion_deg.iter_mut().zip(&t.cycle_pct) {
+            let d = p.min(100.0 - p);
+            *k += amplitude * (-(d / 6.0).powi(2)).exp();
+        }
+        walking_table(&Config::default(), &t).unwrap()
+    };
+    let foot = FeasibilityParams::default();
+    // (straighter at heel strike, the shank tilted forward less: the ankle rises)
+    for (amplitude, word) in [(-20.0, "above"), (10.0, "below")] {
+        let config = bumped(amplitude);
+        let gait = gait_of(&config);
+        let check = GaitCheck::of(&gait, &config.model.build().unwrap(), &foot);
+        let h = check.switch_height_m;
+        assert!(h.abs() > 0.02, "{amplitude}: {h}");
+        assert_eq!(h > 0.0, word == "above", "{amplitude}: {h}");
+        let w = check
+            .warnings
+            .iter()
+            .find(|w| w.starts_with("switch height"))
+            .unwrap_or_else(|| panic!("{:?}", check.warnings));
+        assert!(w.contains(&format!("{:+.1} cm", 100.0 * h)), "{w}");
+        assert!(w.contains(&format!("cm {word} the ground")), "{w}");
+        // the highest point is the maximum over the step
+        let tc = gait.period();
+        let top = (0..=1000)
+            .map(|i| gait.reference(tc * i as f64 / 1000.0).swing_tip[1])
+            .fold(f64::NEG_INFINITY, f64::max);
+        assert_relative_eq!(check.highest_swing_ankle.height_m, top);
+    }
+    let paper = Config::default();
+    let check = GaitCheck::of(&gait_of(&paper), &paper.model.build().unwrap(), &foot);
+    assert_relative_eq!(check.highest_swing_ankle.height_m, 0.05, epsilon = 1e-9);
+    assert_relative_eq!(check.highest_swing_ankle.t_s, 0.5, epsilon = 1e-9);
 }
