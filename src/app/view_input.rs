@@ -146,7 +146,10 @@ impl GaitlabApp {
                 let compact = width > 0.0 && width < COMPACT_HUD_BELOW;
                 let hud = hud_lines(
                     self.shown_sample().as_ref(),
-                    l.applied.gait.period_s(),
+                    &HudGait {
+                        step_period_s: l.applied.gait.period_s(),
+                        keeps_rates: l.applied.gait.measured_source(),
+                    },
                     timeline,
                     compact,
                 );
@@ -196,16 +199,38 @@ pub enum HudMode {
     Replay,
 }
 
+/// What the HUD needs of the gait walked.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct HudGait {
+    /// T_c, s.
+    pub step_period_s: f64,
+    /// Whether the rates carry across the switch (a measured gait) or are reset.
+    pub keeps_rates: bool,
+}
+
+/// A joint error in degrees for the HUD, 7 characters: three decimals, and below
+/// 0.0005° (where they would read 0.000 or −0.000) two significant digits.
+pub fn hud_error_deg(v: f64) -> String {
+    if v == 0.0 {
+        format!("{:>7}", "0.000")
+    } else if v.abs() < 5e-4 {
+        format!("{v:+.1e}")
+    } else {
+        format!("{v:+7.3}")
+    }
+}
+
 /// The HUD's lines for `sample` (none before the first): the time and step, the
 /// phase (and, for 0.3 s after each step change, what the relabeling of eq. 13 did),
 /// and each joint's error. `compact` drops the joints' names and shortens the
 /// phase, for a narrow viewport; the numbers are the same.
 pub fn hud_lines(
     sample: Option<&crate::sim::Sample>,
-    step_period_s: f64,
+    gait: &HudGait,
     mode: HudMode,
     compact: bool,
 ) -> Vec<String> {
+    let step_period_s = gait.step_period_s;
     let mut hud = vec![format!(
         "t {:.3} s  step {}",
         sample.map_or(0.0, |s| s.t_s),
@@ -230,11 +255,15 @@ pub fn hud_lines(
         hud.push(if compact {
             "relabeled (eq. 13)".into()
         } else {
-            "relabeled (eq. 13): legs swap, q̇ reset".into()
+            if gait.keeps_rates {
+                "relabeled (eq. 13): legs swap, rates kept".into()
+            } else {
+                "relabeled (eq. 13): legs swap, rates reset".into()
+            }
         });
     }
     for i in 0..N {
-        let e = format!("e{i} {:+7.3}°", s.error[i].to_degrees());
+        let e = format!("e{i} {}°", hud_error_deg(s.error[i].to_degrees()));
         hud.push(if compact {
             e
         } else {
@@ -248,6 +277,42 @@ pub fn hud_lines(
 mod tests {
     use super::*;
 
+    const PAPER: HudGait = HudGait {
+        step_period_s: 1.0,
+        keeps_rates: false,
+    };
+
+    /// An error too small for three decimals reads in two significant digits, never
+    /// −0.000 (issue 21.1).
+    #[test]
+    fn tiny_errors_are_read_not_rounded_away() {
+        assert_eq!(hud_error_deg(0.0), "  0.000");
+        assert_eq!(hud_error_deg(-0.0), "  0.000");
+        assert_eq!(hud_error_deg(-1e-4), "-1.0e-4");
+        assert_eq!(hud_error_deg(3.2e-6), "+3.2e-6");
+        assert_eq!(hud_error_deg(0.705), " +0.705");
+        assert_eq!(hud_error_deg(-12.5), "-12.500");
+        for v in [1e-9, -1e-9, 4.9e-4, -4.9e-4, 5e-4, -5e-4] {
+            let t = hud_error_deg(v);
+            assert_eq!(t.chars().count(), 7, "{t}");
+            assert!(
+                t.trim_start().parse::<f64>().unwrap() != 0.0,
+                "{v} reads {t}"
+            );
+        }
+        // a measured gait keeps its rates at the switch, and says so
+        let mut s = crate::app::test_sample(3.1);
+        s.step = 3;
+        let measured = HudGait {
+            step_period_s: 1.0,
+            keeps_rates: true,
+        };
+        assert_eq!(
+            hud_lines(Some(&s), &measured, HudMode::Live, false)[2],
+            "relabeled (eq. 13): legs swap, rates kept"
+        );
+    }
+
     /// The HUD says the time, step, stance leg and each error; the compact lines say
     /// the same numbers in at most 22 characters, and the relabeling flashes for the
     /// first 0.3 s of each step after the first.
@@ -257,12 +322,12 @@ mod tests {
         s.step = 3;
         s.stance_leg = 1;
         s.error = [0.001, -0.002, 0.003, -0.004, 0.0123];
-        let long = hud_lines(Some(&s), 1.0, HudMode::Timeline, false);
-        let short = hud_lines(Some(&s), 1.0, HudMode::Timeline, true);
+        let long = hud_lines(Some(&s), &PAPER, HudMode::Timeline, false);
+        let short = hud_lines(Some(&s), &PAPER, HudMode::Timeline, true);
         assert_eq!(long[0], "t 3.100 s  step 4  · timeline");
         assert_eq!(long[1], "single support · stance leg B");
         assert_eq!(short[1], "stance leg B");
-        assert_eq!(long[2], "relabeled (eq. 13): legs swap, q̇ reset");
+        assert_eq!(long[2], "relabeled (eq. 13): legs swap, rates reset");
         assert_eq!(short[2], "relabeled (eq. 13)");
         assert_eq!(long[7], "e4  +0.705°  swing knee");
         assert_eq!(short[7], "e4  +0.705°");
@@ -279,16 +344,16 @@ mod tests {
         );
         // past 0.3 s into the step, or in the first step, no flash
         s.t_s = 3.31;
-        assert_eq!(hud_lines(Some(&s), 1.0, HudMode::Live, true).len(), 7);
+        assert_eq!(hud_lines(Some(&s), &PAPER, HudMode::Live, true).len(), 7);
         s.step = 0;
         s.t_s = 0.1;
         assert_eq!(
-            hud_lines(Some(&s), 1.0, HudMode::Replay, true)[0],
+            hud_lines(Some(&s), &PAPER, HudMode::Replay, true)[0],
             "t 0.100 s  step 1  · replay"
         );
-        assert_eq!(hud_lines(Some(&s), 1.0, HudMode::Live, true).len(), 7);
+        assert_eq!(hud_lines(Some(&s), &PAPER, HudMode::Live, true).len(), 7);
         assert_eq!(
-            hud_lines(None, 1.0, HudMode::Live, false),
+            hud_lines(None, &PAPER, HudMode::Live, false),
             ["t 0.000 s  step 1"]
         );
     }
