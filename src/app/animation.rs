@@ -196,12 +196,25 @@ pub fn animation_form_ui(ui: &mut egui::Ui, form: &mut AnimationForm) -> bool {
     ui.button("Export").clicked()
 }
 
-/// File > Export animation: the form, whether it is open, the clip being rendered.
+/// File > Export animation: the form, whether it is open, the clip being rendered,
+/// and the file it asks about replacing.
 #[derive(Default)]
 pub(super) struct AnimationWindow {
     form: AnimationForm,
     open: bool,
     job: Option<AnimationJob>,
+    replace: Option<PathBuf>,
+}
+
+/// What Export does with the file at `path`: start, or first ask whether to replace
+/// it (it exists and the user has not said yes to this very path), as the PNG and
+/// CSV exports do.
+pub(super) fn ask_before_writing(
+    path: &std::path::Path,
+    exists: bool,
+    agreed: Option<&std::path::Path>,
+) -> bool {
+    exists && agreed != Some(path)
 }
 
 impl AppWindow for AnimationWindow {
@@ -258,17 +271,41 @@ impl AppWindow for AnimationWindow {
         }
         let mut open = true;
         let mut export = false;
+        let mut path = PathBuf::from(self.form.path.trim());
+        if path.is_relative() {
+            path = PathBuf::from(app.export_dir).join(path);
+        }
+        let asking = self.replace.clone().filter(|p| *p == path);
         egui::Window::new(self.title())
             .constrain_to(app.area)
             .open(&mut open)
             .resizable(false)
             .show(ctx, |ui| {
                 export = animation_form_ui(ui, &mut self.form);
+                if let Some(p) = &asking {
+                    ui.colored_label(
+                        egui::Color32::from_rgb(230, 159, 0),
+                        format!("{} exists.", p.display()),
+                    );
+                    ui.horizontal(|ui| {
+                        if ui.button("Replace it").clicked() {
+                            export = true;
+                        }
+                        if ui.button("Keep it").clicked() {
+                            self.replace = None;
+                        }
+                    });
+                }
             });
         self.open = open;
         if !export {
             return;
         }
+        if ask_before_writing(&path, path.exists(), asking.as_deref()) {
+            self.replace = Some(path);
+            return;
+        }
+        self.replace = None;
         let palette = if app.settings.dark {
             crate::render::Palette::DARK
         } else {
@@ -278,10 +315,6 @@ impl AppWindow for AnimationWindow {
         match checked {
             Err(e) => app.say(format!("cannot export the animation: {e}"), true),
             Ok((opts, run)) => {
-                let mut path = PathBuf::from(self.form.path.trim());
-                if path.is_relative() {
-                    path = PathBuf::from(app.export_dir).join(path);
-                }
                 let repaint = ctx.clone();
                 match AnimationJob::start(run, opts, path, move || repaint.request_repaint()) {
                     Ok(job) => {
@@ -292,5 +325,36 @@ impl AppWindow for AnimationWindow {
                 }
             }
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Like PNG and CSV, the GIF asks before it replaces a file, once per path: a yes
+    /// to one path is not a yes to another (issue 21.7).
+    #[test]
+    fn the_gif_asks_before_replacing_a_file() {
+        let (a, b) = (
+            std::path::Path::new("/x/walk.gif"),
+            std::path::Path::new("/x/other.gif"),
+        );
+        assert!(
+            !ask_before_writing(a, false, None),
+            "a new file is written at once"
+        );
+        assert!(
+            ask_before_writing(a, true, None),
+            "an existing one is asked about"
+        );
+        assert!(
+            !ask_before_writing(a, true, Some(a)),
+            "then replaced when agreed"
+        );
+        assert!(
+            ask_before_writing(b, true, Some(a)),
+            "a yes to another path is not one"
+        );
     }
 }
