@@ -18,4 +18,20 @@ pub(super) struct Automation {
     pub soak: Option<Soak>,
     /// Whether the parameters and settings are remembered on exit.
     pub persist: bool,
+    /// gaitlab's own work in each frame, s, by part ([`FRAME_PARTS`]), and eframe's
+    /// own count of the frame's CPU time (the app's `ui` and egui's tessellation).
+    pub frame_parts: Vec<([f64; FRAME_PARTS.len()], Option<f32>)>,
+}
+
+/// The parts of gaitlab's own work in a frame that `--bench-frames` times: the
+/// panels (menu, status bar, controls), the plots, the viewport's scene (its input,
+/// HUD and painting), the windows, and the whole `ui` (the rest is egui's and the
+/// renderer's: tessellation, rasterization).
+pub const FRAME_PARTS: [&str; 5] = ["panels", "plots", "viewport", "windows", "all of ui"];
+
+/// Median and 95th percentile of `values` (not empty).
+pub fn median_p95(values: &mut [f64]) -> (f64, f64) {
+    values.sort_by(f64::total_cmp);
+    let q = |p: f64| values[((values.len() as f64 - 1.0) * p).round() as usize];
+    (q(0.5), q(0.95))
 }

@@ -232,6 +232,7 @@ impl GaitlabApp {
             automation: Automation {
                 script_stage: 0,
                 frame_times: Vec::new(),
+                frame_parts: Vec::new(),
                 last_frame: None,
                 soak,
                 persist: !scripted,
@@ -263,8 +264,11 @@ impl GaitlabApp {
 }
 
 impl eframe::App for GaitlabApp {
-    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
+        let started = Instant::now();
+        let mut parts = [0.0; automation::FRAME_PARTS.len()];
+        let timed = |t: Instant| t.elapsed().as_secs_f64();
         self.record_frame_time();
         self.sync_from_sim();
         if let Some(status) = self.link.latest.as_ref().map(|l| l.status.clone()) {
@@ -288,6 +292,7 @@ impl eframe::App for GaitlabApp {
             }
         }
         let fps = self.fps();
+        let t = Instant::now();
         let menu = egui::Panel::top("menu").show(ui, |ui| self.menu_bar(ui));
         self.layout.windows_area = ctx.content_rect().with_min_y(menu.response.rect.bottom());
         egui::Panel::bottom("status").show(ui, |ui| self.status_bar(ui, fps));
@@ -307,6 +312,8 @@ impl eframe::App for GaitlabApp {
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui));
             });
+        parts[0] = timed(t);
+        let t = Instant::now();
         // the plots take a fraction of the window (0.4 at first; dragging the split
         // changes it) and keep it when the window is resized: a resize opens the panel
         // afresh at the remembered fraction
@@ -331,6 +338,8 @@ impl eframe::App for GaitlabApp {
             self.settings.plots_fraction =
                 (plots.response.rect.height() / content_h).clamp(0.2, 0.7);
         }
+        parts[1] = timed(t);
+        let t = Instant::now();
         let input = self.figure_input();
         let (hud, warning) = self.hud();
         let labels = self.run_labels();
@@ -345,10 +354,19 @@ impl eframe::App for GaitlabApp {
                 &labels,
             );
         });
+        parts[2] = timed(t);
+        let t = Instant::now();
         self.draw_windows(&ctx);
+        parts[3] = timed(t);
         self.run_script(&ctx);
         self.run_bench(&ctx);
         self.run_soak(&ctx);
+        parts[4] = timed(started);
+        if self.options.bench_frames.is_some() {
+            self.automation
+                .frame_parts
+                .push((parts, frame.info().cpu_usage));
+        }
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {

@@ -106,6 +106,8 @@ impl GaitlabApp {
             print_frame_stats(
                 &self.automation.frame_times[self.automation.frame_times.len() - n..],
             );
+            let parts = &self.automation.frame_parts;
+            print_part_stats(&parts[parts.len().saturating_sub(n)..]);
             if let Some(l) = &self.link.latest {
                 println!(
                     "simulation: real-time factor {:.1} (t = {:.2} s simulated)",
@@ -116,6 +118,37 @@ impl GaitlabApp {
             ctx.send_viewport_cmd(egui::ViewportCommand::Close);
         }
         ctx.request_repaint();
+    }
+}
+
+/// Prints the median and 95th percentile of gaitlab's own work per frame, whole and
+/// by part, and eframe's count of the frame's CPU time.
+pub fn print_part_stats(parts: &[([f64; super::automation::FRAME_PARTS.len()], Option<f32>)]) {
+    use super::automation::{FRAME_PARTS, median_p95};
+    if parts.is_empty() {
+        return;
+    }
+    let column = |k: usize| -> Vec<f64> { parts.iter().map(|p| p.0[k] * 1000.0).collect() };
+    let (all, all95) = median_p95(&mut column(FRAME_PARTS.len() - 1));
+    let each: Vec<String> = (0..FRAME_PARTS.len() - 1)
+        .map(|k| {
+            let (m, p) = median_p95(&mut column(k));
+            format!("{} {m:.2} (p95 {p:.2})", FRAME_PARTS[k])
+        })
+        .collect();
+    println!(
+        "gaitlab's own work per frame (its ui): median {all:.2} ms  p95 {all95:.2} ms; by part, ms: {}",
+        each.join(", ")
+    );
+    let mut cpu: Vec<f64> = parts
+        .iter()
+        .filter_map(|p| p.1.map(|c| f64::from(c) * 1000.0))
+        .collect();
+    if !cpu.is_empty() {
+        let (m, p) = median_p95(&mut cpu);
+        println!(
+            "eframe's CPU time per frame (ui + tessellation): median {m:.2} ms  p95 {p:.2} ms"
+        );
     }
 }
 

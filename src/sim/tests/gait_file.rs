@@ -137,7 +137,7 @@ fn bad_files_are_refused_with_the_line_and_the_column() {
             .iter()
             .enumerate()
             .map(|(i, r)| {
-                let mut v = vec!["1"; 3];
+                let mut v = ["1"; 3];
                 if i == 9 {
                     v[k - 3] = "190";
                 }
