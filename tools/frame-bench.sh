@@ -14,6 +14,7 @@ n="${2:-300}"
 shift $(( $# > 2 ? 2 : $# ))
 bin="$root/target/$profile"
 export HOME="$(mktemp -d)" XDG_RUNTIME_DIR="$(mktemp -d)"
+rm -f /tmp/.X79-lock
 Xvfb :79 -screen 0 1280x800x24 >/dev/null 2>&1 &
 xvfb=$!
 trap 'kill $xvfb' EXIT

@@ -110,7 +110,10 @@ pub fn viewport_ui(
         view.look_x_m = input.actual.map(|a| a.pose.hip[0]).unwrap_or(0.0);
     }
     let camera = view.camera(size, lanes_m);
-    let scene = build_scene(input, &settings.overlays, camera, size, &palette);
+    let mut scene = build_scene(input, &settings.overlays, camera, size, &palette);
+    if settings.presenter {
+        scene.thicken(super::panels::PRESENTER_LINES);
+    }
     // world -> screen points
     let to_screen = camera.world_to_pixels(size);
     let screen = |p: [f64; 2]| {

@@ -56,6 +56,14 @@ impl Scene {
         });
     }
 
+    /// Every capsule `factor` times as wide (presenter mode's thicker lines, arcs and
+    /// rings on a projector).
+    pub fn thicken(&mut self, factor: f32) {
+        for c in &mut self.capsules {
+            c.radius_px *= factor;
+        }
+    }
+
     /// Adds a disc.
     pub fn disc(&mut self, c: impl Into<DVec2>, radius_px: f32, color: Rgba) {
         let c = c.into();
@@ -87,4 +95,24 @@ fn segments(points: &[[f64; 2]]) -> impl Iterator<Item = (DVec2, DVec2)> + '_ {
         .windows(2)
         .map(|w| (DVec2::from(w[0]), DVec2::from(w[1])))
         .filter(|(a, b)| a.is_finite() && b.is_finite())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Presenter mode's thicker lines: every capsule wider by the factor, nothing
+    /// moved.
+    #[test]
+    fn thicken_widens_every_capsule_in_place() {
+        let mut s = Scene::new([0.0; 4], Camera::follow(0.0, [800.0, 400.0]));
+        s.line([0.0, 0.0], [1.0, 0.0], 1.5, [1.0; 4]);
+        s.disc([0.5, 0.5], 4.0, [1.0; 4]);
+        let before = s.clone();
+        s.thicken(1.6);
+        for (a, b) in s.capsules.iter().zip(&before.capsules) {
+            assert_eq!(a.radius_px, b.radius_px * 1.6);
+            assert_eq!((a.a_m, a.b_m, a.color), (b.a_m, b.b_m, b.color));
+        }
+    }
 }

@@ -21,5 +21,5 @@ pub use gait::gait_ui;
 pub use measured_gait::{CURVE_COLORS, GaitView, gait_source_ui, measured_gait_ui};
 pub use model::model_ui;
 pub use plant::plant_ui;
-pub use settings::UiSettings;
+pub use settings::{PRESENTER_LINES, UiSettings};
 pub use widgets::{angle_deg, number, number_marked};

@@ -108,6 +108,8 @@ impl Default for UiSettings {
 
 /// The UI scale presenter mode sets.
 pub const PRESENTER_SCALE: f32 = 1.4;
+/// How much wider the viewport's lines, arcs and rings are in presenter mode.
+pub const PRESENTER_LINES: f32 = 1.6;
 
 impl UiSettings {
     /// After the presenter checkbox changed: on, the scale becomes
