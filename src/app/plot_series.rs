@@ -30,14 +30,27 @@ pub(super) fn series(points: &[&Sample], f: impl Fn(&Sample) -> f64) -> PlotPoin
 /// sequence, and the time cursor drawn on every plot of the panel at once.
 /// A short plot labels its y axis more densely ([`y_label_rule`]).
 pub(super) fn time_plot<'a>(id: &'a str, y_label: &'a str, height: f32) -> Plot<'a> {
-    let (label_factor, spacing) = y_label_rule(height);
+    labelled_plot(id, "t [s]", y_label, height, y_label_rule(height))
+        .link_cursor(egui::Id::unique("gaitlab time cursor"), [true, false])
+}
+
+/// A plot with the app's axes: both labelled, ticks on the 1-2-5 sequence written by
+/// [`tick_label`], the y labels as dense as `rule` says ([`y_label_rule`]).
+pub(crate) fn labelled_plot<'a>(
+    id: &'a str,
+    x_label: &'a str,
+    y_label: &'a str,
+    height: f32,
+    rule: (f64, std::ops::RangeInclusive<f32>),
+) -> Plot<'a> {
+    let (label_factor, spacing) = rule;
     let y_axis = egui_plot::AxisHints::new_y()
         .label(y_label)
         .min_thickness(48.0)
         .label_spacing(spacing)
         .formatter(|m, _| tick_label(m.value, m.step_size));
     let x_axis = egui_plot::AxisHints::new_x()
-        .label("t [s]")
+        .label(x_label)
         .formatter(|m, _| tick_label(m.value, m.step_size));
     Plot::new(id)
         .height(height)
@@ -50,7 +63,6 @@ pub(super) fn time_plot<'a>(id: &'a str, y_label: &'a str, height: f32) -> Plot<
         .custom_x_axes(vec![x_axis])
         .custom_y_axes(vec![y_axis])
         .allow_scroll(false)
-        .link_cursor(egui::Id::unique("gaitlab time cursor"), [true, false])
 }
 
 /// A plot's right-click menu asks for a file.

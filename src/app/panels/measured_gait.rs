@@ -3,7 +3,7 @@
 //! gait laid over them in one click, and what the gait asks of the pinned-foot model.
 
 use egui::{Color32, RichText, Ui};
-use egui_plot::{Line, LineStyle, Plot, PlotPoints, Points, VLine};
+use egui_plot::{Line, LineStyle, PlotPoints, Points, VLine};
 
 use crate::sim::gait::GaitSource;
 use crate::sim::measured::check::{PENETRATION_LIMIT_M, SWITCH_HEIGHT_LIMIT_M};
@@ -196,7 +196,7 @@ fn samples_line(ui: &mut Ui, table: &GaitTable) {
 }
 
 fn curves_plot(ui: &mut Ui, w: &Worked, overlay: bool, leg_a_pct: Option<f64>) {
-    use crate::app::plot_values::{SHORT_PLOT, grid_steps, tick_label, y_label_rule};
+    use crate::app::plot_values::{SHORT_PLOT, y_label_rule};
     // the key above the plot (a legend inside it would cover the curves)
     ui.horizontal_wrapped(|ui| {
         ui.spacing_mut().item_spacing.x = 10.0;
@@ -211,66 +211,53 @@ fn curves_plot(ui: &mut Ui, w: &Worked, overlay: bool, leg_a_pct: Option<f64>) {
             ui.label(RichText::new("grey line: leg A now").small());
         }
     });
-    let height = 170.0;
     // the short plots' denser labels: at least three on each axis
-    let (label_factor, spacing) = y_label_rule(SHORT_PLOT - 1.0);
-    let y_axis = egui_plot::AxisHints::new_y()
-        .label("angle [°]")
-        .min_thickness(40.0)
-        .label_spacing(spacing)
-        .formatter(|m, _| tick_label(m.value, m.step_size));
-    let x_axis = egui_plot::AxisHints::new_x()
-        .label("cycle of leg A [%]")
-        .formatter(|m, _| tick_label(m.value, m.step_size));
+    let rule = y_label_rule(SHORT_PLOT - 1.0);
     let table = w.key.0.table.as_ref();
-    Plot::new("measured gait curves")
-        .height(height)
-        .x_grid_spacer(egui_plot::uniform_grid_spacer(|g| {
-            grid_steps(g.base_step_size, 10.0)
-        }))
-        .y_grid_spacer(egui_plot::uniform_grid_spacer(move |g| {
-            grid_steps(g.base_step_size, label_factor)
-        }))
-        .custom_x_axes(vec![x_axis])
-        .custom_y_axes(vec![y_axis])
-        .include_x(0.0)
-        .include_x(100.0)
-        .allow_scroll(false)
-        .show(ui, |plot| {
-            for (k, points) in &w.curves {
-                let (column, name, color) = CURVE_COLORS[*k];
+    crate::app::plot_series::labelled_plot(
+        "measured gait curves",
+        "cycle of leg A [%]",
+        "angle [°]",
+        170.0,
+        rule,
+    )
+    .include_x(0.0)
+    .include_x(100.0)
+    .show(ui, |plot| {
+        for (k, points) in &w.curves {
+            let (column, name, color) = CURVE_COLORS[*k];
+            plot.line(
+                Line::new(name, PlotPoints::new(points.clone()))
+                    .color(color)
+                    .width(2.0),
+            );
+            if let Some(t) = table
+                && let Some(values) = t.column(column)
+            {
+                let dots: Vec<[f64; 2]> = t
+                    .cycle_pct
+                    .iter()
+                    .zip(values)
+                    .map(|(p, v)| [*p, *v])
+                    .collect();
+                plot.points(Points::new(name, dots).color(color).radius(2.5));
+            }
+        }
+        if overlay {
+            for (k, points) in &w.paper {
+                let (_, name, color) = CURVE_COLORS[*k];
                 plot.line(
-                    Line::new(name, PlotPoints::new(points.clone()))
-                        .color(color)
-                        .width(2.0),
+                    Line::new(format!("paper's {name}"), PlotPoints::new(points.clone()))
+                        .color(color.gamma_multiply(0.8))
+                        .style(LineStyle::dashed_loose())
+                        .width(1.5),
                 );
-                if let Some(t) = table
-                    && let Some(values) = t.column(column)
-                {
-                    let dots: Vec<[f64; 2]> = t
-                        .cycle_pct
-                        .iter()
-                        .zip(values)
-                        .map(|(p, v)| [*p, *v])
-                        .collect();
-                    plot.points(Points::new(name, dots).color(color).radius(2.5));
-                }
             }
-            if overlay {
-                for (k, points) in &w.paper {
-                    let (_, name, color) = CURVE_COLORS[*k];
-                    plot.line(
-                        Line::new(format!("paper's {name}"), PlotPoints::new(points.clone()))
-                            .color(color.gamma_multiply(0.8))
-                            .style(LineStyle::dashed_loose())
-                            .width(1.5),
-                    );
-                }
-            }
-            if let Some(p) = leg_a_pct {
-                plot.vline(VLine::new("leg A now", p).color(ui_gray()).width(1.5));
-            }
-        });
+        }
+        if let Some(p) = leg_a_pct {
+            plot.vline(VLine::new("leg A now", p).color(ui_gray()).width(1.5));
+        }
+    });
 }
 
 fn check_ui(ui: &mut Ui, c: &GaitCheck) {
