@@ -367,9 +367,9 @@ pub struct Summary {
     #[serde(skip_serializing_if = "Option::is_none")]
     pub feasibility: Option<FeasibilityReport>,
     /// What the measured gait asks of the pinned-foot model (runs of a measured gait
-    /// only; [`crate::sim::measured::check`]).
+    /// only; [`crate::sim::gait_check`]).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub gait: Option<crate::sim::measured::GaitCheck>,
+    pub gait: Option<crate::sim::gait_check::GaitCheck>,
     /// What the adaptive law learnt: initial, final and true value of every estimate
     /// (adaptive runs only).
     #[serde(skip_serializing_if = "Option::is_none")]
@@ -452,7 +452,7 @@ impl Summary {
             hip_x_end_m: last.map(|s| s.hip_world[0]).unwrap_or(f64::NAN),
             joints: crate::sim::JOINT_NAMES,
             feasibility: None,
-            gait: crate::sim::measured::GaitCheck::of_measured(config),
+            gait: crate::sim::gait_check::GaitCheck::of_measured(config),
             adaptive: match (first, last) {
                 (Some(a), Some(b)) if config.controller.kind == ControllerKind::Adaptive => {
                     crate::sim::estimates::EstimateReport::new(config, a, b).ok()

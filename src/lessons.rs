@@ -188,7 +188,8 @@ impl Lesson {
                 ))
             })?
             .map_err(|e| ConfigError::Syntax(format!("gait = \"{name}\": {e}")))?;
-        crate::sim::measured::walking_table(&config, &gait)
+        config
+            .walking_table(&gait)
             .map_err(|error| ConfigError::Invalid { line: None, error })
     }
 }

@@ -1026,9 +1026,9 @@ fn a_short_plots_panel_folds_its_controls() {
 #[test]
 fn the_gait_panel_shows_a_measured_gait_and_its_warning() {
     use gaitlab::sim::gait::GaitSource;
-    use gaitlab::sim::measured::{builtin_gait, walking_table};
+    use gaitlab::sim::measured::builtin_gait;
     let table = builtin_gait("schwartz2008-free").unwrap().unwrap();
-    let person = walking_table(&Config::default(), &table).unwrap();
+    let person = Config::default().walking_table(&table).unwrap();
     let mut harness = Harness::new_ui_state(
         |ui, (c, view, switched): &mut (Config, panels::GaitView, bool)| {
             *switched |= panels::gait_source_ui(ui, &mut c.gait);

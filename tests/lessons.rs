@@ -342,7 +342,7 @@ fn lesson_9_a_persons_gait_needs_more_ankle_torque_and_breaks_the_pinned_foot() 
         peak_ankle(&person),
         peak_ankle(&paper)
     );
-    let check = sim::measured::GaitCheck::of_measured(&c).unwrap();
+    let check = sim::gait_check::GaitCheck::of_measured(&c).unwrap();
     assert!(
         check.switch_height_m < 0.0 && check.penetration_m > 0.005,
         "{check:?}"

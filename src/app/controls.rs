@@ -65,7 +65,7 @@ impl GaitlabApp {
                 // another gait or another step time: walked from its start
                 if switched || self.link.config.gait.period_s() != period {
                     let mut config = self.link.config.clone();
-                    match crate::sim::measured::start_on_gait(&mut config) {
+                    match config.start_on_gait() {
                         Ok(()) => self.load_config(config, "the gait, from its start"),
                         Err(e) => self.say(format!("not applied: {e}"), true),
                     }

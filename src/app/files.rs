@@ -306,7 +306,7 @@ impl GaitlabApp {
     /// Walks the measured gait of a CSV file on the current model and controller (a
     /// file with no cycle time takes [`DEFAULT_CYCLE_S`], and says so).
     pub(super) fn import_gait_file(&mut self, path: &Path) {
-        use crate::sim::measured::{parse_gait_csv, walking_table};
+        use crate::sim::measured::parse_gait_csv;
         let bytes = match std::fs::read(path) {
             Ok(b) => b,
             Err(e) => return self.say(format!("cannot read {}: {e}", path.display()), true),
@@ -330,7 +330,7 @@ impl GaitlabApp {
                 .map(|n| n.to_string_lossy().into_owned())
                 .unwrap_or_default();
         }
-        match walking_table(&self.link.config, &table) {
+        match self.link.config.walking_table(&table) {
             Ok(c) => {
                 self.load_config(c, &format!("the gait of {}{note}", path.display()));
                 self.gait_view.1 = true;

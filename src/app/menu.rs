@@ -163,7 +163,7 @@ impl GaitlabApp {
             .unwrap_or_else(|| Err(format!("no gait {name}")))
             .and_then(|t| {
                 let base = Config::preset("case2-smc").map_err(|e| e.to_string())?;
-                crate::sim::measured::walking_table(&base, &t).map_err(|e| e.to_string())
+                base.walking_table(&t).map_err(|e| e.to_string())
             });
         match built {
             Ok(c) => {

@@ -9,9 +9,8 @@ use anyhow::{Context, Result};
 
 use super::UsageError;
 use crate::export::write_atomically;
-use crate::sim::measured::{
-    GaitCheck, GaitTable, clinical_table, parse_gait_csv, walking_table, write_gait_csv,
-};
+use crate::sim::gait_check::GaitCheck;
+use crate::sim::measured::{GaitTable, parse_gait_csv, write_gait_csv};
 use crate::sim::{Config, JOINT_NAMES, N};
 
 /// The subcommands.
@@ -123,7 +122,8 @@ pub(crate) fn configure(args: &GaitFileArgs) -> Result<(GaitTable, Config)> {
     let file =
         parse_gait_csv(&bytes, args.cycle_s).map_err(|e| UsageError(format!("{path}: {e}")))?;
     let base = base_config(args.base.as_deref())?;
-    let config = walking_table(&base, &file)
+    let config = base
+        .walking_table(&file)
         .map_err(|e| UsageError(format!("{path}: the model cannot walk it: {e}")))?;
     Ok((file, config))
 }
@@ -275,7 +275,7 @@ fn export(args: &ExportArgs) -> Result<ExitCode> {
     let config = export_config(args)?;
     let model = config.model.build()?;
     let gait = config.gait.build(&model)?;
-    let table = clinical_table(&gait, args.samples);
+    let table = gait.clinical_table(args.samples);
     let what = match &config.gait.table {
         Some(t) if gait.measured().is_some() && !t.source.is_empty() => {
             format!("the measured gait of {}", t.source)

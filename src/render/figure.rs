@@ -384,7 +384,7 @@ pub fn build_scene(
                 overlays.joint_angles,
                 torques,
                 px,
-                palette,
+                [palette.angle, palette.torque, palette.disturbance],
             );
         }
     }

@@ -21,9 +21,8 @@
 
 use glam::DVec2;
 
-use super::figure::Palette;
 use super::pose::WorldPose;
-use super::scene::Scene;
+use super::scene::{Rgba, Scene};
 use gaitlab_sim::N;
 
 /// The torque at which an indicator is half of its full 300°, N·m.
@@ -107,10 +106,10 @@ pub fn add_joint_overlays(
     angles: bool,
     torque: Option<(&[f64; N], &[f64; N])>,
     px: f64,
-    palette: &Palette,
+    colors: [Rgba; 3],
 ) {
-    let (angle_color, torque_color, disturbance_color) =
-        (palette.angle, palette.torque, palette.disturbance);
+    // the palette's angle, torque and disturbance colours
+    let [angle_color, torque_color, disturbance_color] = colors;
     let arcs = joint_arcs(pose);
     if angles {
         for a in &arcs {

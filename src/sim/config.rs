@@ -13,7 +13,8 @@ use super::disturbance::DisturbanceParams;
 use super::error::ParamError;
 use super::feasibility::FeasibilityParams;
 use super::gait::Gait;
-use super::gait::GaitParams;
+use super::gait::{GaitParams, GaitSource};
+use super::measured::GaitTable;
 use super::model::BipedModel;
 use super::model::ModelParams;
 use super::params::{SimParams, substeps_per_step};
@@ -133,6 +134,29 @@ impl Config {
             plant,
             reference: OnceLock::new(),
         })
+    }
+
+    /// This configuration walking the measured gait `table`: `gait.source =
+    /// "table"`, the samples in `gait.table` (T_c = half its cycle time), and the walk
+    /// starting on its gait ([`Self::start_on_gait`]). The other gait fields are kept
+    /// (they are read again when `source` goes back to `"polynomial"`).
+    pub fn walking_table(&self, table: &GaitTable) -> Result<Config, ParamError> {
+        let mut config = self.clone();
+        config.gait.source = GaitSource::Table;
+        config.gait.table = Some(table.clone());
+        config.start_on_gait()?;
+        Ok(config)
+    }
+
+    /// Sets the initial state to the start of the gait:
+    /// `simulation.initial_q_deg` = q_d(0), `initial_q_dot_radps` = q̇_d(0).
+    pub fn start_on_gait(&mut self) -> Result<(), ParamError> {
+        let model = self.model.build()?;
+        let gait = self.gait.build(&model)?;
+        let start = gait.reference(0.0);
+        self.simulation.initial_q_deg = start.q.map(f64::to_degrees);
+        self.simulation.initial_q_dot_radps = start.q_dot;
+        self.validate()
     }
 
     /// The configuration as TOML.

@@ -31,10 +31,12 @@ use super::error::ParamError;
 use super::gait_tolerances::{below_ground, breaks_period, spans_horizontally};
 use super::leg_ik::leg_ik_unchecked;
 pub use super::leg_ik::{IkFailure, LegAngles, MIN_KNEE_FLEXION_RAD, leg_ik};
+use super::measured::segments::clinical_from_q;
 use super::measured::{GaitTable, MeasuredGait};
-use super::model::{BipedModel, N, Pose, directions, pose_of_links};
+use super::model::{BipedModel, N, directions, pose_of_links};
 use super::params::STEP_PERIOD_RANGE_S;
 use super::poly::{Condition, Polynomial};
+pub use super::reference::Reference;
 
 /// How far X_F may be from the cubic's X_SL(T_F), in m.
 pub const X_F_TOLERANCE_M: f64 = 1e-3;
@@ -107,26 +109,6 @@ impl Default for GaitParams {
             table: None,
         }
     }
-}
-
-/// The desired motion at one instant.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Reference {
-    /// q_d in rad.
-    pub q: [f64; N],
-    /// q̇_d in rad/s.
-    pub q_dot: [f64; N],
-    /// q̈_d in rad/s².
-    pub q_ddot: [f64; N],
-    /// Hip position (X_hip, Y_hip) in the stance frame, m.
-    pub hip: [f64; 2],
-    /// Swing-tip position (X_SL, Y_SL) in the stance frame, m.
-    pub swing_tip: [f64; 2],
-    /// Knee flexion of the stance and swing legs, rad.
-    pub knee_flexion: [f64; 2],
-    /// The desired posture: the joints for q_d in the stance frame, m (as
-    /// [`BipedModel::pose`] gives them for θ of q_d, eq. 2 and 6).
-    pub pose: Pose,
 }
 
 /// Why a gait does not repeat from step to step ([`Gait::periodicity_defect`]).
@@ -202,9 +184,9 @@ impl GaitParams {
 }
 
 impl Gait {
-    /// Builds the gait of `params`: [`Self::polynomial_gait`] or, for
-    /// `source = "table"`, [`Self::measured_gait`]. A table is checked whichever the
-    /// source.
+    /// Builds the gait of `params`: the paper's polynomials (Section III, checked
+    /// along the path) or, for `source = "table"`, the measured table's splines. A
+    /// table is checked whichever the source.
     pub fn new(params: GaitParams, model: &BipedModel) -> Result<Self, ParamError> {
         if let Some(table) = &params.table {
             table.check().map_err(|d| {
@@ -253,6 +235,47 @@ impl Gait {
             Shape::Polynomial(_) => None,
             Shape::Measured(m) => Some(m),
         }
+    }
+
+    /// Any gait of the model as one leg's clinical cycle, `samples` instants from 0 % to
+    /// 100 % (at least 21): the leg that stands in step 0 gives 0-50 % (stance, hip
+    /// flexion = its thigh's σ, knee = q₁), the swing leg of the same step 50-100 % (the
+    /// gait is the same every step in the model's labels: hip = σ₄, knee = q₄). There is no
+    /// pelvis (tilt 0); the trunk column is written when the torso leans anywhere; the
+    /// ankle column only for a measured gait that had one.
+    pub fn clinical_table(&self, samples: usize) -> GaitTable {
+        let gait = self;
+        let samples = samples.max(21);
+        let tc = gait.period();
+        let mut table = GaitTable {
+            cycle_s: 2.0 * tc,
+            ..GaitTable::default()
+        };
+        for i in 0..samples {
+            let pct = 100.0 * i as f64 / (samples - 1) as f64;
+            let (leg, trunk) = if pct <= 50.0 {
+                let (stance, _, trunk) = clinical_from_q(&gait.reference(tc * pct / 50.0).q);
+                (stance, trunk)
+            } else {
+                let (_, swing, trunk) =
+                    clinical_from_q(&gait.reference(tc * (pct - 50.0) / 50.0).q);
+                (swing, trunk)
+            };
+            table.cycle_pct.push(pct);
+            table.hip_flexion_deg.push(leg.hip_flexion.to_degrees());
+            table.knee_flexion_deg.push(leg.knee_flexion.to_degrees());
+            table.trunk_tilt_deg.push(trunk.to_degrees());
+            if let Some(ankle) = gait
+                .measured()
+                .and_then(|m| m.column_at("ankle_dorsiflexion_deg", pct))
+            {
+                table.ankle_dorsiflexion_deg.push(ankle[0]);
+            }
+        }
+        if table.trunk_tilt_deg.iter().all(|v| v.abs() < 1e-12) {
+            table.trunk_tilt_deg.clear();
+        }
+        table
     }
 
     /// Whether the joint rates carry across the switch (eq. 13 applied to q̇ as to q):

@@ -6,8 +6,8 @@ use egui::{Color32, RichText, Ui};
 use egui_plot::{Line, LineStyle, PlotPoints, Points, VLine};
 
 use crate::sim::gait::GaitSource;
-use crate::sim::measured::check::{PENETRATION_LIMIT_M, SWITCH_HEIGHT_LIMIT_M};
-use crate::sim::measured::{GaitCheck, GaitTable, clinical_table};
+use crate::sim::gait_check::{GaitCheck, PENETRATION_LIMIT_M, SWITCH_HEIGHT_LIMIT_M};
+use crate::sim::measured::GaitTable;
 use crate::sim::{Config, FeasibilityParams, GaitParams, ModelParams};
 
 use super::widgets::number_marked;
@@ -104,7 +104,7 @@ fn work(config: &Config, key: (GaitParams, ModelParams, FeasibilityParams)) -> W
         .as_ref()
         .and_then(|m| GaitParams::default().build(m).ok())
         .map(|g| {
-            let t = clinical_table(&g, 201);
+            let t = g.clinical_table(201);
             [(0, &t.hip_flexion_deg), (1, &t.knee_flexion_deg)]
                 .into_iter()
                 .map(|(k, c)| {

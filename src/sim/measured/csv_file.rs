@@ -6,9 +6,7 @@ use std::fmt::Write as _;
 
 use thiserror::Error;
 
-use super::segments::clinical_from_q;
 use super::table::{COLUMNS, GaitTable, check_cycle_s};
-use crate::gait::Gait;
 
 /// A gait file that cannot be used: where (1-based line, column) and why.
 #[derive(Clone, Debug, PartialEq, Error)]
@@ -194,45 +192,6 @@ fn parse_number(field: &str) -> Result<f64, String> {
         Ok(v) => Err(format!("must be a finite number (got {v})")),
         Err(_) => Err(format!("not a number ('{field}')")),
     }
-}
-
-/// Any gait of the model as one leg's clinical cycle, `samples` instants from 0 % to
-/// 100 % (at least 21): the leg that stands in step 0 gives 0-50 % (stance, hip
-/// flexion = its thigh's σ, knee = q₁), the swing leg of the same step 50-100 % (the
-/// gait is the same every step in the model's labels: hip = σ₄, knee = q₄). There is no
-/// pelvis (tilt 0); the trunk column is written when the torso leans anywhere; the
-/// ankle column only for a measured gait that had one.
-pub fn clinical_table(gait: &Gait, samples: usize) -> GaitTable {
-    let samples = samples.max(21);
-    let tc = gait.period();
-    let mut table = GaitTable {
-        cycle_s: 2.0 * tc,
-        ..GaitTable::default()
-    };
-    for i in 0..samples {
-        let pct = 100.0 * i as f64 / (samples - 1) as f64;
-        let (leg, trunk) = if pct <= 50.0 {
-            let (stance, _, trunk) = clinical_from_q(&gait.reference(tc * pct / 50.0).q);
-            (stance, trunk)
-        } else {
-            let (_, swing, trunk) = clinical_from_q(&gait.reference(tc * (pct - 50.0) / 50.0).q);
-            (swing, trunk)
-        };
-        table.cycle_pct.push(pct);
-        table.hip_flexion_deg.push(leg.hip_flexion.to_degrees());
-        table.knee_flexion_deg.push(leg.knee_flexion.to_degrees());
-        table.trunk_tilt_deg.push(trunk.to_degrees());
-        if let Some(ankle) = gait
-            .measured()
-            .and_then(|m| m.column_at("ankle_dorsiflexion_deg", pct))
-        {
-            table.ankle_dorsiflexion_deg.push(ankle[0]);
-        }
-    }
-    if table.trunk_tilt_deg.iter().all(|v| v.abs() < 1e-12) {
-        table.trunk_tilt_deg.clear();
-    }
-    table
 }
 
 /// The file text of a table: `# cycle_s = …` (its cycle time), `comments` as `#` lines, the header and

@@ -21,8 +21,8 @@
 use super::spline::PeriodicSpline;
 use super::table::GaitTable;
 use crate::coords;
-use crate::gait::Reference;
 use crate::model::{N, UP, directions, pose_of_links};
+use crate::reference::Reference;
 
 use super::segments::theta_from_segments;
 

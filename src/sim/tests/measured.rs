@@ -6,12 +6,11 @@ use approx::assert_relative_eq;
 
 use gaitlab_sim::coords;
 use gaitlab_sim::gait::{Gait, GaitSource};
+use gaitlab_sim::gait_check::GaitCheck;
 use gaitlab_sim::measured::segments::{
     LegAngles, clinical_from_q, segments_of, theta_from_segments,
 };
-use gaitlab_sim::measured::{
-    GaitCheck, GaitTable, clinical_table, parse_gait_csv, walking_table, write_gait_csv,
-};
+use gaitlab_sim::measured::{GaitTable, parse_gait_csv, write_gait_csv};
 use gaitlab_sim::model::{BipedModel, N, directions, pose_of_links};
 use gaitlab_sim::{Config, ControllerKind, FeasibilityParams, Simulation};
 
@@ -22,7 +21,7 @@ fn schwartz() -> GaitTable {
 }
 
 fn schwartz_config() -> Config {
-    walking_table(&Config::default(), &schwartz()).unwrap()
+    Config::default().walking_table(&schwartz()).unwrap()
 }
 
 fn gait_of(config: &Config) -> Gait {
@@ -155,7 +154,7 @@ fn the_reference_is_twice_continuously_differentiable_across_the_switch() {
         .iter()
         .map(|p| 4.0 + 2.0 * (p / 100.0 * std::f64::consts::TAU).sin())
         .collect();
-    let config = walking_table(&Config::default(), &file).unwrap();
+    let config = Config::default().walking_table(&file).unwrap();
     let gait = gait_of(&config);
     let tc = gait.period();
     let (start, end) = (gait.reference(0.0), gait.reference(tc));
@@ -234,12 +233,12 @@ fn the_reference_is_twice_continuously_differentiable_across_the_switch() {
 fn export_then_import_gives_the_reference_back() {
     for config in [Config::default(), schwartz_config()] {
         let gait = gait_of(&config);
-        let table = clinical_table(&gait, 201);
+        let table = gait.clinical_table(201);
         let cycle_s = 2.0 * gait.period();
         let text = write_gait_csv(&table, &["a test".into()]);
         let file = parse_gait_csv(text.as_bytes(), None).unwrap();
         assert_relative_eq!(file.cycle_s, cycle_s);
-        let back = gait_of(&walking_table(&config, &file).unwrap());
+        let back = gait_of(&config.walking_table(&file).unwrap());
         let tc = gait.period();
         let mut worst = 0.0_f64;
         for i in 0..=1000 {
@@ -431,7 +430,7 @@ fn the_shipped_gait_is_found_by_name_and_checked_in_a_configuration() {
     assert_eq!(table.len(), 51);
     assert_relative_eq!(table.cycle_s, 1.066);
     assert!(builtin_gait("nobody").is_none());
-    let config = walking_table(&Config::default(), &table).unwrap();
+    let config = Config::default().walking_table(&table).unwrap();
     let model = config.model.build().unwrap();
     let direct = GaitCheck::of(&gait_of(&config), &model, &config.feasibility);
     assert_eq!(GaitCheck::of_measured(&config), Some(direct));
@@ -450,7 +449,7 @@ fn the_switch_height_warns_above_and_below_the_ground() {
             let d = p.min(100.0 - p);
             *k += amplitude * (-(d / 6.0).powi(2)).exp();
         }
-        walking_table(&Config::default(), &t).unwrap()
+        Config::default().walking_table(&t).unwrap()
     };
     let foot = FeasibilityParams::default();
     // (straighter at heel strike, the shank tilted forward less: the ankle rises)

@@ -7,14 +7,14 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use gaitlab_sim::measured::{builtin_gait, walking_table};
+use gaitlab_sim::measured::builtin_gait;
 use gaitlab_sim::{Config, Simulation, params::MAX_STEPS};
 
 fn configs() -> [(&'static str, Config); 2] {
     let mut paper = Config::preset("case2-smc").unwrap();
     paper.simulation.steps = MAX_STEPS;
     let table = builtin_gait("schwartz2008-free").unwrap().unwrap();
-    let person = walking_table(&paper, &table).unwrap();
+    let person = paper.walking_table(&table).unwrap();
     [
         ("polynomial (Section III)", paper),
         ("table (Schwartz 2008)", person),

@@ -6,11 +6,11 @@
 
 use serde::Serialize;
 
-use crate::config::Config;
-use crate::coords;
-use crate::feasibility::{FeasibilityParams, FeasibilitySummary, ground_reaction};
-use crate::gait::Gait;
-use crate::model::{BipedModel, N};
+use super::config::Config;
+use super::coords;
+use super::feasibility::{FeasibilityParams, FeasibilitySummary, ground_reaction};
+use super::gait::Gait;
+use super::model::{BipedModel, N};
 
 /// Beyond this height of the swing ankle at the switch (either sign), m, a warning:
 /// both ankles should be on the ground at heel strike.
