@@ -226,3 +226,63 @@ impl GaitCheck {
         warnings
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Each limit warns beyond it and not at it: the switch height either way, the
+    /// penetration, lift, slip and tip from their sample counts.
+    #[test]
+    fn warnings_start_just_beyond_their_limits() {
+        let foot = FeasibilityParams::default();
+        let quiet = GaitCheck {
+            feasibility: FeasibilitySummary {
+                samples: 10,
+                ..FeasibilitySummary::default()
+            },
+            ..GaitCheck::default()
+        };
+        assert!(quiet.judge(&foot).is_empty());
+        for h in [SWITCH_HEIGHT_LIMIT_M, -SWITCH_HEIGHT_LIMIT_M] {
+            let at = GaitCheck {
+                switch_height_m: h,
+                ..quiet.clone()
+            };
+            assert!(at.judge(&foot).is_empty(), "{h}");
+            let beyond = GaitCheck {
+                switch_height_m: h * (1.0 + 1e-12),
+                ..quiet.clone()
+            };
+            let w = beyond.judge(&foot);
+            assert_eq!(w.len(), 1, "{w:?}");
+            assert!(
+                w[0].contains(if h > 0.0 { "above" } else { "below" }),
+                "{w:?}"
+            );
+        }
+        let at = GaitCheck {
+            penetration_m: PENETRATION_LIMIT_M,
+            ..quiet.clone()
+        };
+        assert!(at.judge(&foot).is_empty());
+        let beyond = GaitCheck {
+            penetration_m: PENETRATION_LIMIT_M.next_up(),
+            ..quiet.clone()
+        };
+        assert!(beyond.judge(&foot)[0].starts_with("penetration 0.5 cm"));
+        for (k, word) in [(0, "lift"), (1, "slip"), (2, "tip")] {
+            let mut c = quiet.clone();
+            let f = &mut c.feasibility;
+            match k {
+                0 => f.lift_samples = 1,
+                1 => f.slip_samples = 1,
+                _ => f.tip_samples = 1,
+            }
+            let w = c.judge(&foot);
+            assert_eq!(w.len(), 1, "{w:?}");
+            assert!(w[0].starts_with(word), "{w:?}");
+            assert!(w[0].contains("10 % of the step"), "{w:?}");
+        }
+    }
+}
