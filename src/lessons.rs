@@ -121,8 +121,8 @@ pub enum LessonError {
     Config {
         /// The lesson's file name.
         file: String,
-        /// Why.
-        error: ConfigError,
+        /// Why (boxed: a configuration's error is large).
+        error: Box<ConfigError>,
     },
     /// Reading a lesson folder.
     #[error("{0}")]
@@ -163,7 +163,7 @@ impl Lesson {
         }
         lesson.config().map_err(|error| LessonError::Config {
             file: file.into(),
-            error,
+            error: Box::new(error),
         })?;
         Ok(lesson)
     }

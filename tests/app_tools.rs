@@ -8,6 +8,7 @@ use std::time::{Duration, Instant};
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 
+use gaitlab::app::AppError;
 use gaitlab::app::gain_map::{self, GainMapState, JobState, MapAction, MapJob, MapSpec};
 use gaitlab::app::tune_window::{TuneAction, TuneJob, TuneSpec, TuneState, tune_ui};
 use gaitlab::sim::Config;
@@ -83,27 +84,37 @@ fn absurd_or_wrong_maps_are_refused_with_a_message() {
     let mut spec = MapSpec::default();
     spec.x.n = 200;
     spec.y.n = 200;
-    let e = spec.sweep(&base).unwrap_err();
-    assert!(e.contains("40000 cells are too many"), "{e}");
+    let (field, message) = refused(spec.sweep(&base));
+    assert_eq!(field, "map");
+    assert!(message.starts_with("40000 cells are too many"), "{message}");
     let mut spec = MapSpec::default();
     spec.x.n = 1001;
     spec.use_y = false;
-    assert!(spec.sweep(&base).unwrap_err().contains("x axis: N"));
+    let (field, message) = refused(spec.sweep(&base));
+    assert_eq!(field, "x axis");
+    assert!(message.starts_with("N must be"), "{message}");
     let mut spec = MapSpec::default();
     spec.y.key = "controller.lamda".into();
-    let e = spec.sweep(&base).unwrap_err();
-    assert!(
-        e.starts_with("y axis: ") && e.contains("controller.lambda"),
-        "{e}"
-    );
+    let (field, message) = refused(spec.sweep(&base));
+    assert_eq!(field, "y axis");
+    assert!(message.contains("controller.lambda"), "{message}");
     let mut spec = MapSpec::default();
     spec.y.key = spec.x.key.clone();
-    assert!(spec.sweep(&base).unwrap_err().contains("swept by --x"));
+    assert!(refused(spec.sweep(&base)).1.contains("swept by --x"));
     let spec = MapSpec {
         steps: 0,
         ..MapSpec::default()
     };
     assert!(spec.sweep(&base).is_err());
+}
+
+/// The field and message of a tool window's refused form.
+fn refused<T>(result: Result<T, AppError>) -> (String, String) {
+    match result {
+        Err(AppError::Field { field, message }) => (field, message),
+        Err(other) => panic!("not a field's error: {other}"),
+        Ok(_) => panic!("accepted"),
+    }
 }
 
 fn tune_spec(budget: usize) -> TuneSpec {
@@ -162,16 +173,22 @@ fn tune_forms_are_checked() {
     let base = smc();
     let mut spec = tune_spec(4);
     spec.params.iter_mut().for_each(|p| p.on = false);
-    assert!(spec.tuning(&base).unwrap_err().contains("at least one"));
+    let (field, message) = refused(spec.tuning(&base));
+    assert_eq!(field, "parameters");
+    assert!(message.contains("at least one"), "{message}");
     let mut spec = tune_spec(4);
     spec.weights = [0.0; sweep::METRICS.len()];
-    assert!(spec.tuning(&base).unwrap_err().contains("weight"));
+    let (field, message) = refused(spec.tuning(&base));
+    assert_eq!(field, "objective");
+    assert!(message.contains("weight"), "{message}");
     let mut spec = tune_spec(4);
     spec.params[0].lo = 300.0;
-    assert!(spec.tuning(&base).unwrap_err().contains("LO < HI"));
+    let (field, message) = refused(spec.tuning(&base));
+    assert_eq!(field, spec.params[0].key);
+    assert!(message.contains("LO < HI"), "{message}");
     let mut spec = tune_spec(0);
     spec.budget = 0;
-    assert!(spec.tuning(&base).unwrap_err().starts_with("budget"));
+    assert_eq!(refused(spec.tuning(&base)).0, "budget");
     let mut spec = tune_spec(4);
     spec.add_key(&base, "gait.step_length_m");
     assert_eq!(spec.params.len(), 6);
@@ -237,7 +254,7 @@ fn the_gain_map_window_runs_draws_and_loads_a_cell() {
     harness.run();
     assert!(
         harness
-            .query_by_label_contains("Not run: 40000 cells are too many")
+            .query_by_label_contains("Not run: map: 40000 cells are too many")
             .is_some()
     );
 }

@@ -46,10 +46,10 @@ fn lock_step_refuses_runs_too_long_to_keep() {
     let mut c = preset("case1");
     c.simulation.dt_s = 0.5; // 2 integrator steps per walking step
     c.simulation.steps = sim::run::MAX_RECORDED_SAMPLES / 2 + 1;
-    assert_eq!(sim::run(&c).unwrap_err().field, "simulation.steps");
+    assert_eq!(sim::run(&c).unwrap_err().field(), "simulation.steps");
     let e = compare::run_in_lock_step(&[preset("case1"), c]).unwrap_err();
-    assert_eq!(e.field, "simulation.steps");
-    assert!(e.message.contains("stream"), "{e}");
+    assert_eq!(e.field(), "simulation.steps");
+    assert!(e.message().contains("stream"), "{e}");
 }
 
 /// A torso payload the controller does not know: CTC's tracking error grows with the

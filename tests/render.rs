@@ -312,7 +312,11 @@ fn the_apps_animation_export_writes_the_clip_and_can_be_cancelled() {
         joint_angles: true,
         ..Overlays::default()
     };
-    let bad = |f: AnimationForm| f.check(&config, Palette::DARK, &overlays).unwrap_err();
+    let bad = |f: AnimationForm| {
+        f.check(&config, Palette::DARK, &overlays)
+            .unwrap_err()
+            .to_string()
+    };
     let form = AnimationForm {
         from_s: 0.5,
         to_s: 1.3,
@@ -388,7 +392,11 @@ fn the_apps_animation_export_writes_the_clip_and_can_be_cancelled() {
         }
         std::thread::sleep(std::time::Duration::from_millis(20));
     };
-    assert!(outcome.unwrap_err().contains("cancelled"));
+    let why = outcome.unwrap_err();
+    assert!(
+        matches!(&why, gaitlab::app::AppError::Failed(m) if m.contains("cancelled")),
+        "{why}"
+    );
     assert!(!other.exists());
 }
 

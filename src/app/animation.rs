@@ -7,6 +7,7 @@ use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
 
+use crate::app::{AppError, AppResult};
 use crate::render::gif::{self, GifOptions};
 use crate::sim::Config;
 
@@ -50,36 +51,39 @@ impl AnimationForm {
         config: &Config,
         palette: crate::render::Palette,
         overlays: &crate::render::Overlays,
-    ) -> Result<(GifOptions, Config), String> {
+    ) -> AppResult<(GifOptions, Config)> {
         if !(self.from_s.is_finite() && self.to_s.is_finite()) || self.from_s < 0.0 {
-            return Err("T0 and T1 must be times from 0 s".into());
+            return Err(AppError::field("T0 and T1", "must be times from 0 s"));
         }
         if self.to_s <= self.from_s {
-            return Err(format!(
-                "T1 = {} s must be after T0 = {} s",
-                self.to_s, self.from_s
+            return Err(AppError::field(
+                "T1",
+                format!("{} s must be after T0 = {} s", self.to_s, self.from_s),
             ));
         }
         if !(1..=50).contains(&self.fps) {
-            return Err("frames per second: 1 to 50".into());
+            return Err(AppError::field("frames per second", "1 to 50"));
         }
         if !(16..=4096).contains(&self.width) || !(16..=4096).contains(&self.height) {
-            return Err("width and height: 16 to 4096 px".into());
+            return Err(AppError::field("width and height", "16 to 4096 px"));
         }
         let frames = gif::gif_frame_count(self.from_s, self.to_s, self.fps);
         if frames > gif::MAX_GIF_FRAMES {
-            return Err(format!(
-                "{frames} frames, more than {}: shorten the clip or lower the frame rate",
-                gif::MAX_GIF_FRAMES
+            return Err(AppError::field(
+                "clip",
+                format!(
+                    "{frames} frames, more than {}: shorten the clip or lower the frame rate",
+                    gif::MAX_GIF_FRAMES
+                ),
             ));
         }
         if self.path.trim().is_empty() {
-            return Err("give the GIF a file name".into());
+            return Err(AppError::field("file", "give the GIF a file name"));
         }
         let mut run = config.clone();
         let tc = run.gait.period_s();
         run.simulation.steps = ((self.to_s / tc).floor() as usize).saturating_add(1);
-        run.validate().map_err(|e| e.to_string())?;
+        run.validate()?;
         Ok((
             GifOptions {
                 from: self.from_s,
@@ -106,7 +110,7 @@ pub struct AnimationJob {
     /// Set to stop it.
     pub cancel: Arc<AtomicBool>,
     /// Bytes written, or why not.
-    pub result: Arc<Mutex<Option<Result<usize, String>>>>,
+    pub result: Arc<Mutex<Option<AppResult<usize>>>>,
 }
 
 impl AnimationJob {
@@ -134,7 +138,7 @@ impl AnimationJob {
                 .and_then(|(_, bytes, _)| {
                     crate::export::write_atomically(&p, &bytes).map(|_| bytes.len())
                 })
-                .map_err(|e| format!("{e:#}"));
+                .map_err(|e| AppError::failed(&e));
                 if let Ok(mut g) = r.lock() {
                     *g = Some(outcome);
                 }
@@ -150,7 +154,7 @@ impl AnimationJob {
     }
 
     /// The result, once the thread is done (taken).
-    pub fn finished(&self) -> Option<Result<usize, String>> {
+    pub fn finished(&self) -> Option<AppResult<usize>> {
         self.result.lock().ok().and_then(|mut g| g.take())
     }
 }

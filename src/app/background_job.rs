@@ -55,7 +55,7 @@ impl<T: Send + Sync + 'static> BackgroundJob<T> {
         results: T,
         work: impl FnOnce(&Shared<T>) + Send + 'static,
         notify: impl Fn() + Send + 'static,
-    ) -> Result<Self, String> {
+    ) -> super::AppResult<Self> {
         let shared = Arc::new(Shared {
             stop: AtomicBool::new(false),
             done: AtomicUsize::new(0),
@@ -70,7 +70,10 @@ impl<T: Send + Sync + 'static> BackgroundJob<T> {
                 sh.finished.store(true, Ordering::Release);
                 notify();
             })
-            .map_err(|e| format!("cannot start the {name} thread: {e}"))?;
+            .map_err(|source| super::AppError::Thread {
+                what: name.to_string(),
+                source,
+            })?;
         Ok(Self {
             shared,
             handle: Mutex::new(Some(handle)),

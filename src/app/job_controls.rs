@@ -24,10 +24,10 @@ pub trait ToolJob {
 pub fn job_controls<J: ToolJob>(
     ui: &mut egui::Ui,
     job: &mut Option<J>,
-    error: &mut Option<String>,
+    error: &mut Option<super::AppError>,
     running: bool,
     run_hover: &str,
-    start: impl FnOnce(&egui::Context) -> Result<J, String>,
+    start: impl FnOnce(&egui::Context) -> super::AppResult<J>,
     extra: impl FnOnce(&mut egui::Ui, Option<&J>),
 ) {
     ui.horizontal(|ui| {

@@ -13,7 +13,7 @@ impl GaitlabApp {
     /// Starts `gaitlab reproduce` into `out` on a background thread.
     pub fn start_report(&mut self, ctx: &egui::Context, out: PathBuf) {
         if let Err(e) = self.windows.report.start(ctx, out) {
-            self.say(e, true);
+            self.say(e.to_string(), true);
         }
     }
 

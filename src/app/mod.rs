@@ -18,8 +18,11 @@
 
 pub mod animation;
 mod automation;
+mod axis_ticks;
 pub mod background_job;
 mod colors;
+mod error;
+pub use error::{AppError, AppResult};
 mod comparison_table;
 mod controls;
 mod files;
@@ -40,8 +43,10 @@ pub mod plot_controls;
 mod plot_series;
 pub mod plot_values;
 pub mod plots;
+mod plots_panel;
 mod recording;
 mod report_window;
+mod run_samples;
 pub mod sample_ring;
 pub mod save_paths;
 mod script;
@@ -281,7 +286,7 @@ impl eframe::App for GaitlabApp {
         }
         let now_s = ctx.input(|i| i.time);
         self.timeline
-            .advance_replay(now_s, self.recording.timeline_buffer.range());
+            .advance_replay(now_s, self.recording.main.timeline().range());
         if self.timeline.replay {
             ctx.request_repaint();
         }
@@ -373,87 +378,6 @@ impl eframe::App for GaitlabApp {
         if self.automation.persist {
             Persisted::save(storage, self.link.config.clone(), &self.settings);
         }
-    }
-}
-
-impl GaitlabApp {
-    /// The plots of the main run and the compared ones.
-    fn plots_panel(&mut self, ui: &mut egui::Ui) -> Option<plots::PlotFileRequest> {
-        if timeline::timeline_ui(
-            ui,
-            &mut self.timeline,
-            self.recording.timeline_buffer.range(),
-            self.playing,
-        ) == Some(timeline::TimelineRequest::Live)
-        {
-            self.set_playing(true);
-        }
-        let mut others: Vec<plots::TrackView<'_>> = Vec::new();
-        if let Some(l) = &self.link.latest {
-            for (k, (t, b)) in l
-                .tracks
-                .iter()
-                .zip(&self.recording.track_buffers)
-                .enumerate()
-            {
-                others.push(plots::TrackView {
-                    label: t.label.clone(),
-                    buffer: b,
-                    running: self
-                        .runs
-                        .segment
-                        .tracks
-                        .get(k)
-                        .cloned()
-                        .unwrap_or_else(|| t.running.clone()),
-                    failed: t.failed.clone(),
-                    color: TRACK_COLORS[(k + 1) % TRACK_COLORS.len()],
-                });
-            }
-        }
-        let main = self.link.latest.as_ref().map(|l| plots::TrackView {
-            label: l.applied.controller.kind.label().to_string(),
-            buffer: &self.recording.buffer,
-            running: self.runs.segment.metrics.clone(),
-            failed: match &l.status {
-                RunStatus::Failed(m) => Some(m.clone()),
-                _ => None,
-            },
-            color: TRACK_COLORS[0],
-        });
-        self.settings.foot = self.link.config.feasibility;
-        self.settings.plant_first_moments = plant_first_moments(&self.link.config);
-        self.settings.link_lengths_m = self.link.config.model.links().map(|k| k.length_m);
-        self.settings.time_cursor = self.timeline.cursor;
-        let Some(t) = self.timeline.cursor else {
-            return plots::plots_ui(
-                ui,
-                &self.recording.buffer,
-                main.as_ref(),
-                &others,
-                &mut self.settings,
-            );
-        };
-        // scrubbing: the plots show the window around the cursor, from the timeline
-        let window = self.settings.plot_window_s;
-        let around = |b: &timeline::TimelineBuffer| {
-            let mut p = PlotBuffer::default();
-            p.extend(b.around(t, window));
-            p
-        };
-        let main_buf = around(&self.recording.timeline_buffer);
-        let track_bufs: Vec<PlotBuffer> =
-            self.recording.track_timelines.iter().map(around).collect();
-        let main = main.map(|m| plots::TrackView {
-            buffer: &main_buf,
-            ..m
-        });
-        let others: Vec<plots::TrackView<'_>> = others
-            .into_iter()
-            .zip(&track_bufs)
-            .map(|(o, b)| plots::TrackView { buffer: b, ..o })
-            .collect();
-        plots::plots_ui(ui, &main_buf, main.as_ref(), &others, &mut self.settings)
     }
 }
 

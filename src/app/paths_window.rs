@@ -123,7 +123,7 @@ fn submit(form: &mut PathsForm, ctx: &SaveContext) -> Option<PathRequest> {
     let path = match save_paths::resolve_export_path(&form.path, &default_name) {
         Ok(p) => p,
         Err(e) => {
-            form.error = Some(e);
+            form.error = Some(e.to_string());
             return None;
         }
     };

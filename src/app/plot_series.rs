@@ -6,8 +6,9 @@ use egui_plot::{Line, Plot, PlotPoints};
 
 use crate::sim::{JOINT_NAMES, N, Sample};
 
+use super::axis_ticks::{GRID_SPACING_MIN_PT, X_RULE, Y_RULE, axis_steps};
 use super::colors::JOINT_COLORS;
-use super::plot_values::{grid_steps, plot_csv, readout, run_line_style, tick_label, y_label_rule};
+use super::plot_values::{plot_csv, readout, run_line_style, tick_label};
 
 /// Samples where joint i is at its torque limit, as plot points (t, τ).
 pub(super) fn saturation_points(points: &[&Sample], i: usize) -> Vec<[f64; 2]> {
@@ -28,38 +29,38 @@ pub(super) fn series(points: &[&Sample], f: impl Fn(&Sample) -> f64) -> PlotPoin
 
 /// A plot against time with the app's conventions: numeric ticks on the 1-2-5
 /// sequence, and the time cursor drawn on every plot of the panel at once.
-/// A short plot labels its y axis more densely ([`y_label_rule`]).
 pub(super) fn time_plot<'a>(id: &'a str, y_label: &'a str, height: f32) -> Plot<'a> {
-    labelled_plot(id, "t [s]", y_label, height, y_label_rule(height))
+    labelled_plot(id, "t [s]", y_label, height)
         .link_cursor(egui::Id::unique("gaitlab time cursor"), [true, false])
 }
 
 /// A plot with the app's axes: both labelled, ticks on the 1-2-5 sequence written by
-/// [`tick_label`], the y labels as dense as `rule` says ([`y_label_rule`]).
+/// [`tick_label`], as many as the axis has room for and three wherever they fit
+/// ([`axis_steps`]).
 pub(crate) fn labelled_plot<'a>(
     id: &'a str,
     x_label: &'a str,
     y_label: &'a str,
     height: f32,
-    rule: (f64, std::ops::RangeInclusive<f32>),
 ) -> Plot<'a> {
-    let (label_factor, spacing) = rule;
     let y_axis = egui_plot::AxisHints::new_y()
         .label(y_label)
         .min_thickness(48.0)
-        .label_spacing(spacing)
+        .label_spacing(Y_RULE.label_spacing())
         .formatter(|m, _| tick_label(m.value, m.step_size));
     let x_axis = egui_plot::AxisHints::new_x()
         .label(x_label)
+        .label_spacing(X_RULE.label_spacing())
         .formatter(|m, _| tick_label(m.value, m.step_size));
+    let steps = |rule| {
+        egui_plot::uniform_grid_spacer(move |g: egui_plot::GridInput| {
+            axis_steps(g.bounds, g.base_step_size / GRID_SPACING_MIN_PT, rule)
+        })
+    };
     Plot::new(id)
         .height(height)
-        .x_grid_spacer(egui_plot::uniform_grid_spacer(|g| {
-            grid_steps(g.base_step_size, 10.0)
-        }))
-        .y_grid_spacer(egui_plot::uniform_grid_spacer(move |g| {
-            grid_steps(g.base_step_size, label_factor)
-        }))
+        .x_grid_spacer(steps(X_RULE))
+        .y_grid_spacer(steps(Y_RULE))
         .custom_x_axes(vec![x_axis])
         .custom_y_axes(vec![y_axis])
         .allow_scroll(false)

@@ -93,33 +93,6 @@ pub fn decimate(points: Vec<[f64; 2]>, columns: usize) -> Vec<[f64; 2]> {
     out
 }
 
-/// Grid steps on the 1-2-5 sequence: fine lines at the smallest nice step the plot
-/// allows, labelled lines `label_factor` times further apart (so labels do not
-/// crowd: egui_plot hides labels closer than 20 px on y, 60 px on x), and strong
-/// lines five times further still. egui_plot's default, powers of ten, labels only
-/// 0 on a 70 px torque plot of ±400 N·m.
-pub fn grid_steps(base_step: f64, label_factor: f64) -> [f64; 3] {
-    let fine = nice_step(base_step);
-    let labelled = nice_step(fine * label_factor);
-    [fine, labelled, nice_step(labelled * 4.0)]
-}
-
-/// Below this height, in points, a plot labels its y axis more densely.
-pub const SHORT_PLOT: f32 = 150.0;
-
-/// How densely a plot `height` points tall labels its y axis: the factor from fine
-/// grid step to labelled one ([`grid_steps`]), and the label spacing in points over
-/// which labels fade in (egui_plot's default is 20 to 30). A short plot (presenter
-/// mode at 1024x640, the small multiples) labels every other step and lets labels
-/// come 14 points close: on its 75-point frame of ±450 N·m the default labels 0 alone.
-pub fn y_label_rule(height: f32) -> (f64, std::ops::RangeInclusive<f32>) {
-    if height < SHORT_PLOT {
-        (2.0, 14.0..=18.0)
-    } else {
-        (4.0, 20.0..=30.0)
-    }
-}
-
 /// The line style of the `k`-th run of a comparison (main solid): the joints keep
 /// their colours and the runs differ by style.
 pub fn run_line_style(k: usize) -> egui_plot::LineStyle {
@@ -245,52 +218,15 @@ mod tests {
         assert_eq!(last, vec![0.2, 2.0 / 3.0, 7.0]);
     }
 
-    /// Grid steps follow 1-2-5 and grow by the asked-for factor at least.
+    /// Steps follow 1-2-5.
     #[test]
-    fn grid_steps_are_nice_and_spaced() {
+    fn steps_are_nice() {
         assert_eq!(nice_step(0.13), 0.2);
         assert_eq!(nice_step(3.0), 5.0);
         assert_eq!(nice_step(5.0), 5.0);
         assert_eq!(nice_step(7.0), 10.0);
         assert_eq!(nice_step(1e-4), 1e-4);
         assert_eq!(nice_step(-1.0), 1.0);
-        let [a, b, c] = grid_steps(7.3, 4.0);
-        assert_eq!([a, b, c], [10.0, 50.0, 200.0]);
-        assert!(b >= 4.0 * a && c >= 4.0 * b);
-    }
-
-    /// The labels a y axis shows, as egui_plot picks them: the grid's base step is 8
-    /// points of data, and a step's labels fade in as its marks go from the bottom of
-    /// the label spacing apart to its top; counted here from half opacity. On the plots of presenter mode at 1024x640
-    /// (110 points tall, a 75-point frame) and of a 1280x800 window (190, 155), a
-    /// torque of ±450 N·m and an error of ±0.00017° both get labels other than 0:
-    /// with the default rule the short ones got none.
-    #[test]
-    fn short_plots_still_label_their_scale() {
-        let labels = |frame: f64, half_range: f64, rule: (f64, std::ops::RangeInclusive<f32>)| {
-            let per_point = 2.0 * half_range / frame;
-            let [_, step, _] = grid_steps(per_point * 8.0, rule.0);
-            // at least half opaque: past the middle of the spacing's fade
-            let visible = step / per_point >= f64::from(rule.1.start() + rule.1.end()) / 2.0;
-            if visible {
-                (half_range / step).floor() as usize * 2
-            } else {
-                0
-            }
-        };
-        for (height, frame) in [(110.0, 75.0), (190.0, 155.0)] {
-            for half_range in [450.0, 0.00017] {
-                let n = labels(frame, half_range, y_label_rule(height));
-                assert!(
-                    (2..=6).contains(&n),
-                    "{height} points, ±{half_range}: {n} labels"
-                );
-            }
-        }
-        // the default rule on the short plot: only 0
-        assert_eq!(labels(75.0, 450.0, (4.0, 20.0..=30.0)), 0);
-        assert_eq!(y_label_rule(149.0).0, 2.0);
-        assert_eq!(y_label_rule(150.0).0, 4.0);
     }
 
     /// Compared runs keep the joints' colours and differ by line style: four runs, four

@@ -15,9 +15,7 @@ pub use super::plot_controls::NARROW_PANEL;
 use super::plot_controls::plot_controls;
 pub use super::plot_series::{JointLayout, PlotFileRequest};
 use super::plot_series::{cursor_line, joint_plot, series, time_plot};
-pub use super::plot_values::{
-    grid_steps, nearest_sample, nice_step, plot_csv, readout, run_line_style, y_label_rule,
-};
+pub use super::plot_values::{nearest_sample, nice_step, plot_csv, readout, run_line_style};
 
 pub const MIN_PLOT_WIDTH: f32 = 170.0;
 /// Room left right of each plot, in points, for the half of its last time label that

@@ -1,29 +1,19 @@
 //! What the app keeps of the runs: the recent samples it plots and draws
 //! ([`Recording`]) and the runs closed and being recorded ([`Runs`]).
 
-use crate::render::WorldPose;
-
 use super::history::{History, Segment};
-use super::plots::PlotBuffer;
-use super::timeline::TimelineBuffer;
+use super::run_samples::RunSamples;
 use super::view_input::SwingPathCache;
 
-/// The recent samples of the main run and of each compared one: the plots' buffers,
-/// the timeline's, the trail of poses, the swing path drawn.
+/// The recent samples of the main run and of each compared one (each run's in one
+/// store, [`RunSamples`], that the plots, the timeline and the trail read), and the
+/// swing path drawn.
 #[derive(Default)]
 pub(super) struct Recording {
-    /// The main run's recent samples (the plots).
-    pub buffer: PlotBuffer,
+    /// The main run's samples.
+    pub main: RunSamples,
     /// Each compared run's.
-    pub track_buffers: Vec<PlotBuffer>,
-    /// Every 10 ms of the last 120 s of the main run.
-    pub timeline_buffer: TimelineBuffer,
-    /// The same of each compared run.
-    pub track_timelines: Vec<TimelineBuffer>,
-    /// The poses left behind.
-    pub trail: Vec<WorldPose>,
-    /// When the last pose of the trail was left.
-    pub trail_last_t: f64,
+    pub tracks: Vec<RunSamples>,
     /// The swing path drawn, while it holds.
     pub swing_path_cache: Option<SwingPathCache>,
 }
@@ -31,10 +21,7 @@ pub(super) struct Recording {
 impl Recording {
     /// Nothing recorded yet.
     pub(super) fn new() -> Self {
-        Self {
-            trail_last_t: f64::NEG_INFINITY,
-            ..Self::default()
-        }
+        Self::default()
     }
 }
 

@@ -10,7 +10,7 @@ use super::window::{AppWindow, WindowContext};
 struct ReportJob {
     out: PathBuf,
     progress: Arc<Mutex<(f32, String)>>,
-    result: Arc<Mutex<Option<std::result::Result<usize, String>>>>,
+    result: Arc<Mutex<Option<super::AppResult<usize>>>>,
 }
 
 /// The report's progress window: open while a report is being generated.
@@ -22,9 +22,9 @@ pub(super) struct ReportWindow {
 impl ReportWindow {
     /// Starts `gaitlab reproduce` into `out` on a background thread; the error says
     /// why not (one is already running, or the thread could not start).
-    pub(super) fn start(&mut self, ctx: &egui::Context, out: PathBuf) -> Result<(), String> {
+    pub(super) fn start(&mut self, ctx: &egui::Context, out: PathBuf) -> super::AppResult<()> {
         if self.job.is_some() {
-            return Err("a report is already being generated".into());
+            return Err(super::AppError::Busy { what: "a report" });
         }
         let progress = Arc::new(Mutex::new((0.0, "starting".to_string())));
         let result = Arc::new(Mutex::new(None));
@@ -42,7 +42,7 @@ impl ReportWindow {
                     *g = Some(
                         outcome
                             .map(|rep| rep.files.len())
-                            .map_err(|e| format!("{e:#}")),
+                            .map_err(|e| super::AppError::failed(&e)),
                     );
                 }
                 repaint.request_repaint();
@@ -56,7 +56,10 @@ impl ReportWindow {
                 });
                 Ok(())
             }
-            Err(e) => Err(format!("cannot start the report: {e}")),
+            Err(source) => Err(super::AppError::Thread {
+                what: "report".into(),
+                source,
+            }),
         }
     }
 }

@@ -212,10 +212,10 @@ pub fn run_csv_paths(path: &Path, labels: &[String]) -> Vec<PathBuf> {
 /// gets `default_name` appended; a name without an extension gets the default's; a
 /// leading `~/` is the home folder. Refused: nothing typed, and a file in a folder
 /// that does not exist.
-pub fn resolve_export_path(typed: &str, default_name: &str) -> Result<PathBuf, String> {
+pub fn resolve_export_path(typed: &str, default_name: &str) -> super::AppResult<PathBuf> {
     let typed = typed.trim();
     if typed.is_empty() {
-        return Err("type a file path or a folder".into());
+        return Err(super::AppError::NoPath);
     }
     let mut path = expand_home(typed);
     if path.is_dir() || typed.ends_with('/') || typed.ends_with(std::path::MAIN_SEPARATOR) {
@@ -230,7 +230,7 @@ pub fn resolve_export_path(typed: &str, default_name: &str) -> Result<PathBuf, S
         _ => Path::new("."),
     };
     if !folder.is_dir() {
-        return Err(format!("the folder {} does not exist", folder.display()));
+        return Err(super::AppError::NoFolder(folder.to_path_buf()));
     }
     Ok(path)
 }

@@ -72,10 +72,14 @@ fn a_typed_folder_gets_the_default_name_and_a_file_path_is_kept() {
     );
     let missing = resolve_export_path(&format!("{d}/nope/mine.csv"), "x.csv").unwrap_err();
     assert!(
-        missing.contains("does not exist") && missing.contains("nope"),
+        matches!(&missing, crate::app::AppError::NoFolder(f) if f.ends_with("nope")),
         "{missing}"
     );
-    assert!(resolve_export_path("   ", "x.csv").is_err());
+    assert!(missing.to_string().contains("does not exist"), "{missing}");
+    assert!(matches!(
+        resolve_export_path("   ", "x.csv"),
+        Err(crate::app::AppError::NoPath)
+    ));
 }
 
 #[test]

@@ -62,7 +62,7 @@ impl GaitlabApp {
         if self.playing {
             self.set_playing(false);
         }
-        let range = self.recording.timeline_buffer.range();
+        let range = self.recording.main.timeline().range();
         let step_s = self
             .link
             .latest

@@ -1,9 +1,9 @@
-//! Talking to the simulation thread: pulling what it published into the plot buffers
-//! and the trail, and sending it edited parameters, play/pause and comparisons.
+//! Talking to the simulation thread: pulling what it published into each run's
+//! samples, and sending it edited parameters, play/pause and comparisons.
 
 use crate::sim::{Config, ControllerParams};
 
-use super::plots::PlotBuffer;
+use super::run_samples::RunSamples;
 use super::sample_ring::Pending;
 use super::sim_thread::SimCommand;
 use super::{ENDLESS_STEPS, GaitlabApp, panels};
@@ -17,21 +17,17 @@ impl GaitlabApp {
             .sim
             .read_all(self.link.cursor, &self.link.track_cursors);
         let shared = read.shared;
-        let tracks_changed = self.recording.track_buffers.len() != shared.tracks.len();
+        let tracks_changed = self.recording.tracks.len() != shared.tracks.len();
         if shared.generation != self.link.generation || tracks_changed {
             // a reset or new comparisons: start over from the first sample next frame
             self.link.generation = shared.generation;
-            self.recording.buffer.clear();
-            self.recording.trail.clear();
-            self.recording.trail_last_t = f64::NEG_INFINITY;
+            self.recording.main.clear();
             self.link.cursor = 0;
             self.link.track_cursors = vec![0; shared.tracks.len()];
-            self.recording.track_buffers = (0..shared.tracks.len())
-                .map(|_| PlotBuffer::default())
+            self.recording.tracks = (0..shared.tracks.len())
+                .map(|_| RunSamples::default())
                 .collect();
-            self.recording.timeline_buffer.clear();
             self.close_segment(shared.applied.clone(), shared.tracks.len());
-            self.recording.track_timelines = vec![Default::default(); shared.tracks.len()];
             self.timeline.to_end();
             self.link.latest = Some(shared);
             return;
@@ -41,23 +37,18 @@ impl GaitlabApp {
             self.close_segment(shared.applied.clone(), shared.tracks.len());
         }
         for (k, new_t) in read.tracks.into_iter().enumerate() {
-            if let (Some(cursor), Some(buf), Some(t)) = (
+            if let (Some(cursor), Some(run), Some(t)) = (
                 self.link.track_cursors.get_mut(k),
-                self.recording.track_buffers.get_mut(k),
+                self.recording.tracks.get_mut(k),
                 shared.tracks.get(k),
             ) {
                 *cursor = (*cursor).max(t.first_seq) + new_t.len() as u64;
-                if let Some(tl) = self.recording.track_timelines.get_mut(k) {
-                    for s in new_t.iter() {
-                        tl.push(s);
-                    }
-                }
                 if let Some(acc) = self.runs.segment.tracks.get_mut(k) {
                     for s in new_t.iter() {
                         acc.add(s);
                     }
                 }
-                buf.extend_shared(new_t);
+                run.take(new_t);
             }
         }
         self.link.cursor = self.link.cursor.max(shared.first_seq) + read.main.len() as u64;
@@ -67,19 +58,9 @@ impl GaitlabApp {
 
     fn absorb(&mut self, new: Pending) {
         for s in new.iter() {
-            self.recording.timeline_buffer.push(s);
             self.runs.segment.add(s);
-            if s.t_s - self.recording.trail_last_t >= self.settings.trail_every_ms / 1000.0 - 1e-9 {
-                self.recording
-                    .trail
-                    .push(crate::render::stick::world_pose(s, false));
-                self.recording.trail_last_t = s.t_s;
-                if self.recording.trail.len() > 400 {
-                    self.recording.trail.remove(0);
-                }
-            }
         }
-        self.recording.buffer.extend_shared(new);
+        self.recording.main.take(new);
     }
 
     /// Validates the edited parameters and sends them if they changed and are valid.

@@ -47,6 +47,11 @@ impl TimelineBuffer {
         }
     }
 
+    /// The samples held, oldest first.
+    pub fn iter(&self) -> impl Iterator<Item = &Sample> {
+        self.samples.iter()
+    }
+
     /// Empties it (on reset).
     pub fn clear(&mut self) {
         self.samples.clear();

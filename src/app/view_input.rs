@@ -46,7 +46,7 @@ impl GaitlabApp {
     /// the latest.
     pub(super) fn shown_sample(&self) -> Option<crate::sim::Sample> {
         match self.timeline.cursor {
-            Some(t) => self.recording.timeline_buffer.nearest(t).copied(),
+            Some(t) => self.recording.main.timeline().nearest(t).copied(),
             None => self.link.latest.as_ref().and_then(|l| l.latest),
         }
     }
@@ -70,7 +70,8 @@ impl GaitlabApp {
                 // scrubbing: the swing tip's path so far in the shown step
                 Some(t) => self
                     .recording
-                    .timeline_buffer
+                    .main
+                    .timeline()
                     .around(t, crate::app::timeline::TIMELINE_S)
                     .iter()
                     .filter(|s| s.step == latest.step && s.t_s <= t + 1e-9)
@@ -78,13 +79,27 @@ impl GaitlabApp {
                     .collect(),
                 None => self
                     .recording
-                    .buffer
+                    .main
+                    .recent()
                     .current_step()
                     .map(|s| s.swing_tip_world)
                     .collect(),
             },
-            hip_path: self.recording.buffer.iter().map(|s| s.hip_world).collect(),
-            trail: self.recording.trail.clone(),
+            hip_path: self
+                .recording
+                .main
+                .recent()
+                .iter()
+                .map(|s| s.hip_world)
+                .collect(),
+            // the trail up to the shown sample: it grows as a replay plays
+            trail: if self.settings.overlays.trail {
+                self.recording
+                    .main
+                    .trail(self.settings.trail_every_ms / 1000.0, latest.t_s)
+            } else {
+                Vec::new()
+            },
             companions: self.companions(),
             ground: Some(crate::render::figure::ground_overlay(
                 &latest,
@@ -103,7 +118,7 @@ impl GaitlabApp {
             .enumerate()
             .filter_map(|(k, t)| {
                 let s = match self.timeline.cursor {
-                    Some(at) => *self.recording.track_timelines.get(k)?.nearest(at)?,
+                    Some(at) => *self.recording.tracks.get(k)?.timeline().nearest(at)?,
                     None => t.latest?,
                 };
                 Some(Companion {

@@ -87,7 +87,8 @@ fn invalid_message(line: Option<usize>, error: &ParamError) -> String {
         Some(l) => format!("line {l}: {error}"),
         None => format!(
             "{} (not in the file, so its default): {}",
-            error.field, error.message
+            error.field(),
+            error.message()
         ),
     }
 }
@@ -335,7 +336,7 @@ impl ValidConfig {
         let config: Config =
             toml::from_str(src).map_err(|e| ConfigError::Syntax(syntax_message(src, &e)))?;
         config.validated().map_err(|error| ConfigError::Invalid {
-            line: locate_field(src, &error.field),
+            line: locate_field(src, error.field()),
             error,
         })
     }

@@ -13,7 +13,7 @@
 
 use serde::{Deserialize, Deserializer, Serialize};
 
-use super::error::ParamError;
+use super::error::{ParamError, Range};
 use super::gait::Reference;
 use super::model::N;
 use super::regressor::NUM_PARAMS;
@@ -161,19 +161,17 @@ impl ControllerParams {
         ];
         for (name, values, strictly_positive) in groups {
             for (i, &v) in values.iter().enumerate() {
-                let ok = v.is_finite() && if strictly_positive { v > 0.0 } else { v >= 0.0 };
-                if !ok {
-                    let bound = if strictly_positive { "> 0" } else { ">= 0" };
-                    return Err(ParamError::new(
-                        format!("controller.{name}[{i}]"),
-                        format!("must be a finite number {bound} (got {v})"),
-                    ));
-                }
+                let range = if strictly_positive {
+                    Range::above(0.0)
+                } else {
+                    Range::at_least(0.0)
+                };
+                range.check(&format!("controller.{name}[{i}]"), v, "")?;
                 ParamError::at_most(
                     format!("controller.{name}[{i}]"),
                     v,
                     super::params::MAX_GAIN,
-                    "(in its units)",
+                    "",
                     "a larger gain only overflows the torques",
                 )?;
             }

@@ -3,7 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::controller::sign;
-use super::error::ParamError;
+use super::error::{ParamError, Range};
 use super::model::N;
 
 /// τ_dist,i = A sin(ω t) sgn(q̇ᵢ) (eq. 50), ω = 2π f, t the global time, q̇ᵢ the
@@ -44,18 +44,16 @@ impl DisturbanceParams {
 
     /// Checks the values.
     pub fn validate(&self) -> Result<(), ParamError> {
-        if !self.amplitude_nm.is_finite() || self.amplitude_nm < 0.0 {
-            return Err(ParamError::new(
-                "disturbance.amplitude_nm",
-                format!("must be a finite number >= 0 (got {})", self.amplitude_nm),
-            ));
-        }
-        if !self.frequency_hz.is_finite() || self.frequency_hz < 0.0 {
-            return Err(ParamError::new(
-                "disturbance.frequency_hz",
-                format!("must be a finite number >= 0 (got {})", self.frequency_hz),
-            ));
-        }
+        Range::at_least(0.0).in_unit("N·m").check(
+            "disturbance.amplitude_nm",
+            self.amplitude_nm,
+            "",
+        )?;
+        Range::at_least(0.0).in_unit("Hz").check(
+            "disturbance.frequency_hz",
+            self.frequency_hz,
+            "",
+        )?;
         use super::params::MAX_DISTURBANCE;
         ParamError::at_most(
             "disturbance.amplitude_nm",

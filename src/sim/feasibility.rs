@@ -28,7 +28,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::error::ParamError;
+use super::error::{Bounds, ParamError, Range};
 use super::model::{BipedModel, N, UP};
 
 /// The foot and the ground (the `[feasibility]` table of a preset).
@@ -59,24 +59,20 @@ impl FeasibilityParams {
     /// or longer than 1 m.
     pub fn validate(&self) -> Result<(), ParamError> {
         let mu = self.friction_coefficient;
-        if !(mu > 0.0 && mu <= 10.0) {
-            return Err(ParamError::new(
-                "feasibility.friction_coefficient",
-                format!("μ must be in (0, 10] (got {mu}); 0.6 is rubber on concrete"),
-            ));
-        }
+        Range::new(Bounds::AboveAtMost(0.0, 10.0)).check(
+            "feasibility.friction_coefficient",
+            mu,
+            "μ = 0.6 is rubber on concrete",
+        )?;
         for (field, v) in [
             ("feasibility.heel_m", self.heel_m),
             ("feasibility.toe_m", self.toe_m),
         ] {
-            if !(0.0..=1.0).contains(&v) {
-                return Err(ParamError::new(
-                    field,
-                    format!(
-                        "must be 0 to 1 m from the ankle (got {v}); the defaults are 0.07 behind, 0.18 ahead"
-                    ),
-                ));
-            }
+            Range::between(0.0, 1.0).in_unit("m").check(
+                field,
+                v,
+                "from the ankle; the defaults are 0.07 behind, 0.18 ahead",
+            )?;
         }
         Ok(())
     }

@@ -13,7 +13,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::error::ParamError;
+use super::error::{ParamError, Range};
 use super::limits::{MAX_GRAVITY_MPS2, MAX_INERTIA_KGM2, MAX_LENGTH_M, MAX_MASS_KG};
 
 /// Number of links and of generalized coordinates.
@@ -107,12 +107,11 @@ impl ModelParams {
     /// Checks every value and builds the read-only model.
     pub fn build(&self) -> Result<BipedModel, ParamError> {
         let g = self.gravity_mps2;
-        if !g.is_finite() || g < 0.0 {
-            return Err(ParamError::new(
-                "model.gravity_mps2",
-                format!("must be a finite number >= 0 (got {g}); the paper uses 9.8"),
-            ));
-        }
+        Range::at_least(0.0).in_unit("m/s²").check(
+            "model.gravity_mps2",
+            g,
+            "the paper uses 9.8",
+        )?;
         ParamError::at_most(
             "model.gravity_mps2",
             g,
@@ -131,12 +130,11 @@ impl ModelParams {
                 ("inertia_kgm2", link.inertia_kgm2, MAX_INERTIA_KGM2, "kg·m²"),
             ];
             for (field, value, max, unit) in positive {
-                if !value.is_finite() || value <= 0.0 {
-                    return Err(ParamError::new(
-                        format!("model.{name}.{field}"),
-                        format!("must be a finite number > 0 (got {value})"),
-                    ));
-                }
+                Range::above(0.0).in_unit(unit).check(
+                    &format!("model.{name}.{field}"),
+                    value,
+                    "",
+                )?;
                 ParamError::at_most(
                     format!("model.{name}.{field}"),
                     value,
@@ -146,8 +144,9 @@ impl ModelParams {
                 )?;
             }
             if !link.com_m.is_finite() || link.com_m < 0.0 || link.com_m > link.length_m {
-                return Err(ParamError::new(
+                return Err(ParamError::inconsistent(
                     format!("model.{name}.com_m"),
+                    format!("model.{name}.length_m"),
                     format!(
                         "the centre of mass must lie on the link: 0 <= com_m <= length_m = {} (got {})",
                         link.length_m, link.com_m

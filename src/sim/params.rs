@@ -2,7 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
-use super::error::ParamError;
+use super::error::{ParamError, Range};
 use super::integrator::Integrator;
 use super::model::N;
 
@@ -66,18 +66,25 @@ impl Default for SimParams {
 impl SimParams {
     /// Checks the values against the step period T_c.
     pub fn validate(&self, step_period_s: f64) -> Result<(), ParamError> {
-        if !self.dt_s.is_finite() || self.dt_s <= 0.0 || self.dt_s > step_period_s {
-            return Err(ParamError::new(
+        Range::above(0.0).in_unit("s").check(
+            "simulation.dt_s",
+            self.dt_s,
+            "0.001 is the default",
+        )?;
+        if self.dt_s > step_period_s {
+            return Err(ParamError::inconsistent(
                 "simulation.dt_s",
+                "gait.step_period_s",
                 format!(
-                    "must be > 0 and at most T_c = {step_period_s} s (got {}); 0.001 is the default",
+                    "must be at most T_c = {step_period_s} s (got {}); 0.001 is the default",
                     self.dt_s
                 ),
             ));
         }
         if substeps_per_step(step_period_s, self.dt_s) > MAX_SUBSTEPS_PER_STEP {
-            return Err(ParamError::new(
+            return Err(ParamError::inconsistent(
                 "simulation.dt_s",
+                "gait.step_period_s",
                 format!(
                     "{} s is too small: one walking step of T_c = {step_period_s} s would take more \
                      than {MAX_SUBSTEPS_PER_STEP} integrator steps; use dt >= {:e} s (0.001 is the default)",
@@ -86,19 +93,13 @@ impl SimParams {
                 ),
             ));
         }
-        if self.steps == 0 || self.steps > MAX_STEPS {
-            return Err(ParamError::new(
-                "simulation.steps",
-                format!("must be 1 to {MAX_STEPS} (got {})", self.steps),
-            ));
-        }
+        Range::between(1.0, MAX_STEPS as f64).check("simulation.steps", self.steps as f64, "")?;
         let max_speed = self.max_joint_speed_radps;
-        if max_speed.is_nan() || max_speed <= 0.0 {
-            return Err(ParamError::new(
-                "simulation.max_joint_speed_radps",
-                format!("must be > 0 (got {max_speed})"),
-            ));
-        }
+        Range::above(0.0).in_unit("rad/s").check(
+            "simulation.max_joint_speed_radps",
+            max_speed,
+            "",
+        )?;
         ParamError::at_most(
             "simulation.max_joint_speed_radps",
             max_speed,
@@ -108,9 +109,9 @@ impl SimParams {
         )?;
         for i in 0..N {
             if !self.initial_q_deg[i].is_finite() {
-                return Err(ParamError::new(
+                return Err(ParamError::not_finite(
                     format!("simulation.initial_q_deg[{i}]"),
-                    "must be finite",
+                    self.initial_q_deg[i],
                 ));
             }
             ParamError::at_most(
@@ -122,14 +123,15 @@ impl SimParams {
             )?;
             let v = self.initial_q_dot_radps[i];
             if !v.is_finite() {
-                return Err(ParamError::new(
+                return Err(ParamError::not_finite(
                     format!("simulation.initial_q_dot_radps[{i}]"),
-                    "must be finite",
+                    v,
                 ));
             }
             if v.abs() > max_speed {
-                return Err(ParamError::new(
+                return Err(ParamError::inconsistent(
                     format!("simulation.initial_q_dot_radps[{i}]"),
+                    "simulation.max_joint_speed_radps",
                     format!(
                         "must be at most simulation.max_joint_speed_radps = {max_speed} rad/s in \
                          magnitude (got {v}): the run would stop as diverged at once"

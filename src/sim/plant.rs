@@ -5,7 +5,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::controller::sign;
-use super::error::ParamError;
+use super::error::{ParamError, Range};
 use super::model::{BipedModel, ModelParams, N};
 
 /// Plant mismatch. Defaults: none (the plant is the model).
@@ -54,12 +54,9 @@ impl PlantParams {
 
     /// Checks the values against the model.
     pub fn validate(&self, model: &ModelParams) -> Result<(), ParamError> {
-        if !self.payload_kg.is_finite() || self.payload_kg < 0.0 {
-            return Err(ParamError::new(
-                "plant.payload_kg",
-                format!("must be a finite number >= 0 (got {})", self.payload_kg),
-            ));
-        }
+        Range::at_least(0.0)
+            .in_unit("kg")
+            .check("plant.payload_kg", self.payload_kg, "")?;
         ParamError::at_most(
             "plant.payload_kg",
             self.payload_kg,
@@ -72,8 +69,9 @@ impl PlantParams {
             || self.payload_height_m < 0.0
             || self.payload_height_m > torso
         {
-            return Err(ParamError::new(
+            return Err(ParamError::inconsistent(
                 "plant.payload_height_m",
+                "model.torso.length_m",
                 format!(
                     "must lie on the torso, 0 to {torso} m above the hip (got {})",
                     self.payload_height_m
@@ -86,12 +84,9 @@ impl PlantParams {
             ("inertia_error_pct", &self.inertia_error_pct),
         ] {
             for (i, &p) in v.iter().enumerate() {
-                if !p.is_finite() || p < lo || p > hi {
-                    return Err(ParamError::new(
-                        format!("plant.{name}[{i}]"),
-                        format!("must be a percentage from {lo} to {hi} (got {p})"),
-                    ));
-                }
+                Range::between(lo, hi)
+                    .in_unit("%")
+                    .check(&format!("plant.{name}[{i}]"), p, "")?;
             }
         }
         for (name, v) in [
@@ -99,12 +94,7 @@ impl PlantParams {
             ("coulomb_friction_nm", &self.coulomb_friction_nm),
         ] {
             for (i, &f) in v.iter().enumerate() {
-                if !f.is_finite() || f < 0.0 {
-                    return Err(ParamError::new(
-                        format!("plant.{name}[{i}]"),
-                        format!("must be a finite number >= 0 (got {f})"),
-                    ));
-                }
+                Range::at_least(0.0).check(&format!("plant.{name}[{i}]"), f, "")?;
                 ParamError::at_most(
                     format!("plant.{name}[{i}]"),
                     f,
@@ -181,11 +171,13 @@ impl ActuatorParams {
     /// Checks the limits.
     pub fn validate(&self) -> Result<(), ParamError> {
         for (i, &l) in self.torque_limit_nm.iter().enumerate() {
-            if l.is_nan() || l < 0.0 {
-                return Err(ParamError::new(
-                    format!("actuators.torque_limit_nm[{i}]"),
-                    format!("must be >= 0 N·m, or inf for no limit (got {l})"),
-                ));
+            // inf is no limit
+            if l != f64::INFINITY {
+                Range::at_least(0.0).in_unit("N·m").check(
+                    &format!("actuators.torque_limit_nm[{i}]"),
+                    l,
+                    "or inf for no limit",
+                )?;
             }
         }
         Ok(())

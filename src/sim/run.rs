@@ -248,7 +248,7 @@ pub fn recorded_samples(valid: &ValidConfig) -> usize {
 /// samples; `instead` says what to do (stream the run, or the comparison).
 pub fn check_recordable(samples: usize, instead: &str) -> Result<(), ParamError> {
     if samples > MAX_RECORDED_SAMPLES {
-        return Err(ParamError::new(
+        return Err(ParamError::unusable(
             "simulation.steps",
             format!(
                 "{samples} samples are too many to keep in memory (at most \

@@ -274,7 +274,7 @@ impl Simulation {
     /// and dt depend on it), otherwise the gait is refused.
     pub fn set_gait(&mut self, gait: Gait) -> Result<(), ParamError> {
         if gait.period() != self.gait().period() {
-            return Err(ParamError::new(
+            return Err(ParamError::unusable(
                 "gait.step_period_s",
                 "a new step period takes effect on reset, not during a run",
             ));

@@ -51,7 +51,7 @@ pub fn check_search(
 ) -> Result<(), ParamError> {
     let positive = |v: f64| v.is_finite() && v > 0.0;
     if !(positive(from_m) && positive(to_m) && from_m < to_m) {
-        return Err(ParamError::new(
+        return Err(ParamError::unusable(
             "step_length_m",
             format!("the range must be 0 < from < to (got {from_m} to {to_m})"),
         ));
@@ -59,7 +59,7 @@ pub fn check_search(
     if !(positive(grid_m) && resolution_m >= 1e-6 && resolution_m <= grid_m)
         || (to_m - from_m) / grid_m > 10_000.0
     {
-        return Err(ParamError::new(
+        return Err(ParamError::unusable(
             "step_length_m",
             format!(
                 "the grid must be positive with at most 10,000 points, and the resolution from 1e-6 m (a micron) to the grid (got grid {grid_m}, resolution {resolution_m})"

@@ -33,7 +33,10 @@ impl MapJob {
     /// Starts every cell of `sweep` on a background thread (the cells in parallel on
     /// rayon's pool); `notify` is called after each cell and at the end (from that
     /// thread), e.g. to repaint.
-    pub fn start(sweep: Sweep, notify: impl Fn() + Send + Sync + 'static) -> Result<Self, String> {
+    pub fn start(
+        sweep: Sweep,
+        notify: impl Fn() + Send + Sync + 'static,
+    ) -> crate::app::AppResult<Self> {
         let cells = sweep.cells();
         let sweep = Arc::new(sweep);
         let notify = Arc::new(notify);

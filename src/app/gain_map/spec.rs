@@ -1,6 +1,7 @@
 //! The Gain map's form: the axes, steps and metric ([`MapSpec`]), checked into a
 //! sweep.
 
+use crate::app::{AppError, AppResult};
 use crate::sim::Config;
 use crate::sweep::{self, Axis, Sweep};
 
@@ -127,32 +128,44 @@ impl MapSpec {
     /// The grid on `base` (its steps replaced by [`MapSpec::steps`]), checked by
     /// [`Sweep::new`] (keys, whole-number fields, corner cells valid, at most
     /// [`sweep::MAX_POINTS`] points an axis) and refused above [`MAX_MAP_CELLS`].
-    pub fn sweep(&self, base: &Config) -> Result<Sweep, String> {
+    pub fn sweep(&self, base: &Config) -> AppResult<Sweep> {
         if !(1..=MAX_MAP_STEPS).contains(&self.steps) {
-            return Err(format!("steps per cell must be from 1 to {MAX_MAP_STEPS}"));
+            return Err(AppError::field(
+                "steps per cell",
+                format!("must be from 1 to {MAX_MAP_STEPS}"),
+            ));
         }
         for (name, a) in [("x", &self.x), ("y", &self.y)] {
             if name == "y" && !self.use_y {
                 continue;
             }
             if !(1..=sweep::MAX_POINTS).contains(&a.n) {
-                return Err(format!(
-                    "{name} axis: N must be from 1 to {}",
-                    sweep::MAX_POINTS
+                return Err(AppError::field(
+                    format!("{name} axis"),
+                    format!("N must be from 1 to {}", sweep::MAX_POINTS),
                 ));
             }
             if !a.from.is_finite() || !a.to.is_finite() {
-                return Err(format!("{name} axis: FROM and TO must be finite numbers"));
+                return Err(AppError::field(
+                    format!("{name} axis"),
+                    "FROM and TO must be finite numbers",
+                ));
             }
         }
         let cells = self.x.n * if self.use_y { self.y.n } else { 1 };
         if cells > MAX_MAP_CELLS {
-            return Err(format!(
-                "{cells} cells are too many for the app (at most {MAX_MAP_CELLS}); run bigger maps with gaitlab sweep"
+            return Err(AppError::field(
+                "map",
+                format!(
+                    "{cells} cells are too many for the app (at most {MAX_MAP_CELLS}); run bigger maps with gaitlab sweep"
+                ),
             ));
         }
         if sweep::metric_unit(&self.metric).is_none() {
-            return Err(format!("unknown metric '{}'", self.metric));
+            return Err(AppError::field(
+                "metric",
+                format!("unknown metric '{}'", self.metric),
+            ));
         }
         let mut base = base.clone();
         base.simulation.steps = self.steps;
@@ -162,7 +175,7 @@ impl MapSpec {
                 "--y" => "y axis",
                 _ => "x and y axes",
             };
-            format!("{axis}: {}", e.message)
+            AppError::field(axis, e.message)
         })
     }
 }

@@ -28,7 +28,7 @@ pub struct GainMapState {
     /// The map running or shown.
     pub job: Option<MapJob>,
     /// Why the last Run was refused.
-    pub error: Option<String>,
+    pub error: Option<crate::app::AppError>,
     /// The cell loaded last (outlined).
     pub selected: Option<usize>,
 }

@@ -55,8 +55,8 @@ pub fn panel_symbol(field: &str) -> Option<String> {
 /// A refusal as the panel says it: the symbol on the panel first, then the preset
 /// key and why (`H_F (gait.max_clearance_m): ...`).
 pub fn refusal_text(e: &crate::sim::ParamError) -> String {
-    match panel_symbol(&e.field) {
-        Some(symbol) => format!("{symbol} ({}): {}", e.field, e.message),
+    match panel_symbol(e.field()) {
+        Some(symbol) => format!("{symbol} ({}): {}", e.field(), e.message()),
         None => e.to_string(),
     }
 }

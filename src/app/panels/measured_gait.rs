@@ -196,7 +196,6 @@ fn samples_line(ui: &mut Ui, table: &GaitTable) {
 }
 
 fn curves_plot(ui: &mut Ui, w: &Worked, overlay: bool, leg_a_pct: Option<f64>) {
-    use crate::app::plot_values::{SHORT_PLOT, y_label_rule};
     // the key above the plot (a legend inside it would cover the curves)
     ui.horizontal_wrapped(|ui| {
         ui.spacing_mut().item_spacing.x = 10.0;
@@ -211,15 +210,12 @@ fn curves_plot(ui: &mut Ui, w: &Worked, overlay: bool, leg_a_pct: Option<f64>) {
             ui.label(RichText::new("grey line: leg A now").small());
         }
     });
-    // the short plots' denser labels: at least three on each axis
-    let rule = y_label_rule(SHORT_PLOT - 1.0);
     let table = w.key.0.table.as_ref();
     crate::app::plot_series::labelled_plot(
         "measured gait curves",
         "cycle of leg A [%]",
         "angle [°]",
         170.0,
-        rule,
     )
     .include_x(0.0)
     .include_x(100.0)

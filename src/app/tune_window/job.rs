@@ -27,7 +27,7 @@ impl TuneJob {
     pub fn start(
         tuning: Tuning,
         notify: impl Fn() + Send + Sync + 'static,
-    ) -> Result<Self, String> {
+    ) -> crate::app::AppResult<Self> {
         let tuning = Arc::new(tuning);
         let notify = Arc::new(notify);
         let (t, n) = (tuning.clone(), notify.clone());

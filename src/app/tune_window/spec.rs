@@ -1,6 +1,7 @@
 //! The Auto-tune form ([`TuneSpec`]): the keys and their ranges, the weights, the
 //! budget, checked into a tuning problem.
 
+use crate::app::{AppError, AppResult};
 use crate::sim::Config;
 use crate::sweep::METRICS;
 use crate::tune::{self, Bound, Objective, Tuning};
@@ -128,7 +129,7 @@ impl TuneSpec {
     }
 
     /// The objective, `METRIC=WEIGHT,...` over the weights above 0.
-    pub fn objective(&self) -> Result<Objective, String> {
+    pub fn objective(&self) -> AppResult<Objective> {
         let terms: Vec<String> = METRICS
             .iter()
             .zip(&self.weights)
@@ -136,27 +137,39 @@ impl TuneSpec {
             .map(|(m, w)| format!("{}={w}", m.0))
             .collect();
         if terms.is_empty() {
-            return Err("give at least one metric a weight above 0".into());
+            return Err(AppError::field(
+                "objective",
+                "give at least one metric a weight above 0",
+            ));
         }
-        Objective::parse(&terms.join(",")).map_err(|e| format!("objective: {e}"))
+        Objective::parse(&terms.join(",")).map_err(|e| AppError::field("objective", e.to_string()))
     }
 
     /// The tuning problem on `base` (its steps replaced by [`TuneSpec::steps`]),
     /// checked by [`Tuning::new`].
-    pub fn tuning(&self, base: &Config) -> Result<Tuning, String> {
+    pub fn tuning(&self, base: &Config) -> AppResult<Tuning> {
         if !(1..=MAX_TUNE_STEPS).contains(&self.steps) {
-            return Err(format!("steps per run must be from 1 to {MAX_TUNE_STEPS}"));
+            return Err(AppError::field(
+                "steps per run",
+                format!("must be from 1 to {MAX_TUNE_STEPS}"),
+            ));
         }
         let on: Vec<&TuneParam> = self.params.iter().filter(|p| p.on).collect();
         if on.is_empty() {
-            return Err("tick at least one parameter to tune".into());
+            return Err(AppError::field(
+                "parameters",
+                "tick at least one parameter to tune",
+            ));
         }
         let mut bounds = Vec::with_capacity(on.len());
         for p in &on {
             if !(p.lo.is_finite() && p.hi.is_finite() && p.lo < p.hi) {
-                return Err(format!(
-                    "{}: the range must be finite numbers LO < HI (got {} to {})",
-                    p.key, p.lo, p.hi
+                return Err(AppError::field(
+                    p.key.clone(),
+                    format!(
+                        "the range must be finite numbers LO < HI (got {} to {})",
+                        p.lo, p.hi
+                    ),
                 ));
             }
             bounds.push(Bound {
@@ -182,7 +195,7 @@ impl TuneSpec {
                 "--bounds" => "range",
                 _ => "parameters",
             };
-            format!("{what}: {}", e.message)
+            AppError::field(what, e.message)
         })
     }
 }

@@ -35,7 +35,7 @@ pub struct TuneState {
     /// The tuning running or shown.
     pub job: Option<TuneJob>,
     /// Why the last Run was refused.
-    pub error: Option<String>,
+    pub error: Option<crate::app::AppError>,
 }
 
 impl TuneState {

@@ -36,7 +36,7 @@
 
 use super::{Command, ControllerParams, sat};
 use crate::coords;
-use crate::error::ParamError;
+use crate::error::{Bounds, ParamError, Range};
 use crate::gait::Reference;
 use crate::model::{BipedModel, N};
 use crate::regressor::{self, NUM_PARAMS, RegressorState};
@@ -66,25 +66,18 @@ pub const MAX_RATIO: f64 = 1e3;
 /// Checks the estimate bounds: 0 < min ≤ 1 ≤ max ≤ [`MAX_RATIO`], so that the model's
 /// own values (the initial estimate) lie within them.
 pub fn validate_bounds(min_ratio: f64, max_ratio: f64) -> Result<(), ParamError> {
-    if !(min_ratio.is_finite() && min_ratio > 0.0 && min_ratio <= 1.0) {
-        return Err(ParamError::new(
-            "controller.estimate_min_ratio",
-            format!(
-                "must be in (0, 1] so that the bounds hold the model's own values, the \
-                 initial estimate (got {min_ratio}); the default is 0.2"
-            ),
-        ));
-    }
-    if !(max_ratio.is_finite() && (1.0..=MAX_RATIO).contains(&max_ratio)) {
-        return Err(ParamError::new(
-            "controller.estimate_max_ratio",
-            format!(
-                "must be from 1 to {MAX_RATIO} so that the bounds hold the model's own \
-                 values, the initial estimate (got {max_ratio}); the default is 5"
-            ),
-        ));
-    }
-    Ok(())
+    Range::new(Bounds::AboveAtMost(0.0, 1.0)).check(
+        "controller.estimate_min_ratio",
+        min_ratio,
+        "so that the bounds hold the model's own values, the initial estimate; the \
+         default is 0.2",
+    )?;
+    Range::between(1.0, MAX_RATIO).check(
+        "controller.estimate_max_ratio",
+        max_ratio,
+        "so that the bounds hold the model's own values, the initial estimate; the \
+         default is 5",
+    )
 }
 
 /// The estimate's bounds and gains for one controller model.

@@ -38,9 +38,9 @@ fn dt_limits_are_errors_and_small_dt_needs_no_table() {
     let mut config = preset("case1");
     config.simulation.dt_s = 1e-8;
     let e = config.validate().unwrap_err();
-    assert_eq!(e.field, "simulation.dt_s");
+    assert_eq!(e.field(), "simulation.dt_s");
     assert!(
-        e.message.contains("10000000") && e.message.contains("1e-7"),
+        e.message().contains("10000000") && e.message().contains("1e-7"),
         "{e}"
     );
     config.simulation.dt_s = 1e-7;
@@ -62,7 +62,7 @@ fn dt_limits_are_errors_and_small_dt_needs_no_table() {
     for steps in [0, sim::params::MAX_STEPS + 1] {
         let mut c = preset("case1");
         c.simulation.steps = steps;
-        assert_eq!(c.validate().unwrap_err().field, "simulation.steps");
+        assert_eq!(c.validate().unwrap_err().field(), "simulation.steps");
     }
     // the reference is tabulated up to MAX_TABLE_SUBSTEPS steps per walking step,
     // exactly, and evaluated on demand beyond
@@ -78,7 +78,7 @@ fn dt_limits_are_errors_and_small_dt_needs_no_table() {
     let mut c = preset("case1");
     c.simulation.steps = 1000;
     let e = sim::run(&c).unwrap_err();
-    assert!(e.message.contains("stream"), "{e}");
+    assert!(e.message().contains("stream"), "{e}");
 }
 
 /// A plant change scheduled during a step lands, at the next step, on the physical leg

@@ -281,13 +281,13 @@ fn the_paper_gait_is_unchanged_and_a_table_preset_reads_back() {
     // source = "table" with no table, and a table with a bad sample, are refused by key
     let mut no_table = Config::default();
     no_table.gait.source = GaitSource::Table;
-    assert_eq!(no_table.validate().unwrap_err().field, "gait.source");
+    assert_eq!(no_table.validate().unwrap_err().field(), "gait.source");
     let mut bad = config.clone();
     if let Some(t) = bad.gait.table.as_mut() {
         t.knee_flexion_deg[7] = 200.0;
     }
     assert_eq!(
-        bad.validate().unwrap_err().field,
+        bad.validate().unwrap_err().field(),
         "gait.table.knee_flexion_deg[7]"
     );
     // the polynomial source keeps the table but walks the paper's gait

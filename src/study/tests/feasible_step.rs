@@ -76,7 +76,7 @@ fn the_longest_feasible_step_stands_and_a_longer_one_does_not() {
         (f64::NAN, 0.4, 0.02, 0.002),
     ] {
         let e = longest_feasible_step(&config, from, to, grid, res).unwrap_err();
-        assert_eq!(e.field, "step_length_m", "{from} {to} {grid} {res}: {e}");
+        assert_eq!(e.field(), "step_length_m", "{from} {to} {grid} {res}: {e}");
     }
     // the bounds themselves: exactly 10,000 grid intervals, a resolution of a micron or
     // equal to the grid are accepted; one more interval or a finer resolution are not

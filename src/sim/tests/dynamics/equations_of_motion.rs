@@ -1,38 +1,6 @@
-//! The equations of motion against the laws they must obey.
+//! D, C and G against the Lagrangian (random states), and the printed Appendix B.
 
-use approx::assert_relative_eq;
-use nalgebra::{Matrix5, Vector5};
-use proptest::prelude::*;
-
-use gaitlab_sim::coords::{self, t_q_theta, t_theta_q};
-use gaitlab_sim::{BipedModel, Integrator, N};
-
-fn arr(v: &Vector5<f64>) -> [f64; N] {
-    [v[0], v[1], v[2], v[3], v[4]]
-}
-
-/// Eq. (2) transcribed literally, independent of the model's coefficient table.
-fn com_eq2(m: &BipedModel, t: &[f64; N]) -> [[f64; 2]; N] {
-    let l = m.links.map(|k| k.length_m);
-    let d = m.links.map(|k| k.com_m);
-    let (s, c) = (t.map(f64::sin), t.map(f64::cos));
-    [
-        [d[0] * s[0], d[0] * c[0]],
-        [l[0] * s[0] + d[1] * s[1], l[0] * c[0] + d[1] * c[1]],
-        [
-            l[0] * s[0] + l[1] * s[1] + d[2] * s[2],
-            l[0] * c[0] + l[1] * c[1] + d[2] * c[2],
-        ],
-        [
-            l[0] * s[0] + l[1] * s[1] + (l[3] - d[3]) * s[3],
-            l[0] * c[0] + l[1] * c[1] - (l[3] - d[3]) * c[3],
-        ],
-        [
-            l[0] * s[0] + l[1] * s[1] + l[3] * s[3] + (l[4] - d[4]) * s[4],
-            l[0] * c[0] + l[1] * c[1] - l[3] * c[3] - (l[4] - d[4]) * c[4],
-        ],
-    ]
-}
+use super::*;
 
 /// COM Jacobians ∂p_COMᵢ/∂θⱼ of eq. (2), exact: each coordinate of eq. (2) is
 /// a sin θⱼ + b cos θⱼ + (terms free of θⱼ), whose derivative a cos θⱼ − b sin θⱼ is
@@ -99,10 +67,6 @@ fn momentum(m: &BipedModel, t: &[f64; N], w: &[f64; N]) -> [f64; N] {
             .sum::<f64>()
             + m.links[j].inertia_kgm2 * w[j]
     })
-}
-
-fn angles() -> impl Strategy<Value = [f64; N]> {
-    prop::array::uniform5(-3.0f64..3.0)
 }
 
 fn rates() -> impl Strategy<Value = [f64; N]> {
@@ -257,31 +221,6 @@ proptest! {
     }
 }
 
-/// Eq. (2) and the model's coefficient table give the same COMs; eq. (4) the same tip.
-#[test]
-fn kinematics_follow_eq_2_and_4() {
-    let model = BipedModel::paper();
-    let theta = [0.3, -0.5, 0.1, 0.7, -0.2];
-    let a = model.com_positions(&theta);
-    let b = com_eq2(&model, &theta);
-    for i in 0..N {
-        assert_relative_eq!(a[i][0], b[i][0], epsilon = 1e-15);
-        assert_relative_eq!(a[i][1], b[i][1], epsilon = 1e-15);
-    }
-    let (s, c) = (theta.map(f64::sin), theta.map(f64::cos));
-    let tip = model.swing_tip(&theta);
-    assert_relative_eq!(
-        tip[0],
-        0.37 * s[0] + 0.52 * s[1] + 0.52 * s[3] + 0.37 * s[4],
-        epsilon = 1e-15
-    );
-    assert_relative_eq!(
-        tip[1],
-        0.37 * c[0] + 0.52 * c[1] - 0.52 * c[3] - 0.37 * c[4],
-        epsilon = 1e-15
-    );
-}
-
 /// The printed D (eq. 70-74) is right; the printed G (eq. 80) and C₁₃ (eq. 75) are not.
 #[test]
 fn printed_appendix_b_entries_where_they_hold_and_where_they_do_not() {
@@ -365,157 +304,4 @@ fn printed_appendix_b_entries_where_they_hold_and_where_they_do_not() {
     assert_relative_eq!(dy.coriolis_matrix[(3, 4)], c45, epsilon = 1e-12);
     let c14 = -l1 * w[3] * (t1 + t4).sin() * (l4 * (m4 + m5) - d4 * m4);
     assert_relative_eq!(dy.coriolis_matrix[(0, 3)], c14, epsilon = 1e-12);
-}
-
-/// T_qθ and its inverse; R² = I for the relabeling (eq. 13).
-#[test]
-fn coordinate_maps_invert() {
-    let t = t_q_theta();
-    assert!((t * t_theta_q() - Matrix5::identity()).abs().max() < 1e-15);
-    let r = coords::relabel_matrix();
-    assert!((r * r - Matrix5::identity()).abs().max() < 1e-15);
-    let q = [0.1, 0.2, -0.3, 0.4, 0.5];
-    let twice = coords::relabel(&coords::relabel(&q));
-    let by_matrix = arr(&(r * Vector5::from_column_slice(&q)));
-    for i in 0..N {
-        assert_relative_eq!(twice[i], q[i], epsilon = 1e-15);
-        assert_relative_eq!(by_matrix[i], coords::relabel(&q)[i], epsilon = 1e-15);
-    }
-    // eq. (13) is the absolute-angle swap θ₁ ↔ −θ₅, θ₂ ↔ −θ₄ seen through T.
-    let via_theta = coords::q_from_theta(&coords::relabel_theta(&coords::theta_from_q(&q)));
-    for i in 0..N {
-        assert_relative_eq!(via_theta[i], coords::relabel(&q)[i], epsilon = 1e-15);
-    }
-}
-
-type State = [f64; 2 * N];
-
-/// One step of the product's RK4 ([`Integrator::Rk4`], its tableau as data) on a
-/// (position, velocity) system; the integrator's third block (∫e) stays zero.
-fn rk4(f: &dyn Fn(&State) -> State, x: &State, h: f64) -> State {
-    use gaitlab_sim::integrator::{STATE_LEN, StateVector};
-    let widen =
-        |x: &State| -> StateVector { std::array::from_fn(|i| if i < 2 * N { x[i] } else { 0.0 }) };
-    let g = |x: &StateVector| -> StateVector { widen(&f(&std::array::from_fn(|i| x[i]))) };
-    let x0 = widen(x);
-    let k1 = g(&x0);
-    let x1 = Integrator::Rk4
-        .step(&x0, &k1, h, |_, x| -> Result<StateVector, ()> { Ok(g(x)) })
-        .unwrap();
-    assert!(x1[2 * N..STATE_LEN].iter().all(|&v| v == 0.0));
-    std::array::from_fn(|i| x1[i])
-}
-
-fn passive_theta(model: &BipedModel) -> impl Fn(&State) -> State + '_ {
-    move |x: &State| {
-        let th: [f64; N] = std::array::from_fn(|i| x[i]);
-        let w: [f64; N] = std::array::from_fn(|i| x[N + i]);
-        let a = model.forward_dynamics_theta(&th, &w, &[0.0; N]).unwrap();
-        std::array::from_fn(|i| if i < N { w[i] } else { a[i - N] })
-    }
-}
-
-fn max_energy_drift(model: &BipedModel, x0: State, h: f64, t_end: f64) -> f64 {
-    let f = passive_theta(model);
-    let energy = |x: &State| {
-        model.total_energy_theta(
-            &std::array::from_fn(|i| x[i]),
-            &std::array::from_fn(|i| x[N + i]),
-        )
-    };
-    let e0 = energy(&x0);
-    let mut x = x0;
-    let mut drift = 0.0f64;
-    for _ in 0..(t_end / h).round() as usize {
-        x = rk4(&f, &x, h);
-        drift = drift.max((energy(&x) - e0).abs());
-    }
-    drift
-}
-
-/// Zero torque: K + P is conserved by RK4 to within 1e-7 J over 0.5 s at dt = 1 ms
-/// (measured 4.8e-8 J, about 1e-10 of the 639 J), and halving dt shrinks the drift
-/// about 16× (RK4 is fourth order; measured 15.7).
-#[test]
-fn passive_motion_conserves_energy_with_fourth_order_drift() {
-    let model = BipedModel::paper();
-    let x0: State = [0.1, -0.2, 0.05, 0.3, -0.4, 0.5, -1.0, 0.2, 1.5, -2.0];
-    let fine = max_energy_drift(&model, x0, 1e-3, 0.5);
-    assert!(fine < 1e-7, "drift {fine} J at dt = 1 ms");
-    let half = max_energy_drift(&model, x0, 5e-4, 0.5);
-    let ratio = fine / half;
-    println!("energy drift over 0.5 s: dt=1ms {fine:e} J, dt=0.5ms {half:e} J, ratio {ratio:.1}");
-    assert!(
-        (12.0..20.0).contains(&ratio),
-        "drift ratio {ratio} is not about 16"
-    );
-}
-
-/// Simulating in θ and in q gives the same motion (same torques, mapped by eq. 10).
-#[test]
-fn simulating_in_theta_or_q_gives_the_same_motion() {
-    let model = BipedModel::paper();
-    let tau_q = [5.0, -3.0, 2.0, 1.0, -0.5];
-    let tau_theta = coords::tau_theta_from_q(&tau_q);
-    let f_theta = |x: &State| -> State {
-        let th: [f64; N] = std::array::from_fn(|i| x[i]);
-        let w: [f64; N] = std::array::from_fn(|i| x[N + i]);
-        let a = model.forward_dynamics_theta(&th, &w, &tau_theta).unwrap();
-        std::array::from_fn(|i| if i < N { w[i] } else { a[i - N] })
-    };
-    let f_q = |x: &State| -> State {
-        let q: [f64; N] = std::array::from_fn(|i| x[i]);
-        let qd: [f64; N] = std::array::from_fn(|i| x[N + i]);
-        let a = model.forward_dynamics_q(&q, &qd, &tau_q).unwrap();
-        std::array::from_fn(|i| if i < N { qd[i] } else { a[i - N] })
-    };
-    let th0 = [-0.17, -0.43, 0.0, -0.2, -0.5];
-    let w0 = [0.3, -0.2, 0.1, 0.5, -0.4];
-    let mut xt: State = std::array::from_fn(|i| if i < N { th0[i] } else { w0[i - N] });
-    let (q0, qd0) = (coords::q_from_theta(&th0), coords::q_from_theta(&w0));
-    let mut xq: State = std::array::from_fn(|i| if i < N { q0[i] } else { qd0[i - N] });
-    for _ in 0..500 {
-        xt = rk4(&f_theta, &xt, 1e-3);
-        xq = rk4(&f_q, &xq, 1e-3);
-    }
-    let th_from_q = coords::theta_from_q(&std::array::from_fn(|i| xq[i]));
-    for i in 0..N {
-        assert_relative_eq!(xt[i], th_from_q[i], epsilon = 1e-9);
-    }
-}
-
-proptest! {
-    /// The unrolled LDLᵀ solve agrees with nalgebra's Cholesky on the inertia matrices
-    /// of random states, and D x = b holds.
-    #[test]
-    fn ldlt_solve_matches_nalgebra(theta in angles(), b in prop::array::uniform5(-100.0f64..100.0)) {
-        let model = BipedModel::paper();
-        let d = model.dynamics_theta(&theta, &[0.0; N]).mass_matrix;
-        let bv = Vector5::from_column_slice(&b);
-        let x = gaitlab_sim::dynamics::solve_spd(&d, &bv).unwrap();
-        let reference = d.cholesky().unwrap().solve(&bv);
-        let residual = d * Vector5::from_column_slice(&x) - bv;
-        for i in 0..N {
-            prop_assert!((x[i] - reference[i]).abs() <= 1e-10 * (1.0 + reference[i].abs()));
-            prop_assert!(residual[i].abs() <= 1e-9 * (1.0 + b[i].abs()));
-        }
-    }
-}
-
-/// A matrix that is not positive definite is refused, naming the failing row.
-#[test]
-fn ldlt_refuses_an_indefinite_matrix_by_row() {
-    let mut d = Matrix5::<f64>::identity();
-    d[(2, 2)] = -1.0;
-    let e = gaitlab_sim::dynamics::solve_spd(&d, &Vector5::zeros()).unwrap_err();
-    assert_eq!(e, gaitlab_sim::SimError::SingularInertia { pivot: 2 });
-    // positive diagonal but indefinite: the failure shows at the second pivot
-    let mut d = Matrix5::<f64>::identity();
-    d[(0, 1)] = 2.0;
-    d[(1, 0)] = 2.0;
-    let e = gaitlab_sim::dynamics::solve_spd(&d, &Vector5::zeros()).unwrap_err();
-    assert_eq!(e, gaitlab_sim::SimError::SingularInertia { pivot: 1 });
-    d[(0, 1)] = f64::NAN;
-    d[(1, 0)] = f64::NAN;
-    assert!(gaitlab_sim::dynamics::solve_spd(&d, &Vector5::zeros()).is_err());
 }

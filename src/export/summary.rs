@@ -1,0 +1,194 @@
+//! The JSON summary of a run (`gaitlab run --summary`), and a run streamed to its CSV
+//! while its statistics accumulate.
+
+use std::path::Path;
+
+use anyhow::{Context, Result};
+use serde::Serialize;
+
+use super::{AtomicFile, CsvSink};
+use crate::sim::metrics::Metrics;
+use crate::sim::model::N;
+use crate::sim::{Config, ControllerKind};
+use crate::sim::{RunOutput, RunStats, SampleSink, SimError, StepEnd};
+
+/// The JSON summary of a run.
+#[derive(Clone, Debug, Serialize)]
+pub struct Summary {
+    /// "completed", or the reason the run stopped.
+    pub outcome: String,
+    /// True when every requested step was walked.
+    pub completed: bool,
+    /// RK4 step used, s.
+    pub dt_s: f64,
+    /// Steps requested.
+    pub steps: usize,
+    /// Simulated time covered, s.
+    pub duration_s: f64,
+    /// Per-joint metrics (tracking and effort) over every sample.
+    pub metrics: Metrics,
+    /// The state at the end of each completed step.
+    pub step_ends: Vec<StepEnd>,
+    /// Total mechanical energy at the first and last samples, J.
+    pub energy_start_j: f64,
+    /// See `energy_start_j`.
+    pub energy_end_j: f64,
+    /// World x of the hip at the first and last samples, m.
+    pub hip_x_start_m: f64,
+    /// See `hip_x_start_m`.
+    pub hip_x_end_m: f64,
+    /// Joint order of every per-joint array.
+    pub joints: [&'static str; N],
+    /// Whether a real foot would hold the run (with `--feasibility`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub feasibility: Option<FeasibilityReport>,
+    /// What the measured gait asks of the pinned-foot model (runs of a measured gait
+    /// only; [`crate::sim::gait_check`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub gait: Option<crate::sim::gait_check::GaitCheck>,
+    /// What the adaptive law learnt: initial, final and true value of every estimate
+    /// (adaptive runs only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub adaptive: Option<crate::sim::estimates::EstimateReport>,
+    /// The parameters used.
+    pub config: Config,
+}
+
+/// The feasibility part of a summary: how often, and how badly, a flat foot on that
+/// ground would lift, slip or tip ([`crate::sim::feasibility`]).
+#[derive(Clone, Debug, Serialize)]
+pub struct FeasibilityReport {
+    /// Fraction of the samples in which the foot would lift (F_y ≤ 0).
+    pub lift_fraction: f64,
+    /// ... slip (|F_x| > μ F_y).
+    pub slip_fraction: f64,
+    /// ... tip (the CoP outside the sole).
+    pub tip_fraction: f64,
+    /// ... do any of the three.
+    pub infeasible_fraction: f64,
+    /// The counts and the worst cases with their times.
+    #[serde(flatten)]
+    pub summary: crate::sim::FeasibilitySummary,
+    /// The foot and ground judged against.
+    pub params: crate::sim::FeasibilityParams,
+}
+
+impl FeasibilityReport {
+    /// The report of accumulated statistics.
+    pub fn from_stats(stats: &RunStats) -> Self {
+        let [
+            lift_fraction,
+            slip_fraction,
+            tip_fraction,
+            infeasible_fraction,
+        ] = stats.feasibility.fractions();
+        Self {
+            lift_fraction,
+            slip_fraction,
+            tip_fraction,
+            infeasible_fraction,
+            summary: stats.feasibility,
+            params: stats.feasibility_params,
+        }
+    }
+}
+
+impl Summary {
+    /// Builds the summary of a run kept in memory.
+    pub fn new(config: &Config, out: &RunOutput) -> Self {
+        let mut stats = RunStats::default();
+        for s in &out.samples {
+            let _ = stats.on_sample(s);
+        }
+        stats.step_ends = out.step_ends.clone();
+        Self::from_stats(config, &stats, out.error.as_ref(), out.dt_s)
+    }
+
+    /// Builds the summary of a streamed run from its statistics.
+    pub fn from_stats(
+        config: &Config,
+        stats: &RunStats,
+        error: Option<&SimError>,
+        dt_s: f64,
+    ) -> Self {
+        let (first, last) = (stats.first.as_ref(), stats.last.as_ref());
+        Self {
+            outcome: error
+                .map(|e| e.to_string())
+                .unwrap_or_else(|| "completed".into()),
+            completed: error.is_none(),
+            dt_s,
+            steps: config.simulation.steps,
+            duration_s: last.map(|s| s.t_s).unwrap_or(0.0),
+            metrics: stats.metrics.metrics(),
+            step_ends: stats.step_ends.clone(),
+            energy_start_j: first.map(|s| s.energy_j).unwrap_or(f64::NAN),
+            energy_end_j: last.map(|s| s.energy_j).unwrap_or(f64::NAN),
+            hip_x_start_m: first.map(|s| s.hip_world[0]).unwrap_or(f64::NAN),
+            hip_x_end_m: last.map(|s| s.hip_world[0]).unwrap_or(f64::NAN),
+            joints: crate::sim::JOINT_NAMES,
+            feasibility: None,
+            gait: crate::sim::gait_check::GaitCheck::of_measured(config),
+            adaptive: match (first, last) {
+                (Some(a), Some(b)) if config.controller.kind == ControllerKind::Adaptive => {
+                    crate::sim::estimates::EstimateReport::new(config, a, b).ok()
+                }
+                _ => None,
+            },
+            config: config.clone(),
+        }
+    }
+
+    /// Pretty JSON.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("a summary always serializes")
+    }
+}
+
+/// Runs a validated configuration, streaming its CSV to `csv` (atomically, if given)
+/// while the summary's statistics accumulate: memory stays constant whatever the
+/// run's length. Returns the statistics and how the run ended.
+pub fn run_to_files(
+    valid: &crate::sim::ValidConfig,
+    csv: Option<&Path>,
+    effort: bool,
+) -> Result<(RunStats, crate::sim::RunEnd)> {
+    run_to_files_with(valid, csv, effort, false)
+}
+
+/// [`run_to_files`], with the feasibility columns in the CSV when `feasibility`.
+pub fn run_to_files_with(
+    valid: &crate::sim::ValidConfig,
+    csv: Option<&Path>,
+    effort: bool,
+    feasibility: bool,
+) -> Result<(RunStats, crate::sim::RunEnd)> {
+    let mut stats = RunStats::judging(valid.config().feasibility);
+    match csv {
+        Some(path) => {
+            let file = AtomicFile::create(path)?;
+            let mut sink = (
+                CsvSink::with_all_columns(
+                    file,
+                    effort,
+                    feasibility,
+                    valid.config().controller.kind == ControllerKind::Adaptive,
+                )?,
+                &mut stats,
+            );
+            let end = crate::sim::run_streaming(valid, &mut sink)
+                .with_context(|| format!("writing CSV {}", path.display()))?;
+            let (csv_sink, _) = sink;
+            csv_sink
+                .finish()
+                .with_context(|| format!("writing CSV {}", path.display()))?
+                .commit()
+                .with_context(|| format!("writing CSV {}", path.display()))?;
+            Ok((stats, end))
+        }
+        None => {
+            let end = crate::sim::run_streaming(valid, &mut stats)?;
+            Ok((stats, end))
+        }
+    }
+}

@@ -1,0 +1,110 @@
+//! The presets, the defaults of missing fields, and the key reference.
+
+use super::*;
+
+#[test]
+fn every_preset_loads_and_matches_the_paper_case() {
+    let names: Vec<_> = PRESETS.iter().map(|(n, _)| *n).collect();
+    assert_eq!(names, ["case1", "case2-ctc", "case2-smc", "case2-smc-sign"]);
+    let case1 = Config::preset("case1").unwrap();
+    assert_eq!(
+        case1,
+        Config::default(),
+        "case1 is the paper's default case"
+    );
+    let ctc = Config::preset("case2-ctc").unwrap();
+    assert_eq!(ctc.controller.kind, ControllerKind::Ctc);
+    assert!(ctc.disturbance.enabled);
+    let smc = Config::preset("case2-smc").unwrap();
+    assert_eq!(smc.controller.kind, ControllerKind::SmcBoundaryLayer);
+    assert_eq!(smc.controller.phi, [1.0; 5]);
+    let sign = Config::preset("case2-smc-sign").unwrap();
+    assert_eq!(sign.controller.kind, ControllerKind::SmcSign);
+    for c in [&ctc, &smc, &sign] {
+        assert_eq!(c.disturbance.amplitude_nm, 10.0);
+        assert_eq!(c.disturbance.frequency_hz, 3.0);
+        assert_eq!(
+            c.simulation.initial_q_deg,
+            [-10.0, 15.0, -25.0, -10.0, 15.0]
+        );
+    }
+    // the files on disk are the ones compiled in
+    for (name, src) in PRESETS {
+        let path = format!(
+            "{}/../../assets/presets/{name}.toml",
+            env!("CARGO_MANIFEST_DIR")
+        );
+        assert_eq!(std::fs::read_to_string(path).unwrap(), src);
+    }
+}
+
+#[test]
+fn missing_fields_take_defaults_and_a_config_round_trips() {
+    let c = Config::from_toml_str("[controller]\nkind = \"smc-sign\"\n").unwrap();
+    assert_eq!(c.controller.kind, ControllerKind::SmcSign);
+    assert_eq!(c.controller.kp, [100.0; 5]);
+    assert_eq!(c.gait, Default::default());
+    assert_eq!(Config::from_toml_str("").unwrap(), Config::default());
+    let text = Config::preset("case2-smc").unwrap().to_toml_string();
+    assert_eq!(
+        Config::from_toml_str(&text).unwrap(),
+        Config::preset("case2-smc").unwrap()
+    );
+}
+
+/// The key reference (`gaitlab preset --keys`) names every key a configuration writes,
+/// each once, with a meaning; and no key that is not one.
+#[test]
+fn the_key_reference_lists_every_key_once() {
+    fn walk(t: &toml::Table, prefix: &str, out: &mut Vec<String>) {
+        for (k, v) in t {
+            let path = if prefix.is_empty() {
+                k.clone()
+            } else {
+                format!("{prefix}.{k}")
+            };
+            match v {
+                toml::Value::Table(t) => walk(t, &path, out),
+                _ => out.push(path),
+            }
+        }
+    }
+    // the defaults, and a measured gait with every optional column
+    let mut measured = Config::default();
+    measured.gait.source = gaitlab_sim::gait::GaitSource::Table;
+    let column = vec![1.0; 3];
+    measured.gait.table = Some(gaitlab_sim::measured::GaitTable {
+        source: "a file".into(),
+        cycle_s: 1.0,
+        cycle_pct: column.clone(),
+        hip_flexion_deg: column.clone(),
+        knee_flexion_deg: column.clone(),
+        ankle_dorsiflexion_deg: column.clone(),
+        pelvis_tilt_deg: column.clone(),
+        trunk_tilt_deg: column,
+    });
+    let mut written = Vec::new();
+    for config in [Config::default(), measured] {
+        let table: toml::Table = toml::from_str(&toml::to_string(&config).unwrap()).unwrap();
+        walk(&table, "", &mut written);
+    }
+    written.sort();
+    written.dedup();
+    let mut documented: Vec<String> = gaitlab_sim::keys::KEYS
+        .iter()
+        .map(|k| k.key.to_string())
+        .collect();
+    documented.sort();
+    written.sort();
+    assert_eq!(documented, written);
+    assert!(
+        gaitlab_sim::keys::KEYS
+            .iter()
+            .all(|k| !k.meaning.is_empty())
+    );
+    assert_eq!(
+        gaitlab_sim::keys::key_doc("controller.damping").map(|k| k.unit),
+        Some("N·m·s/rad")
+    );
+    assert!(gaitlab_sim::keys::key_doc("controller.dampng").is_none());
+}

@@ -1,0 +1,209 @@
+//! The background simulation thread: gains, steps, divergence, lock-step comparison, pauses.
+
+use super::*;
+
+#[test]
+fn sim_thread_applies_gains_at_once_steps_and_pauses_on_divergence() {
+    let mut config = Config::default();
+    config.simulation.steps = 3;
+    let handle = SimHandle::spawn(config.clone(), false, || {}).unwrap();
+    // Step advances exactly one RK4 step while paused
+    handle.send(SimCommand::Step);
+    wait_until("one step", Duration::from_secs(5), || {
+        handle.read_since(0).1.len() == 2
+    });
+    // a controller change is taken at once
+    let mut smc = config.clone();
+    smc.controller.kind = ControllerKind::SmcBoundaryLayer;
+    handle.send(SimCommand::SetConfig(Box::new(smc.clone())));
+    wait_until("the new controller", Duration::from_secs(5), || {
+        handle.read_since(u64::MAX).0.applied.controller.kind == ControllerKind::SmcBoundaryLayer
+    });
+    // a gait change waits for the next step
+    let mut longer = smc.clone();
+    longer.gait.max_clearance_m = 0.08;
+    handle.send(SimCommand::SetConfig(Box::new(longer.clone())));
+    wait_until("the note", Duration::from_secs(5), || {
+        handle
+            .read_since(u64::MAX)
+            .0
+            .pending_note
+            .is_some_and(|n| n.contains("next step"))
+    });
+    // ... and the next step walks it: the desired swing foot peaks at the old H_F in
+    // the step under way and at the new one in the next
+    handle.send(SimCommand::SetSpeed(Speed::AsFastAsPossible));
+    handle.send(SimCommand::Play(true));
+    wait_until("the second step's end", Duration::from_secs(30), || {
+        handle
+            .read_since(u64::MAX)
+            .0
+            .latest
+            .is_some_and(|s| s.step >= 2)
+    });
+    handle.send(SimCommand::Play(false));
+    let (shared, samples) = handle.read_since(0);
+    assert_eq!(shared.applied.gait.max_clearance_m, 0.08);
+    assert!(shared.pending_note.is_none(), "{:?}", shared.pending_note);
+    let peak = |step: usize| {
+        let heights: Vec<f64> = samples
+            .iter()
+            .filter(|s| s.step == step)
+            .map(|s| s.swing_tip_des_world[1])
+            .collect();
+        assert!(
+            heights.len() >= 999,
+            "step {step}: {} samples",
+            heights.len()
+        );
+        heights.into_iter().fold(f64::NEG_INFINITY, f64::max)
+    };
+    let (before, after) = (peak(0), peak(1));
+    assert!(
+        (before - config.gait.max_clearance_m).abs() < 1e-3,
+        "step 1 peaks at {before} m"
+    );
+    assert!((after - 0.08).abs() < 1e-3, "step 2 peaks at {after} m");
+    // huge gains with a coarse dt diverge: the thread pauses and says why
+    let mut wild = longer.clone();
+    wild.controller.kind = ControllerKind::Ctc;
+    wild.controller.kp = [1e9; 5];
+    wild.simulation.dt_s = 0.01;
+    handle.send(SimCommand::SetConfig(Box::new(wild)));
+    handle.send(SimCommand::Reset);
+    handle.send(SimCommand::SetSpeed(Speed::AsFastAsPossible));
+    handle.send(SimCommand::Play(true));
+    wait_until("the divergence", Duration::from_secs(10), || {
+        matches!(handle.read_since(u64::MAX).0.status, RunStatus::Failed(_))
+    });
+    let RunStatus::Failed(msg) = handle.read_since(u64::MAX).0.status else {
+        unreachable!()
+    };
+    assert!(
+        msg.contains("diverged") && msg.contains("lower the gains"),
+        "{msg}"
+    );
+    // the recorded samples stay finite
+    assert!(
+        handle
+            .recorded()
+            .iter()
+            .all(|s| s.q.iter().all(|q| q.is_finite()))
+    );
+}
+
+/// "CTC vs SMC" with a 20 kg pack: the thread runs both in lock step, and the live
+/// figures show which controller copes.
+#[test]
+fn comparison_runs_in_lock_step_and_shows_who_copes() {
+    let mut config = Config::default();
+    config.plant.payload_kg = 20.0;
+    config.plant.payload_height_m = 0.5;
+    config.simulation.steps = 2;
+    let handle = SimHandle::spawn(config.clone(), false, || {}).unwrap();
+    let mut smc = config.controller;
+    smc.kind = ControllerKind::SmcBoundaryLayer;
+    handle.send(SimCommand::SetComparisons(vec![("SMC".into(), smc)]));
+    wait_until("the comparison track", Duration::from_secs(5), || {
+        handle.read_since(u64::MAX).0.tracks.len() == 1
+    });
+    handle.send(SimCommand::SetSpeed(Speed::AsFastAsPossible));
+    handle.send(SimCommand::Play(true));
+    wait_until("the end of the run", Duration::from_secs(30), || {
+        matches!(handle.read_since(u64::MAX).0.status, RunStatus::Finished)
+    });
+    let (shared, _) = handle.read_since(u64::MAX);
+    let main_t = shared.latest.unwrap().t_s;
+    let track = &shared.tracks[0];
+    assert_eq!(track.latest.unwrap().t_s, main_t, "lock step");
+    assert!(track.failed.is_none());
+    // the comparison's samples equal a headless run of the same configuration
+    let mut c2 = config;
+    c2.controller = smc;
+    let alone = sim::run(&c2).unwrap();
+    let samples = handle.read_tracks_since(&[0]).remove(0);
+    assert_eq!(samples.len(), alone.samples.len());
+    assert_eq!(samples.last().unwrap().q, alone.samples.last().unwrap().q);
+    // who copes: SMC's RMS error is below CTC's on every joint
+    let (ctc_rms, smc_rms) = (
+        shared.running.rms_error_rad(),
+        track.running.rms_error_rad(),
+    );
+    for i in 0..5 {
+        assert!(
+            smc_rms[i] < ctc_rms[i],
+            "joint {i}: SMC {} CTC {}",
+            smc_rms[i],
+            ctc_rms[i]
+        );
+    }
+    // the live table shows both runs
+    let (b1, b2) = (PlotBuffer::default(), PlotBuffer::default());
+    let views = [
+        gaitlab::app::plots::TrackView {
+            label: "CTC".into(),
+            buffer: &b1,
+            running: shared.running,
+            failed: None,
+            color: [1.0; 4],
+        },
+        gaitlab::app::plots::TrackView {
+            label: "SMC".into(),
+            buffer: &b2,
+            running: track.running.clone(),
+            failed: None,
+            color: [0.3, 0.8, 0.4, 1.0],
+        },
+    ];
+    let mut harness = Harness::new_ui(|ui| {
+        gaitlab::app::plots::comparison_table_ui(ui, &[&views[0], &views[1]]);
+    });
+    harness.run();
+    assert!(harness.query_by_label("SMC").is_some() && harness.query_by_label("CTC").is_some());
+    let ctc_cell = format!("{:.3}", ctc_rms[4].to_degrees());
+    assert!(
+        harness.query_by_label(&ctc_cell).is_some(),
+        "table shows {ctc_cell}"
+    );
+}
+
+/// "Pause at step change": the thread stops right after the relabeling, on the first
+/// sample of the new step, with the other leg on the ground; play walks on to the next.
+#[test]
+fn the_thread_pauses_at_each_step_change_when_asked() {
+    let mut config = Config::default();
+    config.simulation.steps = 3;
+    let handle = SimHandle::spawn(config.clone(), false, || {}).unwrap();
+    handle.send(SimCommand::PauseAtStepChange(true));
+    handle.send(SimCommand::SetSpeed(Speed::AsFastAsPossible));
+    for step in 1..=2usize {
+        handle.send(SimCommand::Play(true));
+        wait_until(
+            "the pause at the step change",
+            Duration::from_secs(30),
+            || {
+                let (shared, _) = handle.read_since(u64::MAX);
+                matches!(shared.status, RunStatus::Paused)
+                    && shared.latest.is_some_and(|s| s.step == step)
+            },
+        );
+        let latest = handle.read_since(u64::MAX).0.latest.unwrap();
+        assert_eq!(latest.step, step);
+        assert_eq!(
+            latest.stance_leg,
+            step % 2,
+            "the other leg is on the ground"
+        );
+        assert!(
+            (latest.t_s - (step as f64 + 0.001)).abs() < 1e-9,
+            "paused at t = {}",
+            latest.t_s
+        );
+    }
+    // off: it walks to the end
+    handle.send(SimCommand::PauseAtStepChange(false));
+    handle.send(SimCommand::Play(true));
+    wait_until("the end of the run", Duration::from_secs(30), || {
+        matches!(handle.read_since(u64::MAX).0.status, RunStatus::Finished)
+    });
+}

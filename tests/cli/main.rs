@@ -1,0 +1,19 @@
+//! The headless command line, run as a user would. The tests are in submodules: the
+//! commands' outputs, the flags' limits, the ground reaction and feasible steps, and the
+//! help, manual, completions and guide generated from the code.
+
+use std::process::Command;
+
+use serde_json::Value;
+
+mod commands;
+mod feasibility;
+mod flag_limits;
+mod help_and_docs;
+
+fn gaitlab(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_gaitlab"))
+        .args(args)
+        .output()
+        .expect("gaitlab runs")
+}
