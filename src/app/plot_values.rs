@@ -115,8 +115,21 @@ pub fn nearest_sample<'s>(points: &[&'s Sample], t_s: f64) -> Option<&'s Sample>
     }
 }
 
+/// The decimals that give a range `span` wide three significant digits: none for
+/// 100 to 999, two for 1 to 9.99, six for 1e-4 (at most 12; four where the range is
+/// empty or not a number).
+pub fn readout_decimals(span: f64) -> usize {
+    if !(span.is_finite() && span > 0.0) {
+        return 4;
+    }
+    (2.0 - span.log10().floor()).clamp(0.0, 12.0) as usize
+}
+
 /// The hover readout: the time of the sample nearest the pointer and the value of
-/// each shown series at it, e.g. `t = 1.234 s` then `q0 ankle  +0.123 deg` per line.
+/// each shown series at it, e.g. `t = 1.234 s` then `q0 ankle  +0.123 deg` per line,
+/// with three significant digits of the range the shown series span in `points`
+/// ([`readout_decimals`]): an error of 1e-4° reads `+0.000100`, a torque of 412 N·m
+/// `+412`.
 pub fn readout(
     points: &[&Sample],
     t_s: f64,
@@ -125,10 +138,18 @@ pub fn readout(
     unit: &str,
 ) -> Option<String> {
     let s = nearest_sample(points, t_s)?;
+    let (lo, hi) = points
+        .iter()
+        .flat_map(|p| rows.iter().map(move |&i| value(p, i)))
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+            (lo.min(v), hi.max(v))
+        });
+    let decimals = readout_decimals(hi - lo);
     let mut text = format!("t = {:.3} s", s.t_s);
     for &i in rows {
         text.push_str(&format!(
-            "\nq{i} {:<12} {:+.4} {unit}",
+            "\nq{i} {:<12} {:+.decimals$} {unit}",
             JOINT_NAMES[i],
             value(s, i)
         ));
@@ -189,11 +210,23 @@ mod tests {
         assert_eq!(near(-5.0), Some(1.0));
         assert_eq!(near(9.0), Some(1.04));
         assert_eq!(nearest_sample(&[], 1.0).map(|s| s.t_s), None);
+        // the shown series span -8 to 0.004 N·m: two decimals
         let text = readout(&refs, 1.031, &[1, 4], &|s, i| s.tau[i], "N·m").unwrap();
         assert_eq!(
             text,
-            "t = 1.030 s\nq1 stance knee  -6.0000 N·m\nq4 swing knee   +0.0030 N·m"
+            "t = 1.030 s\nq1 stance knee  -6.00 N·m\nq4 swing knee   +0.00 N·m"
         );
+        // the swing knee alone spans 0.004: five decimals
+        let text = readout(&refs, 1.031, &[4], &|s, i| s.tau[i], "N·m").unwrap();
+        assert_eq!(text, "t = 1.030 s\nq4 swing knee   +0.00300 N·m");
+        assert_eq!(readout_decimals(900.0), 0);
+        assert_eq!(readout_decimals(100.0), 0);
+        assert_eq!(readout_decimals(99.9), 1);
+        assert_eq!(readout_decimals(2.0), 2);
+        assert_eq!(readout_decimals(0.00017), 6);
+        assert_eq!(readout_decimals(1e-30), 12);
+        assert_eq!(readout_decimals(0.0), 4);
+        assert_eq!(readout_decimals(f64::NAN), 4);
     }
 
     /// A plot's CSV: a header naming each series with its unit, one row per point,

@@ -86,6 +86,9 @@ pub fn viewport_ui(
         .iter()
         .map(|c| c.lane_offset_m)
         .fold(0.0f64, f64::max);
+    // the framing leaves the ground's distance labels their room, however short the
+    // viewport (presenter mode at 1024x640)
+    view.floor_px = f64::from(RulerLayout::ROOM);
     // zoom with the wheel about the pointer, pan with a drag
     if response.hovered() {
         let scroll = ui.input(|i| i.smooth_scroll_delta.y);
@@ -266,19 +269,27 @@ pub fn viewport_ui(
         painter.galley(top_left, galley, Color32::from_rgb(240, 80, 80));
     }
     // the hint at the bottom, under the labels; where they leave no room, just above
-    // the ground at the left
-    let hint_at = if ruler.hint_below {
-        rect.left_bottom() + egui::vec2(8.0, -6.0)
-    } else {
-        Pos2::new(rect.left() + 8.0, screen([0.0, 0.0]).y - 4.0)
-    };
-    painter.text(
-        hint_at,
-        egui::Align2::LEFT_BOTTOM,
-        "wheel: zoom · drag: pan · double-click: reset view",
+    // the ground at the left, if it stays clear of the biped (within 0.7 m of its
+    // hip), else not at all
+    let hint = painter.layout_no_wrap(
+        "wheel: zoom · drag: pan · double-click: reset view".to_string(),
         egui::FontId::proportional(RulerLayout::HINT_SIZE),
         text.gamma_multiply(0.7),
     );
+    let hint_at = if ruler.hint_below {
+        Some(rect.left_bottom() + egui::vec2(8.0, -6.0))
+    } else {
+        let biped_left = input
+            .actual
+            .map(|a| screen([a.pose.hip[0] - 0.7, 0.0]).x)
+            .unwrap_or(rect.right());
+        (rect.left() + 8.0 + hint.size().x + 8.0 <= biped_left)
+            .then(|| Pos2::new(rect.left() + 8.0, screen([0.0, 0.0]).y - 4.0))
+    };
+    if let Some(at) = hint_at {
+        let color = text.gamma_multiply(0.7);
+        painter.galley(at - egui::vec2(0.0, hint.size().y), hint, color);
+    }
     rect
 }
 
@@ -316,6 +327,10 @@ impl RulerLayout {
 
     /// The closest the labels come to the ground, in points: the ticks reach 7 below.
     pub const MIN_LABEL_DY: f32 = 8.0;
+
+    /// The room under the ground the camera keeps for the labels, points: the labels
+    /// at their closest, and 2 to spare.
+    pub const ROOM: f32 = Self::MIN_LABEL_DY + Self::LABEL_SIZE + 2.0;
 }
 
 #[cfg(test)]
@@ -337,6 +352,8 @@ mod tests {
                 hint_below: true
             }
         );
+        // the room the camera keeps is enough
+        assert!(RulerLayout::for_room(RulerLayout::ROOM).labels);
         for room in [22.0f32, 25.0, 30.0, 37.0, 60.0] {
             let r = RulerLayout::for_room(room);
             assert!(r.labels, "{room}: {r:?}");

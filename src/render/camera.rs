@@ -40,6 +40,20 @@ impl Camera {
         }
     }
 
+    /// [`Self::follow_lanes`], lowered where it would leave less than `floor_px` of
+    /// the viewport under the ground (a short viewport: the ground's distance labels
+    /// need that room); unchanged where there is room.
+    pub fn follow_above(x_m: f64, size_px: impl Into<DVec2>, lanes_m: f64, floor_px: f64) -> Self {
+        let size = size_px.into();
+        let mut cam = Self::follow_lanes(x_m, size, lanes_m);
+        // the ground (world y = 0) lies size.y / 2 − center.y · scale above the bottom
+        let room = 0.5 * size.y - cam.center_m.y * cam.scale_px_per_m;
+        if room < floor_px {
+            cam.center_m.y = (0.5 * size.y - floor_px) / cam.scale_px_per_m;
+        }
+        cam
+    }
+
     /// A camera that shows the world box [min, max] with a margin in a viewport.
     pub fn fit(
         min: impl Into<DVec2>,
@@ -108,7 +122,7 @@ impl Camera {
 }
 
 /// The window's camera as the user steers it: a zoom and a pan on top of the
-/// [`Camera::follow_lanes`] framing of the world x it looks at (the hip, while it
+/// [`Camera::follow_above`] framing of the world x it looks at (the hip, while it
 /// follows).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ViewControl {
@@ -118,6 +132,9 @@ pub struct ViewControl {
     pub pan_m: DVec2,
     /// World x the camera looks at (the hip while following).
     pub look_x_m: f64,
+    /// The least room the default framing leaves under the ground, pixels (0: the
+    /// framing of [`Camera::follow_lanes`]).
+    pub floor_px: f64,
 }
 
 impl Default for ViewControl {
@@ -126,6 +143,7 @@ impl Default for ViewControl {
             zoom: 1.0,
             pan_m: DVec2::ZERO,
             look_x_m: 0.0,
+            floor_px: 0.0,
         }
     }
 }
@@ -133,7 +151,7 @@ impl Default for ViewControl {
 impl ViewControl {
     /// This frame's camera for a viewport of `size_px` showing lanes down to `lanes_m`.
     pub fn camera(&self, size_px: impl Into<DVec2>, lanes_m: f64) -> Camera {
-        let base = Camera::follow_lanes(self.look_x_m, size_px, lanes_m);
+        let base = Camera::follow_above(self.look_x_m, size_px, lanes_m, self.floor_px);
         Camera {
             center_m: base.center_m + self.pan_m,
             scale_px_per_m: base.scale_px_per_m * self.zoom,
@@ -154,7 +172,7 @@ impl ViewControl {
         let zoomed = self
             .camera(size, lanes_m)
             .zoomed_about(zoom / self.zoom, px, size);
-        let base = Camera::follow_lanes(self.look_x_m, size, lanes_m);
+        let base = Camera::follow_above(self.look_x_m, size, lanes_m, self.floor_px);
         self.zoom = zoom;
         self.pan_m = zoomed.center_m - base.center_m;
     }
@@ -168,6 +186,7 @@ impl ViewControl {
     pub fn reset(&mut self) {
         *self = Self {
             look_x_m: self.look_x_m,
+            floor_px: self.floor_px,
             ..Default::default()
         };
     }
@@ -240,6 +259,34 @@ mod tests {
     }
 
     #[test]
+    fn a_short_viewport_keeps_room_under_the_ground() {
+        // 190 points tall: the default framing leaves 17 under the ground
+        let short = DVec2::new(600.0, 190.0);
+        let plain = Camera::follow(0.0, short);
+        let room = |cam: Camera| short.y - cam.to_pixels([0.0, 0.0], short).y;
+        assert!((room(plain) - 17.0).abs() < 0.01, "{}", room(plain));
+        let lowered = Camera::follow_above(0.0, short, 0.0, 24.0);
+        assert!((room(lowered) - 24.0).abs() < 1e-9, "{}", room(lowered));
+        assert_eq!(lowered.scale_px_per_m, plain.scale_px_per_m);
+        // the head still in view
+        assert!(lowered.to_pixels([0.0, 1.6], short).y > 0.0);
+        // where there is room, the same framing
+        assert_eq!(
+            Camera::follow_above(0.0, SIZE, 0.0, 24.0),
+            Camera::follow(0.0, SIZE)
+        );
+        // the window's camera with a floor, and its reset keeps the floor
+        let mut view = ViewControl {
+            floor_px: 24.0,
+            ..Default::default()
+        };
+        assert_eq!(view.camera(short, 0.0), lowered);
+        view.zoom = 2.0;
+        view.reset();
+        assert_eq!(view.floor_px, 24.0);
+    }
+
+    #[test]
     fn zoom_about_a_point_keeps_it_fixed() {
         let cam = Camera::follow(2.0, SIZE);
         let px = DVec2::new(610.0, 120.0);
@@ -254,6 +301,7 @@ mod tests {
             look_x_m: 2.0,
             pan_m: DVec2::new(0.3, -0.1),
             zoom: 1.5,
+            floor_px: 40.0,
         };
         let world = view.camera(SIZE, 4.2).to_world(px, SIZE);
         view.zoom_about(1.25, px, SIZE, 4.2);
