@@ -315,7 +315,11 @@ impl eframe::App for GaitlabApp {
             .default_size((0.3 * content.width()).clamp(220.0, 330.0))
             .resizable(true)
             .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| self.controls(ui));
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    self.controls(ui);
+                    // the last widget (a fix button under a refusal) clear of the edge
+                    ui.add_space(2.0 * ui.spacing().interact_size.y);
+                });
             });
         parts[0] = timed(t);
         let t = Instant::now();

@@ -19,8 +19,8 @@ pub fn gait_ui(
     last_valid: Option<&GaitParams>,
 ) -> bool {
     let mut changed = false;
-    // the field a refusal names (by its symbol, the refusal's first word)
-    let refused = |symbol: &str| error.is_some_and(|e| e.starts_with(&format!("{symbol} (")));
+    let marked = marked_symbol(error, *periodic);
+    let refused = |symbol: &str| marked == Some(symbol);
     let lock_changed = ui
         .checkbox(periodic, "Periodic: x_hip = L_SL/4")
         .on_hover_text(
@@ -144,4 +144,32 @@ pub fn gait_ui(
         }
     }
     changed
+}
+
+/// The field a refusal marks: the one it names (by its symbol, the refusal's first
+/// word), except that while x_hip follows L_SL/4 a refused x_hip is the step length's
+/// doing, and L_SL, the field the user typed, is marked.
+fn marked_symbol(error: Option<&str>, periodic: bool) -> Option<&str> {
+    let symbol = error?.split_once(" (")?.0;
+    Some(if periodic && symbol == "x_hip" {
+        "L_SL"
+    } else {
+        symbol
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_derived_x_hip_marks_the_step_length() {
+        let e = "x_hip (gait.hip_half_travel_m): unreachable at t = 0.000 s";
+        assert_eq!(marked_symbol(Some(e), true), Some("L_SL"));
+        assert_eq!(marked_symbol(Some(e), false), Some("x_hip"));
+        let h = "H_hip (gait.hip_height_m): unreachable";
+        assert_eq!(marked_symbol(Some(h), true), Some("H_hip"));
+        assert_eq!(marked_symbol(None, true), None);
+        assert_eq!(marked_symbol(Some("no symbol here"), true), None);
+    }
 }

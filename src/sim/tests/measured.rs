@@ -357,6 +357,11 @@ fn the_check_tells_where_the_pinned_foot_model_breaks() {
         "{check:?}"
     );
     assert!(check.hip_height_range_m[1] <= 0.89 && check.hip_height_range_m[0] > 0.7);
+    // the swing ankle dips about 8 mm into the ground near heel strike: the penetration
+    // is that depth
+    let lowest = check.lowest_swing_ankle.height_m;
+    assert!((-0.02..-0.005).contains(&lowest), "{lowest}");
+    assert_eq!(check.penetration_m, -lowest);
     // every warning names its number
     if check.switch_height_m.abs() > 0.02 {
         let w = check
