@@ -158,7 +158,7 @@ pub fn readout(
 }
 
 /// The data a plot shows: `t_s` then one column per series (`q0_ankle_N·m` ...), one
-/// row per point, numbers in shortest round-trip form.
+/// row per point, numbers in shortest round-trip form, written by the `csv` crate.
 pub fn plot_csv(
     points: &[&Sample],
     rows: &[usize],
@@ -166,23 +166,21 @@ pub fn plot_csv(
     unit: &str,
 ) -> String {
     let unit = unit.replace(' ', "");
-    let mut out = String::from("t_s");
-    for &i in rows {
-        out.push_str(&format!(
-            ",q{i}_{}_{unit}",
-            JOINT_NAMES[i].replace(' ', "_")
-        ));
-    }
-    out.push('\n');
+    let mut header = vec!["t_s".to_string()];
+    header.extend(
+        rows.iter()
+            .map(|&i| format!("q{i}_{}_{unit}", JOINT_NAMES[i].replace(' ', "_"))),
+    );
+    let mut out = csv::Writer::from_writer(Vec::new());
+    // writing into memory cannot fail
+    let _ = out.write_record(&header);
     for s in points {
-        out.push_str(&s.t_s.to_string());
-        for &i in rows {
-            out.push(',');
-            out.push_str(&value(s, i).to_string());
-        }
-        out.push('\n');
+        let record = std::iter::once(s.t_s)
+            .chain(rows.iter().map(|&i| value(s, i)))
+            .map(|v| v.to_string());
+        let _ = out.write_record(record);
     }
-    out
+    String::from_utf8(out.into_inner().unwrap_or_default()).unwrap_or_default()
 }
 
 #[cfg(test)]

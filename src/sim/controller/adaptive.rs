@@ -69,13 +69,13 @@ pub fn validate_bounds(min_ratio: f64, max_ratio: f64) -> Result<(), ParamError>
     Range::new(Bounds::AboveAtMost(0.0, 1.0)).check(
         "controller.estimate_min_ratio",
         min_ratio,
-        "so that the bounds hold the model's own values, the initial estimate; the \
+        "the bounds must hold the model's own values, the initial estimate; the \
          default is 0.2",
     )?;
     Range::between(1.0, MAX_RATIO).check(
         "controller.estimate_max_ratio",
         max_ratio,
-        "so that the bounds hold the model's own values, the initial estimate; the \
+        "the bounds must hold the model's own values, the initial estimate; the \
          default is 5",
     )
 }

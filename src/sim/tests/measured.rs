@@ -234,6 +234,13 @@ fn export_then_import_gives_the_reference_back() {
     for config in [Config::default(), schwartz_config()] {
         let gait = gait_of(&config);
         let table = gait.clinical_table(201);
+        // 0 % to 100 % in even steps of 0.5 %
+        assert_eq!(table.cycle_pct.len(), 201);
+        assert_eq!((table.cycle_pct[0], table.cycle_pct[200]), (0.0, 100.0));
+        assert_eq!(table.cycle_pct[1], 0.5);
+        // the ankle column only for the measured gait, which has one
+        let ankle = if gait.measured().is_some() { 201 } else { 0 };
+        assert_eq!(table.ankle_dorsiflexion_deg.len(), ankle);
         let cycle_s = 2.0 * gait.period();
         let text = write_gait_csv(&table, &["a test".into()]);
         let file = parse_gait_csv(text.as_bytes(), None).unwrap();
@@ -483,4 +490,31 @@ fn the_switch_height_warns_above_and_below_the_ground() {
     let check = GaitCheck::of(&gait_of(&paper), &paper.model.build().unwrap(), &foot);
     assert_relative_eq!(check.highest_swing_ankle.height_m, 0.05, epsilon = 1e-9);
     assert_relative_eq!(check.highest_swing_ankle.t_s, 0.5, epsilon = 1e-9);
+}
+
+/// Each of a measured gait's columns passes through the table's samples.
+#[test]
+fn every_column_passes_through_its_samples() {
+    let config = schwartz_config();
+    let table = config.gait.table.clone().unwrap();
+    let gait = gait_of(&config);
+    let measured = gait.measured().unwrap();
+    let columns: [(&str, &Vec<f64>); 4] = [
+        ("hip_flexion_deg", &table.hip_flexion_deg),
+        ("knee_flexion_deg", &table.knee_flexion_deg),
+        ("ankle_dorsiflexion_deg", &table.ankle_dorsiflexion_deg),
+        ("pelvis_tilt_deg", &table.pelvis_tilt_deg),
+    ];
+    for (name, values) in columns {
+        assert!(!values.is_empty(), "{name}");
+        // an inner sample (0 % and 100 % meet at their mean)
+        let k = values.len() / 3;
+        let at = measured.column_at(name, table.cycle_pct[k]).unwrap();
+        assert!(
+            (at[0] - values[k]).abs() < 1e-9,
+            "{name}: {at:?} against {}",
+            values[k]
+        );
+    }
+    assert_eq!(measured.column_at("no_such_column", 10.0), None);
 }
