@@ -64,6 +64,7 @@ mod tools;
 pub mod tune_window;
 mod view_input;
 pub mod viewport;
+mod viewport_text;
 mod window;
 mod window_requests;
 mod windows;

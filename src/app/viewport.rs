@@ -10,6 +10,7 @@ use crate::render::pipeline::StickRenderer;
 use crate::render::{FigureInput, Palette, Scene, ViewControl, build_scene};
 
 use super::panels::UiSettings;
+use super::viewport_text::{TextLayer, TextRole};
 
 /// The callback that draws a [`Scene`] with the shared [`StickRenderer`].
 struct SceneCallback {
@@ -136,6 +137,10 @@ pub fn viewport_ui(
     // viewport needs (1024x640 leaves 22 points under the ground), never cut
     let ruler = RulerLayout::for_room(rect.bottom() - screen([0.0, 0.0]).y);
     let text = rgba(palette.ground);
+    // every text of the viewport goes through one layout (viewport_text)
+    let mut layer = TextLayer::default();
+    let galley =
+        |s: String, font: egui::FontId, color: Color32| painter.layout_no_wrap(s, font, color);
     let (left, right) = camera.visible_x_m(size);
     let step = if camera.scale_px_per_m > 250.0 {
         0.5
@@ -150,11 +155,15 @@ pub fn viewport_ui(
             x += step;
             continue;
         }
-        painter.text(
+        layer.add(
+            TextRole::Ruler,
             at + egui::vec2(0.0, ruler.label_dy),
             egui::Align2::CENTER_TOP,
-            format!("{x:.1} m"),
-            egui::FontId::proportional(RulerLayout::LABEL_SIZE),
+            galley(
+                format!("{x:.1} m"),
+                egui::FontId::proportional(RulerLayout::LABEL_SIZE),
+                text,
+            ),
             text,
         );
         x += step;
@@ -178,11 +187,15 @@ pub fn viewport_ui(
         } else {
             14.0
         };
-        painter.text(
+        layer.add(
+            TextRole::RunLabel,
             screen(*head) - egui::vec2(0.0, dy),
             egui::Align2::CENTER_BOTTOM,
-            label,
-            egui::FontId::proportional(15.0),
+            galley(
+                label.clone(),
+                egui::FontId::proportional(15.0),
+                rgba(*color),
+            ),
             rgba(*color),
         );
     }
@@ -199,11 +212,15 @@ pub fn viewport_ui(
             let mid = arc.from_rad + 0.5 * arc.sweep_rad;
             let r = (arc.radius_px + 16.0) * px;
             let at = [arc.center[0] + r * mid.sin(), arc.center[1] + r * mid.cos()];
-            painter.text(
+            layer.add(
+                TextRole::AngleLabel,
                 screen(at),
                 egui::Align2::CENTER_CENTER,
-                format!("q{i} {:+.1}°", q[i].to_degrees()),
-                egui::FontId::proportional(12.0),
+                galley(
+                    format!("q{i} {:+.1}°", q[i].to_degrees()),
+                    egui::FontId::proportional(12.0),
+                    rgba(palette.angle),
+                ),
                 rgba(palette.angle),
             );
         }
@@ -232,23 +249,22 @@ pub fn viewport_ui(
         legend.clear();
     }
     for (label, color) in legend {
-        painter.circle_filled(Pos2::new(rect.left() + 14.0, y + 7.0), 5.0, rgba(color));
-        painter.text(
+        layer.add_with_dot(
+            TextRole::Legend,
             Pos2::new(rect.left() + 26.0, y),
-            egui::Align2::LEFT_TOP,
-            label,
-            egui::FontId::proportional(13.0),
+            galley(label.to_string(), egui::FontId::proportional(13.0), text),
             text,
+            (Pos2::new(rect.left() + 14.0, y + 7.0), 5.0, rgba(color)),
         );
         y += 18.0;
     }
     let mut y = rect.top() + 8.0;
     for line in hud {
-        painter.text(
+        layer.add(
+            TextRole::Hud,
             Pos2::new(rect.right() - 10.0, y),
             egui::Align2::RIGHT_TOP,
-            line,
-            egui::FontId::monospace(13.0),
+            galley(line.clone(), egui::FontId::monospace(13.0), text),
             text,
         );
         y += 17.0;
@@ -264,9 +280,14 @@ pub fn viewport_ui(
             width,
         );
         let top_left = egui::pos2(rect.center().x - galley.size().x / 2.0, rect.top() + 40.0);
-        let backing = egui::Rect::from_min_size(top_left, galley.size()).expand(8.0);
-        painter.rect_filled(backing, 4.0, rgba(palette.background).gamma_multiply(0.9));
-        painter.galley(top_left, galley, Color32::from_rgb(240, 80, 80));
+        layer.add_backed(
+            TextRole::Failure,
+            top_left,
+            galley,
+            Color32::from_rgb(240, 80, 80),
+            rgba(palette.background).gamma_multiply(0.9),
+            8.0,
+        );
     }
     // the hint at the bottom, under the labels; where they leave no room, just above
     // the ground at the left, if it stays clear of the biped (within 0.7 m of its
@@ -288,8 +309,9 @@ pub fn viewport_ui(
     };
     if let Some(at) = hint_at {
         let color = text.gamma_multiply(0.7);
-        painter.galley(at - egui::vec2(0.0, hint.size().y), hint, color);
+        layer.add(TextRole::Hint, at, egui::Align2::LEFT_BOTTOM, hint, color);
     }
+    layer.paint(&painter, rect);
     rect
 }
 
