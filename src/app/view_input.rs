@@ -200,8 +200,11 @@ impl GaitlabApp {
     }
 }
 
-/// Below this viewport width, in points, the HUD's lines are the short ones.
-pub const COMPACT_HUD_BELOW: f32 = 560.0;
+/// Below this viewport width, in points, the HUD's lines are the short ones: the long
+/// ones (up to 42 characters of 13-point monospace, about 330 points) reach the
+/// middle of a viewport narrower than twice that, where the biped stands (1024x640,
+/// and presenter mode at 1280x800).
+pub const COMPACT_HUD_BELOW: f32 = 720.0;
 
 /// What the figure shows: the running simulation, or the timeline's cursor.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -326,6 +329,38 @@ mod tests {
             hud_lines(Some(&s), &measured, HudMode::Live, false)[2],
             "relabeled (eq. 13): legs swap, rates kept"
         );
+    }
+
+    /// Wherever the HUD's long lines are used, the widest stays in the viewport's
+    /// right half (the biped stands in the middle), 10 points from its edge.
+    #[test]
+    fn the_long_hud_stays_right_of_the_biped() {
+        let mut s = crate::app::test_sample(3.1);
+        s.step = 3;
+        s.error = [-0.00123; N];
+        let long = hud_lines(Some(&s), &PAPER, HudMode::Replay, false);
+        let ctx = egui::Context::default();
+        let mut out = ctx.run_ui(Default::default(), |ui| {
+            let widest = long
+                .iter()
+                .map(|l| {
+                    ui.painter()
+                        .layout_no_wrap(
+                            l.clone(),
+                            egui::FontId::monospace(13.0),
+                            egui::Color32::WHITE,
+                        )
+                        .size()
+                        .x
+                })
+                .fold(0.0f32, f32::max);
+            assert!(widest > 250.0, "{widest}");
+            assert!(
+                10.0 + widest < COMPACT_HUD_BELOW / 2.0,
+                "{widest} points of HUD in half of {COMPACT_HUD_BELOW}"
+            );
+        });
+        out.textures_delta.clear();
     }
 
     /// The HUD says the time, step, stance leg and each error; the compact lines say
