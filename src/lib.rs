@@ -19,7 +19,8 @@
 //!   [`gif_export`] (feature `gui`) streams a run into an animated GIF;
 //! - [`app`] (feature `gui`) is the desktop app; [`report`] (feature `gui`) reproduces
 //!   the paper's figures and writes a lab handout; [`lessons`] holds the guided lessons
-//!   of teaching mode (`assets/lessons/`).
+//!   of teaching mode (`assets/lessons/`); [`ticks`] is the tick rule of every plot,
+//!   the app's and the figures'.
 #[cfg(feature = "gui")]
 pub mod app;
 pub mod cli;
@@ -29,6 +30,7 @@ pub mod gif_export;
 pub mod lessons;
 #[cfg(feature = "gui")]
 pub mod report;
+pub mod ticks;
 
 #[cfg(feature = "gui")]
 pub use gaitlab_render as render;

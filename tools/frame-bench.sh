@@ -23,5 +23,5 @@ export DISPLAY=:79
 for round in 1 2; do
     echo "== round $round"
     "$bin/examples/trivial_frame" "$n" 2>/dev/null | grep -E "trivial"
-    "$bin/gaitlab" app --bench-frames "$n" "$@" 2>/dev/null | grep -E "frames:|own work|eframe"
+    "$bin/gaitlab" app --bench-frames "$n" "$@" 2>/dev/null | grep -E "frames:|own work|eframe|idle:|while |busy against"
 done

@@ -21,6 +21,8 @@ pub(super) struct Automation {
     /// gaitlab's own work in each frame, s, by part ([`FRAME_PARTS`]), and eframe's
     /// own count of the frame's CPU time (the app's `ui` and egui's tessellation).
     pub frame_parts: Vec<([f64; FRAME_PARTS.len()], Option<f32>)>,
+    /// `--bench-while`: where it is.
+    pub bench_while: super::bench_while::BenchWhile,
 }
 
 /// The parts of gaitlab's own work in a frame that `--bench-frames` times: the

@@ -5,10 +5,12 @@
 //! spacing apart on screen (and whose text fits that gap); its default spacer offers
 //! powers of ten, which leave one tick, or only 0, on a short plot (presenter mode at
 //! 1024x640, the small multiples). [`axis_steps`] picks the steps from the visible range
-//! and the axis length instead, and [`AxisRule::label_spacing`] is the spacing that
-//! labels the labelled step and hides the finer one.
+//! and the axis length instead, and [`label_spacing`] is the spacing that
+//! labels the labelled step and hides the finer one. The rule itself is
+//! [`crate::ticks`]'s, which the report's figures take too.
 
-use super::plot_values::{nice_step, tick_label};
+use crate::ticks::{AxisDirection, AxisRule};
+use crate::ticks::{finer, nice_step};
 
 /// egui_plot's base step is this many points of data (`Plot::grid_spacing`'s
 /// default lower end, which the app keeps): the data per point is the base step over
@@ -22,96 +24,46 @@ const LINE_PT: f64 = 15.0;
 /// Room kept between two labels, points.
 const GAP_PT: f64 = 8.0;
 
-/// Which axis: its labels stand side by side (x) or one above the other (y).
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum AxisDirection {
-    /// Horizontal: labels as wide as their text.
-    X,
-    /// Vertical: labels one line tall.
-    Y,
-}
-
-/// How far apart an axis's labels go where there is room, in points.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct AxisRule {
-    /// The direction, which says how much room a label takes.
-    pub direction: AxisDirection,
-    /// Labels this far apart where three of them fit.
-    pub comfortable_pt: f64,
-}
-
-/// The time and x axes.
+/// The time and x axes: labels 64 points apart where three fit.
 pub const X_RULE: AxisRule = AxisRule {
     direction: AxisDirection::X,
-    comfortable_pt: 64.0,
+    comfortable: 64.0,
+    char_width: CHAR_PT,
+    line_height: LINE_PT,
+    gap: GAP_PT,
 };
 
-/// The y axes.
+/// The y axes: labels 24 points apart where three fit.
 pub const Y_RULE: AxisRule = AxisRule {
     direction: AxisDirection::Y,
-    comfortable_pt: 24.0,
+    comfortable: 24.0,
+    ..X_RULE
 };
 
 /// egui_plot draws the labels of a step more than this far apart (and whose text fits
-/// the gap) at full strength ([`AxisRule::label_spacing`]); [`axis_steps`] keeps the
-/// fine grid closer than this, so that it is not labelled.
+/// the gap) at full strength ([`label_spacing`]); [`axis_steps`] keeps the fine grid
+/// closer than this, so that it is not labelled.
 const LABEL_SPACING_PT: f32 = 14.0;
 
-impl AxisRule {
-    /// The axis's label spacing for egui_plot: every step [`axis_steps`] labels is
-    /// drawn at full strength, the fine grid (closer than 14 points) not at all.
-    pub fn label_spacing(&self) -> std::ops::RangeInclusive<f32> {
-        LABEL_SPACING_PT..=LABEL_SPACING_PT + 0.5
-    }
-
-    /// The room the labels of `step` need between their positions, in points: the
-    /// widest label's text (x) or a line (y), and a gap.
-    pub fn room_pt(&self, bounds: (f64, f64), step: f64) -> f64 {
-        match self.direction {
-            AxisDirection::Y => LINE_PT + 1.0,
-            AxisDirection::X => {
-                let widest = ticks_in(bounds, step)
-                    .iter()
-                    .map(|&v| tick_label(v, step).chars().count())
-                    .max()
-                    .unwrap_or(1);
-                widest as f64 * CHAR_PT + GAP_PT
-            }
-        }
-    }
-}
-
-/// The largest of 1, 2, 5 × 10ᵏ below `step` (a 1-2-5 step itself): 0.5 below 1, 1
-/// below 2, 2 below 5.
-fn finer(step: f64) -> f64 {
-    nice_step(step * 0.39)
+/// An axis's label spacing for egui_plot: every step [`axis_steps`] labels is drawn at
+/// full strength, the fine grid (closer than 14 points) not at all.
+pub fn label_spacing() -> std::ops::RangeInclusive<f32> {
+    LABEL_SPACING_PT..=LABEL_SPACING_PT + 0.5
 }
 
 /// The fine, labelled and strong grid steps of an axis showing `bounds` at
 /// `value_per_pt` (the data per point of screen):
-/// - labelled: the smallest 1-2-5 step `comfortable_pt` apart; where that leaves fewer
-///   than three ticks in view, finer steps, as long as their labels have room
-///   ([`AxisRule::room_pt`]): the finest 1-2-5 step whose labels fit, if three fit;
+/// - labelled: [`AxisRule::labelled_step`], the smallest 1-2-5 step `comfortable`
+///   apart, or finer ones where that leaves fewer than three ticks and theirs fit;
 /// - fine: the largest 1-2-5 step below it that lies closer than the label spacing,
 ///   so that it is drawn as lines and never labelled;
 /// - strong: about four labelled steps.
-///
-/// With 1-2-5 steps (at most 2.5 from one to the next) three labels fit wherever the
-/// axis is 7.5 rooms long (120 points on y); shorter axes get them where the range
-/// allows.
 pub fn axis_steps(bounds: (f64, f64), value_per_pt: f64, rule: AxisRule) -> [f64; 3] {
     let span = (bounds.1 - bounds.0).abs();
     if !(span.is_finite() && span > 0.0 && value_per_pt.is_finite() && value_per_pt > 0.0) {
         return [1.0, 1.0, 1.0];
     }
-    let mut labelled = nice_step(rule.comfortable_pt * value_per_pt);
-    while ticks_in(bounds, labelled).len() < 3 {
-        let f = finer(labelled);
-        if f / value_per_pt < rule.room_pt(bounds, f) {
-            break;
-        }
-        labelled = f;
-    }
+    let labelled = rule.labelled_step(bounds, value_per_pt);
     let mut fine = finer(labelled);
     while fine / value_per_pt > f64::from(LABEL_SPACING_PT) {
         fine = finer(fine);
@@ -119,29 +71,18 @@ pub fn axis_steps(bounds: (f64, f64), value_per_pt: f64, rule: AxisRule) -> [f64
     [fine, labelled, nice_step(labelled * 4.0)]
 }
 
-/// The multiples of `step` within `bounds`: the ticks of that step in view (none for a
-/// step that is not a positive number, or more than 10,000 of them).
-pub fn ticks_in(bounds: (f64, f64), step: f64) -> Vec<f64> {
-    let (lo, hi) = (bounds.0.min(bounds.1), bounds.0.max(bounds.1));
-    if !(step.is_finite() && step > 0.0 && (hi - lo) / step <= 1e4) {
-        return Vec::new();
-    }
-    let first = (lo / step - 1e-9).ceil() as i64;
-    let last = (hi / step + 1e-9).floor() as i64;
-    (first..=last).map(|k| k as f64 * step).collect()
-}
-
 #[cfg(test)]
 mod tests {
     use proptest::prelude::*;
 
     use super::*;
+    use crate::ticks::{tick_label, ticks_in};
 
     /// What egui_plot labels with these steps: the marks of the finest step more than
     /// the label spacing apart (coarser steps' marks are among them).
     fn labelled(bounds: (f64, f64), per_pt: f64, rule: AxisRule) -> (f64, Vec<f64>) {
         let steps = axis_steps(bounds, per_pt, rule);
-        let shown = f64::from(*rule.label_spacing().start());
+        let shown = f64::from(*label_spacing().start());
         let step = steps
             .into_iter()
             .filter(|s| s / per_pt > shown)
@@ -179,7 +120,7 @@ mod tests {
         assert_eq!(ticks_in((0.05, 0.95), 0.25), vec![0.25, 0.5, 0.75]);
         assert_eq!(ticks_in((0.0, 1.0), 0.0), Vec::<f64>::new());
         assert_eq!(axis_steps((1.0, 1.0), 0.1, X_RULE), [1.0; 3]);
-        assert_eq!(X_RULE.room_pt((0.0, 10.0), 5.0), 2.0 * CHAR_PT + GAP_PT);
+        assert_eq!(X_RULE.room((0.0, 10.0), 5.0), 2.0 * CHAR_PT + GAP_PT);
         assert_eq!(
             [finer(1.0), finer(2.0), finer(5.0), finer(0.02)],
             [0.5, 1.0, 2.0, 0.01]
@@ -205,13 +146,13 @@ mod tests {
             let (step, ticks) = labelled(bounds, per_pt, rule);
             let gap = step / per_pt;
             prop_assert!(
-                gap >= rule.room_pt(bounds, step).min(rule.comfortable_pt),
+                gap >= rule.room(bounds, step).min(rule.comfortable),
                 "{step} is {gap} points apart"
             );
             if ticks.len() < 3 {
                 let f = finer(step);
-                prop_assert!(f / per_pt < rule.room_pt(bounds, f), "{bounds:?}: {ticks:?}");
-                prop_assert!(length_pt < 7.5 * rule.room_pt(bounds, f), "{length_pt}");
+                prop_assert!(f / per_pt < rule.room(bounds, f), "{bounds:?}: {ticks:?}");
+                prop_assert!(length_pt < 7.5 * rule.room(bounds, f), "{length_pt}");
             }
             let texts: Vec<String> = ticks.iter().map(|&v| tick_label(v, step)).collect();
             for pair in texts.windows(2) {

@@ -130,14 +130,15 @@ impl<T> Drop for BackgroundJob<T> {
 }
 
 /// Runs `work` on a rayon pool that leaves one core to the window and the simulation
-/// thread (all cores on a one-core machine), so that a gain map or a tune in the
-/// background does not stall the frames; rayon's global pool if the pool cannot be
-/// built.
+/// thread (all cores on a one-core machine), its threads at the lowest priority
+/// ([`lower_this_threads_priority`]), so that a gain map or a tune in the background
+/// does not stall the frames; rayon's global pool if the pool cannot be built.
 pub fn on_background_pool<R: Send>(work: impl FnOnce() -> R + Send) -> R {
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
     match rayon::ThreadPoolBuilder::new()
         .num_threads(cores.saturating_sub(1).max(1))
         .thread_name(|i| format!("tool-{i}"))
+        .start_handler(|_| lower_this_threads_priority())
         .build()
     {
         Ok(pool) => pool.install(work),
@@ -145,9 +146,47 @@ pub fn on_background_pool<R: Send>(work: impl FnOnce() -> R + Send) -> R {
     }
 }
 
+/// The nice value of the tools' threads: the lowest priority. Under a software
+/// rasterizer the window's frames are CPU work too, and on two cores a gain map at
+/// normal priority took a core from them: the median frame was 1.8 times the idle one
+/// (`gaitlab app --bench-frames 100 --bench-while gain-map`, issue 23). At nice 19 the
+/// tools run in the time the window leaves.
+pub const TOOL_NICE: i32 = 19;
+
+/// Sets the calling thread's nice value to [`TOOL_NICE`] (Linux, where each thread has
+/// its own; elsewhere nothing). A refusal leaves the priority as it was.
+pub fn lower_this_threads_priority() {
+    #[cfg(target_os = "linux")]
+    {
+        // SAFETY: gettid takes no argument; setpriority takes plain integers.
+        unsafe {
+            let tid = libc::syscall(libc::SYS_gettid) as libc::id_t;
+            let _ = libc::setpriority(libc::PRIO_PROCESS, tid, TOOL_NICE);
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The pool's threads run at the lowest priority; the caller's thread keeps its own.
+    #[cfg(target_os = "linux")]
+    #[test]
+    fn the_tools_threads_run_at_the_lowest_priority() {
+        // SAFETY: as in lower_this_threads_priority; getpriority reads an integer.
+        let nice = || unsafe {
+            let tid = libc::syscall(libc::SYS_gettid) as libc::id_t;
+            libc::getpriority(libc::PRIO_PROCESS, tid)
+        };
+        let before = nice();
+        let in_pool = on_background_pool(|| {
+            use rayon::prelude::*;
+            (0..4).into_par_iter().map(|_| nice()).collect::<Vec<i32>>()
+        });
+        assert!(in_pool.iter().all(|&n| n == TOOL_NICE), "{in_pool:?}");
+        assert_eq!(nice(), before);
+    }
 
     /// The work counts, sees the stop flag, and the job ends as done or cancelled.
     #[test]

@@ -205,24 +205,18 @@ pub fn history_ui(
         .style(super::plots::run_line_style(k))
         .width(1.5)
     };
-    egui_plot::Plot::new("history overlay")
-        .height(180.0)
-        .legend(egui_plot::Legend::default())
-        .custom_x_axes(vec![
-            egui_plot::AxisHints::new_x()
-                .label("t since the run's start [s]")
-                .formatter(|m, _| super::plot_values::tick_label(m.value, m.step_size)),
-        ])
-        .custom_y_axes(vec![
-            egui_plot::AxisHints::new_y()
-                .label(format!("e{j} [deg]"))
-                .formatter(|m, _| super::plot_values::tick_label(m.value, m.step_size)),
-        ])
-        .allow_scroll(false)
-        .show(ui, |p| {
-            p.line(line(a, 0));
-            p.line(line(b, 1));
-        });
+    let y_label = format!("e{j} [deg]");
+    super::plot_series::labelled_plot(
+        "history overlay",
+        "t since the run's start [s]",
+        &y_label,
+        180.0,
+    )
+    .legend(egui_plot::Legend::default())
+    .show(ui, |p| {
+        p.line(line(a, 0));
+        p.line(line(b, 1));
+    });
     action
 }
 

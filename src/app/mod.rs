@@ -20,6 +20,7 @@ pub mod animation;
 mod automation;
 mod axis_ticks;
 pub mod background_job;
+pub mod bench_while;
 mod colors;
 mod error;
 pub use error::{AppError, AppResult};
@@ -239,6 +240,7 @@ impl GaitlabApp {
                 script_stage: 0,
                 frame_times: Vec::new(),
                 frame_parts: Vec::new(),
+                bench_while: Default::default(),
                 last_frame: None,
                 soak,
                 persist: !scripted,
@@ -353,7 +355,10 @@ impl eframe::App for GaitlabApp {
         let input = self.figure_input();
         let (hud, warning) = self.hud();
         let labels = self.run_labels();
-        egui::CentralPanel::default().show(ui, |ui| {
+        // no fill: the viewport's background is the frame's clear colour (clear_color)
+        let central =
+            egui::Frame::central_panel(&ctx.global_style()).fill(egui::Color32::TRANSPARENT);
+        egui::CentralPanel::default().frame(central).show(ui, |ui| {
             self.layout.viewport_rect = viewport::viewport_ui(
                 ui,
                 &input,
@@ -377,6 +382,12 @@ impl eframe::App for GaitlabApp {
                 .frame_parts
                 .push((parts, frame.info().cpu_usage));
         }
+    }
+
+    /// The viewport's background: the central panel is not filled, so the frame's
+    /// clear is the only fill under the stick figure ([`viewport::background`]).
+    fn clear_color(&self, _visuals: &egui::Visuals) -> [f32; 4] {
+        viewport::background(self.settings.dark).to_normalized_gamma_f32()
     }
 
     fn save(&mut self, storage: &mut dyn eframe::Storage) {

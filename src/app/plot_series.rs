@@ -6,7 +6,7 @@ use egui_plot::{Line, Plot, PlotPoints};
 
 use crate::sim::{JOINT_NAMES, N, Sample};
 
-use super::axis_ticks::{GRID_SPACING_MIN_PT, X_RULE, Y_RULE, axis_steps};
+use super::axis_ticks::{GRID_SPACING_MIN_PT, X_RULE, Y_RULE, axis_steps, label_spacing};
 use super::colors::JOINT_COLORS;
 use super::plot_values::{plot_csv, readout, run_line_style, tick_label};
 
@@ -19,12 +19,21 @@ pub(super) fn saturation_points(points: &[&Sample], i: usize) -> Vec<[f64; 2]> {
         .collect()
 }
 
-pub(super) fn series(points: &[&Sample], f: impl Fn(&Sample) -> f64) -> PlotPoints<'static> {
+/// A line's points: the samples' (t, f(s)), min-max decimated into `columns`
+/// ([`columns_for`]).
+pub(super) fn series(
+    points: &[&Sample],
+    columns: usize,
+    f: impl Fn(&Sample) -> f64,
+) -> PlotPoints<'static> {
     let all: Vec<[f64; 2]> = points.iter().map(|s| [s.t_s, f(s)]).collect();
-    PlotPoints::new(super::plot_values::decimate(
-        all,
-        super::plot_values::DRAWN_COLUMNS,
-    ))
+    PlotPoints::new(super::plot_values::decimate(all, columns))
+}
+
+/// The columns of a plot about to take `ui`'s width (less its y axis, 48 points):
+/// [`super::plot_values::drawn_columns`].
+pub(super) fn columns_for(ui: &Ui) -> usize {
+    super::plot_values::drawn_columns(ui.available_width() - 48.0, ui.pixels_per_point())
 }
 
 /// A plot against time with the app's conventions: numeric ticks on the 1-2-5
@@ -46,11 +55,11 @@ pub(crate) fn labelled_plot<'a>(
     let y_axis = egui_plot::AxisHints::new_y()
         .label(y_label)
         .min_thickness(48.0)
-        .label_spacing(Y_RULE.label_spacing())
+        .label_spacing(label_spacing())
         .formatter(|m, _| tick_label(m.value, m.step_size));
     let x_axis = egui_plot::AxisHints::new_x()
         .label(x_label)
-        .label_spacing(X_RULE.label_spacing())
+        .label_spacing(label_spacing())
         .formatter(|m, _| tick_label(m.value, m.step_size));
     let steps = |rule| {
         egui_plot::uniform_grid_spacer(move |g: egui_plot::GridInput| {
@@ -235,6 +244,7 @@ pub(super) fn joint_plot_one(
     out: &mut Option<PlotFileRequest>,
 ) {
     let rows: Vec<usize> = (0..N).filter(|&i| s.shown[i]).collect();
+    let columns = columns_for(ui);
     let stem = s.id.replace(' ', "-");
     let unit = s.unit;
     if !s.others.is_empty() {
@@ -264,10 +274,13 @@ pub(super) fn joint_plot_one(
                 for (k, (label, _, pts)) in s.others.iter().enumerate() {
                     for &i in &rows {
                         p.line(
-                            Line::new(format!("{label} · q{i}"), series(pts, |x| value(x, i)))
-                                .color(JOINT_COLORS[i])
-                                .style(run_line_style(k))
-                                .width(1.5),
+                            Line::new(
+                                format!("{label} · q{i}"),
+                                series(pts, columns, |x| value(x, i)),
+                            )
+                            .color(JOINT_COLORS[i])
+                            .style(run_line_style(k))
+                            .width(1.5),
                         );
                     }
                 }
@@ -308,7 +321,7 @@ pub(super) fn joint_plot_one(
                 p.line(
                     Line::new(
                         format!("q{i} {}", JOINT_NAMES[i]),
-                        series(points, |x| value(x, i)),
+                        series(points, columns, |x| value(x, i)),
                     )
                     .color(JOINT_COLORS[i])
                     .width(1.5),

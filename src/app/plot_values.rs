@@ -3,52 +3,24 @@
 //! CSV.
 
 use crate::sim::{JOINT_NAMES, Sample};
+pub use crate::ticks::{nice_step, tick_label};
 
-/// The smallest of 1, 2, 5 × 10ᵏ at least `x` (x > 0).
-pub fn nice_step(x: f64) -> f64 {
-    if !(x.is_finite() && x > 0.0) {
-        return 1.0;
-    }
-    let p = 10f64.powf(x.log10().floor());
-    [1.0, 2.0, 5.0, 10.0]
-        .into_iter()
-        .map(|m| m * p)
-        .find(|&s| s >= x * (1.0 - 1e-9))
-        .unwrap_or(10.0 * p)
-}
-
-/// The label of a tick at `value` on a grid of `step` (every plot of the app): as many
-/// decimals as the step needs (0.5 → one, 0.25 → two, 2 → none: egui_plot's default
-/// rounds −log₁₀ of the step, so a 0.5 step got none and 0.5 read "0" or "1"), in
-/// scientific notation where the step is below 1e-3 or the value reaches 1e5
-/// (`2.5e-4`), and never "-0".
-pub fn tick_label(value: f64, step: f64) -> String {
-    if !(value.is_finite() && step.is_finite() && step > 0.0) {
-        return format!("{value}");
-    }
-    // a tick at zero computed as −1e-17 is zero
-    let value = if value.abs() < step * 1e-6 {
-        0.0
-    } else {
-        value
-    };
-    if value == 0.0 {
-        return "0".into();
-    }
-    let step_exp = step.log10();
-    if step < 1e-3 || value.abs() >= 1e5 {
-        let value_exp = value.abs().log10().floor();
-        let digits = (value_exp - (step_exp - 1e-9).ceil()).max(0.0) as usize;
-        let digits = digits.max(((-step_exp + value_exp) - 1e-9).ceil().max(0.0) as usize);
-        return format!("{value:.digits$e}");
-    }
-    let decimals = (-step_exp - 1e-9).ceil().max(0.0) as usize;
-    format!("{value:.decimals$}")
-}
-
-/// Most columns a plot's line is drawn in ([`decimate`]): two points a column keep
-/// every peak of a plot up to this many pixels wide.
+/// Most columns a plot's line is drawn in ([`decimate`], [`drawn_columns`]).
 pub const DRAWN_COLUMNS: usize = 800;
+
+/// Pixels of plot a drawn column spans ([`drawn_columns`]): the min and max of the
+/// samples every three pixels keep each peak within a column (1.5 pixels) of where it
+/// is, and draw a third of the points of one column a pixel. A line's cost under a software rasterizer
+/// is its triangles: a dashed or dotted run of a comparison along a zigzag of 1,600
+/// points took half of compare mode's frame (issue 23).
+pub const COLUMN_PX: f32 = 3.0;
+
+/// The columns a plot `width_pt` points wide draws its lines in: one per
+/// [`COLUMN_PX`] pixels, from 25 to [`DRAWN_COLUMNS`].
+pub fn drawn_columns(width_pt: f32, pixels_per_point: f32) -> usize {
+    let px = width_pt.max(0.0) * pixels_per_point.max(0.1);
+    ((px / COLUMN_PX).round() as usize).clamp(25, DRAWN_COLUMNS)
+}
 
 /// Min-max decimation, as oscilloscopes draw: the time span cut into `columns` equal
 /// columns, and of the points in each only the lowest and the highest kept, in their
@@ -249,17 +221,6 @@ mod tests {
         assert_eq!(last, vec![0.2, 2.0 / 3.0, 7.0]);
     }
 
-    /// Steps follow 1-2-5.
-    #[test]
-    fn steps_are_nice() {
-        assert_eq!(nice_step(0.13), 0.2);
-        assert_eq!(nice_step(3.0), 5.0);
-        assert_eq!(nice_step(5.0), 5.0);
-        assert_eq!(nice_step(7.0), 10.0);
-        assert_eq!(nice_step(1e-4), 1e-4);
-        assert_eq!(nice_step(-1.0), 1.0);
-    }
-
     /// Compared runs keep the joints' colours and differ by line style: four runs, four
     /// styles.
     #[test]
@@ -271,53 +232,6 @@ mod tests {
             }
         }
         assert_eq!(styles[0], egui_plot::LineStyle::Solid);
-    }
-
-    /// Tick labels by rule, over random ranges from 1e-9 to 1e6 on the 1-2-5 grid:
-    /// consecutive ticks never read the same, none reads "-0", each reads back within a
-    /// hundredth of its step, and a label stays short (at most 10 characters).
-    #[test]
-    fn tick_labels_tell_every_tick_apart() {
-        let mut seed = 0x2545_f491_4f6c_dd1du64;
-        let mut uniform = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
-        for _ in 0..20_000 {
-            let span = 10f64.powf(-9.0 + 15.0 * uniform());
-            let centre = (uniform() - 0.5) * 4.0 * span * 10f64.powf(3.0 * uniform());
-            let step = nice_step(span / (2.0 + 8.0 * uniform()));
-            let first = ((centre - span / 2.0) / step).floor() as i64;
-            let labels: Vec<(f64, String)> = (first..first + 12)
-                .map(|k| (k as f64 * step, tick_label(k as f64 * step, step)))
-                .collect();
-            for w in labels.windows(2) {
-                assert_ne!(
-                    w[0].1, w[1].1,
-                    "step {step}: {} and {} read alike",
-                    w[0].0, w[1].0
-                );
-            }
-            for (v, l) in &labels {
-                assert_ne!(l, "-0", "{v}");
-                let back: f64 = l.parse().unwrap();
-                assert!((back - v).abs() <= step * 0.01, "{v} on {step} reads {l}");
-                assert!(l.len() <= 10, "{v} on {step} reads {l}");
-            }
-        }
-        // the ones the issue saw, and the notation's switch points
-        assert_eq!(tick_label(0.5, 0.5), "0.5");
-        assert_eq!(tick_label(-0.5, 0.5), "-0.5");
-        assert_eq!(tick_label(1.0, 0.5), "1.0");
-        assert_eq!(tick_label(-1e-17, 0.5), "0");
-        assert_eq!(tick_label(0.25, 0.05), "0.25");
-        assert_eq!(tick_label(400.0, 200.0), "400");
-        assert_eq!(tick_label(0.0004, 0.0002), "4e-4");
-        assert_eq!(tick_label(0.0015, 0.0005), "1.5e-3");
-        assert_eq!(tick_label(0.001, 0.001), "0.001");
-        assert_eq!(tick_label(200_000.0, 100_000.0), "2e5");
     }
 
     /// Decimation keeps, in every column, the lowest and the highest value of the
@@ -391,5 +305,12 @@ mod tests {
             .map(|k| [k as f64 * 0.001, (k as f64).sin()])
             .collect();
         assert!(decimate(five_s, DRAWN_COLUMNS).len() <= 2 * DRAWN_COLUMNS + 2);
+        // a plot's columns follow its pixels: 890 points at 1x is 297 columns, at 3x
+        // the most; a sliver still draws 25
+        assert_eq!(drawn_columns(890.0, 1.0), 297);
+        assert_eq!(drawn_columns(890.0, 1.4), 415);
+        assert_eq!(drawn_columns(2000.0, 3.0), DRAWN_COLUMNS);
+        assert_eq!(drawn_columns(10.0, 1.0), 25);
+        assert_eq!(drawn_columns(-5.0, 1.0), 25);
     }
 }

@@ -14,7 +14,7 @@ pub use super::plot_buffer::{MAX_WINDOW_S, PlotBuffer};
 pub use super::plot_controls::NARROW_PANEL;
 use super::plot_controls::plot_controls;
 pub use super::plot_series::{JointLayout, PlotFileRequest};
-use super::plot_series::{cursor_line, joint_plot, series, time_plot};
+use super::plot_series::{columns_for, cursor_line, joint_plot, series, time_plot};
 pub use super::plot_values::{nearest_sample, nice_step, plot_csv, readout, run_line_style};
 
 pub const MIN_PLOT_WIDTH: f32 = 170.0;
@@ -165,6 +165,7 @@ pub fn plots_ui(
                                 egui::Label::new(format!("q{j} ({}) against q_d", JOINT_NAMES[j]))
                                     .truncate(),
                             );
+                            let columns = columns_for(ui);
                             time_plot("tracking plot", "angle [deg]", height - title_h)
                                 .legend(Legend::default())
                                 .show(ui, |p| {
@@ -172,15 +173,18 @@ pub fn plots_ui(
                                     p.line(
                                         Line::new(
                                             "q_d",
-                                            series(&points, |s| s.q_des[j].to_degrees()),
+                                            series(&points, columns, |s| s.q_des[j].to_degrees()),
                                         )
                                         .color(Color32::from_gray(170))
                                         .width(2.5),
                                     );
                                     p.line(
-                                        Line::new("q", series(&points, |s| s.q[j].to_degrees()))
-                                            .color(JOINT_COLORS[j])
-                                            .width(1.5),
+                                        Line::new(
+                                            "q",
+                                            series(&points, columns, |s| s.q[j].to_degrees()),
+                                        )
+                                        .color(JOINT_COLORS[j])
+                                        .width(1.5),
                                     );
                                 });
                         }
@@ -228,6 +232,7 @@ pub fn plots_ui(
                                     .style(egui_plot::LineStyle::dashed_loose())
                                     .width(1.5)
                             };
+                            let columns = columns_for(ui);
                             time_plot("feasibility plot", "CoP [m], |F_x|/F_y", height - title_h)
                                 .legend(Legend::default())
                                 .show(ui, |p| {
@@ -236,7 +241,7 @@ pub fn plots_ui(
                                     p.line(limit("heel", -foot.heel_m, sole));
                                     p.line(limit("toe", foot.toe_m, sole));
                                     p.line(
-                                        Line::new("CoP", series(&points, |s| s.cop_x_m))
+                                        Line::new("CoP", series(&points, columns, |s| s.cop_x_m))
                                             .color(Color32::from_rgb(60, 200, 90))
                                             .width(1.5),
                                     );
@@ -245,7 +250,7 @@ pub fn plots_ui(
                                     p.line(
                                         Line::new(
                                             "|F_x|/F_y",
-                                            series(&points, |s| {
+                                            series(&points, columns, |s| {
                                                 s.ground_reaction().friction_ratio().min(10.0)
                                             }),
                                         )
@@ -311,6 +316,7 @@ fn estimates_plot(
         .first()
         .zip(points.last())
         .map_or((0.0, 1.0), |(a, b)| (a.t_s, b.t_s.max(a.t_s + 1e-3)));
+    let columns = columns_for(ui);
     time_plot("estimates plot", "μ [kg·m]", height)
         .legend(Legend::default())
         .show(ui, |p| {
@@ -320,7 +326,7 @@ fn estimates_plot(
                 p.line(
                     Line::new(
                         name.clone(),
-                        series(points, |s| {
+                        series(points, columns, |s| {
                             crate::sim::regressor::base_parameters(lengths, &s.estimate)
                                 .first_moment[j]
                         }),

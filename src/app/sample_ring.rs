@@ -20,6 +20,14 @@ use crate::sim::Sample;
 /// Samples per published chunk at most (the thread publishes at least this often).
 pub const MAX_CHUNK: usize = 1000;
 
+/// Trailing chunks of fewer than `MAX_CHUNK / 2` samples that [`SampleRing::push`]
+/// lets accumulate before it merges them into chunks of up to [`MAX_CHUNK`] (a copy
+/// of their samples). In real time the thread publishes a few samples at a time, and
+/// a snapshot clones the ring's chunk list: unmerged, two minutes of 1 ms samples were
+/// 120,000 chunks to clone on every publish, a third of a core by the end of a
+/// compare run (issue 23); merged, a full ring is at most about 260 chunks.
+const MERGE_AFTER: usize = 16;
+
 /// A bounded sequence of samples, in shared chunks; sequence numbers count every
 /// sample pushed since the last clear.
 #[derive(Clone, Debug, Default)]
@@ -66,6 +74,7 @@ impl SampleRing {
         }
         self.len += chunk.len();
         self.chunks.push_back(chunk);
+        self.merge_small_tail();
         let mut evicted = Vec::new();
         while let Some(front) = self.chunks.front() {
             if self.len - front.len() < capacity {
@@ -76,6 +85,52 @@ impl SampleRing {
             evicted.extend(self.chunks.pop_front());
         }
         evicted
+    }
+
+    /// Chunks held (what a snapshot's clone copies).
+    pub fn chunk_count(&self) -> usize {
+        self.chunks.len()
+    }
+
+    /// Where the newest [`MERGE_AFTER`] chunks or more each hold fewer than half of
+    /// [`MAX_CHUNK`] samples, replaces them by as few chunks as hold them in order, each
+    /// at most `MAX_CHUNK` long (so all but the last more than half full). The samples,
+    /// their order and sequence numbers do not change; a reader holding the old chunks
+    /// keeps them.
+    fn merge_small_tail(&mut self) {
+        let small = self
+            .chunks
+            .iter()
+            .rev()
+            .take_while(|c| c.len() < MAX_CHUNK / 2)
+            .count();
+        if small < MERGE_AFTER {
+            return;
+        }
+        let run: Vec<Arc<Vec<Sample>>> = self.chunks.drain(self.chunks.len() - small..).collect();
+        // group boundaries first, so that each merged chunk is allocated at its size
+        let mut groups: Vec<std::ops::Range<usize>> = Vec::new();
+        let mut total = 0;
+        for (k, c) in run.iter().enumerate() {
+            match groups.last_mut() {
+                Some(g) if total + c.len() <= MAX_CHUNK => {
+                    g.end = k + 1;
+                    total += c.len();
+                }
+                _ => {
+                    groups.push(k..k + 1);
+                    total = c.len();
+                }
+            }
+        }
+        for g in groups {
+            let n = run[g.clone()].iter().map(|c| c.len()).sum();
+            let mut merged = Vec::with_capacity(n);
+            for c in &run[g] {
+                merged.extend_from_slice(c);
+            }
+            self.chunks.push_back(Arc::new(merged));
+        }
     }
 
     /// Empties the ring and restarts the sequence numbers.
@@ -273,6 +328,59 @@ mod tests {
 
     fn sample(t: f64) -> Sample {
         crate::app::test_sample(t)
+    }
+
+    /// Two minutes of one- and few-sample publishes (as in real time) leave a few
+    /// hundred chunks, not one per publish, and read back the same samples, in order,
+    /// from any sequence number, as they were pushed.
+    #[test]
+    fn small_chunks_are_merged_and_read_the_same() {
+        let base = sample(0.0);
+        let mut ring = SampleRing::default();
+        let mut t = 0.0;
+        let mut held: std::collections::VecDeque<f64> = Default::default();
+        let mut reader: Option<Pending> = None;
+        for k in 0..60_000usize {
+            let n = 1 + k % 4;
+            let chunk: Vec<Sample> = (0..n)
+                .map(|_| {
+                    t += 1.0;
+                    held.push_back(t);
+                    let mut s = base;
+                    s.t_s = t;
+                    s
+                })
+                .collect();
+            ring.push(Arc::new(chunk), 120_000);
+            while held.len() > ring.len() {
+                held.pop_front();
+            }
+            assert!(ring.chunk_count() <= 2 * 121_000 / MAX_CHUNK + MERGE_AFTER + 2);
+            if k == 1_000 {
+                // a reader holding chunks across merges keeps what it read
+                reader = Some(ring.since(100));
+            }
+        }
+        // whole chunks leave the ring: under a chunk more than its capacity remains
+        assert_eq!(ring.len(), held.len());
+        assert!((120_000..120_000 + MAX_CHUNK).contains(&ring.len()));
+        assert_eq!(ring.first_seq() + ring.len() as u64, t as u64);
+        let all: Vec<f64> = ring.since(0).iter().map(|s| s.t_s).collect();
+        assert_eq!(all, Vec::from(held.clone()));
+        let from = ring.first_seq() + 12_345;
+        let tail: Vec<f64> = ring.since(from).iter().map(|s| s.t_s).collect();
+        assert_eq!(tail[0], from as f64 + 1.0);
+        assert_eq!(tail.len() as u64, t as u64 - from);
+        let early = reader.unwrap().into_vec();
+        assert_eq!(early[0].t_s, 101.0);
+        assert!(early.windows(2).all(|w| w[1].t_s == w[0].t_s + 1.0));
+        // merged chunks are at most MAX_CHUNK long, and sized to their samples
+        let (chunks, _) = ring.since(0).into_chunks();
+        assert!(
+            chunks
+                .iter()
+                .all(|c| c.len() <= MAX_CHUNK && c.capacity() == c.len())
+        );
     }
 
     #[test]

@@ -7,8 +7,9 @@ use super::GaitlabApp;
 use super::files::ShotKind;
 use super::sim_thread::RunStatus;
 
-/// Frame times kept (the oldest half is dropped beyond this).
-const MAX_FRAME_TIMES: usize = 10_000;
+/// Frame times kept (the oldest half is dropped beyond this): two benchmarks' worth,
+/// for `--bench-while`'s idle and busy frames.
+const MAX_FRAME_TIMES: usize = 2 * crate::cli::MAX_BENCH_FRAMES;
 
 impl GaitlabApp {
     /// Records the time since the previous frame.
@@ -96,28 +97,64 @@ impl GaitlabApp {
     }
 
     /// One frame of the benchmark (`--bench-frames`): after enough frames, prints the
-    /// frame times and the simulation's speed, and closes.
+    /// frame times and the simulation's speed, and closes. With `--bench-while`, the
+    /// first N frames are the idle ones, and N more follow with the tool running
+    /// ([`super::bench_while`]).
     pub(super) fn run_bench(&mut self, ctx: &egui::Context) {
         let Some(n) = self.options.bench_frames else {
             return;
         };
-        if self.automation.frame_times.len() >= n && self.automation.script_stage < 3 {
-            self.automation.script_stage = 3;
-            print_frame_stats(
-                &self.automation.frame_times[self.automation.frame_times.len() - n..],
-            );
-            let parts = &self.automation.frame_parts;
-            print_part_stats(&parts[parts.len().saturating_sub(n)..]);
-            if let Some(l) = &self.link.latest {
-                println!(
-                    "simulation: real-time factor {:.1} (t = {:.2} s simulated)",
-                    l.real_time_factor,
-                    l.latest.map(|s| s.t_s).unwrap_or(0.0)
-                );
-            }
-            ctx.send_viewport_cmd(egui::ViewportCommand::Close);
-        }
         ctx.request_repaint();
+        let done = self.automation.frame_times.len();
+        if self.automation.script_stage >= 3 || done < n {
+            return;
+        }
+        if let Some(tool) = self.options.bench_while {
+            let busy_from = *self.automation.bench_while.busy_from.get_or_insert(done);
+            if busy_from == done {
+                println!("idle:");
+                self.print_bench(n);
+            }
+            if self.automation.bench_while.refused.is_none() {
+                match self.keep_tool_busy(ctx, tool) {
+                    Ok(started) => self.automation.bench_while.runs += usize::from(started),
+                    Err(e) => {
+                        println!("{} could not run: {e}", tool.describe());
+                        self.automation.bench_while.refused = Some(e.to_string());
+                    }
+                }
+            }
+            if done < busy_from + n {
+                return;
+            }
+            let times = &self.automation.frame_times;
+            for line in super::bench_while::compare_lines(
+                tool,
+                self.automation.bench_while.runs,
+                &times[busy_from - n..busy_from],
+                &times[done - n..],
+            ) {
+                println!("{line}");
+            }
+        }
+        self.automation.script_stage = 3;
+        self.print_bench(n);
+        ctx.send_viewport_cmd(egui::ViewportCommand::Close);
+    }
+
+    /// Prints the last `n` frames' times and parts, and the simulation's speed.
+    fn print_bench(&self, n: usize) {
+        let times = &self.automation.frame_times;
+        print_frame_stats(&times[times.len().saturating_sub(n)..]);
+        let parts = &self.automation.frame_parts;
+        print_part_stats(&parts[parts.len().saturating_sub(n)..]);
+        if let Some(l) = &self.link.latest {
+            println!(
+                "simulation: real-time factor {:.1} (t = {:.2} s simulated)",
+                l.real_time_factor,
+                l.latest.map(|s| s.t_s).unwrap_or(0.0)
+            );
+        }
     }
 }
 

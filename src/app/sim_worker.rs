@@ -52,6 +52,8 @@ pub(super) struct Worker {
     pause_at_step: bool,
     /// The step of the latest sample.
     last_step: usize,
+    /// When the last snapshot was published.
+    last_publish: Instant,
 }
 
 impl Worker {
@@ -96,12 +98,19 @@ impl Worker {
             dirty: true,
             pause_at_step: false,
             last_step: 0,
+            last_publish: Instant::now(),
         }
     }
 }
 
 /// Work per loop iteration before publishing, so the UI sees fresh data.
 const BUDGET: Duration = Duration::from_millis(8);
+
+/// While it plays, the thread publishes at most this often (a frame is 16 ms at
+/// 60 fps), unless a command came, the run stopped or a chunk is full: stepping in
+/// real time wakes every millisecond, and each publish clones the snapshot and asks
+/// the window to repaint.
+const PUBLISH_EVERY: Duration = Duration::from_millis(4);
 
 impl Worker {
     /// Runs until the handle is dropped.
@@ -130,7 +139,13 @@ impl Worker {
             if self.playing {
                 self.step_in_real_time();
             }
-            self.publish();
+            if self.dirty
+                || !self.playing
+                || self.outbox.len() >= MAX_CHUNK
+                || self.last_publish.elapsed() >= PUBLISH_EVERY
+            {
+                self.publish();
+            }
         }
     }
 
@@ -436,6 +451,7 @@ impl Worker {
         // the snapshot is built before the hand-off (pointer copies), the hand-off is
         // one swap, and the replaced snapshot (with the chunks that left the ring, once
         // the UI lets go of them) is freed after it
+        self.last_publish = Instant::now();
         let snap = Arc::new(self.shared.clone());
         drop(publish_timed(&self.slot, snap, &self.handoff));
         if changed || self.dirty {

@@ -25,6 +25,9 @@ pub struct AppOptions {
     pub csv: Option<PathBuf>,
     /// Render this many frames, print the frame-time median and p95, and exit.
     pub bench_frames: Option<usize>,
+    /// With `bench_frames`: after as many idle frames, as many again with this tool
+    /// kept running ([`super::bench_while`]).
+    pub bench_while: Option<super::bench_while::BenchTool>,
     /// Simulation speed for benchmarks: as fast as possible.
     pub max_speed: bool,
     /// Start from this configuration (before `preset`).

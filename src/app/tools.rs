@@ -51,6 +51,11 @@ impl TuneWindow {
             .get_or_insert_with(|| TuneState::new(config))
             .open = true;
     }
+
+    /// The window's state, once made.
+    pub(super) fn state_mut(&mut self) -> Option<&mut TuneState> {
+        self.state.as_mut()
+    }
 }
 
 /// A configuration a tool produced, keeping the app's steps (the tools run their

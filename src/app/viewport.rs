@@ -63,7 +63,16 @@ fn rgba(c: [f32; 4]) -> Color32 {
     )
 }
 
-/// Draws the viewport and handles zoom and pan. Returns the rect it used.
+/// The viewport's background in a theme. The frame is cleared to it
+/// (`GaitlabApp::clear_color`) and the central panel has no fill of its own, so the
+/// viewport's pixels are not filled twice: under a software rasterizer (lavapipe) a
+/// fill of the viewport costs about as much as everything drawn on it.
+pub fn background(dark: bool) -> Color32 {
+    rgba(if dark { Palette::DARK } else { Palette::LIGHT }.background)
+}
+
+/// Draws the viewport and handles zoom and pan (its background is the frame's clear
+/// colour, [`background`]). Returns the rect it used.
 pub fn viewport_ui(
     ui: &mut Ui,
     input: &FigureInput,
@@ -125,7 +134,6 @@ pub fn viewport_ui(
         Pos2::new(rect.left() + q.x as f32, rect.top() + q.y as f32)
     };
     let painter = ui.painter_at(rect);
-    painter.rect_filled(rect, 0.0, rgba(palette.background));
     painter.add(egui_wgpu::Callback::new_paint_callback(
         rect,
         SceneCallback {

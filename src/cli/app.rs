@@ -72,6 +72,11 @@ pub(crate) struct AppArgs {
     /// times, exit.
     #[arg(long, value_parser = super::parse_bench_frames)]
     pub bench_frames: Option<usize>,
+    /// With --bench-frames N: after the N idle frames, N more with this tool kept
+    /// running in the background (its window open, started again when it ends), and
+    /// the busy frames against the idle ones.
+    #[arg(long, requires = "bench_frames", value_enum)]
+    pub bench_while: Option<BenchTool>,
     /// Run the simulation as fast as possible.
     #[arg(long)]
     pub max_speed: bool,
@@ -146,6 +151,15 @@ pub(crate) fn configure(args: &AppArgs) -> Result<Option<Config>> {
 
 /// The lessons (`--lessons DIR` or the built-in ones) and the 0-based index of
 /// `--lesson N`, checked.
+/// The tools `--bench-while` keeps running.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum BenchTool {
+    /// Tools > Gain map: 32 x 32 cells of the window's default keys.
+    GainMap,
+    /// Tools > Auto-tune: the window's default search.
+    AutoTune,
+}
+
 fn lessons(args: &AppArgs) -> Result<(Option<Vec<Lesson>>, Option<usize>)> {
     let lessons = match &args.lessons {
         Some(dir) => Some(crate::lessons::from_dir(dir)?),
@@ -181,6 +195,10 @@ pub(crate) fn app(args: AppArgs) -> Result<ExitCode> {
         viewport_screenshot: args.viewport_screenshot,
         csv: args.export_csv,
         bench_frames: args.bench_frames,
+        bench_while: args.bench_while.map(|t| match t {
+            BenchTool::GainMap => crate::app::bench_while::BenchTool::GainMap,
+            BenchTool::AutoTune => crate::app::bench_while::BenchTool::AutoTune,
+        }),
         max_speed: args.max_speed,
         soak: args.soak_hours.map(|hours| crate::app::soak::SoakOptions {
             hours,

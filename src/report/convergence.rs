@@ -9,6 +9,7 @@ use plotters::coord::ranged1d::ValueFormatter;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 
+use super::axes::{FigureAxis, Ticked, log_coord, x_rule, y_rule};
 use super::sweep_map::{CROSS, FAILED, png_of, span, viridis};
 use crate::tune::{Outcome, Tuning};
 
@@ -69,23 +70,28 @@ pub fn draw(tuning: &Tuning, outcome: &Outcome, size: (u32, u32)) -> Result<Vec<
         let root = root
             .titled(&title, ("sans-serif", px(28.0)).into_font())
             .map_err(e)?;
-        let x = 0.0..last.max(1.0);
+        // the plot inside the margins (20), the label areas and the title
+        let plot_w = f64::from(w) - f64::from(2 * px(20.0) + px(130.0));
+        let plot_h = f64::from(h) - f64::from(2 * px(20.0) + px(70.0) + px(50.0));
+        let x = FigureAxis::new((0.0, last.max(1.0)), plot_w, x_rule(f64::from(px(20.0))))
+            .with_min_step(1.0);
         if log {
             let pad = (hi / lo).powf(0.04);
             let chart = ChartBuilder::on(&root)
                 .margin(px(20.0))
                 .x_label_area_size(px(70.0))
                 .y_label_area_size(px(130.0))
-                .build_cartesian_2d(x, ((lo / pad)..(hi * pad)).log_scale())
+                .build_cartesian_2d(x.coord(), log_coord((lo / pad, hi * pad)))
                 .map_err(e)?;
             paint(chart, &points, &curve, &failed, base, lo / pad, &px)
         } else {
             let pad = (hi - lo) * 0.08;
+            let y = FigureAxis::new((lo - pad, hi + pad), plot_h, y_rule(f64::from(px(20.0))));
             let chart = ChartBuilder::on(&root)
                 .margin(px(20.0))
                 .x_label_area_size(px(70.0))
                 .y_label_area_size(px(130.0))
-                .build_cartesian_2d(x, (lo - pad)..(hi + pad))
+                .build_cartesian_2d(x.coord(), y.coord())
                 .map_err(e)?;
             paint(chart, &points, &curve, &failed, base, lo - pad, &px)
         }
@@ -109,7 +115,7 @@ fn short(v: f64) -> String {
 
 /// The series, on a chart whose y axis is linear or logarithmic.
 fn paint<'a, Y>(
-    mut chart: ChartContext<'a, BitMapBackend<'a>, Cartesian2d<RangedCoordf64, Y>>,
+    mut chart: ChartContext<'a, BitMapBackend<'a>, Cartesian2d<Ticked<RangedCoordf64>, Y>>,
     points: &[(f64, f64)],
     curve: &[(f64, f64)],
     failed: &[f64],
@@ -124,8 +130,6 @@ where
         .configure_mesh()
         .x_desc("evaluation")
         .y_desc("objective")
-        .x_label_formatter(&|v| format!("{v:.0}"))
-        .y_label_formatter(&|v| short(*v))
         .label_style(("sans-serif", px(20.0)).into_font())
         .axis_desc_style(("sans-serif", px(24.0)).into_font())
         .light_line_style(RGBColor(235, 235, 235))

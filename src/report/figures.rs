@@ -1,6 +1,6 @@
 //! Plots for the report, drawn with plotters into an RGB buffer (with the DejaVu Sans
 //! font shipped in `assets/fonts`, so no system font library is needed) and encoded as
-//! PNG with `image`.
+//! PNG with `image`. The axes take the app's tick rule ([`super::axes`]).
 
 use std::path::Path;
 use std::sync::Once;
@@ -8,6 +8,8 @@ use std::sync::Once;
 use anyhow::{Result, anyhow};
 use plotters::prelude::*;
 use plotters::style::FontStyle;
+
+use super::axes::{FigureAxis, x_rule, y_rule};
 
 /// The font every figure uses.
 pub const FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
@@ -81,13 +83,18 @@ pub fn draw(path: &Path, title: &str, panels: &[Panel], panel_height: u32) -> Re
             .map_err(|e| anyhow!("{e}"))?;
         let areas = root.split_evenly((panels.len(), 1));
         for (area, panel) in areas.iter().zip(panels) {
-            let ((x0, x1), (y0, y1)) = range(panel);
+            let (x_range, y_range) = range(panel);
+            // the plot inside the margins (14), the label areas and the caption
+            let (_, area_h) = area.dim_in_pixel();
+            let x_axis = FigureAxis::new(x_range, f64::from(WIDTH) - 28.0 - 96.0, x_rule(20.0));
+            let plot_h = f64::from(area_h) - 28.0 - 56.0 - 40.0;
+            let y_axis = FigureAxis::new(y_range, plot_h, y_rule(20.0));
             let mut chart = ChartBuilder::on(area)
                 .caption(&panel.title, ("sans-serif", 26).into_font())
                 .margin(14)
                 .x_label_area_size(56)
                 .y_label_area_size(96)
-                .build_cartesian_2d(x0..x1, y0..y1)
+                .build_cartesian_2d(x_axis.coord(), y_axis.coord())
                 .map_err(|e| anyhow!("{e}"))?;
             chart
                 .configure_mesh()

@@ -6,6 +6,7 @@
 //! [`Summary`](crate::export::Summary), which is also written next to the CSV: there
 //! is no second computation that could drift.
 
+pub mod axes;
 pub mod cases;
 pub mod convergence;
 pub mod document;

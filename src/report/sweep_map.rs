@@ -8,6 +8,8 @@ use anyhow::{Result, anyhow};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
+use super::axes::{FigureAxis, x_rule, y_rule};
+
 use crate::sweep::Axis;
 
 /// What a map shows.
@@ -134,13 +136,23 @@ fn heat_map(
     let bar_w = px(190.0).min(w / 3);
     let (left, right) = root.split_horizontally(w - bar_w);
     let (lo, hi) = span(map.values.iter().flatten().copied());
-    let (x0, x1) = cell_range(map.x);
-    let (y0, y1) = cell_range(y);
+    let (left_w, left_h) = left.dim_in_pixel();
+    let font = f64::from(px(20.0));
+    let x_axis = FigureAxis::new(
+        cell_range(map.x),
+        f64::from(left_w) - f64::from(2 * px(14.0) + px(110.0)),
+        x_rule(font),
+    );
+    let y_axis = FigureAxis::new(
+        cell_range(y),
+        f64::from(left_h) - f64::from(2 * px(14.0) + px(70.0)),
+        y_rule(font),
+    );
     let mut chart = ChartBuilder::on(&left)
         .margin(px(14.0))
         .x_label_area_size(px(70.0))
         .y_label_area_size(px(110.0))
-        .build_cartesian_2d(x0..x1, y0..y1)
+        .build_cartesian_2d(x_axis.coord(), y_axis.coord())
         .map_err(e)?;
     chart
         .configure_mesh()
@@ -179,12 +191,17 @@ fn heat_map(
     chart.draw_series(crosses).map_err(e)?;
 
     // the colour bar
+    let bar_axis = FigureAxis::new(
+        (lo, hi),
+        f64::from(right.dim_in_pixel().1) - f64::from(2 * px(14.0) + px(70.0)),
+        y_rule(f64::from(px(18.0))),
+    );
     let mut bar = ChartBuilder::on(&right)
         .margin(px(14.0))
         .margin_left(px(4.0))
         .x_label_area_size(px(70.0))
         .y_label_area_size(px(120.0))
-        .build_cartesian_2d(0.0..1.0, lo..hi)
+        .build_cartesian_2d(0.0..1.0, bar_axis.coord())
         .map_err(e)?;
     bar.configure_mesh()
         .disable_mesh()
@@ -216,11 +233,23 @@ fn line_chart(
     let (x0, x1) = span(xs.iter().copied());
     let (lo, hi) = span(map.values.iter().flatten().copied());
     let pad = (hi - lo) * 0.08;
+    let (root_w, root_h) = root.dim_in_pixel();
+    let font = f64::from(px(20.0));
+    let x_axis = FigureAxis::new(
+        (x0, x1),
+        f64::from(root_w) - f64::from(2 * px(20.0) + px(120.0)),
+        x_rule(font),
+    );
+    let y_axis = FigureAxis::new(
+        (lo - pad, hi + pad),
+        f64::from(root_h) - f64::from(2 * px(20.0) + px(70.0)),
+        y_rule(font),
+    );
     let mut chart = ChartBuilder::on(root)
         .margin(px(20.0))
         .x_label_area_size(px(70.0))
         .y_label_area_size(px(120.0))
-        .build_cartesian_2d(x0..x1, (lo - pad)..(hi + pad))
+        .build_cartesian_2d(x_axis.coord(), y_axis.coord())
         .map_err(e)?;
     chart
         .configure_mesh()
