@@ -54,6 +54,20 @@ pub(super) fn heat_map(
     }));
     let font_small = FontId::proportional(12.0);
     let show_numbers = cw >= 44.0 && ch >= 16.0;
+    // the filled cells in one mesh without feathering (they are axis-aligned): a
+    // 32 x 32 map of separate anti-aliased rectangles made the window's frames 2.4
+    // times the idle ones under a software rasterizer (issue 23)
+    let mut cells = egui::Mesh::default();
+    for (cell, v) in views.iter().enumerate() {
+        let r = cell_rect(cell).shrink(0.5);
+        match v {
+            CellView::Pending => {}
+            CellView::Failed(_) => cells.add_colored_rect(r, FAILED),
+            CellView::Value(v) => cells.add_colored_rect(r, viridis((v - lo) / (hi - lo))),
+        }
+    }
+    painter.add(egui::Shape::mesh(cells));
+    // then what lies on the cells
     for (cell, v) in views.iter().enumerate() {
         let r = cell_rect(cell).shrink(0.5);
         match v {
@@ -66,7 +80,6 @@ pub(super) fn heat_map(
                 );
             }
             CellView::Failed(_) => {
-                painter.rect_filled(r, 0.0, FAILED);
                 let m = r.shrink(r.width().min(r.height()) * 0.25);
                 let st = Stroke::new(1.5, CROSS);
                 painter.line_segment([m.left_top(), m.right_bottom()], st);
@@ -74,8 +87,6 @@ pub(super) fn heat_map(
             }
             CellView::Value(v) => {
                 let t = (v - lo) / (hi - lo);
-                let fill = viridis(t);
-                painter.rect_filled(r, 0.0, fill);
                 if show_numbers {
                     let ink = if t > 0.6 {
                         Color32::BLACK
