@@ -22,7 +22,7 @@ pub(super) struct Automation {
     /// own count of the frame's CPU time (the app's `ui` and egui's tessellation).
     pub frame_parts: Vec<([f64; FRAME_PARTS.len()], Option<f32>)>,
     /// `--bench-while`: where it is.
-    pub bench_while: super::bench_while::BenchWhile,
+    pub bench_while: BenchWhile,
 }
 
 /// The parts of gaitlab's own work in a frame that `--bench-frames` times: the
@@ -36,4 +36,16 @@ pub fn median_p95(values: &mut [f64]) -> (f64, f64) {
     values.sort_by(f64::total_cmp);
     let q = |p: f64| values[((values.len() as f64 - 1.0) * p).round() as usize];
     (q(0.5), q(0.95))
+}
+
+/// Where a `--bench-while` benchmark ([`super::bench_while`]) is: idle frames counted
+/// until `busy_from`, then the tool's runs.
+#[derive(Debug, Default)]
+pub(super) struct BenchWhile {
+    /// The frame (index into the frame times) from which the tool runs.
+    pub busy_from: Option<usize>,
+    /// Jobs started.
+    pub runs: usize,
+    /// Why the tool could not start, if it could not.
+    pub refused: Option<String>,
 }

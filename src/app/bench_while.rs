@@ -33,18 +33,6 @@ impl BenchTool {
 /// The points of each axis of the benchmarked gain map.
 pub const BENCH_MAP_POINTS: usize = 32;
 
-/// Where a `--bench-while` benchmark is: idle frames counted until `busy_from`, then
-/// the tool's runs.
-#[derive(Debug, Default)]
-pub(super) struct BenchWhile {
-    /// The frame (index into the frame times) from which the tool runs.
-    pub busy_from: Option<usize>,
-    /// Jobs started.
-    pub runs: usize,
-    /// Why the tool could not start, if it could not.
-    pub refused: Option<String>,
-}
-
 impl GaitlabApp {
     /// Starts the tool's job with its window open, unless one is running. Returns
     /// whether it started one.

@@ -30,6 +30,20 @@ pub(super) fn series(
     PlotPoints::new(super::plot_values::decimate(all, columns))
 }
 
+/// The columns of the `k`-th run of a comparison: the main run's `columns`; a
+/// compared run, drawn dashed or dotted, a sixth of them (one every 3 pixels). A dash
+/// pattern follows the length of the path, and along a dense min-max zigzag that is
+/// thousands of dashes and dots: the compared runs' lines were half of compare mode's
+/// frame under a software rasterizer (issue 23), and a dashed line needs no bolder
+/// weight from overlapping points.
+pub(super) fn run_columns(columns: usize, k: usize) -> usize {
+    if k == 0 {
+        columns
+    } else {
+        (columns / 6).max(25)
+    }
+}
+
 /// The columns of a plot about to take `ui`'s width (less its y axis, 48 points):
 /// [`super::plot_values::drawn_columns`].
 pub(super) fn columns_for(ui: &Ui) -> usize {
@@ -276,7 +290,7 @@ pub(super) fn joint_plot_one(
                         p.line(
                             Line::new(
                                 format!("{label} · q{i}"),
-                                series(pts, columns, |x| value(x, i)),
+                                series(pts, run_columns(columns, k), |x| value(x, i)),
                             )
                             .color(JOINT_COLORS[i])
                             .style(run_line_style(k))

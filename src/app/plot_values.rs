@@ -8,12 +8,14 @@ pub use crate::ticks::{nice_step, tick_label};
 /// Most columns a plot's line is drawn in ([`decimate`], [`drawn_columns`]).
 pub const DRAWN_COLUMNS: usize = 800;
 
-/// Pixels of plot a drawn column spans ([`drawn_columns`]): the min and max of the
-/// samples every three pixels keep each peak within a column (1.5 pixels) of where it
-/// is, and draw a third of the points of one column a pixel. A line's cost under a software rasterizer
+/// Pixels of plot a drawn column spans ([`drawn_columns`]): two columns a pixel. A
+/// line's points overlap then as they did at [`DRAWN_COLUMNS`] on the widest plots,
+/// so that a feathered 1.5-point line keeps its weight on steep stretches (at one
+/// column every 2 or 3 pixels it thinned to a broken hairline there, looked at under
+/// Xvfb), and a narrow plot draws fewer. A line's cost under a software rasterizer
 /// is its triangles: a dashed or dotted run of a comparison along a zigzag of 1,600
 /// points took half of compare mode's frame (issue 23).
-pub const COLUMN_PX: f32 = 3.0;
+pub const COLUMN_PX: f32 = 0.5;
 
 /// The columns a plot `width_pt` points wide draws its lines in: one per
 /// [`COLUMN_PX`] pixels, from 25 to [`DRAWN_COLUMNS`].
@@ -305,12 +307,18 @@ mod tests {
             .map(|k| [k as f64 * 0.001, (k as f64).sin()])
             .collect();
         assert!(decimate(five_s, DRAWN_COLUMNS).len() <= 2 * DRAWN_COLUMNS + 2);
-        // a plot's columns follow its pixels: 890 points at 1x is 297 columns, at 3x
-        // the most; a sliver still draws 25
-        assert_eq!(drawn_columns(890.0, 1.0), 297);
-        assert_eq!(drawn_columns(890.0, 1.4), 415);
-        assert_eq!(drawn_columns(2000.0, 3.0), DRAWN_COLUMNS);
+        // a plot's columns follow its pixels: 240 points at 1x is 480 columns, 300 at
+        // 1.4x the most; a sliver still draws 25
+        assert_eq!(drawn_columns(240.0, 1.0), 480);
+        assert_eq!(drawn_columns(300.0, 1.4), DRAWN_COLUMNS);
         assert_eq!(drawn_columns(10.0, 1.0), 25);
+        assert_eq!(drawn_columns(5.0, 1.0), 25);
+        // a comparison's dashed and dotted runs take a sixth
+        use super::super::plot_series::run_columns;
+        assert_eq!(
+            [run_columns(480, 0), run_columns(480, 1), run_columns(60, 2)],
+            [480, 80, 25]
+        );
         assert_eq!(drawn_columns(-5.0, 1.0), 25);
     }
 }
