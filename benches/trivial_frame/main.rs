@@ -5,7 +5,7 @@
 //! of the frame-to-frame time and of its own `ui`'s time, in gaitlab's format, and
 //! closes.
 //!
-//! `cargo run --example trivial_frame -- 300` (under Xvfb with Mesa's lavapipe for the
+//! `cargo run --example trivial_frame -- 300 [WIDTHxHEIGHT]` (under Xvfb with Mesa's lavapipe for the
 //! classroom case), beside `gaitlab app --bench-frames 300`.
 
 use std::time::Instant;
@@ -82,6 +82,14 @@ fn main() -> Result<(), eframe::Error> {
         .nth(1)
         .and_then(|a| a.parse().ok())
         .unwrap_or(300usize);
+    // the window's size, WIDTHxHEIGHT (gaitlab's --window-size), 1280x800 unless told
+    let size = std::env::args()
+        .nth(2)
+        .and_then(|a| {
+            let (w, h) = a.split_once('x')?;
+            Some([w.parse::<f32>().ok()?, h.parse::<f32>().ok()?])
+        })
+        .unwrap_or([1280.0, 800.0]);
     let points = (0..2000)
         .map(|i| {
             let t = i as f64 / 100.0;
@@ -89,7 +97,7 @@ fn main() -> Result<(), eframe::Error> {
         })
         .collect();
     let native = eframe::NativeOptions {
-        viewport: egui::ViewportBuilder::default().with_inner_size([1280.0, 800.0]),
+        viewport: egui::ViewportBuilder::default().with_inner_size(size),
         renderer: eframe::Renderer::Wgpu,
         dithering: false,
         ..Default::default()

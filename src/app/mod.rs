@@ -91,7 +91,7 @@ use windows::Windows;
 
 pub use files::{ShotKind, save_color_image};
 pub use script::print_frame_stats;
-pub use state::AppOptions;
+pub use state::{AppOptions, StartView};
 
 /// Lane spacing when the compared bipeds are drawn in lanes, m.
 pub const LANE_M: f64 = 2.1;
@@ -164,6 +164,16 @@ impl GaitlabApp {
         }
         if options.lanes {
             settings.lanes = true;
+        }
+        for view in &options.views {
+            match view {
+                StartView::OnePlotPerJoint => settings.per_joint_plots = true,
+                StartView::Presenter if !settings.presenter => {
+                    settings.presenter = true;
+                    settings.presenter_switched();
+                }
+                StartView::Presenter => {}
+            }
         }
         if settings.endless {
             config.simulation.steps = ENDLESS_STEPS;
@@ -409,7 +419,7 @@ fn apply_theme(ctx: &egui::Context, dark: bool) {
 pub fn run_app(options: AppOptions) -> Result<()> {
     let native = eframe::NativeOptions {
         viewport: egui::ViewportBuilder::default()
-            .with_inner_size([1280.0, 800.0])
+            .with_inner_size(options.window_size.unwrap_or([1280.0, 800.0]))
             .with_min_inner_size([800.0, 500.0])
             .with_title("gaitlab: five-link exoskeleton walking lab"),
         renderer: eframe::Renderer::Wgpu,

@@ -25,6 +25,10 @@ pub struct AppOptions {
     pub csv: Option<PathBuf>,
     /// Render this many frames, print the frame-time median and p95, and exit.
     pub bench_frames: Option<usize>,
+    /// Views to open on ([`StartView`]).
+    pub views: Vec<StartView>,
+    /// The window's inner size at start, points (default 1280 x 800).
+    pub window_size: Option<[f32; 2]>,
     /// With `bench_frames`: after as many idle frames, as many again with this tool
     /// kept running ([`super::bench_while`]).
     pub bench_while: Option<super::bench_while::BenchTool>,
@@ -42,6 +46,15 @@ pub struct AppOptions {
     pub lessons: Option<Vec<crate::lessons::Lesson>>,
     /// Open on this lesson (0-based) and start it.
     pub lesson: Option<usize>,
+}
+
+/// A view the app can open on (`gaitlab app --view`), for the heavier frames.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StartView {
+    /// The plots' "one plot per joint".
+    OnePlotPerJoint,
+    /// Presenter mode.
+    Presenter,
 }
 
 /// What the app remembers between runs.

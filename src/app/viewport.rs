@@ -190,22 +190,28 @@ pub fn viewport_ui(
         .collect();
     let overlaid = input.companions.iter().all(|c| c.lane_offset_m == 0.0);
     for (k, ((label, color), head)) in labels.iter().zip(&heads).enumerate() {
-        let dy = if overlaid {
-            14.0 + 18.0 * k as f32
-        } else {
-            14.0
-        };
-        layer.add(
-            TextRole::RunLabel,
-            screen(*head) - egui::vec2(0.0, dy),
-            egui::Align2::CENTER_BOTTOM,
-            galley(
-                label.clone(),
-                egui::FontId::proportional(15.0),
-                rgba(*color),
-            ),
+        let name = galley(
+            label.clone(),
+            egui::FontId::proportional(15.0),
             rgba(*color),
         );
+        // overlaid bipeds share a head: their names stack down beside it, a line
+        // apart, left of the torso and clear of the HUD at the right (stacked above
+        // it, the second and third left the viewport's top on a window 800 pixels high
+        // and were left out); in lanes each is above its own
+        let (at, align) = if overlaid {
+            let row = name.size().y + 2.0;
+            (
+                screen(*head) + egui::vec2(-16.0, row * k as f32),
+                egui::Align2::RIGHT_CENTER,
+            )
+        } else {
+            (
+                screen(*head) - egui::vec2(0.0, 14.0),
+                egui::Align2::CENTER_BOTTOM,
+            )
+        };
+        layer.add(TextRole::RunLabel, at, align, name, rgba(*color));
     }
     // the joint angles' values beside their arcs
     if settings.overlays.joint_angles

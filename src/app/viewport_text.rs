@@ -242,7 +242,12 @@ mod tests {
     /// (the viewport about 70 % of its width and 45 % of its height): every overlay on,
     /// a failure message, the HUD, and three compared runs overlaid or in lanes. The
     /// rects of every text the frame painted.
-    fn painted_texts(window: [f32; 2], scale: f32, lanes: bool) -> (Rect, Vec<Rect>) {
+    fn painted_texts(
+        window: [f32; 2],
+        scale: f32,
+        lanes: bool,
+        failure: bool,
+    ) -> (Rect, Vec<(String, Rect)>) {
         use crate::render::{Companion, ViewControl};
         use crate::sim::model::BipedModel;
         let sample = crate::app::test_sample(2.0);
@@ -301,7 +306,7 @@ mod tests {
                     &settings,
                     &mut view,
                     &hud,
-                    Some(warning),
+                    failure.then_some(warning),
                     &labels,
                 ));
             });
@@ -314,9 +319,11 @@ mod tests {
         (area.get(), texts)
     }
 
-    fn collect_texts(shape: &egui::Shape, out: &mut Vec<Rect>) {
+    fn collect_texts(shape: &egui::Shape, out: &mut Vec<(String, Rect)>) {
         match shape {
-            egui::Shape::Text(t) => out.push(t.visual_bounding_rect()),
+            egui::Shape::Text(t) => {
+                out.push((t.galley.text().to_string(), t.visual_bounding_rect()))
+            }
             egui::Shape::Vec(v) => v.iter().for_each(|s| collect_texts(s, out)),
             _ => {}
         }
@@ -324,16 +331,30 @@ mod tests {
 
     /// At 1024x640, 1280x800 and 1600x1000, UI scales 1, 1.4 and 2, three runs overlaid
     /// and in lanes, every overlay on and a failure shown: no two texts overlap and none
-    /// leaves the viewport, and the failure, the HUD's first line and the runs' labels
-    /// are there.
+    /// leaves the viewport, and (without the failure) at UI scale 1 on windows 800
+    /// pixels high or more every run's label is there (the scene's HUD keeps its long
+    /// lines at every size, where the app's narrow viewports take the short ones).
     #[test]
     fn no_text_is_drawn_over_text_at_any_size_or_scale() {
         for window in [[1024.0, 640.0], [1280.0, 800.0], [1600.0, 1000.0]] {
             for scale in [1.0, 1.4, 2.0] {
                 for lanes in [false, true] {
                     let what = format!("{window:?} at {scale}, lanes {lanes}");
-                    let (area, texts) = painted_texts(window, scale, lanes);
+                    let (area, named) = painted_texts(window, scale, lanes, true);
+                    let texts: Vec<Rect> = named.iter().map(|(_, r)| *r).collect();
                     assert!(texts.len() >= 4, "{what}: {} texts", texts.len());
+                    // without a failure message over them, every run named wherever
+                    // the window leaves the room (issue 21.3: in compare overlay only
+                    // the first run was)
+                    if scale == 1.0 && window[1] >= 800.0 {
+                        let (_, named) = painted_texts(window, scale, lanes, false);
+                        for run in ["CTC", "SMC boundary layer", "SMC sign"] {
+                            assert!(
+                                named.iter().any(|(t, _)| t == run),
+                                "{what}: {run} not labelled"
+                            );
+                        }
+                    }
                     for (i, a) in texts.iter().enumerate() {
                         assert!(
                             area.expand(1.0).contains_rect(*a),

@@ -77,6 +77,14 @@ pub(crate) struct AppArgs {
     /// the busy frames against the idle ones.
     #[arg(long, requires = "bench_frames", value_enum)]
     pub bench_while: Option<BenchTool>,
+    /// Open on these views (comma-separated): one plot per joint, presenter mode. For
+    /// benchmarks of the heavier frames.
+    #[arg(long, value_delimiter = ',', value_enum)]
+    pub view: Vec<StartView>,
+    /// The window's size at start, WIDTHxHEIGHT (800x500 to 7680x4320; default
+    /// 1280x800).
+    #[arg(long, value_parser = super::parse_window_size)]
+    pub window_size: Option<[f32; 2]>,
     /// Run the simulation as fast as possible.
     #[arg(long)]
     pub max_speed: bool,
@@ -151,6 +159,15 @@ pub(crate) fn configure(args: &AppArgs) -> Result<Option<Config>> {
 
 /// The lessons (`--lessons DIR` or the built-in ones) and the 0-based index of
 /// `--lesson N`, checked.
+/// The views `--view` opens on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum StartView {
+    /// The plots' "one plot per joint" (fifteen small plots in place of three).
+    OnePlotPerJoint,
+    /// View > Presenter mode (UI scale 1.4, the high-contrast light theme).
+    Presenter,
+}
+
 /// The tools `--bench-while` keeps running.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum BenchTool {
@@ -195,6 +212,15 @@ pub(crate) fn app(args: AppArgs) -> Result<ExitCode> {
         viewport_screenshot: args.viewport_screenshot,
         csv: args.export_csv,
         bench_frames: args.bench_frames,
+        views: args
+            .view
+            .iter()
+            .map(|v| match v {
+                StartView::OnePlotPerJoint => crate::app::StartView::OnePlotPerJoint,
+                StartView::Presenter => crate::app::StartView::Presenter,
+            })
+            .collect(),
+        window_size: args.window_size,
         bench_while: args.bench_while.map(|t| match t {
             BenchTool::GainMap => crate::app::bench_while::BenchTool::GainMap,
             BenchTool::AutoTune => crate::app::bench_while::BenchTool::AutoTune,

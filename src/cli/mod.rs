@@ -336,6 +336,20 @@ pub(crate) fn parse_bench_frames(s: &str) -> Result<usize, String> {
     whole(s, 1, MAX_BENCH_FRAMES, "")
 }
 
+/// `app --window-size`: `WIDTHxHEIGHT` in points, 800x500 (the window's least) to
+/// 7680x4320.
+#[cfg(feature = "gui")]
+pub(crate) fn parse_window_size(s: &str) -> Result<[f32; 2], String> {
+    let refuse = || format!("must be WIDTHxHEIGHT, from 800x500 to 7680x4320 (got {s})");
+    let (w, h) = s.split_once(['x', 'X']).ok_or_else(refuse)?;
+    match (w.trim().parse::<u32>(), h.trim().parse::<u32>()) {
+        (Ok(w), Ok(h)) if (800..=7680).contains(&w) && (500..=4320).contains(&h) => {
+            Ok([w as f32, h as f32])
+        }
+        _ => Err(refuse()),
+    }
+}
+
 /// `app --script-seconds`: > 0 and at most [`MAX_SIM_SECONDS`].
 #[cfg(feature = "gui")]
 pub(crate) fn parse_script_seconds(s: &str) -> Result<f64, String> {

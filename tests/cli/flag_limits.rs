@@ -141,6 +141,30 @@ fn bench_frames_is_refused_outside_1_to_10000() {
 
 #[cfg(feature = "gui")]
 #[test]
+fn window_size_is_refused_outside_800x500_to_7680x4320() {
+    let range = ["WIDTHxHEIGHT", "800x500 to 7680x4320"];
+    for s in [
+        "799x600",
+        "1280x499",
+        "8000x800",
+        "1280x5000",
+        "1280",
+        "axb",
+        "1280x800x3",
+    ] {
+        refused(&["app", "--window-size", s], "--window-size", &range);
+    }
+    // a tool kept busy needs the frames it is measured over
+    refused(&["app", "--bench-while", "gain-map"], "--bench-frames", &[]);
+    refused(
+        &["app", "--view", "sideways"],
+        "--view",
+        &["one-plot-per-joint"],
+    );
+}
+
+#[cfg(feature = "gui")]
+#[test]
 fn script_seconds_is_refused_outside_0_to_an_hour() {
     for s in ["0", "-1", "3601", "nan", "inf"] {
         refused(
