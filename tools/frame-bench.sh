@@ -26,5 +26,5 @@ export DISPLAY=:79
 for round in 1 2; do
     echo "== round $round"
     "$bin/examples/trivial_frame" "$n" "$size" 2>/dev/null | grep -E "trivial"
-    "$bin/gaitlab" app --bench-frames "$n" --window-size "$size" "$@" 2>/dev/null | grep -E "frames:|own work|eframe|idle:|while |busy against"
+    "$bin/gaitlab" app --bench-frames "$n" --window-size "$size" "$@" 2>/dev/null | grep -E "frames:|own work|eframe|idle, |while |the work:|the window:"
 done

@@ -38,14 +38,29 @@ pub fn median_p95(values: &mut [f64]) -> (f64, f64) {
     (q(0.5), q(0.95))
 }
 
-/// Where a `--bench-while` benchmark ([`super::bench_while`]) is: idle frames counted
-/// until `busy_from`, then the tool's runs.
+/// Where a `--bench-while` benchmark ([`super::bench_while`]) is.
+#[derive(Debug, Default, Clone, Copy, PartialEq, Eq)]
+pub(super) enum BenchPhase {
+    /// Counting N frames with the tool's window closed.
+    #[default]
+    Closed,
+    /// The window open, its job started once: waiting for it to end.
+    Settling,
+    /// Counting N frames with the window open on the finished job, nothing running.
+    Open,
+    /// Counting N frames with the job kept running.
+    Busy,
+}
+
+/// A `--bench-while` benchmark's state: its phase, the frames of the phases done
+/// (seconds) and the jobs started.
 #[derive(Debug, Default)]
 pub(super) struct BenchWhile {
-    /// The frame (index into the frame times) from which the tool runs.
-    pub busy_from: Option<usize>,
-    /// Jobs started.
+    pub phase: BenchPhase,
+    /// The frames with the window closed.
+    pub closed: Vec<f64>,
+    /// The frames with the window open on a finished job.
+    pub open: Vec<f64>,
+    /// Jobs started while busy.
     pub runs: usize,
-    /// Why the tool could not start, if it could not.
-    pub refused: Option<String>,
 }

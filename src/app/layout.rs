@@ -1,5 +1,6 @@
 //! Where things are on the screen ([`Layout`]): the camera, the viewport, the area
-//! windows may use, and the sizes the side and bottom panels were laid out for.
+//! windows may use, and the sizes the side and bottom panels were laid out for; and
+//! the sizes those panels open at ([`controls_width`], [`plots_height`]).
 
 use crate::render::ViewControl;
 
@@ -27,4 +28,29 @@ impl Default for Layout {
             controls_layout: (0.0, 0),
         }
     }
+}
+
+/// The controls panel's width when it opens in a window `content_w` points wide: 30 %
+/// of it, 220 to 330 points (a projector at 1024x640 with presenter mode's 1.4 scale is
+/// 731 points wide).
+pub fn controls_width(content_w: f32) -> f32 {
+    (0.3 * content_w).clamp(220.0, 330.0)
+}
+
+/// The plots panel's height when it opens in a window `content_h` points tall, at
+/// `fraction` of it (0.2 to 0.7; 0.4 at first): at least 300 points where that is under
+/// 45 % of the window, at most 60 % of it, and never under 160 points.
+pub fn plots_height(content_h: f32, fraction: f32) -> f32 {
+    let opened = (fraction.clamp(0.2, 0.7) * content_h)
+        .max(300.0f32.min(0.45 * content_h))
+        .min(0.6 * content_h);
+    opened.clamp(PLOTS_MIN_PT, plots_max(content_h))
+}
+
+/// The plots panel's least height, points.
+pub const PLOTS_MIN_PT: f32 = 160.0;
+
+/// The tallest the plots panel is dragged to: 75 % of the window.
+pub fn plots_max(content_h: f32) -> f32 {
+    (0.75 * content_h).max(PLOTS_MIN_PT)
 }

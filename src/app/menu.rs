@@ -263,4 +263,35 @@ pub fn apply_presenter(ctx: &egui::Context, on: bool) {
             *v = egui::Visuals::light();
         }
     });
+    flat_windows(ctx);
+}
+
+/// Windows without a drop shadow, in both themes: a shadow is a second, blended fill
+/// of the window's whole area, and under a software rasterizer an open tool window's
+/// shadow cost a fifth of the frame (issue 23: a 660 × 600 window took frames from
+/// 1.3x to 1.6x the window-less ones). The window's stroke still outlines it.
+pub fn flat_windows(ctx: &egui::Context) {
+    for theme in [egui::Theme::Dark, egui::Theme::Light] {
+        ctx.style_mut_of(theme, |style| {
+            style.visuals.window_shadow = egui::Shadow::NONE
+        });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Presenter mode on or off, either theme: windows have no shadow (issue 23).
+    #[test]
+    fn windows_stay_flat_through_presenter_mode() {
+        let ctx = egui::Context::default();
+        for on in [true, false, true, false] {
+            apply_presenter(&ctx, on);
+            for theme in [egui::Theme::Dark, egui::Theme::Light] {
+                ctx.set_theme(theme);
+                assert_eq!(ctx.global_style().visuals.window_shadow, egui::Shadow::NONE);
+            }
+        }
+    }
 }

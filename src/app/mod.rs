@@ -32,7 +32,7 @@ mod help;
 pub mod history;
 pub mod history_window;
 mod job_controls;
-mod layout;
+pub mod layout;
 pub mod lessons;
 mod menu;
 mod metric_text;
@@ -314,8 +314,7 @@ impl eframe::App for GaitlabApp {
         let menu = egui::Panel::top("menu").show(ui, |ui| self.menu_bar(ui));
         self.layout.windows_area = ctx.content_rect().with_min_y(menu.response.rect.bottom());
         egui::Panel::bottom("status").show(ui, |ui| self.status_bar(ui, fps));
-        // the controls take at most 30% of a narrow window (a projector at 1024x640
-        // with presenter mode's 1.4 scale is 731 points wide); laid out afresh when the
+        // the controls take at most 30% of a narrow window; laid out afresh when the
         // window changes size, like the plots below
         let content = ctx.content_rect();
         if (content.width() - self.layout.controls_layout.0).abs() > 0.5 {
@@ -325,7 +324,7 @@ impl eframe::App for GaitlabApp {
             );
         }
         egui::Panel::left(("controls", self.layout.controls_layout.1))
-            .default_size((0.3 * content.width()).clamp(220.0, 330.0))
+            .default_size(layout::controls_width(content.width()))
             .resizable(true)
             .show(ui, |ui| {
                 egui::ScrollArea::vertical().show(ui, |ui| {
@@ -343,14 +342,12 @@ impl eframe::App for GaitlabApp {
         if (content_h - self.layout.plots_layout.0).abs() > 0.5 {
             self.layout.plots_layout = (content_h, self.layout.plots_layout.1.wrapping_add(1));
         }
-        let fraction = self.settings.plots_fraction.clamp(0.2, 0.7);
         let plots = egui::Panel::bottom(("plots", self.layout.plots_layout.1))
-            .default_size(
-                (fraction * content_h)
-                    .max(300.0f32.min(0.45 * content_h))
-                    .min(0.6 * content_h),
-            )
-            .size_range(160.0..=(0.75 * content_h).max(160.0))
+            .default_size(layout::plots_height(
+                content_h,
+                self.settings.plots_fraction,
+            ))
+            .size_range(layout::PLOTS_MIN_PT..=layout::plots_max(content_h))
             .resizable(true)
             .show(ui, |ui| self.plots_panel(ui));
         if let Some(request) = plots.inner {

@@ -1,14 +1,53 @@
-//! Numbers as the tools' windows write them ([`short`]).
+//! Numbers as the tools' windows write them ([`short`], [`significant`]).
 
 /// 3 significant digits, without an exponent for ordinary magnitudes.
 pub fn short(v: f64) -> String {
+    significant(v, 3)
+}
+
+/// `digits` significant digits (at least 1), without an exponent from 1e-3 to 1e5.
+pub fn significant(v: f64, digits: usize) -> String {
+    let digits = digits.max(1);
     let a = v.abs();
     if v == 0.0 {
         "0".into()
     } else if !(1e-3..1e5).contains(&a) {
-        format!("{v:.2e}")
+        let decimals = digits - 1;
+        format!("{v:.decimals$e}")
     } else {
-        let decimals = (2 - a.log10().floor() as i32).max(0) as usize;
+        let decimals = (digits as i32 - 1 - a.log10().floor() as i32).max(0) as usize;
         format!("{v:.decimals$}")
+    }
+}
+
+/// [`significant`] without the trailing zeros of its decimals: `30`, `0.5`, `109.7`.
+pub fn compact(v: f64, digits: usize) -> String {
+    let s = significant(v, digits);
+    if s.contains('.') && !s.contains('e') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn numbers_keep_their_significant_digits() {
+        assert_eq!(short(109.67741935483872), "110");
+        assert_eq!(significant(109.67741935483872, 4), "109.7");
+        assert_eq!(significant(30.967741935483872, 4), "30.97");
+        assert_eq!(significant(0.012345, 4), "0.01235");
+        assert_eq!(significant(-2.5e-5, 3), "-2.50e-5");
+        assert_eq!(significant(123456.0, 4), "1.235e5");
+        assert_eq!(significant(7.0, 0), "7");
+        assert_eq!(short(0.0), "0");
+        assert_eq!(compact(30.0, 4), "30");
+        assert_eq!(compact(0.5, 4), "0.5");
+        assert_eq!(compact(109.67741935483872, 4), "109.7");
+        assert_eq!(compact(100.0, 4), "100");
+        assert_eq!(compact(-2.5e-5, 4), "-2.500e-5");
     }
 }

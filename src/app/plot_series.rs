@@ -66,27 +66,60 @@ pub(crate) fn labelled_plot<'a>(
     y_label: &'a str,
     height: f32,
 ) -> Plot<'a> {
+    let (x_spacer, x_format) = axis_rule(X_RULE);
+    let (y_spacer, y_format) = axis_rule(Y_RULE);
     let y_axis = egui_plot::AxisHints::new_y()
         .label(y_label)
         .min_thickness(48.0)
         .label_spacing(label_spacing())
-        .formatter(|m, _| tick_label(m.value, m.step_size));
+        .formatter(y_format);
     let x_axis = egui_plot::AxisHints::new_x()
         .label(x_label)
         .label_spacing(label_spacing())
-        .formatter(|m, _| tick_label(m.value, m.step_size));
-    let steps = |rule| {
-        egui_plot::uniform_grid_spacer(move |g: egui_plot::GridInput| {
-            axis_steps(g.bounds, g.base_step_size / GRID_SPACING_MIN_PT, rule)
-        })
-    };
+        .formatter(x_format);
     Plot::new(id)
         .height(height)
-        .x_grid_spacer(steps(X_RULE))
-        .y_grid_spacer(steps(Y_RULE))
+        .x_grid_spacer(x_spacer)
+        .y_grid_spacer(y_spacer)
         .custom_x_axes(vec![x_axis])
         .custom_y_axes(vec![y_axis])
         .allow_scroll(false)
+}
+
+/// egui_plot's grid spacer, as [`egui_plot::uniform_grid_spacer`] makes it.
+type GridSpacer = Box<dyn Fn(egui_plot::GridInput) -> Vec<egui_plot::GridMark>>;
+/// An axis's tick formatter.
+type TickFormatter = Box<dyn Fn(egui_plot::GridMark, &std::ops::RangeInclusive<f64>) -> String>;
+
+/// An axis's grid spacer and tick formatter, which share the labelled step: every
+/// label of the axis takes that step's decimals. egui_plot hands each mark the largest
+/// step it lies on, so the marks of the strong step (every fourth) read `2` among
+/// `1.5` and `2.5` when each took its own step's decimals.
+fn axis_rule(rule: crate::ticks::AxisRule) -> (GridSpacer, TickFormatter) {
+    let labelled = std::rc::Rc::new(std::cell::Cell::new(f64::NAN));
+    let spacer = {
+        let labelled = labelled.clone();
+        egui_plot::uniform_grid_spacer(move |g: egui_plot::GridInput| {
+            let steps = axis_steps(g.bounds, g.base_step_size / GRID_SPACING_MIN_PT, rule);
+            labelled.set(steps[1]);
+            steps
+        })
+    };
+    let format = move |m: egui_plot::GridMark, _: &std::ops::RangeInclusive<f64>| {
+        tick_label(m.value, label_step(m.step_size, labelled.get()))
+    };
+    (spacer, Box::new(format))
+}
+
+/// The step whose decimals a mark on a grid of `mark_step` is written with: the axis's
+/// labelled step where the mark is one of its marks (or a coarser step's), else its own
+/// (the fine grid's marks, which are not labelled).
+fn label_step(mark_step: f64, labelled: f64) -> f64 {
+    if labelled.is_finite() && labelled > 0.0 && mark_step >= labelled * (1.0 - 1e-9) {
+        labelled
+    } else {
+        mark_step
+    }
 }
 
 /// A plot's right-click menu asks for a file.
@@ -348,4 +381,22 @@ pub(super) fn joint_plot_one(
         || plot_csv(points, &rows, value, unit),
         out,
     );
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_axis_writes_its_labels_with_its_labelled_step() {
+        // 0.5 apart, every fourth on the strong step of 2
+        let label = |v: f64, mark: f64| tick_label(v, label_step(mark, 0.5));
+        assert_eq!(
+            [label(1.5, 0.5), label(2.0, 2.0), label(4.0, 2.0)],
+            ["1.5", "2.0", "4.0"]
+        );
+        // the fine grid keeps its own step; an axis not yet spaced, the mark's
+        assert_eq!(label_step(0.1, 0.5), 0.1);
+        assert_eq!(label_step(2.0, f64::NAN), 2.0);
+    }
 }

@@ -97,48 +97,97 @@ impl GaitlabApp {
     }
 
     /// One frame of the benchmark (`--bench-frames`): after enough frames, prints the
-    /// frame times and the simulation's speed, and closes. With `--bench-while`, the
-    /// first N frames are the idle ones, and N more follow with the tool running
-    /// ([`super::bench_while`]).
+    /// frame times and the simulation's speed, and closes. With `--bench-while`, N
+    /// frames with the tool's window closed, N with it open on its finished job, and N
+    /// with the job kept running follow each other ([`super::bench_while`]).
     pub(super) fn run_bench(&mut self, ctx: &egui::Context) {
         let Some(n) = self.options.bench_frames else {
             return;
         };
         ctx.request_repaint();
-        let done = self.automation.frame_times.len();
-        if self.automation.script_stage >= 3 || done < n {
+        if self.automation.script_stage >= 3 {
             return;
         }
         if let Some(tool) = self.options.bench_while {
-            let busy_from = *self.automation.bench_while.busy_from.get_or_insert(done);
-            if busy_from == done {
-                println!("idle:");
-                self.print_bench(n);
+            if let Err(e) = self.bench_while(ctx, tool, n) {
+                println!("{} could not run: {e}", tool.describe());
+                self.finish_bench(ctx, None);
             }
-            if self.automation.bench_while.refused.is_none() {
-                match self.keep_tool_busy(ctx, tool) {
-                    Ok(started) => self.automation.bench_while.runs += usize::from(started),
-                    Err(e) => {
-                        println!("{} could not run: {e}", tool.describe());
-                        self.automation.bench_while.refused = Some(e.to_string());
-                    }
-                }
-            }
-            if done < busy_from + n {
-                return;
-            }
-            let times = &self.automation.frame_times;
-            for line in super::bench_while::compare_lines(
-                tool,
-                self.automation.bench_while.runs,
-                &times[busy_from - n..busy_from],
-                &times[done - n..],
-            ) {
-                println!("{line}");
-            }
+            return;
         }
+        if self.automation.frame_times.len() >= n {
+            self.finish_bench(ctx, Some(n));
+        }
+    }
+
+    /// One frame of `--bench-while`: the phase's work, and the next phase once the
+    /// phase has its N frames.
+    fn bench_while(
+        &mut self,
+        ctx: &egui::Context,
+        tool: super::bench_while::BenchTool,
+        n: usize,
+    ) -> super::AppResult<()> {
+        use super::automation::BenchPhase;
+        let done = self.automation.frame_times.len();
+        let phase = self.automation.bench_while.phase;
+        let next = match phase {
+            BenchPhase::Closed if done >= n => {
+                println!("idle, the window closed:");
+                Some(BenchPhase::Settling)
+            }
+            BenchPhase::Settling => self.tool_done_once(ctx, tool)?.then_some(BenchPhase::Open),
+            BenchPhase::Open if done >= n => {
+                println!("idle, the window open on its finished job:");
+                Some(BenchPhase::Busy)
+            }
+            BenchPhase::Busy => {
+                let started = self.keep_tool_busy(ctx, tool)?;
+                self.automation.bench_while.runs += usize::from(started);
+                if done >= n {
+                    let w = &self.automation.bench_while;
+                    let busy = &self.automation.frame_times[done - n..];
+                    for line in
+                        super::bench_while::compare_lines(tool, w.runs, &w.closed, &w.open, busy)
+                    {
+                        println!("{line}");
+                    }
+                    self.finish_bench(ctx, Some(n));
+                }
+                None
+            }
+            _ => None,
+        };
+        if let Some(next) = next {
+            let times = &self.automation.frame_times;
+            let last = times[times.len().saturating_sub(n)..].to_vec();
+            match phase {
+                BenchPhase::Closed => {
+                    self.print_bench(n);
+                    self.automation.bench_while.closed = last;
+                }
+                BenchPhase::Open => {
+                    self.print_bench(n);
+                    self.automation.bench_while.open = last;
+                }
+                _ => {}
+            }
+            // the next phase counts its own frames
+            if next != BenchPhase::Settling {
+                self.automation.frame_times.clear();
+                self.automation.frame_parts.clear();
+            }
+            self.automation.bench_while.phase = next;
+        }
+        Ok(())
+    }
+
+    /// Prints the last `n` frames (none: nothing) and closes the window.
+    fn finish_bench(&mut self, ctx: &egui::Context, n: Option<usize>) {
         self.automation.script_stage = 3;
-        self.print_bench(n);
+        if let Some(n) = n {
+            self.print_bench(n);
+        }
         ctx.send_viewport_cmd(egui::ViewportCommand::Close);
     }
 

@@ -15,10 +15,78 @@ fn viridis(t: f64) -> Color32 {
 
 const FAILED: Color32 = Color32::from_rgb(175, 175, 175);
 const CROSS: Color32 = Color32::from_rgb(90, 90, 90);
+/// The grid between the cells, which outlines those not run yet.
+const GRID: Color32 = Color32::from_gray(110);
+
+/// The map's cells as a texture ([`heat_map`] draws it): kept between frames, and
+/// sent again only when a cell changes.
+#[derive(Default)]
+pub struct CellImage {
+    handle: Option<egui::TextureHandle>,
+    texels: Vec<Color32>,
+    size: [usize; 2],
+}
+
+impl CellImage {
+    /// The texture of `size` = (columns, rows) cells, the row of the first y value
+    /// first in `texels`: it is flipped here, so that the texture's top row is the
+    /// map's top.
+    fn texture(
+        &mut self,
+        ctx: &egui::Context,
+        size: [usize; 2],
+        texels: Vec<Color32>,
+    ) -> egui::TextureId {
+        let [nx, ny] = size;
+        let flipped: Vec<Color32> = (0..ny)
+            .rev()
+            .flat_map(|iy| texels[iy * nx..(iy + 1) * nx].iter().copied())
+            .collect();
+        let changed = self.size != size || self.texels != flipped;
+        let image = || egui::ColorImage::new(size, flipped.clone());
+        match &mut self.handle {
+            Some(h) if changed => h.set(image(), egui::TextureOptions::NEAREST),
+            Some(_) => {}
+            None => {
+                self.handle =
+                    Some(ctx.load_texture("gain map cells", image(), egui::TextureOptions::NEAREST))
+            }
+        }
+        self.size = size;
+        self.texels = flipped;
+        self.handle
+            .as_ref()
+            .map_or(egui::TextureId::default(), |h| h.id())
+    }
+}
+
+/// The lines between `shape.0` × `shape.1` cells of `plot` and around them, a point
+/// wide, into `mesh`: 2 + nx + ny rectangles, not an outline per cell.
+fn grid_lines(mesh: &mut egui::Mesh, plot: Rect, shape: (usize, usize), color: Color32) {
+    let (nx, ny) = shape;
+    let half = 0.5;
+    for ix in 0..=nx {
+        let x = plot.left() + plot.width() * ix as f32 / nx as f32;
+        let line = Rect::from_min_max(
+            Pos2::new(x - half, plot.top() - half),
+            Pos2::new(x + half, plot.bottom() + half),
+        );
+        mesh.add_colored_rect(line, color);
+    }
+    for iy in 0..=ny {
+        let y = plot.top() + plot.height() * iy as f32 / ny as f32;
+        let line = Rect::from_min_max(
+            Pos2::new(plot.left() - half, y - half),
+            Pos2::new(plot.right() + half, y + half),
+        );
+        mesh.add_colored_rect(line, color);
+    }
+}
 
 /// Draws the map; returns the clicked cell and the hovered one.
 pub(super) fn heat_map(
     ui: &mut egui::Ui,
+    image: &mut CellImage,
     s: &Sweep,
     views: &[CellView],
     metric: &str,
@@ -54,31 +122,37 @@ pub(super) fn heat_map(
     }));
     let font_small = FontId::proportional(12.0);
     let show_numbers = cw >= 44.0 && ch >= 16.0;
-    // the filled cells in one mesh without feathering (they are axis-aligned): a
-    // 32 x 32 map of separate anti-aliased rectangles made the window's frames 2.4
-    // times the idle ones under a software rasterizer (issue 23)
-    let mut cells = egui::Mesh::default();
-    for (cell, v) in views.iter().enumerate() {
-        let r = cell_rect(cell).shrink(0.5);
-        match v {
-            CellView::Pending => {}
-            CellView::Failed(_) => cells.add_colored_rect(r, FAILED),
-            CellView::Value(v) => cells.add_colored_rect(r, viridis((v - lo) / (hi - lo))),
-        }
-    }
-    painter.add(egui::Shape::mesh(cells));
+    // the cells as one texture, a texel each, drawn magnified without filtering: two
+    // triangles whatever the map's size. As 1,024 rectangles (even in one mesh) a
+    // finished 32 x 32 map made its window's frames 1.6 times the window-less ones
+    // under a software rasterizer, and as separate anti-aliased ones 2.4 times
+    // (issue 23). Cells not run yet are transparent.
+    let texels: Vec<Color32> = views
+        .iter()
+        .map(|v| match v {
+            CellView::Pending => Color32::TRANSPARENT,
+            CellView::Failed(_) => FAILED,
+            CellView::Value(v) => viridis((v - lo) / (hi - lo)),
+        })
+        .collect();
+    let texture = image.texture(ui.ctx(), [nx, ny], texels);
+    // the texture's first row is the map's top (the highest y)
+    painter.image(
+        texture,
+        plot,
+        Rect::from_min_max(Pos2::ZERO, Pos2::new(1.0, 1.0)),
+        Color32::WHITE,
+    );
+    // the grid over the cells' edges, one mesh: it outlines the cells not run yet,
+    // and parts the run ones
+    let mut grid = egui::Mesh::default();
+    grid_lines(&mut grid, plot, (nx, ny), GRID);
+    painter.add(egui::Shape::mesh(grid));
     // then what lies on the cells
     for (cell, v) in views.iter().enumerate() {
         let r = cell_rect(cell).shrink(0.5);
         match v {
-            CellView::Pending => {
-                painter.rect_stroke(
-                    r,
-                    0.0,
-                    Stroke::new(1.0, Color32::from_gray(110)),
-                    egui::StrokeKind::Inside,
-                );
-            }
+            CellView::Pending => {}
             CellView::Failed(_) => {
                 let m = r.shrink(r.width().min(r.height()) * 0.25);
                 let st = Stroke::new(1.5, CROSS);
@@ -160,18 +234,19 @@ pub(super) fn heat_map(
         Pos2::new(plot.right() + 34.0, plot.bottom()),
     );
     let n = 48;
+    let mut bands = egui::Mesh::default();
     for i in 0..n {
         let t0 = i as f32 / n as f32;
         let t1 = (i + 1) as f32 / n as f32;
-        painter.rect_filled(
+        bands.add_colored_rect(
             Rect::from_min_max(
                 Pos2::new(bar.left(), bar.bottom() - t1 * bar.height()),
                 Pos2::new(bar.right(), bar.bottom() - t0 * bar.height() + 0.5),
             ),
-            0.0,
             viridis(((t0 + t1) / 2.0) as f64),
         );
     }
+    painter.add(egui::Shape::mesh(bands));
     for (t, v) in [(0.0, lo), (0.5, (lo + hi) / 2.0), (1.0, hi)] {
         painter.text(
             Pos2::new(bar.right() + 4.0, bar.bottom() - t * bar.height()),
@@ -202,4 +277,59 @@ pub(super) fn heat_map(
         None
     };
     (clicked, hovered)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::app::gain_map::MapSpec;
+    use crate::sim::Config;
+
+    #[test]
+    fn the_grid_is_a_line_per_cell_edge_on_the_edges() {
+        let plot = Rect::from_min_max(Pos2::new(10.0, 20.0), Pos2::new(330.0, 180.0));
+        let mut mesh = egui::Mesh::default();
+        grid_lines(&mut mesh, plot, (32, 16), GRID);
+        // 33 vertical and 17 horizontal lines, four vertices each
+        assert_eq!(mesh.vertices.len(), 4 * (33 + 17));
+        let bounds = mesh.calc_bounds();
+        assert!((bounds.left() - 9.5).abs() < 1e-4 && (bounds.right() - 330.5).abs() < 1e-4);
+        assert!((bounds.top() - 19.5).abs() < 1e-4 && (bounds.bottom() - 180.5).abs() < 1e-4);
+        // the second vertical line is on the first cell's right edge, a point wide
+        let second = egui::Rect::from_points(
+            &mesh.vertices[4..8]
+                .iter()
+                .map(|v| v.pos)
+                .collect::<Vec<_>>(),
+        );
+        assert!((second.center().x - 20.0).abs() < 1e-4);
+        assert!((second.width() - 1.0).abs() < 1e-4);
+    }
+
+    /// Painted shapes of a map of `n` × `n` cells not run yet.
+    fn pending_map_shapes(n: usize) -> usize {
+        let base = Config::default();
+        let mut spec = MapSpec::new(&base);
+        spec.use_y = true;
+        (spec.x.n, spec.y.n) = (n, n);
+        let sweep = spec.sweep(&base).unwrap();
+        let views = vec![CellView::Pending; n * n];
+        let ctx = egui::Context::default();
+        let mut out = ctx.run_ui(egui::RawInput::default(), |ui| {
+            heat_map(ui, &mut CellImage::default(), &sweep, &views, "rms_e", None);
+        });
+        out.textures_delta.clear();
+        out.shapes.len()
+    }
+
+    /// The map's cost does not grow with its cells while they wait: a 32 × 32 map
+    /// painted an outline per cell, 1,024 shapes (issue 23).
+    #[test]
+    fn a_waiting_map_paints_its_grid_as_one_shape() {
+        let (small, big) = (pending_map_shapes(2), pending_map_shapes(32));
+        assert!(
+            big <= small + 30,
+            "{big} shapes for 32 x 32 against {small} for 2 x 2"
+        );
+    }
 }

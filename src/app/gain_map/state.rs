@@ -31,6 +31,8 @@ pub struct GainMapState {
     pub error: Option<crate::app::AppError>,
     /// The cell loaded last (outlined).
     pub selected: Option<usize>,
+    /// The map's cells as the window last drew them.
+    pub cells: super::heat_map::CellImage,
 }
 
 impl GainMapState {

@@ -129,7 +129,14 @@ pub fn gain_map_ui(
         CellView::Pending => (o, f),
     });
     ui.label(format!("{ok} ok, {failed} failed (grey with a cross)"));
-    let (clicked, hovered) = heat_map(ui, job.sweep(), &views, &metric, state.selected);
+    let (clicked, hovered) = heat_map(
+        ui,
+        &mut state.cells,
+        job.sweep(),
+        &views,
+        &metric,
+        state.selected,
+    );
     match hovered {
         Some(cell) => ui.label(describe_cell(job.sweep(), &views, cell, &metric)),
         None => ui.label("Hover a cell to read it; click it to load its configuration."),
@@ -146,12 +153,20 @@ pub fn gain_map_ui(
     })
 }
 
-/// `controller.k = 20, controller.phi = 1: Σ RMS e = 0.705 °`.
+/// `controller.k = 20, controller.phi = 1: Σ RMS e = 0.705 °`: the keys' values in 4
+/// significant digits, enough to tell neighbouring cells of a 100-point axis apart
+/// (the full `f64` of [`Sweep::describe`] read `109.67741935483872`).
 fn describe_cell(s: &Sweep, views: &[CellView], cell: usize, metric: &str) -> String {
     let what = match views.get(cell) {
         Some(CellView::Value(v)) => crate::app::metric_text::metric_value(metric, *v, 3),
         Some(CellView::Failed(st)) => format!("failed ({})", st.label()),
         _ => "not run".into(),
     };
-    format!("{}: {what}", s.describe(cell))
+    let value = |v: f64| crate::app::number_text::compact(v, 4);
+    let (x, y) = s.values(cell);
+    let mut keys = format!("{} = {}", s.x().key, value(x));
+    if let (Some(axis), Some(y)) = (s.y(), y) {
+        keys += &format!(", {} = {}", axis.key, value(y));
+    }
+    format!("{keys}: {what}")
 }
