@@ -148,9 +148,110 @@ pub fn ticks_in(bounds: (f64, f64), step: f64) -> Vec<f64> {
         .unwrap_or_default()
 }
 
+/// The range a plot's axis `length` long (points) shows data from `lo` to `hi` on, so
+/// that three or more of its labelled ticks ([`AxisRule::labelled_step`]) are in view
+/// however short the axis: the data's ends widened to multiples of a 1-2-5 step, two
+/// steps apart at least, that step the finest whose ticks lie
+/// [`AxisRule::comfortable`] apart once `margin` (a fraction of the range, egui_plot's
+/// auto-bounds margin) is added beyond each end. Flat data get a range around their
+/// value (±10 %, or ±1 around zero).
+///
+/// Auto-scaled to the data alone, a 40-point plot of a 10 N·m switching showed one
+/// tick (`0`) and no amplitude (issue 21.1). None where the data are not finite or the
+/// axis is shorter than two comfortable spacings and the margins.
+pub fn aligned_range(
+    lo: f64,
+    hi: f64,
+    length: f64,
+    rule: &AxisRule,
+    margin: f64,
+) -> Option<(f64, f64)> {
+    if !(lo.is_finite() && hi.is_finite() && length.is_finite() && margin >= 0.0) {
+        return None;
+    }
+    let (mut lo, mut hi) = (lo.min(hi), lo.max(hi));
+    let mid = 0.5 * (lo + hi);
+    if hi - lo <= mid.abs() * 1e-9 {
+        let half = if mid == 0.0 { 1.0 } else { 0.1 * mid.abs() };
+        (lo, hi) = (mid - half, mid + half);
+    }
+    let usable = length / (1.0 + 2.0 * margin);
+    if usable < 2.0 * rule.comfortable {
+        return None;
+    }
+    let mut step = nice_step((hi - lo) / 20.0);
+    for _ in 0..64 {
+        let mut first = (lo / step + 1e-9).floor();
+        let mut last = (hi / step - 1e-9).ceil();
+        if last - first < 2.0 {
+            // a second step on the side where the data come nearer the end
+            if lo - first * step < last * step - hi {
+                first -= 1.0;
+            } else {
+                last += 1.0;
+            }
+        }
+        if usable / (last - first) >= rule.comfortable {
+            return Some((first * step, last * step));
+        }
+        step = nice_step(step * 1.5);
+    }
+    None
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Any data from 1e-9 to 1e6 wide on an axis 56 to 400 points long, with egui_plot's
+    /// 5 % margin: the range holds the data, ends on ticks, and the step the axis then
+    /// labels puts three or more labels in view.
+    #[test]
+    fn aligned_ranges_hold_the_data_and_three_labels() {
+        let rule = AxisRule {
+            direction: AxisDirection::Y,
+            comfortable: 24.0,
+            char_width: 7.4,
+            line_height: 15.0,
+            gap: 8.0,
+        };
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut uniform = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for _ in 0..20_000 {
+            let span = 10f64.powf(-9.0 + 15.0 * uniform());
+            let lo = (uniform() - 0.5) * 6.0 * span;
+            let hi = lo + span * uniform();
+            let length = 56.0 + 344.0 * uniform();
+            let margin = 0.05;
+            let (a, b) = aligned_range(lo, hi, length, &rule, margin).unwrap();
+            assert!(a <= lo && b >= hi, "{lo}..{hi} in {a}..{b}");
+            let shown = (a - margin * (b - a), b + margin * (b - a));
+            let per_pt = (shown.1 - shown.0) / length;
+            let step = rule.labelled_step(shown, per_pt);
+            assert!(
+                tick_count(shown, step) >= 3,
+                "{lo}..{hi} on {length}: {a}..{b}, step {step}"
+            );
+            // and not the data squeezed into a corner: it spans a sixth at least
+            assert!(
+                (hi - lo).max(1e-300) >= (b - a) / 6.0 || hi - lo < 1e-9 * span.max(lo.abs()),
+                "{lo}..{hi} in {a}..{b}"
+            );
+        }
+        // too short for three labels, or not numbers
+        assert_eq!(aligned_range(0.0, 1.0, 50.0, &rule, 0.05), None);
+        assert_eq!(aligned_range(f64::NAN, 1.0, 200.0, &rule, 0.05), None);
+        // flat data get a range around them
+        assert_eq!(
+            aligned_range(0.0, 0.0, 100.0, &rule, 0.05),
+            Some((-1.0, 1.0))
+        );
+    }
 
     /// Steps follow 1-2-5.
     #[test]

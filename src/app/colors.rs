@@ -37,6 +37,38 @@ pub fn run_b_color(dark: bool) -> Color32 {
     }
 }
 
+/// The colours of a comparison's runs, main first, in the dark theme: its torso tint,
+/// its name over the viewport, its row of the live table.
+const RUN_COLORS_DARK: [[f32; 4]; 4] = [
+    [0.93, 0.93, 0.93, 1.0],
+    [0.30, 0.85, 0.40, 1.0],
+    [0.95, 0.35, 0.85, 1.0],
+    [0.95, 0.85, 0.25, 1.0],
+];
+
+/// The same hues, darker, on the light theme's near-white: the dark theme's near-white
+/// main run and yellow third run were unreadable there (presenter mode named its
+/// main run in white on white).
+const RUN_COLORS_LIGHT: [[f32; 4]; 4] = [
+    [0.16, 0.16, 0.20, 1.0],
+    [0.00, 0.52, 0.25, 1.0],
+    [0.72, 0.15, 0.60, 1.0],
+    [0.62, 0.45, 0.00, 1.0],
+];
+
+/// How many runs a comparison tells apart by colour (main included).
+pub const RUN_COLOR_COUNT: usize = RUN_COLORS_DARK.len();
+
+/// The colour of the `k`-th run of a comparison (0: the main run), in a theme.
+pub fn run_color(k: usize, dark: bool) -> [f32; 4] {
+    let colors = if dark {
+        RUN_COLORS_DARK
+    } else {
+        RUN_COLORS_LIGHT
+    };
+    colors[k % colors.len()]
+}
+
 /// The plots' background in a theme (egui's extreme background).
 #[cfg(test)]
 pub fn plot_background(dark: bool) -> Color32 {
@@ -107,6 +139,14 @@ mod tests {
                 .map(|(n, c)| (n.to_string(), *c))
                 .collect();
             assert_apart("viewport", &view, palette.background);
+        }
+        // a comparison's runs, named over the viewport in their colours
+        for dark in [true, false] {
+            let palette = if dark { Palette::DARK } else { Palette::LIGHT };
+            let runs: Vec<(String, [f32; 4])> = (0..RUN_COLOR_COUNT)
+                .map(|k| (format!("run {k}"), run_color(k, dark)))
+                .collect();
+            assert_apart("runs", &runs, palette.background);
         }
         // the pairs the issue named, by name
         let p = Palette::DARK;

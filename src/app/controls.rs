@@ -6,8 +6,9 @@ use egui::RichText;
 use crate::sim::gait::GaitSource;
 use crate::sim::{Config, ControllerKind};
 
+use super::colors::RUN_COLOR_COUNT;
 use super::sim_thread::{SimCommand, Speed};
-use super::{GaitlabApp, TRACK_COLORS, panels};
+use super::{GaitlabApp, panels};
 
 impl GaitlabApp {
     pub(super) fn controls(&mut self, ui: &mut egui::Ui) {
@@ -229,7 +230,7 @@ impl GaitlabApp {
                     .button(format!("+ {}", kind.label()))
                     .on_hover_text("Add this law (with the gains above) to the comparison")
                     .clicked()
-                    && self.link.comparisons.len() < TRACK_COLORS.len() - 1
+                    && self.link.comparisons.len() < RUN_COLOR_COUNT - 1
                 {
                     let mut c = self.link.config.controller;
                     c.kind = kind;

@@ -99,14 +99,6 @@ pub const LANE_M: f64 = 2.1;
 /// Steps used when "endless" is on.
 const ENDLESS_STEPS: usize = 1_000_000;
 
-/// Colours of the compared runs (main first): torso tint, plot lines, labels.
-pub const TRACK_COLORS: [[f32; 4]; 4] = [
-    [0.93, 0.93, 0.93, 1.0],
-    [0.30, 0.85, 0.40, 1.0],
-    [0.95, 0.35, 0.85, 1.0],
-    [0.95, 0.85, 0.25, 1.0],
-];
-
 /// The gaitlab window.
 pub struct GaitlabApp {
     /// The simulation thread, the configuration and what was sent of it.

@@ -57,6 +57,47 @@ pub(super) fn time_plot<'a>(id: &'a str, y_label: &'a str, height: f32) -> Plot<
         .link_cursor(egui::Id::unique("gaitlab time cursor"), [true, false])
 }
 
+/// Room kept between a y axis's end labels and its frame's edges, points: half a label
+/// line and a little, so that the end labels of two small multiples one above the
+/// other do not touch.
+const END_LABEL_CLEAR_PT: f64 = 9.0;
+
+/// A time axis's height under a plot's frame: a line of tick labels and the title.
+pub const X_AXIS_PT: f32 = 32.0;
+
+/// `plot`, `height` points tall (its time axis under it where `x_axis`), ranged on its
+/// y axis to hold `values` between ticks, three or more labelled in view however short
+/// it is ([`crate::ticks::aligned_range`]), the end ticks [`END_LABEL_CLEAR_PT`] inside
+/// the frame; as egui_plot ranges it where it is too short for three or there is
+/// nothing to show. Once the user zooms or drags, the plot keeps their range
+/// (egui_plot leaves auto-bounds).
+pub(super) fn aligned_y<'a>(
+    plot: Plot<'a>,
+    values: impl Iterator<Item = f64>,
+    height: f32,
+    x_axis: bool,
+) -> Plot<'a> {
+    let (lo, hi) = values
+        .filter(|v| v.is_finite())
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), v| {
+            (lo.min(v), hi.max(v))
+        });
+    let frame = f64::from(height - if x_axis { X_AXIS_PT } else { 2.0 });
+    let inner = frame - 2.0 * END_LABEL_CLEAR_PT;
+    if inner <= 0.0 {
+        return plot;
+    }
+    // egui_plot's margin is a fraction of the range beyond each end
+    let margin = END_LABEL_CLEAR_PT / inner;
+    match crate::ticks::aligned_range(lo, hi, frame, &Y_RULE, margin) {
+        Some((a, b)) => plot
+            .set_margin_fraction(egui::vec2(0.05, margin as f32))
+            .include_y(a)
+            .include_y(b),
+        None => plot,
+    }
+}
+
 /// A plot with the app's axes: both labelled, ticks on the 1-2-5 sequence written by
 /// [`tick_label`], as many as the axis has room for and three wherever they fit
 /// ([`axis_steps`]).
@@ -177,6 +218,11 @@ pub(super) fn plot_menu(
     };
 }
 
+/// The least height of a small multiple: two comfortable y spacings and the end labels'
+/// clearance, which three labels need ([`aligned_y`]). At 30 points, a torque plot of
+/// one joint read a single `0` (issue 21.1).
+pub const SMALL_MULTIPLE_PT: f32 = 68.0;
+
 /// How the joints of a joint plot are laid out.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum JointLayout {
@@ -234,7 +280,9 @@ pub(super) fn joint_plot(
             // the lowest plot also holds the time axis
             let axis_h = 30.0;
             let n = joints.len() as f32;
-            let each = ((height - axis_h - spacing * (n - 1.0)) / n).max(30.0);
+            // each tall enough for three y labels ([`aligned_y`]); the plots row
+            // scrolls down to the others where the panel is shorter
+            let each = ((height - axis_h - spacing * (n - 1.0)) / n).max(SMALL_MULTIPLE_PT);
             for (k, &j) in joints.iter().enumerate() {
                 let mut only = [false; N];
                 only[j] = true;
@@ -298,7 +346,11 @@ pub(super) fn joint_plot_one(
         // the joints keep their colours, the runs differ by line style (the row
         // above the plots says which is which); the readout names run and joint
         let others = s.others;
-        let r = axes(time_plot(s.id, y_label, height), s.x_axis)
+        let values = others
+            .iter()
+            .flat_map(|(_, _, pts)| pts.iter().flat_map(|p| rows.iter().map(|&i| value(p, i))));
+        let plot = aligned_y(time_plot(s.id, y_label, height), values, height, s.x_axis);
+        let r = axes(plot, s.x_axis)
             .label_formatter(|pos| {
                 let t = match pos {
                     egui_plot::HoverPosition::NearDataPoint { position, .. }
@@ -343,7 +395,11 @@ pub(super) fn joint_plot_one(
     }
     let mark_saturation = s.id.starts_with("torque plot");
     let points = s.points;
-    let r = axes(time_plot(s.id, y_label, height), s.x_axis)
+    let values = points
+        .iter()
+        .flat_map(|p| rows.iter().map(|&i| value(p, i)));
+    let plot = aligned_y(time_plot(s.id, y_label, height), values, height, s.x_axis);
+    let r = axes(plot, s.x_axis)
         .label_formatter(|pos| {
             let t = match pos {
                 egui_plot::HoverPosition::NearDataPoint { position, .. }

@@ -14,7 +14,10 @@ pub use super::plot_buffer::{MAX_WINDOW_S, PlotBuffer};
 pub use super::plot_controls::NARROW_PANEL;
 use super::plot_controls::plot_controls;
 pub use super::plot_series::{JointLayout, PlotFileRequest};
-use super::plot_series::{columns_for, cursor_line, joint_plot, series, time_plot};
+use super::plot_series::{
+    SMALL_MULTIPLE_PT, X_AXIS_PT, aligned_y, columns_for, cursor_line, joint_plot, series,
+    time_plot,
+};
 pub use super::plot_values::{nearest_sample, nice_step, plot_csv, readout, run_line_style};
 
 pub const MIN_PLOT_WIDTH: f32 = 170.0;
@@ -106,7 +109,11 @@ pub fn plots_ui(
         JointLayout::Shared
     };
     let title_h = ui.text_style_height(&egui::TextStyle::Body) + ui.spacing().item_spacing.y;
-    let height = (ui.available_height() - 2.0).max(80.0);
+    // tall enough for three labels on a plot's y axis ([`aligned_y`]): on a shorter
+    // panel (two compared runs in presenter mode at 1024x640 left 40 points, and two
+    // labels) the plots row scrolls down
+    let least = title_h + X_AXIS_PT + SMALL_MULTIPLE_PT + 4.0;
+    let height = (ui.available_height() - 2.0).max(least);
     let gap = ui.spacing().item_spacing.x;
     // as many plots as fit at a readable width (three, or fewer on a narrow panel)
     // share the panel, and the row scrolls sideways to the others: none is shown cut
@@ -117,7 +124,8 @@ pub fn plots_ui(
     let pitch_gap = gap + LABEL_MARGIN;
     let fit = (((room + pitch_gap) / (MIN_PLOT_WIDTH + pitch_gap)).floor() as usize).clamp(1, 3);
     let width = ((room - (fit - 1) as f32 * pitch_gap) / fit as f32).max(MIN_PLOT_WIDTH);
-    egui::ScrollArea::horizontal()
+    // sideways to the plots past the edge, down to the small multiples below it
+    egui::ScrollArea::both()
         .id_salt("plots row")
         .show(ui, |ui| {
             ui.horizontal(|ui| {
@@ -166,27 +174,36 @@ pub fn plots_ui(
                                     .truncate(),
                             );
                             let columns = columns_for(ui);
-                            time_plot("tracking plot", "angle [deg]", height - title_h)
-                                .legend(Legend::default())
-                                .show(ui, |p| {
-                                    cursor_line(p, cursor);
-                                    p.line(
-                                        Line::new(
-                                            "q_d",
-                                            series(&points, columns, |s| s.q_des[j].to_degrees()),
-                                        )
-                                        .color(Color32::from_gray(170))
-                                        .width(2.5),
-                                    );
-                                    p.line(
-                                        Line::new(
-                                            "q",
-                                            series(&points, columns, |s| s.q[j].to_degrees()),
-                                        )
-                                        .color(JOINT_COLORS[j])
-                                        .width(1.5),
-                                    );
-                                });
+                            let values = points
+                                .iter()
+                                .flat_map(|s| [s.q_des[j].to_degrees(), s.q[j].to_degrees()]);
+                            let h = height - title_h;
+                            aligned_y(
+                                time_plot("tracking plot", "angle [deg]", h),
+                                values,
+                                h,
+                                true,
+                            )
+                            .legend(Legend::default())
+                            .show(ui, |p| {
+                                cursor_line(p, cursor);
+                                p.line(
+                                    Line::new(
+                                        "q_d",
+                                        series(&points, columns, |s| s.q_des[j].to_degrees()),
+                                    )
+                                    .color(Color32::from_gray(170))
+                                    .width(2.5),
+                                );
+                                p.line(
+                                    Line::new(
+                                        "q",
+                                        series(&points, columns, |s| s.q[j].to_degrees()),
+                                    )
+                                    .color(JOINT_COLORS[j])
+                                    .width(1.5),
+                                );
+                            });
                         }
                         1 => {
                             ui.add(
@@ -233,7 +250,15 @@ pub fn plots_ui(
                                     .width(1.5)
                             };
                             let columns = columns_for(ui);
-                            time_plot("feasibility plot", "CoP [m], |F_x|/F_y", height - title_h)
+                            let values = points
+                                .iter()
+                                .flat_map(|s| {
+                                    [s.cop_x_m, s.ground_reaction().friction_ratio().min(10.0)]
+                                })
+                                .chain([-foot.heel_m, foot.toe_m, foot.friction_coefficient]);
+                            let h = height - title_h;
+                            let plot = time_plot("feasibility plot", "CoP [m], |F_x|/F_y", h);
+                            aligned_y(plot, values, h, true)
                                 .legend(Legend::default())
                                 .show(ui, |p| {
                                     cursor_line(p, cursor);
@@ -317,29 +342,37 @@ fn estimates_plot(
         .zip(points.last())
         .map_or((0.0, 1.0), |(a, b)| (a.t_s, b.t_s.max(a.t_s + 1e-3)));
     let columns = columns_for(ui);
-    time_plot("estimates plot", "μ [kg·m]", height)
-        .legend(Legend::default())
-        .show(ui, |p| {
-            cursor_line(p, cursor);
-            for j in 0..N {
-                let name = format!("μ{} {}", j + 1, LINK_NAMES[j]);
-                p.line(
-                    Line::new(
-                        name.clone(),
-                        series(points, columns, |s| {
-                            crate::sim::regressor::base_parameters(lengths, &s.estimate)
-                                .first_moment[j]
-                        }),
-                    )
+    let values = points
+        .iter()
+        .flat_map(|s| crate::sim::regressor::base_parameters(lengths, &s.estimate).first_moment)
+        .chain(truth[leg]);
+    aligned_y(
+        time_plot("estimates plot", "μ [kg·m]", height),
+        values,
+        height,
+        true,
+    )
+    .legend(Legend::default())
+    .show(ui, |p| {
+        cursor_line(p, cursor);
+        for j in 0..N {
+            let name = format!("μ{} {}", j + 1, LINK_NAMES[j]);
+            p.line(
+                Line::new(
+                    name.clone(),
+                    series(points, columns, |s| {
+                        crate::sim::regressor::base_parameters(lengths, &s.estimate).first_moment[j]
+                    }),
+                )
+                .color(JOINT_COLORS[j])
+                .width(1.5),
+            );
+            p.line(
+                Line::new(name, vec![[t0, truth[leg][j]], [t1, truth[leg][j]]])
                     .color(JOINT_COLORS[j])
+                    .style(egui_plot::LineStyle::dashed_loose())
                     .width(1.5),
-                );
-                p.line(
-                    Line::new(name, vec![[t0, truth[leg][j]], [t1, truth[leg][j]]])
-                        .color(JOINT_COLORS[j])
-                        .style(egui_plot::LineStyle::dashed_loose())
-                        .width(1.5),
-                );
-            }
-        });
+            );
+        }
+    });
 }

@@ -29,7 +29,7 @@ impl GaitlabApp {
                         .cloned()
                         .unwrap_or_else(|| t.running.clone()),
                     failed: t.failed.clone(),
-                    color: TRACK_COLORS[(k + 1) % TRACK_COLORS.len()],
+                    color: colors::run_color(k + 1, self.settings.dark),
                 });
             }
         }
@@ -41,7 +41,7 @@ impl GaitlabApp {
                 RunStatus::Failed(m) => Some(m.clone()),
                 _ => None,
             },
-            color: TRACK_COLORS[0],
+            color: colors::run_color(0, self.settings.dark),
         });
         self.settings.foot = self.link.config.feasibility;
         self.settings.plant_first_moments = plant_first_moments(&self.link.config);

@@ -7,8 +7,9 @@ use crate::render::stick::world_pose;
 use crate::render::{Companion, FigureInput};
 use crate::sim::{BipedModel, GaitParams, JOINT_NAMES, ModelParams, N};
 
+use super::colors::run_color;
 use super::sim_thread::RunStatus;
-use super::{GaitlabApp, LANE_M, TRACK_COLORS};
+use super::{GaitlabApp, LANE_M};
 
 /// The desired swing-tip path of a whole step (stance frame) and what it was built for.
 pub(super) type SwingPathCache = ((GaitParams, ModelParams), Vec<[f64; 2]>);
@@ -123,7 +124,7 @@ impl GaitlabApp {
                 };
                 Some(Companion {
                     pose: world_pose(&s, false),
-                    tint: TRACK_COLORS[(k + 1) % TRACK_COLORS.len()],
+                    tint: run_color(k + 1, self.settings.dark),
                     lane_offset_m: if self.settings.lanes {
                         (k + 1) as f64 * LANE_M
                     } else {
@@ -188,10 +189,10 @@ impl GaitlabApp {
                 if !l.tracks.is_empty() {
                     v.push((
                         l.applied.controller.kind.label().to_string(),
-                        TRACK_COLORS[0],
+                        run_color(0, self.settings.dark),
                     ));
                     for (k, t) in l.tracks.iter().enumerate() {
-                        v.push((t.label.clone(), TRACK_COLORS[(k + 1) % TRACK_COLORS.len()]));
+                        v.push((t.label.clone(), run_color(k + 1, self.settings.dark)));
                     }
                 }
                 v

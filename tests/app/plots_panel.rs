@@ -175,28 +175,39 @@ fn tick_value(text: &str) -> Option<f64> {
     text.parse::<f64>().ok()
 }
 
-/// The labelled ticks of each plot in view, as painted: for each plot frame (the
-/// plots' accesskit nodes, found by the `t [s]` title under them), the numbers under
-/// its frame (x) and left of it (y).
+/// A plot's frame and its painted tick labels: x (none where its time axis is not in
+/// view), y (none where the plot is not wholly in view).
+type PlotTicks = (egui::Rect, Option<Vec<String>>, Option<Vec<String>>);
+
+/// The labelled ticks of each plot, as painted: for each plot frame (the plots'
+/// accesskit nodes below the first plot's title, 20 points tall or more) wholly within
+/// `right` and `bottom` (the others lie past the edges, in the row that scrolls, and
+/// are painted as they are scrolled to), the numbers left of it (y; none for one
+/// partly below `bottom`) and, for a plot with its time axis in view (`t [s]` under
+/// it), under it (x; none otherwise).
 fn painted_ticks(
     harness: &Harness<'_, panels::UiSettings>,
     ppp: f32,
     right: f32,
-) -> Vec<(egui::Rect, Vec<String>, Vec<String>)> {
+    bottom: f32,
+) -> Vec<PlotTicks> {
     use egui_kittest::kittest::NodeT;
     let texts: Vec<(String, egui::Rect)> = harness
         .output()
         .shapes
         .iter()
         .filter_map(|s| match &s.shape {
-            egui::epaint::Shape::Text(t) => Some((
-                t.galley.text().to_string(),
-                t.visual_bounding_rect().intersect(s.clip_rect),
-            )),
+            egui::epaint::Shape::Text(t) => {
+                Some((t.galley.text().to_string(), t.visual_bounding_rect()))
+            }
             _ => None,
         })
         .filter(|(_, r)| r.is_positive())
         .collect();
+    let plots_top = texts
+        .iter()
+        .find(|(t, _)| t.starts_with("Tracking error"))
+        .map_or(f32::INFINITY, |(_, r)| r.bottom());
     let mut plots = Vec::new();
     for node in harness.root().children_recursive() {
         let ak = node.accesskit_node();
@@ -207,23 +218,34 @@ fn painted_ticks(
             egui::pos2(b.x0 as f32 / ppp, b.y0 as f32 / ppp),
             egui::pos2(b.x1 as f32 / ppp, b.y1 as f32 / ppp),
         );
+        if frame.top() < plots_top - 1.0
+            || frame.height() < 20.0
+            || frame.width() < 100.0
+            || frame.right() > right + 0.5
+        {
+            continue;
+        }
+        if frame.bottom() > bottom + 1.0 {
+            // scrolled to, not in view: found, not read
+            plots.push((frame, None, None));
+            continue;
+        }
         let below = |r: &egui::Rect| {
             r.center().x >= frame.left() - 1.0
                 && r.center().x <= frame.right() + 1.0
                 && r.top() >= frame.bottom() - 1.0
                 && r.top() <= frame.bottom() + 40.0
         };
-        let titled = texts.iter().any(|(t, r)| t == "t [s]" && below(r));
-        if !titled || frame.right() > right + 0.5 {
-            continue;
-        }
-        let x: Vec<String> = texts
-            .iter()
-            .filter(|(t, r)| {
-                tick_value(t).is_some() && below(r) && r.top() <= frame.bottom() + 20.0
-            })
-            .map(|(t, _)| t.clone())
-            .collect();
+        let timed = texts.iter().any(|(t, r)| t == "t [s]" && below(r));
+        let x = timed.then(|| {
+            texts
+                .iter()
+                .filter(|(t, r)| {
+                    tick_value(t).is_some() && below(r) && r.top() <= frame.bottom() + 20.0
+                })
+                .map(|(t, _)| t.clone())
+                .collect()
+        });
         let y: Vec<String> = texts
             .iter()
             .filter(|(t, r)| {
@@ -235,7 +257,7 @@ fn painted_ticks(
             })
             .map(|(t, _)| t.clone())
             .collect();
-        plots.push((frame, x, y));
+        plots.push((frame, x, Some(y)));
     }
     plots
 }
@@ -263,18 +285,27 @@ fn axis_fault(labels: &[String]) -> Option<String> {
     None
 }
 
+/// The UI scales (1.4 is presenter mode's), one plot per joint or three, and the
+/// compared runs beside the main one.
+fn cases() -> impl Iterator<Item = (f32, bool, usize)> {
+    [1.0f32, 1.4, 2.0].into_iter().flat_map(|scale| {
+        [false, true]
+            .into_iter()
+            .flat_map(move |per_joint| [0usize, 2].map(|compared| (scale, per_joint, compared)))
+    })
+}
+
 /// Issue 21.1: every plot of the panel shows three or more labelled ticks on each
 /// axis, none two alike and all with the axis's decimals (`1.0, 1.5, 2.0`, not
-/// `1.0, 1.5, 2`), at every window size from 1024x640 to 1600x1000, at UI scales 1.0
-/// and 1.4 (presenter mode's), alone or with two compared runs. The panel is laid out
-/// at the size the app opens it at ([`gaitlab::app::layout`]), with the timeline above
-/// it, and the ticks are read from what is painted.
-///
-/// Not yet so, and left out of the cases: the small multiples ("one plot per joint",
-/// 26 to 45 points tall each, one or two y labels), UI scale 2.0 (at 1024x640 a
-/// 512x320-point window, whose plots panel has no room left for the plots), and two
-/// compared runs at 1024x640 in presenter mode (the live table and the runs' line
-/// leave the plots 60 points: two y labels).
+/// `1.0, 1.5, 2`), at every window size from 1024x640 to 1600x1000 and every UI scale
+/// from 1.0 to 2.0 (1.4 is presenter mode's; 1024x640 at 2.0 is left out: a
+/// 512x320-point window, whose plots all lie below its plots panel's edge, scrolled
+/// to), three plots or one per joint, alone or with two compared runs. The panel is laid out at the size the app opens it at
+/// ([`gaitlab::app::layout`]), with the timeline above it, and the ticks are read
+/// from what is painted. Plots and small multiples that do not fit lie in the row
+/// that scrolls, each as tall as three labels need: those in view are read. Before,
+/// the small multiples and the plots beside a comparison's table read one or two
+/// labels (`0`, `0 2`).
 #[test]
 fn every_plot_reads_three_ticks_at_every_size_and_scale() {
     use gaitlab::app::layout::{controls_width, plots_height};
@@ -283,20 +314,22 @@ fn every_plot_reads_three_ticks_at_every_size_and_scale() {
     config.simulation.steps = 3;
     let out = sim::run(&config).unwrap();
     let mut faults = Vec::new();
-    let mut checked = 0;
+    let (mut checked, mut timed) = (0, 0);
     for (w, h) in [(1024.0f32, 640.0f32), (1280.0, 800.0), (1600.0, 1000.0)] {
-        for scale in [1.0f32, 1.4] {
-            for compared in [0usize, 2] {
-                if (w, scale, compared) == (1024.0, 1.4, 2) {
-                    continue;
-                }
+        for (scale, per_joint, compared) in cases() {
+            // a 512x320-point window: its plots panel's 160 points hold the timeline
+            // and the folded headers, and the plots are all below, scrolled to
+            if (w, scale) != (1024.0, 2.0) {
                 let content = egui::vec2(w / scale, h / scale);
                 // the plots panel spans what the controls leave, less its margins
                 let width = content.x - controls_width(content.x) - 16.0;
                 let height = plots_height(content.y, 0.4) - 4.0;
                 let mut buffer = PlotBuffer::default();
                 buffer.extend(out.samples.iter().copied());
-                let settings = panels::UiSettings::default();
+                let settings = panels::UiSettings {
+                    per_joint_plots: per_joint,
+                    ..Default::default()
+                };
                 let mut harness = Harness::builder()
                     .with_size(egui::vec2(width, height))
                     .with_pixels_per_point(scale)
@@ -320,16 +353,29 @@ fn every_plot_reads_three_ticks_at_every_size_and_scale() {
                         settings,
                     );
                 harness.run_steps(3);
-                let case = format!("{w}x{h} at {scale}, {compared} compared");
-                let plots = painted_ticks(&harness, scale, width + 8.0);
+                let case = format!(
+                    "{w}x{h} at {scale}, {}, {compared} compared",
+                    if per_joint {
+                        "one plot per joint"
+                    } else {
+                        "three plots"
+                    }
+                );
+                let plots = painted_ticks(&harness, scale, width + 8.0, height);
                 if plots.is_empty() {
                     faults.push(format!("{case}: no plot in view"));
                 }
                 for (frame, x, y) in plots {
-                    checked += 1;
-                    for (axis, labels) in [("x", &x), ("y", &y)] {
+                    checked += usize::from(y.is_some());
+                    timed += usize::from(x.is_some());
+                    let axes = x.iter().map(|x| ("x", x)).chain(y.iter().map(|y| ("y", y)));
+                    for (axis, labels) in axes {
                         if let Some(f) = axis_fault(labels) {
-                            faults.push(format!("{case}, plot at {:?}, {axis}: {f}", frame.min));
+                            faults.push(format!(
+                                "{case}, plot at {:?} ({:.0} tall), {axis}: {f}",
+                                frame.min,
+                                frame.height()
+                            ));
                         }
                     }
                 }
@@ -342,5 +388,8 @@ fn every_plot_reads_three_ticks_at_every_size_and_scale() {
         faults.len(),
         faults.join("\n")
     );
-    assert!(checked >= 15, "{checked} plots checked");
+    assert!(
+        checked >= 100 && timed >= 30,
+        "{checked} plots checked, {timed} time axes"
+    );
 }
