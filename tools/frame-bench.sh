@@ -20,7 +20,7 @@ rm -f /tmp/.X79-lock
 size="${SIZE:-1280x800}"
 Xvfb :79 -screen 0 "${size}x24" >/dev/null 2>&1 &
 xvfb=$!
-trap 'kill $xvfb' EXIT
+trap 'kill $xvfb 2>/dev/null; wait $xvfb 2>/dev/null' EXIT
 sleep 1
 export DISPLAY=:79
 for round in 1 2; do
