@@ -280,8 +280,8 @@ pub(super) fn joint_plot(
             // the lowest plot also holds the time axis
             let axis_h = 30.0;
             let n = joints.len() as f32;
-            // each tall enough for three y labels ([`aligned_y`]); the plots row
-            // scrolls down to the others where the panel is shorter
+            // each tall enough for three y labels ([`aligned_y`]); the plots
+            // panel scrolls down to the others where it is shorter
             let each = ((height - axis_h - spacing * (n - 1.0)) / n).max(SMALL_MULTIPLE_PT);
             for (k, &j) in joints.iter().enumerate() {
                 let mut only = [false; N];

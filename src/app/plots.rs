@@ -29,6 +29,20 @@ const LABEL_MARGIN: f32 = 10.0;
 pub const SHORT_PANEL: f32 = 240.0;
 /// The plots panel; with compared runs, their curves are overlaid in their colours and
 /// a live table compares them.
+/// The plots panel's contents (the timeline, then [`plots_ui`]) in one vertical
+/// scroll that fills the panel. Where a plot with its three labels is taller than what
+/// the panel leaves it, the whole panel scrolls, so that each plot can be scrolled
+/// into it whole: at UI scale 2.0 a 1024x640 window is 512x320 points, and its
+/// 160-point plots panel held the timeline and the folded headers above a plots row
+/// shorter than one plot.
+pub fn panel_scroll<R>(ui: &mut Ui, contents: impl FnOnce(&mut Ui) -> R) -> R {
+    egui::ScrollArea::vertical()
+        .id_salt("plots panel")
+        .auto_shrink([false, false])
+        .show(ui, contents)
+        .inner
+}
+
 pub fn plots_ui(
     ui: &mut Ui,
     buffer: &PlotBuffer,
@@ -111,7 +125,7 @@ pub fn plots_ui(
     let title_h = ui.text_style_height(&egui::TextStyle::Body) + ui.spacing().item_spacing.y;
     // tall enough for three labels on a plot's y axis ([`aligned_y`]): on a shorter
     // panel (two compared runs in presenter mode at 1024x640 left 40 points, and two
-    // labels) the plots row scrolls down
+    // labels) the panel scrolls down ([`panel_scroll`])
     let least = title_h + X_AXIS_PT + SMALL_MULTIPLE_PT + 4.0;
     let height = (ui.available_height() - 2.0).max(least);
     let gap = ui.spacing().item_spacing.x;
@@ -124,8 +138,9 @@ pub fn plots_ui(
     let pitch_gap = gap + LABEL_MARGIN;
     let fit = (((room + pitch_gap) / (MIN_PLOT_WIDTH + pitch_gap)).floor() as usize).clamp(1, 3);
     let width = ((room - (fit - 1) as f32 * pitch_gap) / fit as f32).max(MIN_PLOT_WIDTH);
-    // sideways to the plots past the edge, down to the small multiples below it
-    egui::ScrollArea::both()
+    // sideways to the plots past the edge; the panel scrolls down to what is below
+    // its edge ([`panel_scroll`])
+    egui::ScrollArea::horizontal()
         .id_salt("plots row")
         .show(ui, |ui| {
             ui.horizontal(|ui| {

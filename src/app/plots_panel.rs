@@ -4,8 +4,13 @@
 use super::*;
 
 impl GaitlabApp {
-    /// The plots of the main run and the compared ones.
+    /// The timeline and the plots of the main run and the compared ones, scrolling as
+    /// one where the panel is short ([`plots::panel_scroll`]).
     pub(super) fn plots_panel(&mut self, ui: &mut egui::Ui) -> Option<plots::PlotFileRequest> {
+        plots::panel_scroll(ui, |ui| self.plots_panel_contents(ui))
+    }
+
+    fn plots_panel_contents(&mut self, ui: &mut egui::Ui) -> Option<plots::PlotFileRequest> {
         if timeline::timeline_ui(
             ui,
             &mut self.timeline,

@@ -280,8 +280,10 @@ fn painted_ticks(
     plots
 }
 
-/// Asks the plots row to scroll the first plot whose frame passes `bottom` into view
-/// (accesskit's scroll-into-view); returns whether there was one.
+/// Scrolls the panel down (accesskit's scroll-down, 100 pixels) where a plot's frame
+/// passes `bottom`; returns whether there was one. (Scroll-into-view would not do: the
+/// plots row, a horizontal scroll area, takes the vertical target too, and egui drops
+/// it there.)
 fn scroll_to_a_plot_below(
     harness: &Harness<'_, panels::UiSettings>,
     ppp: f32,
@@ -298,7 +300,7 @@ fn scroll_to_a_plot_below(
             && (b.x1 - b.x0) as f32 / ppp >= 100.0
             && bottom_pt > bottom + 1.0
         {
-            node.scroll_to_me();
+            node.scroll_down();
             return true;
         }
     }
@@ -344,14 +346,18 @@ fn cases() -> impl Iterator<Item = (f32, bool, usize)> {
 /// from 1.0 to 2.0 (1.4 is presenter mode's), three plots or one per joint, alone or
 /// with two compared runs. The panel is laid out at the size the app opens it at
 /// ([`gaitlab::app::layout`]), with the timeline above it, and the ticks are read
-/// from what is painted: the plots in view, then each plot below the row's edge,
+/// from what is painted: the plots in view, then each plot below the panel's edge,
 /// scrolled into view. Before, the small multiples and the plots beside a
 /// comparison's table read one or two labels (`0`, `0 2`).
 ///
-/// Not met yet, and so not required: at UI scale 2.0, a 1024x640 window (512x320
-/// points) and a 1280x800 one with compared runs leave the plots row less room than
-/// one plot with three labels needs, so no plot is ever wholly in view there; those
-/// in part in view are not read.
+/// The harness scrolls its panel as the app's does
+/// ([`gaitlab::app::plots::panel_scroll`]): at UI scale 2.0, a 1280x800 window with
+/// compared runs leaves the plots less room than one plot with three labels, and they
+/// are read scrolled into it.
+///
+/// Not met, and so not required: at UI scale 2.0 a 1024x640 window is 512x320 points,
+/// its plots panel 276 points wide, narrower than one plot with its y axis (the row
+/// scrolls sideways), so no plot is ever whole in view to be read.
 #[test]
 fn every_plot_reads_three_ticks_at_every_size_and_scale() {
     use gaitlab::app::layout::{controls_width, plots_height};
@@ -379,20 +385,22 @@ fn every_plot_reads_three_ticks_at_every_size_and_scale() {
                     .with_pixels_per_point(scale)
                     .build_ui_state(
                         move |ui, settings: &mut panels::UiSettings| {
-                            let mut timeline = Timeline::default();
-                            timeline_ui(ui, &mut timeline, Some((0.0, 2.6)), true);
-                            let view = |label: String| gaitlab::app::plots::TrackView {
-                                label,
-                                buffer: &buffer,
-                                running: Default::default(),
-                                failed: None,
-                                color: [0.9, 0.5, 0.2, 1.0],
-                            };
-                            let main = view("CTC".into());
-                            let others: Vec<_> =
-                                (0..compared).map(|k| view(format!("run {k}"))).collect();
-                            let main = (compared > 0).then_some(&main);
-                            gaitlab::app::plots::plots_ui(ui, &buffer, main, &others, settings);
+                            gaitlab::app::plots::panel_scroll(ui, |ui| {
+                                let mut timeline = Timeline::default();
+                                timeline_ui(ui, &mut timeline, Some((0.0, 2.6)), true);
+                                let view = |label: String| gaitlab::app::plots::TrackView {
+                                    label,
+                                    buffer: &buffer,
+                                    running: Default::default(),
+                                    failed: None,
+                                    color: [0.9, 0.5, 0.2, 1.0],
+                                };
+                                let main = view("CTC".into());
+                                let others: Vec<_> =
+                                    (0..compared).map(|k| view(format!("run {k}"))).collect();
+                                let main = (compared > 0).then_some(&main);
+                                gaitlab::app::plots::plots_ui(ui, &buffer, main, &others, settings);
+                            });
                         },
                         settings,
                     );
@@ -408,7 +416,7 @@ fn every_plot_reads_three_ticks_at_every_size_and_scale() {
                 let mut plots = painted_ticks(&harness, scale, width + 8.0, height);
                 let checked_before = checked;
                 // then each plot below the panel's edge, scrolled to as a user would
-                for round in 0..=12 {
+                for round in 0..=20 {
                     for (frame, x, y) in &plots {
                         checked += usize::from(y.is_some());
                         timed += usize::from(x.is_some());
@@ -430,11 +438,11 @@ fn every_plot_reads_three_ticks_at_every_size_and_scale() {
                     plots = painted_ticks(&harness, scale, width + 8.0, height);
                     scrolled += 1;
                 }
-                // at UI scale 2.0 a 1024x640 window is 512x320 points, and 1280x800
-                // with two compared runs leaves the plots row under 60 points: no
-                // plot with its three labels fits in it whole (not yet met)
-                let row_too_short = scale == 2.0 && (w == 1024.0 || (w == 1280.0 && compared > 0));
-                if checked == checked_before && !row_too_short {
+                // at UI scale 2.0 a 1024x640 window is 512x320 points: its plots panel
+                // is 276 points wide, narrower than one plot with its y axis, and
+                // no plot is ever whole in view (not met)
+                let too_narrow = (w, scale) == (1024.0, 2.0);
+                if checked == checked_before && !too_narrow {
                     faults.push(format!("{case}: no plot read, in view or scrolled to"));
                 }
             }
