@@ -36,6 +36,9 @@ pub const SHORT_PANEL: f32 = 240.0;
 /// 160-point plots panel held the timeline and the folded headers above a plots row
 /// shorter than one plot.
 pub fn panel_scroll<R>(ui: &mut Ui, contents: impl FnOnce(&mut Ui) -> R) -> R {
+    // bars beside the contents, not floating over them: the plots row's bar lay over
+    // the plots' time axes at UI scale 2.0
+    ui.spacing_mut().scroll = egui::style::ScrollStyle::solid();
     egui::ScrollArea::vertical()
         .id_salt("plots panel")
         .auto_shrink([false, false])

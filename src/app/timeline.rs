@@ -214,7 +214,10 @@ pub fn timeline_ui(
     playing: bool,
 ) -> Option<TimelineRequest> {
     let mut request = None;
-    ui.horizontal(|ui| {
+    // wrapped: on a narrow panel (UI scale 2.0 on a 1024x640 window leaves it 276
+    // points) the hint and the buttons take a second line rather than widen the panel
+    // past its edge, and every plot under them with it
+    ui.horizontal_wrapped(|ui| {
         ui.label("Timeline");
         let Some((first, last)) = range else {
             ui.weak("nothing recorded yet");
@@ -229,7 +232,10 @@ pub fn timeline_ui(
             return;
         }
         let mut t = timeline.cursor.unwrap_or(last);
-        let width = (ui.available_width() - 330.0).max(120.0);
+        // the rest of the row (time, Replay, speed, Live) takes about 340 points, and the
+        // row wraps where even a 90-point slider leaves too little (presenter mode at
+        // 1024x640 has room for 90)
+        let width = (ui.available_width() - 370.0).max(90.0);
         ui.spacing_mut().slider_width = width;
         let r = ui
             .add(

@@ -145,8 +145,14 @@ pub fn viewport_ui(
     // viewport needs (1024x640 leaves 22 points under the ground), never cut
     let ruler = RulerLayout::for_room(rect.bottom() - screen([0.0, 0.0]).y);
     let text = rgba(palette.ground);
-    // every text of the viewport goes through one layout (viewport_text)
+    // every text of the viewport goes through one layout (viewport_text), kept off
+    // the ground line and its ticks (7 points under it)
     let mut layer = TextLayer::default();
+    let ground_y = screen([0.0, 0.0]).y;
+    layer.reserve(Rect::from_min_max(
+        Pos2::new(rect.left(), ground_y - 1.5),
+        Pos2::new(rect.right(), ground_y + 7.0),
+    ));
     let galley =
         |s: String, font: egui::FontId, color: Color32| painter.layout_no_wrap(s, font, color);
     let (left, right) = camera.visible_x_m(size);

@@ -56,9 +56,18 @@ impl TextItem {
 #[derive(Default)]
 pub struct TextLayer {
     items: Vec<TextItem>,
+    /// What the figure draws that no text may cover (the ground line and its ticks).
+    reserved: Vec<Rect>,
 }
 
 impl TextLayer {
+    /// Keeps every text off `rect`: a text that would cover it is left out, as if it
+    /// were a text placed first. At UI scale 2.0 on a 1280x800 window the HUD's last
+    /// line was drawn across the ground line and its ticks.
+    pub fn reserve(&mut self, rect: Rect) {
+        self.reserved.push(rect);
+    }
+
     /// Adds `galley`, anchored at `at` by `align`, in `color`.
     pub fn add(
         &mut self,
@@ -112,12 +121,13 @@ impl TextLayer {
     }
 
     /// Which items the layout keeps, in the order they were added: by role, then in
-    /// the order added, each kept if it lies inside `area` and overlaps none kept
-    /// before it (1 point apart at least).
+    /// the order added, each kept if it lies inside `area` and overlaps no reserved
+    /// rect and none kept before it (1 point apart at least).
     fn placed(&self, area: Rect) -> Vec<bool> {
         let mut order: Vec<usize> = (0..self.items.len()).collect();
         order.sort_by_key(|&i| self.items[i].role);
-        let mut kept: Vec<Rect> = Vec::new();
+        // reserved rects as they are: the ruler's labels sit just clear of the ticks
+        let mut kept: Vec<Rect> = self.reserved.iter().map(|r| r.shrink(0.5)).collect();
         let mut keep = vec![false; self.items.len()];
         for i in order {
             let r = self.items[i].rect();
@@ -231,6 +241,20 @@ mod tests {
                 layer.placed(area),
                 vec![false, true, false, true, true, false]
             );
+            // the ground's band reserved across the HUD's line: it gives way, and so
+            // does the angle label at its place; the others stay
+            let mut reserved = TextLayer {
+                items: std::mem::take(&mut layer.items),
+                reserved: vec![Rect::from_min_max(
+                    Pos2::new(0.0, 104.0),
+                    Pos2::new(300.0, 112.0),
+                )],
+            };
+            assert_eq!(
+                reserved.placed(area),
+                vec![false, false, false, true, true, false]
+            );
+            layer.items = std::mem::take(&mut reserved.items);
             let kept = layer.kept_rects(area);
             assert_eq!(kept.len(), 3);
             assert_eq!(kept[0].0, TextRole::Hud);

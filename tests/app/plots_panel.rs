@@ -352,12 +352,10 @@ fn cases() -> impl Iterator<Item = (f32, bool, usize)> {
 ///
 /// The harness scrolls its panel as the app's does
 /// ([`gaitlab::app::plots::panel_scroll`]): at UI scale 2.0, a 1280x800 window with
-/// compared runs leaves the plots less room than one plot with three labels, and they
-/// are read scrolled into it.
-///
-/// Not met, and so not required: at UI scale 2.0 a 1024x640 window is 512x320 points,
-/// its plots panel 276 points wide, narrower than one plot with its y axis (the row
-/// scrolls sideways), so no plot is ever whole in view to be read.
+/// compared runs leaves the plots less room than one plot with three labels, and
+/// they are read scrolled into it. At UI scale 2.0 a 1024x640 window is 512x320
+/// points and its plots panel 276 points wide: the timeline's hint widened the panel's
+/// contents past its edge, and every plot with them, until the row wrapped.
 #[test]
 fn every_plot_reads_three_ticks_at_every_size_and_scale() {
     use gaitlab::app::layout::{controls_width, plots_height};
@@ -438,11 +436,7 @@ fn every_plot_reads_three_ticks_at_every_size_and_scale() {
                     plots = painted_ticks(&harness, scale, width + 8.0, height);
                     scrolled += 1;
                 }
-                // at UI scale 2.0 a 1024x640 window is 512x320 points: its plots panel
-                // is 276 points wide, narrower than one plot with its y axis, and
-                // no plot is ever whole in view (not met)
-                let too_narrow = (w, scale) == (1024.0, 2.0);
-                if checked == checked_before && !too_narrow {
+                if checked == checked_before {
                     faults.push(format!("{case}: no plot read, in view or scrolled to"));
                 }
             }
