@@ -65,6 +65,8 @@ mod tools;
 pub mod tune_window;
 mod view_input;
 pub mod viewport;
+mod viewport_room;
+mod viewport_ruler;
 mod viewport_text;
 mod window;
 mod window_requests;
@@ -366,7 +368,8 @@ impl eframe::App for GaitlabApp {
                 &hud,
                 warning.as_deref(),
                 &labels,
-            );
+            )
+            .rect;
         });
         parts[2] = timed(t);
         let t = Instant::now();

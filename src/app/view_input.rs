@@ -207,6 +207,13 @@ impl GaitlabApp {
 /// and presenter mode at 1280x800).
 pub const COMPACT_HUD_BELOW: f32 = 720.0;
 
+/// The most characters of a compact HUD line below the first (the first, with the
+/// timeline's or the replay's mark, is as long as it is); the viewport keeps room for
+/// them so that the figure stands still while the lines change.
+pub const HUD_COMPACT_CHARS: usize = 22;
+/// The same for the long lines (the relabeling's is 42).
+pub const HUD_LONG_CHARS: usize = 42;
+
 /// What the figure shows: the running simulation, or the timeline's cursor.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum HudMode {
@@ -390,8 +397,14 @@ mod tests {
             );
         }
         assert!(
-            short[1..].iter().all(|l| l.chars().count() <= 22),
+            short[1..]
+                .iter()
+                .all(|l| l.chars().count() <= HUD_COMPACT_CHARS),
             "{short:?}"
+        );
+        assert!(
+            long.iter().all(|l| l.chars().count() <= HUD_LONG_CHARS),
+            "{long:?}"
         );
         // past 0.3 s into the step, or in the first step, no flash
         s.t_s = 3.31;

@@ -10,6 +10,9 @@ use crate::render::pipeline::StickRenderer;
 use crate::render::{FigureInput, Palette, Scene, ViewControl, build_scene};
 
 use super::panels::UiSettings;
+use super::view_input::{COMPACT_HUD_BELOW, HUD_COMPACT_CHARS, HUD_LONG_CHARS};
+use super::viewport_room as room;
+use super::viewport_ruler::RulerLayout;
 use super::viewport_text::{TextLayer, TextRole};
 
 /// The callback that draws a [`Scene`] with the shared [`StickRenderer`].
@@ -81,7 +84,7 @@ pub fn viewport_ui(
     hud: &[String],
     warning: Option<&str>,
     labels: &[(String, [f32; 4])],
-) -> Rect {
+) -> Drawn {
     let (rect, response) =
         ui.allocate_exact_size(ui.available_size(), egui::Sense::click_and_drag());
     let size = DVec2::new(rect.width() as f64, rect.height() as f64);
@@ -119,21 +122,68 @@ pub fn viewport_ui(
     if response.double_clicked() {
         view.reset();
     }
+    let thickness = if settings.presenter {
+        super::panels::PRESENTER_LINES
+    } else {
+        1.0
+    };
+    let reach = room::line_reach(thickness);
+    let painter = ui.painter_at(rect);
+    let text = rgba(palette.ground);
+    let hud_font = egui::FontId::monospace(13.0);
+    let hud: Vec<_> = hud
+        .iter()
+        .map(|l| painter.layout_no_wrap(l.clone(), hud_font.clone(), text))
+        .collect();
+    let legend: Vec<_> = room::legend_rows(settings, input, &palette, rect.width())
+        .into_iter()
+        .map(|(label, color)| {
+            let g =
+                painter.layout_no_wrap(label.to_string(), egui::FontId::proportional(13.0), text);
+            (g, color)
+        })
+        .collect();
     if settings.follow {
         view.look_x_m = input.actual.map(|a| a.pose.hip[0]).unwrap_or(0.0);
+        if let Some(a) = &input.actual {
+            // the hip where the figure clears the HUD and the legend (viewport_room);
+            // the HUD's room is that of its longest lines, so the figure keeps still
+            // while lines come and go
+            let cam = view.camera(size, lanes_m);
+            let chars = if rect.width() < COMPACT_HUD_BELOW {
+                HUD_COMPACT_CHARS
+            } else {
+                HUD_LONG_CHARS
+            };
+            let template = painter
+                .layout_no_wrap("0".repeat(chars), hud_font.clone(), text)
+                .size()
+                .x;
+            let hud_width = hud.iter().map(|g| g.size().x).fold(template, f32::max);
+            let hud_corner = (!hud.is_empty()).then(|| room::Corner {
+                inner_x: rect.width() - room::HUD_RIGHT_PT - hud_width,
+                bottom_y: room::CORNER_TOP_PT + room::HUD_LINE_PT * room::HUD_MAX_LINES as f32,
+            });
+            let legend_corner = (!legend.is_empty()).then(|| room::Corner {
+                inner_x: room::LEGEND_TEXT_PT
+                    + legend.iter().map(|(g, _)| g.size().x).fold(0.0, f32::max),
+                bottom_y: room::CORNER_TOP_PT + room::LEGEND_ROW_PT * legend.len() as f32,
+            });
+            let hip_y = cam.to_pixels(a.pose.hip, size).y as f32;
+            let scale = cam.scale_px_per_m as f32;
+            let x = room::hip_x(rect.width(), hip_y, scale, reach, hud_corner, legend_corner);
+            view.look_x_m += f64::from(0.5 * rect.width() - x) / cam.scale_px_per_m;
+        }
     }
     let camera = view.camera(size, lanes_m);
     let mut scene = build_scene(input, &settings.overlays, camera, size, &palette);
-    if settings.presenter {
-        scene.thicken(super::panels::PRESENTER_LINES);
-    }
+    scene.thicken(thickness);
     // world -> screen points
     let to_screen = camera.world_to_pixels(size);
     let screen = |p: [f64; 2]| {
         let q = to_screen.transform_point2(p.into());
         Pos2::new(rect.left() + q.x as f32, rect.top() + q.y as f32)
     };
-    let painter = ui.painter_at(rect);
     painter.add(egui_wgpu::Callback::new_paint_callback(
         rect,
         SceneCallback {
@@ -144,7 +194,6 @@ pub fn viewport_ui(
     // distance labels under the ground, every 0.5 m, as close to it as a short
     // viewport needs (1024x640 leaves 22 points under the ground), never cut
     let ruler = RulerLayout::for_room(rect.bottom() - screen([0.0, 0.0]).y);
-    let text = rgba(palette.ground);
     // every text of the viewport goes through one layout (viewport_text), kept off
     // the ground line and its ticks (7 points under it)
     let mut layer = TextLayer::default();
@@ -153,14 +202,28 @@ pub fn viewport_ui(
         Pos2::new(rect.left(), ground_y - 1.5),
         Pos2::new(rect.right(), ground_y + 7.0),
     ));
+    // and the corner texts off the bipeds' links
+    let mut links = Vec::new();
+    if let Some(a) = &input.actual {
+        links.extend(room::link_rects(&a.pose, screen, reach));
+    }
+    for c in &input.companions {
+        links.extend(room::link_rects(
+            &c.pose.lowered(c.lane_offset_m).pose,
+            screen,
+            reach,
+        ));
+    }
+    for r in &links {
+        layer.keep_off_figure(*r);
+    }
     let galley =
         |s: String, font: egui::FontId, color: Color32| painter.layout_no_wrap(s, font, color);
     let (left, right) = camera.visible_x_m(size);
-    let step = if camera.scale_px_per_m > 250.0 {
-        0.5
-    } else {
-        1.0
-    };
+    let label_font = egui::FontId::proportional(RulerLayout::LABEL_SIZE);
+    let widest = format!("-{:.1} m", left.abs().max(right.abs()).ceil());
+    let widest = galley(widest, label_font.clone(), text).size().x;
+    let step = RulerLayout::step_m(camera.scale_px_per_m, widest);
     let mut x = (left / step).floor() * step;
     while ruler.labels && x <= right && (right - left) / step < 200.0 {
         // a label that the viewport's edge would cut is left out
@@ -173,11 +236,7 @@ pub fn viewport_ui(
             TextRole::Ruler,
             at + egui::vec2(0.0, ruler.label_dy),
             egui::Align2::CENTER_TOP,
-            galley(
-                format!("{x:.1} m"),
-                egui::FontId::proportional(RulerLayout::LABEL_SIZE),
-                text,
-            ),
+            galley(format!("{x:.1} m"), label_font.clone(), text),
             text,
         );
         x += step;
@@ -246,48 +305,27 @@ pub fn viewport_ui(
         }
     }
     // legend and HUD
-    let mut y = rect.top() + 8.0;
-    let mut legend = vec![
-        ("leg A", palette.legs[0]),
-        ("leg B", palette.legs[1]),
-        ("desired swing path (dashed)", palette.desired_path),
-        ("actual swing path", palette.actual_path),
-    ];
-    if settings.overlays.ground_reaction && input.ground.is_some() {
-        legend.push(("ground force, CoP on the sole", palette.force_ok));
-        legend.push(("red: a real foot would slip or tip", palette.infeasible));
-    }
-    if settings.overlays.joint_angles {
-        legend.push(("joint angle q (arc)", palette.angle));
-    }
-    if settings.overlays.joint_torques {
-        legend.push(("joint torque τ (ring)", palette.torque));
-        legend.push(("disturbance τ_dist (thin ring)", palette.disturbance));
-    }
-    // a narrow viewport keeps the HUD and drops the legend (F1 explains the colours)
-    if rect.width() < 560.0 {
-        legend.clear();
-    }
+    let mut y = rect.top() + room::CORNER_TOP_PT;
     for (label, color) in legend {
         layer.add_with_dot(
             TextRole::Legend,
-            Pos2::new(rect.left() + 26.0, y),
-            galley(label.to_string(), egui::FontId::proportional(13.0), text),
+            Pos2::new(rect.left() + room::LEGEND_TEXT_PT, y),
+            label,
             text,
             (Pos2::new(rect.left() + 14.0, y + 7.0), 5.0, rgba(color)),
         );
-        y += 18.0;
+        y += room::LEGEND_ROW_PT;
     }
-    let mut y = rect.top() + 8.0;
+    let mut y = rect.top() + room::CORNER_TOP_PT;
     for line in hud {
         layer.add(
             TextRole::Hud,
-            Pos2::new(rect.right() - 10.0, y),
+            Pos2::new(rect.right() - room::HUD_RIGHT_PT, y),
             egui::Align2::RIGHT_TOP,
-            galley(line.clone(), egui::FontId::monospace(13.0), text),
+            line,
             text,
         );
-        y += 17.0;
+        y += room::HUD_LINE_PT;
     }
     if let Some(w) = warning {
         // wrapped to the viewport's width, on a backing panel so it stays readable over
@@ -332,95 +370,13 @@ pub fn viewport_ui(
         layer.add(TextRole::Hint, at, egui::Align2::LEFT_BOTTOM, hint, color);
     }
     layer.paint(&painter, rect);
-    rect
+    Drawn { rect, links }
 }
 
-/// Where the distance labels and the hint go, given the `room` in points between the
-/// ground line and the viewport's bottom.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct RulerLayout {
-    /// Whether the labels fit at all (presenter mode at 1024x640 leaves 15 points:
-    /// the ticks stay, the numbers go).
-    pub labels: bool,
-    /// How far under the ground the labels' tops are (16 points where there is room).
-    pub label_dy: f32,
-    /// Whether the hint fits under the labels.
-    pub hint_below: bool,
-}
-
-impl RulerLayout {
-    /// The labels' font size, in points.
-    pub const LABEL_SIZE: f32 = 12.0;
-    /// The hint's.
-    pub const HINT_SIZE: f32 = 11.0;
-
-    /// Labels 16 points under the ground where they fit, closer (down to 8, clear of
-    /// the ticks) on a short viewport, none where even that would be cut; the hint
-    /// under them only if it fits too.
-    pub fn for_room(room: f32) -> Self {
-        let label_dy = (room - Self::LABEL_SIZE - 4.0).clamp(Self::MIN_LABEL_DY, 16.0);
-        let labels_end = label_dy + Self::LABEL_SIZE + 2.0;
-        Self {
-            labels: labels_end <= room,
-            label_dy,
-            hint_below: room - labels_end >= Self::HINT_SIZE + 6.0,
-        }
-    }
-
-    /// The closest the labels come to the ground, in points: the ticks reach 7 below.
-    pub const MIN_LABEL_DY: f32 = 8.0;
-
-    /// The room under the ground the camera keeps for the labels, points: the labels
-    /// at their closest, and 2 to spare.
-    pub const ROOM: f32 = Self::MIN_LABEL_DY + Self::LABEL_SIZE + 2.0;
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    /// The labels sit 16 points under the ground with room to spare, closer on a short
-    /// viewport and never past its bottom where 22 points are left (1024x640), and not
-    /// at all where even that would cut them; the hint goes under them only where it
-    /// fits.
-    #[test]
-    fn the_ruler_fits_the_room_under_the_ground() {
-        let roomy = RulerLayout::for_room(60.0);
-        assert_eq!(
-            roomy,
-            RulerLayout {
-                labels: true,
-                label_dy: 16.0,
-                hint_below: true
-            }
-        );
-        // the room the camera keeps is enough
-        assert!(RulerLayout::for_room(RulerLayout::ROOM).labels);
-        for room in [22.0f32, 25.0, 30.0, 37.0, 60.0] {
-            let r = RulerLayout::for_room(room);
-            assert!(r.labels, "{room}: {r:?}");
-            assert!(r.label_dy >= RulerLayout::MIN_LABEL_DY, "{room}: {r:?}");
-            assert!(
-                r.label_dy + RulerLayout::LABEL_SIZE <= room,
-                "{room}: labels cut, {r:?}"
-            );
-            if r.hint_below {
-                let labels_end = r.label_dy + RulerLayout::LABEL_SIZE;
-                assert!(
-                    room - labels_end >= RulerLayout::HINT_SIZE + 6.0,
-                    "{room}: {r:?}"
-                );
-            }
-        }
-        let short = RulerLayout::for_room(22.0);
-        assert_eq!(short.label_dy, 8.0);
-        assert!(!short.hint_below);
-        // presenter mode at 1024x640: no room for numbers that would not be cut
-        for room in [10.0f32, 15.0, 21.9] {
-            let r = RulerLayout::for_room(room);
-            assert!(!r.labels && !r.hint_below, "{room}: {r:?}");
-        }
-        assert!(!RulerLayout::for_room(37.0).hint_below);
-        assert!(RulerLayout::for_room(50.0).hint_below);
-    }
+/// What [`viewport_ui`] drew, and where.
+pub struct Drawn {
+    /// The viewport.
+    pub rect: Rect,
+    /// The rects of the bipeds' links on the screen, which the corner texts keep off.
+    pub links: Vec<Rect>,
 }

@@ -13,6 +13,10 @@ pub const VIEW_HEIGHT_M: f64 = 1.9;
 pub const VIEW_CENTER_Y_M: f64 = 0.78;
 /// Extra visible height per metre of lanes below the main biped.
 const LANES_HEIGHT_PER_M: f64 = 1.15;
+/// Where a short viewport makes the default view smaller, the room it leaves above
+/// the view's top, pixels: the torso's round end and the head's disc reach 7 beyond the
+/// head.
+pub const TOP_ROOM_PX: f64 = 8.0;
 /// Smallest and largest zoom of a [`ViewControl`].
 const ZOOM_RANGE: (f64, f64) = (0.1, 20.0);
 
@@ -40,16 +44,26 @@ impl Camera {
         }
     }
 
-    /// [`Self::follow_lanes`], lowered where it would leave less than `floor_px` of
-    /// the viewport under the ground (a short viewport: the ground's distance labels
-    /// need that room); unchanged where there is room.
+    /// [`Self::follow_lanes`], made smaller where it would leave less than `floor_px`
+    /// of the viewport under the ground (a short viewport: the ground's distance labels
+    /// need that room): the view's top goes [`TOP_ROOM_PX`] under the viewport's top
+    /// and the ground `floor_px` above its bottom, so that the head stays in view (lowering the view
+    /// instead cut the head and torso off at UI scale 2.0 on a 1024x640 window, a
+    /// viewport 95 points tall). Unchanged where there is room.
     pub fn follow_above(x_m: f64, size_px: impl Into<DVec2>, lanes_m: f64, floor_px: f64) -> Self {
         let size = size_px.into();
         let mut cam = Self::follow_lanes(x_m, size, lanes_m);
         // the ground (world y = 0) lies size.y / 2 − center.y · scale above the bottom
         let room = 0.5 * size.y - cam.center_m.y * cam.scale_px_per_m;
         if room < floor_px {
-            cam.center_m.y = (0.5 * size.y - floor_px) / cam.scale_px_per_m;
+            let top_m = cam.center_m.y + 0.5 * size.y / cam.scale_px_per_m;
+            let scale = (size.y - floor_px - TOP_ROOM_PX) / top_m;
+            if scale.is_finite() && scale > 0.0 && top_m > 0.0 {
+                cam.scale_px_per_m = scale;
+                cam.center_m.y = top_m + (TOP_ROOM_PX - 0.5 * size.y) / scale;
+            } else {
+                cam.center_m.y = (0.5 * size.y - floor_px) / cam.scale_px_per_m;
+            }
         }
         cam
     }
@@ -267,9 +281,23 @@ mod tests {
         assert!((room(plain) - 17.0).abs() < 0.01, "{}", room(plain));
         let lowered = Camera::follow_above(0.0, short, 0.0, 24.0);
         assert!((room(lowered) - 24.0).abs() < 1e-9, "{}", room(lowered));
-        assert_eq!(lowered.scale_px_per_m, plain.scale_px_per_m);
-        // the head still in view
-        assert!(lowered.to_pixels([0.0, 1.6], short).y > 0.0);
+        // smaller, its top where the default framing's is: the head in view
+        let top_m = VIEW_CENTER_Y_M + 0.5 * VIEW_HEIGHT_M;
+        assert!(lowered.scale_px_per_m < plain.scale_px_per_m);
+        let top = lowered.to_pixels([0.0, top_m], short).y;
+        assert!((top - TOP_ROOM_PX).abs() < 1e-9, "{top}");
+        assert!(lowered.to_pixels([0.0, 1.6], short).y > 10.0);
+        // 95 points tall (UI scale 2.0 on 1024x640), 22 under the ground: the whole
+        // body, head to ground, in the 73 points above the labels' room
+        let tiny = DVec2::new(270.0, 95.0);
+        let cam = Camera::follow_above(0.0, tiny, 0.0, 22.0);
+        assert!((tiny.y - cam.to_pixels([0.0, 0.0], tiny).y - 22.0).abs() < 1e-9);
+        let head = cam.to_pixels([0.0, 1.6], tiny).y;
+        assert!(head > 8.0 && head < 16.0, "{head}");
+        assert!((cam.scale_px_per_m - (73.0 - TOP_ROOM_PX) / top_m).abs() < 1e-9);
+        // a viewport no taller than the room: the old lowering, nothing undefined
+        let flat = Camera::follow_above(0.0, DVec2::new(270.0, 20.0), 0.0, 22.0);
+        assert!(flat.scale_px_per_m > 0.0 && flat.center_m.y.is_finite());
         // where there is room, the same framing
         assert_eq!(
             Camera::follow_above(0.0, SIZE, 0.0, 24.0),
