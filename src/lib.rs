@@ -30,6 +30,8 @@ pub mod gif_export;
 pub mod lessons;
 #[cfg(feature = "gui")]
 pub mod report;
+#[cfg(test)]
+mod test_random;
 pub mod ticks;
 
 #[cfg(feature = "gui")]

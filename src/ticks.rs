@@ -215,13 +215,7 @@ mod tests {
             line_height: 15.0,
             gap: 8.0,
         };
-        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
-        let mut uniform = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut uniform = crate::test_random::uniform(0x9e37_79b9_7f4a_7c15);
         for _ in 0..20_000 {
             let span = 10f64.powf(-9.0 + 15.0 * uniform());
             let lo = (uniform() - 0.5) * 6.0 * span;
@@ -269,13 +263,7 @@ mod tests {
     /// hundredth of its step, and a label stays short (at most 10 characters).
     #[test]
     fn tick_labels_tell_every_tick_apart() {
-        let mut seed = 0x2545_f491_4f6c_dd1du64;
-        let mut uniform = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut uniform = crate::test_random::uniform(0x2545_f491_4f6c_dd1d);
         for _ in 0..20_000 {
             let span = 10f64.powf(-9.0 + 15.0 * uniform());
             let centre = (uniform() - 0.5) * 4.0 * span * 10f64.powf(3.0 * uniform());

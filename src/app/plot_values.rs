@@ -242,13 +242,7 @@ mod tests {
     /// points; short data is drawn whole.
     #[test]
     fn decimation_keeps_every_columns_envelope() {
-        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
-        let mut uniform = || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut uniform = crate::test_random::uniform(0x9e37_79b9_7f4a_7c15);
         for case in 0..200 {
             let n = 500 + (uniform() * 9000.0) as usize;
             let columns = 20 + (uniform() * 400.0) as usize;

@@ -7,8 +7,9 @@ use super::GaitlabApp;
 use super::files::ShotKind;
 use super::sim_thread::RunStatus;
 
-/// Frame times kept (the oldest half is dropped beyond this): two benchmarks' worth,
-/// for `--bench-while`'s idle and busy frames.
+/// Frame times kept (the oldest half is dropped beyond this): a benchmark's frames, and
+/// as many again while `--bench-while` waits for its tool's first job to end (each of
+/// its phases counts its own frames).
 const MAX_FRAME_TIMES: usize = 2 * crate::cli::MAX_BENCH_FRAMES;
 
 impl GaitlabApp {
