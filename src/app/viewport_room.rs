@@ -1,6 +1,6 @@
 //! Room for the biped between the viewport's corner texts. The HUD stands at the top
 //! right and the legend at the top left; in a short viewport (UI scale 2.0 on a
-//! 1024x640 window leaves about 290 x 95 points) the HUD reaches the middle, where the
+//! 1024x640 window leaves about 256 x 79 points) the HUD reaches the middle, where the
 //! followed hip used to be centred, and its lines lay over the torso. So the camera
 //! that follows the hip puts it where the figure clears both texts ([`hip_x`]), and
 //! the links' rects ([`link_rects`]) are kept free of those texts by the text layout.
@@ -156,7 +156,7 @@ mod tests {
         assert_eq!(hip_x(900.0, 180.0, 180.0, LINE, None, None), 450.0);
     }
 
-    /// UI scale 2.0 on 1024x640: a 290-point viewport, the HUD from x = 108 down past
+    /// A viewport as short as UI scale 2.0 leaves on 1024x640, 290 points wide, the HUD from x = 108 down past
     /// the hip. The hip goes left of the HUD by the legs' half width, and the legs
     /// still fit in the viewport.
     #[test]

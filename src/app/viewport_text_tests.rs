@@ -289,7 +289,7 @@ fn no_text_is_drawn_over_text_at_any_size_or_scale() {
 
 /// The corner texts (HUD, legend, hint) keep off the bipeds' links at every size,
 /// scale and lane setting above, and in the app's own viewport at UI scale 2.0 on
-/// a 1024x640 window (about 290 x 95 points, where the HUD lay over the torso):
+/// a 1024x640 window (256 x 79 points, where the HUD lay over the torso):
 /// the figure moves aside for the HUD, and the HUD keeps its first line at least.
 #[test]
 fn the_corner_texts_keep_off_the_figure() {
@@ -303,7 +303,8 @@ fn the_corner_texts_keep_off_the_figure() {
     }
     cases.push((
         "the app's viewport at 2.0 on 1024x640".into(),
-        egui::vec2(290.0, 95.0),
+        // the harness's 8-point margins leave the app's 256 x 79
+        egui::vec2(272.0, 95.0),
         2.0,
     ));
     let mut whole_huds = 0;

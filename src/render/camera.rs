@@ -49,7 +49,7 @@ impl Camera {
     /// need that room): the view's top goes [`TOP_ROOM_PX`] under the viewport's top
     /// and the ground `floor_px` above its bottom, so that the head stays in view (lowering the view
     /// instead cut the head and torso off at UI scale 2.0 on a 1024x640 window, a
-    /// viewport 95 points tall). Unchanged where there is room.
+    /// viewport 79 points tall). Unchanged where there is room.
     pub fn follow_above(x_m: f64, size_px: impl Into<DVec2>, lanes_m: f64, floor_px: f64) -> Self {
         let size = size_px.into();
         let mut cam = Self::follow_lanes(x_m, size, lanes_m);
@@ -287,14 +287,14 @@ mod tests {
         let top = lowered.to_pixels([0.0, top_m], short).y;
         assert!((top - TOP_ROOM_PX).abs() < 1e-9, "{top}");
         assert!(lowered.to_pixels([0.0, 1.6], short).y > 10.0);
-        // 95 points tall (UI scale 2.0 on 1024x640), 22 under the ground: the whole
-        // body, head to ground, in the 73 points above the labels' room
-        let tiny = DVec2::new(270.0, 95.0);
+        // 79 points tall (UI scale 2.0 on 1024x640), 22 under the ground: the whole
+        // body, head to ground, in the 57 points above the labels' room
+        let tiny = DVec2::new(256.0, 79.0);
         let cam = Camera::follow_above(0.0, tiny, 0.0, 22.0);
         assert!((tiny.y - cam.to_pixels([0.0, 0.0], tiny).y - 22.0).abs() < 1e-9);
         let head = cam.to_pixels([0.0, 1.6], tiny).y;
         assert!(head > 8.0 && head < 16.0, "{head}");
-        assert!((cam.scale_px_per_m - (73.0 - TOP_ROOM_PX) / top_m).abs() < 1e-9);
+        assert!((cam.scale_px_per_m - (57.0 - TOP_ROOM_PX) / top_m).abs() < 1e-9);
         // a viewport no taller than the room: the old lowering, nothing undefined
         let flat = Camera::follow_above(0.0, DVec2::new(270.0, 20.0), 0.0, 22.0);
         assert!(flat.scale_px_per_m > 0.0 && flat.center_m.y.is_finite());
