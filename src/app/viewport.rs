@@ -191,8 +191,9 @@ pub fn viewport_ui(
             size_points: [rect.width(), rect.height()],
         },
     ));
-    // distance labels under the ground, every 0.5 m, as close to it as a short
-    // viewport needs (1024x640 leaves 22 points under the ground), never cut
+    // distance labels under the ground, every 0.5, 1, 2 or 5 m as their width needs,
+    // as close to it as a short viewport needs (1024x640 leaves 22 points under the
+    // ground), never cut
     let ruler = RulerLayout::for_room(rect.bottom() - screen([0.0, 0.0]).y);
     // every text of the viewport goes through one layout (viewport_text), kept off
     // the ground line and its ticks (7 points under it)
