@@ -206,17 +206,17 @@ pub fn viewport_ui(
     // and the corner texts off the bipeds' links
     let mut links = Vec::new();
     if let Some(a) = &input.actual {
-        links.extend(room::link_rects(&a.pose, screen, reach));
+        links.extend(room::links(&a.pose, screen, reach));
     }
     for c in &input.companions {
-        links.extend(room::link_rects(
+        links.extend(room::links(
             &c.pose.lowered(c.lane_offset_m).pose,
             screen,
             reach,
         ));
     }
-    for r in &links {
-        layer.keep_off_figure(*r);
+    for l in &links {
+        layer.keep_off_figure(*l);
     }
     let galley =
         |s: String, font: egui::FontId, color: Color32| painter.layout_no_wrap(s, font, color);
@@ -378,6 +378,6 @@ pub fn viewport_ui(
 pub struct Drawn {
     /// The viewport.
     pub rect: Rect,
-    /// The rects of the bipeds' links on the screen, which the corner texts keep off.
-    pub links: Vec<Rect>,
+    /// The bipeds' links on the screen, which the corner texts keep off.
+    pub links: Vec<room::Link>,
 }

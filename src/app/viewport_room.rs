@@ -81,9 +81,61 @@ pub fn line_reach(thickness: f32) -> f32 {
     JOINT_RADIUS_PX * thickness + 2.0
 }
 
-/// The screen rects of the five links of `pose` (each segment's bounds, grown by
-/// `reach` points), `screen` mapping world metres to the viewport's points.
-pub fn link_rects(pose: &Pose, screen: impl Fn([f64; 2]) -> Pos2, reach: f32) -> [Rect; 5] {
+/// One link as drawn on the screen: the segment from `a` to `b`, points, and how far
+/// its line and discs reach beyond it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Link {
+    /// One end, points.
+    pub a: Pos2,
+    /// The other end, points.
+    pub b: Pos2,
+    /// How far the drawing reaches beyond the segment, points.
+    pub reach: f32,
+}
+
+impl Link {
+    /// Whether the link, as drawn, may cover `rect`: the segment meets `rect` grown by
+    /// the reach (square at the corners, where the drawing is round: a little
+    /// cautious there). A link's bounding box would not do: zoomed in on the biped,
+    /// the thigh's box took in the HUD across the viewport, and its lines went.
+    pub fn covers(&self, rect: Rect) -> bool {
+        segment_meets_rect(self.a, self.b, rect.expand(self.reach))
+    }
+}
+
+/// Whether the segment from `a` to `b` meets `rect`, edges included (Liang-Barsky
+/// clipping of the segment to the rect).
+pub fn segment_meets_rect(a: Pos2, b: Pos2, rect: Rect) -> bool {
+    let d = b - a;
+    let (mut t0, mut t1) = (0.0f32, 1.0f32);
+    for (p, q) in [
+        (-d.x, a.x - rect.min.x),
+        (d.x, rect.max.x - a.x),
+        (-d.y, a.y - rect.min.y),
+        (d.y, rect.max.y - a.y),
+    ] {
+        if p == 0.0 {
+            if q < 0.0 {
+                return false;
+            }
+        } else {
+            let r = q / p;
+            if p < 0.0 {
+                t0 = t0.max(r);
+            } else {
+                t1 = t1.min(r);
+            }
+            if t0 > t1 {
+                return false;
+            }
+        }
+    }
+    true
+}
+
+/// The five links of `pose` on the screen, `screen` mapping world metres to the
+/// viewport's points, each drawn `reach` points beyond its segment.
+pub fn links(pose: &Pose, screen: impl Fn([f64; 2]) -> Pos2, reach: f32) -> [Link; 5] {
     let q = pose;
     [
         (q.stance_foot, q.stance_knee),
@@ -92,7 +144,11 @@ pub fn link_rects(pose: &Pose, screen: impl Fn([f64; 2]) -> Pos2, reach: f32) ->
         (q.hip, q.swing_knee),
         (q.swing_knee, q.swing_tip),
     ]
-    .map(|(a, b)| Rect::from_two_pos(screen(a), screen(b)).expand(reach))
+    .map(|(a, b)| Link {
+        a: screen(a),
+        b: screen(b),
+        reach,
+    })
 }
 
 /// The HUD's right margin, points.
@@ -221,9 +277,11 @@ mod tests {
         assert_eq!(hip_x(40.0, 100.0, SCALE, LINE, Some(wide_hud), None), 20.0);
     }
 
-    /// Each link's rect holds both its ends and the reach around them.
+    /// Each link runs between its joints on the screen and covers what its drawing
+    /// reaches; a text in the empty corner of a diagonal link's bounding box is clear
+    /// of it.
     #[test]
-    fn the_link_rects_hold_each_link_and_its_reach() {
+    fn the_links_cover_their_segments_and_reach_only() {
         let pose = Pose {
             stance_foot: [0.0, 0.0],
             stance_knee: [0.1, 0.45],
@@ -233,7 +291,7 @@ mod tests {
             swing_tip: [0.5, 0.05],
         };
         let screen = |p: [f64; 2]| Pos2::new(100.0 * p[0] as f32, 200.0 - 100.0 * p[1] as f32);
-        let rects = link_rects(&pose, screen, 5.0);
+        let links = links(&pose, screen, 5.0);
         let ends = [
             (pose.stance_foot, pose.stance_knee),
             (pose.stance_knee, pose.hip),
@@ -241,16 +299,52 @@ mod tests {
             (pose.hip, pose.swing_knee),
             (pose.swing_knee, pose.swing_tip),
         ];
-        for (r, (a, b)) in rects.iter().zip(ends) {
-            for p in [screen(a), screen(b)] {
-                assert!(r.shrink(4.9).contains(p), "{p:?} in {r:?}");
+        let dot = |p: Pos2| Rect::from_center_size(p, egui::Vec2::splat(1.0));
+        for (l, (a, b)) in links.iter().zip(ends) {
+            assert_eq!((l.a, l.b, l.reach), (screen(a), screen(b), 5.0));
+            // its ends and middle, and 4.9 points beside its middle
+            let mid = l.a + 0.5 * (l.b - l.a);
+            let normal = (l.b - l.a).normalized().rot90();
+            for p in [l.a, l.b, mid, mid + 4.9 * normal, mid - 4.9 * normal] {
+                assert!(
+                    l.covers(Rect::from_center_size(p, egui::Vec2::ZERO)),
+                    "{p:?}"
+                );
             }
+            // 8 points beside its middle, clear: a dot 1 point wide grown by the reach
+            // is a square 5.5 points each side, whose corner reaches 7.8 points
+            assert!(!l.covers(dot(mid + 8.0 * normal)), "{l:?}");
+            assert!(!l.covers(dot(mid - 8.0 * normal)), "{l:?}");
         }
-        // the torso's rect is the line from hip to head, 5 points each side
-        assert_eq!(
-            rects[2],
-            Rect::from_min_max(Pos2::new(15.0, 35.0), Pos2::new(25.0, 115.0))
-        );
+        // the torso: the line from (20, 110) to (20, 40), 5 points each side
+        assert!(links[2].covers(dot(Pos2::new(25.0, 40.0))));
+        assert!(!links[2].covers(dot(Pos2::new(26.0, 75.0))));
+        assert!(!links[2].covers(dot(Pos2::new(20.0, 31.0))));
+        // the swing thigh from (20, 110) to (40, 150): its box's far corner is clear
+        assert!(!links[3].covers(dot(Pos2::new(38.0, 113.0))));
+        assert!(Rect::from_two_pos(links[3].a, links[3].b).contains(Pos2::new(38.0, 113.0)));
+        // a segment through a rect with neither end in it, and one beside it
+        let r = Rect::from_min_max(Pos2::new(10.0, 10.0), Pos2::new(20.0, 20.0));
+        assert!(segment_meets_rect(
+            Pos2::new(0.0, 15.0),
+            Pos2::new(30.0, 15.0),
+            r
+        ));
+        assert!(!segment_meets_rect(
+            Pos2::new(0.0, 25.0),
+            Pos2::new(30.0, 25.0),
+            r
+        ));
+        assert!(!segment_meets_rect(
+            Pos2::new(0.0, 0.0),
+            Pos2::new(8.0, 30.0),
+            r
+        ));
+        assert!(segment_meets_rect(
+            Pos2::new(15.0, 15.0),
+            Pos2::new(15.0, 15.0),
+            r
+        ));
         assert_eq!(line_reach(1.0), JOINT_RADIUS_PX + 2.0);
         assert_eq!(line_reach(1.6), JOINT_RADIUS_PX * 1.6 + 2.0);
     }

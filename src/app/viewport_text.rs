@@ -7,6 +7,8 @@ use std::sync::Arc;
 
 use egui::{Color32, Galley, Painter, Pos2, Rect};
 
+use super::viewport_room::Link;
+
 /// What a text is, most important first: the order in which the layout places them.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
 pub enum TextRole {
@@ -69,7 +71,7 @@ pub struct TextLayer {
     reserved: Vec<Rect>,
     /// The figure's links, which the corner texts may not cover
     /// ([`TextRole::keeps_off_figure`]).
-    figure: Vec<Rect>,
+    figure: Vec<Link>,
 }
 
 impl TextLayer {
@@ -80,10 +82,10 @@ impl TextLayer {
         self.reserved.push(rect);
     }
 
-    /// Keeps the corner texts (HUD, legend, hint) off `rect`, one of the figure's
-    /// links: a HUD line that would cover it is left out, and every HUD line under it.
-    pub fn keep_off_figure(&mut self, rect: Rect) {
-        self.figure.push(rect);
+    /// Keeps the corner texts (HUD, legend, hint) off `link`, one of the figure's: a
+    /// HUD line that would cover it is left out, and every HUD line under it.
+    pub fn keep_off_figure(&mut self, link: Link) {
+        self.figure.push(link);
     }
 
     /// Adds `galley`, anchored at `at` by `align`, in `color`.
@@ -154,7 +156,7 @@ impl TextLayer {
             let item = &self.items[i];
             let r = item.rect();
             let clear_of_figure =
-                !item.role.keeps_off_figure() || self.figure.iter().all(|f| !f.intersects(r));
+                !item.role.keeps_off_figure() || self.figure.iter().all(|f| !f.covers(r));
             let fits = area.contains_rect(r)
                 && clear_of_figure
                 && kept.iter().all(|k| !k.expand(0.5).intersects(r));

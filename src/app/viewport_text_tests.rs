@@ -1,6 +1,7 @@
 //! Unit tests of `viewport_text`, and of the viewport's texts as the app draws them.
 
 use super::*;
+use crate::app::viewport_room::Link;
 
 fn galley(ctx: &egui::Context, text: &str) -> Arc<Galley> {
     ctx.fonts_mut(|f| {
@@ -103,8 +104,19 @@ fn the_corner_texts_give_way_to_the_figure() {
         let ctx = ui.ctx();
         let area = Rect::from_min_size(Pos2::ZERO, egui::vec2(300.0, 200.0));
         let mut layer = TextLayer::default();
+        // a link across the second line's place, and a long diagonal one whose box
+        // takes in every line but whose line passes under them
         let link = Rect::from_min_max(Pos2::new(140.0, 30.0), Pos2::new(160.0, 45.0));
-        layer.keep_off_figure(link);
+        layer.keep_off_figure(Link {
+            a: link.left_center(),
+            b: link.right_center(),
+            reach: 7.5,
+        });
+        layer.keep_off_figure(Link {
+            a: Pos2::new(0.0, 0.0),
+            b: Pos2::new(300.0, 400.0),
+            reach: 8.5,
+        });
         for (k, line) in ["t 1.000 s", "stance leg A", "e0 +0.001°"]
             .iter()
             .enumerate()
@@ -148,7 +160,7 @@ fn painted_texts(
     scale: f32,
     lanes: bool,
     failure: bool,
-) -> (Rect, Vec<(String, Rect)>, Vec<Rect>) {
+) -> (Rect, Vec<(String, Rect)>, Vec<Link>) {
     let size = egui::vec2(0.7 * window[0], 0.45 * window[1]) / scale;
     painted_in(size, scale, lanes, failure)
 }
@@ -159,7 +171,7 @@ fn painted_in(
     scale: f32,
     lanes: bool,
     failure: bool,
-) -> (Rect, Vec<(String, Rect)>, Vec<Rect>) {
+) -> (Rect, Vec<(String, Rect)>, Vec<Link>) {
     use crate::render::{Companion, ViewControl};
     use crate::sim::model::BipedModel;
     let sample = crate::app::test_sample(2.0);
@@ -317,8 +329,7 @@ fn the_corner_texts_keep_off_the_figure() {
             // frames it up to the head, for the ground's labels)
             for l in &links[..5] {
                 assert!(
-                    area.x_range().contains(l.left() + 8.0)
-                        && area.x_range().contains(l.right() - 8.0),
+                    area.x_range().contains(l.a.x) && area.x_range().contains(l.b.x),
                     "{what}: {l:?} beyond {area:?}"
                 );
             }
@@ -338,7 +349,7 @@ fn the_corner_texts_keep_off_the_figure() {
             };
             for (t, r) in named.iter().filter(|(t, _)| corner(t)) {
                 for l in &links {
-                    assert!(!r.intersects(*l), "{what}: {t:?} at {r:?} over {l:?}");
+                    assert!(!l.covers(*r), "{what}: {t:?} at {r:?} over {l:?}");
                 }
             }
             assert!(
