@@ -89,19 +89,19 @@ pub(crate) fn compare(args: CompareArgs) -> Result<ExitCode> {
         let csv = match &args.csv_dir {
             Some(dir) => {
                 let file = export::AtomicFile::create(&dir.join(format!("{label}.csv")))?;
-                let adaptive = config.controller.kind == sim::ControllerKind::Adaptive;
-                Some(export::CsvSink::with_all_columns(
-                    file,
-                    args.effort,
-                    false,
-                    adaptive,
-                )?)
+                let columns = export::Columns {
+                    effort: args.effort,
+                    feasibility: false,
+                    estimates: config.controller.kind == sim::ControllerKind::Adaptive,
+                    hardware: config.controller.is_sampled(),
+                };
+                Some(export::CsvSink::with(file, columns)?)
             }
             None => None,
         };
         sinks.push(CompareSink {
             csv,
-            stats: sim::RunStats::default(),
+            stats: sim::RunStats::for_config(config),
         });
     }
     let ends = sim::run_in_lock_step_streaming(&valid, &mut sinks).context("writing the CSVs")?;

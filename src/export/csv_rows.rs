@@ -26,13 +26,13 @@ pub fn csv_header() -> Vec<String> {
 }
 
 /// The values of one CSV row, in [`csv_header`] order (then the effort columns).
-fn row_values(
-    s: &Sample,
-    effort: bool,
-    feasibility: bool,
-    estimates: bool,
-    mut put: impl FnMut(f64),
-) {
+fn row_values(s: &Sample, columns: Columns, mut put: impl FnMut(f64)) {
+    let Columns {
+        effort,
+        feasibility,
+        estimates,
+        hardware,
+    } = columns;
     put(s.t_s);
     for v in [
         &s.q,
@@ -68,6 +68,43 @@ fn row_values(
     if estimates {
         s.estimate.iter().for_each(|&x| put(x));
     }
+    if hardware {
+        match &s.hardware {
+            Some(h) => {
+                for v in [&h.q_meas, &h.q_dot_est, &h.tau_cmd] {
+                    v.iter().for_each(|&x| put(x));
+                }
+            }
+            None => (0..3 * N).for_each(|_| put(f64::NAN)),
+        }
+    }
+}
+
+/// Which optional column groups a CSV has, after the [`csv_header`] ones and in this
+/// order.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct Columns {
+    /// The [`effort_header`] columns (`--effort`).
+    pub effort: bool,
+    /// The [`FEASIBILITY_HEADER`] columns (`--feasibility`).
+    pub feasibility: bool,
+    /// The [`estimate_header`] columns (an adaptive run).
+    pub estimates: bool,
+    /// The [`hardware_header`] columns (a sampled controller's run).
+    pub hardware: bool,
+}
+
+/// Extra columns of a sampled controller's run ([`crate::sim::sampled`]):
+/// `q_meas0..4` (the measured angles of the latest control instant, rad),
+/// `qdot_est0..4` (the rates the law read there, rad/s) and `tau_cmd0..4` (the law's
+/// held command acting now, before the torque limit, N·m); `tau0..4` stays the torque
+/// the joints get.
+pub fn hardware_header() -> Vec<String> {
+    let mut h = Vec::new();
+    for prefix in ["q_meas", "qdot_est", "tau_cmd"] {
+        h.extend((0..N).map(|i| format!("{prefix}{i}")));
+    }
+    h
 }
 
 /// Extra columns of an adaptive run: the estimate p̂ of each link parameter,
@@ -83,7 +120,7 @@ pub fn estimate_header() -> Vec<String> {
 /// One CSV row of a sample, full double precision (shortest round-trip form).
 pub fn csv_row(s: &Sample) -> Vec<String> {
     let mut r = Vec::with_capacity(2 + 8 * N);
-    row_values(s, false, false, false, |x| r.push(x.to_string()));
+    row_values(s, Columns::default(), |x| r.push(x.to_string()));
     r.insert(1, s.step.to_string());
     r
 }
@@ -93,9 +130,7 @@ pub fn csv_row(s: &Sample) -> Vec<String> {
 /// `--csv`. Rows are exactly those of [`csv_bytes_with`].
 pub struct CsvSink<W: Write> {
     out: csv::Writer<W>,
-    effort: bool,
-    feasibility: bool,
-    estimates: bool,
+    columns: Columns,
     field: String,
     record: csv::ByteRecord,
 }
@@ -113,23 +148,21 @@ impl<W: Write> CsvSink<W> {
         Self::with_all_columns(out, effort, feasibility, false)
     }
 
-    /// [`Self::with_columns`], then the [`estimate_header`] ones when `estimates` (an
-    /// adaptive run).
-    pub fn with_all_columns(
-        out: W,
-        effort: bool,
-        feasibility: bool,
-        estimates: bool,
-    ) -> std::io::Result<Self> {
+    /// [`Self::with_all_columns`], then the [`hardware_header`] ones when
+    /// `columns.hardware` (a sampled controller's run).
+    pub fn with(out: W, columns: Columns) -> std::io::Result<Self> {
         let mut header = csv_header();
-        if effort {
+        if columns.effort {
             header.extend(effort_header());
         }
-        if feasibility {
+        if columns.feasibility {
             header.extend(FEASIBILITY_HEADER.iter().map(|s| s.to_string()));
         }
-        if estimates {
+        if columns.estimates {
             header.extend(estimate_header());
+        }
+        if columns.hardware {
+            header.extend(hardware_header());
         }
         // every field is a column name or a number: none needs quotes, so the writer
         // need not look for what would
@@ -139,12 +172,29 @@ impl<W: Write> CsvSink<W> {
         out.write_record(&header)?;
         Ok(Self {
             out,
-            effort,
-            feasibility,
-            estimates,
+            columns,
             field: String::with_capacity(32),
             record: csv::ByteRecord::new(),
         })
+    }
+
+    /// [`Self::with_columns`], then the [`estimate_header`] ones when `estimates` (an
+    /// adaptive run).
+    pub fn with_all_columns(
+        out: W,
+        effort: bool,
+        feasibility: bool,
+        estimates: bool,
+    ) -> std::io::Result<Self> {
+        Self::with(
+            out,
+            Columns {
+                effort,
+                feasibility,
+                estimates,
+                hardware: false,
+            },
+        )
     }
 
     /// The writer, flushed.
@@ -160,7 +210,7 @@ impl<W: Write> SampleSink for CsvSink<W> {
         let (record, field) = (&mut self.record, &mut self.field);
         record.clear();
         let mut k = 0;
-        row_values(s, self.effort, self.feasibility, self.estimates, |x| {
+        row_values(s, self.columns, |x| {
             field.clear();
             let _ = write!(field, "{x}");
             record.push_field(field.as_bytes());
@@ -211,7 +261,12 @@ pub fn write_csv(path: &Path, samples: &[Sample]) -> Result<()> {
 /// Writes the CSV of a run to `path`, atomically, with the estimate columns of an
 /// adaptive run when `estimates` ([`estimate_header`]).
 pub fn write_run_csv(path: &Path, samples: &[Sample], estimates: bool) -> Result<()> {
-    let mut sink = CsvSink::with_all_columns(Vec::new(), false, false, estimates)?;
+    let columns = Columns {
+        estimates,
+        hardware: samples.first().is_some_and(|s| s.hardware.is_some()),
+        ..Columns::default()
+    };
+    let mut sink = CsvSink::with(Vec::new(), columns)?;
     for s in samples {
         sink.on_sample(s)?;
     }

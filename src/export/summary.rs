@@ -50,8 +50,50 @@ pub struct Summary {
     /// (adaptive runs only).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub adaptive: Option<crate::sim::estimates::EstimateReport>,
+    /// The controller on a computer: its clock, sensors and actuators, and what the run
+    /// asked of the motors (sampled runs only; [`crate::sim::sampled`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub hardware: Option<HardwareReport>,
     /// The parameters used.
     pub config: Config,
+}
+
+/// The hardware part of a summary: the clock, the sensors and the actuators the run
+/// had, and the motor figures ([`crate::sim::hardware_stats`]).
+#[derive(Clone, Debug, Serialize)]
+pub struct HardwareReport {
+    /// The controller's rate, Hz.
+    pub rate_hz: f64,
+    /// Its delay, s.
+    pub delay_s: f64,
+    /// Integrator steps per control period.
+    pub period_steps: u64,
+    /// The sensors.
+    pub sensors: crate::sim::SensorParams,
+    /// The actuators (limits, bandwidth, rotor, envelope).
+    pub actuators: crate::sim::ActuatorParams,
+    /// Whether the controller's model includes the rotors.
+    pub knows_rotor: bool,
+    /// Per joint: peaks, RMS torque, positive work per step, samples beyond the
+    /// envelope.
+    #[serde(flatten)]
+    pub figures: crate::sim::hardware_stats::HardwareFigures,
+}
+
+impl HardwareReport {
+    /// The report of a sampled run's statistics (None for a continuous run).
+    pub fn of(config: &Config, stats: &RunStats, dt_s: f64) -> Option<Self> {
+        let c = &config.controller;
+        c.is_sampled().then(|| Self {
+            rate_hz: c.rate_hz,
+            delay_s: c.delay_s,
+            period_steps: (1.0 / (c.rate_hz * dt_s)).round() as u64,
+            sensors: config.sensors,
+            actuators: config.actuators,
+            knows_rotor: c.knows_rotor,
+            figures: stats.hardware.figures(),
+        })
+    }
 }
 
 /// The feasibility part of a summary: how often, and how badly, a flat foot on that
@@ -96,7 +138,7 @@ impl FeasibilityReport {
 impl Summary {
     /// Builds the summary of a run kept in memory.
     pub fn new(config: &Config, out: &RunOutput) -> Self {
-        let mut stats = RunStats::default();
+        let mut stats = RunStats::for_config(config);
         for s in &out.samples {
             let _ = stats.on_sample(s);
         }
@@ -135,6 +177,7 @@ impl Summary {
                 }
                 _ => None,
             },
+            hardware: HardwareReport::of(config, stats, dt_s),
             config: config.clone(),
         }
     }
@@ -163,19 +206,17 @@ pub fn run_to_files_with(
     effort: bool,
     feasibility: bool,
 ) -> Result<(RunStats, crate::sim::RunEnd)> {
-    let mut stats = RunStats::judging(valid.config().feasibility);
+    let mut stats = RunStats::for_config(valid.config());
     match csv {
         Some(path) => {
             let file = AtomicFile::create(path)?;
-            let mut sink = (
-                CsvSink::with_all_columns(
-                    file,
-                    effort,
-                    feasibility,
-                    valid.config().controller.kind == ControllerKind::Adaptive,
-                )?,
-                &mut stats,
-            );
+            let columns = super::Columns {
+                effort,
+                feasibility,
+                estimates: valid.config().controller.kind == ControllerKind::Adaptive,
+                hardware: valid.config().controller.is_sampled(),
+            };
+            let mut sink = (CsvSink::with(file, columns)?, &mut stats);
             let end = crate::sim::run_streaming(valid, &mut sink)
                 .with_context(|| format!("writing CSV {}", path.display()))?;
             let (csv_sink, _) = sink;

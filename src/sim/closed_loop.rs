@@ -11,7 +11,7 @@
 //! disturbance, and one LDLᵀ solve of the residual otherwise. Any other case takes
 //! the general path D θ̈ = T_qθᵀ τ_applied − (C θ̇ + G). Both are tested equal.
 
-use nalgebra::Vector5;
+use nalgebra::{Matrix5, Vector5};
 
 use super::controller::{Command, ControllerKind, ControllerParams, adaptive};
 use super::coords;
@@ -63,8 +63,13 @@ pub struct ClosedLoop {
     disturbance: DisturbanceParams,
     /// Plant mismatch and friction.
     pub plant_params: PlantParams,
-    /// Actuator limits.
+    /// Actuator limits (change them with [`Self::set_actuators`], which keeps the
+    /// rotors' matrix right).
     pub actuators: ActuatorParams,
+    /// The motors' reflected rotor inertia in θ ([`ActuatorParams::rotor_mass_matrix`]),
+    /// added to the plant's D (and to the controller model's with
+    /// `controller.knows_rotor`).
+    rotor: Option<Matrix5<f64>>,
     /// The last two (t, A sin ωt) of the disturbance: RK4's stages meet each time twice.
     wave_memo: std::cell::Cell<[(f64, f64); 2]>,
 }
@@ -114,7 +119,8 @@ impl ClosedLoop {
         plant_params: PlantParams,
         actuators: ActuatorParams,
     ) -> Self {
-        let plant_is_model = plant.same_as(&controller_model);
+        let rotor = actuators.rotor_mass_matrix();
+        let plant_is_model = plant.same_as(&controller_model) && rotor.is_none();
         Self {
             controller_model,
             plant,
@@ -123,6 +129,7 @@ impl ClosedLoop {
             disturbance,
             plant_params,
             actuators,
+            rotor,
             wave_memo: std::cell::Cell::new([(f64::NAN, 0.0); 2]),
         }
     }
@@ -159,9 +166,114 @@ impl ClosedLoop {
 
     /// Replaces the controller's model and the plant.
     pub fn set_models(&mut self, controller_model: BipedModel, plant: BipedModel) {
-        self.plant_is_model = plant.same_as(&controller_model);
+        self.plant_is_model = plant.same_as(&controller_model) && self.rotor.is_none();
         self.controller_model = controller_model;
         self.plant = plant;
+    }
+
+    /// Replaces the actuators (and the rotors' matrix that follows from them).
+    pub fn set_actuators(&mut self, actuators: ActuatorParams) {
+        self.actuators = actuators;
+        self.rotor = actuators.rotor_mass_matrix();
+        self.plant_is_model = self.plant.same_as(&self.controller_model) && self.rotor.is_none();
+    }
+
+    /// The plant's D and C θ̇ + G, the rotors' inertia added to D.
+    #[inline]
+    fn plant_terms(&self, sin: &[f64; N], cos: &[f64; N], theta_dot: &[f64; N]) -> EomTerms {
+        let mut terms = self.plant.eom_terms_from_trig(sin, cos, theta_dot);
+        if let Some(rotor) = &self.rotor {
+            terms.mass_matrix += rotor;
+        }
+        terms
+    }
+
+    /// The controller model's D and C θ̇ + G, with the rotors' inertia where the
+    /// controller knows it.
+    #[inline]
+    fn model_terms(&self, sin: &[f64; N], cos: &[f64; N], theta_dot: &[f64; N]) -> EomTerms {
+        let mut terms = self
+            .controller_model
+            .eom_terms_from_trig(sin, cos, theta_dot);
+        if self.controller.knows_rotor
+            && let Some(rotor) = &self.rotor
+        {
+            terms.mass_matrix += rotor;
+        }
+        terms
+    }
+
+    /// The law alone at a measured state (q_m, q̇_est) with reference `r`: its command,
+    /// its torque before the actuators, and the adaptive law's p̂̇ (zero for the
+    /// others). What a sampled controller computes at an instant ([`super::sampled`]).
+    // (q_m, q̇_est, ∫e, p̂, ref) => command, τ, p̂̇
+    pub fn control_at(
+        &self,
+        r: &Reference,
+        q: &[f64; N],
+        q_dot: &[f64; N],
+        e_int: &[f64; N],
+        estimate: &[f64; NUM_PARAMS],
+    ) -> (Command, [f64; N], [f64; NUM_PARAMS]) {
+        let theta = coords::theta_from_q(q);
+        let theta_dot = coords::theta_from_q(q_dot);
+        let mut sin = [0.0; N];
+        let mut cos = [0.0; N];
+        for j in 0..N {
+            (sin[j], cos[j]) = theta[j].sin_cos();
+        }
+        if self.controller.kind == ControllerKind::Adaptive {
+            adaptive::control(
+                &self.controller,
+                &self.controller_model,
+                estimate,
+                &sin,
+                &cos,
+                &theta_dot,
+                q,
+                q_dot,
+                r,
+            )
+        } else {
+            let terms = self.model_terms(&sin, &cos, &theta_dot);
+            let (command, tau) = control_torque(&self.controller, &terms, q, q_dot, e_int, r);
+            (command, tau, [0.0; NUM_PARAMS])
+        }
+    }
+
+    /// The plant at one state under a given applied torque (a sampled controller's
+    /// held command, or its actuators' lagged torque): disturbance, friction, D and
+    /// C θ̇ + G; `command` and `saturated` are recorded as given.
+    // (t, q, q̇, τ_applied) => τ_dist, τ_f, D, Cθ̇ + G
+    #[inline]
+    pub fn evaluate_applied(
+        &self,
+        t_s: f64,
+        q: &[f64; N],
+        q_dot: &[f64; N],
+        tau: [f64; N],
+        saturated: [bool; N],
+        command: Command,
+    ) -> Evaluation {
+        let theta = coords::theta_from_q(q);
+        let theta_dot = coords::theta_from_q(q_dot);
+        let mut sin = [0.0; N];
+        let mut cos = [0.0; N];
+        for j in 0..N {
+            (sin[j], cos[j]) = theta[j].sin_cos();
+        }
+        Evaluation {
+            command,
+            tau,
+            saturated,
+            friction: self.plant_params.friction(q_dot),
+            disturbance: self.disturbance_at(t_s, q_dot),
+            plant: self.plant_terms(&sin, &cos, &theta_dot),
+            sin,
+            cos,
+            theta_dot,
+            estimate_rate: [0.0; NUM_PARAMS],
+        }
     }
 
     /// Whether one D, C θ̇ + G evaluation serves controller and plant.
@@ -225,17 +337,15 @@ impl ClosedLoop {
                 q_dot,
                 r,
             );
-            let plant = self.plant.eom_terms_from_trig(&sin, &cos, &theta_dot);
+            let plant = self.plant_terms(&sin, &cos, &theta_dot);
             (command, tau, rate, plant)
         } else {
-            let model_terms = self
-                .controller_model
-                .eom_terms_from_trig(&sin, &cos, &theta_dot);
+            let model_terms = self.model_terms(&sin, &cos, &theta_dot);
             let (command, tau) = control_torque(&self.controller, &model_terms, q, q_dot, e_int, r);
             let plant = if self.plant_is_model {
                 model_terms
             } else {
-                self.plant.eom_terms_from_trig(&sin, &cos, &theta_dot)
+                self.plant_terms(&sin, &cos, &theta_dot)
             };
             (command, tau, [0.0; NUM_PARAMS], plant)
         };

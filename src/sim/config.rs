@@ -20,6 +20,8 @@ use super::model::ModelParams;
 use super::params::{SimParams, substeps_per_step};
 use super::plant::{ActuatorParams, PlantParams};
 use super::reference_table::ReferenceTable;
+use super::sampled::SampledSpec;
+use super::sensors::SensorParams;
 
 /// One parameter struct per concern.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -42,6 +44,10 @@ pub struct Config {
     /// The foot and the ground, for the feasibility checks (they do not change the
     /// motion).
     pub feasibility: FeasibilityParams,
+    /// What a sampled controller measures (default: the exact state;
+    /// [`super::sensors`]).
+    #[serde(skip_serializing_if = "SensorParams::is_exact")]
+    pub sensors: SensorParams,
 }
 
 /// The presets shipped in `assets/presets/`, by name.
@@ -128,13 +134,23 @@ impl Config {
         self.disturbance.validate()?;
         self.feasibility.validate()?;
         self.simulation.validate(gait.period())?;
+        let sampled = self.sampled_spec(gait.period())?;
         Ok(ValidConfig {
+            sampled,
             config: self.clone(),
             model,
             gait,
             plant,
             reference: OnceLock::new(),
         })
+    }
+
+    /// The sampled controller's clock at this configuration's dt (None: continuous),
+    /// or the key that does not fit.
+    fn sampled_spec(&self, step_period_s: f64) -> Result<Option<SampledSpec>, ParamError> {
+        let dt = self.simulation.dt_s;
+        let actual = step_period_s / substeps_per_step(step_period_s, dt) as f64;
+        SampledSpec::new(&self.controller, &self.sensors, &self.actuators, actual, dt)
     }
 
     /// This configuration walking the measured gait `table`: `gait.source =
@@ -297,6 +313,8 @@ fn locate_field(src: &str, field: &str) -> Option<usize> {
 #[derive(Clone, Debug)]
 pub struct ValidConfig {
     config: Config,
+    /// The sampled controller's clock (None: continuous).
+    sampled: Option<SampledSpec>,
     model: BipedModel,
     gait: Gait,
     plant: BipedModel,
@@ -344,6 +362,11 @@ impl ValidConfig {
     /// The parameters.
     pub fn config(&self) -> &Config {
         &self.config
+    }
+
+    /// The sampled controller's clock, sensors and lag (None: the continuous law).
+    pub fn sampled(&self) -> Option<&SampledSpec> {
+        self.sampled.as_ref()
     }
 
     /// The controller's model (Table II unless edited).
@@ -415,6 +438,7 @@ impl ValidConfig {
         config.disturbance.validate()?;
         config.feasibility.validate()?;
         config.simulation.validate(gait.period())?;
+        let sampled = config.sampled_spec(gait.period())?;
         let reference = OnceLock::new();
         if same_gait
             && config.simulation.dt_s == self.config.simulation.dt_s
@@ -423,6 +447,7 @@ impl ValidConfig {
             let _ = reference.set(Arc::clone(table));
         }
         Ok(ValidConfig {
+            sampled,
             config,
             model,
             gait,
@@ -436,6 +461,9 @@ impl ValidConfig {
     pub fn with_simulation(&self, simulation: SimParams) -> Result<Self, ParamError> {
         simulation.validate(self.gait.period())?;
         let mut valid = self.clone();
+        let mut config = self.config.clone();
+        config.simulation = simulation;
+        valid.sampled = config.sampled_spec(self.gait.period())?;
         if simulation.dt_s != self.config.simulation.dt_s {
             // another dt has other stage times
             valid.reference = OnceLock::new();

@@ -109,7 +109,39 @@ pub struct ControllerParams {
     /// Adaptive law: the upper bound of each estimate, as a multiple of the model's
     /// value (default 5; 1 ≤ ratio ≤ 1000).
     pub estimate_max_ratio: f64,
+    /// The controller's sample rate, Hz (default 0: continuous, the paper's
+    /// idealization, the law evaluated at every integrator stage). With a rate the law
+    /// runs on a clock ([`super::sampled`]): once per period T_s = 1 / rate_hz, a whole
+    /// multiple of `simulation.dt_s`, its torque held between instants.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub rate_hz: f64,
+    /// The delay from a control instant to its torque, s (default 0): τ_k acts from
+    /// t_k + delay until t_{k+1} + delay. A whole multiple of `simulation.dt_s`, at most
+    /// 0.1 s; needs `rate_hz`.
+    #[serde(skip_serializing_if = "is_zero")]
+    pub delay_s: f64,
+    /// Whether the controller's model includes the motors' reflected rotor inertia
+    /// N² J_r (`actuators.rotor_inertia_kgm2`; default false: the model is Table II's
+    /// alone). The adaptive law's regressor has no rotor term and ignores it.
+    #[serde(skip_serializing_if = "is_false")]
+    pub knows_rotor: bool,
 }
+
+/// Skips a default 0 when a configuration is written (so that files and summaries
+/// without the sampled controller's keys stay as they were).
+pub(crate) fn is_zero(x: &f64) -> bool {
+    *x == 0.0
+}
+
+/// Skips a default `false` when a configuration is written.
+pub(crate) fn is_false(b: &bool) -> bool {
+    !*b
+}
+
+/// The longest controller delay accepted, s.
+pub const MAX_DELAY_S: f64 = 0.1;
+/// The highest controller rate accepted, Hz (a period of 1 µs).
+pub const MAX_RATE_HZ: f64 = 1e6;
 
 /// `adaptation_gain = 2.0` or `adaptation_gain = [..15 values..]`.
 fn one_or_many<'de, D: Deserializer<'de>>(d: D) -> Result<[f64; NUM_PARAMS], D::Error> {
@@ -140,6 +172,9 @@ impl Default for ControllerParams {
             robust_k: [0.0; N],
             estimate_min_ratio: 0.2,
             estimate_max_ratio: 5.0,
+            rate_hz: 0.0,
+            delay_s: 0.0,
+            knows_rotor: false,
         }
     }
 }
@@ -176,7 +211,37 @@ impl ControllerParams {
                 )?;
             }
         }
-        adaptive::validate_bounds(self.estimate_min_ratio, self.estimate_max_ratio)
+        adaptive::validate_bounds(self.estimate_min_ratio, self.estimate_max_ratio)?;
+        self.validate_clock()
+    }
+
+    /// Checks the rate and the delay on their own (their fit to dt is checked with
+    /// the simulation's parameters, [`super::sampled::SampledSpec::new`]).
+    fn validate_clock(&self) -> Result<(), ParamError> {
+        Range::between(0.0, MAX_RATE_HZ).in_unit("Hz").check(
+            "controller.rate_hz",
+            self.rate_hz,
+            "0 for the continuous controller",
+        )?;
+        Range::between(0.0, MAX_DELAY_S).in_unit("s").check(
+            "controller.delay_s",
+            self.delay_s,
+            "",
+        )?;
+        if self.delay_s > 0.0 && self.rate_hz == 0.0 {
+            return Err(ParamError::inconsistent(
+                "controller.delay_s",
+                "controller.rate_hz",
+                "a delay needs a sampled controller: set controller.rate_hz (for example \
+                 1000), or delay_s = 0",
+            ));
+        }
+        Ok(())
+    }
+
+    /// Whether the law runs on a clock (`rate_hz > 0`).
+    pub fn is_sampled(&self) -> bool {
+        self.rate_hz > 0.0
     }
 }
 

@@ -84,13 +84,28 @@ pub enum SimError {
         /// The failure, as any law's run reports it.
         failure: Box<SimError>,
     },
+    /// A failure of a run under a sampled controller ([`super::sampled`]): the
+    /// failure itself, and the clock as what to change first.
+    #[error(
+        "{failure}; the controller runs at {rate_hz} Hz with a {delay_s} s delay: raise \
+         controller.rate_hz or lower controller.delay_s (or set rate_hz = 0 for the paper's \
+         continuous law)"
+    )]
+    Sampled {
+        /// The controller's rate, Hz.
+        rate_hz: f64,
+        /// Its delay, s.
+        delay_s: f64,
+        /// The failure, as a continuous law's run reports it.
+        failure: Box<SimError>,
+    },
 }
 
 impl SimError {
     /// The failure itself, whichever law's advice wraps it.
     pub fn root(&self) -> &SimError {
         match self {
-            Self::Adaptive { failure } => failure.root(),
+            Self::Adaptive { failure } | Self::Sampled { failure, .. } => failure.root(),
             other => other,
         }
     }

@@ -196,6 +196,21 @@ pub const KEYS: &[KeyDoc] = &[
         "adaptive law: upper bound of each estimate, × the model's value, in [1, 1000]",
     ),
     key(
+        "controller.rate_hz",
+        "Hz",
+        "sampled controller: the law's rate, its period 1/rate a whole multiple of dt (0: continuous, the paper's)",
+    ),
+    key(
+        "controller.delay_s",
+        "s",
+        "sampled controller: τ_k acts from t_k + delay to t_{k+1} + delay; a multiple of dt, at most 0.1",
+    ),
+    key(
+        "controller.knows_rotor",
+        "",
+        "whether the controller's model includes the rotors' reflected inertia N² J_r",
+    ),
+    key(
         "disturbance.enabled",
         "",
         "whether the disturbance of eq. (50) acts",
@@ -269,12 +284,62 @@ pub const KEYS: &[KeyDoc] = &[
         "torque limit per joint (inf: none); the applied torque is clamped",
     ),
     key(
+        "actuators.bandwidth_hz",
+        "Hz",
+        "sampled controller: first-order torque lag τ̇_a = 2π f_a (τ_in − τ_a) of every joint (0: instantaneous)",
+    ),
+    key(
+        "actuators.gear_ratio",
+        "",
+        "gear ratio N per joint: the rotor's inertia reflects as N² J_r",
+    ),
+    key(
+        "actuators.rotor_inertia_kgm2",
+        "kg·m²",
+        "rotor inertia J_r per joint; N² J_r adds to the joint's diagonal of D_q in the plant",
+    ),
+    key(
+        "actuators.max_speed_radps",
+        "rad/s",
+        "motor envelope: highest joint speed per joint (inf: none; checks only)",
+    ),
+    key(
+        "actuators.continuous_torque_nm",
+        "N·m",
+        "motor envelope: continuous joint torque per joint (inf: none; checks only)",
+    ),
+    key(
         "feasibility.friction_coefficient",
         "",
         "friction coefficient μ between sole and ground",
     ),
     key("feasibility.heel_m", "m", "heel distance behind the ankle"),
     key("feasibility.toe_m", "m", "toe distance ahead of the ankle"),
+    key(
+        "sensors.encoder_counts_per_rev",
+        "",
+        "sampled controller: encoder counts per revolution; angles rounded to 2π/counts (0: exact)",
+    ),
+    key(
+        "sensors.noise_deg",
+        "deg",
+        "sampled controller: standard deviation of the Gaussian noise on each measured angle",
+    ),
+    key(
+        "sensors.seed",
+        "",
+        "seed of the measurement noise: the same seed, the same run",
+    ),
+    key(
+        "sensors.velocity",
+        "",
+        "\"exact\" (the true q̇) or \"difference\" ((q_m,k − q_m,k−1)/T_s through the filter)",
+    ),
+    key(
+        "sensors.velocity_cutoff_hz",
+        "Hz",
+        "cutoff of the first-order filter on differenced rates, at most rate_hz/2 (0: no filter)",
+    ),
 ];
 
 /// The documentation of `key`, if it is one.

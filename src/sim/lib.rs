@@ -89,6 +89,7 @@ pub mod feasibility;
 pub mod gait;
 pub mod gait_check;
 mod gait_tolerances;
+pub mod hardware_stats;
 pub mod integrator;
 pub mod keys;
 mod leg_ik;
@@ -104,6 +105,8 @@ mod reference;
 pub mod reference_table;
 pub mod regressor;
 pub mod run;
+pub mod sampled;
+pub mod sensors;
 mod state;
 mod walking;
 
@@ -123,5 +126,7 @@ pub use run::{
     Recorder, RunEnd, RunOutput, RunStats, SampleSink, run, run_in_lock_step_streaming,
     run_streaming,
 };
+pub use sampled::{HardwareSample, SampledSpec};
+pub use sensors::{SensorParams, VelocityEstimate};
 pub use state::{Sample, SimState, StepEnd};
 pub use walking::Simulation;

@@ -163,9 +163,21 @@ pub struct RunStats {
     pub last: Option<Sample>,
     /// The state at the end of each completed step.
     pub step_ends: Vec<StepEnd>,
+    /// What a sampled run asks of its motors (samples of a sampled run only; judged
+    /// against the default envelope unless set, [`Self::for_config`]).
+    pub hardware: super::hardware_stats::HardwareStats,
 }
 
 impl RunStats {
+    /// Statistics judged against a configuration's foot and motor envelope.
+    pub fn for_config(config: &super::Config) -> Self {
+        Self {
+            feasibility_params: config.feasibility,
+            hardware: super::hardware_stats::HardwareStats::new(config.actuators),
+            ..Self::default()
+        }
+    }
+
     /// Statistics whose feasibility is judged against `feasibility` (the default
     /// judges against the default foot).
     pub fn judging(feasibility: FeasibilityParams) -> Self {
@@ -181,6 +193,9 @@ impl SampleSink for RunStats {
         self.metrics.add(s);
         self.feasibility
             .add(&s.ground_reaction(), s.t_s, &self.feasibility_params);
+        if s.hardware.is_some() {
+            self.hardware.add(s);
+        }
         if self.first.is_none() {
             self.first = Some(*s);
         }

@@ -86,6 +86,10 @@ pub struct Sample {
     pub cop_x_m: f64,
     /// The adaptive law's estimate p̂ ([`SimState::estimate`]).
     pub estimate: [f64; NUM_PARAMS],
+    /// A sampled controller's measurement and command (None: the continuous law;
+    /// [`super::sampled`]). `tau` is then the torque the joints get: the held
+    /// command after the limit, or the actuators' lagged torque.
+    pub hardware: Option<super::sampled::HardwareSample>,
 }
 
 impl Sample {

@@ -29,6 +29,7 @@ use super::params::{SimParams, substeps_per_step};
 use super::plant::{ActuatorParams, PlantParams};
 use super::reference_table::ReferenceTable;
 use super::regressor;
+use super::sampled::SampledLoop;
 use super::state::{SimState, StepEnd};
 
 mod sample;
@@ -62,6 +63,9 @@ pub struct Simulation {
     substeps_per_step: usize,
     pending: Option<Pending>,
     current: Current,
+    /// The controller on a clock, its sensors and actuators (None: the paper's
+    /// continuous law; [`super::sampled`]).
+    sampled: Option<SampledLoop>,
 }
 
 impl Simulation {
@@ -102,8 +106,19 @@ impl Simulation {
                 ev: Evaluation::placeholder(),
                 q_ddot: Ok([0.0; N]),
             },
+            sampled: valid.sampled().map(|spec| SampledLoop::new(*spec)),
         };
         sim.refresh();
+        // τ_a(0) = τ_in(0): the actuators start at the first command
+        if let Some(lag) = sim.sampled.as_ref().map(SampledLoop::lag_rate)
+            && lag > 0.0
+        {
+            let (tau_in, _) = sim.held_input();
+            if let Some(hw) = sim.sampled.as_mut() {
+                hw.set_actuator_torque(tau_in);
+            }
+            sim.refresh();
+        }
         sim
     }
 
@@ -114,6 +129,10 @@ impl Simulation {
 
     /// Re-evaluates the closed loop at the current state (after any change).
     fn refresh(&mut self) {
+        if self.sampled.is_some() {
+            self.refresh_sampled();
+            return;
+        }
         let s = &self.state;
         let half_index = 2 * s.substep;
         let r = self.reference.at(half_index);
@@ -125,7 +144,51 @@ impl Simulation {
         self.current.q_ddot = self.lp.accelerations(&self.current.ev);
     }
 
+    /// [`Self::refresh`] for a sampled controller: the law at the current tick when it
+    /// is a control instant (kept as the preview that the next step commits), and the
+    /// plant under the torque that acts now.
+    fn refresh_sampled(&mut self) {
+        let s = self.state;
+        let r = self.reference.at(2 * s.substep);
+        let t = self.time();
+        let lp = &self.lp;
+        let Some(hw) = self.sampled.as_mut() else {
+            return;
+        };
+        let preview = hw
+            .instant_due()
+            .then(|| hw.compute_instant(lp, &r, &s.q, &s.q_dot, &s.error_integral, &s.estimate));
+        hw.set_preview(preview);
+        let command = hw
+            .latest()
+            .map_or(Evaluation::placeholder().command, |p| p.command);
+        let lag = hw.lag_rate() > 0.0;
+        let actuator_torque = hw.actuator_torque();
+        let (tau_in, saturated) = self.held_input();
+        let applied = if lag { actuator_torque } else { tau_in };
+        self.current.ev = self
+            .lp
+            .evaluate_applied(t, &s.q, &s.q_dot, applied, saturated, command);
+        self.current.q_ddot = self.lp.accelerations_general(&self.current.ev);
+    }
+
+    /// A sampled controller's held command after the torque limit (τ_in), and which
+    /// joints the limit clamped; zeros for the continuous law.
+    fn held_input(&self) -> ([f64; N], [bool; N]) {
+        let mut tau = self
+            .sampled
+            .as_ref()
+            .map_or([0.0; N], SampledLoop::held_command);
+        let saturated = self.lp.actuators.apply(&mut tau);
+        (tau, saturated)
+    }
+
     // ---- reading ----
+
+    /// The sampled controller's state (None: the continuous law).
+    pub fn sampled(&self) -> Option<&SampledLoop> {
+        self.sampled.as_ref()
+    }
 
     /// The state.
     pub fn state(&self) -> &SimState {
@@ -232,6 +295,26 @@ impl Simulation {
     /// A new control law, at once.
     pub fn set_controller(&mut self, controller: ControllerParams) -> Result<(), ParamError> {
         controller.validate()?;
+        for (key, new, old) in [
+            (
+                "controller.rate_hz",
+                controller.rate_hz,
+                self.lp.controller.rate_hz,
+            ),
+            (
+                "controller.delay_s",
+                controller.delay_s,
+                self.lp.controller.delay_s,
+            ),
+        ] {
+            if new != old {
+                return Err(ParamError::unusable(
+                    key,
+                    "the controller's clock is set when a run starts: a new rate or delay \
+                     takes effect on reset",
+                ));
+            }
+        }
         self.lp.controller = controller;
         self.refresh();
         Ok(())
@@ -248,7 +331,23 @@ impl Simulation {
     /// New actuator limits, at once.
     pub fn set_actuators(&mut self, actuators: ActuatorParams) -> Result<(), ParamError> {
         actuators.validate()?;
-        self.lp.actuators = actuators;
+        let sensors = self
+            .sampled
+            .as_ref()
+            .map(|hw| hw.spec().sensors)
+            .unwrap_or_default();
+        let spec = super::sampled::SampledSpec::new(
+            &self.lp.controller,
+            &sensors,
+            &actuators,
+            self.dt_s,
+            self.params.dt_s,
+        )?;
+        let (tau_in, _) = self.held_input();
+        if let (Some(hw), Some(spec)) = (self.sampled.as_mut(), spec) {
+            hw.set_lag_rate(spec.lag_rate, tau_in);
+        }
+        self.lp.set_actuators(actuators);
         self.refresh();
         Ok(())
     }
@@ -298,6 +397,13 @@ impl Simulation {
         model.build()?;
         plant.build(&model)?;
         self.params.validate(gait.period())?;
+        if self.sampled.is_some() && gait.period() != self.gait().period() {
+            return Err(ParamError::unusable(
+                "gait.step_period_s",
+                "with a sampled controller the integrator's step stays on the controller's \
+                 clock: a new step period takes effect on reset",
+            ));
+        }
         self.pending = Some(Pending { model, plant, gait });
         Ok(())
     }
@@ -309,13 +415,27 @@ impl Simulation {
     /// Does nothing once [`Self::finished`].
     pub fn advance(&mut self) -> Result<Option<StepEnd>, SimError> {
         let adaptive = self.lp.controller.kind == super::ControllerKind::Adaptive;
-        self.advance_one().map_err(|failure| match failure {
-            e @ SimError::Adaptive { .. } => e,
-            e if adaptive => SimError::Adaptive {
-                failure: Box::new(e),
-            },
-            e => e,
-        })
+        let clock = self
+            .sampled
+            .as_ref()
+            .map(|hw| (hw.spec().rate_hz, hw.spec().delay_s));
+        self.advance_one()
+            .map_err(|failure| match failure {
+                e @ (SimError::Adaptive { .. } | SimError::Sampled { .. }) => e,
+                e if adaptive => SimError::Adaptive {
+                    failure: Box::new(e),
+                },
+                e => e,
+            })
+            .map_err(|failure| match (failure, clock) {
+                (e @ SimError::Sampled { .. }, _) => e,
+                (e, Some((rate_hz, delay_s))) => SimError::Sampled {
+                    rate_hz,
+                    delay_s,
+                    failure: Box::new(e),
+                },
+                (e, None) => e,
+            })
     }
 
     fn advance_one(&mut self) -> Result<Option<StepEnd>, SimError> {
@@ -324,6 +444,9 @@ impl Simulation {
         }
         if self.state.substep >= self.substeps_per_step {
             self.relabel();
+        }
+        if self.sampled.is_some() {
+            return self.advance_sampled();
         }
         let h = self.dt_s;
         let i0 = 2 * self.state.substep;
@@ -409,17 +532,110 @@ impl Simulation {
         self.state.last_saturation_s = last_saturation_s;
         self.state.substep += 1;
         self.refresh();
+        Ok(self.step_end())
+    }
+
+    /// The step's end record when the integrator step just taken completed one.
+    fn step_end(&self) -> Option<StepEnd> {
         if self.state.substep == self.substeps_per_step {
             let r = self.reference.at(2 * self.state.substep);
             let (error, _) = tracking_error(&self.state.q, &self.state.q_dot, &r);
-            return Ok(Some(StepEnd {
+            return Some(StepEnd {
                 step: self.state.step,
                 t_s: self.time(),
                 error,
                 swing_tip: self.pose().swing_tip,
-            }));
+            });
         }
-        Ok(None)
+        None
+    }
+
+    /// One integrator step under a sampled controller ([`super::sampled`]): the held
+    /// command τ_in (the instant at this tick included) drives the plant, directly or
+    /// through the actuators' lag integrated with (q, q̇); the instant and the law's
+    /// own state are committed only once the step succeeded, so a failed step leaves
+    /// everything as it was.
+    fn advance_sampled(&mut self) -> Result<Option<StepEnd>, SimError> {
+        let h = self.dt_s;
+        let i0 = 2 * self.state.substep;
+        let s = self.state;
+        let at = At {
+            t_s: self.time(),
+            step: s.step,
+        };
+        let (lag, tau_a0) = self
+            .sampled
+            .as_ref()
+            .map_or((0.0, [0.0; N]), |hw| (hw.lag_rate(), hw.actuator_torque()));
+        let (tau_in, saturated) = self.held_input();
+        let lag_rate_of =
+            |ta: &[f64; N]| -> [f64; N] { std::array::from_fn(|i| lag * (tau_in[i] - ta[i])) };
+        let x0 = pack(&s.q, &s.q_dot, &tau_a0, &s.estimate);
+        let q_ddot0 = self
+            .current
+            .q_ddot
+            .clone()
+            .map_err(|e| failure::blame_singular(e, &x0, at));
+        let q_ddot0 = q_ddot0.map_err(|e| self.blame_saturation(e))?;
+        let no_rate = [0.0; regressor::NUM_PARAMS];
+        let k1 = pack(&s.q_dot, &q_ddot0, &lag_rate_of(&tau_a0), &no_rate);
+        let command = self.current.ev.command;
+        let lp = &self.lp;
+        let x1 = self
+            .params
+            .integrator
+            .step(&x0, &k1, h, |c, x| {
+                let (q, qd, ta, _) = unpack(x);
+                let t = s.step_start_s + (i0 + c) as f64 * 0.5 * h;
+                let applied = if lag > 0.0 { ta } else { tau_in };
+                let ev = lp.evaluate_applied(t, &q, &qd, applied, saturated, command);
+                let qdd = lp
+                    .accelerations_general(&ev)
+                    .map_err(|e| failure::blame_singular(e, x, at))?;
+                Ok(pack(&qd, &qdd, &lag_rate_of(&ta), &no_rate))
+            })
+            .map_err(|e| self.blame_saturation(e))?;
+        let now = at.t_s;
+        let mut last_saturation_s = self.state.last_saturation_s;
+        for (i, sat) in saturated.into_iter().enumerate() {
+            if sat {
+                last_saturation_s[i] = now;
+            }
+        }
+        let (q, q_dot, tau_a, _) = unpack(&x1);
+        let at = At {
+            t_s: self.state.step_start_s + (self.state.substep + 1) as f64 * h,
+            step: self.state.step,
+        };
+        let check = pack(&q, &q_dot, &s.error_integral, &s.estimate);
+        failure::check_state(
+            &check,
+            self.params.max_joint_speed_radps,
+            &self.lp.plant.links,
+            at,
+        )
+        .map_err(|e| {
+            failure::blame_saturation(
+                e,
+                &last_saturation_s,
+                &self.lp.actuators.torque_limit_nm,
+                at,
+            )
+        })?;
+        if let Some(hw) = self.sampled.as_mut() {
+            if let Some(instant) = hw.commit() {
+                self.state.error_integral = instant.error_integral_next;
+                self.state.estimate = instant.estimate_next;
+            }
+            hw.set_actuator_torque(tau_a);
+            hw.tick_done();
+        }
+        self.state.q = q;
+        self.state.q_dot = q_dot;
+        self.state.last_saturation_s = last_saturation_s;
+        self.state.substep += 1;
+        self.refresh();
+        Ok(self.step_end())
     }
 
     fn blame_saturation(&self, e: SimError) -> SimError {
@@ -488,6 +704,9 @@ impl Simulation {
         s.step += 1;
         s.substep = 0;
         s.stance_leg = new_stance_leg;
+        if let Some(hw) = self.sampled.as_mut() {
+            hw.relabel();
+        }
         self.refresh();
     }
 }

@@ -55,6 +55,7 @@ impl Simulation {
             grf_n: ground.force_n,
             cop_x_m: ground.cop_x_m,
             estimate: s.estimate,
+            hardware: self.sampled.as_ref().map(|hw| hw.sample()),
         }
     }
 }

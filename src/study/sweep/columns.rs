@@ -106,7 +106,9 @@ impl Status {
             Some(SimError::Fell { .. }) => Self::Fell,
             Some(SimError::SingularInertia { .. }) => Self::SingularInertia,
             Some(SimError::Saturated { .. }) => Self::Saturated,
-            Some(SimError::Adaptive { .. }) => unreachable!("root() unwraps the advice"),
+            Some(SimError::Adaptive { .. } | SimError::Sampled { .. }) => {
+                unreachable!("root() unwraps the advice")
+            }
         }
     }
 }

@@ -83,8 +83,41 @@ fn the_key_reference_lists_every_key_once() {
         pelvis_tilt_deg: column.clone(),
         trunk_tilt_deg: column,
     });
+    // and a sampled controller with every key of its sensors and actuators set (a
+    // default one is not written, so that files without them stay as they were)
+    let mut sampled = Config::default();
+    sampled.controller.rate_hz = 1000.0;
+    sampled.controller.delay_s = 0.002;
+    sampled.controller.knows_rotor = true;
+    sampled.sensors.encoder_counts_per_rev = 4096;
+    sampled.sensors.noise_deg = 0.01;
+    sampled.sensors.seed = 3;
+    sampled.sensors.velocity = gaitlab_sim::VelocityEstimate::Difference;
+    sampled.sensors.velocity_cutoff_hz = 40.0;
+    sampled.actuators.bandwidth_hz = 30.0;
+    sampled.actuators.gear_ratio = [100.0; 5];
+    sampled.actuators.rotor_inertia_kgm2 = [1e-5; 5];
+    sampled.actuators.max_speed_radps = [6.0; 5];
+    sampled.actuators.continuous_torque_nm = [80.0; 5];
+    sampled.validate().unwrap();
+    let default_text = toml::to_string(&Config::default()).unwrap();
+    for key in [
+        "rate_hz",
+        "delay_s",
+        "knows_rotor",
+        "sensors",
+        "bandwidth_hz",
+        "gear_ratio",
+    ] {
+        assert!(
+            !default_text.contains(key),
+            "a default {key} is not written"
+        );
+    }
+    let round_trip: Config = toml::from_str(&toml::to_string(&sampled).unwrap()).unwrap();
+    assert_eq!(round_trip, sampled);
     let mut written = Vec::new();
-    for config in [Config::default(), measured] {
+    for config in [Config::default(), measured, sampled] {
         let table: toml::Table = toml::from_str(&toml::to_string(&config).unwrap()).unwrap();
         walk(&table, "", &mut written);
     }

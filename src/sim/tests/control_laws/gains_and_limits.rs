@@ -151,6 +151,7 @@ fn recorded_runs_may_hold_exactly_the_limit() {
 fn torque_limits_clamp_only_beyond_the_limit() {
     let a = ActuatorParams {
         torque_limit_nm: [50.0; N],
+        ..ActuatorParams::default()
     };
     let mut tau = [50.0, -50.0, 49.9, -50.1, 80.0];
     let saturated = a.apply(&mut tau);

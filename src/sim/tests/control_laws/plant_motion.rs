@@ -37,6 +37,7 @@ fn the_plant_obeys_its_own_equations_of_motion() {
     };
     let limits = ActuatorParams {
         torque_limit_nm: [30.0, f64::INFINITY, 5.0, 10.0, 2.0],
+        ..ActuatorParams::default()
     };
     let free = ActuatorParams::default();
     let on = DisturbanceParams::paper_case2();
