@@ -11,6 +11,7 @@
 //! third_plot = 1                # optional: 0 q vs q_d, 1 s, 2 τ_dist, 3 feasibility, 4 estimates
 //! gait = "schwartz2008-free"    # optional: a measured gait of assets/gaits to walk
 //! compare = ["smc-boundary-layer"]  # optional: controllers run beside it, table open
+//! compare_rates_hz = [1000.0]   # optional, instead: its own law on these clocks beside it
 //! watch = "What to look at."
 //! try = "What to change next."
 //! [set]                         # optional: preset keys changed from the preset
@@ -30,16 +31,18 @@ use crate::sim::Config;
 use crate::sim::config::{ConfigError, preset_source};
 
 /// The third plot's choices, as [`Lesson::third_plot`] names them.
-pub const THIRD_PLOTS: [&str; 5] = [
+pub const THIRD_PLOTS: [&str; 7] = [
     "q vs q_d",
     "sliding surface s",
     "disturbance τ_dist",
     "feasibility (CoP, friction)",
     "estimates (adaptive)",
+    "τ command vs applied",
+    "torque vs speed",
 ];
 
 /// The lessons shipped with gaitlab, in order: file name and text.
-pub const BUILTIN: [(&str, &str); 9] = [
+pub const BUILTIN: [(&str, &str); 10] = [
     ("1-ctc.toml", include_str!("../assets/lessons/1-ctc.toml")),
     (
         "2-disturbance.toml",
@@ -66,6 +69,10 @@ pub const BUILTIN: [(&str, &str); 9] = [
     (
         "9-person-gait.toml",
         include_str!("../assets/lessons/9-person-gait.toml"),
+    ),
+    (
+        "10-real-controller.toml",
+        include_str!("../assets/lessons/10-real-controller.toml"),
     ),
 ];
 
@@ -100,6 +107,10 @@ pub struct Lesson {
     /// its gains otherwise.
     #[serde(default)]
     pub compare: Vec<crate::sim::ControllerKind>,
+    /// Instead of `compare`: the lesson's own law and gains on these controller rates
+    /// (Hz, 0: continuous) beside it ([`crate::sim::sampled`]).
+    #[serde(default)]
+    pub compare_rates_hz: Vec<f64>,
     /// Preset keys changed from the preset.
     #[serde(default)]
     pub set: toml::Table,
@@ -161,10 +172,27 @@ impl Lesson {
                 ),
             });
         }
-        lesson.config().map_err(|error| LessonError::Config {
+        let config = lesson.config().map_err(|error| LessonError::Config {
             file: file.into(),
             error: Box::new(error),
         })?;
+        if !lesson.compare.is_empty() && !lesson.compare_rates_hz.is_empty() {
+            return Err(LessonError::File {
+                file: file.into(),
+                message: "compare and compare_rates_hz: give one of them".into(),
+            });
+        }
+        for &rate_hz in &lesson.compare_rates_hz {
+            let mut c = config.clone();
+            c.controller.rate_hz = rate_hz;
+            if rate_hz == 0.0 {
+                c.controller.delay_s = 0.0;
+            }
+            c.validate().map_err(|e| LessonError::File {
+                file: file.into(),
+                message: format!("compare_rates_hz = {rate_hz}: {e}"),
+            })?;
+        }
         Ok(lesson)
     }
 
@@ -194,6 +222,16 @@ impl Lesson {
     }
 }
 
+/// A file name's sort key: its leading number (none sorts last), then the name.
+fn natural_key(path: &Path) -> (u64, String) {
+    let name = path
+        .file_name()
+        .map(|n| n.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let digits: String = name.chars().take_while(char::is_ascii_digit).collect();
+    (digits.parse().unwrap_or(u64::MAX), name)
+}
+
 /// Merges `over` into `base`: a table merges key by key, anything else replaces.
 fn merge(base: &mut toml::Table, over: &toml::Table) {
     for (key, value) in over {
@@ -214,7 +252,8 @@ pub fn builtin() -> Result<Vec<Lesson>, LessonError> {
         .collect()
 }
 
-/// The `*.toml` lessons of a folder, in file-name order, each checked.
+/// The `*.toml` lessons of a folder, in file-name order with numbers compared as
+/// numbers (`2-…` before `10-…`), each checked.
 pub fn from_dir(dir: &Path) -> Result<Vec<Lesson>, LessonError> {
     let entries = std::fs::read_dir(dir).map_err(|e| {
         LessonError::Io(format!("reading the lesson folder {}: {e}", dir.display()))
@@ -227,7 +266,7 @@ pub fn from_dir(dir: &Path) -> Result<Vec<Lesson>, LessonError> {
             files.push(path);
         }
     }
-    files.sort();
+    files.sort_by_key(|p| natural_key(p));
     if files.is_empty() {
         return Err(LessonError::Io(format!(
             "{} holds no lesson (*.toml file)",

@@ -81,9 +81,9 @@ fn bad_lessons_are_refused_with_what_to_change() {
     let e = err(&ok.replace("preset = \"case1\"", "preset = \"case9\""));
     assert!(e.contains("case9") && e.contains("case2-smc"), "{e}");
     // a third plot that does not exist lists those that do
-    let e = err(&format!("{ok}\nthird_plot = 5\n"));
+    let e = err(&format!("{ok}\nthird_plot = 7\n"));
     assert!(
-        e.contains("third_plot = 5") && e.contains("4 estimates"),
+        e.contains("third_plot = 7") && e.contains("6 torque vs speed"),
         "{e}"
     );
     // a [set] value the configuration refuses: the field and why
@@ -365,4 +365,59 @@ fn lesson_9_a_persons_gait_needs_more_ankle_torque_and_breaks_the_pinned_foot() 
         "{with} vs SMC {}",
         rms_total(&person)
     );
+}
+
+/// Lesson 10: sign() on a clock. Its error grows as the rate falls (continuous, 1 kHz,
+/// 250 Hz), its torque's total variation counts the switches (more at 1 kHz than at
+/// 250 Hz, both far more than the continuous law's), a delay and then an actuator lag
+/// each at least double the error, and the boundary layer at 250 Hz cuts the variation
+/// tenfold while its error barely moves with the rate (the figures its text quotes,
+/// over its 4 steps).
+#[test]
+fn lesson_10_sign_on_a_clock_chatters_and_the_layer_fixes_it() {
+    let l = lesson(10);
+    assert_eq!(l.compare_rates_hz, [1000.0, 0.0]);
+    assert_eq!(l.third_plot, Some(5));
+    let mut c = l.config().unwrap();
+    c.simulation.steps = 4;
+    assert_eq!(c.controller.rate_hz, 250.0);
+    let at = |rate_hz: f64, delay_s: f64, bandwidth_hz: f64, kind: ControllerKind| {
+        let mut x = c.clone();
+        x.controller.rate_hz = rate_hz;
+        x.controller.delay_s = delay_s;
+        x.controller.kind = kind;
+        x.actuators.bandwidth_hz = bandwidth_hz;
+        run(&x)
+    };
+    let sign = ControllerKind::SmcSign;
+    let layer = ControllerKind::SmcBoundaryLayer;
+    let variation = |o: &RunOutput| {
+        let m = o.metrics();
+        m.effort.chattering_total_nm_per_s * o.samples.last().unwrap().t_s
+    };
+    let continuous = at(0.0, 0.0, 0.0, sign);
+    let fast = at(1000.0, 0.0, 0.0, sign);
+    let slow = at(250.0, 0.0, 0.0, sign);
+    let (e0, e1, e2) = (
+        rms_total(&continuous).to_degrees(),
+        rms_total(&fast).to_degrees(),
+        rms_total(&slow).to_degrees(),
+    );
+    assert!(e0 < e1 && e1 < e2, "Σ RMS e {e0} {e1} {e2}");
+    assert!(
+        (e2 - 0.95).abs() < 0.05 && (e1 - 0.54).abs() < 0.05,
+        "{e1} {e2}"
+    );
+    let (v0, v1, v2) = (variation(&continuous), variation(&fast), variation(&slow));
+    assert!(v1 > 3.0 * v2 && v2 > v0, "TV {v0} {v1} {v2}");
+    let delayed = rms_total(&at(250.0, 0.004, 0.0, sign)).to_degrees();
+    let lagged = rms_total(&at(250.0, 0.004, 30.0, sign)).to_degrees();
+    assert!(
+        delayed > 2.0 * e2 && lagged > 2.0 * delayed,
+        "{e2} {delayed} {lagged}"
+    );
+    let smooth = at(250.0, 0.0, 0.0, layer);
+    assert!(variation(&slow) > 10.0 * variation(&smooth));
+    let smooth_continuous = rms_total(&at(0.0, 0.0, 0.0, layer));
+    assert!((rms_total(&smooth) / smooth_continuous - 1.0).abs() < 0.03);
 }

@@ -37,6 +37,13 @@ impl GaitlabApp {
                 ui.small("What the real biped has that the controller's model does not. Plant: from the next step; limits: at once.");
                 changed |= panels::plant_ui(ui, &mut self.link.config);
             });
+        egui::CollapsingHeader::new(RichText::new("Hardware: the controller on a computer").strong())
+            .id_salt("hardware")
+            .default_open(false)
+            .show(ui, |ui| {
+                ui.small("A sample rate, a delay, sensors and a motor lag: what the paper's continuous laws leave out. Changes restart the run.");
+                changed |= panels::hardware_ui(ui, &mut self.link.config);
+            });
         let open_gait = std::mem::take(&mut self.gait_view.1);
         let leg_a_pct = self.leg_a_cycle_pct();
         egui::CollapsingHeader::new(RichText::new("Gait").strong())
@@ -264,6 +271,16 @@ impl GaitlabApp {
                 self.send_config_if_valid();
                 self.set_comparisons(three_laws(&self.link.config.controller));
             }
+            if ui
+                .button("continuous vs 1 kHz vs 250 Hz")
+                .on_hover_text(
+                    "Main: this law as the paper runs it (continuous, exact state); beside it \
+                     the same law and gains on a 1 kHz and a 250 Hz clock",
+                )
+                .clicked()
+            {
+                self.compare_rates();
+            }
             if !self.link.comparisons.is_empty() && ui.button("Clear").clicked() {
                 self.set_comparisons(Vec::new());
             }
@@ -297,6 +314,44 @@ impl GaitlabApp {
             }
         });
     }
+}
+
+impl GaitlabApp {
+    /// The main law continuous (the clock, its sensors and the lag off), and the same
+    /// law and gains at 1 kHz and 250 Hz beside it.
+    fn compare_rates(&mut self) {
+        let c = &mut self.link.config;
+        c.controller.rate_hz = 0.0;
+        c.controller.delay_s = 0.0;
+        c.sensors = crate::sim::SensorParams::default();
+        c.actuators.bandwidth_hz = 0.0;
+        self.send_config_if_valid();
+        let list = clock_comparisons(&self.link.config.controller, &[1000.0, 250.0]);
+        self.set_comparisons(list);
+    }
+}
+
+/// The law of `controller` on each clock of `rates_hz`, labelled by its law and rate.
+pub(super) fn clock_comparisons(
+    controller: &crate::sim::ControllerParams,
+    rates_hz: &[f64],
+) -> Vec<(String, crate::sim::ControllerParams)> {
+    rates_hz
+        .iter()
+        .map(|&rate_hz| {
+            let mut c = *controller;
+            c.rate_hz = rate_hz;
+            if rate_hz == 0.0 {
+                c.delay_s = 0.0;
+            }
+            let label = if rate_hz > 0.0 {
+                format!("{} @ {rate_hz} Hz", c.kind.label())
+            } else {
+                format!("{} continuous", c.kind.label())
+            };
+            (label, c)
+        })
+        .collect()
 }
 
 /// SMC with boundary layer and the adaptive law beside a main CTC run, with the gains

@@ -131,6 +131,7 @@ impl LessonsWindow {
         let title = lesson.title.clone();
         let third_plot = lesson.third_plot;
         let compare = lesson.compare.clone();
+        let rates = lesson.compare_rates_hz.clone();
         match lesson.config() {
             Ok(mut config) => {
                 if endless {
@@ -145,7 +146,11 @@ impl LessonsWindow {
                     format!("lesson {}: {title}", i + 1),
                 ));
                 // the runs it compares, or none left from another lesson
-                out.push(AppRequest::Compare(compare));
+                out.push(if rates.is_empty() {
+                    AppRequest::Compare(compare)
+                } else {
+                    AppRequest::CompareClocks(rates)
+                });
                 out.push(AppRequest::Play);
             }
             Err(e) => out.push(AppRequest::Say(

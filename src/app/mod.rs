@@ -28,6 +28,7 @@ mod comparison_table;
 mod controls;
 mod files;
 pub mod gain_map;
+mod hardware_plots;
 mod help;
 pub mod history;
 pub mod history_window;

@@ -82,7 +82,9 @@ pub fn plot_controls(ui: &mut Ui, settings: &mut UiSettings, panel_width: f32) {
                         "disturbance τ_dist",
                         "feasibility (CoP, friction)",
                         "estimates (adaptive)",
-                    ][settings.third_plot.min(4)],
+                        "τ command vs applied",
+                        "torque vs speed",
+                    ][settings.third_plot.min(6)],
                 )
                 .show_ui(ui, |ui| {
                     ui.selectable_value(&mut settings.third_plot, 0, "q vs q_d");
@@ -95,9 +97,16 @@ pub fn plot_controls(ui: &mut Ui, settings: &mut UiSettings, panel_width: f32) {
                             "The adaptive law's estimates of the first moments μ (the \
                              constants of G), each against the plant's value, dashed",
                         );
+                    ui.selectable_value(&mut settings.third_plot, 5, "τ command vs applied")
+                        .on_hover_text(
+                            "A sampled controller's held command against the torque the \
+                             joint gets (Hardware panel)",
+                        );
+                    ui.selectable_value(&mut settings.third_plot, 6, "torque vs speed")
+                        .on_hover_text("One joint's τ against q̇, inside its motor envelope");
                 });
         });
-        if settings.third_plot == 0 {
+        if matches!(settings.third_plot, 0 | 5 | 6) {
             keep_together(ui, "tracked joint", |ui| {
                 egui::ComboBox::from_label("joint")
                     .selected_text(format!(

@@ -242,6 +242,20 @@ pub fn plots_ui(
                                 &mut out,
                             );
                         }
+                        5 => super::hardware_plots::command_plot(
+                            ui,
+                            &points,
+                            settings.tracking_joint,
+                            cursor,
+                            height - title_h,
+                        ),
+                        6 => super::hardware_plots::torque_speed_plot(
+                            ui,
+                            &points,
+                            settings.tracking_joint,
+                            &settings.actuators,
+                            height - title_h,
+                        ),
                         4 => estimates_plot(
                             ui,
                             learning_run(&points, &overlay),

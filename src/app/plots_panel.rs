@@ -49,6 +49,7 @@ impl GaitlabApp {
             color: colors::run_color(0, self.settings.dark),
         });
         self.settings.foot = self.link.config.feasibility;
+        self.settings.actuators = self.link.config.actuators;
         self.settings.plant_first_moments = plant_first_moments(&self.link.config);
         self.settings.link_lengths_m = self.link.config.model.links().map(|k| k.length_m);
         self.settings.time_cursor = self.timeline.cursor;

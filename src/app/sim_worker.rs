@@ -182,8 +182,7 @@ impl Worker {
                 self.comparisons = list
                     .into_iter()
                     .filter_map(|(label, controller)| {
-                        let mut c = self.config.clone();
-                        c.controller = controller;
+                        let c = comparison_config(&self.config, controller);
                         Simulation::from_config(&c).ok().map(|sim| CompareRun {
                             label,
                             controller,
@@ -200,12 +199,26 @@ impl Worker {
     }
 
     fn apply_config(&mut self, new: Config) {
+        // the controller's clock, its sensors and the actuators' lag are set when a
+        // run starts: a change restarts the run (and its comparisons)
+        if hardware_changed(&new, &self.config) {
+            self.config = new;
+            self.reset();
+            self.set_note(vec![
+                "the hardware (rate, delay, sensors, lag) applies from the start: the run restarted",
+            ]);
+            return;
+        }
         // controller and disturbance: at once
         let _ = self.sim.set_controller(new.controller);
         let mut notes = Vec::new();
         for c in &mut self.comparisons {
             // a comparison keeps its own controller and shares everything else
-            let _ = apply_shared_params(&mut c.sim, &new, &self.config);
+            let (new, old) = (
+                comparison_config(&new, c.controller),
+                comparison_config(&self.config, c.controller),
+            );
+            let _ = apply_shared_params(&mut c.sim, &new, &old);
         }
         if let Some(scheduled) = apply_shared_params(&mut self.sim, &new, &self.config) {
             match scheduled {
@@ -249,8 +262,7 @@ impl Worker {
                 self.sim = sim;
                 let config = self.config.clone();
                 for c in &mut self.comparisons {
-                    let mut cc = config.clone();
-                    cc.controller = c.controller;
+                    let cc = comparison_config(&config, c.controller);
                     if let Ok(s) = Simulation::from_config(&cc) {
                         c.sim = s;
                     }
@@ -459,6 +471,28 @@ impl Worker {
             (self.repaint)();
         }
     }
+}
+
+/// The configuration of a comparison run: the main run's with its own controller; a
+/// continuous comparison takes no sensors and no actuator lag (they need a clock).
+fn comparison_config(main: &Config, controller: crate::sim::ControllerParams) -> Config {
+    let mut c = main.clone();
+    c.controller = controller;
+    if !controller.is_sampled() {
+        c.controller.delay_s = 0.0;
+        c.sensors = crate::sim::SensorParams::default();
+        c.actuators.bandwidth_hz = 0.0;
+    }
+    c
+}
+
+/// Whether what a run's clock is built from changed: the controller's rate and delay,
+/// the sensors, the actuators' bandwidth.
+fn hardware_changed(new: &Config, old: &Config) -> bool {
+    new.controller.rate_hz != old.controller.rate_hz
+        || new.controller.delay_s != old.controller.delay_s
+        || new.sensors != old.sensors
+        || new.actuators.bandwidth_hz != old.actuators.bandwidth_hz
 }
 
 /// Applies to `sim` what every run of a comparison shares: disturbance, actuators,

@@ -127,7 +127,7 @@ impl Persisted {
             ui.tracking_joint = defaults.tracking_joint;
             reset.push("tracking_joint");
         }
-        if ui.third_plot > 4 {
+        if ui.third_plot > 6 {
             ui.third_plot = defaults.third_plot;
             reset.push("third_plot");
         }

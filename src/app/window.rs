@@ -64,6 +64,9 @@ pub(super) enum AppRequest {
     ThirdPlot(usize),
     /// Run these controllers beside the main one (compare mode), the live table open.
     Compare(Vec<crate::sim::ControllerKind>),
+    /// Run the main law and gains on these controller rates beside it (Hz, 0:
+    /// continuous), the live table open.
+    CompareClocks(Vec<f64>),
     /// Do what the paths window accepted.
     Perform(PathRequest),
 }

@@ -55,6 +55,12 @@ impl GaitlabApp {
                     self.settings.open_live_table = !kinds.is_empty();
                     self.set_comparisons(list);
                 }
+                AppRequest::CompareClocks(rates) => {
+                    let list =
+                        super::controls::clock_comparisons(&self.link.config.controller, &rates);
+                    self.settings.open_live_table = !rates.is_empty();
+                    self.set_comparisons(list);
+                }
                 AppRequest::Perform(request) => self.perform(ctx, &request),
             }
         }

@@ -51,6 +51,10 @@ pub struct UiSettings {
     /// set by the app each frame; not saved).
     #[serde(skip)]
     pub foot: crate::sim::FeasibilityParams,
+    /// The actuators the torque-speed plot draws the envelope of (the running
+    /// configuration's, set by the app each frame; not saved).
+    #[serde(skip)]
+    pub actuators: crate::sim::ActuatorParams,
     /// The UI scale and theme before presenter mode, given back when it is switched off.
     pub before_presenter: Option<(f32, bool)>,
     /// The plant's first moments μⱼ (kg·m, θ order) with leg A and with leg B on the
@@ -96,6 +100,7 @@ impl Default for UiSettings {
             pause_at_step: false,
             presenter: false,
             foot: Default::default(),
+            actuators: Default::default(),
             open_live_table: false,
             before_presenter: None,
             plant_first_moments: [[0.0; N]; 2],
