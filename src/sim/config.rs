@@ -176,6 +176,43 @@ impl Config {
         self.validate()
     }
 
+    /// The keys a configuration leaves out of its file while they hold their
+    /// defaults (the sampled controller's, its sensors' and its actuators': so that a
+    /// file or summary without them stays as it was), with those defaults, as the
+    /// tables they belong to. A tool that sets keys by path (sweep, tune, the key
+    /// reference) merges them into [`Config`]'s own table.
+    #[allow(
+        clippy::expect_used,
+        reason = "numbers, booleans and a table of them always serialize to TOML"
+    )]
+    pub fn unwritten_defaults() -> toml::Table {
+        let c = ControllerParams::default();
+        let a = ActuatorParams::default();
+        let joints = |v: [f64; super::model::N]| {
+            toml::Value::Array(v.iter().map(|&x| toml::Value::Float(x)).collect())
+        };
+        let mut controller = toml::Table::new();
+        controller.insert("rate_hz".into(), toml::Value::Float(c.rate_hz));
+        controller.insert("delay_s".into(), toml::Value::Float(c.delay_s));
+        controller.insert("knows_rotor".into(), toml::Value::Boolean(c.knows_rotor));
+        let mut actuators = toml::Table::new();
+        actuators.insert("bandwidth_hz".into(), toml::Value::Float(a.bandwidth_hz));
+        actuators.insert("gear_ratio".into(), joints(a.gear_ratio));
+        actuators.insert("rotor_inertia_kgm2".into(), joints(a.rotor_inertia_kgm2));
+        actuators.insert("max_speed_radps".into(), joints(a.max_speed_radps));
+        actuators.insert(
+            "continuous_torque_nm".into(),
+            joints(a.continuous_torque_nm),
+        );
+        let sensors =
+            toml::Value::try_from(SensorParams::default()).expect("the sensors serialize");
+        let mut out = toml::Table::new();
+        out.insert("controller".into(), toml::Value::Table(controller));
+        out.insert("actuators".into(), toml::Value::Table(actuators));
+        out.insert("sensors".into(), sensors);
+        out
+    }
+
     /// The configuration as TOML.
     #[allow(
         clippy::expect_used,

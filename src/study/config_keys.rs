@@ -95,10 +95,25 @@ fn is_number(v: &toml::Value) -> bool {
     reason = "every field of a Config is a number, a bool, an enum or an array of them: TOML holds them all"
 )]
 pub fn to_table(config: &Config) -> toml::Table {
-    match toml::Value::try_from(config).expect("a Config always serializes") {
+    let mut table = match toml::Value::try_from(config).expect("a Config always serializes") {
         toml::Value::Table(t) => t,
         _ => unreachable!("a Config serializes to a table"),
+    };
+    // the keys a file leaves out at their defaults, so that every key can be set
+    for (name, defaults) in Config::unwritten_defaults() {
+        let toml::Value::Table(defaults) = defaults else {
+            continue;
+        };
+        let slot = table
+            .entry(name)
+            .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+        if let toml::Value::Table(t) = slot {
+            for (k, v) in defaults {
+                t.entry(k).or_insert(v);
+            }
+        }
     }
+    table
 }
 
 /// Levenshtein distance, by characters.
@@ -258,12 +273,14 @@ enum Slot<'a> {
     Real(&'a mut f64),
     Reals(&'a mut [f64]),
     Count(&'a mut usize),
+    Count32(&'a mut u32),
+    Count64(&'a mut u64),
 }
 
 /// The field of `config` at the dotted key `key`, for the numeric keys of the preset
 /// file ([`numeric_keys`]; a test holds the two lists equal).
 fn slot<'a>(config: &'a mut Config, key: &str) -> Option<Slot<'a>> {
-    use Slot::{Count, Real, Reals};
+    use Slot::{Count, Count32, Count64, Real, Reals};
     let c = config;
     let link = |name: &str| match name {
         "shank" => Some(0),
@@ -315,7 +332,18 @@ fn slot<'a>(config: &'a mut Config, key: &str) -> Option<Slot<'a>> {
         "plant.inertia_error_pct" => Reals(&mut c.plant.inertia_error_pct),
         "plant.viscous_friction_nms" => Reals(&mut c.plant.viscous_friction_nms),
         "plant.coulomb_friction_nm" => Reals(&mut c.plant.coulomb_friction_nm),
+        "controller.rate_hz" => Real(&mut c.controller.rate_hz),
+        "controller.delay_s" => Real(&mut c.controller.delay_s),
         "actuators.torque_limit_nm" => Reals(&mut c.actuators.torque_limit_nm),
+        "actuators.bandwidth_hz" => Real(&mut c.actuators.bandwidth_hz),
+        "actuators.gear_ratio" => Reals(&mut c.actuators.gear_ratio),
+        "actuators.rotor_inertia_kgm2" => Reals(&mut c.actuators.rotor_inertia_kgm2),
+        "actuators.max_speed_radps" => Reals(&mut c.actuators.max_speed_radps),
+        "actuators.continuous_torque_nm" => Reals(&mut c.actuators.continuous_torque_nm),
+        "sensors.encoder_counts_per_rev" => Count32(&mut c.sensors.encoder_counts_per_rev),
+        "sensors.noise_deg" => Real(&mut c.sensors.noise_deg),
+        "sensors.seed" => Count64(&mut c.sensors.seed),
+        "sensors.velocity_cutoff_hz" => Real(&mut c.sensors.velocity_cutoff_hz),
         "simulation.dt_s" => Real(&mut c.simulation.dt_s),
         "simulation.steps" => Count(&mut c.simulation.steps),
         "simulation.initial_q_deg" => Reals(&mut c.simulation.initial_q_deg),
@@ -344,6 +372,12 @@ pub fn set_field(config: &mut Config, path: &FieldPath, v: f64) -> bool {
         (Some(Slot::Reals(a)), None) if !path.integer => a.fill(v),
         (Some(Slot::Reals(a)), Some(i)) if !path.integer && i < a.len() => a[i] = v,
         (Some(Slot::Count(n)), None) if path.integer && v as i64 >= 0 => *n = v as i64 as usize,
+        (Some(Slot::Count32(n)), None)
+            if path.integer && (0..=i64::from(u32::MAX)).contains(&(v as i64)) =>
+        {
+            *n = v as i64 as u32
+        }
+        (Some(Slot::Count64(n)), None) if path.integer && v as i64 >= 0 => *n = v as i64 as u64,
         _ => return false,
     }
     true

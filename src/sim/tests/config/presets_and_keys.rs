@@ -116,6 +116,45 @@ fn the_key_reference_lists_every_key_once() {
     }
     let round_trip: Config = toml::from_str(&toml::to_string(&sampled).unwrap()).unwrap();
     assert_eq!(round_trip, sampled);
+    // the keys a default file leaves out are those unwritten_defaults lists, with the
+    // defaults a Config has
+    let mut unwritten = Vec::new();
+    walk(&Config::unwritten_defaults(), "", &mut unwritten);
+    let mut default_written = Vec::new();
+    walk(
+        &toml::from_str(&default_text).unwrap(),
+        "",
+        &mut default_written,
+    );
+    let mut probe = Vec::new();
+    walk(
+        &toml::from_str(&toml::to_string(&sampled).unwrap()).unwrap(),
+        "",
+        &mut probe,
+    );
+    let mut missing: Vec<String> = probe
+        .into_iter()
+        .filter(|k| !default_written.contains(k))
+        .collect();
+    missing.sort();
+    unwritten.sort();
+    assert_eq!(missing, unwritten);
+    let mut full: toml::Table = toml::from_str(&default_text).unwrap();
+    for (name, table) in Config::unwritten_defaults() {
+        let toml::Value::Table(t) = table else {
+            unreachable!()
+        };
+        let slot = full
+            .entry(name)
+            .or_insert(toml::Value::Table(toml::Table::new()));
+        slot.as_table_mut().unwrap().extend(t);
+    }
+    let back: Config = toml::Value::Table(full).try_into().unwrap();
+    assert_eq!(
+        back,
+        Config::default(),
+        "the listed defaults are the defaults"
+    );
     let mut written = Vec::new();
     for config in [Config::default(), measured, sampled] {
         let table: toml::Table = toml::from_str(&toml::to_string(&config).unwrap()).unwrap();
