@@ -345,7 +345,7 @@ pub(super) fn clock_comparisons(
                 c.delay_s = 0.0;
             }
             let label = if rate_hz > 0.0 {
-                format!("{} @ {rate_hz} Hz", c.kind.label())
+                c.label()
             } else {
                 format!("{} continuous", c.kind.label())
             };

@@ -141,11 +141,11 @@ impl GaitlabApp {
     pub(super) fn save_context(&self) -> SaveContext {
         match &self.link.latest {
             Some(l) => SaveContext {
-                main_label: l.applied.controller.kind.label().to_string(),
+                main_label: l.applied.controller.label(),
                 compared_labels: l.tracks.iter().map(|t| t.label.clone()).collect(),
             },
             None => SaveContext {
-                main_label: self.link.config.controller.kind.label().to_string(),
+                main_label: self.link.config.controller.label(),
                 compared_labels: self.link.comparisons.iter().map(|c| c.0.clone()).collect(),
             },
         }

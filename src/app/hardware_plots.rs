@@ -73,12 +73,12 @@ pub fn torque_speed_plot(
         actuators.max_speed_radps[j].is_finite() || actuators.continuous_torque_nm[j].is_finite();
     let title = if envelope_set {
         format!(
-            "τ{j} against q̇{j} ({}): {outside} of {} samples outside the envelope",
+            "τ{j} against dq{j}/dt ({}): {outside} of {} samples outside the envelope",
             JOINT_NAMES[j],
             points.len()
         )
     } else {
-        format!("τ{j} against q̇{j} ({}); no envelope set", JOINT_NAMES[j])
+        format!("τ{j} against dq{j}/dt ({}); no envelope set", JOINT_NAMES[j])
     };
     ui.add(egui::Label::new(title).truncate()).on_hover_text(
         "The joint's torque against its speed; the box is the motor envelope \
@@ -99,7 +99,7 @@ pub fn torque_speed_plot(
         .map(|p| p[1])
         .chain([torque, -torque].into_iter().filter(|v| v.is_finite()));
     aligned_y(
-        labelled_plot("torque-speed plot", "q̇ [rad/s]", "τ [N·m]", height),
+        labelled_plot("torque-speed plot", "dq/dt [rad/s]", "τ [N·m]", height),
         values,
         height,
         true,
@@ -122,7 +122,7 @@ pub fn torque_speed_plot(
             );
         }
         p.points(
-            Points::new("(q̇, τ)", trail)
+            Points::new("(dq/dt, τ)", trail)
                 .color(JOINT_COLORS[j])
                 .radius(1.2),
         );

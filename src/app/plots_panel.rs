@@ -39,7 +39,7 @@ impl GaitlabApp {
             }
         }
         let main = self.link.latest.as_ref().map(|l| plots::TrackView {
-            label: l.applied.controller.kind.label().to_string(),
+            label: l.applied.controller.label(),
             buffer: self.recording.main.recent(),
             running: self.runs.segment.metrics.clone(),
             failed: match &l.status {

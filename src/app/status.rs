@@ -27,7 +27,7 @@ impl GaitlabApp {
                     fps,
                     l.dt_s * 1000.0,
                     l.applied.simulation.integrator.label(),
-                    l.applied.controller.kind.label(),
+                    l.applied.controller.label(),
                 ));
                 if let Some(note) = &l.pending_note {
                     ui.label(RichText::new(note).color(Color32::from_rgb(230, 180, 60)));

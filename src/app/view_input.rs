@@ -188,7 +188,7 @@ impl GaitlabApp {
                 let mut v = Vec::new();
                 if !l.tracks.is_empty() {
                     v.push((
-                        l.applied.controller.kind.label().to_string(),
+                        l.applied.controller.label(),
                         run_color(0, self.settings.dark),
                     ));
                     for (k, t) in l.tracks.iter().enumerate() {

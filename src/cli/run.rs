@@ -72,6 +72,9 @@ pub(crate) fn run(args: RunArgs) -> Result<ExitCode> {
         summary.feasibility = Some(export::FeasibilityReport::from_stats(&stats));
     }
     print_table(&config, &summary);
+    if let Some(h) = &summary.hardware {
+        print_hardware(h);
+    }
     if let Some(f) = &summary.feasibility {
         print_feasibility(f);
     }
@@ -96,7 +99,7 @@ pub(crate) fn run(args: RunArgs) -> Result<ExitCode> {
 fn print_table(config: &Config, s: &Summary) {
     println!(
         "{} | disturbance {} | {} step(s), dt = {} s, {} samples, t = {:.3} s | {}",
-        config.controller.kind.label(),
+        config.controller.label(),
         if config.disturbance.enabled {
             "on"
         } else {
@@ -129,6 +132,34 @@ fn print_table(config: &Config, s: &Summary) {
         s.hip_x_end_m,
         s.hip_x_end_m - s.hip_x_start_m
     );
+}
+
+/// A sampled run's motors: peak speed and power per joint, and the envelope.
+fn print_hardware(h: &export::HardwareReport) {
+    let f = &h.figures;
+    let peak = |v: &[f64; N]| {
+        v.iter()
+            .map(|x| format!("{x:.1}"))
+            .collect::<Vec<_>>()
+            .join(" ")
+    };
+    println!(
+        "hardware: {} Hz ({} integrator steps a period), delay {} s; peak |dq/dt| [rad/s] {}; \
+         peak |P| [W] {}",
+        h.rate_hz,
+        h.period_steps,
+        h.delay_s,
+        peak(&f.peak_speed_radps),
+        peak(&f.peak_power_w)
+    );
+    let outside: usize = f.samples_outside_envelope.iter().sum();
+    if outside > 0 {
+        println!(
+            "  outside the motor envelope: {:?} samples per joint, first at t = {:.3} s",
+            f.samples_outside_envelope,
+            f.first_outside_envelope_s.unwrap_or(f64::NAN)
+        );
+    }
 }
 
 fn print_feasibility(f: &export::FeasibilityReport) {

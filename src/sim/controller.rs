@@ -239,6 +239,20 @@ impl ControllerParams {
         Ok(())
     }
 
+    /// The law's label with its clock: "SMC sign", or "SMC sign @ 250 Hz" on a
+    /// clock (and "+ 4 ms" with a delay).
+    pub fn label(&self) -> String {
+        let law = self.kind.label();
+        if !self.is_sampled() {
+            return law.to_string();
+        }
+        if self.delay_s > 0.0 {
+            format!("{law} @ {} Hz + {} ms", self.rate_hz, self.delay_s * 1000.0)
+        } else {
+            format!("{law} @ {} Hz", self.rate_hz)
+        }
+    }
+
     /// Whether the law runs on a clock (`rate_hz > 0`).
     pub fn is_sampled(&self) -> bool {
         self.rate_hz > 0.0

@@ -138,9 +138,11 @@ mod tests {
 
     #[test]
     fn figures_count_peaks_work_and_the_envelope() {
-        let mut a = ActuatorParams::default();
-        a.continuous_torque_nm = [10.0; N];
-        a.max_speed_radps = [3.0; N];
+        let a = ActuatorParams {
+            continuous_torque_nm: [10.0; N],
+            max_speed_radps: [3.0; N],
+            ..ActuatorParams::default()
+        };
         let mut h = HardwareStats::new(a);
         h.add(&sample(0.0, 0, 4.0, 1.0));
         h.add(&sample(0.1, 0, -12.0, 2.0)); // outside by torque; P = −24 W

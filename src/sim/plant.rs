@@ -351,7 +351,7 @@ mod tests {
         let mut a = d;
         a.continuous_torque_nm[3] = -5.0;
         assert_eq!(key(a), "actuators.continuous_torque_nm[3]");
-        assert!(d.outside_envelope(0, 1e9, 1e9) == false);
+        assert!(!d.outside_envelope(0, 1e9, 1e9), "no envelope by default");
         let mut a = d;
         a.max_speed_radps = [2.0; N];
         a.continuous_torque_nm = [50.0; N];

@@ -164,7 +164,7 @@ fn sensors_ui(ui: &mut Ui, config: &mut Config) -> bool {
             (
                 VelocityEstimate::Exact,
                 "exact",
-                "The true q̇ (a perfect tachometer)",
+                "The true dq/dt (a perfect tachometer)",
             ),
             (
                 VelocityEstimate::Difference,
@@ -207,11 +207,11 @@ fn lag_ui(ui: &mut Ui, config: &mut Config) -> bool {
         .min(500.0);
     number(
         ui,
-        "actuator bandwidth",
+        "bandwidth",
         &mut config.actuators.bandwidth_hz,
         0.0..=max,
         "Hz",
-        "actuators.bandwidth_hz: a first-order lag of every joint's torque, τ̇_a = 2π f_a (τ_in − τ_a) \
+        "actuators.bandwidth_hz: a first-order lag of every joint's torque, dτ_a/dt = 2π f_a (τ_in − τ_a) \
          (0: instantaneous)",
     )
 }

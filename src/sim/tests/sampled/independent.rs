@@ -54,7 +54,7 @@ fn independent(config: &Config) -> Vec<[f64; N]> {
     for _step in 0..config.simulation.steps {
         for sub in 0..substeps {
             let local = sub as f64 * dt;
-            if n % m == 0 {
+            if n.is_multiple_of(m) {
                 let k = n / m;
                 let r = gait.reference(local);
                 let q_m: [f64; N] = std::array::from_fn(|j| {
