@@ -78,7 +78,10 @@ pub fn torque_speed_plot(
             points.len()
         )
     } else {
-        format!("τ{j} against dq{j}/dt ({}); no envelope set", JOINT_NAMES[j])
+        format!(
+            "τ{j} against dq{j}/dt ({}); no envelope set",
+            JOINT_NAMES[j]
+        )
     };
     ui.add(egui::Label::new(title).truncate()).on_hover_text(
         "The joint's torque against its speed; the box is the motor envelope \

@@ -19,6 +19,7 @@ use gaitlab::app::sim_thread::{RunStatus, SimCommand, SimHandle, Speed};
 use gaitlab::sim::{self, Config, ControllerKind};
 
 mod gait_panel;
+mod hardware_panel;
 mod lesson_window;
 mod parameter_panels;
 mod paths_window;

@@ -207,3 +207,51 @@ fn the_thread_pauses_at_each_step_change_when_asked() {
         matches!(handle.read_since(u64::MAX).0.status, RunStatus::Finished)
     });
 }
+
+/// A new controller rate restarts the run on that clock (its samples carry the
+/// measurement and the command), and a continuous comparison beside a lagged main run
+/// still builds: it takes no sensors and no lag.
+#[test]
+fn a_hardware_change_restarts_the_run_on_its_clock() {
+    let mut config = Config::default();
+    config.simulation.steps = 2;
+    let handle = SimHandle::spawn(config.clone(), false, || {}).unwrap();
+    let mut sampled = config.clone();
+    sampled.controller.rate_hz = 250.0;
+    sampled.actuators.bandwidth_hz = 30.0;
+    handle.send(SimCommand::SetConfig(Box::new(sampled.clone())));
+    wait_until("the restart", Duration::from_secs(5), || {
+        handle
+            .read_since(u64::MAX)
+            .0
+            .pending_note
+            .is_some_and(|n| n.contains("restarted"))
+    });
+    let mut continuous = sampled.controller;
+    continuous.rate_hz = 0.0;
+    handle.send(SimCommand::SetComparisons(vec![(
+        "continuous".into(),
+        continuous,
+    )]));
+    handle.send(SimCommand::SetSpeed(Speed::AsFastAsPossible));
+    handle.send(SimCommand::Play(true));
+    wait_until("a step walked", Duration::from_secs(30), || {
+        handle
+            .read_since(u64::MAX)
+            .0
+            .latest
+            .is_some_and(|s| s.step >= 1)
+    });
+    handle.send(SimCommand::Play(false));
+    let (shared, samples) = handle.read_since(0);
+    assert_eq!(shared.applied.controller.rate_hz, 250.0);
+    assert!(samples.iter().all(|s| s.hardware.is_some()));
+    assert_eq!(shared.tracks.len(), 1, "the continuous comparison runs");
+    let track = &shared.tracks[0];
+    assert!(track.failed.is_none(), "{:?}", track.failed);
+    assert!(
+        track
+            .latest
+            .is_some_and(|s| s.hardware.is_none() && s.step >= 1)
+    );
+}
