@@ -109,6 +109,19 @@ pub fn control_torque(
     (command, tau)
 }
 
+/// sin θ and cos θ of the absolute angles of `q` (eq. 6): the loop's trigonometry,
+/// taken once per evaluation.
+#[inline]
+fn trig(q: &[f64; N]) -> ([f64; N], [f64; N]) {
+    let theta = coords::theta_from_q(q);
+    let mut sin = [0.0; N];
+    let mut cos = [0.0; N];
+    for j in 0..N {
+        (sin[j], cos[j]) = theta[j].sin_cos();
+    }
+    (sin, cos)
+}
+
 impl ClosedLoop {
     /// A loop from its parts (validated by the caller).
     pub fn new(
@@ -215,13 +228,8 @@ impl ClosedLoop {
         e_int: &[f64; N],
         estimate: &[f64; NUM_PARAMS],
     ) -> (Command, [f64; N], [f64; NUM_PARAMS]) {
-        let theta = coords::theta_from_q(q);
+        let (sin, cos) = trig(q);
         let theta_dot = coords::theta_from_q(q_dot);
-        let mut sin = [0.0; N];
-        let mut cos = [0.0; N];
-        for j in 0..N {
-            (sin[j], cos[j]) = theta[j].sin_cos();
-        }
         if self.controller.kind == ControllerKind::Adaptive {
             adaptive::control(
                 &self.controller,
@@ -255,13 +263,8 @@ impl ClosedLoop {
         saturated: [bool; N],
         command: Command,
     ) -> Evaluation {
-        let theta = coords::theta_from_q(q);
+        let (sin, cos) = trig(q);
         let theta_dot = coords::theta_from_q(q_dot);
-        let mut sin = [0.0; N];
-        let mut cos = [0.0; N];
-        for j in 0..N {
-            (sin[j], cos[j]) = theta[j].sin_cos();
-        }
         Evaluation {
             command,
             tau,
@@ -316,13 +319,8 @@ impl ClosedLoop {
         e_int: &[f64; N],
         estimate: &[f64; NUM_PARAMS],
     ) -> Evaluation {
-        let theta = coords::theta_from_q(q);
+        let (sin, cos) = trig(q);
         let theta_dot = coords::theta_from_q(q_dot);
-        let mut sin = [0.0; N];
-        let mut cos = [0.0; N];
-        for j in 0..N {
-            (sin[j], cos[j]) = theta[j].sin_cos();
-        }
         let (command, mut tau, estimate_rate, plant) = if self.controller.kind
             == ControllerKind::Adaptive
         {
@@ -434,12 +432,7 @@ impl ClosedLoop {
         if residual.iter().all(|&v| v == 0.0) {
             return Ok((command.accel, [false; N]));
         }
-        let theta = coords::theta_from_q(q);
-        let mut sin = [0.0; N];
-        let mut cos = [0.0; N];
-        for j in 0..N {
-            (sin[j], cos[j]) = theta[j].sin_cos();
-        }
+        let (sin, cos) = trig(q);
         let d = self.controller_model.mass_matrix_from_trig(&sin, &cos);
         let rhs = Vector5::from(coords::tau_theta_from_q(&residual));
         let dq = coords::q_from_theta(&solve_spd(&d, &rhs)?);

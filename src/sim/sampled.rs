@@ -224,12 +224,12 @@ pub struct SampledLoop {
 impl SampledLoop {
     /// The computer at the run's start (no instant yet).
     pub fn new(spec: SampledSpec) -> Self {
-        // at most ⌈d / m⌉ + 1 commands are in flight at once
-        let capacity = (spec.delay_steps / spec.period_steps + 2) as usize;
+        // at most ⌈d / m⌉ + 1 commands are in flight at once: the queue stops growing
+        // after its first period
         Self {
             spec,
             tick: 0,
-            in_flight: VecDeque::with_capacity(capacity),
+            in_flight: VecDeque::new(),
             first_in_flight: 0,
             previous_measurement: [0.0; N],
             velocity_estimate: [0.0; N],
@@ -244,11 +244,6 @@ impl SampledLoop {
         &self.spec
     }
 
-    /// Integrator steps since the run's start.
-    pub fn tick(&self) -> u64 {
-        self.tick
-    }
-
     /// Whether the current tick is a control instant.
     pub fn instant_due(&self) -> bool {
         self.tick.is_multiple_of(self.spec.period_steps)
@@ -256,8 +251,8 @@ impl SampledLoop {
 
     /// The index a(n) of the command acting over the current integrator step.
     pub fn active_index(&self) -> u64 {
-        let (n, d, m) = (self.tick, self.spec.delay_steps, self.spec.period_steps);
-        if n < d { 0 } else { (n - d) / m }
+        // 0 before the delay has passed
+        self.tick.saturating_sub(self.spec.delay_steps) / self.spec.period_steps
     }
 
     /// The law's command acting over the current integrator step (before the limit).
@@ -411,12 +406,12 @@ impl SampledLoop {
         self.actuator_torque = relabel_torque(&self.actuator_torque);
         self.previous_measurement = relabel(&self.previous_measurement);
         self.velocity_estimate = relabel(&self.velocity_estimate);
+        // what a sample shows of the latest instant (the next refresh computes the
+        // preview of the new labeling)
         if let Some(last) = self.last.as_mut() {
             last.q_meas = relabel(&last.q_meas);
             last.q_dot_est = relabel(&last.q_dot_est);
-            last.tau_cmd = relabel_torque(&last.tau_cmd);
         }
-        self.preview = None;
     }
 
     /// The commands in flight (for tests): the first one's index and the torques.

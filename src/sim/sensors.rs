@@ -155,14 +155,8 @@ impl SensorParams {
     pub fn measure(&self, q: &[f64; N], k: u64) -> [f64; N] {
         let delta = self.resolution_rad();
         let sigma = self.noise_deg.to_radians();
-        std::array::from_fn(|j| {
-            let noisy = if sigma > 0.0 {
-                q[j] + sigma * standard_normal(self.seed, k, j)
-            } else {
-                q[j]
-            };
-            quantize(noisy, delta)
-        })
+        // σ = 0 adds exactly 0: no branch for the noiseless case
+        std::array::from_fn(|j| quantize(q[j] + sigma * standard_normal(self.seed, k, j), delta))
     }
 
     /// The filter's α = 1 − exp(−2π f_c T_s) (1: no filter).
@@ -209,6 +203,11 @@ pub fn standard_normal(seed: u64, k: u64, j: usize) -> f64 {
 mod tests {
     use super::*;
 
+    /// standard_normal(7, 5, 1) and (0, 0, 0), as the generator gives them (1.5746 and
+    /// 0.7966).
+    const GOLDEN_7_5_1: u64 = 0x3ff9_316d_f618_941f;
+    const GOLDEN_0_0_0: u64 = 0x3fe9_7e19_fa1b_2bb7;
+
     #[test]
     fn quantize_rounds_to_the_nearest_count() {
         let delta = std::f64::consts::TAU / 4096.0;
@@ -242,6 +241,60 @@ mod tests {
         assert_ne!(standard_normal(7, 5, 1), standard_normal(7, 5, 2));
         assert_ne!(standard_normal(7, 5, 1), standard_normal(7, 6, 1));
         assert_ne!(standard_normal(7, 5, 1), standard_normal(8, 5, 1));
+        // the stream itself is fixed: a seed's run is the same from one version to the
+        // next (SplitMix64 and Box-Muller as written; these values are theirs)
+        assert_eq!(standard_normal(7, 5, 1).to_bits(), GOLDEN_7_5_1);
+        assert_eq!(standard_normal(0, 0, 0).to_bits(), GOLDEN_0_0_0);
+    }
+
+    #[test]
+    fn every_sensor_key_alone_needs_a_rate() {
+        let d = SensorParams::default();
+        let cases = [
+            (
+                SensorParams {
+                    encoder_counts_per_rev: 10,
+                    ..d
+                },
+                "sensors.encoder_counts_per_rev",
+            ),
+            (
+                SensorParams {
+                    noise_deg: 0.1,
+                    ..d
+                },
+                "sensors.noise_deg",
+            ),
+            (
+                SensorParams {
+                    velocity: VelocityEstimate::Difference,
+                    ..d
+                },
+                "sensors.velocity",
+            ),
+            (SensorParams { seed: 9, ..d }, "sensors.seed"),
+        ];
+        for (s, key) in cases {
+            assert_eq!(s.first_set_key(), Some(key));
+            let e = s.validate(0.0).unwrap_err();
+            assert_eq!(
+                (e.field(), e.other_field()),
+                (key, Some("controller.rate_hz"))
+            );
+            assert!(s.validate(100.0).is_ok(), "{key}");
+        }
+        assert_eq!(d.first_set_key(), None);
+        // the largest encoder is accepted, one count more is not
+        let top = SensorParams {
+            encoder_counts_per_rev: MAX_ENCODER_COUNTS,
+            ..d
+        };
+        assert!(top.validate(100.0).is_ok());
+        let over = SensorParams {
+            encoder_counts_per_rev: MAX_ENCODER_COUNTS + 1,
+            ..d
+        };
+        assert!(over.validate(100.0).is_err());
     }
 
     #[test]

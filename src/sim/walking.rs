@@ -23,7 +23,7 @@ use super::disturbance::DisturbanceParams;
 use super::error::{ParamError, SimError};
 use super::failure::{self, At};
 use super::gait::Gait;
-use super::integrator::{pack, unpack};
+use super::integrator::{StateVector, pack, unpack};
 use super::model::{BipedModel, ModelParams, N, Pose};
 use super::params::{SimParams, substeps_per_step};
 use super::plant::{ActuatorParams, PlantParams};
@@ -493,33 +493,8 @@ impl Simulation {
                 ))
             })
             .map_err(|e| self.blame_saturation(e))?;
-        // the step's saturations count for the blame of a failure in this very step
-        let now = self.state.step_start_s + (self.state.substep as f64) * h;
-        let mut last_saturation_s = self.state.last_saturation_s;
-        for (i, sat) in saturated.into_iter().enumerate() {
-            if sat {
-                last_saturation_s[i] = now;
-            }
-        }
-        let at = At {
-            t_s: self.state.step_start_s + (self.state.substep + 1) as f64 * h,
-            step: self.state.step,
-        };
         // a failed step leaves the state as it was: the last good one
-        failure::check_state(
-            &x1,
-            self.params.max_joint_speed_radps,
-            &self.lp.plant.links,
-            at,
-        )
-        .map_err(|e| {
-            failure::blame_saturation(
-                e,
-                &last_saturation_s,
-                &self.lp.actuators.torque_limit_nm,
-                at,
-            )
-        })?;
+        let last_saturation_s = self.check_step(&x1, saturated)?;
         let (q, q_dot, e_int, estimate) = unpack(&x1);
         self.state.q = q;
         self.state.q_dot = q_dot;
@@ -595,33 +570,10 @@ impl Simulation {
                 Ok(pack(&qd, &qdd, &lag_rate_of(&ta), &no_rate))
             })
             .map_err(|e| self.blame_saturation(e))?;
-        let now = at.t_s;
-        let mut last_saturation_s = self.state.last_saturation_s;
-        for (i, sat) in saturated.into_iter().enumerate() {
-            if sat {
-                last_saturation_s[i] = now;
-            }
-        }
         let (q, q_dot, tau_a, _) = unpack(&x1);
-        let at = At {
-            t_s: self.state.step_start_s + (self.state.substep + 1) as f64 * h,
-            step: self.state.step,
-        };
+        // the check sees the law's ∫e and p̂, not τ_a in their slots
         let check = pack(&q, &q_dot, &s.error_integral, &s.estimate);
-        failure::check_state(
-            &check,
-            self.params.max_joint_speed_radps,
-            &self.lp.plant.links,
-            at,
-        )
-        .map_err(|e| {
-            failure::blame_saturation(
-                e,
-                &last_saturation_s,
-                &self.lp.actuators.torque_limit_nm,
-                at,
-            )
-        })?;
+        let last_saturation_s = self.check_step(&check, saturated)?;
         if let Some(hw) = self.sampled.as_mut() {
             if let Some(instant) = hw.commit() {
                 self.state.error_integral = instant.error_integral_next;
@@ -636,6 +588,40 @@ impl Simulation {
         self.state.substep += 1;
         self.refresh();
         Ok(self.step_end())
+    }
+
+    /// The state `x1` after the integrator step that starts at the current state,
+    /// checked (finite, within the speed bound, the hip above the ground), and the
+    /// joints' last saturation times with this step's (`saturated`): they count for
+    /// the blame of a failure in this very step.
+    fn check_step(&self, x1: &StateVector, saturated: [bool; N]) -> Result<[f64; N], SimError> {
+        let h = self.dt_s;
+        let now = self.state.step_start_s + (self.state.substep as f64) * h;
+        let mut last_saturation_s = self.state.last_saturation_s;
+        for (i, sat) in saturated.into_iter().enumerate() {
+            if sat {
+                last_saturation_s[i] = now;
+            }
+        }
+        let at = At {
+            t_s: self.state.step_start_s + (self.state.substep + 1) as f64 * h,
+            step: self.state.step,
+        };
+        failure::check_state(
+            x1,
+            self.params.max_joint_speed_radps,
+            &self.lp.plant.links,
+            at,
+        )
+        .map_err(|e| {
+            failure::blame_saturation(
+                e,
+                &last_saturation_s,
+                &self.lp.actuators.torque_limit_nm,
+                at,
+            )
+        })?;
+        Ok(last_saturation_s)
     }
 
     fn blame_saturation(&self, e: SimError) -> SimError {

@@ -211,6 +211,10 @@ fn the_switch_relabels_what_the_computer_holds() {
     let (meas_after, filter_after) = hw.sensor_memory();
     assert_eq!(meas_after, gaitlab_sim::coords::relabel(&meas));
     assert_eq!(filter_after, gaitlab_sim::coords::relabel(&filter));
+    // and what a sample shows of the latest instant is relabeled too
+    let shown = sim.sample().hardware.unwrap();
+    assert_eq!(shown.q_meas, meas_after);
+    assert_eq!(shown.q_dot_est, filter_after);
     // τ_a moved one step from its relabeled value towards the held command
     let relabeled = swap(&tau_a);
     let after = hw.actuator_torque();
@@ -375,6 +379,20 @@ fn bad_clocks_and_sensors_are_refused_with_key_and_line() {
         msg.contains("simulation.dt_s") && msg.contains("whole multiple"),
         "{msg}"
     );
+    // it offers the rates on either side: 1/(3 ms) and 1/(4 ms)
+    assert!(
+        msg.contains("rate_hz = 333.3") && msg.contains("or 250"),
+        "{msg}"
+    );
+    let e = Config::from_toml_str(
+        "[controller]\nrate_hz = 1000.0\n[actuators]\nbandwidth_hz = 400.0\n",
+    )
+    .unwrap_err();
+    let msg = e.to_string();
+    assert!(
+        msg.contains("at most 159 Hz") && msg.contains("2.513"),
+        "{msg}"
+    );
 }
 
 /// A run that diverges from sampling says so, and names the rate and the delay as
@@ -445,9 +463,44 @@ fn a_running_clock_keeps_its_rate() {
     let mut stiffer = c.controller;
     stiffer.kp = [150.0; N];
     sim.set_controller(stiffer).unwrap();
+    // a lag switched on live starts at the held command, and a new bandwidth keeps
+    // the actuators' torque where it is
+    for _ in 0..7 {
+        sim.advance().unwrap();
+    }
+    let before = sim.sample();
     let mut lag = c.actuators;
     lag.bandwidth_hz = 50.0;
     sim.set_actuators(lag).unwrap();
+    let held = sim.sample().hardware.unwrap().tau_cmd;
+    assert_eq!(sim.sample().tau, held, "τ_a starts at τ_in");
+    assert_eq!(
+        before.tau, held,
+        "no lag before: the joints got the command"
+    );
+    sim.advance().unwrap();
+    let tau_a = sim.sampled().unwrap().actuator_torque();
+    lag.bandwidth_hz = 80.0;
+    sim.set_actuators(lag).unwrap();
+    assert_eq!(sim.sampled().unwrap().actuator_torque(), tau_a);
+    assert_eq!(
+        sim.sampled().unwrap().lag_rate(),
+        std::f64::consts::TAU * 80.0
+    );
+    // a new step period cannot be scheduled on a running clock; the same one can
+    let valid = c.validated().unwrap();
+    let longer = {
+        let mut g = c.gait.clone();
+        g.step_period_s = 1.2;
+        g.max_clearance_time_s = 0.6;
+        g.build(valid.model()).unwrap()
+    };
+    let e = sim
+        .schedule_next_step(c.model, c.plant, longer)
+        .unwrap_err();
+    assert_eq!(e.field(), "gait.step_period_s");
+    sim.schedule_next_step(c.model, c.plant, valid.gait().clone())
+        .unwrap();
     let mut c0 = preset("case1", 1);
     c0.controller.rate_hz = 0.0;
     let mut continuous = Simulation::new(&c0.validated().unwrap());
@@ -455,4 +508,103 @@ fn a_running_clock_keeps_its_rate() {
         continuous.set_actuators(lag).unwrap_err().field(),
         "actuators.bandwidth_hz"
     );
+}
+
+/// The adaptive estimate's step is forward Euler over T_s of the law's rate at the
+/// measured state: p̂_{k+1} = clamp(p̂_k + T_s p̂̇_k).
+#[test]
+fn the_adaptive_estimate_steps_by_forward_euler() {
+    let mut c = preset("case2-smc", 1);
+    c.controller.kind = ControllerKind::Adaptive;
+    c.controller.rate_hz = 250.0;
+    let valid = c.validated().unwrap();
+    let lp = ClosedLoop::new(
+        valid.model().clone(),
+        valid.plant().clone(),
+        c.controller,
+        c.disturbance,
+        c.plant,
+        c.actuators,
+    );
+    let law = gaitlab_sim::controller::adaptive::EstimateLaw::new(&c.controller, valid.model());
+    let mut sim = Simulation::new(&valid);
+    for n in 0..40usize {
+        let hw = sim.sample().hardware.unwrap();
+        let before = sim.state().estimate;
+        let e_int = sim.state().error_integral;
+        sim.advance().unwrap();
+        if n % 4 == 0 {
+            let r = valid.gait().reference(n as f64 * 1e-3);
+            let (_, _, rate) = lp.control_at(&r, &hw.q_meas, &hw.q_dot_est, &e_int, &before);
+            let stepped: [f64; 15] = std::array::from_fn(|i| before[i] + 0.004 * rate[i]);
+            let want = law.clamp(&stepped);
+            for i in 0..15 {
+                let tol = 1e-9 * want[i].abs().max(1e-6);
+                assert!(
+                    (sim.state().estimate[i] - want[i]).abs() <= tol,
+                    "n={n} p{i}"
+                );
+            }
+        }
+    }
+}
+
+/// A sampled run's statistics count its motors: every sample, and those outside a
+/// tight envelope; a continuous run's count none.
+#[test]
+fn run_statistics_count_the_motors() {
+    let mut c = preset("case2-smc", 1);
+    c.controller.rate_hz = 500.0;
+    c.actuators.max_speed_radps = [1.0; N];
+    c.actuators.continuous_torque_nm = [200.0; N];
+    let valid = c.validated().unwrap();
+    let mut stats = gaitlab_sim::RunStats::for_config(&c);
+    gaitlab_sim::run_streaming(&valid, &mut stats).unwrap();
+    let f = stats.hardware.figures();
+    assert_eq!(f.samples, 1001);
+    assert!(f.samples_outside_envelope[0] > 0, "the ankle's 400 N·m");
+    assert!(f.samples_outside_envelope[1] > 0, "the stance knee's speed");
+    assert!(f.first_outside_envelope_s.is_some());
+    assert_eq!(stats.feasibility_params, c.feasibility);
+    let mut continuous = c.clone();
+    continuous.controller.rate_hz = 0.0;
+    let mut stats = gaitlab_sim::RunStats::for_config(&continuous);
+    gaitlab_sim::run_streaming(&continuous.validated().unwrap(), &mut stats).unwrap();
+    assert_eq!(stats.hardware.figures().samples, 0);
+}
+
+/// A run is named by its clock.
+#[test]
+fn a_law_is_named_with_its_clock() {
+    let mut c = gaitlab_sim::ControllerParams::default();
+    assert_eq!(c.label(), "CTC");
+    c.kind = ControllerKind::SmcSign;
+    c.rate_hz = 250.0;
+    assert_eq!(c.label(), "SMC sign @ 250 Hz");
+    c.delay_s = 0.004;
+    assert_eq!(c.label(), "SMC sign @ 250 Hz + 4 ms");
+}
+
+/// Another dt gives the clock other steps per period, or refuses it.
+#[test]
+fn another_dt_recounts_the_clock() {
+    let mut c = preset("case1", 1);
+    c.controller.rate_hz = 250.0;
+    let valid = c.validated().unwrap();
+    assert_eq!(valid.sampled().unwrap().period_steps, 4);
+    let mut finer = c.simulation.clone();
+    finer.dt_s = 5e-4;
+    let v2 = valid.with_simulation(finer).unwrap();
+    assert_eq!(v2.sampled().unwrap().period_steps, 8);
+    let mut odd = c.simulation.clone();
+    odd.dt_s = 3e-3;
+    // 1 s / 3 ms is not whole: dt is rounded down to 1/334 s, and 4 ms is no multiple
+    assert_eq!(
+        valid.with_simulation(odd).unwrap_err().field(),
+        "controller.rate_hz"
+    );
+    let mut other = c.clone();
+    other.controller.rate_hz = 500.0;
+    let v3 = valid.with_config(other).unwrap();
+    assert_eq!(v3.sampled().unwrap().period_steps, 2);
 }
