@@ -123,7 +123,8 @@ impl LessonsWindow {
     }
 
     /// Loads lesson `i` (0-based): asks for its configuration (for `endless` runs,
-    /// endless), its third plot, and a walk.
+    /// endless, unless the lesson sets `simulation.steps`: then its steps, Endless
+    /// unticked, so that the lesson applies whole), its third plot, and a walk.
     pub(super) fn start(&mut self, i: usize, endless: bool, out: &mut Vec<AppRequest>) {
         let Some(lesson) = self.lessons.get(i) else {
             return;
@@ -132,9 +133,16 @@ impl LessonsWindow {
         let third_plot = lesson.third_plot;
         let compare = lesson.compare.clone();
         let rates = lesson.compare_rates_hz.clone();
+        let sets_steps = lesson
+            .set
+            .get("simulation")
+            .and_then(toml::Value::as_table)
+            .is_some_and(|t| t.contains_key("steps"));
         match lesson.config() {
             Ok(mut config) => {
-                if endless {
+                if sets_steps {
+                    out.push(AppRequest::Endless(false));
+                } else if endless {
                     config.simulation.steps = super::ENDLESS_STEPS;
                 }
                 if let Some(k) = third_plot {
@@ -219,5 +227,33 @@ impl AppWindow for LessonsWindow {
             },
             None => {}
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A lesson that sets its steps (lesson 8: 20) unticks Endless and walks them; one
+    /// that does not keeps an endless walk endless.
+    #[test]
+    fn a_lesson_that_sets_its_steps_applies_them_whole() {
+        let mut window = LessonsWindow::new(crate::lessons::builtin().unwrap(), true);
+        let mut out = Vec::new();
+        window.start(7, true, &mut out);
+        assert!(matches!(out[0], AppRequest::Endless(false)), "{:?}", out[0]);
+        let steps = out.iter().find_map(|r| match r {
+            AppRequest::LoadConfig(c, _) => Some(c.simulation.steps),
+            _ => None,
+        });
+        assert_eq!(steps, Some(20));
+        let mut out = Vec::new();
+        window.start(0, true, &mut out);
+        assert!(!out.iter().any(|r| matches!(r, AppRequest::Endless(_))));
+        let steps = out.iter().find_map(|r| match r {
+            AppRequest::LoadConfig(c, _) => Some(c.simulation.steps),
+            _ => None,
+        });
+        assert_eq!(steps, Some(super::super::ENDLESS_STEPS));
     }
 }

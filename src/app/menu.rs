@@ -215,7 +215,7 @@ impl GaitlabApp {
             let r = ui
                 .add(
                     egui::DragValue::new(&mut self.settings.ui_scale)
-                        .range(0.75..=2.5)
+                        .range(super::panels::UI_SCALE_RANGE)
                         .speed(0.005)
                         .fixed_decimals(2),
                 )

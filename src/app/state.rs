@@ -115,7 +115,12 @@ impl Persisted {
         let ui = &mut self.ui;
         let mut reset = Vec::new();
         let in_range = |v: f64, lo: f64, hi: f64| v.is_finite() && (lo..=hi).contains(&v);
-        if !in_range(ui.ui_scale as f64, 0.75, 2.5) {
+        let scales = super::panels::UI_SCALE_RANGE;
+        if !in_range(
+            ui.ui_scale as f64,
+            *scales.start() as f64,
+            *scales.end() as f64,
+        ) {
             ui.ui_scale = defaults.ui_scale;
             reset.push("ui_scale");
         }

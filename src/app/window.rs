@@ -62,6 +62,8 @@ pub(super) enum AppRequest {
     Play,
     /// Show this third plot.
     ThirdPlot(usize),
+    /// Tick or untick Endless (a lesson that sets its steps unticks it).
+    Endless(bool),
     /// Run these controllers beside the main one (compare mode), the live table open.
     Compare(Vec<crate::sim::ControllerKind>),
     /// Run the main law and gains on these controller rates beside it (Hz, 0:

@@ -43,6 +43,7 @@ impl GaitlabApp {
                 }
                 AppRequest::Play => self.set_playing(true),
                 AppRequest::ThirdPlot(k) => self.settings.third_plot = k,
+                AppRequest::Endless(on) => self.settings.endless = on,
                 AppRequest::Compare(kinds) => {
                     let list = kinds
                         .iter()

@@ -129,3 +129,52 @@ fn every_commands_help_has_an_example() {
         );
     }
 }
+
+/// Facts the guide states about the code, held to the code (issue 36.11): how many
+/// lessons there are, which controllers `app --compare` takes, the UI scale's range.
+#[test]
+fn the_guides_facts_are_the_codes() {
+    let read = |page: &str| {
+        std::fs::read_to_string(format!("{}/docs/src/{page}", env!("CARGO_MANIFEST_DIR"))).unwrap()
+    };
+    let words = [
+        "zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
+        "eleven", "twelve",
+    ];
+    let n = gaitlab::lessons::BUILTIN.len();
+    let teaching = read("teaching.md");
+    assert!(
+        teaching.contains(&format!("{} guided lessons", words[n]))
+            && teaching.contains(&format!("{} pages a teacher walks", words[n])),
+        "teaching.md must say {} lessons",
+        words[n]
+    );
+    for k in 1..=n {
+        assert!(
+            teaching.contains(&format!("\n{k}. ")),
+            "teaching.md lists lesson {k}"
+        );
+    }
+    let limits = read("reference/limits.md");
+    let row = limits
+        .lines()
+        .find(|l| l.starts_with("| `app --compare`"))
+        .expect("the app --compare row");
+    for kind in gaitlab::sim::ControllerKind::ALL {
+        let name = serde_json::to_string(&kind).unwrap().replace('"', "`");
+        assert!(row.contains(&name), "{row} lacks {name}");
+    }
+    #[cfg(feature = "gui")]
+    {
+        let scales = gaitlab::app::panels::UI_SCALE_RANGE;
+        let range = format!("{} to {}", scales.start(), scales.end());
+        assert!(
+            limits.contains(&format!("the UI scale is {range}")),
+            "limits.md: {range}"
+        );
+        assert!(
+            teaching.contains(&format!("({range},")),
+            "teaching.md: {range}"
+        );
+    }
+}

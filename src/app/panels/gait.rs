@@ -103,11 +103,12 @@ pub fn gait_ui(
         "Hip height H_hip, eq. (22); paper default 0.835659 m",
         refused("H_hip"),
     );
+    let shown = shown_error(error, *periodic, gait);
     if reset_and_error(
         ui,
         "Paper gait",
         "Reset the gait to the defaults of Section III",
-        error,
+        shown.as_deref(),
     ) {
         *gait = GaitParams::default();
         changed = true;
@@ -158,9 +159,47 @@ fn marked_symbol(error: Option<&str>, periodic: bool) -> Option<&str> {
     })
 }
 
+/// The refusal as the panel says it: while x_hip follows L_SL/4, a refused x_hip is
+/// said as the step length the user typed (issue 36.5: "L_SL = 5 is refused with a
+/// message naming x_hip").
+fn shown_error(error: Option<&str>, periodic: bool, gait: &GaitParams) -> Option<String> {
+    let e = error?;
+    match e.strip_prefix("x_hip (gait.hip_half_travel_m): ") {
+        Some(why) if periodic => Some(format!(
+            "L_SL (gait.step_length_m) = {} m: the periodic lock sets x_hip = L_SL/4 = {} m, \
+             and x_hip {why}",
+            crate::app::number_text::compact(gait.step_length_m, 6),
+            crate::app::number_text::compact(gait.hip_half_travel_m, 6),
+        )),
+        _ => Some(e.to_string()),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_derived_x_hip_is_said_as_the_step_length() {
+        let gait = GaitParams {
+            step_length_m: 5.0,
+            hip_half_travel_m: 1.25,
+            ..GaitParams::default()
+        };
+        let e = "x_hip (gait.hip_half_travel_m): must be below 0.9 m";
+        let shown = shown_error(Some(e), true, &gait).unwrap();
+        assert!(
+            shown.starts_with("L_SL (gait.step_length_m) = 5 m"),
+            "{shown}"
+        );
+        assert!(
+            shown.contains("x_hip = L_SL/4 = 1.25 m") && shown.ends_with("must be below 0.9 m")
+        );
+        assert_eq!(shown_error(Some(e), false, &gait).as_deref(), Some(e));
+        let h = "H_hip (gait.hip_height_m): unreachable";
+        assert_eq!(shown_error(Some(h), true, &gait).as_deref(), Some(h));
+        assert_eq!(shown_error(None, true, &gait), None);
+    }
 
     #[test]
     fn a_derived_x_hip_marks_the_step_length() {

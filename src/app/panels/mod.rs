@@ -23,5 +23,5 @@ pub use hardware::{hardware_ui, rate_label};
 pub use measured_gait::{CURVE_COLORS, GaitView, gait_source_ui, measured_gait_ui};
 pub use model::model_ui;
 pub use plant::plant_ui;
-pub use settings::{PRESENTER_LINES, UiSettings};
+pub use settings::{PRESENTER_LINES, UI_SCALE_RANGE, UiSettings};
 pub use widgets::{angle_deg, number, number_marked};

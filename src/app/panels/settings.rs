@@ -76,6 +76,10 @@ pub struct UiSettings {
     pub open_live_table: bool,
 }
 
+/// The UI scales the View menu offers and a saved setting may hold (the guide quotes
+/// this range; a test holds it to it).
+pub const UI_SCALE_RANGE: std::ops::RangeInclusive<f32> = 0.75..=2.5;
+
 impl Default for UiSettings {
     fn default() -> Self {
         Self {

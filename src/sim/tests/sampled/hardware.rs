@@ -252,6 +252,12 @@ fn rotors_add_inertia_that_conserves_energy() {
         !lp.plant_is_model(),
         "the rotors make the plant another biped"
     );
+    // and taking them off (or putting them on) live says so too
+    let mut live = lp.clone();
+    live.set_actuators(ActuatorParams::default());
+    assert!(live.plant_is_model());
+    live.set_actuators(c.actuators);
+    assert!(!live.plant_is_model());
     let command = lp
         .evaluate(
             0.0,
@@ -592,11 +598,11 @@ fn another_dt_recounts_the_clock() {
     c.controller.rate_hz = 250.0;
     let valid = c.validated().unwrap();
     assert_eq!(valid.sampled().unwrap().period_steps, 4);
-    let mut finer = c.simulation.clone();
+    let mut finer = c.simulation;
     finer.dt_s = 5e-4;
     let v2 = valid.with_simulation(finer).unwrap();
     assert_eq!(v2.sampled().unwrap().period_steps, 8);
-    let mut odd = c.simulation.clone();
+    let mut odd = c.simulation;
     odd.dt_s = 3e-3;
     // 1 s / 3 ms is not whole: dt is rounded down to 1/334 s, and 4 ms is no multiple
     assert_eq!(
