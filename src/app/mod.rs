@@ -60,6 +60,7 @@ mod sim_worker;
 pub mod soak;
 mod state;
 mod status;
+mod status_message;
 mod sync;
 pub mod timeline;
 mod tools;
@@ -113,7 +114,8 @@ pub struct GaitlabApp {
     runs: Runs,
     /// The camera, the viewport and the panels' layout.
     layout: Layout,
-    message: Option<(String, bool, Instant)>,
+    /// What the status bar says.
+    message: Option<status_message::StatusMessage>,
     /// The folder default paths are in: the working folder, then the last one written.
     export_dir: std::path::PathBuf,
     pending_shots: Vec<PendingShot>,
@@ -237,7 +239,8 @@ impl GaitlabApp {
                 segment: history::Segment::new(config, 0),
             },
             layout: Layout::default(),
-            message: startup_note.map(|n| (n, true, Instant::now())),
+            message: startup_note
+                .map(|n| status_message::StatusMessage::new(n, status_message::MessageKind::Error)),
             export_dir: export_dir.clone(),
             pending_shots: Vec::new(),
             options,
@@ -272,7 +275,29 @@ impl GaitlabApp {
         } else {
             log::info!("{text}");
         }
-        self.message = Some((text, error, Instant::now()));
+        let kind = if error {
+            status_message::MessageKind::Error
+        } else {
+            status_message::MessageKind::Information
+        };
+        self.message = Some(status_message::StatusMessage::new(text, kind));
+    }
+
+    /// Shows an edit's refusal; it goes to the log only once it has stood
+    /// ([`status_message::REFUSAL_LOG_AFTER`]).
+    pub(super) fn refuse(&mut self, text: String) {
+        self.message = Some(status_message::refusal(self.message.take(), text));
+    }
+
+    /// Logs a refusal that has stood long enough (once).
+    fn log_standing_refusal(&mut self) {
+        if let Some(text) = self
+            .message
+            .as_mut()
+            .and_then(|m| m.take_log(Instant::now()))
+        {
+            log::error!("{text}");
+        }
     }
 }
 
@@ -283,6 +308,7 @@ impl eframe::App for GaitlabApp {
         let mut parts = [0.0; automation::FRAME_PARTS.len()];
         let timed = |t: Instant| t.elapsed().as_secs_f64();
         self.record_frame_time();
+        self.log_standing_refusal();
         self.sync_from_sim();
         if let Some(status) = self.link.latest.as_ref().map(|l| l.status.clone()) {
             self.playing = matches!(status, RunStatus::Playing);

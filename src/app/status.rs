@@ -33,10 +33,11 @@ impl GaitlabApp {
                     ui.label(RichText::new(note).color(Color32::from_rgb(230, 180, 60)));
                 }
             }
-            if let Some((text, error, at)) = &self.message
-                && at.elapsed().as_secs() < 12
+            if let Some(m) = &self.message
+                && m.since.elapsed().as_secs() < 12
             {
-                let color = if *error {
+                let text = &m.text;
+                let color = if m.is_error() {
                     Color32::from_rgb(235, 80, 80)
                 } else {
                     Color32::from_rgb(120, 200, 120)

@@ -76,10 +76,10 @@ impl GaitlabApp {
         self.link.model_error = check.model_error.clone();
         self.link.gait_error = check.gait_error.clone();
         match after_edit(
-            self.message.as_ref().map(|m| m.0.as_str()),
+            self.message.as_ref().map(|m| m.text.as_str()),
             check.other_error.as_deref(),
         ) {
-            AfterEdit::Say(text) => self.say(text, true),
+            AfterEdit::Say(text) => self.refuse(text),
             AfterEdit::Clear => self.message = None,
             AfterEdit::Keep => {}
         }
