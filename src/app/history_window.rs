@@ -157,7 +157,7 @@ pub fn history_ui(
                 ui.label(format!("{name} [{unit}]"));
                 ui.monospace(format!("{x:.4}"));
                 ui.monospace(format!("{y:.4}"));
-                ui.monospace(format!("{:+.4}", y - x));
+                ui.monospace(super::number_text::signed(y - x, 4));
                 ui.monospace(if x != 0.0 {
                     format!("{:+.1}", 100.0 * (y - x) / x.abs())
                 } else {

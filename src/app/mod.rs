@@ -27,6 +27,7 @@ pub use error::{AppError, AppResult};
 mod comparison_table;
 mod controls;
 mod files;
+mod fonts;
 pub mod gain_map;
 mod hardware_plots;
 mod help;
@@ -221,6 +222,7 @@ impl GaitlabApp {
         if !comparisons.is_empty() {
             sim.send(SimCommand::SetComparisons(comparisons.clone()));
         }
+        cc.egui_ctx.set_fonts(fonts::definitions());
         cc.egui_ctx.set_zoom_factor(settings.ui_scale);
         let soak = options.soak.clone().map(soak::Soak::new);
         let lessons = match &options.lessons {

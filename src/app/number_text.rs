@@ -30,9 +30,31 @@ pub fn compact(v: f64, digits: usize) -> String {
     }
 }
 
+/// `v` with its sign and `decimals` decimals, and no sign where it rounds to zero:
+/// `+0.123`, `-4.5000`, `0.0000` (never `-0.0000`: issue 36.9).
+pub fn signed(v: f64, decimals: usize) -> String {
+    let s = format!("{v:+.decimals$}");
+    if s[1..].bytes().all(|b| b == b'0' || b == b'.') {
+        format!("{:.decimals$}", 0.0)
+    } else {
+        s
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_signed_number_has_no_negative_zero() {
+        assert_eq!(signed(-0.00001, 4), "0.0000");
+        assert_eq!(signed(-4e-7, 6), "0.000000");
+        assert_eq!(signed(0.0, 2), "0.00");
+        assert_eq!(signed(-0.0, 0), "0");
+        assert_eq!(signed(-0.00006, 4), "-0.0001");
+        assert_eq!(signed(0.123, 3), "+0.123");
+        assert_eq!(signed(-412.0, 0), "-412");
+    }
 
     #[test]
     fn numbers_keep_their_significant_digits() {

@@ -123,9 +123,9 @@ pub fn readout(
     let mut text = format!("t = {:.3} s", s.t_s);
     for &i in rows {
         text.push_str(&format!(
-            "\nq{i} {:<12} {:+.decimals$} {unit}",
+            "\nq{i} {:<12} {} {unit}",
             JOINT_NAMES[i],
-            value(s, i)
+            super::number_text::signed(value(s, i), decimals)
         ));
     }
     Some(text)
@@ -186,7 +186,7 @@ mod tests {
         let text = readout(&refs, 1.031, &[1, 4], &|s, i| s.tau[i], "N·m").unwrap();
         assert_eq!(
             text,
-            "t = 1.030 s\nq1 stance knee  -6.00 N·m\nq4 swing knee   +0.00 N·m"
+            "t = 1.030 s\nq1 stance knee  -6.00 N·m\nq4 swing knee   0.00 N·m"
         );
         // the swing knee alone spans 0.004: five decimals
         let text = readout(&refs, 1.031, &[4], &|s, i| s.tau[i], "N·m").unwrap();

@@ -35,8 +35,10 @@ pub enum SimCommand {
     SetComparisons(Vec<(String, ControllerParams)>),
 }
 
-/// Samples kept per comparison track (the last 60 s at dt = 1 ms).
-pub const MAX_COMPARE_RECORDED: usize = 60_000;
+/// Samples kept per comparison track: as many as the main run's ([`MAX_RECORDED`], the
+/// last 120 s at dt = 1 ms), so that every run exports what the timeline holds (a
+/// compared run's CSV held the last 60 s: issue 36.2).
+pub const MAX_COMPARE_RECORDED: usize = MAX_RECORDED;
 
 /// What the thread publishes about one comparison run.
 #[derive(Clone, Debug)]

@@ -18,9 +18,16 @@ impl GaitlabApp {
                     RunStatus::Finished => "finished".to_string(),
                     RunStatus::Failed(_) => "stopped".to_string(),
                 };
+                // the time shown: the cursor's while scrubbing or replaying
+                let (t, what) =
+                    super::timeline::shown_time(s.map_or(0.0, |s| s.t_s), &self.timeline);
+                let t_text = if what == "live" {
+                    format!("t = {t:8.3} s")
+                } else {
+                    format!("t = {t:8.3} s ({what})")
+                };
                 ui.monospace(format!(
-                    "t = {:8.3} s   step {:>3}   {:<8}   real-time ×{:6.2}   {:5.1} fps   dt {} ms {}   {}",
-                    s.map(|s| s.t_s).unwrap_or(0.0),
+                    "{t_text}   step {:>3}   {:<8}   real-time ×{:6.2}   {:5.1} fps   dt {} ms {}   {}",
                     s.map(|s| s.step + 1).unwrap_or(1),
                     status,
                     l.real_time_factor,

@@ -204,6 +204,16 @@ impl Timeline {
     }
 }
 
+/// The time the viewport shows and what it is: the cursor's while scrubbing or
+/// replaying (issue 36.8: the status bar kept the live t), else the live one.
+pub fn shown_time(live_s: f64, timeline: &Timeline) -> (f64, &'static str) {
+    match timeline.cursor {
+        Some(t) if timeline.replay => (t, "replay"),
+        Some(t) => (t, "scrubbed"),
+        None => (live_s, "live"),
+    }
+}
+
 /// The timeline row: with the run paused, a slider over what is held (the time and
 /// step shown), replay and its speed, and Live; while playing, how to start.
 /// Returns a request to go live.
@@ -260,8 +270,21 @@ pub fn timeline_ui(
         } else {
             "Replay"
         };
+        // as wide as its longer label, so that the row keeps its layout when it
+        // changes (a wider "Stop replay" pushed Live to a new row and the plots jumped:
+        // issue 36.8)
+        let widest = ui
+            .painter()
+            .layout_no_wrap(
+                "Stop replay".into(),
+                egui::TextStyle::Button.resolve(ui.style()),
+                egui::Color32::WHITE,
+            )
+            .size()
+            .x
+            + 2.0 * ui.spacing().button_padding.x;
         if ui
-            .button(label)
+            .add(egui::Button::new(label).min_size(egui::vec2(widest, 0.0)))
             .on_hover_text("Play the recorded run back from the cursor")
             .clicked()
         {

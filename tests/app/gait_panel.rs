@@ -123,7 +123,7 @@ fn the_gait_panel_keeps_the_gait_periodic_unless_asked_otherwise() {
         "a warning with the jump"
     );
     assert!(harness.query_by_label_contains("° at q").is_some());
-    harness.get_by_label("Set x_hip = 0.250000 m").click();
+    harness.get_by_label("Set x_hip = 0.25 m").click();
     harness.run();
     assert_eq!(harness.state().0.hip_half_travel_m, 0.25);
     harness.run();

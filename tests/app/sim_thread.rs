@@ -255,3 +255,37 @@ fn a_hardware_change_restarts_the_run_on_its_clock() {
             .is_some_and(|s| s.hardware.is_none() && s.step >= 1)
     );
 }
+
+/// A compared run keeps as many samples as the main run: past 60 s of simulated time
+/// both hold every sample from t = 0 (the compared one kept the last 60 s: issue 36.2),
+/// so that each run's CSV export holds what the timeline draws.
+#[test]
+fn a_compared_run_keeps_as_much_as_the_main_run() {
+    let mut config = Config::default();
+    config.simulation.steps = 80;
+    let handle = SimHandle::spawn(config.clone(), false, || {}).unwrap();
+    handle.send(SimCommand::SetComparisons(vec![(
+        "CTC again".into(),
+        config.controller,
+    )]));
+    handle.send(SimCommand::SetSpeed(Speed::AsFastAsPossible));
+    handle.send(SimCommand::Play(true));
+    wait_until("65 s walked", Duration::from_secs(240), || {
+        handle
+            .read_since(u64::MAX)
+            .0
+            .latest
+            .is_some_and(|s| s.t_s >= 65.0)
+    });
+    handle.send(SimCommand::Play(false));
+    let main = handle.recorded();
+    let compared = handle.read_tracks_since(&[0]).remove(0);
+    assert!(main.len() > 65_000, "{} samples", main.len());
+    assert!(
+        compared.len() + 100 >= main.len(),
+        "compared {} against main {}",
+        compared.len(),
+        main.len()
+    );
+    assert_eq!(compared[0].t_s, 0.0, "from the start");
+}

@@ -39,6 +39,21 @@ fn the_timeline_row_scrubs_replays_and_goes_live() {
         Some(25.5),
         "replay starts at the cursor"
     );
+    // Replay and Stop replay take the same room: Live keeps its place
+    let live_at = |h: &Harness<'_, (Timeline, bool, Option<TimelineRequest>)>| {
+        h.get_by_label("Live").rect().min
+    };
+    let replaying = live_at(&harness);
+    assert!(harness.query_by_label("Stop replay").is_some());
+    harness.state_mut().0.replay = false;
+    harness.run();
+    assert_eq!(live_at(&harness), replaying, "Live stays where it was");
+    // the time shown is the cursor's, and says so
+    use gaitlab::app::timeline::shown_time;
+    assert_eq!(shown_time(70.0, &harness.state().0), (25.5, "scrubbed"));
+    harness.state_mut().0.replay = true;
+    assert_eq!(shown_time(70.0, &harness.state().0), (25.5, "replay"));
+    assert_eq!(shown_time(70.0, &Timeline::new()), (70.0, "live"));
     harness.get_by_label("Live").click();
     harness.run();
     assert_eq!(harness.state().0.cursor, None);

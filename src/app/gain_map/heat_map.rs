@@ -122,6 +122,10 @@ pub(super) fn heat_map(
     }));
     let font_small = FontId::proportional(12.0);
     let show_numbers = cw >= 44.0 && ch >= 16.0;
+    // every number of the map in the unit it is shown in: the cells, the colour bar and
+    // the hover line read the study's radians as degrees (issue 36.1: the cells printed
+    // radians under a `Σ RMS e [°]` heading)
+    let shown = crate::app::metric_text::metric_shown(metric);
     // the cells as one texture, a texel each, drawn magnified without filtering: two
     // triangles whatever the map's size. As 1,024 rectangles (even in one mesh) a
     // finished 32 x 32 map made its window's frames 1.6 times the window-less ones
@@ -170,7 +174,7 @@ pub(super) fn heat_map(
                     painter.text(
                         r.center(),
                         egui::Align2::CENTER_CENTER,
-                        short(*v),
+                        short(*v * shown.scale),
                         font_small.clone(),
                         ink,
                     );
@@ -228,7 +232,6 @@ pub(super) fn heat_map(
         );
     }
     // the colour bar, angles in degrees
-    let shown = crate::app::metric_text::metric_shown(metric);
     let bar = Rect::from_min_max(
         Pos2::new(plot.right() + 18.0, plot.top()),
         Pos2::new(plot.right() + 34.0, plot.bottom()),
@@ -324,6 +327,42 @@ mod tests {
 
     /// The map's cost does not grow with its cells while they wait: a 32 × 32 map
     /// painted an outline per cell, 1,024 shapes (issue 23).
+    /// A cell's number and its hover line say the same value in the same unit: 0.00882
+    /// rad of Σ RMS e is 0.505 ° in both (issue 36.1).
+    #[test]
+    fn a_cells_number_and_its_hover_are_one_unit() {
+        let base = Config::default();
+        let mut spec = MapSpec::new(&base);
+        spec.use_y = false;
+        spec.x.n = 3;
+        let sweep = spec.sweep(&base).unwrap();
+        let views = vec![
+            CellView::Value(0.00882),
+            CellView::Value(0.02),
+            CellView::Value(0.05),
+        ];
+        let ctx = egui::Context::default();
+        let mut out = ctx.run_ui(egui::RawInput::default(), |ui| {
+            heat_map(ui, &mut CellImage::default(), &sweep, &views, "rms_e", None);
+        });
+        out.textures_delta.clear();
+        let texts: Vec<String> = out
+            .shapes
+            .iter()
+            .filter_map(|c| match &c.shape {
+                egui::Shape::Text(t) => Some(t.galley.text().to_string()),
+                _ => None,
+            })
+            .collect();
+        assert!(texts.iter().any(|t| t == "0.505"), "{texts:?}");
+        assert!(
+            !texts.iter().any(|t| t == "0.00882"),
+            "no radians: {texts:?}"
+        );
+        let hover = super::super::ui::describe_cell(&sweep, &views, 0, "rms_e");
+        assert!(hover.ends_with("Σ RMS e = 0.505 °"), "{hover}");
+    }
+
     #[test]
     fn a_waiting_map_paints_its_grid_as_one_shape() {
         let (small, big) = (pending_map_shapes(2), pending_map_shapes(32));

@@ -156,7 +156,7 @@ pub fn gain_map_ui(
 /// `controller.k = 20, controller.phi = 1: Σ RMS e = 0.705 °`: the keys' values in 4
 /// significant digits, enough to tell neighbouring cells of a 100-point axis apart
 /// (the full `f64` of [`Sweep::describe`] read `109.67741935483872`).
-fn describe_cell(s: &Sweep, views: &[CellView], cell: usize, metric: &str) -> String {
+pub(super) fn describe_cell(s: &Sweep, views: &[CellView], cell: usize, metric: &str) -> String {
     let what = match views.get(cell) {
         Some(CellView::Value(v)) => crate::app::metric_text::metric_value(metric, *v, 3),
         Some(CellView::Failed(st)) => format!("failed ({})", st.label()),

@@ -136,7 +136,10 @@ pub fn gait_ui(
             .color(egui::Color32::from_rgb(235, 160, 60)),
         );
         if ui
-            .button(format!("Set x_hip = {:.6} m", d.hip_half_travel_m))
+            .button(format!(
+                "Set x_hip = {} m",
+                crate::app::number_text::compact(d.hip_half_travel_m, 6)
+            ))
             .on_hover_text(format!("gait.hip_half_travel_m = {}", d.hip_half_travel_m))
             .clicked()
         {

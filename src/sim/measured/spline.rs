@@ -113,7 +113,9 @@ fn solve_tridiagonal(sub: &[f64], diag: &[f64], sup: &[f64], rhs: &[f64]) -> Vec
     d[0] = rhs[0] / diag[0];
     for i in 1..n {
         let m = diag[i] - sub[i] * c[i - 1];
-        c[i] = if i + 1 < n { sup[i] / m } else { 0.0 };
+        // c[n-1] is never read (the back substitution starts at x[n-1] = d[n-1]), so
+        // the last row needs no exception
+        c[i] = sup[i] / m;
         d[i] = (rhs[i] - sub[i] * d[i - 1]) / m;
     }
     let mut x = vec![0.0; n];

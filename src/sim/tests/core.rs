@@ -317,3 +317,69 @@ fn lock_step_runs_count_their_own_samples() {
     }
     assert_eq!((ends[0].samples, ends[1].samples), (1001, 2001));
 }
+
+/// The plant's link parameters a run reports are the plant's, not the model's: a
+/// 20 kg pack moves the torso's.
+#[test]
+fn the_plant_parameters_are_the_plants() {
+    let mut c = gaitlab_sim::Config::default();
+    c.plant.payload_kg = 20.0;
+    let valid = c.validated().unwrap();
+    let sim = gaitlab_sim::Simulation::new(&valid);
+    let plant = gaitlab_sim::regressor::physical_parameters(valid.plant());
+    let model = gaitlab_sim::regressor::physical_parameters(valid.model());
+    assert_eq!(sim.plant_parameters(), plant);
+    assert_ne!(plant, model);
+}
+
+/// A live accumulator keeps no per-step record however long it runs; the default one
+/// keeps one per step.
+#[test]
+fn a_live_accumulator_keeps_no_step_list() {
+    let mut c = gaitlab_sim::Config::default();
+    c.simulation.steps = 2;
+    let out = gaitlab_sim::run(&c).unwrap();
+    let mut live = gaitlab_sim::MetricsAccumulator::live();
+    let mut full = gaitlab_sim::MetricsAccumulator::default();
+    for s in &out.samples {
+        live.add(s);
+        full.add(s);
+    }
+    assert!(live.metrics().effort.energy_per_step_j.is_empty());
+    assert_eq!(full.metrics().effort.energy_per_step_j.len(), 2);
+    assert_eq!(live.metrics().rms_error_rad, full.metrics().rms_error_rad);
+}
+
+/// The gait check's lowest and highest swing-ankle points are points of the step: the
+/// extremes of the reference sampled as the check samples it, with their times and
+/// cycle percentages, and its step period the gait's.
+#[test]
+fn the_gait_checks_extremes_are_the_steps() {
+    use gaitlab_sim::gait_check::{CHECK_SAMPLES, GaitCheck};
+    let c = gaitlab_sim::Config::default();
+    let valid = c.validated().unwrap();
+    let gait = valid.gait();
+    let check = GaitCheck::of(gait, valid.model(), &c.feasibility);
+    let tc = gait.period();
+    assert_eq!(check.step_period_s, tc);
+    let heights: Vec<(f64, f64)> = (0..=CHECK_SAMPLES)
+        .map(|i| {
+            let t = tc * i as f64 / CHECK_SAMPLES as f64;
+            (t, gait.reference(t).swing_tip[1])
+        })
+        .collect();
+    let low = heights
+        .iter()
+        .fold((0.0, f64::INFINITY), |a, &b| if b.1 < a.1 { b } else { a });
+    let high = heights.iter().fold(
+        (0.0, f64::NEG_INFINITY),
+        |a, &b| if b.1 > a.1 { b } else { a },
+    );
+    for (at, (t, h)) in [
+        (check.lowest_swing_ankle, low),
+        (check.highest_swing_ankle, high),
+    ] {
+        assert_eq!((at.t_s, at.height_m), (t, h));
+        assert_eq!(at.swing_cycle_pct, 50.0 + 50.0 * t / tc);
+    }
+}
