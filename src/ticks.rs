@@ -21,8 +21,19 @@ pub fn nice_step(x: f64) -> f64 {
 /// decimals as the step needs (0.5 → one, 0.25 → two, 2 → none: egui_plot's default
 /// rounds −log₁₀ of the step, so a 0.5 step got none and 0.5 read "0" or "1"), in
 /// scientific notation where the step is below 1e-3 or the value reaches 1e5
-/// (`2.5e-4`), and never "-0".
+/// (`2.5e-4`), and never "-0". [`axis_label`] is the same rule for one axis's labels
+/// together.
 pub fn tick_label(value: f64, step: f64) -> String {
+    axis_label(value, step, value.abs())
+}
+
+/// The label of a tick at `value` on a grid of `step`, on an axis whose largest
+/// magnitude is `largest`: [`tick_label`]'s rule with the axis's largest value in place
+/// of the tick's own, so that every label of one axis is written alike. Alone, each
+/// tick took the decimals its own exponent needed, and one axis read `-5e-4` beside
+/// `-1.0e-3` (issue 36.9), or `80000` beside `1e5`; on the axis both read with one
+/// decimal (`-5.0e-4`, `-1.0e-3`), and in scientific notation both or neither.
+pub fn axis_label(value: f64, step: f64, largest: f64) -> String {
     if !(value.is_finite() && step.is_finite() && step > 0.0) {
         return format!("{value}");
     }
@@ -35,9 +46,14 @@ pub fn tick_label(value: f64, step: f64) -> String {
     if value == 0.0 {
         return "0".into();
     }
+    let largest = if largest.is_finite() {
+        largest.max(value.abs())
+    } else {
+        value.abs()
+    };
     let step_exp = step.log10();
-    if step < 1e-3 || value.abs() >= 1e5 {
-        let value_exp = value.abs().log10().floor();
+    if step < 1e-3 || largest >= 1e5 {
+        let value_exp = largest.log10().floor();
         let digits = (value_exp - (step_exp - 1e-9).ceil()).max(0.0) as usize;
         let digits = digits.max(((-step_exp + value_exp) - 1e-9).ceil().max(0.0) as usize);
         return format!("{value:.digits$e}");
@@ -297,6 +313,50 @@ mod tests {
         assert_eq!(tick_label(0.0015, 0.0005), "1.5e-3");
         assert_eq!(tick_label(0.001, 0.001), "0.001");
         assert_eq!(tick_label(200_000.0, 100_000.0), "2e5");
+    }
+
+    /// One axis's labels written alike (issue 36.9: `-5e-4` beside `-1.0e-3`): over
+    /// random axes, all in scientific notation or none, each with the same decimals,
+    /// every tick told apart and read back within 1 % of its step.
+    #[test]
+    fn one_axis_writes_its_labels_alike() {
+        assert_eq!(axis_label(-5e-4, 5e-4, 1.2e-3), "-5.0e-4");
+        assert_eq!(axis_label(-1e-3, 5e-4, 1.2e-3), "-1.0e-3");
+        assert_eq!(axis_label(80_000.0, 20_000.0, 110_000.0), "8.0e4");
+        assert_eq!(axis_label(100_000.0, 20_000.0, 110_000.0), "1.0e5");
+        assert_eq!(axis_label(0.0, 5e-4, 1.2e-3), "0");
+        assert_eq!(axis_label(0.5, 0.5, 3.0), tick_label(0.5, 0.5));
+        let decimals = |l: &str| {
+            let mantissa = l.split('e').next().unwrap_or(l);
+            mantissa.split('.').nth(1).map_or(0, str::len)
+        };
+        let mut uniform = crate::test_random::uniform(0x9e37_79b9_7f4a_7c15);
+        for _ in 0..20_000 {
+            let span = 10f64.powf(-9.0 + 15.0 * uniform());
+            let centre = (uniform() - 0.5) * 4.0 * span * 10f64.powf(3.0 * uniform());
+            let step = nice_step(span / (2.0 + 8.0 * uniform()));
+            let (lo, hi) = (centre - span / 2.0, centre + span / 2.0);
+            let largest = lo.abs().max(hi.abs());
+            let labels: Vec<(f64, String)> = ticks_in((lo, hi), step)
+                .into_iter()
+                .map(|v| (v, axis_label(v, step, largest)))
+                .filter(|(_, l)| l != "0")
+                .collect();
+            let what = format!("step {step} on {lo}..{hi}: {labels:?}");
+            let scientific = labels.iter().filter(|(_, l)| l.contains('e')).count();
+            assert!(scientific == 0 || scientific == labels.len(), "{what}");
+            if let Some((_, first)) = labels.first() {
+                let d = decimals(first);
+                assert!(labels.iter().all(|(_, l)| decimals(l) == d), "{what}");
+            }
+            for w in labels.windows(2) {
+                assert_ne!(w[0].1, w[1].1, "{what}");
+            }
+            for (v, l) in &labels {
+                let back: f64 = l.parse().unwrap();
+                assert!((back - v).abs() <= step * 0.01, "{v} reads {l}: {what}");
+            }
+        }
     }
 
     #[test]

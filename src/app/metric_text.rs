@@ -64,21 +64,8 @@ pub fn metric_value(name: &str, value: f64, digits: usize) -> String {
     .to_string()
 }
 
-/// `v` in `digits` significant digits (at least 1), scientific below 1e-3 and from 1e5.
-pub fn significant(v: f64, digits: usize) -> String {
-    let digits = digits.max(1);
-    let a = v.abs();
-    if v == 0.0 {
-        "0".into()
-    } else if !v.is_finite() {
-        format!("{v}")
-    } else if !(1e-3..1e5).contains(&a) {
-        format!("{v:.*e}", digits - 1)
-    } else {
-        let decimals = (digits as i32 - 1 - a.log10().floor() as i32).max(0) as usize;
-        format!("{v:.decimals$}")
-    }
-}
+/// `v` in `digits` significant digits: the one rule of the app's numbers.
+pub use super::number_text::significant;
 
 /// The objective of weights over [`METRICS`] as shown: its value in 4 significant
 /// digits and, when every metric weighted has the same unit, that unit (radians shown

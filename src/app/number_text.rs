@@ -11,6 +11,8 @@ pub fn significant(v: f64, digits: usize) -> String {
     let a = v.abs();
     if v == 0.0 {
         "0".into()
+    } else if !v.is_finite() {
+        format!("{v}")
     } else if !(1e-3..1e5).contains(&a) {
         let decimals = digits - 1;
         format!("{v:.decimals$e}")
@@ -30,14 +32,17 @@ pub fn compact(v: f64, digits: usize) -> String {
     }
 }
 
-/// `v` with its sign and `decimals` decimals, and no sign where it rounds to zero:
-/// `+0.123`, `-4.5000`, `0.0000` (never `-0.0000`: issue 36.9).
+/// `v` with its sign and `decimals` decimals: `+0.123`, `-4.5000`; a value that they
+/// would round to zero in two significant digits, as the HUD writes it (`-4.0e-7`,
+/// not `-0.000000`: issue 36.9), and zero as `0.0000`, never `-0.0000`.
 pub fn signed(v: f64, decimals: usize) -> String {
     let s = format!("{v:+.decimals$}");
-    if s[1..].bytes().all(|b| b == b'0' || b == b'.') {
+    if !s[1..].bytes().all(|b| b == b'0' || b == b'.') {
+        s
+    } else if v == 0.0 {
         format!("{:.decimals$}", 0.0)
     } else {
-        s
+        format!("{v:+.1e}")
     }
 }
 
@@ -47,8 +52,9 @@ mod tests {
 
     #[test]
     fn a_signed_number_has_no_negative_zero() {
-        assert_eq!(signed(-0.00001, 4), "0.0000");
-        assert_eq!(signed(-4e-7, 6), "0.000000");
+        assert_eq!(signed(-0.00001, 4), "-1.0e-5");
+        assert_eq!(signed(-4e-7, 6), "-4.0e-7");
+        assert_eq!(signed(3.2e-9, 6), "+3.2e-9");
         assert_eq!(signed(0.0, 2), "0.00");
         assert_eq!(signed(-0.0, 0), "0");
         assert_eq!(signed(-0.00006, 4), "-0.0001");

@@ -8,7 +8,7 @@ use crate::sim::{JOINT_NAMES, N, Sample};
 
 use super::axis_ticks::{GRID_SPACING_MIN_PT, X_RULE, Y_RULE, axis_steps, label_spacing};
 use super::colors::JOINT_COLORS;
-use super::plot_values::{plot_csv, readout, run_line_style, tick_label};
+use super::plot_values::{axis_label, plot_csv, readout, run_line_style};
 
 /// Samples where joint i is at its torque limit, as plot points (t, τ).
 pub(super) fn saturation_points(points: &[&Sample], i: usize) -> Vec<[f64; 2]> {
@@ -99,7 +99,7 @@ pub(super) fn aligned_y<'a>(
 }
 
 /// A plot with the app's axes: both labelled, ticks on the 1-2-5 sequence written by
-/// [`tick_label`], as many as the axis has room for and three wherever they fit
+/// [`axis_label`], as many as the axis has room for and three wherever they fit
 /// ([`axis_steps`]).
 pub(crate) fn labelled_plot<'a>(
     id: &'a str,
@@ -146,8 +146,10 @@ fn axis_rule(rule: crate::ticks::AxisRule) -> (GridSpacer, TickFormatter) {
             steps
         })
     };
-    let format = move |m: egui_plot::GridMark, _: &std::ops::RangeInclusive<f64>| {
-        tick_label(m.value, label_step(m.step_size, labelled.get()))
+    // every label of the axis written alike, by its largest magnitude in view
+    let format = move |m: egui_plot::GridMark, range: &std::ops::RangeInclusive<f64>| {
+        let largest = range.start().abs().max(range.end().abs());
+        axis_label(m.value, label_step(m.step_size, labelled.get()), largest)
     };
     (spacer, Box::new(format))
 }
@@ -442,6 +444,7 @@ pub(super) fn joint_plot_one(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::ticks::tick_label;
 
     #[test]
     fn an_axis_writes_its_labels_with_its_labelled_step() {

@@ -3,7 +3,7 @@
 //! CSV.
 
 use crate::sim::{JOINT_NAMES, Sample};
-pub use crate::ticks::{nice_step, tick_label};
+pub use crate::ticks::{axis_label, nice_step, tick_label};
 
 /// Most columns a plot's line is drawn in ([`decimate`], [`drawn_columns`]).
 pub const DRAWN_COLUMNS: usize = 800;
@@ -182,11 +182,12 @@ mod tests {
         assert_eq!(near(-5.0), Some(1.0));
         assert_eq!(near(9.0), Some(1.04));
         assert_eq!(nearest_sample(&[], 1.0).map(|s| s.t_s), None);
-        // the shown series span -8 to 0.004 N·m: two decimals
+        // the shown series span -8 to 0.004 N·m: two decimals, and a value they
+        // would write as 0.00 in the HUD's two significant digits (issue 36.9)
         let text = readout(&refs, 1.031, &[1, 4], &|s, i| s.tau[i], "N·m").unwrap();
         assert_eq!(
             text,
-            "t = 1.030 s\nq1 stance knee  -6.00 N·m\nq4 swing knee   0.00 N·m"
+            "t = 1.030 s\nq1 stance knee  -6.00 N·m\nq4 swing knee   +3.0e-3 N·m"
         );
         // the swing knee alone spans 0.004: five decimals
         let text = readout(&refs, 1.031, &[4], &|s, i| s.tau[i], "N·m").unwrap();

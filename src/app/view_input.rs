@@ -235,15 +235,10 @@ pub struct HudGait {
 }
 
 /// A joint error in degrees for the HUD, 7 characters: three decimals, and below
-/// 0.0005° (where they would read 0.000 or −0.000) two significant digits.
+/// 0.0005° (where they would read 0.000 or −0.000) two significant digits
+/// ([`super::number_text::signed`], the rule of every readout).
 pub fn hud_error_deg(v: f64) -> String {
-    if v == 0.0 {
-        format!("{:>7}", "0.000")
-    } else if v.abs() < 5e-4 {
-        format!("{v:+.1e}")
-    } else {
-        format!("{v:+7.3}")
-    }
+    format!("{:>7}", super::number_text::signed(v, 3))
 }
 
 /// The HUD's lines for `sample` (none before the first): the time and step, the

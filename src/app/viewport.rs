@@ -13,7 +13,7 @@ use super::panels::UiSettings;
 use super::view_input::{COMPACT_HUD_BELOW, HUD_COMPACT_CHARS, HUD_LONG_CHARS};
 use super::viewport_room as room;
 use super::viewport_ruler::RulerLayout;
-use super::viewport_text::{TextLayer, TextRole};
+use super::viewport_text::{TextLayer, TextRole, angle_label_places, run_label_centers};
 
 /// The callback that draws a [`Scene`] with the shared [`StickRenderer`].
 struct SceneCallback {
@@ -261,23 +261,13 @@ pub fn viewport_ui(
             egui::FontId::proportional(15.0),
             rgba(*color),
         );
-        // overlaid bipeds share a head: their names stack down beside it, a line
-        // apart, left of the torso and clear of the HUD at the right (stacked above
-        // it, the second and third left the viewport's top on a window 800 pixels high
-        // and were left out); in lanes each is above its own
-        let (at, align) = if overlaid {
-            let row = name.size().y + 2.0;
-            (
-                screen(*head) + egui::vec2(-16.0, row * k as f32),
-                egui::Align2::RIGHT_CENTER,
-            )
-        } else {
-            (
-                screen(*head) - egui::vec2(0.0, 14.0),
-                egui::Align2::CENTER_BOTTOM,
-            )
-        };
-        layer.add(TextRole::RunLabel, at, align, name, rgba(*color));
+        // overlaid, the names stack down left of the heads, clear of the HUD at the
+        // right (stacked above, the second and third left the viewport's top on a
+        // window 800 pixels high); in lanes each is above its own; each takes the
+        // first place clear of the others and of the links
+        let centers = run_label_centers(screen(*head), name.size(), k, overlaid);
+        let align = egui::Align2::CENTER_CENTER;
+        layer.add_first_clear(TextRole::RunLabel, &centers, align, name, rgba(*color));
     }
     // the joint angles' values beside their arcs
     if settings.overlays.joint_angles
@@ -290,11 +280,16 @@ pub fn viewport_ui(
             .collect();
         for (i, arc) in crate::render::joints::joint_arcs(a).iter().enumerate() {
             let mid = arc.from_rad + 0.5 * arc.sweep_rad;
-            let r = (arc.radius_px + 16.0) * px;
-            let at = [arc.center[0] + r * mid.sin(), arc.center[1] + r * mid.cos()];
-            layer.add(
+            let anchors: Vec<Pos2> = angle_label_places(mid)
+                .into_iter()
+                .map(|(beyond_px, dir)| {
+                    let r = (arc.radius_px + f64::from(beyond_px)) * px;
+                    screen([arc.center[0] + r * dir.sin(), arc.center[1] + r * dir.cos()])
+                })
+                .collect();
+            layer.add_first_clear(
                 TextRole::AngleLabel,
-                screen(at),
+                &anchors,
                 egui::Align2::CENTER_CENTER,
                 galley(
                     format!("q{i} {:+.1}°", q[i].to_degrees()),

@@ -30,17 +30,30 @@ pub enum TextRole {
 
 impl TextRole {
     /// Whether a text of this role stays off the figure's links: the corner texts do
-    /// (at UI scale 2.0 the HUD lay over the torso); the failure message is on its own
-    /// backing, and the run, angle and ground labels belong beside what they label.
+    /// (at UI scale 2.0 the HUD lay over the torso), and so do the runs' names and the
+    /// joint angles' values, which try places around what they label until one is
+    /// clear (issue 36.4: q0's value lay over the shank, q2's on the torso); the
+    /// failure message is on its own backing, and the ground's labels sit under the
+    /// ground line, which no link crosses.
     pub fn keeps_off_figure(self) -> bool {
-        matches!(self, TextRole::Hud | TextRole::Legend | TextRole::Hint)
+        matches!(
+            self,
+            TextRole::Hud
+                | TextRole::Legend
+                | TextRole::Hint
+                | TextRole::RunLabel
+                | TextRole::AngleLabel
+        )
     }
 }
 
-/// One text to place: its galley at `pos` (top-left), and what is drawn with it.
+/// One text to place: its galley at `pos` (top-left) or, where that is not clear, at
+/// the first of `alternatives` that is, and what is drawn with it.
 struct TextItem {
     role: TextRole,
     pos: Pos2,
+    /// Other top-left corners to try, in order, where `pos` is not clear.
+    alternatives: Vec<Pos2>,
     galley: Arc<Galley>,
     color: Color32,
     /// A filled circle drawn with it (a legend row's colour): centre, radius, colour.
@@ -50,9 +63,11 @@ struct TextItem {
 }
 
 impl TextItem {
-    /// What it covers: the text, its dot and its backing.
-    fn rect(&self) -> Rect {
-        let mut r = Rect::from_min_size(self.pos, self.galley.size());
+    /// What it covers with its text's top-left corner at `pos`: the text, its dot and
+    /// its backing (which stay where they were given: only a plain text has
+    /// alternatives).
+    fn rect_at(&self, pos: Pos2) -> Rect {
+        let mut r = Rect::from_min_size(pos, self.galley.size());
         if let Some((c, radius, _)) = self.dot {
             r = r.union(Rect::from_center_size(c, egui::Vec2::splat(2.0 * radius)));
         }
@@ -97,10 +112,30 @@ impl TextLayer {
         galley: Arc<Galley>,
         color: Color32,
     ) {
-        let pos = align.anchor_size(at, galley.size()).min;
+        self.add_first_clear(role, &[at], align, galley, color);
+    }
+
+    /// Adds `galley`, anchored by `align` at the first of `anchors` where it is clear
+    /// of every text placed before it, of the reserved rects and (for the roles that
+    /// keep off it) of the figure; left out where none is. Nothing is added for no
+    /// anchor.
+    pub fn add_first_clear(
+        &mut self,
+        role: TextRole,
+        anchors: &[Pos2],
+        align: egui::Align2,
+        galley: Arc<Galley>,
+        color: Color32,
+    ) {
+        let size = galley.size();
+        let mut corners = anchors.iter().map(|&a| align.anchor_size(a, size).min);
+        let Some(pos) = corners.next() else {
+            return;
+        };
         self.items.push(TextItem {
             role,
             pos,
+            alternatives: corners.collect(),
             galley,
             color,
             dot: None,
@@ -140,38 +175,49 @@ impl TextLayer {
         }
     }
 
-    /// Which items the layout keeps, in the order they were added: by role, then in
-    /// the order added, each kept if it lies inside `area` and overlaps no reserved
-    /// rect, none kept before it (1 point apart at least) and, for the corner texts,
-    /// none of the figure's links. The HUD's lines stop at the first one left out, so
-    /// that it never shows a line without those above it.
-    fn placed(&self, area: Rect) -> Vec<bool> {
+    /// Where the layout places each item, in the order they were added (`None`: left
+    /// out): by role, then in the order added, each at the first of its places that
+    /// lies inside `area` and overlaps no reserved rect, none kept before it (1 point
+    /// apart at least) and, for the roles that keep off it, none of the figure's
+    /// links. The HUD's lines stop at the first one left out, so that it never shows
+    /// a line without those above it.
+    fn placed(&self, area: Rect) -> Vec<Option<Pos2>> {
         let mut order: Vec<usize> = (0..self.items.len()).collect();
         order.sort_by_key(|&i| self.items[i].role);
         // reserved rects as they are: the ruler's labels sit just clear of the ticks
         let mut kept: Vec<Rect> = self.reserved.iter().map(|r| r.shrink(0.5)).collect();
-        let mut keep = vec![false; self.items.len()];
+        let mut keep = vec![None; self.items.len()];
         let mut hud_cut = false;
         for i in order {
             let item = &self.items[i];
-            let r = item.rect();
-            let clear_of_figure =
-                !item.role.keeps_off_figure() || self.figure.iter().all(|f| !f.covers(r));
-            let fits = area.contains_rect(r)
-                && clear_of_figure
-                && kept.iter().all(|k| !k.expand(0.5).intersects(r));
+            let fits = |r: Rect| {
+                let clear_of_figure =
+                    !item.role.keeps_off_figure() || self.figure.iter().all(|f| !f.covers(r));
+                area.contains_rect(r)
+                    && clear_of_figure
+                    && kept.iter().all(|k| !k.expand(0.5).intersects(r))
+            };
+            let place = std::iter::once(item.pos)
+                .chain(item.alternatives.iter().copied())
+                .find(|&p| fits(item.rect_at(p)));
             if item.role == TextRole::Hud {
-                hud_cut |= !fits;
+                hud_cut |= place.is_none();
                 if hud_cut {
                     continue;
                 }
             }
-            if fits {
-                kept.push(r.expand(0.5));
-                keep[i] = true;
+            if let Some(p) = place {
+                kept.push(item.rect_at(p).expand(0.5));
+                keep[i] = Some(p);
             }
         }
         keep
+    }
+
+    /// Which items the layout keeps in `area`, in the order they were added.
+    #[cfg(test)]
+    pub fn kept(&self, area: Rect) -> Vec<bool> {
+        self.placed(area).iter().map(Option::is_some).collect()
     }
 
     /// The rects of the items kept in `area`, as they will be drawn.
@@ -180,27 +226,80 @@ impl TextLayer {
         self.placed(area)
             .iter()
             .zip(&self.items)
-            .filter(|(k, _)| **k)
-            .map(|(_, item)| (item.role, item.rect()))
+            .filter_map(|(p, item)| p.map(|p| (item.role, item.rect_at(p))))
             .collect()
     }
 
     /// Draws what the layout keeps in `area`.
     pub fn paint(self, painter: &Painter, area: Rect) {
         let keep = self.placed(area);
-        for (item, kept) in self.items.into_iter().zip(keep) {
-            if !kept {
+        for (item, place) in self.items.into_iter().zip(keep) {
+            let Some(pos) = place else {
                 continue;
-            }
+            };
             if let Some((panel, color)) = item.backing {
                 painter.rect_filled(panel, 4.0, color);
             }
             if let Some((c, radius, color)) = item.dot {
                 painter.circle_filled(c, radius, color);
             }
-            painter.galley(item.pos, item.galley, item.color);
+            painter.galley(pos, item.galley, item.color);
         }
     }
+}
+
+/// The centres a run's name of `size` may take near its biped's `head`, the `k`-th
+/// run's, best first. Overlaid bipeds nearly share a head: the names stack down left of
+/// it, a line apart, the `k`-th on row `k` first, then the rows below and above, then
+/// the same rows right of it; in lanes each name is above its own head first, then
+/// higher, then beside it. Where the bipeds separate, a name that its row would put on
+/// another's name or link takes the next clear place (issue 36.3: the third run's
+/// name was left out once the bipeds drifted apart).
+pub fn run_label_centers(head: Pos2, size: egui::Vec2, k: usize, overlaid: bool) -> Vec<Pos2> {
+    let row = size.y + 2.0;
+    let rows: Vec<f32> = if overlaid {
+        let k = k as f32;
+        (0..6)
+            .map(|d| k + d as f32)
+            .chain((1..4).map(|d| k - d as f32))
+            .collect()
+    } else {
+        vec![0.0, 1.0, -1.0, 2.0]
+    };
+    let mut centers = Vec::new();
+    if !overlaid {
+        let above = head.y - 14.0 - size.y / 2.0;
+        centers.extend((0..3).map(|d| Pos2::new(head.x, above - row * d as f32)));
+    }
+    // beside the head, then farther out, past the other bipeds' heads
+    for gap in [16.0, 56.0, 96.0] {
+        let left = head.x - gap - size.x / 2.0;
+        let right = head.x + gap + size.x / 2.0;
+        for x in [left, right] {
+            centers.extend(rows.iter().map(|r| Pos2::new(x, head.y + row * r)));
+        }
+    }
+    centers
+}
+
+/// The places a joint angle's value may take around its joint, best first: pixels
+/// beyond the arc's radius and the direction (radians from up, clockwise) of the
+/// value's centre. First on the arc's bisector `mid_rad` just outside it, then turned
+/// by 20° steps either way, then a step farther out; the layout takes the first that
+/// is clear of the links and of the other values.
+pub fn angle_label_places(mid_rad: f64) -> Vec<(f32, f64)> {
+    let step = 20f64.to_radians();
+    let mut places = Vec::new();
+    for beyond_px in [16.0, 30.0, 46.0, 64.0] {
+        places.push((beyond_px, mid_rad));
+        for k in 1..9 {
+            let turn = step * f64::from(k);
+            places.push((beyond_px, mid_rad + turn));
+            places.push((beyond_px, mid_rad - turn));
+        }
+        places.push((beyond_px, mid_rad + std::f64::consts::PI));
+    }
+    places
 }
 
 #[cfg(test)]

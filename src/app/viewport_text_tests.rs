@@ -69,7 +69,7 @@ fn lower_roles_give_way_and_nothing_leaves_the_area() {
             Color32::WHITE,
         );
         assert_eq!(
-            layer.placed(area),
+            layer.kept(area),
             vec![false, true, false, true, true, false]
         );
         // the ground's band reserved across the HUD's line: it gives way, and so
@@ -83,7 +83,7 @@ fn lower_roles_give_way_and_nothing_leaves_the_area() {
             figure: Vec::new(),
         };
         assert_eq!(
-            reserved.placed(area),
+            reserved.kept(area),
             vec![false, false, false, true, true, false]
         );
         layer.items = std::mem::take(&mut reserved.items);
@@ -94,8 +94,9 @@ fn lower_roles_give_way_and_nothing_leaves_the_area() {
     out.textures_delta.clear();
 }
 
-/// A figure's link keeps the HUD, the legend and the hint off it, not the angle
-/// labels; a HUD line left out takes the lines under it along, so that the HUD
+/// A figure's link keeps the HUD, the legend and the hint off it (and the runs' names
+/// and the angles' values, which take their next place), not the ground's labels; a
+/// HUD line left out takes the lines under it along, so that the HUD
 /// never shows an error without the time above it.
 #[test]
 fn the_corner_texts_give_way_to_the_figure() {
@@ -129,7 +130,7 @@ fn the_corner_texts_give_way_to_the_figure() {
                 Color32::WHITE,
             );
         }
-        for role in [TextRole::AngleLabel, TextRole::Hint, TextRole::Legend] {
+        for role in [TextRole::Ruler, TextRole::Hint, TextRole::Legend] {
             layer.add(
                 role,
                 link.center(),
@@ -139,14 +140,41 @@ fn the_corner_texts_give_way_to_the_figure() {
             );
         }
         // the second line crosses the link: it and the third go, the first stays;
-        // the angle label stays on the link, the hint and the legend row do not
+        // the ground's label stays on the link, the hint and the legend row do not
         assert_eq!(
-            layer.placed(area),
+            layer.kept(area),
             vec![true, false, false, true, false, false]
         );
+        // an angle's value on the link takes its next place, clear of the link and
+        // of the ground's label; one with no clear place is left out
+        let beside = Pos2::new(150.0, 120.0);
+        let value = galley(ctx, "q3 +1.0°");
+        let role = TextRole::AngleLabel;
+        let centre = egui::Align2::CENTER_CENTER;
+        layer.add_first_clear(
+            role,
+            &[link.center(), beside],
+            centre,
+            value.clone(),
+            Color32::WHITE,
+        );
+        layer.add_first_clear(
+            role,
+            &[link.center()],
+            centre,
+            value.clone(),
+            Color32::WHITE,
+        );
+        layer.add_first_clear(role, &[], centre, value, Color32::WHITE);
+        assert_eq!(layer.items.len(), 8, "no anchor, no item");
+        let placed = layer.placed(area);
+        let size = layer.items[6].galley.size();
+        assert_eq!(placed[6], Some(beside - size / 2.0));
+        assert_eq!(placed[7], None);
+        layer.items.truncate(6);
         // off the link, every line stays
         layer.figure.clear();
-        assert_eq!(layer.placed(area)[..3], [true, true, true]);
+        assert_eq!(layer.kept(area)[..3], [true, true, true]);
     });
     out.textures_delta.clear();
 }
@@ -162,15 +190,17 @@ fn painted_texts(
     failure: bool,
 ) -> (Rect, Vec<(String, Rect)>, Vec<Link>) {
     let size = egui::vec2(0.7 * window[0], 0.45 * window[1]) / scale;
-    painted_in(size, scale, lanes, failure)
+    painted_in(size, scale, lanes, failure, 0.0)
 }
 
-/// [`painted_texts`] in a viewport of `size` points.
+/// [`painted_texts`] in a viewport of `size` points, the `k`-th compared biped
+/// `k drift_m` metres ahead of the main one (runs that drifted apart).
 fn painted_in(
     size: egui::Vec2,
     scale: f32,
     lanes: bool,
     failure: bool,
+    drift_m: f64,
 ) -> (Rect, Vec<(String, Rect)>, Vec<Link>) {
     use crate::render::{Companion, ViewControl};
     use crate::sim::model::BipedModel;
@@ -180,7 +210,7 @@ fn painted_in(
     let pose = crate::render::stick::world_pose(&sample, false);
     input.companions = (1..3)
         .map(|k| Companion {
-            pose,
+            pose: pose.translated(glam::DVec2::new(k as f64 * drift_m, 0.0)),
             tint: [0.5, 0.5, 0.9, 1.0],
             lane_offset_m: if lanes { k as f64 * 1.2 } else { 0.0 },
             alpha: 0.6,
@@ -323,7 +353,7 @@ fn the_corner_texts_keep_off_the_figure() {
     for (what, size, scale) in cases {
         for lanes in [false, true] {
             let what = format!("{what}, lanes {lanes}");
-            let (area, named, links) = painted_in(size, scale, lanes, false);
+            let (area, named, links) = painted_in(size, scale, lanes, false, 0.0);
             assert!(links.len() >= 15, "{what}: {} links", links.len());
             // the main biped moved aside, not out of the viewport (a short one
             // frames it up to the head, for the ground's labels)
@@ -370,4 +400,67 @@ fn the_corner_texts_keep_off_the_figure() {
         }
     }
     assert_eq!(whole_huds, 7);
+}
+
+/// Three runs overlaid and in lanes, their bipeds drifted apart by 2 to 30 cm a run
+/// (issue 36.3: the third name went once they separated), at 1024x640, 1280x800 and
+/// 1600x1000, UI scale 1: every run keeps its name, on no link and over no text.
+#[test]
+fn every_run_keeps_its_name_when_the_bipeds_separate() {
+    let names = ["CTC", "SMC boundary layer", "SMC sign"];
+    for window in [[1024.0, 640.0], [1280.0, 800.0], [1600.0, 1000.0]] {
+        let size = egui::vec2(0.7 * window[0], 0.45 * window[1]);
+        for lanes in [false, true] {
+            for drift_m in [0.0, 0.02, 0.05, 0.1, 0.3] {
+                let what = format!("{window:?}, lanes {lanes}, drift {drift_m} m");
+                let (_, named, links) = painted_in(size, 1.0, lanes, false, drift_m);
+                for run in names {
+                    let Some((_, r)) = named.iter().find(|(t, _)| t == run) else {
+                        panic!("{what}: {run} not labelled: {named:?}");
+                    };
+                    for l in &links {
+                        assert!(!l.covers(*r), "{what}: {run} at {r:?} over {l:?}");
+                    }
+                    for (t, other) in &named {
+                        assert!(
+                            t == run || !r.shrink(0.5).intersects(other.shrink(0.5)),
+                            "{what}: {run} over {t:?}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// "Joint angles (arcs with values)" at the three sizes, UI scale 1 and 1.4, overlaid
+/// and in lanes: all five values are drawn (issue 36.4: q3's never was), each off every
+/// link (q0's lay over the shank, q2's on the torso) and off every other text.
+#[test]
+fn every_joint_angle_value_is_shown_off_the_links() {
+    for window in [[1024.0, 640.0], [1280.0, 800.0], [1600.0, 1000.0]] {
+        for scale in [1.0, 1.4] {
+            for lanes in [false, true] {
+                let what = format!("{window:?} at {scale}, lanes {lanes}");
+                let size = egui::vec2(0.7 * window[0], 0.45 * window[1]) / scale;
+                let (_, named, links) = painted_in(size, scale, lanes, false, 0.0);
+                for i in 0..5 {
+                    let Some((t, r)) = named.iter().find(|(t, _)| t.starts_with(&format!("q{i} ")))
+                    else {
+                        panic!("{what}: no value of q{i}: {named:?}");
+                    };
+                    assert!(t.ends_with('°'), "{what}: {t}");
+                    for l in &links {
+                        assert!(!l.covers(*r), "{what}: {t} at {r:?} over {l:?}");
+                    }
+                    for (u, other) in &named {
+                        assert!(
+                            u == t || !r.shrink(0.5).intersects(other.shrink(0.5)),
+                            "{what}: {t} over {u:?}"
+                        );
+                    }
+                }
+            }
+        }
+    }
 }
