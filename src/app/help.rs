@@ -103,36 +103,33 @@ impl AppWindow for HelpWindow {
         self.open = open;
     }
 
-    /// The Help window, when open (F1 toggles it).
-    fn ui(&mut self, ctx: &egui::Context, app: &mut WindowContext<'_>) {
+    /// F1 toggles it; docked, it is drawn by [`AppWindow::dock_ui`].
+    fn ui(&mut self, ctx: &egui::Context, _app: &mut WindowContext<'_>) {
         if ctx.input(|i| i.key_pressed(egui::Key::F1)) {
             self.open = !self.open;
         }
-        let mut open = self.open;
-        egui::Window::new(self.title())
-            .constrain_to(app.area)
-            .open(&mut open)
-            .default_width(560.0)
-            .max_height(ctx.content_rect().height() * 0.8)
-            .show(ctx, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    for (title, text) in WHAT_AM_I_LOOKING_AT {
-                        ui.label(egui::RichText::new(title).strong());
-                        ui.label(text);
-                        ui.add_space(6.0);
-                    }
-                    ui.separator();
-                    ui.label(egui::RichText::new("Keyboard and mouse").strong());
-                    egui::Grid::new("shortcuts").striped(true).show(ui, |ui| {
-                        for (key, what) in SHORTCUTS {
-                            ui.monospace(key);
-                            ui.label(what);
-                            ui.end_row();
-                        }
-                    });
-                });
+    }
+
+    fn docked(&self) -> bool {
+        true
+    }
+
+    fn dock_ui(&mut self, ui: &mut egui::Ui, _app: &mut WindowContext<'_>) {
+        for (title, text) in WHAT_AM_I_LOOKING_AT {
+            ui.label(egui::RichText::new(title).strong());
+            ui.label(text);
+            ui.add_space(6.0);
+        }
+        ui.separator();
+        ui.label(egui::RichText::new("Keyboard and mouse").strong());
+        // a key and what it does to a row, wrapped to the dock's width (a grid's
+        // columns do not wrap, and widened the dock past the window)
+        for (key, what) in SHORTCUTS {
+            ui.horizontal_wrapped(|ui| {
+                ui.monospace(key);
+                ui.label(what);
             });
-        self.open = open;
+        }
     }
 }
 

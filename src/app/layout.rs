@@ -54,3 +54,23 @@ pub const PLOTS_MIN_PT: f32 = 160.0;
 pub fn plots_max(content_h: f32) -> f32 {
     (0.75 * content_h).max(PLOTS_MIN_PT)
 }
+
+/// The side dock's width when it opens in a window `content_w` points wide: 28 % of it,
+/// 260 to 440 points (beside the controls' 30 %, the viewport keeps at least 40 %).
+pub fn dock_width(content_w: f32) -> f32 {
+    (0.28 * content_w).clamp(DOCK_MIN_PT, 440.0)
+}
+
+/// The side dock's width for a tool (the gain map, auto-tune): 40 % of the window,
+/// 260 to 560 points.
+pub fn tool_dock_width(content_w: f32) -> f32 {
+    (0.4 * content_w).clamp(DOCK_MIN_PT, 560.0)
+}
+
+/// The side dock's least width, points.
+pub const DOCK_MIN_PT: f32 = 260.0;
+
+/// The widest the side dock is dragged to: 45 % of the window.
+pub fn dock_max(content_w: f32) -> f32 {
+    (0.45 * content_w).max(DOCK_MIN_PT)
+}

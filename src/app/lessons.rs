@@ -86,7 +86,9 @@ pub fn lesson_folder_ui(ui: &mut egui::Ui, folder: &mut String) -> Option<Lesson
     ui.separator();
     ui.horizontal(|ui| {
         let label = ui.label("Lesson folder");
-        ui.add(egui::TextEdit::singleline(folder).desired_width(220.0))
+        // as wide as the dock leaves beside the buttons, not wider
+        let width = (ui.available_width() - 130.0).clamp(80.0, 220.0);
+        ui.add(egui::TextEdit::singleline(folder).desired_width(width))
             .labelled_by(label.id)
             .on_hover_text(
                 "A folder of lesson files (*.toml, read in name order): see assets/lessons",
@@ -182,27 +184,20 @@ impl AppWindow for LessonsWindow {
         self.open = open;
     }
 
-    /// The Lessons window, when open (L toggles it).
-    fn ui(&mut self, ctx: &egui::Context, app: &mut WindowContext<'_>) {
-        let mut open = self.open;
-        let mut action = None;
-        // at the right, clear of the left panel the lessons talk about
-        egui::Window::new(self.title())
-            .constrain_to(app.area)
-            .pivot(egui::Align2::RIGHT_TOP)
-            .default_pos(app.area.right_top() + egui::vec2(-8.0, 8.0))
-            .open(&mut open)
-            .default_width(520.0)
-            .max_height(ctx.content_rect().height() * 0.8)
-            .show(ctx, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    action = lesson_ui(ui, &self.lessons, &mut self.index);
-                    if let Some(a) = lesson_folder_ui(ui, &mut self.folder) {
-                        action = Some(a);
-                    }
-                });
-            });
-        self.open = open;
+    /// Docked: drawn by [`AppWindow::dock_ui`].
+    fn ui(&mut self, _ctx: &egui::Context, _app: &mut WindowContext<'_>) {}
+
+    fn docked(&self) -> bool {
+        true
+    }
+
+    /// The lesson's page and the folder row, in the dock at the right, clear of the
+    /// left panel the lessons talk about and of the biped.
+    fn dock_ui(&mut self, ui: &mut egui::Ui, app: &mut WindowContext<'_>) {
+        let mut action = lesson_ui(ui, &self.lessons, &mut self.index);
+        if let Some(a) = lesson_folder_ui(ui, &mut self.folder) {
+            action = Some(a);
+        }
         match action {
             Some(LessonAction::Start(i)) => self.start(i, app.settings.endless, &mut app.requests),
             Some(LessonAction::OpenFolder) => {

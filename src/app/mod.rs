@@ -26,6 +26,7 @@ mod error;
 pub use error::{AppError, AppResult};
 mod comparison_table;
 mod controls;
+mod dock;
 mod files;
 mod fonts;
 pub mod gain_map;
@@ -356,6 +357,8 @@ impl eframe::App for GaitlabApp {
                     ui.add_space(2.0 * ui.spacing().interact_size.y);
                 });
             });
+        // the lessons, the help and the tools beside the viewport, never over it
+        self.dock(ui);
         parts[0] = timed(t);
         let t = Instant::now();
         // the plots take a fraction of the window (0.4 at first; dragging the split

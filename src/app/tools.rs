@@ -79,15 +79,19 @@ impl AppWindow for GainMapState {
         self.open = open;
     }
 
-    fn ui(&mut self, ctx: &egui::Context, app: &mut WindowContext<'_>) {
-        if !self.open {
-            return;
-        }
-        let (open, action) = tool_window(ctx, app.area, "Gain map", [340.0, 30.0], |ui| {
-            gain_map_ui(ui, self, app.config)
-        });
-        self.open = open;
-        if let Some(MapAction::Load { config, what }) = action {
+    /// Docked: drawn by [`AppWindow::dock_ui`].
+    fn ui(&mut self, _ctx: &egui::Context, _app: &mut WindowContext<'_>) {}
+
+    fn docked(&self) -> bool {
+        true
+    }
+
+    fn dock_width(&self, content_w: f32) -> f32 {
+        super::layout::tool_dock_width(content_w)
+    }
+
+    fn dock_ui(&mut self, ui: &mut egui::Ui, app: &mut WindowContext<'_>) {
+        if let Some(MapAction::Load { config, what }) = gain_map_ui(ui, self, app.config) {
             load_from_tool(*config, &what, app);
         }
     }
@@ -109,44 +113,23 @@ impl AppWindow for TuneWindow {
         }
     }
 
-    fn ui(&mut self, ctx: &egui::Context, app: &mut WindowContext<'_>) {
-        let Some(tune) = self.state.as_mut().filter(|t| t.open) else {
+    /// Docked: drawn by [`AppWindow::dock_ui`].
+    fn ui(&mut self, _ctx: &egui::Context, _app: &mut WindowContext<'_>) {}
+
+    fn docked(&self) -> bool {
+        true
+    }
+
+    fn dock_width(&self, content_w: f32) -> f32 {
+        super::layout::tool_dock_width(content_w)
+    }
+
+    fn dock_ui(&mut self, ui: &mut egui::Ui, app: &mut WindowContext<'_>) {
+        let Some(tune) = self.state.as_mut() else {
             return;
         };
-        let (open, action) = tool_window(ctx, app.area, "Auto-tune", [360.0, 40.0], |ui| {
-            tune_ui(ui, tune, app.config)
-        });
-        tune.open = open;
-        if let Some(TuneAction::Apply { config, what }) = action {
+        if let Some(TuneAction::Apply { config, what }) = tune_ui(ui, tune, app.config) {
             load_from_tool(*config, &what, app);
         }
     }
-}
-
-/// A tool's window at `pos`, within `area`: as tall as its contents up to most of it
-/// (they scroll beyond), closed by its ×. Returns whether it is still open and what
-/// its contents returned.
-fn tool_window<R>(
-    ctx: &egui::Context,
-    area: egui::Rect,
-    title: &str,
-    pos: [f32; 2],
-    contents: impl FnOnce(&mut egui::Ui) -> Option<R>,
-) -> (bool, Option<R>) {
-    let mut open = true;
-    let mut out = None;
-    egui::Window::new(title)
-        .open(&mut open)
-        .default_pos(pos)
-        .resizable(false)
-        .constrain_to(area)
-        // the default 420 px would cap the scroll area below
-        .default_height(area.height() * 0.9)
-        .show(ctx, |ui| {
-            let tall = area.height() * 0.85;
-            egui::ScrollArea::vertical()
-                .max_height(tall)
-                .show(ui, |ui| out = contents(ui));
-        });
-    (open, out)
 }

@@ -20,8 +20,23 @@ pub(super) trait AppWindow {
     /// Shows or hides it.
     fn set_open(&mut self, open: bool);
     /// Draws it (called every frame, open or not: a window may also watch its job or
-    /// its shortcut), asking the app for what it cannot do itself through `app`.
+    /// its shortcut), asking the app for what it cannot do itself through `app`. A
+    /// docked window draws nothing here.
     fn ui(&mut self, ctx: &egui::Context, app: &mut WindowContext<'_>);
+    /// Whether it is drawn in the side dock, beside the viewport and never over it
+    /// (issue 36, usability 1: the lessons, the help and the tools' windows floated over
+    /// the biped, and hid it in lesson 9), rather than floating.
+    fn docked(&self) -> bool {
+        false
+    }
+    /// The dock's width it opens at in a window `content_w` points wide (a tool's map
+    /// or form wants more than a page of text).
+    fn dock_width(&self, content_w: f32) -> f32 {
+        super::layout::dock_width(content_w)
+    }
+    /// Draws its contents in the dock, under its title and close button (called when it
+    /// is open and [`AppWindow::docked`]).
+    fn dock_ui(&mut self, _ui: &mut egui::Ui, _app: &mut WindowContext<'_>) {}
 }
 
 /// What a window is lent of the app for a frame, and what it asks of it.

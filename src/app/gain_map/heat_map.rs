@@ -93,9 +93,9 @@ pub(super) fn heat_map(
     selected: Option<usize>,
 ) -> (Option<usize>, Option<usize>) {
     let (nx, ny) = s.shape();
-    // a fixed size: the window follows its contents
-    let width = 660.0;
-    let height = if ny > 1 { 380.0 } else { 170.0 };
+    // as wide as the dock leaves it, 280 to 660 points
+    let width = ui.available_width().clamp(280.0, 660.0);
+    let height = if ny > 1 { 0.576 * width } else { 170.0 };
     let (rect, response) = ui.allocate_exact_size(Vec2::new(width, height), Sense::click());
     response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Button, true, "Gain map"));
     let painter = ui.painter_at(rect);

@@ -76,16 +76,8 @@ pub fn tune_ui(ui: &mut egui::Ui, state: &mut TuneState, base: &Config) -> Optio
             .show(ui, |ui| {
                 for p in &mut state.spec.params {
                     ui.checkbox(&mut p.on, p.key.as_str());
-                    ui.add(
-                        egui::DragValue::new(&mut p.lo)
-                            .prefix(format!("{} LO ", p.key))
-                            .speed(0.01),
-                    );
-                    ui.add(
-                        egui::DragValue::new(&mut p.hi)
-                            .prefix(format!("{} HI ", p.key))
-                            .speed(0.01),
-                    );
+                    ui.add(egui::DragValue::new(&mut p.lo).prefix("from ").speed(0.01));
+                    ui.add(egui::DragValue::new(&mut p.hi).prefix("to ").speed(0.01));
                     ui.end_row();
                 }
             });
@@ -129,8 +121,9 @@ pub fn tune_ui(ui: &mut egui::Ui, state: &mut TuneState, base: &Config) -> Optio
             }
         }
         ui.label(egui::RichText::new("Objective: the sum of weight x metric").strong());
+        // two to a row: the dock beside the viewport is narrow
         egui::Grid::new("tune-weights")
-            .num_columns(4)
+            .num_columns(2)
             .show(ui, |ui| {
                 for (i, (name, _, what)) in METRICS.iter().enumerate() {
                     let shown = crate::app::metric_text::metric_header(name);
@@ -143,7 +136,7 @@ pub fn tune_ui(ui: &mut egui::Ui, state: &mut TuneState, base: &Config) -> Optio
                             .custom_formatter(|v, _| format!("{v}")),
                     )
                     .on_hover_text(format!("{what} (column {name} of the CSV)"));
-                    if i % 4 == 3 {
+                    if i % 2 == 1 {
                         ui.end_row();
                     }
                 }
