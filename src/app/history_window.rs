@@ -80,7 +80,9 @@ pub fn history_ui(
                     ui.strong("#");
                     ui.strong("run");
                     ui.strong("s");
-                    ui.strong("RMS e °");
+                    ui.strong("Σ RMS e [°]").on_hover_text(
+                        "The sum over the joints of each joint's RMS tracking error",
+                    );
                     ui.strong("chatter");
                     ui.strong("");
                     ui.end_row();
@@ -152,9 +154,9 @@ pub fn history_ui(
             ui.strong("B − A");
             ui.strong("%");
             ui.end_row();
-            for (i, (name, unit)) in METRICS.iter().enumerate() {
-                let (x, y) = (a.metrics[i], b.metrics[i]);
-                ui.label(format!("{name} [{unit}]"));
+            for i in 0..METRICS.len() {
+                let (label, x, y) = compared_metric(a, b, i);
+                ui.label(label);
                 ui.monospace(format!("{x:.4}"));
                 ui.monospace(format!("{y:.4}"));
                 ui.monospace(super::number_text::signed(y - x, 4));
@@ -316,5 +318,74 @@ impl AppWindow for HistoryWindow {
             }
             None => {}
         }
+    }
+}
+
+/// Row `i` of the A/B table: its label as the app names the metric ("Σ RMS e [°]", not
+/// `rms_e`), and A's and B's values. The energy is compared per step (its total over
+/// the steps each run walked, T_c apart): a 27.5 s run against a 6.2 s one read
+/// "−76.9 %" of totals (issue 36, usability 2).
+pub fn compared_metric(a: &Entry, b: &Entry, i: usize) -> (String, f64, f64) {
+    let (name, unit) = METRICS[i];
+    if name == "energy" {
+        let per_step = |e: &Entry| {
+            let steps = e.duration_s / e.config.gait.period_s();
+            if steps > 0.0 {
+                e.metrics[i] / steps
+            } else {
+                f64::NAN
+            }
+        };
+        return (
+            format!("energy per step [{unit}]"),
+            per_step(a),
+            per_step(b),
+        );
+    }
+    let label = super::metric_text::metric_shown(name).label;
+    let unit = if unit == "deg" { "°" } else { unit };
+    (format!("{label} [{unit}]"), a.metrics[i], b.metrics[i])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn entry(duration_s: f64, energy_j: f64) -> Entry {
+        let mut metrics = [0.0; METRICS.len()];
+        metrics[N] = 0.25;
+        metrics[METRICS.len() - 1] = energy_j;
+        Entry {
+            id: 1,
+            label: String::new(),
+            config: crate::sim::Config::default(),
+            duration_s,
+            metrics,
+            trace: Vec::new(),
+        }
+    }
+
+    /// The A/B table names the sum as the app does and compares the energy per step:
+    /// 27.5 s at 500 J against 6.2 s at 115.6 J (T_c = 1 s) is 18.2 J against
+    /// 18.6 J a step (+2.5 %), not −76.9 %.
+    #[test]
+    fn runs_of_different_lengths_compare_their_energy_per_step() {
+        let (a, b) = (entry(27.5, 500.0), entry(6.2, 115.6));
+        assert_eq!(a.config.gait.period_s(), 1.0);
+        let labels: Vec<String> = (0..METRICS.len())
+            .map(|i| compared_metric(&a, &b, i).0)
+            .collect();
+        assert_eq!(labels[N], "Σ RMS e [°]");
+        assert_eq!(labels[0], "RMS e0 [°]");
+        assert!(labels.iter().all(|l| !l.contains("rms_e")), "{labels:?}");
+        let (label, x, y) = compared_metric(&a, &b, METRICS.len() - 1);
+        assert_eq!(label, "energy per step [J]");
+        assert!((x - 500.0 / 27.5).abs() < 1e-12, "{x}");
+        assert!((y - 115.6 / 6.2).abs() < 1e-12, "{y}");
+        assert!(
+            compared_metric(&entry(0.0, 1.0), &b, METRICS.len() - 1)
+                .1
+                .is_nan()
+        );
     }
 }

@@ -9,7 +9,8 @@ use crate::sweep::METRICS;
 /// study's unit (radians become degrees).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Shown {
-    /// The label ("Σ RMS e", "RMS e2", "max |e|", or the metric's own name).
+    /// The label ("Σ RMS e", "RMS e2", "max |e|", "RMS τ", "peak power", or the
+    /// metric's own name).
     pub label: String,
     /// The unit shown ("°" for the angles).
     pub unit: &'static str,
@@ -23,6 +24,8 @@ pub fn metric_shown(name: &str) -> Shown {
     let label = match name {
         "rms_e" => "Σ RMS e".to_string(),
         "max_abs_e" => "max |e|".to_string(),
+        "rms_tau" => "RMS τ".to_string(),
+        "peak_power" => "peak power".to_string(),
         n if n.starts_with("rms_e") => format!("RMS e{}", &n["rms_e".len()..]),
         n => n.to_string(),
     };
@@ -90,16 +93,43 @@ pub fn objective_text(weights: &[f64], objective: f64) -> String {
     }
 }
 
+/// The objective of weights over [`METRICS`] in words: `1 × Σ RMS e + 0.5 × energy`
+/// (the app's names, not the spec's `rms_e=1,energy=0.5`); "nothing" for no weight.
+pub fn objective_words(weights: &[f64]) -> String {
+    let terms: Vec<String> = METRICS
+        .iter()
+        .zip(weights)
+        .filter(|(_, w)| **w > 0.0)
+        .map(|(m, w)| format!("{w} × {}", metric_shown(m.0).label))
+        .collect();
+    if terms.is_empty() {
+        "nothing".into()
+    } else {
+        terms.join(" + ")
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn an_objective_reads_in_the_apps_names() {
+        let mut w = [0.0; METRICS.len()];
+        assert_eq!(objective_words(&w), "nothing");
+        let i = METRICS.iter().position(|m| m.0 == "rms_e").unwrap();
+        let j = METRICS.iter().position(|m| m.0 == "energy").unwrap();
+        (w[i], w[j]) = (1.0, 0.5);
+        assert_eq!(objective_words(&w), "1 × Σ RMS e + 0.5 × energy");
+    }
 
     #[test]
     fn angles_show_in_degrees_and_the_sum_says_it_is_one() {
         assert_eq!(metric_header("rms_e"), "Σ RMS e [°]");
         assert_eq!(metric_header("rms_e3"), "RMS e3 [°]");
         assert_eq!(metric_header("max_abs_e"), "max |e| [°]");
-        assert_eq!(metric_header("rms_tau"), "rms_tau [N·m]");
+        assert_eq!(metric_header("rms_tau"), "RMS τ [N·m]");
+        assert_eq!(metric_header("peak_power"), "peak power [W]");
         assert_eq!(metric_value("rms_e", 0.01, 3), "Σ RMS e = 0.573 °");
         assert_eq!(metric_value("energy", 12.345, 3), "energy = 12.3 J");
     }

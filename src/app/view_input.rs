@@ -277,9 +277,9 @@ pub fn hud_lines(
             "relabeled (eq. 13)".into()
         } else {
             if gait.keeps_rates {
-                "relabeled (eq. 13): legs swap, rates kept".into()
+                "relabeled (eq. 13): legs swap, speed kept".into()
             } else {
-                "relabeled (eq. 13): legs swap, rates reset".into()
+                "relabeled (eq. 13): legs swap, speed reset".into()
             }
         });
     }
@@ -330,7 +330,7 @@ mod tests {
         };
         assert_eq!(
             hud_lines(Some(&s), &measured, HudMode::Live, false)[2],
-            "relabeled (eq. 13): legs swap, rates kept"
+            "relabeled (eq. 13): legs swap, speed kept"
         );
     }
 
@@ -380,7 +380,7 @@ mod tests {
         assert_eq!(long[0], "t 3.100 s  step 4  · timeline");
         assert_eq!(long[1], "single support · stance leg B");
         assert_eq!(short[1], "stance leg B");
-        assert_eq!(long[2], "relabeled (eq. 13): legs swap, rates reset");
+        assert_eq!(long[2], "relabeled (eq. 13): legs swap, speed reset");
         assert_eq!(short[2], "relabeled (eq. 13)");
         assert_eq!(long[7], "e4  +0.705°  swing knee");
         assert_eq!(short[7], "e4  +0.705°");

@@ -193,10 +193,10 @@ pub fn tune_ui(ui: &mut egui::Ui, state: &mut TuneState, base: &Config) -> Optio
     };
     let b = job.tuning().budget();
     ui.label(format!(
-        "{} particles x {} generations; objective {}",
+        "{} particles × {} generations, minimizing {}",
         b.particles,
         b.generations,
-        job.tuning().objective().spec()
+        crate::app::metric_text::objective_words(&weights_of(&job.tuning().objective().spec()))
     ));
     match job.best() {
         Some(e) => ui.label(format!(
@@ -215,4 +215,37 @@ pub fn tune_ui(ui: &mut egui::Ui, state: &mut TuneState, base: &Config) -> Optio
         ));
     }
     action
+}
+
+/// The weights over [`METRICS`] of an objective's spec (`rms_e=1,energy=0.5`): the
+/// job's, which the form may have changed since.
+fn weights_of(spec: &str) -> [f64; METRICS.len()] {
+    let mut w = [0.0; METRICS.len()];
+    for term in spec.split(',') {
+        if let Some((name, weight)) = term.split_once('=')
+            && let Some(i) = METRICS.iter().position(|m| m.0 == name.trim())
+        {
+            w[i] = weight.trim().parse().unwrap_or(0.0);
+        }
+    }
+    w
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A job's objective reads back as the weights it was made of, in the app's names.
+    #[test]
+    fn a_jobs_objective_reads_in_words() {
+        let spec = crate::tune::Objective::parse("rms_e=1,energy=0.5")
+            .unwrap()
+            .spec();
+        let w = weights_of(&spec);
+        assert_eq!(
+            crate::app::metric_text::objective_words(&w),
+            "1 × Σ RMS e + 0.5 × energy"
+        );
+        assert_eq!(weights_of("nonsense,=2,rms_e=x"), [0.0; METRICS.len()]);
+    }
 }
