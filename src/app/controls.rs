@@ -1,6 +1,7 @@
 //! The left panel: run controls, gains, comparisons, disturbance, plant, gait, model
 //! and presets. The parameter editors themselves live in [`super::panels`].
 
+use crate::app::sim_messages::Comparison;
 use egui::RichText;
 
 use crate::sim::gait::GaitSource;
@@ -242,7 +243,7 @@ impl GaitlabApp {
                     let mut c = self.link.config.controller;
                     c.kind = kind;
                     let mut list = self.link.comparisons.clone();
-                    list.push((kind.label().to_string(), c));
+                    list.push(Comparison::law(kind.label(), c));
                     self.set_comparisons(list);
                 }
             }
@@ -257,7 +258,7 @@ impl GaitlabApp {
                 self.send_config_if_valid();
                 let mut smc = self.link.config.controller;
                 smc.kind = ControllerKind::SmcBoundaryLayer;
-                self.set_comparisons(vec![("SMC boundary layer".into(), smc)]);
+                self.set_comparisons(vec![Comparison::law("SMC boundary layer", smc)]);
             }
             if ui
                 .button("CTC vs SMC vs Adaptive")
@@ -269,7 +270,7 @@ impl GaitlabApp {
             {
                 self.link.config.controller.kind = ControllerKind::Ctc;
                 self.send_config_if_valid();
-                self.set_comparisons(three_laws(&self.link.config.controller));
+                self.set_comparisons(Comparison::laws(three_laws(&self.link.config.controller)));
             }
             if ui
                 .button("continuous vs 1 kHz vs 250 Hz")
@@ -327,7 +328,7 @@ impl GaitlabApp {
         c.actuators.bandwidth_hz = 0.0;
         self.send_config_if_valid();
         let list = clock_comparisons(&self.link.config.controller, &[1000.0, 250.0]);
-        self.set_comparisons(list);
+        self.set_comparisons(Comparison::laws(list));
     }
 }
 

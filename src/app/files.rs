@@ -141,12 +141,17 @@ impl GaitlabApp {
     pub(super) fn save_context(&self) -> SaveContext {
         match &self.link.latest {
             Some(l) => SaveContext {
-                main_label: l.applied.controller.label(),
+                main_label: self.main_run_label(&l.applied),
                 compared_labels: l.tracks.iter().map(|t| t.label.clone()).collect(),
             },
             None => SaveContext {
-                main_label: self.link.config.controller.label(),
-                compared_labels: self.link.comparisons.iter().map(|c| c.0.clone()).collect(),
+                main_label: self.main_run_label(&self.link.config),
+                compared_labels: self
+                    .link
+                    .comparisons
+                    .iter()
+                    .map(|c| c.label.clone())
+                    .collect(),
             },
         }
     }

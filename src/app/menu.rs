@@ -1,6 +1,7 @@
 //! The menu bar (File, Paper, View, Tools, Help) and the report it can generate on a background
 //! thread, with its progress window.
 
+use crate::app::sim_messages::{Comparison, OwnGait};
 use std::path::PathBuf;
 
 use crate::sim::{Config, ControllerKind};
@@ -110,7 +111,7 @@ impl GaitlabApp {
             self.load_config(c.clone(), "CTC vs SMC with a 20 kg pack");
             let mut smc = c.controller;
             smc.kind = ControllerKind::SmcBoundaryLayer;
-            self.set_comparisons(vec![("SMC boundary layer".into(), smc)]);
+            self.set_comparisons(vec![Comparison::law("SMC boundary layer", smc)]);
         }
         if ui
             .button("Lab: the paper's gait vs a person's")
@@ -136,7 +137,7 @@ impl GaitlabApp {
             c.plant.payload_height_m = 0.3;
             c.simulation.steps = 20;
             self.load_config(c.clone(), "CTC vs SMC vs Adaptive with a 20 kg pack");
-            self.set_comparisons(super::controls::three_laws(&c.controller));
+            self.set_comparisons(Comparison::laws(super::controls::three_laws(&c.controller)));
             self.settings.third_plot = 4;
         }
         if ui
@@ -154,8 +155,9 @@ impl GaitlabApp {
         }
     }
 
-    /// The shipped measured gait on Case 2 (SMC), the Gait panel open with the
-    /// paper's gait overlaid.
+    /// The shipped measured gait on Case 2 (SMC), and beside it in a lane the same law
+    /// on the paper's gait (issue 36, usability 3: the paper's gait was only a dashed
+    /// overlay in the Gait panel), the Gait panel open with the paper's gait overlaid.
     pub(super) fn person_gait_lab(&mut self) {
         let name = crate::sim::measured::GAITS[0].0;
         let built = crate::sim::measured::builtin_gait(name)
@@ -163,14 +165,22 @@ impl GaitlabApp {
             .unwrap_or_else(|| Err(format!("no gait {name}")))
             .and_then(|t| {
                 let base = Config::preset("case2-smc").map_err(|e| e.to_string())?;
-                base.walking_table(&t).map_err(|e| e.to_string())
+                let person = base.walking_table(&t).map_err(|e| e.to_string())?;
+                Ok((person, OwnGait::of(&base)))
             });
         match built {
-            Ok(c) => {
+            Ok((c, paper)) => {
+                let paper = Comparison {
+                    label: format!("the paper's gait · {}", c.controller.label()),
+                    controller: c.controller,
+                    gait: Some(paper),
+                };
                 self.load_config(
                     c,
                     "a person's gait (Schwartz et al. 2008) beside the paper's",
                 );
+                self.settings.lanes = true;
+                self.set_comparisons(vec![paper]);
                 self.gait_view.0.overlay_paper = true;
                 self.gait_view.1 = true;
             }

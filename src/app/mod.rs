@@ -76,12 +76,13 @@ mod window;
 mod window_requests;
 mod windows;
 
+use crate::app::sim_messages::Comparison;
 use std::time::Instant;
 
 use anyhow::{Context, Result};
 
 use crate::render::pipeline::StickRenderer;
-use crate::sim::{Config, ControllerKind, ControllerParams};
+use crate::sim::{Config, ControllerKind};
 
 use automation::Automation;
 use files::PendingShot;
@@ -212,12 +213,12 @@ impl GaitlabApp {
         if options.soak.is_some() && compare.is_empty() {
             compare = vec![ControllerKind::SmcSign, ControllerKind::SmcBoundaryLayer];
         }
-        let comparisons: Vec<(String, ControllerParams)> = compare
+        let comparisons: Vec<Comparison> = compare
             .iter()
             .map(|&kind| {
                 let mut c = config.controller;
                 c.kind = kind;
-                (kind.label().to_string(), c)
+                Comparison::law(kind.label(), c)
             })
             .collect();
         if !comparisons.is_empty() {

@@ -38,8 +38,14 @@ impl GaitlabApp {
                 });
             }
         }
+        let main_label = self
+            .link
+            .latest
+            .as_ref()
+            .map(|l| self.main_run_label(&l.applied))
+            .unwrap_or_default();
         let main = self.link.latest.as_ref().map(|l| plots::TrackView {
-            label: l.applied.controller.label(),
+            label: main_label,
             buffer: self.recording.main.recent(),
             running: self.runs.segment.metrics.clone(),
             failed: match &l.status {

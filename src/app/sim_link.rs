@@ -2,7 +2,8 @@
 //! configuration edited and the one last sent, why an edit was refused, the runs beside
 //! the main one, and how far the UI has read.
 
-use crate::sim::{Config, ControllerParams};
+use crate::app::sim_messages::Comparison;
+use crate::sim::Config;
 
 use super::sim_thread::{self, SimHandle};
 
@@ -19,7 +20,7 @@ pub(super) struct SimLink {
     /// Why the edited model is refused, if it is.
     pub model_error: Option<String>,
     /// Controllers running beside the main one.
-    pub comparisons: Vec<(String, ControllerParams)>,
+    pub comparisons: Vec<Comparison>,
     /// The main run's samples read so far.
     pub cursor: u64,
     /// Each compared run's samples read so far.
@@ -32,11 +33,7 @@ pub(super) struct SimLink {
 
 impl SimLink {
     /// The link to `sim`, started on `config` with `comparisons` beside it.
-    pub(super) fn new(
-        sim: SimHandle,
-        config: Config,
-        comparisons: Vec<(String, ControllerParams)>,
-    ) -> Self {
+    pub(super) fn new(sim: SimHandle, config: Config, comparisons: Vec<Comparison>) -> Self {
         Self {
             sim,
             last_sent: config.clone(),

@@ -3,7 +3,7 @@
 //! comparison run).
 
 use super::sample_ring::{Pending, SampleRing};
-use crate::sim::{Config, ControllerParams, MetricsAccumulator, Sample};
+use crate::sim::{Config, ControllerParams, GaitParams, MetricsAccumulator, Sample};
 
 /// How fast simulated time runs.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -30,9 +30,68 @@ pub enum SimCommand {
     SetSpeed(Speed),
     /// Pause at every step change (right after the relabeling of eq. 13), or not.
     PauseAtStepChange(bool),
-    /// Run these controllers beside the main one, in lock step, on the same gait,
-    /// disturbance and plant (an empty list ends the comparison). Resets every run.
-    SetComparisons(Vec<(String, ControllerParams)>),
+    /// Run these beside the main one, in lock step, on the same disturbance and plant
+    /// (and gait, unless a run has its own); an empty list ends the comparison. Resets
+    /// every run.
+    SetComparisons(Vec<Comparison>),
+}
+
+/// A run beside the main one: its name, its law, and the gait it walks where not the
+/// main run's (the paper's gait beside a person's).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Comparison {
+    /// Shown above its biped and in the plots' legend.
+    pub label: String,
+    /// Its controller.
+    pub controller: ControllerParams,
+    /// Its own gait and start, kept when the main run's change; `None`: the main run's.
+    pub gait: Option<OwnGait>,
+}
+
+/// A compared run's own gait, and the state it starts from (a gait's start is its own:
+/// the paper's Case 2 does not start where a person's gait does).
+#[derive(Clone, Debug, PartialEq)]
+pub struct OwnGait {
+    /// The gait.
+    pub gait: GaitParams,
+    /// `simulation.initial_q_deg`.
+    pub initial_q_deg: [f64; crate::sim::N],
+    /// `simulation.initial_q_dot_radps`.
+    pub initial_q_dot_radps: [f64; crate::sim::N],
+}
+
+impl OwnGait {
+    /// The gait and start of `config`.
+    pub fn of(config: &Config) -> Self {
+        Self {
+            gait: config.gait.clone(),
+            initial_q_deg: config.simulation.initial_q_deg,
+            initial_q_dot_radps: config.simulation.initial_q_dot_radps,
+        }
+    }
+
+    /// `config` walking this gait from this start.
+    pub fn apply(&self, config: &mut Config) {
+        config.gait = self.gait.clone();
+        config.simulation.initial_q_deg = self.initial_q_deg;
+        config.simulation.initial_q_dot_radps = self.initial_q_dot_radps;
+    }
+}
+
+impl Comparison {
+    /// The law `controller`, named `label`, on the main run's gait.
+    pub fn law(label: impl Into<String>, controller: ControllerParams) -> Self {
+        Self {
+            label: label.into(),
+            controller,
+            gait: None,
+        }
+    }
+
+    /// Each of `laws` on the main run's gait.
+    pub fn laws(laws: Vec<(String, ControllerParams)>) -> Vec<Self> {
+        laws.into_iter().map(|(l, c)| Self::law(l, c)).collect()
+    }
 }
 
 /// Samples kept per comparison track: as many as the main run's ([`MAX_RECORDED`], the

@@ -14,7 +14,8 @@ use crate::sim::{MetricsAccumulator, Sample};
 
 use super::sim_messages::snapshot;
 pub use super::sim_messages::{
-    FrameRead, MAX_COMPARE_RECORDED, MAX_RECORDED, RunStatus, Shared, SimCommand, Speed, Track,
+    Comparison, FrameRead, MAX_COMPARE_RECORDED, MAX_RECORDED, OwnGait, RunStatus, Shared,
+    SimCommand, Speed, Track,
 };
 use super::sim_worker::Worker;
 

@@ -12,13 +12,15 @@ use crate::sim::{Config, ControllerParams, MetricsAccumulator, Sample, Simulatio
 
 use super::sample_ring::{HandoffStats, MAX_CHUNK, SampleRing, publish_timed};
 use super::sim_messages::{
-    MAX_COMPARE_RECORDED, MAX_RECORDED, RunStatus, Shared, SimCommand, Speed, Track,
+    MAX_COMPARE_RECORDED, MAX_RECORDED, OwnGait, RunStatus, Shared, SimCommand, Speed, Track,
 };
 
 /// A comparison run inside the worker.
 struct CompareRun {
     label: String,
     controller: ControllerParams,
+    /// Its own gait, where it walks another than the main run's.
+    gait: Option<OwnGait>,
     sim: Simulation,
     outbox: Vec<Sample>,
     failed: Option<String>,
@@ -181,11 +183,12 @@ impl Worker {
             SimCommand::SetComparisons(list) => {
                 self.comparisons = list
                     .into_iter()
-                    .filter_map(|(label, controller)| {
-                        let c = comparison_config(&self.config, controller);
+                    .filter_map(|run| {
+                        let c = comparison_config(&self.config, run.controller, run.gait.as_ref());
                         Simulation::from_config(&c).ok().map(|sim| CompareRun {
-                            label,
-                            controller,
+                            label: run.label,
+                            controller: run.controller,
+                            gait: run.gait,
                             sim,
                             outbox: Vec::new(),
                             failed: None,
@@ -215,8 +218,8 @@ impl Worker {
         for c in &mut self.comparisons {
             // a comparison keeps its own controller and shares everything else
             let (new, old) = (
-                comparison_config(&new, c.controller),
-                comparison_config(&self.config, c.controller),
+                comparison_config(&new, c.controller, c.gait.as_ref()),
+                comparison_config(&self.config, c.controller, c.gait.as_ref()),
             );
             let _ = apply_shared_params(&mut c.sim, &new, &old);
         }
@@ -262,7 +265,7 @@ impl Worker {
                 self.sim = sim;
                 let config = self.config.clone();
                 for c in &mut self.comparisons {
-                    let cc = comparison_config(&config, c.controller);
+                    let cc = comparison_config(&config, c.controller, c.gait.as_ref());
                     if let Ok(s) = Simulation::from_config(&cc) {
                         c.sim = s;
                     }
@@ -473,11 +476,19 @@ impl Worker {
     }
 }
 
-/// The configuration of a comparison run: the main run's with its own controller; a
-/// continuous comparison takes no sensors and no actuator lag (they need a clock).
-fn comparison_config(main: &Config, controller: crate::sim::ControllerParams) -> Config {
+/// The configuration of a comparison run: the main run's with its own controller (and
+/// its own gait, where it has one); a continuous comparison takes no sensors and no
+/// actuator lag (they need a clock).
+fn comparison_config(
+    main: &Config,
+    controller: ControllerParams,
+    gait: Option<&OwnGait>,
+) -> Config {
     let mut c = main.clone();
     c.controller = controller;
+    if let Some(g) = gait {
+        g.apply(&mut c);
+    }
     if !controller.is_sampled() {
         c.controller.delay_s = 0.0;
         c.sensors = crate::sim::SensorParams::default();

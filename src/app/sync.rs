@@ -1,7 +1,8 @@
 //! Talking to the simulation thread: pulling what it published into each run's
 //! samples, and sending it edited parameters, play/pause and comparisons.
 
-use crate::sim::{Config, ControllerParams};
+use crate::app::sim_messages::Comparison;
+use crate::sim::Config;
 
 use super::run_samples::RunSamples;
 use super::sample_ring::Pending;
@@ -129,7 +130,7 @@ impl GaitlabApp {
     }
 
     /// Sets the controllers that run beside the main one (resets every run).
-    pub fn set_comparisons(&mut self, list: Vec<(String, ControllerParams)>) {
+    pub fn set_comparisons(&mut self, list: Vec<Comparison>) {
         self.link.comparisons = list.clone();
         self.link.sim.send(SimCommand::SetComparisons(list));
     }

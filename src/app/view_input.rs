@@ -110,10 +110,22 @@ impl GaitlabApp {
         }
     }
 
+    /// The main run's name beside its comparisons: its law and, beside a run on
+    /// another gait, its own gait ("a person's gait · SMC boundary layer").
+    pub(super) fn main_run_label(&self, applied: &crate::sim::Config) -> String {
+        let own_gaits = self.link.comparisons.iter().any(|c| c.gait.is_some());
+        if own_gaits && applied.gait.measured_source() {
+            format!("a person's gait · {}", applied.controller.label())
+        } else {
+            applied.controller.label()
+        }
+    }
+
     fn companions(&self) -> Vec<Companion> {
         let Some(l) = &self.link.latest else {
             return Vec::new();
         };
+        let main_hip_x = self.shown_sample().map(|s| s.hip_world[0]);
         l.tracks
             .iter()
             .enumerate()
@@ -121,6 +133,17 @@ impl GaitlabApp {
                 let s = match self.timeline.cursor {
                     Some(at) => *self.recording.tracks.get(k)?.timeline().nearest(at)?,
                     None => t.latest?,
+                };
+                // in lanes, a run on its own gait walks at its own pace: its lane follows
+                // it, its hip under the main run's (its ruler says its own distance)
+                let own_gait = self
+                    .link
+                    .comparisons
+                    .get(k)
+                    .is_some_and(|c| c.gait.is_some());
+                let lane_shift_m = match main_hip_x {
+                    Some(x) if self.settings.lanes && own_gait => x - s.hip_world[0],
+                    _ => 0.0,
                 };
                 Some(Companion {
                     pose: world_pose(&s, false),
@@ -130,6 +153,7 @@ impl GaitlabApp {
                     } else {
                         0.0
                     },
+                    lane_shift_m,
                     alpha: if self.settings.lanes { 1.0 } else { 0.6 },
                 })
             })
@@ -188,7 +212,7 @@ impl GaitlabApp {
                 let mut v = Vec::new();
                 if !l.tracks.is_empty() {
                     v.push((
-                        l.applied.controller.label(),
+                        self.main_run_label(&l.applied),
                         run_color(0, self.settings.dark),
                     ));
                     for (k, t) in l.tracks.iter().enumerate() {

@@ -198,22 +198,32 @@ pub fn viewport_ui(
     // every text of the viewport goes through one layout (viewport_text), kept off
     // the ground line and its ticks (7 points under it)
     let mut layer = TextLayer::default();
-    let ground_y = screen([0.0, 0.0]).y;
-    layer.reserve(Rect::from_min_max(
-        Pos2::new(rect.left(), ground_y - 1.5),
-        Pos2::new(rect.right(), ground_y + 7.0),
-    ));
+    // the main ground and each lane's, top to bottom: its height and its follow's shift
+    let mut grounds_m: Vec<(f64, f64)> = std::iter::once((0.0, 0.0))
+        .chain(
+            input
+                .companions
+                .iter()
+                .map(|c| (-c.lane_offset_m, c.lane_shift_m))
+                .filter(|&(y, _)| y < 0.0),
+        )
+        .collect();
+    grounds_m.sort_by(|a, b| b.0.total_cmp(&a.0));
+    grounds_m.dedup_by(|a, b| a.0 == b.0);
+    for &(g, _) in &grounds_m {
+        let ground_y = screen([0.0, g]).y;
+        layer.reserve(Rect::from_min_max(
+            Pos2::new(rect.left(), ground_y - 1.5),
+            Pos2::new(rect.right(), ground_y + 7.0),
+        ));
+    }
     // and the corner texts off the bipeds' links
     let mut links = Vec::new();
     if let Some(a) = &input.actual {
         links.extend(room::links(&a.pose, screen, reach));
     }
     for c in &input.companions {
-        links.extend(room::links(
-            &c.pose.lowered(c.lane_offset_m).pose,
-            screen,
-            reach,
-        ));
+        links.extend(room::links(&c.placed().pose, screen, reach));
     }
     for l in &links {
         layer.keep_off_figure(*l);
@@ -225,34 +235,43 @@ pub fn viewport_ui(
     let widest = format!("-{:.1} m", left.abs().max(right.abs()).ceil());
     let widest = galley(widest, label_font.clone(), text).size().x;
     let step = RulerLayout::step_m(camera.scale_px_per_m, widest);
-    let mut x = (left / step).floor() * step;
-    while ruler.labels && x <= right && (right - left) / step < 200.0 {
-        // a label that the viewport's edge would cut is left out
-        let at = screen([x, 0.0]);
-        if at.x - 20.0 < rect.left() || at.x + 20.0 > rect.right() {
+    // every ground its distance labels (issue 36, usability 3: a lane's had none),
+    // each in the room down to the next ground or the viewport's bottom
+    for (k, &(g, shift)) in grounds_m.iter().enumerate() {
+        let ground_y = screen([0.0, g]).y;
+        let below = grounds_m
+            .get(k + 1)
+            .map_or(rect.bottom(), |&(next, _)| screen([0.0, next]).y);
+        let layout = if k == 0 {
+            ruler
+        } else {
+            RulerLayout::for_room(below - ground_y)
+        };
+        let (left, right) = (left - shift, right - shift);
+        let mut x = (left / step).floor() * step;
+        while layout.labels && x <= right && (right - left) / step < 200.0 {
+            // a label that the viewport's edge would cut is left out
+            let at = screen([x + shift, g]);
+            if at.x - 20.0 < rect.left() || at.x + 20.0 > rect.right() {
+                x += step;
+                continue;
+            }
+            layer.add(
+                TextRole::Ruler,
+                at + egui::vec2(0.0, layout.label_dy),
+                egui::Align2::CENTER_TOP,
+                galley(format!("{x:.1} m"), label_font.clone(), text),
+                text,
+            );
             x += step;
-            continue;
         }
-        layer.add(
-            TextRole::Ruler,
-            at + egui::vec2(0.0, ruler.label_dy),
-            egui::Align2::CENTER_TOP,
-            galley(format!("{x:.1} m"), label_font.clone(), text),
-            text,
-        );
-        x += step;
     }
     // labels of the compared bipeds, above their heads (main first)
     let heads: Vec<[f64; 2]> = input
         .actual
         .iter()
         .map(|a| a.pose.head)
-        .chain(
-            input
-                .companions
-                .iter()
-                .map(|c| c.pose.lowered(c.lane_offset_m).pose.head),
-        )
+        .chain(input.companions.iter().map(|c| c.placed().pose.head))
         .collect();
     let overlaid = input.companions.iter().all(|c| c.lane_offset_m == 0.0);
     for (k, ((label, color), head)) in labels.iter().zip(&heads).enumerate() {

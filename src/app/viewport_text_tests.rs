@@ -202,6 +202,18 @@ fn painted_in(
     failure: bool,
     drift_m: f64,
 ) -> (Rect, Vec<(String, Rect)>, Vec<Link>) {
+    painted_shifted(size, scale, lanes, failure, drift_m, 0.0)
+}
+
+/// [`painted_in`], each lane following its biped by `shift_m` (a run on its own gait).
+fn painted_shifted(
+    size: egui::Vec2,
+    scale: f32,
+    lanes: bool,
+    failure: bool,
+    drift_m: f64,
+    shift_m: f64,
+) -> (Rect, Vec<(String, Rect)>, Vec<Link>) {
     use crate::render::{Companion, ViewControl};
     use crate::sim::model::BipedModel;
     let sample = crate::app::test_sample(2.0);
@@ -212,7 +224,12 @@ fn painted_in(
         .map(|k| Companion {
             pose: pose.translated(glam::DVec2::new(k as f64 * drift_m, 0.0)),
             tint: [0.5, 0.5, 0.9, 1.0],
-            lane_offset_m: if lanes { k as f64 * 1.2 } else { 0.0 },
+            lane_offset_m: if lanes {
+                k as f64 * crate::app::LANE_M
+            } else {
+                0.0
+            },
+            lane_shift_m: shift_m,
             alpha: 0.6,
         })
         .collect();
@@ -459,6 +476,56 @@ fn every_joint_angle_value_is_shown_off_the_links() {
                             "{what}: {t} over {u:?}"
                         );
                     }
+                }
+            }
+        }
+    }
+}
+
+/// Compare lanes at the three sizes: every lane's ground has its distance labels
+/// (issue 36, usability 3: only the main run's had them), and a lane that follows its
+/// own biped, 3 m behind, labels its own distance: 3 m less than the main ground's
+/// label straight above it.
+#[test]
+fn every_lane_has_its_scale() {
+    let distance = |t: &str| t.strip_suffix(" m").and_then(|v| v.parse::<f64>().ok());
+    for window in [[1024.0, 640.0], [1280.0, 800.0], [1600.0, 1000.0]] {
+        let size = egui::vec2(0.7 * window[0], 0.45 * window[1]);
+        for shift_m in [0.0, 3.0] {
+            let what = format!("{window:?}, lanes following by {shift_m} m");
+            let (_, named, _) = painted_shifted(size, 1.0, true, false, 0.0, shift_m);
+            let mut rows: Vec<(f32, Vec<(f32, f64)>)> = Vec::new();
+            for (t, r) in &named {
+                let Some(d) = distance(t) else { continue };
+                match rows
+                    .iter_mut()
+                    .find(|(y, _)| (y - r.center().y).abs() < 2.0)
+                {
+                    Some((_, row)) => row.push((r.center().x, d)),
+                    None => rows.push((r.center().y, vec![(r.center().x, d)])),
+                }
+            }
+            rows.sort_by(|a, b| a.0.total_cmp(&b.0));
+            assert_eq!(
+                rows.len(),
+                3,
+                "{what}: a row of labels per ground: {rows:?}"
+            );
+            for (_, row) in &rows {
+                assert!(row.len() >= 2, "{what}: {rows:?}");
+            }
+            // the main ground's distance at a lane label's x (its labels' own scale),
+            // less the lane's follow, is the lane's label
+            let main = &rows[0].1;
+            let ((x0, d0), (x1, d1)) = (main[0], main[main.len() - 1]);
+            let main_at = |x: f32| d0 + f64::from(x - x0) * (d1 - d0) / f64::from(x1 - x0);
+            for (_, lane) in &rows[1..] {
+                for (x, d) in lane {
+                    let above = main_at(*x);
+                    assert!(
+                        (above - shift_m - d).abs() < 0.05,
+                        "{what}: {d} under {above}: {rows:?}"
+                    );
                 }
             }
         }

@@ -5,6 +5,7 @@ use super::GaitlabApp;
 use super::save_paths::SaveContext;
 use super::window::{AppRequest, AppWindow, WindowContext};
 use super::windows::Windows;
+use crate::app::sim_messages::Comparison;
 
 impl GaitlabApp {
     /// Draws every window, in order; what one asks is done before the next is drawn.
@@ -54,13 +55,13 @@ impl GaitlabApp {
                         })
                         .collect();
                     self.settings.open_live_table = !kinds.is_empty();
-                    self.set_comparisons(list);
+                    self.set_comparisons(Comparison::laws(list));
                 }
                 AppRequest::CompareClocks(rates) => {
                     let list =
                         super::controls::clock_comparisons(&self.link.config.controller, &rates);
                     self.settings.open_live_table = !rates.is_empty();
-                    self.set_comparisons(list);
+                    self.set_comparisons(Comparison::laws(list));
                 }
                 AppRequest::Perform(request) => self.perform(ctx, &request),
             }

@@ -55,6 +55,20 @@ impl Camera {
         let mut cam = Self::follow_lanes(x_m, size, lanes_m);
         // the ground (world y = 0) lies size.y / 2 − center.y · scale above the bottom
         let room = 0.5 * size.y - cam.center_m.y * cam.scale_px_per_m;
+        // the lowest lane's ground gets the same room for its labels (issue 36,
+        // usability 3): the view keeps its top and zooms out to leave it, by a quarter
+        // at most, in a viewport 240 pixels tall or more (a viewport a few lines tall
+        // keeps its zoom, and the lowest lane its labels left out)
+        let lowest_room = room - lanes_m * cam.scale_px_per_m;
+        if lanes_m > 0.0 && size.y >= 240.0 && room >= floor_px && lowest_room < floor_px {
+            let top_m = cam.center_m.y + 0.5 * size.y / cam.scale_px_per_m;
+            let scale = (size.y - floor_px) / (top_m + lanes_m);
+            if scale.is_finite() && scale >= 0.75 * cam.scale_px_per_m {
+                cam.scale_px_per_m = scale;
+                cam.center_m.y = top_m - 0.5 * size.y / scale;
+            }
+            return cam;
+        }
         if room < floor_px {
             let top_m = cam.center_m.y + 0.5 * size.y / cam.scale_px_per_m;
             let scale = (size.y - floor_px - TOP_ROOM_PX) / top_m;

@@ -243,6 +243,10 @@ pub struct Companion {
     pub tint: Rgba,
     /// Shift down by this many metres (0 when overlaid).
     pub lane_offset_m: f64,
+    /// Shift right by this many metres: a lane that follows its own biped (a run on its
+    /// own gait, walking at its own pace); its ground's ticks move with it, so that they
+    /// measure its own distance. 0 for a lane on the main run's gait.
+    pub lane_shift_m: f64,
     /// Opacity (about 0.5 overlaid, 1 in lanes).
     pub alpha: f32,
 }
@@ -288,18 +292,33 @@ fn add_figure(
     }
 }
 
-/// Builds the scene for a viewport of `size_px` pixels.
-pub fn build_scene(
-    input: &FigureInput,
-    overlays: &Overlays,
+impl Companion {
+    /// Its posture where it is drawn: in its lane, shifted by the lane's follow.
+    pub fn placed(&self) -> WorldPose {
+        self.pose
+            .translated(DVec2::new(self.lane_shift_m, -self.lane_offset_m))
+    }
+}
+
+/// A ground line at height `ground.0` across `visible` (m), its ticks every 0.1 m
+/// (zoomed in) or 0.5 m of a distance shifted by `ground.1` (a lane that follows its
+/// biped), longer at the half and whole metres: the main biped's and each lane's.
+fn add_ground(
+    scene: &mut Scene,
+    ground: (f64, f64),
+    visible: (f64, f64),
     camera: Camera,
-    size_px: impl Into<DVec2>,
     palette: &Palette,
-) -> Scene {
-    let mut scene = Scene::new(palette.background, camera);
-    // ground across the visible range, with ticks every 0.1 m, 0.5 m and 1 m
-    let (left, right) = camera.visible_x_m(size_px);
-    scene.line([left - 1.0, 0.0], [right + 1.0, 0.0], 1.5, palette.ground);
+) {
+    let (y_m, shift_m) = ground;
+    let (left, right) = (visible.0 - shift_m, visible.1 - shift_m);
+    scene.line(
+        [left - 1.0 + shift_m, y_m],
+        [right + 1.0 + shift_m, y_m],
+        1.5,
+        palette.ground,
+    );
+    scene.line([left - 1.0, y_m], [right + 1.0, y_m], 1.5, palette.ground);
     let px = 1.0 / camera.scale_px_per_m;
     let step = if camera.scale_px_per_m > 120.0 {
         0.1
@@ -311,7 +330,7 @@ pub fn build_scene(
     if last - first < 2000 {
         for i in first..=last {
             let x = i as f64 * step;
-            let major = (x / 1.0).round() * 1.0;
+            let major = x.round();
             let len_px = if (x - major).abs() < 1e-9 {
                 14.0
             } else if ((x * 2.0).round() - x * 2.0).abs() < 1e-9 {
@@ -319,9 +338,24 @@ pub fn build_scene(
             } else {
                 5.0
             };
-            scene.line([x, 0.0], [x, -len_px * px], 1.0, palette.ground);
+            let at = x + shift_m;
+            scene.line([at, y_m], [at, y_m - len_px * px], 1.0, palette.ground);
         }
     }
+}
+
+/// Builds the scene for a viewport of `size_px` pixels.
+pub fn build_scene(
+    input: &FigureInput,
+    overlays: &Overlays,
+    camera: Camera,
+    size_px: impl Into<DVec2>,
+    palette: &Palette,
+) -> Scene {
+    let mut scene = Scene::new(palette.background, camera);
+    let (left, right) = camera.visible_x_m(size_px);
+    add_ground(&mut scene, (0.0, 0.0), (left, right), camera, palette);
+    let px = 1.0 / camera.scale_px_per_m;
     if overlays.trail {
         for p in &input.trail {
             add_figure(&mut scene, p, palette, 2.0, 0.45, false);
@@ -344,15 +378,12 @@ pub fn build_scene(
         add_figure(&mut scene, d, palette, LINK_RADIUS_PX * 0.8, 0.35, false);
     }
     for c in &input.companions {
+        // every lane its ground and its scale (issue 36, usability 3)
         if c.lane_offset_m > 0.0 {
-            scene.line(
-                [left - 1.0, -c.lane_offset_m],
-                [right + 1.0, -c.lane_offset_m],
-                1.5,
-                palette.ground,
-            );
+            let ground = (-c.lane_offset_m, c.lane_shift_m);
+            add_ground(&mut scene, ground, (left, right), camera, palette);
         }
-        let p = c.pose.lowered(c.lane_offset_m);
+        let p = c.placed();
         let tinted = Palette {
             torso: c.tint,
             ..*palette

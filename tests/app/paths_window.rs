@@ -125,8 +125,8 @@ fn compare_mode_exports_one_csv_per_run() {
     let handle = SimHandle::spawn(config.clone(), false, || {}).unwrap();
     let mut smc = config.controller;
     smc.kind = ControllerKind::SmcBoundaryLayer;
-    handle.send(SimCommand::SetComparisons(vec![(
-        "SMC boundary layer".into(),
+    handle.send(SimCommand::SetComparisons(vec![Comparison::law(
+        "SMC boundary layer",
         smc,
     )]));
     wait_until("the comparison track", Duration::from_secs(5), || {

@@ -103,7 +103,9 @@ fn comparison_runs_in_lock_step_and_shows_who_copes() {
     let handle = SimHandle::spawn(config.clone(), false, || {}).unwrap();
     let mut smc = config.controller;
     smc.kind = ControllerKind::SmcBoundaryLayer;
-    handle.send(SimCommand::SetComparisons(vec![("SMC".into(), smc)]));
+    handle.send(SimCommand::SetComparisons(vec![Comparison::law(
+        "SMC", smc,
+    )]));
     wait_until("the comparison track", Duration::from_secs(5), || {
         handle.read_since(u64::MAX).0.tracks.len() == 1
     });
@@ -229,8 +231,8 @@ fn a_hardware_change_restarts_the_run_on_its_clock() {
     });
     let mut continuous = sampled.controller;
     continuous.rate_hz = 0.0;
-    handle.send(SimCommand::SetComparisons(vec![(
-        "continuous".into(),
+    handle.send(SimCommand::SetComparisons(vec![Comparison::law(
+        "continuous",
         continuous,
     )]));
     handle.send(SimCommand::SetSpeed(Speed::AsFastAsPossible));
@@ -264,8 +266,8 @@ fn a_compared_run_keeps_as_much_as_the_main_run() {
     let mut config = Config::default();
     config.simulation.steps = 80;
     let handle = SimHandle::spawn(config.clone(), false, || {}).unwrap();
-    handle.send(SimCommand::SetComparisons(vec![(
-        "CTC again".into(),
+    handle.send(SimCommand::SetComparisons(vec![Comparison::law(
+        "CTC again",
         config.controller,
     )]));
     handle.send(SimCommand::SetSpeed(Speed::AsFastAsPossible));
@@ -288,4 +290,56 @@ fn a_compared_run_keeps_as_much_as_the_main_run() {
         main.len()
     );
     assert_eq!(compared[0].t_s, 0.0, "from the start");
+}
+
+/// Paper > Lab: a person's gait with the paper's beside it: a compared run with its own
+/// gait walks that gait (its samples are a headless run of the paper's Case 2), the
+/// main run the measured one.
+#[test]
+fn a_compared_run_walks_its_own_gait() {
+    let paper = Config::preset("case2-smc").unwrap();
+    let table = gaitlab::sim::measured::builtin_gait(gaitlab::sim::measured::GAITS[0].0)
+        .unwrap()
+        .unwrap();
+    let mut person = paper.walking_table(&table).unwrap();
+    person.simulation.steps = 2;
+    let handle = SimHandle::spawn(person.clone(), false, || {}).unwrap();
+    handle.send(SimCommand::SetComparisons(vec![Comparison {
+        label: "the paper's gait".into(),
+        controller: person.controller,
+        gait: Some(gaitlab::app::sim_thread::OwnGait::of(&paper)),
+    }]));
+    wait_until("the comparison track", Duration::from_secs(5), || {
+        handle.read_since(u64::MAX).0.tracks.len() == 1
+    });
+    handle.send(SimCommand::SetSpeed(Speed::AsFastAsPossible));
+    handle.send(SimCommand::Play(true));
+    wait_until("the end of the run", Duration::from_secs(60), || {
+        matches!(handle.read_since(u64::MAX).0.status, RunStatus::Finished)
+    });
+    let (shared, _) = handle.read_since(u64::MAX);
+    assert!(
+        shared.tracks[0].failed.is_none(),
+        "{:?}",
+        shared.tracks[0].failed
+    );
+    let mut alone = paper.clone();
+    alone.simulation.steps = 2;
+    let alone = sim::run(&alone).unwrap();
+    let compared = handle.read_tracks_since(&[0]).remove(0);
+    let n = compared.len().min(alone.samples.len());
+    assert!(n > 100, "{n} samples");
+    assert_eq!(
+        compared[n - 1].q,
+        alone.samples[n - 1].q,
+        "the paper's gait"
+    );
+    let main = sim::run(&person).unwrap();
+    let recorded = handle.recorded();
+    assert_eq!(recorded.last().unwrap().q, main.samples.last().unwrap().q);
+    assert_ne!(
+        compared[n - 1].q,
+        recorded[n - 1].q,
+        "two gaits, two bipeds"
+    );
 }
