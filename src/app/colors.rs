@@ -152,6 +152,15 @@ mod tests {
         let p = Palette::DARK;
         assert!(delta_e(p.torque, p.legs[0]) >= MIN_ROLE_DISTANCE);
         assert!(delta_e(p.force_ok, p.desired_path) >= MIN_ROLE_DISTANCE);
+        // the ground force and the disturbance ring, both violet at ΔE 43, read alike
+        // on a projector (issue 36, usability 4): the ring is magenta, twice as far
+        for p in [Palette::DARK, Palette::LIGHT] {
+            let d = delta_e(p.force_ok, p.disturbance);
+            assert!(
+                d >= 2.0 * MIN_ROLE_DISTANCE,
+                "ground force and disturbance {d:.1}"
+            );
+        }
         assert!(delta_e(rgba(cursor_color(true)), rgba(JOINT_COLORS[3])) >= MIN_ROLE_DISTANCE);
         assert!(delta_e(rgba(run_b_color(true)), rgba(JOINT_COLORS[0])) >= MIN_ROLE_DISTANCE);
     }

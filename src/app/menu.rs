@@ -208,7 +208,7 @@ impl GaitlabApp {
         ui.checkbox(&mut ov.joint_torques, "Joint torques (rings)")
             .on_hover_text(
                 "Each τ_i as a ring segment around its joint, clockwise from up when positive, \
-                 300°·|τ|/(|τ| + 50 N·m); the disturbance of eq. (50) as a thin purple ring",
+                 300°·|τ|/(|τ| + 50 N·m); the disturbance of eq. (50) as a magenta ring",
             );
         ui.add(
             egui::Slider::new(&mut self.settings.trail_every_ms, 20.0..=500.0)

@@ -320,6 +320,8 @@ pub fn viewport_ui(
         }
     }
     // legend and HUD
+    let legend_bottom =
+        rect.top() + room::CORNER_TOP_PT + room::LEGEND_ROW_PT * legend.len() as f32;
     let mut y = rect.top() + room::CORNER_TOP_PT;
     for (label, color) in legend {
         layer.add_with_dot(
@@ -332,6 +334,7 @@ pub fn viewport_ui(
         y += room::LEGEND_ROW_PT;
     }
     let mut y = rect.top() + room::CORNER_TOP_PT;
+    let hud_lines = hud.len();
     for line in hud {
         layer.add(
             TextRole::Hud,
@@ -343,16 +346,10 @@ pub fn viewport_ui(
         y += room::HUD_LINE_PT;
     }
     if let Some(w) = warning {
-        // wrapped to the viewport's width, on a backing panel so it stays readable over
-        // the figure and the legend
-        let width = (rect.width() - 40.0).max(120.0);
-        let galley = ui.painter().layout(
-            w.to_string(),
-            egui::FontId::proportional(16.0),
-            Color32::from_rgb(240, 80, 80),
-            width,
-        );
-        let top_left = egui::pos2(rect.center().x - galley.size().x / 2.0, rect.top() + 40.0);
+        let ground_y = screen([0.0, 0.0]).y;
+        let hud_bottom = rect.top() + room::CORNER_TOP_PT + room::HUD_LINE_PT * hud_lines as f32;
+        let corners = (legend_bottom, hud_bottom);
+        let (galley, top_left) = failure_place(ui, w, rect, &links, corners, ground_y);
         layer.add_backed(
             TextRole::Failure,
             top_left,
@@ -386,6 +383,64 @@ pub fn viewport_ui(
     }
     layer.paint(&painter, rect);
     Drawn { rect, links }
+}
+
+/// The failure message's galley and top-left corner, clear of the biped (issue 36,
+/// usability 4: across the viewport's top, its backing hid the legend and the torso):
+/// at the left under the legend, else at the right under the HUD, where either leaves
+/// it 220 points or more beside the biped and room above the ground; else at the left
+/// from the top, over the legend (whose rows give way) but not the biped; else, in a
+/// viewport too narrow for that, across its width under its top, as before.
+fn failure_place(
+    ui: &Ui,
+    text: &str,
+    rect: Rect,
+    links: &[room::Link],
+    corners_bottom: (f32, f32),
+    ground_y: f32,
+) -> (std::sync::Arc<egui::Galley>, Pos2) {
+    let red = Color32::from_rgb(240, 80, 80);
+    let font = egui::FontId::proportional(16.0);
+    let layout = |width: f32| {
+        ui.painter()
+            .layout(text.to_string(), font.clone(), red, width)
+    };
+    // the main biped's links come first, five of them
+    let main = || links.iter().take(5);
+    let figure_left = main()
+        .map(|l| l.a.x.min(l.b.x) - l.reach)
+        .fold(rect.right(), f32::min);
+    let figure_right = main()
+        .map(|l| l.a.x.max(l.b.x) + l.reach)
+        .fold(rect.left(), f32::max);
+    let (legend_bottom, hud_bottom) = corners_bottom;
+    let left_width = figure_left - rect.left() - 40.0;
+    let right_width = rect.right() - figure_right - 40.0;
+    let fits = |galley: &egui::Galley, top: f32| top + galley.size().y + 8.0 <= ground_y - 12.0;
+    let candidates = [
+        (left_width, rect.left() + 16.0, legend_bottom + 16.0, false),
+        (right_width, figure_right + 24.0, hud_bottom + 16.0, true),
+        (left_width, rect.left() + 16.0, rect.top() + 16.0, false),
+    ];
+    for (width, x, top, right) in candidates {
+        if width < 220.0 {
+            continue;
+        }
+        let galley = layout(width);
+        if fits(&galley, top) {
+            let x = if right {
+                rect.right() - 16.0 - galley.size().x
+            } else {
+                x
+            };
+            return (galley, Pos2::new(x, top));
+        }
+    }
+    // wrapped to the viewport's width, on a backing panel so it stays readable over
+    // the figure and the legend
+    let galley = layout((rect.width() - 40.0).max(120.0));
+    let top_left = egui::pos2(rect.center().x - galley.size().x / 2.0, rect.top() + 40.0);
+    (galley, top_left)
 }
 
 /// What [`viewport_ui`] drew, and where.

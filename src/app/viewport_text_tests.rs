@@ -531,3 +531,38 @@ fn every_lane_has_its_scale() {
         }
     }
 }
+
+/// A run that diverged, every overlay on, at the three sizes: its message is shown,
+/// off the biped, and beside it the HUD's first line and (at 1280x800 and 1600x1000,
+/// where it fits under the legend's eleven rows) the whole legend (issue 36,
+/// usability 4: across the top, its backing hid the legend and the torso).
+#[test]
+fn the_failure_message_leaves_the_legend_and_the_biped() {
+    for window in [[1024.0, 640.0], [1280.0, 800.0], [1600.0, 1000.0]] {
+        let what = format!("{window:?}");
+        let (_, with, links) = painted_texts(window, 1.0, false, true);
+        let (_, without, _) = painted_texts(window, 1.0, false, false);
+        let failure = with
+            .iter()
+            .find(|(t, _)| t.contains("diverged"))
+            .unwrap_or_else(|| panic!("{what}: no failure message"));
+        for l in &links[..5] {
+            assert!(!l.covers(failure.1), "{what}: the message over {l:?}");
+        }
+        let legend = |named: &[(String, Rect)]| -> Vec<String> {
+            named
+                .iter()
+                .map(|(t, _)| t.clone())
+                .filter(|t| t.starts_with("leg ") || t.contains("path") || t.contains("force"))
+                .collect()
+        };
+        if window[0] >= 1280.0 {
+            assert_eq!(legend(&with), legend(&without), "{what}: the legend");
+        }
+        assert!(!legend(&without).is_empty());
+        assert!(
+            with.iter().any(|(t, _)| t.starts_with("t 2.100 s")),
+            "{what}: the HUD"
+        );
+    }
+}

@@ -65,7 +65,7 @@ impl Palette {
         infeasible: rgb(255, 40, 60),
         angle: rgb(110, 235, 220),
         torque: rgb(255, 215, 150),
-        disturbance: rgb(170, 60, 255),
+        disturbance: rgb(255, 0, 255),
     };
 
     /// Light theme (presenter mode's), with the same rules.
@@ -83,7 +83,7 @@ impl Palette {
         infeasible: rgb(225, 0, 30),
         angle: rgb(0, 180, 210),
         torque: rgb(150, 90, 20),
-        disturbance: rgb(200, 0, 220),
+        disturbance: rgb(230, 0, 160),
     };
 
     /// The colours that can be on screen together, by name (the ground and the

@@ -115,15 +115,16 @@ pub fn add_joint_overlays(
         for a in &arcs {
             let r = a.radius_px * px;
             let d = DVec2::new(a.from_rad.sin(), a.from_rad.cos()) * (r + 6.0 * px);
+            // as wide as a projector shows (1.5 and 1.0 were hairlines there)
             scene.line(
                 a.center,
                 [a.center[0] + d.x, a.center[1] + d.y],
-                1.0,
+                1.5,
                 angle_color,
             );
             scene.polyline(
                 &arc_points(a.center, r, a.from_rad, a.sweep_rad),
-                1.5,
+                2.5,
                 angle_color,
             );
         }
@@ -139,8 +140,8 @@ pub fn add_joint_overlays(
             let d = torque_sweep_rad(dist[i]);
             if d.abs() > 1e-3 {
                 scene.polyline(
-                    &arc_points(a.center, r + 4.0 * px, 0.0, d),
-                    1.2,
+                    &arc_points(a.center, r + 5.0 * px, 0.0, d),
+                    2.0,
                     disturbance_color,
                 );
             }

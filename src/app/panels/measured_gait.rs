@@ -187,7 +187,9 @@ fn samples_line(ui: &mut Ui, table: &GaitTable) {
         .filter(|(c, _, _)| table.column(c).is_some_and(|v| !v.is_empty()))
         .map(|(_, name, _)| *name)
         .collect();
-    ui.small(format!(
+    // body size, not egui's 9-point small text (unreadable on a projector: issue 36,
+    // usability 4)
+    ui.label(format!(
         "{} samples of {}; T_c = {:.3} s",
         table.len(),
         columns.join(", "),
@@ -258,7 +260,8 @@ fn curves_plot(ui: &mut Ui, w: &Worked, overlay: bool, leg_a_pct: Option<f64>) {
 
 fn check_ui(ui: &mut Ui, c: &GaitCheck) {
     let cm = |m: f64| 100.0 * m;
-    ui.small(format!(
+    // the check line at body size (it was egui's 9-point small text)
+    ui.label(format!(
         "step {:.3} m · hip {:.3}-{:.3} m · swing ankle {:+.1} cm at mid-swing, {:+.1} cm at the switch, lowest {:+.1} cm",
         c.step_length_m,
         c.hip_height_range_m[0],
