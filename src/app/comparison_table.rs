@@ -29,22 +29,47 @@ pub(super) fn color32(c: [f32; 4]) -> Color32 {
     )
 }
 
+/// The table's headers after the joints' errors, and what each measures (its tooltip).
+const HEADER_HELP: [(&str, &str); 6] = [
+    (
+        "max |e| °",
+        "The largest tracking error of any joint so far, degrees",
+    ),
+    (
+        "RMS τ N·m",
+        "Root mean square of the torque vector |τ| so far",
+    ),
+    (
+        "chatter N·m/s",
+        "How much the torques swing: each joint's total variation of τ per second, summed \
+         over the joints (SMC with sign() chatters)",
+    ),
+    (
+        "peak P W",
+        "The largest mechanical power of the joints at one instant, |Σ τᵢ q̇ᵢ|",
+    ),
+    ("energy J", "The actuators' energy so far, ∫ Σ |τᵢ q̇ᵢ| dt"),
+    ("status", "Walking, finished, or why the run stopped"),
+];
+
 /// The live comparison table: max and RMS error per joint and effort so far.
 pub fn comparison_table_ui(ui: &mut Ui, tracks: &[&TrackView<'_>]) {
     egui::Grid::new("comparison table")
         .striped(true)
         .spacing([12.0, 2.0])
         .show(ui, |ui| {
-            ui.strong("run");
+            // every header says what it measures (issue 36, usability 5)
+            ui.strong("run")
+                .on_hover_text("The main run first, then the runs beside it, in their colours");
             for i in 0..N {
-                ui.strong(format!("RMS e{i} °"));
+                ui.strong(format!("RMS e{i} °")).on_hover_text(format!(
+                    "Root mean square of the tracking error of q{i} ({}) so far, degrees",
+                    crate::sim::JOINT_NAMES[i]
+                ));
             }
-            ui.strong("max |e| °");
-            ui.strong("RMS τ N·m");
-            ui.strong("chatter N·m/s");
-            ui.strong("peak P W");
-            ui.strong("energy J");
-            ui.strong("status");
+            for (header, what) in HEADER_HELP {
+                ui.strong(header).on_hover_text(what);
+            }
             ui.end_row();
             for t in tracks {
                 // a run's colour where it reads on the background, else the text's

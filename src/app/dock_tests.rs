@@ -15,6 +15,8 @@ enum Open {
     /// Lesson 9, the page that hid the biped.
     Lessons,
     Help,
+    /// The user guide, on its longest page.
+    Guide,
     GainMap,
     Tune,
 }
@@ -38,6 +40,7 @@ fn frame(window: [f32; 2], open: Open) -> (Rect, Vec<Link>, Option<Rect>, Vec<Re
             windows.lessons.set_open(true);
         }
         Open::Help => windows.help.set_open(true),
+        Open::Guide => windows.guide.show(Some("headless.md")),
         Open::GainMap => {
             // a map run and shown: its heat map as wide as the dock leaves it
             let map = &mut windows.gain_map;
@@ -63,9 +66,15 @@ fn frame(window: [f32; 2], open: Open) -> (Rect, Vec<Link>, Option<Rect>, Vec<Re
     let save = SaveContext::default();
     let rects = std::cell::Cell::new((Rect::NOTHING, None));
     let links = std::cell::RefCell::new(Vec::new());
+    let fonts = std::cell::Cell::new(false);
     let mut harness = egui_kittest::Harness::builder()
         .with_size(egui::vec2(window[0], window[1]))
         .build_ui(|ui| {
+            // the app's fonts (the help has Yᵀ), from the second frame on
+            if !fonts.replace(true) {
+                ui.ctx().set_fonts(super::super::fonts::definitions());
+                return;
+            }
             let (w, h) = (window[0], window[1]);
             egui::Panel::top("menu").show(ui, |ui| ui.label("File"));
             egui::Panel::bottom("status").show(ui, |ui| ui.label("t = 0"));
@@ -112,8 +121,8 @@ fn frame(window: [f32; 2], open: Open) -> (Rect, Vec<Link>, Option<Rect>, Vec<Re
     (viewport, links.into_inner(), dock, shapes)
 }
 
-/// With the lessons (on lesson 9), the help, the gain map (a map shown) or auto-tune
-/// open, at
+/// With the lessons (on lesson 9), the help, the user guide, the gain map (a map shown)
+/// or auto-tune open, at
 /// 1024x640, 1280x800 and 1600x1000: the window is docked beside the viewport, the
 /// viewport keeps at least a quarter of the window's width, the biped's bounding box
 /// lies inside the viewport, and no shape but a background crosses the viewport's edge
@@ -121,7 +130,13 @@ fn frame(window: [f32; 2], open: Open) -> (Rect, Vec<Link>, Option<Rect>, Vec<Re
 #[test]
 fn the_docked_windows_leave_the_biped_in_view() {
     for window in [[1024.0, 640.0], [1280.0, 800.0], [1600.0, 1000.0]] {
-        for open in [Open::Lessons, Open::Help, Open::GainMap, Open::Tune] {
+        for open in [
+            Open::Lessons,
+            Open::Help,
+            Open::Guide,
+            Open::GainMap,
+            Open::Tune,
+        ] {
             let what = format!("{window:?} with {open:?}");
             let (viewport, links, dock, shapes) = frame(window, open);
             let dock = dock.unwrap_or_else(|| panic!("{what}: no dock"));

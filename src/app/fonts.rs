@@ -27,9 +27,9 @@ pub fn definitions() -> egui::FontDefinitions {
 mod tests {
     use super::*;
 
-    /// Every character the app's sources and the lessons hold has a glyph in the app's
-    /// fonts (none falls back to the replacement box): the tooltips, labels and lesson
-    /// texts are all in those files.
+    /// Every character the app's sources, the lessons and the guide's pages hold has a
+    /// glyph in the app's fonts (none falls back to the replacement box): the tooltips,
+    /// labels, lesson texts and guide pages are all in those files.
     #[test]
     fn every_character_the_app_shows_has_a_glyph() {
         let root = env!("CARGO_MANIFEST_DIR");
@@ -37,13 +37,18 @@ mod tests {
         let mut dirs = vec![
             std::path::PathBuf::from(format!("{root}/src/app")),
             std::path::PathBuf::from(format!("{root}/assets/lessons")),
+            // the user guide's pages, which Help > User guide shows
+            std::path::PathBuf::from(format!("{root}/docs/src")),
         ];
         while let Some(d) = dirs.pop() {
             for e in std::fs::read_dir(&d).unwrap() {
                 let p = e.unwrap().path();
                 if p.is_dir() {
                     dirs.push(p);
-                } else if p.extension().is_some_and(|x| x == "rs" || x == "toml") {
+                } else if p
+                    .extension()
+                    .is_some_and(|x| x == "rs" || x == "toml" || x == "md")
+                {
                     files.push(p);
                 }
             }

@@ -38,7 +38,7 @@ pub const SHORTCUTS: [(&str, &str); 12] = [
 ];
 
 /// What the screen shows, in a few paragraphs.
-pub const WHAT_AM_I_LOOKING_AT: [(&str, &str); 6] = [
+pub const WHAT_AM_I_LOOKING_AT: [(&str, &str); 9] = [
     (
         "The biped",
         "A planar five-link model of a lower-limb exoskeleton: stance shank and thigh, torso, \
@@ -62,6 +62,22 @@ pub const WHAT_AM_I_LOOKING_AT: [(&str, &str); 6] = [
          chatters; the boundary layer k sat(s/φ) trades a little tracking for smooth torques.",
     ),
     (
+        "The adaptive law",
+        "Adaptive control (Slotine-Li) starts from the controller's own model of the links and \
+         learns their masses and inertias as it walks: its estimates p̂ move with the tracking \
+         error (p̂' = −Γ Yᵀ s), so a pack no controller knows about is learned over a few \
+         steps. The third plot's \"adaptive estimates\" shows them; Paper > Lab: a pack the \
+         adaptive law learns puts it beside CTC and SMC.",
+    ),
+    (
+        "A person's gait",
+        "The Gait panel's Measured choice walks a person's joint angles instead of the paper's \
+         polynomials: the mean of 82 children walking at their own speed (Schwartz et al. \
+         2008), or a CSV of your own (File > Import gait). Its curves are drawn in the panel, \
+         the paper's gait dashed over them when asked; Paper > Lab: the paper's gait vs a \
+         person's walks both, in lanes.",
+    ),
+    (
         "The plots",
         "Below: the tracking error e = q − q_d of each joint, the joint torques τ, and a third \
          plot you choose (q against q_d, the sliding surface, the disturbance, or \
@@ -72,7 +88,7 @@ pub const WHAT_AM_I_LOOKING_AT: [(&str, &str); 6] = [
         "Could a real foot do this?",
         "The arrow at the stance foot is the force the ground must supply (F = M a_com − M g), \
          the grey bar is a sole 0.07 m behind to 0.18 m ahead of the ankle, and the dot is the \
-         centre of pressure the ankle torque needs. Green: a real foot holds it; red: it would \
+         centre of pressure the ankle torque needs. Violet: a real foot holds it; red: it would \
          slip or tip. The paper's gait needs a glued foot; `gaitlab feasible-step` finds the \
          longest step that does not.",
     ),
@@ -81,6 +97,12 @@ pub const WHAT_AM_I_LOOKING_AT: [(&str, &str); 6] = [
         "Gains, controller and disturbance apply at once; gait, model and plant from the next \
          step; dt and the initial state on reset. A refused value says why in red. The gait \
          stays periodic (x_hip = L_SL/4) unless you unlock it.",
+    ),
+    (
+        "More",
+        "Help > User guide has the whole guide, beside the biped: tuning, teaching a class, \
+         the hardware, every preset key and CSV column. Help > Lessons (L) is a guided \
+         sequence for a class.",
     ),
 ];
 
@@ -140,6 +162,15 @@ impl GaitlabApp {
         }
         if ui.button("Lessons  (L)").clicked() {
             self.windows.lessons.set_open(true);
+        }
+        if ui
+            .button("User guide")
+            .on_hover_text(
+                "The whole guide, its pages beside the biped (the book mdbook builds from docs/)",
+            )
+            .clicked()
+        {
+            self.windows.guide.show(None);
         }
         ui.separator();
         ui.label(egui::RichText::new("Shortcuts").strong());

@@ -30,6 +30,8 @@ mod dock;
 mod files;
 mod fonts;
 pub mod gain_map;
+mod guide;
+mod guide_pages;
 mod hardware_plots;
 mod help;
 pub mod history;

@@ -300,7 +300,12 @@ pub fn timeline_ui(
                 for s in REPLAY_SPEEDS {
                     ui.selectable_value(&mut timeline.replay_speed, s, format!("{s}×"));
                 }
-            });
+            })
+            .response
+            .on_hover_text(
+                "How fast Replay plays the recorded run, × real time (0.25× slows a step down \
+                 for a class)",
+            );
         if ui
             .button("Live")
             .on_hover_text("Back to the running simulation, and play")

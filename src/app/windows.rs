@@ -2,6 +2,7 @@
 
 use super::animation::AnimationWindow;
 use super::gain_map::GainMapState;
+use super::guide::GuideWindow;
 use super::help::HelpWindow;
 use super::history_window::HistoryWindow;
 use super::lessons::LessonsWindow;
@@ -18,6 +19,8 @@ pub(super) struct Windows {
     pub help: HelpWindow,
     /// Help > Lessons (L).
     pub lessons: LessonsWindow,
+    /// Help > User guide.
+    pub guide: GuideWindow,
     /// Tools > Run history (H).
     pub history: HistoryWindow,
     /// File > Export animation, and the clip being rendered.
@@ -32,7 +35,7 @@ pub(super) struct Windows {
 
 impl Windows {
     /// How many windows there are.
-    pub const COUNT: usize = 8;
+    pub const COUNT: usize = 9;
 
     /// The windows: `lessons`, the history saved to and
     /// loaded from `history_folder`, the others closed.
@@ -41,6 +44,7 @@ impl Windows {
             paths: PathsWindow::default(),
             help: HelpWindow::default(),
             lessons,
+            guide: GuideWindow::default(),
             history: HistoryWindow::new(history_folder),
             animation: AnimationWindow::default(),
             report: ReportWindow::default(),
@@ -55,10 +59,11 @@ impl Windows {
             0 => &mut self.paths,
             1 => &mut self.help,
             2 => &mut self.lessons,
-            3 => &mut self.history,
-            4 => &mut self.animation,
-            5 => &mut self.report,
-            6 => &mut self.gain_map,
+            3 => &mut self.guide,
+            4 => &mut self.history,
+            5 => &mut self.animation,
+            6 => &mut self.report,
+            7 => &mut self.gain_map,
             _ => &mut self.tune,
         }
     }
