@@ -1,6 +1,10 @@
 //! Tools > Gain map and Tools > Auto-tune without a window: their jobs (progress,
 //! cancel, results) and their controls (egui_kittest).
 #![cfg(feature = "gui")]
+#![expect(
+    clippy::unwrap_used,
+    reason = "a test's helpers unwrap what the test must have; a failure is the test failing"
+)]
 
 use std::sync::atomic::AtomicBool;
 use std::time::{Duration, Instant};
@@ -313,6 +317,10 @@ fn the_tune_window_runs_and_applies_the_best() {
 /// map sweeps K_p × K_d and the tuner tunes them, on SMC k with λ or φ. A form that
 /// sweeps what the law ignores says so, and its button puts the law's gains in.
 #[test]
+#[expect(
+    clippy::too_many_lines,
+    reason = "a test reads as one story: its setup, its checks"
+)]
 fn the_tools_start_from_the_gains_the_law_reads() {
     let ctc = Config::default();
     assert_eq!(ctc.controller.kind, gaitlab::sim::ControllerKind::Ctc);

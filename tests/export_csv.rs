@@ -1,5 +1,9 @@
 //! The run's CSV (`gaitlab run --csv`, File › Export CSV): deterministic, and clean of
 //! NaN when a run diverges.
+#![expect(
+    clippy::unwrap_used,
+    reason = "a test's helpers unwrap what the test must have; a failure is the test failing"
+)]
 
 use gaitlab::export;
 use gaitlab::sim::{self, Config, ControllerKind, N};

@@ -14,6 +14,10 @@
 //! folder under /proc (where not even root can create files); a full disk is a tiny
 //! tmpfs, and where mounting is not allowed that case is skipped, loudly. The
 //! file-size limit (`ulimit -f`) needs no privilege and always runs.
+#![expect(
+    clippy::unwrap_used,
+    reason = "a test's helpers unwrap what the test must have; a failure is the test failing"
+)]
 
 mod common;
 

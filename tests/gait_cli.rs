@@ -2,6 +2,10 @@
 //! shipped data, `gait import` into a preset that `run` walks (its summary's `gait`
 //! section), `gait export` of the paper's gait read back by `gait import`, and bad
 //! files refused with exit code 2 and nothing written.
+#![expect(
+    clippy::unwrap_used,
+    reason = "a test's helpers unwrap what the test must have; a failure is the test failing"
+)]
 
 use std::path::Path;
 use std::process::Command;

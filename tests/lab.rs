@@ -1,5 +1,9 @@
 //! The robustness lab: side-by-side runs, plant mismatch and payload, actuator limits,
 //! effort and chattering, energy bookkeeping.
+#![expect(
+    clippy::unwrap_used,
+    reason = "a test's helpers unwrap what the test must have; a failure is the test failing"
+)]
 
 use approx::assert_relative_eq;
 
@@ -273,6 +277,10 @@ fn bad_lab_input_is_refused() {
 /// `Effort` documents; the interval across a relabeling is skipped), the total
 /// variation over all samples, the RMS and peaks over all samples.
 #[test]
+#[expect(
+    clippy::too_many_lines,
+    reason = "a test reads as one story: its setup, its checks"
+)]
 fn running_metrics_agree_with_the_summary() {
     let mut config = preset("case2-smc");
     config.simulation.steps = 3;

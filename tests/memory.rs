@@ -1,6 +1,10 @@
 //! Memory does not grow with a run's length: a long run streamed to a CSV file and a
 //! summary peaks at the same resident size as a short one. (Its own test binary, one
 //! test, so that no other test shares the process's peak.)
+#![expect(
+    clippy::unwrap_used,
+    reason = "a test's helpers unwrap what the test must have; a failure is the test failing"
+)]
 
 mod common;
 

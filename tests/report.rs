@@ -41,6 +41,10 @@ fn png(dir: &Path, name: &str) -> image::RgbaImage {
 }
 
 #[test]
+#[expect(
+    clippy::too_many_lines,
+    reason = "a test reads as one story: its setup, its checks"
+)]
 fn reproduce_writes_a_consistent_reproducible_report() {
     if !gpu_available("reproduce_writes_a_consistent_reproducible_report") {
         return;

@@ -1,5 +1,9 @@
 //! `gaitlab sweep`, run as a user would: its cells are single runs, its shards merge
 //! into the unsharded file byte for byte, bad input is refused, failures are cells.
+#![expect(
+    clippy::unwrap_used,
+    reason = "a test's helpers unwrap what the test must have; a failure is the test failing"
+)]
 
 mod common;
 

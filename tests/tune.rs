@@ -2,6 +2,10 @@
 //! its preset reproduces the printed best exactly through `gaitlab run --config`, the
 //! same seed gives the same bytes on one thread or two, infeasible runs are never the
 //! best, bad input exits 2, and Ctrl+C writes the best so far.
+#![expect(
+    clippy::unwrap_used,
+    reason = "a test's helpers unwrap what the test must have; a failure is the test failing"
+)]
 
 mod common;
 

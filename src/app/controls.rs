@@ -111,6 +111,10 @@ impl GaitlabApp {
     }
 
     /// Play, step, reset, speed, steps and dt; true when the parameters changed.
+    #[expect(
+        clippy::too_many_lines,
+        reason = "one screen's layout in order; to split into its parts (issue 35.4)"
+    )]
     fn run_ui(&mut self, ui: &mut egui::Ui) -> bool {
         let mut changed = false;
         ui.horizontal(|ui| {

@@ -38,6 +38,10 @@ pub enum HistoryAction {
 
 /// The history window's contents: the list (pick A and B, restore, re-run), then for
 /// A and B their parameter diff, metric deltas and the overlay of one joint's error.
+#[expect(
+    clippy::too_many_lines,
+    reason = "one screen's layout in order; to split into its parts (issue 35.4)"
+)]
 pub fn history_ui(
     ui: &mut egui::Ui,
     history: &History,

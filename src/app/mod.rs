@@ -139,6 +139,10 @@ pub struct GaitlabApp {
 
 impl GaitlabApp {
     /// Creates the app (the renderer goes into egui-wgpu's callback resources).
+    #[expect(
+        clippy::too_many_lines,
+        reason = "one screen's layout in order; to split into its parts (issue 35.4)"
+    )]
     pub fn new(cc: &eframe::CreationContext<'_>, options: AppOptions) -> Result<Self> {
         let scripted = options.script_seconds.is_some()
             || options.bench_frames.is_some()
@@ -308,6 +312,10 @@ impl GaitlabApp {
 }
 
 impl eframe::App for GaitlabApp {
+    #[expect(
+        clippy::too_many_lines,
+        reason = "one screen's layout in order; to split into its parts (issue 35.4)"
+    )]
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
         let started = Instant::now();

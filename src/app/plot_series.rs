@@ -248,7 +248,10 @@ pub(super) struct JointSeries<'a, 'p> {
     cursor: Option<f64>,
 }
 
-#[allow(clippy::too_many_arguments)]
+#[expect(
+    clippy::too_many_arguments,
+    reason = "each argument its own quantity of the stage"
+)]
 pub(super) fn joint_plot(
     ui: &mut Ui,
     id: &str,

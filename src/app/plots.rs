@@ -20,6 +20,7 @@ use super::plot_series::{
 };
 pub use super::plot_values::{nearest_sample, nice_step, plot_csv, readout, run_line_style};
 
+/// The narrowest a plot is laid out, points: narrower, the plots stack.
 pub const MIN_PLOT_WIDTH: f32 = 170.0;
 /// Room left right of each plot, in points, for the half of its last time label that
 /// lies past its frame.
@@ -27,8 +28,6 @@ const LABEL_MARGIN: f32 = 10.0;
 /// Below this height left for the controls and the plots, in points, the controls
 /// fold under a header.
 pub const SHORT_PANEL: f32 = 240.0;
-/// The plots panel; with compared runs, their curves are overlaid in their colours and
-/// a live table compares them.
 /// The plots panel's contents (the timeline, then [`plots_ui`]) in one vertical
 /// scroll that fills the panel. Where a plot with its three labels is taller than what
 /// the panel leaves it, the whole panel scrolls, so that each plot can be scrolled
@@ -46,6 +45,12 @@ pub fn panel_scroll<R>(ui: &mut Ui, contents: impl FnOnce(&mut Ui) -> R) -> R {
         .inner
 }
 
+/// The plots panel; with compared runs, their curves are overlaid in their colours and
+/// a live table compares them.
+#[expect(
+    clippy::too_many_lines,
+    reason = "one screen's layout in order; to split into its parts (issue 35.4)"
+)]
 pub fn plots_ui(
     ui: &mut Ui,
     buffer: &PlotBuffer,

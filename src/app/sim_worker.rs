@@ -60,7 +60,10 @@ pub(super) struct Worker {
 
 impl Worker {
     /// A worker on `sim`, its configuration `config`, publishing `shared` into `slot`.
-    #[allow(clippy::too_many_arguments)]
+    #[expect(
+        clippy::too_many_arguments,
+        reason = "each argument its own quantity of the stage"
+    )]
     pub(super) fn new(
         sim: Simulation,
         config: Config,

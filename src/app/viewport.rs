@@ -76,6 +76,10 @@ pub fn background(dark: bool) -> Color32 {
 
 /// Draws the viewport and handles zoom and pan (its background is the frame's clear
 /// colour, [`background`]). Returns the rect it used.
+#[expect(
+    clippy::too_many_lines,
+    reason = "one screen's layout in order; to split into its parts (issue 35.4)"
+)]
 pub fn viewport_ui(
     ui: &mut Ui,
     input: &FigureInput,

@@ -59,7 +59,7 @@ fn five(name: &str, v: Option<&Vec<f64>>) -> Result<[f64; N]> {
 }
 
 #[derive(Serialize)]
-#[allow(non_snake_case)]
+#[expect(non_snake_case, reason = "the paper's symbols as names")]
 struct ModelReport {
     D: Vec<Vec<f64>>,
     C: Vec<Vec<f64>>,

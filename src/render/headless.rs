@@ -53,6 +53,10 @@ impl Headless {
     }
 
     /// Renders the scene at `width` × `height` pixels.
+    #[expect(
+        clippy::too_many_lines,
+        reason = "one screen's layout in order; to split into its parts (issue 35.4)"
+    )]
     pub fn render(&mut self, scene: &Scene, width: u32, height: u32) -> Result<image::RgbaImage> {
         if width == 0 || height == 0 || width > 8192 || height > 8192 {
             return Err(anyhow!(

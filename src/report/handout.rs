@@ -95,6 +95,10 @@ fn joint_rows(cells: impl Fn(usize) -> Vec<String>) -> Vec<Vec<String>> {
 }
 
 /// The handout's blocks, in order.
+#[expect(
+    clippy::too_many_lines,
+    reason = "one screen's layout in order; to split into its parts (issue 35.4)"
+)]
 pub fn blocks(runs: &[CaseRun], figures: &Figures, claim: &Claim) -> Vec<Block> {
     let foot = sim::FeasibilityParams::default();
     let mut blocks = Vec::new();

@@ -372,7 +372,10 @@ impl ClosedLoop {
     /// q̈, the saturated joints and the adaptive law's p̂̇ at an integrator stage with
     /// estimate p̂: [`Self::stage_accelerations`] for the laws that read no estimate.
     // (t, q, q̇, ∫e, p̂, ref) => q̈, saturated, p̂̇
-    #[allow(clippy::type_complexity)]
+    #[expect(
+        clippy::type_complexity,
+        reason = "a tuple of the stage's results, used here once"
+    )]
     #[inline]
     pub fn stage_derivative(
         &self,

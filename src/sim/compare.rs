@@ -19,7 +19,7 @@ pub fn run_in_lock_step(configs: &[Config]) -> Result<Vec<RunOutput>, ParamError
         check_recordable(recorded_samples(v), "stream the comparison instead")?;
     }
     let mut recorders = vec![Recorder::default(); valid.len()];
-    #[allow(
+    #[expect(
         clippy::expect_used,
         reason = "a Recorder's on_sample never returns an error"
     )]

@@ -181,7 +181,7 @@ impl Config {
     /// file or summary without them stays as it was), with those defaults, as the
     /// tables they belong to. A tool that sets keys by path (sweep, tune, the key
     /// reference) merges them into [`Config`]'s own table.
-    #[allow(
+    #[expect(
         clippy::expect_used,
         reason = "numbers, booleans and a table of them always serialize to TOML"
     )]
@@ -214,7 +214,7 @@ impl Config {
     }
 
     /// The configuration as TOML.
-    #[allow(
+    #[expect(
         clippy::expect_used,
         reason = "every field of a Config is a number, a bool, a string, an enum, an array or a table of them: TOML holds them all"
     )]

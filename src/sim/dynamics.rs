@@ -238,7 +238,6 @@ pub fn solve_spd(d: &Matrix5<f64>, b: &Vector5<f64>) -> Result<[f64; N], SimErro
     // uij = L_ij d_j, ij = 1 / d_j.
     let inv = |pivot: f64, row: usize| -> Result<f64, SimError> {
         // two float compares (NaN fails both): a finite positive pivot
-        #[allow(clippy::neg_cmp_op_on_partial_ord)]
         if !(pivot > 0.0 && pivot < f64::INFINITY) {
             Err(SimError::SingularInertia { pivot: row })
         } else {

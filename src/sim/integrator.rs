@@ -183,7 +183,6 @@ pub(crate) fn pack(
 }
 
 /// [`pack`] undone: q, q̇, ∫e and p̂.
-#[allow(clippy::type_complexity)]
 pub(crate) fn unpack(x: &StateVector) -> ([f64; N], [f64; N], [f64; N], [f64; NUM_PARAMS]) {
     (
         std::array::from_fn(|i| x[i]),

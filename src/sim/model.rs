@@ -221,7 +221,7 @@ impl BipedModel {
     }
 
     /// Table II, validated.
-    #[allow(
+    #[expect(
         clippy::expect_used,
         reason = "Table II's values are constants that validate (tested)"
     )]

@@ -287,7 +287,7 @@ pub fn run(config: &Config) -> Result<RunOutput, ParamError> {
         samples: Vec::with_capacity(total),
         step_ends: Vec::new(),
     };
-    #[allow(
+    #[expect(
         clippy::expect_used,
         reason = "a Recorder's on_sample never returns an error"
     )]

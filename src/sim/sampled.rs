@@ -319,10 +319,6 @@ impl SampledLoop {
 
     /// The law at the current tick: measure, estimate the rates, call the law on the
     /// controller's model, and advance its own state by forward Euler over T_s.
-    #[allow(
-        clippy::too_many_arguments,
-        reason = "the instant reads the loop, the reference and the state's four parts"
-    )]
     pub fn compute_instant(
         &self,
         lp: &ClosedLoop,

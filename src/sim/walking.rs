@@ -662,7 +662,7 @@ impl Simulation {
             // the legs swap roles: per-leg plant parameters follow the physical leg
             let swapped = self.lp.plant_params.relabeled();
             if swapped != self.lp.plant_params {
-                #[allow(
+                #[expect(
                     clippy::expect_used,
                     reason = "the relabeled plant swaps the per-leg errors of a plant that validated; the bounds are the same for both legs"
                 )]

@@ -90,7 +90,7 @@ fn is_number(v: &toml::Value) -> bool {
 }
 
 /// The configuration as a TOML table, to set fields in by path.
-#[allow(
+#[expect(
     clippy::expect_used,
     reason = "every field of a Config is a number, a bool, an enum or an array of them: TOML holds them all"
 )]

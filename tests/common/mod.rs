@@ -1,5 +1,8 @@
 //! Helpers shared by the integration tests. Each test binary uses some of them.
-#![allow(dead_code)]
+#![allow(
+    dead_code,
+    reason = "each test binary uses some of the helpers (an expect would be unfulfilled in those that use them all)"
+)]
 
 use std::io::Write;
 use std::time::{Duration, Instant};

@@ -19,6 +19,10 @@
 //! Failing cases are kept in `tests/fuzz/main.proptest-regressions` (beside the file that
 //! runs the cases) and re-run first.
 //! `cargo test --test fuzz` prints the number of cases and the time on the terminal.
+#![expect(
+    clippy::unwrap_used,
+    reason = "a test's helpers unwrap what the test must have; a failure is the test failing"
+)]
 
 #[path = "../common/mod.rs"]
 mod common;

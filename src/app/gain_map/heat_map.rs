@@ -84,6 +84,10 @@ fn grid_lines(mesh: &mut egui::Mesh, plot: Rect, shape: (usize, usize), color: C
 }
 
 /// Draws the map; returns the clicked cell and the hovered one.
+#[expect(
+    clippy::too_many_lines,
+    reason = "one screen's layout in order; to split into its parts (issue 35.4)"
+)]
 pub(super) fn heat_map(
     ui: &mut egui::Ui,
     image: &mut CellImage,

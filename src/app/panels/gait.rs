@@ -10,6 +10,10 @@ use super::widgets::{number_marked, reset_and_error};
 /// `periodic` on (the default), x_hip follows L_SL/4, the condition for the relabeled
 /// gait to repeat; off, or with a gait that breaks it, a warning gives the jump and a
 /// button the fix (`model` builds the gait for that check).
+#[expect(
+    clippy::too_many_lines,
+    reason = "one screen's layout in order; to split into its parts (issue 35.4)"
+)]
 pub fn gait_ui(
     ui: &mut Ui,
     gait: &mut GaitParams,

@@ -66,7 +66,7 @@ impl GaitView {
         if self.cache.as_ref().is_none_or(|w| w.key != key) {
             self.cache = Some(work(config, key));
         }
-        #[allow(clippy::unwrap_used, reason = "set just above")]
+        #[expect(clippy::unwrap_used, reason = "set just above")]
         self.cache.as_ref().unwrap()
     }
 

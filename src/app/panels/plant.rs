@@ -8,6 +8,10 @@ use super::widgets::number;
 
 /// The plant's mismatch with the model and the actuator limits; shows both parameter
 /// sets and their difference. Returns true on a change.
+#[expect(
+    clippy::too_many_lines,
+    reason = "one screen's layout in order; to split into its parts (issue 35.4)"
+)]
 pub fn plant_ui(ui: &mut Ui, config: &mut Config) -> bool {
     let mut changed = false;
     let p = &mut config.plant;

@@ -64,6 +64,10 @@ fn describe(tuning: &Tuning, e: &Evaluation) -> String {
 
 /// The window's contents: the form, Run / Cancel, the progress, the best so far and
 /// "Apply best". Returns what "Apply best" asks for.
+#[expect(
+    clippy::too_many_lines,
+    reason = "one screen's layout in order; to split into its parts (issue 35.4)"
+)]
 pub fn tune_ui(ui: &mut egui::Ui, state: &mut TuneState, base: &Config) -> Option<TuneAction> {
     let running = state
         .job

@@ -135,7 +135,10 @@ impl EstimateLaw {
 /// and the projected p̂̇ = −Γ Y_θᵀ T⁻¹ s. `sin`, `cos` and `theta_dot` are those of
 /// the state (q, `q_dot`).
 // (state, ref, p̂) => command, τ, p̂̇
-#[allow(clippy::too_many_arguments)]
+#[expect(
+    clippy::too_many_arguments,
+    reason = "each argument its own quantity of the stage"
+)]
 #[inline]
 pub fn control(
     controller: &ControllerParams,

@@ -36,6 +36,10 @@ impl Gait {
     }
 
     /// Fits the polynomials and checks conditions 1 and 2 of Section III along the gait.
+    #[expect(
+        clippy::too_many_lines,
+        reason = "one screen's layout in order; to split into its parts (issue 35.4)"
+    )]
     pub(super) fn polynomial_gait(
         params: GaitParams,
         model: &BipedModel,

@@ -40,6 +40,10 @@ fn error(line: Option<usize>, column: Option<&str>, message: impl Into<String>) 
 /// Parses and checks a gait file's bytes. `cycle_s` given by the caller (the command
 /// line's `--cycle-s`) wins over the file's `# cycle_s = …` line; one of them must be
 /// there.
+#[expect(
+    clippy::too_many_lines,
+    reason = "one screen's layout in order; to split into its parts (issue 35.4)"
+)]
 pub fn parse_gait_csv(bytes: &[u8], cycle_s: Option<f64>) -> Result<GaitTable, GaitFileError> {
     if bytes.iter().all(u8::is_ascii_whitespace) {
         return Err(error(

@@ -119,6 +119,10 @@ impl GaitTable {
     /// [`MIN_SAMPLES`] and at most [`MAX_SAMPLES`]; `cycle_pct` increasing within 0 to
     /// 100; angles finite within ±180°; 0 % and 100 %, where both are given, within
     /// 1° of each other in every angle.
+    #[expect(
+        clippy::too_many_lines,
+        reason = "one screen's layout in order; to split into its parts (issue 35.4)"
+    )]
     pub fn check(&self) -> Result<(), TableDefect> {
         let defect = |column, row, message: String| TableDefect {
             column,

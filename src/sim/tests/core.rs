@@ -1,6 +1,10 @@
 //! The core's run API: streaming equals recording, limits are errors, scheduled
 //! changes follow the physical legs, the closed loop converges at the integrator's
 //! order, and the cached evaluation behind each sample is never stale.
+#![expect(
+    clippy::unwrap_used,
+    reason = "a test's helpers unwrap what the test must have; a failure is the test failing"
+)]
 
 use std::io;
 

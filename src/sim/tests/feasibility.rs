@@ -3,6 +3,10 @@
 //! mass), and on walking runs Newton's law for the whole biped from finite
 //! differences of the centre of mass, and Euler's law (the moment about the stance
 //! ankle) from finite differences of the angular momentum.
+#![expect(
+    clippy::unwrap_used,
+    reason = "a test's helpers unwrap what the test must have; a failure is the test failing"
+)]
 
 use gaitlab_sim::feasibility::{
     FeasibilityParams, FeasibilitySummary, GroundReaction, ground_reaction,

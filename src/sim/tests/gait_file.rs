@@ -8,6 +8,10 @@ use gaitlab_sim::measured::parse_gait_csv;
 
 /// Each bad file gets an error that names the line and the column.
 #[test]
+#[expect(
+    clippy::too_many_lines,
+    reason = "a test reads as one story: its setup, its checks"
+)]
 fn bad_files_are_refused_with_the_line_and_the_column() {
     let good: Vec<String> = (0..25)
         .map(|i| {

@@ -1,6 +1,10 @@
 //! A measured gait (issue 19): the mapping of clinical angles to the model, the
 //! spline's continuity across the cycle and the switch, the file's errors, the
 //! round trip through the clinical format, the check, and a walk that follows it.
+#![expect(
+    clippy::unwrap_used,
+    reason = "a test's helpers unwrap what the test must have; a failure is the test failing"
+)]
 
 use approx::assert_relative_eq;
 

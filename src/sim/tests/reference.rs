@@ -2,6 +2,10 @@
 //! symbolically with sympy from eq. (2) and the Lagrangian, solves the IK by Newton
 //! iteration and simulates the closed loop with its own RK4. Its output is
 //! `src/sim/tests/data/reference.json`; regenerate it with `python3 tools/reference.py`.
+#![expect(
+    clippy::unwrap_used,
+    reason = "a test's helpers unwrap what the test must have; a failure is the test failing"
+)]
 
 use serde_json::Value;
 

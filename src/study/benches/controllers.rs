@@ -2,6 +2,10 @@
 //! law, on the case: case 1's gait, a 20 kg pack 0.3 m above the hip, no
 //! disturbance. The adaptive law's goal: at most 3x a CTC step.
 //! `cargo bench -p gaitlab-study --bench controllers`
+#![expect(
+    clippy::unwrap_used,
+    reason = "a test's helpers unwrap what the test must have; a failure is the test failing"
+)]
 
 use std::hint::black_box;
 

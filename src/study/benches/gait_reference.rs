@@ -3,6 +3,10 @@
 //! most 1.1x), one evaluation of q_d, q̇_d, q̈_d (spline and mapping against the
 //! polynomials and the inverse kinematics), and the table built for a run.
 //! `cargo bench -p gaitlab-study --bench gait_reference`
+#![expect(
+    clippy::unwrap_used,
+    reason = "a test's helpers unwrap what the test must have; a failure is the test failing"
+)]
 
 use std::hint::black_box;
 

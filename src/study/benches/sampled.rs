@@ -4,6 +4,10 @@
 //! law continuous, at 1 kHz and at 250 Hz. A sampled step evaluates the law once a
 //! period, and the plant (D, C θ̇ + G and a solve) at every stage.
 //! `cargo bench -p gaitlab-study --bench sampled`
+#![expect(
+    clippy::unwrap_used,
+    reason = "a test's helpers unwrap what the test must have; a failure is the test failing"
+)]
 
 use std::hint::black_box;
 

@@ -4,6 +4,10 @@
 //! [`sweep::run_until_stopped`]), and the map on every core. The cost of a cell beyond
 //! its simulation is the first two's ratio; the parallel speed-up the first and third's.
 //! `cargo bench -p gaitlab-study --bench sweep`.
+#![expect(
+    clippy::unwrap_used,
+    reason = "a test's helpers unwrap what the test must have; a failure is the test failing"
+)]
 
 use std::sync::atomic::AtomicBool;
 

@@ -40,7 +40,7 @@ pub fn run_until_stopped(valid: &ValidConfig, stop: &AtomicBool) -> Option<(Metr
         stop,
         cut: Cell::new(false),
     };
-    #[allow(
+    #[expect(
         clippy::expect_used,
         reason = "StoppableSink's on_sample never returns an error"
     )]

@@ -1,5 +1,9 @@
 //! The longest feasible step (`gaitlab feasible`): the search's answer holds, and
 //! refused ranges say so.
+#![expect(
+    clippy::unwrap_used,
+    reason = "a test's helpers unwrap what the test must have; a failure is the test failing"
+)]
 
 use gaitlab_sim::{self as sim, Config};
 use gaitlab_study::feasible_step::{

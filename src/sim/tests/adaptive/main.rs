@@ -4,6 +4,10 @@
 //! not increase within a step, the pack is learnt, and bad gains are refused. The tests
 //! are in submodules: the regressor's laws, the torque against the textbook law, closed-loop
 //! runs, the gains' checks, and the printed measurements.
+#![expect(
+    clippy::unwrap_used,
+    reason = "a test's helpers unwrap what the test must have; a failure is the test failing"
+)]
 
 use gaitlab_sim::controller::adaptive::EstimateLaw;
 use gaitlab_sim::regressor::{

@@ -10,6 +10,10 @@ use super::*;
 /// it), the estimates of μⱼ, and how well one step excites each base parameter.
 #[test]
 #[ignore = "prints the closing note's figures"]
+#[expect(
+    clippy::too_many_lines,
+    reason = "a test reads as one story: its setup, its checks"
+)]
 fn measurements() {
     for dist in [false, true] {
         println!("disturbance of eq. 50: {dist}");

@@ -55,6 +55,10 @@ fn missing_fields_take_defaults_and_a_config_round_trips() {
 /// The key reference (`gaitlab preset --keys`) names every key a configuration writes,
 /// each once, with a meaning; and no key that is not one.
 #[test]
+#[expect(
+    clippy::too_many_lines,
+    reason = "a test reads as one story: its setup, its checks"
+)]
 fn the_key_reference_lists_every_key_once() {
     fn walk(t: &toml::Table, prefix: &str, out: &mut Vec<String>) {
         for (k, v) in t {

@@ -3,6 +3,10 @@
 //! value computed independently, never against a recorded output of the code. The tests
 //! are in submodules: the sliding-mode laws, the passive ankle, the disturbance, the
 //! plant's equations of motion, and the gains and limits.
+#![expect(
+    clippy::unwrap_used,
+    reason = "a test's helpers unwrap what the test must have; a failure is the test failing"
+)]
 
 use gaitlab_sim::closed_loop::{ClosedLoop, control_torque};
 use gaitlab_sim::controller::{ControllerKind, ControllerParams, sat, sign, sliding_surface};

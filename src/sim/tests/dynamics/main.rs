@@ -1,6 +1,10 @@
 //! The equations of motion against the laws they must obey. The tests are in submodules:
 //! the equations of motion (Lagrangian, Christoffel symbols, Appendix B), the kinematics
 //! and coordinate maps, energy and integration, and the LDLᵀ solve.
+#![expect(
+    clippy::unwrap_used,
+    reason = "a test's helpers unwrap what the test must have; a failure is the test failing"
+)]
 
 use approx::assert_relative_eq;
 use nalgebra::{Matrix5, Vector5};

@@ -1,6 +1,10 @@
 //! The reference gait of Section III against its own constraints. The tests are in
 //! submodules: the polynomials, the inverse kinematics, the desired trajectory, the
 //! parameters' bounds, and the gaits refused with the parameter to change.
+#![expect(
+    clippy::unwrap_used,
+    reason = "a test's helpers unwrap what the test must have; a failure is the test failing"
+)]
 
 use approx::assert_relative_eq;
 

@@ -4,6 +4,10 @@ use super::*;
 
 /// Each validation bound of a gait, exactly at it and just past it.
 #[test]
+#[expect(
+    clippy::too_many_lines,
+    reason = "a test reads as one story: its setup, its checks"
+)]
 fn gait_bounds_hold_exactly_at_their_limits() {
     let d = GaitParams::default();
     let model = BipedModel::paper();

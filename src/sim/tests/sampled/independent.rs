@@ -15,6 +15,10 @@ use super::{preset, trajectory};
 const N: usize = 5;
 
 /// The independent run: q after every integrator step.
+#[expect(
+    clippy::too_many_lines,
+    reason = "a test reads as one story: its setup, its checks"
+)]
 fn independent(config: &Config) -> Vec<[f64; N]> {
     let valid = config.validated().unwrap();
     let model = valid.model().clone();

@@ -1,6 +1,10 @@
 //! The controller on a clock (`controller.rate_hz`, [`gaitlab_sim::sampled`]): the
 //! zero-order hold and its delay, the sensors, the actuators' lag, the rotors, the
 //! relabeling, and what is refused.
+#![expect(
+    clippy::unwrap_used,
+    reason = "a test's helpers unwrap what the test must have; a failure is the test failing"
+)]
 
 mod hardware;
 mod independent;

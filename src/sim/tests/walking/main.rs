@@ -1,6 +1,10 @@
 //! Closed-loop walking: the controllers' laws, the disturbance, multi-step walking. The
 //! tests are in submodules: tracking, steps and their records, changes during a run,
 //! and the fast closed loop against the textbook one.
+#![expect(
+    clippy::unwrap_used,
+    reason = "a test's helpers unwrap what the test must have; a failure is the test failing"
+)]
 
 use approx::assert_relative_eq;
 
