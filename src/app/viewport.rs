@@ -13,7 +13,10 @@ use super::panels::UiSettings;
 use super::view_input::{COMPACT_HUD_BELOW, HUD_COMPACT_CHARS, HUD_LONG_CHARS};
 use super::viewport_room as room;
 use super::viewport_ruler::RulerLayout;
-use super::viewport_text::{TextLayer, TextRole, angle_label_places, run_label_centers};
+use super::viewport_text::{TextLayer, TextRole};
+
+#[path = "viewport_labels.rs"]
+mod labels;
 
 /// The callback that draws a [`Scene`] with the shared [`StickRenderer`].
 struct SceneCallback {
@@ -76,10 +79,6 @@ pub fn background(dark: bool) -> Color32 {
 
 /// Draws the viewport and handles zoom and pan (its background is the frame's clear
 /// colour, [`background`]). Returns the rect it used.
-#[expect(
-    clippy::too_many_lines,
-    reason = "one screen's layout in order; to split into its parts (issue 35.4)"
-)]
 pub fn viewport_ui(
     ui: &mut Ui,
     input: &FigureInput,
@@ -106,26 +105,7 @@ pub fn viewport_ui(
     // the framing leaves the ground's distance labels their room, however short the
     // viewport (presenter mode at 1024x640)
     view.floor_px = f64::from(RulerLayout::ROOM);
-    // zoom with the wheel about the pointer, pan with a drag
-    if response.hovered() {
-        let scroll = ui.input(|i| i.smooth_scroll_delta.y);
-        if scroll != 0.0 {
-            let about = response
-                .hover_pos()
-                .map(|p| p - rect.min)
-                .map(|v| DVec2::new(v.x as f64, v.y as f64))
-                .unwrap_or(size / 2.0);
-            view.zoom_about(1.0 + scroll as f64 * 0.002, about, size, lanes_m);
-        }
-    }
-    if response.dragged() {
-        let d = response.drag_delta();
-        let scale = view.camera(size, lanes_m).scale_px_per_m;
-        view.drag(DVec2::new(d.x as f64, d.y as f64), scale);
-    }
-    if response.double_clicked() {
-        view.reset();
-    }
+    steer(ui, &response, rect, view, lanes_m);
     let thickness = if settings.presenter {
         super::panels::PRESENTER_LINES
     } else {
@@ -148,36 +128,12 @@ pub fn viewport_ui(
         })
         .collect();
     if settings.follow {
-        view.look_x_m = input.actual.map(|a| a.pose.hip[0]).unwrap_or(0.0);
-        if let Some(a) = &input.actual {
-            // the hip where the figure clears the HUD and the legend (viewport_room);
-            // the HUD's room is that of its longest lines, so the figure keeps still
-            // while lines come and go
-            let cam = view.camera(size, lanes_m);
-            let chars = if rect.width() < COMPACT_HUD_BELOW {
-                HUD_COMPACT_CHARS
-            } else {
-                HUD_LONG_CHARS
-            };
-            let template = painter
-                .layout_no_wrap("0".repeat(chars), hud_font.clone(), text)
-                .size()
-                .x;
-            let hud_width = hud.iter().map(|g| g.size().x).fold(template, f32::max);
-            let hud_corner = (!hud.is_empty()).then(|| room::Corner {
-                inner_x: rect.width() - room::HUD_RIGHT_PT - hud_width,
-                bottom_y: room::CORNER_TOP_PT + room::HUD_LINE_PT * room::HUD_MAX_LINES as f32,
-            });
-            let legend_corner = (!legend.is_empty()).then(|| room::Corner {
-                inner_x: room::LEGEND_TEXT_PT
-                    + legend.iter().map(|(g, _)| g.size().x).fold(0.0, f32::max),
-                bottom_y: room::CORNER_TOP_PT + room::LEGEND_ROW_PT * legend.len() as f32,
-            });
-            let hip_y = cam.to_pixels(a.pose.hip, size).y as f32;
-            let scale = cam.scale_px_per_m as f32;
-            let x = room::hip_x(rect.width(), hip_y, scale, reach, hud_corner, legend_corner);
-            view.look_x_m += f64::from(0.5 * rect.width() - x) / cam.scale_px_per_m;
-        }
+        let template = painter
+            .layout_no_wrap("0".repeat(hud_chars(rect.width())), hud_font.clone(), text)
+            .size()
+            .x;
+        let corners = corners(rect, &hud, template, &legend);
+        follow(view, input, rect, lanes_m, reach, corners);
     }
     let camera = view.camera(size, lanes_m);
     let mut scene = build_scene(input, &settings.overlays, camera, size, &palette);
@@ -195,165 +151,26 @@ pub fn viewport_ui(
             size_points: [rect.width(), rect.height()],
         },
     ));
-    // distance labels under the ground, every 0.5, 1, 2 or 5 m as their width needs,
-    // as close to it as a short viewport needs (1024x640 leaves 22 points under the
-    // ground), never cut
-    let ruler = RulerLayout::for_room(rect.bottom() - screen([0.0, 0.0]).y);
+    let at = Placing {
+        rect,
+        screen: &screen,
+        painter: &painter,
+        text,
+    };
     // every text of the viewport goes through one layout (viewport_text), kept off
-    // the ground line and its ticks (7 points under it)
+    // the ground lines and their ticks (7 points under them) and the corner texts off
+    // the bipeds' links
     let mut layer = TextLayer::default();
-    // the main ground and each lane's, top to bottom: its height and its follow's shift
-    let mut grounds_m: Vec<(f64, f64)> = std::iter::once((0.0, 0.0))
-        .chain(
-            input
-                .companions
-                .iter()
-                .map(|c| (-c.lane_offset_m, c.lane_shift_m))
-                .filter(|&(y, _)| y < 0.0),
-        )
-        .collect();
-    grounds_m.sort_by(|a, b| b.0.total_cmp(&a.0));
-    grounds_m.dedup_by(|a, b| a.0 == b.0);
-    for &(g, _) in &grounds_m {
-        let ground_y = screen([0.0, g]).y;
-        layer.reserve(Rect::from_min_max(
-            Pos2::new(rect.left(), ground_y - 1.5),
-            Pos2::new(rect.right(), ground_y + 7.0),
-        ));
+    let links = figure_links(&mut layer, &at, input, reach);
+    let ruler = labels::add_rulers(&mut layer, &at, input, camera, size);
+    labels::add_run_labels(&mut layer, &at, input, labels);
+    if settings.overlays.joint_angles {
+        labels::add_angle_labels(&mut layer, &at, input, camera, rgba(palette.angle));
     }
-    // and the corner texts off the bipeds' links
-    let mut links = Vec::new();
-    if let Some(a) = &input.actual {
-        links.extend(room::links(&a.pose, screen, reach));
-    }
-    for c in &input.companions {
-        links.extend(room::links(&c.placed().pose, screen, reach));
-    }
-    for l in &links {
-        layer.keep_off_figure(*l);
-    }
-    let galley =
-        |s: String, font: egui::FontId, color: Color32| painter.layout_no_wrap(s, font, color);
-    let (left, right) = camera.visible_x_m(size);
-    let label_font = egui::FontId::proportional(RulerLayout::LABEL_SIZE);
-    let widest = format!("-{:.1} m", left.abs().max(right.abs()).ceil());
-    let widest = galley(widest, label_font.clone(), text).size().x;
-    let step = RulerLayout::step_m(camera.scale_px_per_m, widest);
-    // every ground its distance labels (issue 36, usability 3: a lane's had none),
-    // each in the room down to the next ground or the viewport's bottom
-    for (k, &(g, shift)) in grounds_m.iter().enumerate() {
-        let ground_y = screen([0.0, g]).y;
-        let below = grounds_m
-            .get(k + 1)
-            .map_or(rect.bottom(), |&(next, _)| screen([0.0, next]).y);
-        let layout = if k == 0 {
-            ruler
-        } else {
-            RulerLayout::for_room(below - ground_y)
-        };
-        let (left, right) = (left - shift, right - shift);
-        let mut x = (left / step).floor() * step;
-        while layout.labels && x <= right && (right - left) / step < 200.0 {
-            // a label that the viewport's edge would cut is left out
-            let at = screen([x + shift, g]);
-            if at.x - 20.0 < rect.left() || at.x + 20.0 > rect.right() {
-                x += step;
-                continue;
-            }
-            layer.add(
-                TextRole::Ruler,
-                at + egui::vec2(0.0, layout.label_dy),
-                egui::Align2::CENTER_TOP,
-                galley(format!("{x:.1} m"), label_font.clone(), text),
-                text,
-            );
-            x += step;
-        }
-    }
-    // labels of the compared bipeds, above their heads (main first)
-    let heads: Vec<[f64; 2]> = input
-        .actual
-        .iter()
-        .map(|a| a.pose.head)
-        .chain(input.companions.iter().map(|c| c.placed().pose.head))
-        .collect();
-    let overlaid = input.companions.iter().all(|c| c.lane_offset_m == 0.0);
-    for (k, ((label, color), head)) in labels.iter().zip(&heads).enumerate() {
-        let name = galley(
-            label.clone(),
-            egui::FontId::proportional(15.0),
-            rgba(*color),
-        );
-        // overlaid, the names stack down left of the heads, clear of the HUD at the
-        // right (stacked above, the second and third left the viewport's top on a
-        // window 800 pixels high); in lanes each is above its own; each takes the
-        // first place clear of the others and of the links
-        let centers = run_label_centers(screen(*head), name.size(), k, overlaid);
-        let align = egui::Align2::CENTER_CENTER;
-        layer.add_first_clear(TextRole::RunLabel, &centers, align, name, rgba(*color));
-    }
-    // the joint angles' values beside their arcs
-    if settings.overlays.joint_angles
-        && let Some(a) = &input.actual
-    {
-        let px = 1.0 / camera.scale_px_per_m;
-        let q: Vec<f64> = crate::render::joints::joint_arcs(a)
-            .iter()
-            .map(|j| j.sweep_rad)
-            .collect();
-        for (i, arc) in crate::render::joints::joint_arcs(a).iter().enumerate() {
-            let mid = arc.from_rad + 0.5 * arc.sweep_rad;
-            let anchors: Vec<Pos2> = angle_label_places(mid)
-                .into_iter()
-                .map(|(beyond_px, dir)| {
-                    let r = (arc.radius_px + f64::from(beyond_px)) * px;
-                    screen([arc.center[0] + r * dir.sin(), arc.center[1] + r * dir.cos()])
-                })
-                .collect();
-            layer.add_first_clear(
-                TextRole::AngleLabel,
-                &anchors,
-                egui::Align2::CENTER_CENTER,
-                galley(
-                    format!("q{i} {:+.1}°", q[i].to_degrees()),
-                    egui::FontId::proportional(12.0),
-                    rgba(palette.angle),
-                ),
-                rgba(palette.angle),
-            );
-        }
-    }
-    // legend and HUD
-    let legend_bottom =
-        rect.top() + room::CORNER_TOP_PT + room::LEGEND_ROW_PT * legend.len() as f32;
-    let mut y = rect.top() + room::CORNER_TOP_PT;
-    for (label, color) in legend {
-        layer.add_with_dot(
-            TextRole::Legend,
-            Pos2::new(rect.left() + room::LEGEND_TEXT_PT, y),
-            label,
-            text,
-            (Pos2::new(rect.left() + 14.0, y + 7.0), 5.0, rgba(color)),
-        );
-        y += room::LEGEND_ROW_PT;
-    }
-    let mut y = rect.top() + room::CORNER_TOP_PT;
-    let hud_lines = hud.len();
-    for line in hud {
-        layer.add(
-            TextRole::Hud,
-            Pos2::new(rect.right() - room::HUD_RIGHT_PT, y),
-            egui::Align2::RIGHT_TOP,
-            line,
-            text,
-        );
-        y += room::HUD_LINE_PT;
-    }
+    let corners_bottom = labels::add_corner_texts(&mut layer, &at, legend, hud);
     if let Some(w) = warning {
         let ground_y = screen([0.0, 0.0]).y;
-        let hud_bottom = rect.top() + room::CORNER_TOP_PT + room::HUD_LINE_PT * hud_lines as f32;
-        let corners = (legend_bottom, hud_bottom);
-        let (galley, top_left) = failure_place(ui, w, rect, &links, corners, ground_y);
+        let (galley, top_left) = failure_place(ui, w, rect, &links, corners_bottom, ground_y);
         layer.add_backed(
             TextRole::Failure,
             top_left,
@@ -363,30 +180,131 @@ pub fn viewport_ui(
             8.0,
         );
     }
-    // the hint at the bottom, under the labels; where they leave no room, just above
-    // the ground at the left, if it stays clear of the biped (within 0.7 m of its
-    // hip), else not at all
-    let hint = painter.layout_no_wrap(
-        "wheel: zoom · drag: pan · double-click: reset view".to_string(),
-        egui::FontId::proportional(RulerLayout::HINT_SIZE),
-        text.gamma_multiply(0.7),
-    );
-    let hint_at = if ruler.hint_below {
-        Some(rect.left_bottom() + egui::vec2(8.0, -6.0))
-    } else {
-        let biped_left = input
-            .actual
-            .map(|a| screen([a.pose.hip[0] - 0.7, 0.0]).x)
-            .unwrap_or(rect.right());
-        (rect.left() + 8.0 + hint.size().x + 8.0 <= biped_left)
-            .then(|| Pos2::new(rect.left() + 8.0, screen([0.0, 0.0]).y - 4.0))
-    };
-    if let Some(at) = hint_at {
-        let color = text.gamma_multiply(0.7);
-        layer.add(TextRole::Hint, at, egui::Align2::LEFT_BOTTOM, hint, color);
-    }
+    labels::add_hint(&mut layer, &at, input, ruler.hint_below);
     layer.paint(&painter, rect);
     Drawn { rect, links }
+}
+
+/// What the viewport's texts are placed with: its rect, the world-to-screen map, the
+/// painter that lays them out, and the text colour.
+pub(super) struct Placing<'a> {
+    /// The viewport.
+    pub rect: Rect,
+    /// World (m) to screen (points).
+    pub screen: &'a dyn Fn([f64; 2]) -> Pos2,
+    /// The viewport's painter.
+    pub painter: &'a egui::Painter,
+    /// The text colour (the ground's).
+    pub text: Color32,
+}
+
+impl Placing<'_> {
+    /// `s` laid out on one line in `font` and `color`.
+    pub fn galley(
+        &self,
+        s: String,
+        font: egui::FontId,
+        color: Color32,
+    ) -> std::sync::Arc<egui::Galley> {
+        self.painter.layout_no_wrap(s, font, color)
+    }
+}
+
+/// Zoom with the wheel about the pointer, pan with a drag, reset on a double click.
+fn steer(ui: &Ui, response: &egui::Response, rect: Rect, view: &mut ViewControl, lanes_m: f64) {
+    let size = DVec2::new(rect.width() as f64, rect.height() as f64);
+    if response.hovered() {
+        let scroll = ui.input(|i| i.smooth_scroll_delta.y);
+        if scroll != 0.0 {
+            let about = response
+                .hover_pos()
+                .map(|p| p - rect.min)
+                .map(|v| DVec2::new(v.x as f64, v.y as f64))
+                .unwrap_or(size / 2.0);
+            view.zoom_about(1.0 + scroll as f64 * 0.002, about, size, lanes_m);
+        }
+    }
+    if response.dragged() {
+        let d = response.drag_delta();
+        let scale = view.camera(size, lanes_m).scale_px_per_m;
+        view.drag(DVec2::new(d.x as f64, d.y as f64), scale);
+    }
+    if response.double_clicked() {
+        view.reset();
+    }
+}
+
+/// The HUD's room in characters: that of its longest lines, so that the figure keeps
+/// still while lines come and go.
+fn hud_chars(width: f32) -> usize {
+    if width < COMPACT_HUD_BELOW {
+        HUD_COMPACT_CHARS
+    } else {
+        HUD_LONG_CHARS
+    }
+}
+
+/// The HUD's and the legend's corners, which the figure clears: the HUD at least
+/// `template` wide.
+fn corners(
+    rect: Rect,
+    hud: &[std::sync::Arc<egui::Galley>],
+    template: f32,
+    legend: &[(std::sync::Arc<egui::Galley>, [f32; 4])],
+) -> (Option<room::Corner>, Option<room::Corner>) {
+    let hud_width = hud.iter().map(|g| g.size().x).fold(template, f32::max);
+    let hud_corner = (!hud.is_empty()).then(|| room::Corner {
+        inner_x: rect.width() - room::HUD_RIGHT_PT - hud_width,
+        bottom_y: room::CORNER_TOP_PT + room::HUD_LINE_PT * room::HUD_MAX_LINES as f32,
+    });
+    let legend_corner = (!legend.is_empty()).then(|| room::Corner {
+        inner_x: room::LEGEND_TEXT_PT + legend.iter().map(|(g, _)| g.size().x).fold(0.0, f32::max),
+        bottom_y: room::CORNER_TOP_PT + room::LEGEND_ROW_PT * legend.len() as f32,
+    });
+    (hud_corner, legend_corner)
+}
+
+/// The camera on the hip, where the figure clears the HUD and the legend
+/// ([`room::hip_x`]).
+fn follow(
+    view: &mut ViewControl,
+    input: &FigureInput,
+    rect: Rect,
+    lanes_m: f64,
+    reach: f32,
+    corners: (Option<room::Corner>, Option<room::Corner>),
+) {
+    view.look_x_m = input.actual.map(|a| a.pose.hip[0]).unwrap_or(0.0);
+    if let Some(a) = &input.actual {
+        let size = DVec2::new(rect.width() as f64, rect.height() as f64);
+        let cam = view.camera(size, lanes_m);
+        let hip_y = cam.to_pixels(a.pose.hip, size).y as f32;
+        let scale = cam.scale_px_per_m as f32;
+        let (hud_corner, legend_corner) = corners;
+        let x = room::hip_x(rect.width(), hip_y, scale, reach, hud_corner, legend_corner);
+        view.look_x_m += f64::from(0.5 * rect.width() - x) / cam.scale_px_per_m;
+    }
+}
+
+/// The bipeds' links on the screen (the main one's first), which the corner texts keep
+/// off, given to `layer`.
+fn figure_links(
+    layer: &mut TextLayer,
+    at: &Placing<'_>,
+    input: &FigureInput,
+    reach: f32,
+) -> Vec<room::Link> {
+    let mut links = Vec::new();
+    if let Some(a) = &input.actual {
+        links.extend(room::links(&a.pose, at.screen, reach));
+    }
+    for c in &input.companions {
+        links.extend(room::links(&c.placed().pose, at.screen, reach));
+    }
+    for l in &links {
+        layer.keep_off_figure(*l);
+    }
+    links
 }
 
 /// The failure message's galley and top-left corner, clear of the biped (issue 36,
