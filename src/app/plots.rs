@@ -47,10 +47,6 @@ pub fn panel_scroll<R>(ui: &mut Ui, contents: impl FnOnce(&mut Ui) -> R) -> R {
 
 /// The plots panel; with compared runs, their curves are overlaid in their colours and
 /// a live table compares them.
-#[expect(
-    clippy::too_many_lines,
-    reason = "one screen's layout in order; to split into its parts (issue 35.4)"
-)]
 pub fn plots_ui(
     ui: &mut Ui,
     buffer: &PlotBuffer,
@@ -58,30 +54,14 @@ pub fn plots_ui(
     others: &[TrackView<'_>],
     settings: &mut UiSettings,
 ) -> Option<PlotFileRequest> {
-    let mut out = None;
     // the panel keeps its size only if its contents fill it: they are laid out in
     // what is left, and a panel shrinks to its contents
     ui.set_min_height(ui.available_height());
     // the plots are sized from the panel's width, not from what a row above took
     let panel_width = ui.available_width();
-    // the live table: each run's errors and effort so far
     let mut all: Vec<&TrackView<'_>> = main.into_iter().collect();
     all.extend(others.iter());
-    if !all.is_empty() {
-        // on a short panel (a projector at 1024x640 in presenter mode) the table starts
-        // folded, so that the plots keep their room
-        let roomy = ui.available_height() > 300.0;
-        let unfold = std::mem::take(&mut settings.open_live_table);
-        egui::CollapsingHeader::new("Live table")
-            .id_salt("live table")
-            .default_open(roomy)
-            .open(unfold.then_some(true))
-            .show(ui, |ui| {
-                egui::ScrollArea::horizontal()
-                    .id_salt("comparison table scroll")
-                    .show(ui, |ui| comparison_table_ui(ui, &all));
-            });
-    }
+    live_table(ui, &all, settings);
     // on a short panel (presenter mode at 1024x640 leaves 165 points below the
     // table) the controls fold under one header, so that the plots keep their height
     if ui.available_height() < SHORT_PANEL {
@@ -93,28 +73,14 @@ pub fn plots_ui(
         plot_controls(ui, settings, panel_width);
     }
     if !others.is_empty() {
-        // which line style is which run (the joints keep their colours)
-        ui.horizontal_wrapped(|ui| {
-            ui.label("Runs:");
-            let names = main
-                .into_iter()
-                .chain(others.iter())
-                .map(|t| t.label.as_str());
-            for (k, name) in names.enumerate() {
-                ui.label(format!(
-                    "{} {name}",
-                    ["———", "– – –", "·····", "- - -"][k % 4]
-                ));
-            }
-        });
+        runs_legend(ui, &all);
     }
     let points = buffer.window(settings.plot_window_s);
     // with comparisons: one colour per run (main first), the same joints for all
     let overlay: Vec<(String, Color32, Vec<&Sample>)> = if others.is_empty() {
         Vec::new()
     } else {
-        main.into_iter()
-            .chain(others.iter())
+        all.iter()
             .map(|t| {
                 (
                     t.label.clone(),
@@ -124,12 +90,6 @@ pub fn plots_ui(
             })
             .collect()
     };
-    let cursor = settings.time_cursor;
-    let layout = if settings.per_joint_plots {
-        JointLayout::PerJoint
-    } else {
-        JointLayout::Shared
-    };
     let title_h = ui.text_style_height(&egui::TextStyle::Body) + ui.spacing().item_spacing.y;
     // tall enough for three labels on a plot's y axis ([`aligned_y`]): on a shorter
     // panel (two compared runs in presenter mode at 1024x640 left 40 points, and two
@@ -137,15 +97,18 @@ pub fn plots_ui(
     let least = title_h + X_AXIS_PT + SMALL_MULTIPLE_PT + 4.0;
     let height = (ui.available_height() - 2.0).max(least);
     let gap = ui.spacing().item_spacing.x;
-    // as many plots as fit at a readable width (three, or fewer on a narrow panel)
-    // share the panel, and the row scrolls sideways to the others: none is shown cut
-    // at the edge; 10 points are left on the right for the half of the last time
-    // label that lies past the plot's frame
-    // (after each plot, so that the next one, scrolled to, starts past the edge)
-    let room = panel_width - LABEL_MARGIN;
-    let pitch_gap = gap + LABEL_MARGIN;
-    let fit = (((room + pitch_gap) / (MIN_PLOT_WIDTH + pitch_gap)).floor() as usize).clamp(1, 3);
-    let width = ((room - (fit - 1) as f32 * pitch_gap) / fit as f32).max(MIN_PLOT_WIDTH);
+    let (width, pitch_gap) = row_widths(panel_width, gap);
+    let row = PlotRow {
+        points: &points,
+        overlay: &overlay,
+        layout: if settings.per_joint_plots {
+            JointLayout::PerJoint
+        } else {
+            JointLayout::Shared
+        },
+        height: height - title_h,
+    };
+    let mut out = None;
     // sideways to the plots past the edge; the panel scrolls down to what is below
     // its edge ([`panel_scroll`])
     egui::ScrollArea::horizontal()
@@ -156,192 +119,239 @@ pub fn plots_ui(
                 ui.vertical(|ui| {
                     ui.set_width(width);
                     ui.add(egui::Label::new("Tracking error e = q − q_d").truncate());
-                    joint_plot(
-                        ui,
-                        "error plot",
-                        "e [deg]",
-                        &points,
-                        &settings.joints_shown,
-                        |s, i| s.error[i].to_degrees(),
-                        height - title_h,
-                        &overlay,
-                        layout,
-                        settings.time_cursor,
-                        &mut out,
-                    );
+                    let value = |s: &Sample, i: usize| s.error[i].to_degrees();
+                    row.joints(ui, "error plot", "e [deg]", settings, value, &mut out);
                 });
                 ui.vertical(|ui| {
                     ui.set_width(width);
                     ui.add(egui::Label::new("Joint torque τ").truncate());
-                    joint_plot(
-                        ui,
-                        "torque plot",
-                        "τ [N·m]",
-                        &points,
-                        &settings.joints_shown,
-                        |s, i| s.tau[i],
-                        height - title_h,
-                        &overlay,
-                        layout,
-                        settings.time_cursor,
-                        &mut out,
-                    );
+                    let value = |s: &Sample, i: usize| s.tau[i];
+                    row.joints(ui, "torque plot", "τ [N·m]", settings, value, &mut out);
                 });
                 ui.vertical(|ui| {
                     ui.set_width(width);
-                    match settings.third_plot {
-                        0 => {
-                            let j = settings.tracking_joint.min(N - 1);
-                            ui.add(
-                                egui::Label::new(format!("q{j} ({}) against q_d", JOINT_NAMES[j]))
-                                    .truncate(),
-                            );
-                            let columns = columns_for(ui);
-                            let values = points
-                                .iter()
-                                .flat_map(|s| [s.q_des[j].to_degrees(), s.q[j].to_degrees()]);
-                            let h = height - title_h;
-                            aligned_y(
-                                time_plot("tracking plot", "angle [deg]", h),
-                                values,
-                                h,
-                                true,
-                            )
-                            .legend(Legend::default())
-                            .show(ui, |p| {
-                                cursor_line(p, cursor);
-                                p.line(
-                                    Line::new(
-                                        "q_d",
-                                        series(&points, columns, |s| s.q_des[j].to_degrees()),
-                                    )
-                                    .color(Color32::from_gray(170))
-                                    .width(2.5),
-                                );
-                                p.line(
-                                    Line::new(
-                                        "q",
-                                        series(&points, columns, |s| s.q[j].to_degrees()),
-                                    )
-                                    .color(JOINT_COLORS[j])
-                                    .width(1.5),
-                                );
-                            });
-                        }
-                        1 => {
-                            ui.add(
-                                egui::Label::new("Sliding surface s = ė + 2λe + λ²∫e (eq. 42)")
-                                    .truncate(),
-                            );
-                            joint_plot(
-                                ui,
-                                "surface plot",
-                                "s [rad/s]",
-                                &points,
-                                &settings.joints_shown,
-                                |s, i| s.sliding_surface[i],
-                                height - title_h,
-                                &overlay,
-                                layout,
-                                settings.time_cursor,
-                                &mut out,
-                            );
-                        }
-                        5 => super::hardware_plots::command_plot(
-                            ui,
-                            &points,
-                            settings.tracking_joint,
-                            cursor,
-                            height - title_h,
-                        ),
-                        6 => super::hardware_plots::torque_speed_plot(
-                            ui,
-                            &points,
-                            settings.tracking_joint,
-                            &settings.actuators,
-                            height - title_h,
-                        ),
-                        4 => estimates_plot(
-                            ui,
-                            learning_run(&points, &overlay),
-                            &settings.plant_first_moments,
-                            &settings.link_lengths_m,
-                            cursor,
-                            height - title_h,
-                        ),
-                        3 => {
-                            let foot = settings.foot;
-                            ui.add(
-                                egui::Label::new("Could a real foot hold it? CoP and |F_x|/F_y")
-                                    .truncate(),
-                            )
-                            .on_hover_text(crate::app::menu::FEASIBILITY_HELP);
-                            let (t0, t1) = points
-                                .first()
-                                .zip(points.last())
-                                .map_or((0.0, 1.0), |(a, b)| (a.t_s, b.t_s.max(a.t_s + 1e-3)));
-                            let limit = |name: &str, y: f64, color: Color32| {
-                                Line::new(name.to_string(), vec![[t0, y], [t1, y]])
-                                    .color(color)
-                                    .style(egui_plot::LineStyle::dashed_loose())
-                                    .width(1.5)
-                            };
-                            let columns = columns_for(ui);
-                            let values = points
-                                .iter()
-                                .flat_map(|s| {
-                                    [s.cop_x_m, s.ground_reaction().friction_ratio().min(10.0)]
-                                })
-                                .chain([-foot.heel_m, foot.toe_m, foot.friction_coefficient]);
-                            let h = height - title_h;
-                            let plot = time_plot("feasibility plot", "CoP [m], |F_x|/F_y", h);
-                            aligned_y(plot, values, h, true)
-                                .legend(Legend::default())
-                                .show(ui, |p| {
-                                    cursor_line(p, cursor);
-                                    let sole = Color32::from_rgb(150, 150, 160);
-                                    p.line(limit("heel", -foot.heel_m, sole));
-                                    p.line(limit("toe", foot.toe_m, sole));
-                                    p.line(
-                                        Line::new("CoP", series(&points, columns, |s| s.cop_x_m))
-                                            .color(Color32::from_rgb(60, 200, 90))
-                                            .width(1.5),
-                                    );
-                                    let mu = Color32::from_rgb(230, 160, 40);
-                                    p.line(limit("μ", foot.friction_coefficient, mu));
-                                    p.line(
-                                        Line::new(
-                                            "|F_x|/F_y",
-                                            series(&points, columns, |s| {
-                                                s.ground_reaction().friction_ratio().min(10.0)
-                                            }),
-                                        )
-                                        .color(mu)
-                                        .width(1.5),
-                                    );
-                                });
-                        }
-                        _ => {
-                            ui.add(egui::Label::new("Disturbance τ_dist (eq. 50)").truncate());
-                            joint_plot(
-                                ui,
-                                "disturbance plot",
-                                "τ_dist [N·m]",
-                                &points,
-                                &settings.joints_shown,
-                                |s, i| s.disturbance[i],
-                                height - title_h,
-                                &overlay,
-                                layout,
-                                settings.time_cursor,
-                                &mut out,
-                            );
-                        }
-                    }
+                    third_plot(ui, &row, settings, &mut out);
                 });
             });
         });
     out
+}
+
+/// The live table, each run's errors and effort so far: on a short panel (a projector
+/// at 1024x640 in presenter mode) it starts folded, so that the plots keep their room.
+fn live_table(ui: &mut Ui, all: &[&TrackView<'_>], settings: &mut UiSettings) {
+    if all.is_empty() {
+        return;
+    }
+    let roomy = ui.available_height() > 300.0;
+    let unfold = std::mem::take(&mut settings.open_live_table);
+    egui::CollapsingHeader::new("Live table")
+        .id_salt("live table")
+        .default_open(roomy)
+        .open(unfold.then_some(true))
+        .show(ui, |ui| {
+            egui::ScrollArea::horizontal()
+                .id_salt("comparison table scroll")
+                .show(ui, |ui| comparison_table_ui(ui, all));
+        });
+}
+
+/// Which line style is which run (the joints keep their colours).
+fn runs_legend(ui: &mut Ui, all: &[&TrackView<'_>]) {
+    ui.horizontal_wrapped(|ui| {
+        ui.label("Runs:");
+        for (k, t) in all.iter().enumerate() {
+            ui.label(format!(
+                "{} {}",
+                ["———", "– – –", "·····", "- - -"][k % 4],
+                t.label
+            ));
+        }
+    });
+}
+
+/// A plot's width and the gap after it in a row `panel_width` wide: as many plots as
+/// fit at a readable width (three, or fewer on a narrow panel) share the panel, and
+/// the row scrolls sideways to the others, so that none is shown cut at the edge; 10
+/// points are left on the right for the half of the last time label that lies past
+/// the plot's frame (after each plot, so that the next one, scrolled to, starts past
+/// the edge).
+fn row_widths(panel_width: f32, gap: f32) -> (f32, f32) {
+    let room = panel_width - LABEL_MARGIN;
+    let pitch_gap = gap + LABEL_MARGIN;
+    let fit = (((room + pitch_gap) / (MIN_PLOT_WIDTH + pitch_gap)).floor() as usize).clamp(1, 3);
+    let width = ((room - (fit - 1) as f32 * pitch_gap) / fit as f32).max(MIN_PLOT_WIDTH);
+    (width, pitch_gap)
+}
+
+/// What the plots of a row share: the main run's samples in the window, the compared
+/// runs', the joints' layout and the plots' height (under their titles).
+struct PlotRow<'a> {
+    points: &'a [&'a Sample],
+    overlay: &'a [(String, Color32, Vec<&'a Sample>)],
+    layout: JointLayout,
+    height: f32,
+}
+
+impl PlotRow<'_> {
+    /// A plot of `value` for every joint shown.
+    fn joints(
+        &self,
+        ui: &mut Ui,
+        id: &str,
+        y_label: &str,
+        settings: &UiSettings,
+        value: impl Fn(&Sample, usize) -> f64,
+        out: &mut Option<PlotFileRequest>,
+    ) {
+        joint_plot(
+            ui,
+            id,
+            y_label,
+            self.points,
+            &settings.joints_shown,
+            value,
+            self.height,
+            self.overlay,
+            self.layout,
+            settings.time_cursor,
+            out,
+        );
+    }
+}
+
+/// The third plot, the one chosen: q against q_d, the sliding surface, feasibility,
+/// the adaptive estimates, the commanded and applied torque, torque against speed, or
+/// the disturbance.
+fn third_plot(
+    ui: &mut Ui,
+    row: &PlotRow<'_>,
+    settings: &UiSettings,
+    out: &mut Option<PlotFileRequest>,
+) {
+    let cursor = settings.time_cursor;
+    match settings.third_plot {
+        0 => tracking_plot(ui, row, settings.tracking_joint.min(N - 1), cursor),
+        1 => {
+            ui.add(egui::Label::new("Sliding surface s = ė + 2λe + λ²∫e (eq. 42)").truncate());
+            let value = |s: &Sample, i: usize| s.sliding_surface[i];
+            row.joints(ui, "surface plot", "s [rad/s]", settings, value, out);
+        }
+        5 => super::hardware_plots::command_plot(
+            ui,
+            row.points,
+            settings.tracking_joint,
+            cursor,
+            row.height,
+        ),
+        6 => super::hardware_plots::torque_speed_plot(
+            ui,
+            row.points,
+            settings.tracking_joint,
+            &settings.actuators,
+            row.height,
+        ),
+        4 => estimates_plot(
+            ui,
+            learning_run(row.points, row.overlay),
+            &settings.plant_first_moments,
+            &settings.link_lengths_m,
+            cursor,
+            row.height,
+        ),
+        3 => feasibility_plot(ui, row, &settings.foot, cursor),
+        _ => {
+            ui.add(egui::Label::new("Disturbance τ_dist (eq. 50)").truncate());
+            let value = |s: &Sample, i: usize| s.disturbance[i];
+            row.joints(ui, "disturbance plot", "τ_dist [N·m]", settings, value, out);
+        }
+    }
+}
+
+/// Joint `j`'s q against q_d.
+fn tracking_plot(ui: &mut Ui, row: &PlotRow<'_>, j: usize, cursor: Option<f64>) {
+    let points = row.points;
+    ui.add(egui::Label::new(format!("q{j} ({}) against q_d", JOINT_NAMES[j])).truncate());
+    let columns = columns_for(ui);
+    let values = points
+        .iter()
+        .flat_map(|s| [s.q_des[j].to_degrees(), s.q[j].to_degrees()]);
+    let h = row.height;
+    aligned_y(
+        time_plot("tracking plot", "angle [deg]", h),
+        values,
+        h,
+        true,
+    )
+    .legend(Legend::default())
+    .show(ui, |p| {
+        cursor_line(p, cursor);
+        p.line(
+            Line::new("q_d", series(points, columns, |s| s.q_des[j].to_degrees()))
+                .color(Color32::from_gray(170))
+                .width(2.5),
+        );
+        p.line(
+            Line::new("q", series(points, columns, |s| s.q[j].to_degrees()))
+                .color(JOINT_COLORS[j])
+                .width(1.5),
+        );
+    });
+}
+
+/// Could a real foot hold it: the centre of pressure against the sole, and the friction
+/// the ground must supply against μ.
+fn feasibility_plot(
+    ui: &mut Ui,
+    row: &PlotRow<'_>,
+    foot: &crate::sim::FeasibilityParams,
+    cursor: Option<f64>,
+) {
+    let points = row.points;
+    ui.add(egui::Label::new("Could a real foot hold it? CoP and |F_x|/F_y").truncate())
+        .on_hover_text(crate::app::menu::FEASIBILITY_HELP);
+    let (t0, t1) = points
+        .first()
+        .zip(points.last())
+        .map_or((0.0, 1.0), |(a, b)| (a.t_s, b.t_s.max(a.t_s + 1e-3)));
+    let limit = |name: &str, y: f64, color: Color32| {
+        Line::new(name.to_string(), vec![[t0, y], [t1, y]])
+            .color(color)
+            .style(egui_plot::LineStyle::dashed_loose())
+            .width(1.5)
+    };
+    let columns = columns_for(ui);
+    let values = points
+        .iter()
+        .flat_map(|s| [s.cop_x_m, s.ground_reaction().friction_ratio().min(10.0)])
+        .chain([-foot.heel_m, foot.toe_m, foot.friction_coefficient]);
+    let h = row.height;
+    let plot = time_plot("feasibility plot", "CoP [m], |F_x|/F_y", h);
+    aligned_y(plot, values, h, true)
+        .legend(Legend::default())
+        .show(ui, |p| {
+            cursor_line(p, cursor);
+            let sole = Color32::from_rgb(150, 150, 160);
+            p.line(limit("heel", -foot.heel_m, sole));
+            p.line(limit("toe", foot.toe_m, sole));
+            p.line(
+                Line::new("CoP", series(points, columns, |s| s.cop_x_m))
+                    .color(Color32::from_rgb(60, 200, 90))
+                    .width(1.5),
+            );
+            let mu = Color32::from_rgb(230, 160, 40);
+            p.line(limit("μ", foot.friction_coefficient, mu));
+            p.line(
+                Line::new(
+                    "|F_x|/F_y",
+                    series(points, columns, |s| {
+                        s.ground_reaction().friction_ratio().min(10.0)
+                    }),
+                )
+                .color(mu)
+                .width(1.5),
+            );
+        });
 }
 
 /// The samples of the first run whose estimates move (an adaptive one): the main run,
