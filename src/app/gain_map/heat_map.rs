@@ -83,11 +83,59 @@ fn grid_lines(mesh: &mut egui::Mesh, plot: Rect, shape: (usize, usize), color: C
     }
 }
 
+/// Where the map is: its widget's rect, the cells' rect, and the cells' shape and size.
+struct MapFrame {
+    rect: Rect,
+    plot: Rect,
+    shape: (usize, usize),
+    cell: Vec2,
+}
+
+impl MapFrame {
+    /// The map of `shape` cells in `rect`: the cells inside room for the tick labels
+    /// (left and below) and the colour bar (right).
+    fn new(rect: Rect, shape: (usize, usize)) -> Self {
+        let plot = Rect::from_min_max(
+            Pos2::new(rect.left() + 64.0, rect.top() + 22.0),
+            Pos2::new(rect.right() - 110.0, rect.bottom() - 44.0),
+        );
+        let cell = Vec2::new(
+            plot.width() / shape.0 as f32,
+            plot.height() / shape.1 as f32,
+        );
+        Self {
+            rect,
+            plot,
+            shape,
+            cell,
+        }
+    }
+
+    /// Cell `cell`'s rect (the first row at the bottom).
+    fn cell_rect(&self, cell: usize) -> Rect {
+        let nx = self.shape.0;
+        let (ix, iy) = (cell % nx, cell / nx);
+        Rect::from_min_size(
+            Pos2::new(
+                self.plot.left() + ix as f32 * self.cell.x,
+                self.plot.bottom() - (iy + 1) as f32 * self.cell.y,
+            ),
+            self.cell,
+        )
+    }
+
+    /// The cell under `p`, if any.
+    fn cell_at(&self, p: Pos2) -> Option<usize> {
+        let (nx, ny) = self.shape;
+        self.plot.contains(p).then(|| {
+            let ix = (((p.x - self.plot.left()) / self.cell.x) as usize).min(nx - 1);
+            let iy = (((self.plot.bottom() - p.y) / self.cell.y) as usize).min(ny - 1);
+            iy * nx + ix
+        })
+    }
+}
+
 /// Draws the map; returns the clicked cell and the hovered one.
-#[expect(
-    clippy::too_many_lines,
-    reason = "one screen's layout in order; to split into its parts (issue 35.4)"
-)]
 pub(super) fn heat_map(
     ui: &mut egui::Ui,
     image: &mut CellImage,
@@ -103,38 +151,45 @@ pub(super) fn heat_map(
     let (rect, response) = ui.allocate_exact_size(Vec2::new(width, height), Sense::click());
     response.widget_info(|| egui::WidgetInfo::labeled(egui::Role::Button, true, "Gain map"));
     let painter = ui.painter_at(rect);
-    let text = ui.visuals().text_color();
-    let font = FontId::proportional(13.0);
-    let plot = Rect::from_min_max(
-        Pos2::new(rect.left() + 64.0, rect.top() + 22.0),
-        Pos2::new(rect.right() - 110.0, rect.bottom() - 44.0),
-    );
-    let (cw, ch) = (plot.width() / nx as f32, plot.height() / ny as f32);
-    let cell_rect = |cell: usize| {
-        let (ix, iy) = (cell % nx, cell / nx);
-        Rect::from_min_size(
-            Pos2::new(
-                plot.left() + ix as f32 * cw,
-                plot.bottom() - (iy + 1) as f32 * ch,
-            ),
-            Vec2::new(cw, ch),
-        )
-    };
-    let (lo, hi) = crate::report::sweep_map::span(views.iter().filter_map(|v| match v {
+    let frame = MapFrame::new(rect, (nx, ny));
+    let span = crate::report::sweep_map::span(views.iter().filter_map(|v| match v {
         CellView::Value(v) => Some(*v),
         _ => None,
     }));
-    let font_small = FontId::proportional(12.0);
-    let show_numbers = cw >= 44.0 && ch >= 16.0;
     // every number of the map in the unit it is shown in: the cells, the colour bar and
     // the hover line read the study's radians as degrees (issue 36.1: the cells printed
     // radians under a `Σ RMS e [°]` heading)
-    let shown = crate::app::metric_text::metric_shown(metric);
-    // the cells as one texture, a texel each, drawn magnified without filtering: two
-    // triangles whatever the map's size. As 1,024 rectangles (even in one mesh) a
-    // finished 32 x 32 map made its window's frames 1.6 times the window-less ones
-    // under a software rasterizer, and as separate anti-aliased ones 2.4 times
-    // (issue 23). Cells not run yet are transparent.
+    let scale = crate::app::metric_text::metric_shown(metric).scale;
+    paint_cells(ui.ctx(), &painter, image, &frame, views, span);
+    paint_marks(&painter, &frame, views, span, scale, selected);
+    let text = ui.visuals().text_color();
+    paint_ticks(&painter, &frame, s, text);
+    paint_colour_bar(&painter, &frame, span, scale, metric, text);
+    let hovered = response.hover_pos().and_then(|p| frame.cell_at(p));
+    let clicked = if response.clicked() {
+        response
+            .interact_pointer_pos()
+            .and_then(|p| frame.cell_at(p))
+    } else {
+        None
+    };
+    (clicked, hovered)
+}
+
+/// The cells as one texture, a texel each, drawn magnified without filtering: two
+/// triangles whatever the map's size. As 1,024 rectangles (even in one mesh) a finished
+/// 32 x 32 map made its window's frames 1.6 times the window-less ones under a software
+/// rasterizer, and as separate anti-aliased ones 2.4 times (issue 23). Cells not run
+/// yet are transparent; the grid over the cells' edges (one mesh) outlines them, and
+/// parts the run ones.
+fn paint_cells(
+    ctx: &egui::Context,
+    painter: &egui::Painter,
+    image: &mut CellImage,
+    frame: &MapFrame,
+    views: &[CellView],
+    (lo, hi): (f64, f64),
+) {
     let texels: Vec<Color32> = views
         .iter()
         .map(|v| match v {
@@ -143,22 +198,35 @@ pub(super) fn heat_map(
             CellView::Value(v) => viridis((v - lo) / (hi - lo)),
         })
         .collect();
-    let texture = image.texture(ui.ctx(), [nx, ny], texels);
+    let (nx, ny) = frame.shape;
+    let texture = image.texture(ctx, [nx, ny], texels);
     // the texture's first row is the map's top (the highest y)
     painter.image(
         texture,
-        plot,
+        frame.plot,
         Rect::from_min_max(Pos2::ZERO, Pos2::new(1.0, 1.0)),
         Color32::WHITE,
     );
-    // the grid over the cells' edges, one mesh: it outlines the cells not run yet,
-    // and parts the run ones
     let mut grid = egui::Mesh::default();
-    grid_lines(&mut grid, plot, (nx, ny), GRID);
+    grid_lines(&mut grid, frame.plot, frame.shape, GRID);
     painter.add(egui::Shape::mesh(grid));
-    // then what lies on the cells
+}
+
+/// What lies on the cells: a failed cell's cross, a cell's value (in the unit shown,
+/// `scale` times the study's) where the cells are big enough to read, and the
+/// selected cell's outline.
+fn paint_marks(
+    painter: &egui::Painter,
+    frame: &MapFrame,
+    views: &[CellView],
+    (lo, hi): (f64, f64),
+    scale: f64,
+    selected: Option<usize>,
+) {
+    let font_small = FontId::proportional(12.0);
+    let show_numbers = frame.cell.x >= 44.0 && frame.cell.y >= 16.0;
     for (cell, v) in views.iter().enumerate() {
-        let r = cell_rect(cell).shrink(0.5);
+        let r = frame.cell_rect(cell).shrink(0.5);
         match v {
             CellView::Pending => {}
             CellView::Failed(_) => {
@@ -167,39 +235,42 @@ pub(super) fn heat_map(
                 painter.line_segment([m.left_top(), m.right_bottom()], st);
                 painter.line_segment([m.right_top(), m.left_bottom()], st);
             }
-            CellView::Value(v) => {
+            CellView::Value(v) if show_numbers => {
                 let t = (v - lo) / (hi - lo);
-                if show_numbers {
-                    let ink = if t > 0.6 {
-                        Color32::BLACK
-                    } else {
-                        Color32::WHITE
-                    };
-                    painter.text(
-                        r.center(),
-                        egui::Align2::CENTER_CENTER,
-                        short(*v * shown.scale),
-                        font_small.clone(),
-                        ink,
-                    );
-                }
+                let ink = if t > 0.6 {
+                    Color32::BLACK
+                } else {
+                    Color32::WHITE
+                };
+                painter.text(
+                    r.center(),
+                    egui::Align2::CENTER_CENTER,
+                    short(*v * scale),
+                    font_small.clone(),
+                    ink,
+                );
             }
+            CellView::Value(_) => {}
         }
     }
     if let Some(c) = selected.filter(|&c| c < views.len()) {
         painter.rect_stroke(
-            cell_rect(c),
+            frame.cell_rect(c),
             0.0,
             Stroke::new(2.5, Color32::from_rgb(255, 80, 60)),
             egui::StrokeKind::Inside,
         );
     }
-    // tick labels: every k-th point, so that they do not overlap
+}
+
+/// The axes' tick labels, every k-th point so that they do not overlap, and the keys.
+fn paint_ticks(painter: &egui::Painter, frame: &MapFrame, s: &Sweep, text: Color32) {
+    let font = FontId::proportional(13.0);
+    let (plot, rect) = (frame.plot, frame.rect);
     let every = |cell_px: f32, label_px: f32| ((label_px / cell_px).ceil() as usize).max(1);
     let x = s.x();
-    let kx = every(cw, 52.0);
-    for ix in (0..nx).step_by(kx) {
-        let cx = plot.left() + (ix as f32 + 0.5) * cw;
+    for ix in (0..frame.shape.0).step_by(every(frame.cell.x, 52.0)) {
+        let cx = plot.left() + (ix as f32 + 0.5) * frame.cell.x;
         painter.text(
             Pos2::new(cx, plot.bottom() + 4.0),
             egui::Align2::CENTER_TOP,
@@ -216,9 +287,8 @@ pub(super) fn heat_map(
         text,
     );
     if let Some(y) = s.y() {
-        let ky = every(ch, 18.0);
-        for iy in (0..ny).step_by(ky) {
-            let cy = plot.bottom() - (iy as f32 + 0.5) * ch;
+        for iy in (0..frame.shape.1).step_by(every(frame.cell.y, 18.0)) {
+            let cy = plot.bottom() - (iy as f32 + 0.5) * frame.cell.y;
             painter.text(
                 Pos2::new(plot.left() - 6.0, cy),
                 egui::Align2::RIGHT_CENTER,
@@ -231,11 +301,24 @@ pub(super) fn heat_map(
             Pos2::new(plot.left(), rect.top() + 2.0),
             egui::Align2::LEFT_TOP,
             format!("{} (up)", y.key),
-            font.clone(),
+            font,
             text,
         );
     }
-    // the colour bar, angles in degrees
+}
+
+/// The colour bar at the right, its three values in the unit shown, its heading the
+/// metric's.
+fn paint_colour_bar(
+    painter: &egui::Painter,
+    frame: &MapFrame,
+    (lo, hi): (f64, f64),
+    scale: f64,
+    metric: &str,
+    text: Color32,
+) {
+    let font = FontId::proportional(13.0);
+    let plot = frame.plot;
     let bar = Rect::from_min_max(
         Pos2::new(plot.right() + 18.0, plot.top()),
         Pos2::new(plot.right() + 34.0, plot.bottom()),
@@ -258,32 +341,18 @@ pub(super) fn heat_map(
         painter.text(
             Pos2::new(bar.right() + 4.0, bar.bottom() - t * bar.height()),
             egui::Align2::LEFT_CENTER,
-            short(v * shown.scale),
+            short(v * scale),
             font.clone(),
             text,
         );
     }
     painter.text(
-        Pos2::new(bar.center().x, rect.top() + 2.0),
+        Pos2::new(bar.center().x, frame.rect.top() + 2.0),
         egui::Align2::CENTER_TOP,
         crate::app::metric_text::metric_header(metric),
         font,
         text,
     );
-    let at = |p: Pos2| {
-        plot.contains(p).then(|| {
-            let ix = (((p.x - plot.left()) / cw) as usize).min(nx - 1);
-            let iy = (((plot.bottom() - p.y) / ch) as usize).min(ny - 1);
-            iy * nx + ix
-        })
-    };
-    let hovered = response.hover_pos().and_then(at);
-    let clicked = if response.clicked() {
-        response.interact_pointer_pos().and_then(at)
-    } else {
-        None
-    };
-    (clicked, hovered)
 }
 
 #[cfg(test)]
