@@ -38,16 +38,38 @@ pub enum HistoryAction {
 
 /// The history window's contents: the list (pick A and B, restore, re-run), then for
 /// A and B their parameter diff, metric deltas and the overlay of one joint's error.
-#[expect(
-    clippy::too_many_lines,
-    reason = "one screen's layout in order; to split into its parts (issue 35.4)"
-)]
 pub fn history_ui(
     ui: &mut egui::Ui,
     history: &History,
     view: &mut HistoryView,
 ) -> Option<HistoryAction> {
     use egui::RichText;
+    let mut action = folder_row(ui, view);
+    if history.is_empty() {
+        ui.weak("No closed runs yet: a reset or a parameter change closes the current run into this list (runs under 0.5 s are not kept).");
+        return action;
+    }
+    if let Some(a) = runs_list(ui, history, view) {
+        action = Some(a);
+    }
+    let (Some(a), Some(b)) = (
+        view.a.and_then(|id| history.get(id)),
+        view.b.and_then(|id| history.get(id)),
+    ) else {
+        ui.weak("Pick A and B to compare two runs.");
+        return action;
+    };
+    ui.separator();
+    ui.label(RichText::new(format!("A #{}  against  B #{}", a.id, b.id)).strong());
+    diff_table(ui, a, b);
+    ui.add_space(4.0);
+    metrics_table(ui, a, b);
+    error_overlay(ui, a, b, view);
+    action
+}
+
+/// The folder row: the folder typed, and Save, Load and Clear.
+fn folder_row(ui: &mut egui::Ui, view: &mut HistoryView) -> Option<HistoryAction> {
     let mut action = None;
     ui.horizontal(|ui| {
         let label = ui.label("Folder");
@@ -67,10 +89,16 @@ pub fn history_ui(
             action = Some(HistoryAction::Clear);
         }
     });
-    if history.is_empty() {
-        ui.weak("No closed runs yet: a reset or a parameter change closes the current run into this list (runs under 0.5 s are not kept).");
-        return action;
-    }
+    action
+}
+
+/// The closed runs, newest first: pick A and B, restore, re-run.
+fn runs_list(
+    ui: &mut egui::Ui,
+    history: &History,
+    view: &mut HistoryView,
+) -> Option<HistoryAction> {
+    let mut action = None;
     ui.separator();
     egui::ScrollArea::vertical()
         .id_salt("history list")
@@ -120,15 +148,11 @@ pub fn history_ui(
                     }
                 });
         });
-    let (Some(a), Some(b)) = (
-        view.a.and_then(|id| history.get(id)),
-        view.b.and_then(|id| history.get(id)),
-    ) else {
-        ui.weak("Pick A and B to compare two runs.");
-        return action;
-    };
-    ui.separator();
-    ui.label(RichText::new(format!("A #{}  against  B #{}", a.id, b.id)).strong());
+    action
+}
+
+/// The preset keys in which A and B differ, with both values.
+fn diff_table(ui: &mut egui::Ui, a: &Entry, b: &Entry) {
     let diff = config_diff(&a.config, &b.config);
     if diff.is_empty() {
         ui.label("Same parameters.");
@@ -148,7 +172,10 @@ pub fn history_ui(
                 }
             });
     }
-    ui.add_space(4.0);
+}
+
+/// Every metric of A and B, B − A and the change in % ([`compared_metric`]).
+fn metrics_table(ui: &mut egui::Ui, a: &Entry, b: &Entry) {
     egui::Grid::new("history metrics")
         .striped(true)
         .show(ui, |ui| {
@@ -172,6 +199,10 @@ pub fn history_ui(
                 ui.end_row();
             }
         });
+}
+
+/// One joint's error, A solid in the joint's colour, B dashed in its own.
+fn error_overlay(ui: &mut egui::Ui, a: &Entry, b: &Entry, view: &mut HistoryView) {
     ui.horizontal(|ui| {
         ui.label("Overlay: error of");
         egui::ComboBox::from_label("joint")
@@ -223,7 +254,6 @@ pub fn history_ui(
         p.line(line(a, 0));
         p.line(line(b, 1));
     });
-    action
 }
 
 /// Tools > Run history (H): what it shows and whether it is open.
