@@ -139,10 +139,6 @@ pub struct GaitlabApp {
 
 impl GaitlabApp {
     /// Creates the app (the renderer goes into egui-wgpu's callback resources).
-    #[expect(
-        clippy::too_many_lines,
-        reason = "one screen's layout in order; to split into its parts (issue 35.4)"
-    )]
     pub fn new(cc: &eframe::CreationContext<'_>, options: AppOptions) -> Result<Self> {
         let scripted = options.script_seconds.is_some()
             || options.bench_frames.is_some()
@@ -158,78 +154,12 @@ impl GaitlabApp {
                 .filter(|c| c.validate().is_ok())
                 .unwrap_or_default(),
         };
-        let mut settings = persisted.ui;
-        if scripted {
-            settings = UiSettings::default();
-        }
-        if options.max_speed || options.soak.is_some() {
-            settings.max_speed = true;
-        }
-        if options.soak.is_some() {
-            settings.endless = true;
-        }
-        if options.lanes {
-            settings.lanes = true;
-        }
-        for view in &options.views {
-            match view {
-                StartView::OnePlotPerJoint => settings.per_joint_plots = true,
-                StartView::Presenter if !settings.presenter => {
-                    settings.presenter = true;
-                    settings.presenter_switched();
-                }
-                StartView::Presenter => {}
-            }
-        }
+        let settings = start_settings(&options, persisted.ui, scripted);
         if settings.endless {
             config.simulation.steps = ENDLESS_STEPS;
         }
-        let render_state = cc
-            .wgpu_render_state
-            .as_ref()
-            .context("gaitlab needs the wgpu renderer")?;
-        render_state
-            .renderer
-            .write()
-            .callback_resources
-            .insert(StickRenderer::new(
-                &render_state.device,
-                render_state.target_format,
-            ));
-        let info = render_state.adapter.get_info();
-        log::info!(
-            "wgpu adapter: {:?} {} ({:?})",
-            info.backend,
-            info.name,
-            info.device_type
-        );
-        let ctx = cc.egui_ctx.clone();
-        let sim = SimHandle::spawn(config.clone(), true, move || ctx.request_repaint())?;
-        let speed = if settings.max_speed {
-            Speed::AsFastAsPossible
-        } else {
-            Speed::Factor(settings.speed)
-        };
-        sim.send(SimCommand::SetSpeed(speed));
-        // a soak walks without stopping whatever the saved settings say
-        if settings.pause_at_step && options.soak.is_none() {
-            sim.send(SimCommand::PauseAtStepChange(true));
-        }
-        let mut compare = options.compare.clone();
-        if options.soak.is_some() && compare.is_empty() {
-            compare = vec![ControllerKind::SmcSign, ControllerKind::SmcBoundaryLayer];
-        }
-        let comparisons: Vec<Comparison> = compare
-            .iter()
-            .map(|&kind| {
-                let mut c = config.controller;
-                c.kind = kind;
-                Comparison::law(kind.label(), c)
-            })
-            .collect();
-        if !comparisons.is_empty() {
-            sim.send(SimCommand::SetComparisons(comparisons.clone()));
-        }
+        install_renderer(cc)?;
+        let (sim, comparisons) = start_sim(cc, &config, &settings, &options)?;
         cc.egui_ctx.set_fonts(fonts::definitions());
         cc.egui_ctx.set_zoom_factor(settings.ui_scale);
         let soak = options.soak.clone().map(soak::Soak::new);
@@ -312,10 +242,6 @@ impl GaitlabApp {
 }
 
 impl eframe::App for GaitlabApp {
-    #[expect(
-        clippy::too_many_lines,
-        reason = "one screen's layout in order; to split into its parts (issue 35.4)"
-    )]
     fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
         let started = Instant::now();
@@ -349,25 +275,7 @@ impl eframe::App for GaitlabApp {
         let menu = egui::Panel::top("menu").show(ui, |ui| self.menu_bar(ui));
         self.layout.windows_area = ctx.content_rect().with_min_y(menu.response.rect.bottom());
         egui::Panel::bottom("status").show(ui, |ui| self.status_bar(ui, fps));
-        // the controls take at most 30% of a narrow window; laid out afresh when the
-        // window changes size, like the plots below
-        let content = ctx.content_rect();
-        if (content.width() - self.layout.controls_layout.0).abs() > 0.5 {
-            self.layout.controls_layout = (
-                content.width(),
-                self.layout.controls_layout.1.wrapping_add(1),
-            );
-        }
-        egui::Panel::left(("controls", self.layout.controls_layout.1))
-            .default_size(layout::controls_width(content.width()))
-            .resizable(true)
-            .show(ui, |ui| {
-                egui::ScrollArea::vertical().show(ui, |ui| {
-                    self.controls(ui);
-                    // the last widget (a fix button under a refusal) clear of the edge
-                    ui.add_space(2.0 * ui.spacing().interact_size.y);
-                });
-            });
+        self.controls_panel(ui);
         // the lessons, the help and the tools beside the viewport, never over it
         self.dock(ui);
         parts[0] = timed(t);
@@ -440,6 +348,122 @@ impl eframe::App for GaitlabApp {
             Persisted::save(storage, self.link.config.clone(), &self.settings);
         }
     }
+}
+
+impl GaitlabApp {
+    /// The controls at the left: at most 30% of a narrow window, laid out afresh when
+    /// the window changes size, like the plots.
+    fn controls_panel(&mut self, ui: &mut egui::Ui) {
+        let content = ui.ctx().content_rect();
+        if (content.width() - self.layout.controls_layout.0).abs() > 0.5 {
+            self.layout.controls_layout = (
+                content.width(),
+                self.layout.controls_layout.1.wrapping_add(1),
+            );
+        }
+        egui::Panel::left(("controls", self.layout.controls_layout.1))
+            .default_size(layout::controls_width(content.width()))
+            .resizable(true)
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    self.controls(ui);
+                    // the last widget (a fix button under a refusal) clear of the edge
+                    ui.add_space(2.0 * ui.spacing().interact_size.y);
+                });
+            });
+    }
+}
+
+/// The UI settings a start uses: the remembered ones (the defaults for a scripted run),
+/// with what the command line asks.
+fn start_settings(options: &AppOptions, remembered: UiSettings, scripted: bool) -> UiSettings {
+    let mut settings = if scripted {
+        UiSettings::default()
+    } else {
+        remembered
+    };
+    if options.max_speed || options.soak.is_some() {
+        settings.max_speed = true;
+    }
+    if options.soak.is_some() {
+        settings.endless = true;
+    }
+    if options.lanes {
+        settings.lanes = true;
+    }
+    for view in &options.views {
+        match view {
+            StartView::OnePlotPerJoint => settings.per_joint_plots = true,
+            StartView::Presenter if !settings.presenter => {
+                settings.presenter = true;
+                settings.presenter_switched();
+            }
+            StartView::Presenter => {}
+        }
+    }
+    settings
+}
+
+/// The stick figure's renderer, in egui-wgpu's callback resources.
+fn install_renderer(cc: &eframe::CreationContext<'_>) -> Result<()> {
+    let render_state = cc
+        .wgpu_render_state
+        .as_ref()
+        .context("gaitlab needs the wgpu renderer")?;
+    render_state
+        .renderer
+        .write()
+        .callback_resources
+        .insert(StickRenderer::new(
+            &render_state.device,
+            render_state.target_format,
+        ));
+    let info = render_state.adapter.get_info();
+    log::info!(
+        "wgpu adapter: {:?} {} ({:?})",
+        info.backend,
+        info.name,
+        info.device_type
+    );
+    Ok(())
+}
+
+/// The simulation thread on `config`, at the settings' speed, with the comparisons the
+/// command line asks (a soak compares both SMC laws unless told otherwise).
+fn start_sim(
+    cc: &eframe::CreationContext<'_>,
+    config: &Config,
+    settings: &UiSettings,
+    options: &AppOptions,
+) -> Result<(SimHandle, Vec<Comparison>)> {
+    let ctx = cc.egui_ctx.clone();
+    let sim = SimHandle::spawn(config.clone(), true, move || ctx.request_repaint())?;
+    let speed = if settings.max_speed {
+        Speed::AsFastAsPossible
+    } else {
+        Speed::Factor(settings.speed)
+    };
+    sim.send(SimCommand::SetSpeed(speed));
+    // a soak walks without stopping whatever the saved settings say
+    if settings.pause_at_step && options.soak.is_none() {
+        sim.send(SimCommand::PauseAtStepChange(true));
+    }
+    let mut compare = options.compare.clone();
+    if options.soak.is_some() && compare.is_empty() {
+        compare = vec![ControllerKind::SmcSign, ControllerKind::SmcBoundaryLayer];
+    }
+    let comparisons: Vec<Comparison> = compare
+        .iter()
+        .map(|&kind| {
+            let mut c = config.controller;
+            c.kind = kind;
+            Comparison::law(kind.label(), c)
+        })
+        .collect();
+    if !comparisons.is_empty() {
+        sim.send(SimCommand::SetComparisons(comparisons.clone()));
+    }
+    Ok((sim, comparisons))
 }
 
 fn apply_theme(ctx: &egui::Context, dark: bool) {
