@@ -64,102 +64,12 @@ fn describe(tuning: &Tuning, e: &Evaluation) -> String {
 
 /// The window's contents: the form, Run / Cancel, the progress, the best so far and
 /// "Apply best". Returns what "Apply best" asks for.
-#[expect(
-    clippy::too_many_lines,
-    reason = "one screen's layout in order; to split into its parts (issue 35.4)"
-)]
 pub fn tune_ui(ui: &mut egui::Ui, state: &mut TuneState, base: &Config) -> Option<TuneAction> {
     let running = state
         .job
         .as_ref()
         .is_some_and(|j| j.state() == JobState::Running);
-    ui.add_enabled_ui(!running, |ui| {
-        ui.label(egui::RichText::new("Parameters and their ranges").strong());
-        egui::Grid::new("tune-params")
-            .num_columns(3)
-            .show(ui, |ui| {
-                for p in &mut state.spec.params {
-                    ui.checkbox(&mut p.on, p.key.as_str());
-                    ui.add(egui::DragValue::new(&mut p.lo).prefix("from ").speed(0.01));
-                    ui.add(egui::DragValue::new(&mut p.hi).prefix("to ").speed(0.01));
-                    ui.end_row();
-                }
-            });
-        ui.horizontal(|ui| {
-            let keys = crate::config_keys::numeric_keys(base);
-            egui::ComboBox::from_label("key to add")
-                .selected_text(state.add.as_str())
-                .height(320.0)
-                .show_ui(ui, |ui| {
-                    for k in keys {
-                        ui.selectable_value(&mut state.add, k.clone(), k);
-                    }
-                });
-            if ui.button("Add").clicked() {
-                let key = state.add.clone();
-                state.spec.add_key(base, &key);
-            }
-            if ui
-                .button("Reset ranges")
-                .on_hover_text("0.1x to 10x the current values, as gaitlab tune")
-                .clicked()
-            {
-                state.spec.reset_ranges(base);
-            }
-        });
-        let unused = state.spec.unused_keys(base);
-        if !unused.is_empty() {
-            for why in &unused {
-                ui.colored_label(Color32::from_rgb(230, 160, 40), why);
-            }
-            let gains: Vec<String> = base.controller.kind.gains()[..2]
-                .iter()
-                .map(|g| format!("controller.{g}"))
-                .collect();
-            if ui
-                .button(format!("Tune {}", gains.join(" and ")))
-                .on_hover_text("Tunes two gains the current controller reads, and no other key")
-                .clicked()
-            {
-                state.spec.tune_the_law(base);
-            }
-        }
-        ui.label(egui::RichText::new("Objective: the sum of weight x metric").strong());
-        // two to a row: the dock beside the viewport is narrow
-        egui::Grid::new("tune-weights")
-            .num_columns(2)
-            .show(ui, |ui| {
-                for (i, (name, _, what)) in METRICS.iter().enumerate() {
-                    let shown = crate::app::metric_text::metric_header(name);
-                    ui.add(
-                        egui::DragValue::new(&mut state.spec.weights[i])
-                            .prefix(format!("{shown} x "))
-                            .range(0.0..=f64::MAX)
-                            .speed(0.001)
-                            // shortest round-trip: a weight of 0.00001 reads as typed
-                            .custom_formatter(|v, _| format!("{v}")),
-                    )
-                    .on_hover_text(format!("{what} (column {name} of the CSV)"));
-                    if i % 2 == 1 {
-                        ui.end_row();
-                    }
-                }
-            });
-        ui.horizontal(|ui| {
-            ui.add(
-                egui::DragValue::new(&mut state.spec.budget)
-                    .prefix("budget ")
-                    .range(1..=tune::MAX_BUDGET),
-            )
-            .on_hover_text("Evaluations: a swarm of a tenth of them (4 to 40 particles)");
-            ui.add(egui::DragValue::new(&mut state.spec.seed).prefix("seed "));
-            ui.add(
-                egui::DragValue::new(&mut state.spec.steps)
-                    .prefix("steps per run ")
-                    .range(1..=MAX_TUNE_STEPS),
-            );
-        });
-    });
+    ui.add_enabled_ui(!running, |ui| tune_form(ui, state, base));
     let mut action = None;
     let spec = &state.spec;
     job_controls(
@@ -219,6 +129,96 @@ pub fn tune_ui(ui: &mut egui::Ui, state: &mut TuneState, base: &Config) -> Optio
         ));
     }
     action
+}
+
+/// The form: the parameters and their ranges, a key to add, the objective's weights,
+/// the budget, the seed and the steps per run.
+fn tune_form(ui: &mut egui::Ui, state: &mut TuneState, base: &Config) {
+    ui.label(egui::RichText::new("Parameters and their ranges").strong());
+    egui::Grid::new("tune-params")
+        .num_columns(3)
+        .show(ui, |ui| {
+            for p in &mut state.spec.params {
+                ui.checkbox(&mut p.on, p.key.as_str());
+                ui.add(egui::DragValue::new(&mut p.lo).prefix("from ").speed(0.01));
+                ui.add(egui::DragValue::new(&mut p.hi).prefix("to ").speed(0.01));
+                ui.end_row();
+            }
+        });
+    ui.horizontal(|ui| {
+        let keys = crate::config_keys::numeric_keys(base);
+        egui::ComboBox::from_label("key to add")
+            .selected_text(state.add.as_str())
+            .height(320.0)
+            .show_ui(ui, |ui| {
+                for k in keys {
+                    ui.selectable_value(&mut state.add, k.clone(), k);
+                }
+            });
+        if ui.button("Add").clicked() {
+            let key = state.add.clone();
+            state.spec.add_key(base, &key);
+        }
+        if ui
+            .button("Reset ranges")
+            .on_hover_text("0.1x to 10x the current values, as gaitlab tune")
+            .clicked()
+        {
+            state.spec.reset_ranges(base);
+        }
+    });
+    let unused = state.spec.unused_keys(base);
+    if !unused.is_empty() {
+        for why in &unused {
+            ui.colored_label(Color32::from_rgb(230, 160, 40), why);
+        }
+        let gains: Vec<String> = base.controller.kind.gains()[..2]
+            .iter()
+            .map(|g| format!("controller.{g}"))
+            .collect();
+        if ui
+            .button(format!("Tune {}", gains.join(" and ")))
+            .on_hover_text("Tunes two gains the current controller reads, and no other key")
+            .clicked()
+        {
+            state.spec.tune_the_law(base);
+        }
+    }
+    ui.label(egui::RichText::new("Objective: the sum of weight x metric").strong());
+    // two to a row: the dock beside the viewport is narrow
+    egui::Grid::new("tune-weights")
+        .num_columns(2)
+        .show(ui, |ui| {
+            for (i, (name, _, what)) in METRICS.iter().enumerate() {
+                let shown = crate::app::metric_text::metric_header(name);
+                ui.add(
+                    egui::DragValue::new(&mut state.spec.weights[i])
+                        .prefix(format!("{shown} x "))
+                        .range(0.0..=f64::MAX)
+                        .speed(0.001)
+                        // shortest round-trip: a weight of 0.00001 reads as typed
+                        .custom_formatter(|v, _| format!("{v}")),
+                )
+                .on_hover_text(format!("{what} (column {name} of the CSV)"));
+                if i % 2 == 1 {
+                    ui.end_row();
+                }
+            }
+        });
+    ui.horizontal(|ui| {
+        ui.add(
+            egui::DragValue::new(&mut state.spec.budget)
+                .prefix("budget ")
+                .range(1..=tune::MAX_BUDGET),
+        )
+        .on_hover_text("Evaluations: a swarm of a tenth of them (4 to 40 particles)");
+        ui.add(egui::DragValue::new(&mut state.spec.seed).prefix("seed "));
+        ui.add(
+            egui::DragValue::new(&mut state.spec.steps)
+                .prefix("steps per run ")
+                .range(1..=MAX_TUNE_STEPS),
+        );
+    });
 }
 
 /// The weights over [`METRICS`] of an objective's spec (`rms_e=1,energy=0.5`): the
