@@ -111,12 +111,16 @@ impl GaitlabApp {
     }
 
     /// Play, step, reset, speed, steps and dt; true when the parameters changed.
-    #[expect(
-        clippy::too_many_lines,
-        reason = "one screen's layout in order; to split into its parts (issue 35.4)"
-    )]
     fn run_ui(&mut self, ui: &mut egui::Ui) -> bool {
-        let mut changed = false;
+        self.run_buttons(ui);
+        self.speed_row(ui);
+        let mut changed = self.length_row(ui);
+        changed |= self.integration_rows(ui);
+        changed
+    }
+
+    /// Play or Pause, Step, Reset.
+    fn run_buttons(&mut self, ui: &mut egui::Ui) {
         ui.horizontal(|ui| {
             let label = if self.playing { "Pause" } else { "Play" };
             if ui.button(label).on_hover_text("Space").clicked() {
@@ -137,6 +141,10 @@ impl GaitlabApp {
                 self.link.sim.send(SimCommand::Reset);
             }
         });
+    }
+
+    /// The speed slider and "max".
+    fn speed_row(&mut self, ui: &mut egui::Ui) {
         // wrapped rows: in a narrow panel (presenter mode at 1024x640) they break
         // instead of widening the panel past its 30% of the window
         ui.horizontal_wrapped(|ui| {
@@ -163,6 +171,11 @@ impl GaitlabApp {
                     }));
             }
         });
+    }
+
+    /// Endless, Pause at step change and the steps; true when the parameters changed.
+    fn length_row(&mut self, ui: &mut egui::Ui) -> bool {
+        let mut changed = false;
         ui.horizontal_wrapped(|ui| {
             changed |= ui.checkbox(&mut self.settings.endless, "Endless").changed();
             if ui
@@ -193,6 +206,12 @@ impl GaitlabApp {
                 }
             }
         });
+        changed
+    }
+
+    /// dt and the integrator (on reset); true when they changed.
+    fn integration_rows(&mut self, ui: &mut egui::Ui) -> bool {
+        let mut changed = false;
         let mut dt_ms = self.link.config.simulation.dt_s * 1000.0;
         if panels::number(
             ui,
