@@ -10,10 +10,6 @@ use super::widgets::{number_marked, reset_and_error};
 /// `periodic` on (the default), x_hip follows L_SL/4, the condition for the relabeled
 /// gait to repeat; off, or with a gait that breaks it, a warning gives the jump and a
 /// button the fix (`model` builds the gait for that check).
-#[expect(
-    clippy::too_many_lines,
-    reason = "one screen's layout in order; to split into its parts (issue 35.4)"
-)]
 pub fn gait_ui(
     ui: &mut Ui,
     gait: &mut GaitParams,
@@ -49,64 +45,7 @@ pub fn gait_ui(
         gait.hip_half_travel_m = gait.step_length_m / 4.0;
         changed = true;
     }
-    changed |= number_marked(
-        ui,
-        "T_c",
-        &mut gait.step_period_s,
-        0.3..=3.0,
-        "s",
-        "Single-support period T_c, eq. (14)",
-        refused("T_c"),
-    );
-    changed |= number_marked(
-        ui,
-        "H_F",
-        &mut gait.max_clearance_m,
-        0.005..=0.3,
-        "m",
-        "Maximum swing-tip clearance H_F, eq. (18)",
-        refused("H_F"),
-    );
-    changed |= number_marked(
-        ui,
-        "T_F",
-        &mut gait.max_clearance_time_s,
-        0.01..=2.9,
-        "s",
-        "Time of maximum clearance T_F, eq. (18), 0 < T_F < T_c",
-        refused("T_F"),
-    );
-    changed |= number_marked(
-        ui,
-        "X_F",
-        &mut gait.max_clearance_x_m,
-        -0.8..=0.8,
-        "m",
-        "Position of maximum clearance X_F, eq. (18); must equal the cubic X_SL(T_F)",
-        refused("X_F"),
-    );
-    ui.add_enabled_ui(!*periodic, |ui| {
-        changed |= number_marked(
-            ui,
-            "x_hip",
-            &mut gait.hip_half_travel_m,
-            0.0..=0.6,
-            "m",
-            "Hip half-travel x_hip, eq. (21); paper default 0.284011 m (L_SL/4 while \
-             'Periodic' is on)",
-            refused("x_hip"),
-        );
-    });
-
-    changed |= number_marked(
-        ui,
-        "H_hip",
-        &mut gait.hip_height_m,
-        0.3..=0.95,
-        "m",
-        "Hip height H_hip, eq. (22); paper default 0.835659 m",
-        refused("H_hip"),
-    );
+    changed |= clearance_and_hip_fields(ui, gait, *periodic, &refused);
     let shown = shown_error(error, *periodic, gait);
     if reset_and_error(
         ui,
@@ -151,6 +90,76 @@ pub fn gait_ui(
             changed = true;
         }
     }
+    changed
+}
+
+/// T_c, the clearance's H_F, T_F and X_F, x_hip (locked while `periodic`) and H_hip,
+/// each marked where `refused` names it; true when one changed.
+fn clearance_and_hip_fields(
+    ui: &mut Ui,
+    gait: &mut GaitParams,
+    periodic: bool,
+    refused: &dyn Fn(&str) -> bool,
+) -> bool {
+    let mut changed = false;
+    changed |= number_marked(
+        ui,
+        "T_c",
+        &mut gait.step_period_s,
+        0.3..=3.0,
+        "s",
+        "Single-support period T_c, eq. (14)",
+        refused("T_c"),
+    );
+    changed |= number_marked(
+        ui,
+        "H_F",
+        &mut gait.max_clearance_m,
+        0.005..=0.3,
+        "m",
+        "Maximum swing-tip clearance H_F, eq. (18)",
+        refused("H_F"),
+    );
+    changed |= number_marked(
+        ui,
+        "T_F",
+        &mut gait.max_clearance_time_s,
+        0.01..=2.9,
+        "s",
+        "Time of maximum clearance T_F, eq. (18), 0 < T_F < T_c",
+        refused("T_F"),
+    );
+    changed |= number_marked(
+        ui,
+        "X_F",
+        &mut gait.max_clearance_x_m,
+        -0.8..=0.8,
+        "m",
+        "Position of maximum clearance X_F, eq. (18); must equal the cubic X_SL(T_F)",
+        refused("X_F"),
+    );
+    ui.add_enabled_ui(!periodic, |ui| {
+        changed |= number_marked(
+            ui,
+            "x_hip",
+            &mut gait.hip_half_travel_m,
+            0.0..=0.6,
+            "m",
+            "Hip half-travel x_hip, eq. (21); paper default 0.284011 m (L_SL/4 while \
+             'Periodic' is on)",
+            refused("x_hip"),
+        );
+    });
+
+    changed |= number_marked(
+        ui,
+        "H_hip",
+        &mut gait.hip_height_m,
+        0.3..=0.95,
+        "m",
+        "Hip height H_hip, eq. (22); paper default 0.835659 m",
+        refused("H_hip"),
+    );
     changed
 }
 
