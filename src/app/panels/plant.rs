@@ -8,10 +8,6 @@ use super::widgets::number;
 
 /// The plant's mismatch with the model and the actuator limits; shows both parameter
 /// sets and their difference. Returns true on a change.
-#[expect(
-    clippy::too_many_lines,
-    reason = "one screen's layout in order; to split into its parts (issue 35.4)"
-)]
 pub fn plant_ui(ui: &mut Ui, config: &mut Config) -> bool {
     let mut changed = false;
     let p = &mut config.plant;
@@ -76,10 +72,17 @@ pub fn plant_ui(ui: &mut Ui, config: &mut Config) -> bool {
                 );
             }
         });
+    changed |= torque_limits_ui(ui, &mut config.actuators.torque_limit_nm);
+    model_and_plant_table(ui, config);
+    changed
+}
+
+/// Each joint's torque limit, ticked to clamp; true when one changed.
+fn torque_limits_ui(ui: &mut Ui, l: &mut [f64; N]) -> bool {
+    let mut changed = false;
     egui::CollapsingHeader::new("Actuator torque limits")
         .id_salt("limits")
         .show(ui, |ui| {
-            let l = &mut config.actuators.torque_limit_nm;
             for i in 0..N {
                 ui.horizontal(|ui| {
                     let mut limited = l[i].is_finite();
@@ -99,6 +102,12 @@ pub fn plant_ui(ui: &mut Ui, config: &mut Config) -> bool {
                 });
             }
         });
+    changed
+}
+
+/// The model's and the plant's masses and inertias side by side, a difference
+/// coloured.
+fn model_and_plant_table(ui: &mut Ui, config: &Config) {
     // both parameter sets and the difference
     if let (Ok(model), Ok(plant)) = (config.model.build(), config.plant.build(&config.model)) {
         egui::Grid::new("model vs plant")
@@ -128,5 +137,4 @@ pub fn plant_ui(ui: &mut Ui, config: &mut Config) -> bool {
                 }
             });
     }
-    changed
 }
