@@ -95,10 +95,6 @@ fn joint_rows(cells: impl Fn(usize) -> Vec<String>) -> Vec<Vec<String>> {
 }
 
 /// The handout's blocks, in order.
-#[expect(
-    clippy::too_many_lines,
-    reason = "one screen's layout in order; to split into its parts (issue 35.4)"
-)]
 pub fn blocks(runs: &[CaseRun], figures: &Figures, claim: &Claim) -> Vec<Block> {
     let foot = sim::FeasibilityParams::default();
     let mut blocks = Vec::new();
@@ -115,6 +111,16 @@ pub fn blocks(runs: &[CaseRun], figures: &Figures, claim: &Claim) -> Vec<Block> 
          control (SMC). Every run integrates the equations of motion with RK4 at dt = 1 ms; the \
          CSV of each run and its JSON summary are in `csv/`."
     )));
+    claim_section(&mut blocks, figures, claim);
+    stick_section(&mut blocks, figures);
+    tracking_section(&mut blocks, figures);
+    feasibility_section(&mut blocks, figures, &foot);
+    tables_section(&mut blocks, runs);
+    blocks
+}
+
+/// The claim and its evidence: the table of each joint's error under each law, and the figure.
+fn claim_section(blocks: &mut Vec<Block>, figures: &Figures, claim: &Claim) {
     blocks.push(Block::Heading(2, "The claim and the evidence".into()));
     blocks.push(Block::Para(
         "**The paper's claim** (Section V-B): under the disturbance of eq. (50), CTC cannot track the \
@@ -155,6 +161,10 @@ pub fn blocks(runs: &[CaseRun], figures: &Figures, claim: &Claim) -> Vec<Block> 
         figures.compare[0].display().to_string(),
         "CTC (red) against SMC with boundary layer (blue): joint-angle errors under the disturbance, one step".into(),
     ));
+}
+
+/// Stick diagrams of a gait cycle and of several steps.
+fn stick_section(blocks: &mut Vec<Block>, figures: &Figures) {
     blocks.push(Block::Heading(2, "Stick diagrams of a gait cycle".into()));
     blocks.push(Block::Para(format!(
         "A posture every {STICK_EVERY_S} s, leg A orange and leg B blue (they swap roles at each step); \
@@ -178,6 +188,10 @@ pub fn blocks(runs: &[CaseRun], figures: &Figures, claim: &Claim) -> Vec<Block> 
             format!("{}: {} steps, {} postures", s.case.title, s.steps, s.poses),
         ));
     }
+}
+
+/// The tracking figures and the errors.
+fn tracking_section(blocks: &mut Vec<Block>, figures: &Figures) {
     blocks.push(Block::Heading(
         2,
         "Case 1: computed torque control without disturbance".into(),
@@ -217,6 +231,10 @@ pub fn blocks(runs: &[CaseRun], figures: &Figures, claim: &Claim) -> Vec<Block> 
         figures.compare[1].display().to_string(),
         "CTC (red) against SMC with boundary layer (blue), four steps".into(),
     ));
+}
+
+/// Could a real foot hold it: the centre of pressure and friction the gaits need.
+fn feasibility_section(blocks: &mut Vec<Block>, figures: &Figures, foot: &sim::FeasibilityParams) {
     blocks.push(Block::Heading(2, "Could a real foot hold it?".into()));
     blocks.push(Block::Para(format!(
         "The model pins the stance foot; a real foot can only push (F_y > 0), only within friction \
@@ -255,6 +273,10 @@ pub fn blocks(runs: &[CaseRun], figures: &Figures, claim: &Claim) -> Vec<Block> 
         ),
         None => "No step length from 0.02 to 1.2 m stands under CTC with this foot.".into(),
     }));
+}
+
+/// The tables of every run, the parameters used, and where to read more.
+fn tables_section(blocks: &mut Vec<Block>, runs: &[CaseRun]) {
     blocks.push(Block::Heading(2, "Tables".into()));
     for r in runs {
         blocks.push(Block::Heading(
@@ -306,5 +328,4 @@ pub fn blocks(runs: &[CaseRun], figures: &Figures, claim: &Claim) -> Vec<Block> 
             .map(|d| format!("**{}**: {} {}", d.equation, d.what, d.why))
             .collect(),
     ));
-    blocks
 }
