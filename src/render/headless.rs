@@ -53,10 +53,6 @@ impl Headless {
     }
 
     /// Renders the scene at `width` × `height` pixels.
-    #[expect(
-        clippy::too_many_lines,
-        reason = "one screen's layout in order; to split into its parts (issue 35.4)"
-    )]
     pub fn render(&mut self, scene: &Scene, width: u32, height: u32) -> Result<image::RgbaImage> {
         if width == 0 || height == 0 || width > 8192 || height > 8192 {
             return Err(anyhow!(
@@ -94,57 +90,8 @@ impl Headless {
             [width as f32, height as f32],
             1.0,
         );
-        let mut enc = self
-            .device
-            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
-                label: Some("offscreen"),
-            });
-        {
-            let bg = scene.background;
-            let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
-                label: Some("offscreen"),
-                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                    view: &view,
-                    depth_slice: None,
-                    resolve_target: None,
-                    ops: wgpu::Operations {
-                        load: wgpu::LoadOp::Clear(wgpu::Color {
-                            r: bg[0] as f64,
-                            g: bg[1] as f64,
-                            b: bg[2] as f64,
-                            a: bg[3] as f64,
-                        }),
-                        store: wgpu::StoreOp::Store,
-                    },
-                })],
-                depth_stencil_attachment: None,
-                timestamp_writes: None,
-                occlusion_query_set: None,
-                multiview_mask: None,
-            });
-            self.renderer.paint(&mut pass);
-        }
-        enc.copy_texture_to_buffer(
-            wgpu::TexelCopyTextureInfo {
-                texture: &texture,
-                mip_level: 0,
-                origin: wgpu::Origin3d::ZERO,
-                aspect: wgpu::TextureAspect::All,
-            },
-            wgpu::TexelCopyBufferInfo {
-                buffer: &readback,
-                layout: wgpu::TexelCopyBufferLayout {
-                    offset: 0,
-                    bytes_per_row: Some(padded),
-                    rows_per_image: Some(height),
-                },
-            },
-            wgpu::Extent3d {
-                width,
-                height,
-                depth_or_array_layers: 1,
-            },
-        );
+        let mut enc = self.encode(scene, &view);
+        copy_to(&mut enc, &texture, &readback, (width, height, padded));
         self.queue.submit([enc.finish()]);
         let (tx, rx) = std::sync::mpsc::channel();
         readback.map_async(wgpu::MapMode::Read, .., move |r| {
@@ -167,6 +114,41 @@ impl Headless {
         readback.unmap();
         image::RgbaImage::from_raw(width, height, pixels).context("assembling the image")
     }
+
+    /// The commands that clear `view` to the scene's background and paint the scene.
+    fn encode(&self, scene: &Scene, view: &wgpu::TextureView) -> wgpu::CommandEncoder {
+        let mut enc = self
+            .device
+            .create_command_encoder(&wgpu::CommandEncoderDescriptor {
+                label: Some("offscreen"),
+            });
+        {
+            let bg = scene.background;
+            let mut pass = enc.begin_render_pass(&wgpu::RenderPassDescriptor {
+                label: Some("offscreen"),
+                color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                    view,
+                    depth_slice: None,
+                    resolve_target: None,
+                    ops: wgpu::Operations {
+                        load: wgpu::LoadOp::Clear(wgpu::Color {
+                            r: bg[0] as f64,
+                            g: bg[1] as f64,
+                            b: bg[2] as f64,
+                            a: bg[3] as f64,
+                        }),
+                        store: wgpu::StoreOp::Store,
+                    },
+                })],
+                depth_stencil_attachment: None,
+                timestamp_writes: None,
+                occlusion_query_set: None,
+                multiview_mask: None,
+            });
+            self.renderer.paint(&mut pass);
+        }
+        enc
+    }
 }
 
 /// Encodes an image as PNG bytes.
@@ -175,4 +157,34 @@ pub fn png_bytes(img: &image::RgbaImage) -> Result<Vec<u8>> {
     img.write_to(&mut out, image::ImageFormat::Png)
         .context("encoding PNG")?;
     Ok(out.into_inner())
+}
+
+/// Copies `texture` (`size` = width, height and the padded row's bytes) into `readback`.
+fn copy_to(
+    enc: &mut wgpu::CommandEncoder,
+    texture: &wgpu::Texture,
+    readback: &wgpu::Buffer,
+    (width, height, padded): (u32, u32, u32),
+) {
+    enc.copy_texture_to_buffer(
+        wgpu::TexelCopyTextureInfo {
+            texture,
+            mip_level: 0,
+            origin: wgpu::Origin3d::ZERO,
+            aspect: wgpu::TextureAspect::All,
+        },
+        wgpu::TexelCopyBufferInfo {
+            buffer: readback,
+            layout: wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(padded),
+                rows_per_image: Some(height),
+            },
+        },
+        wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        },
+    );
 }
