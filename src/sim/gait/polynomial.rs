@@ -27,6 +27,74 @@ pub struct PolynomialPaths {
     pub hip_x: Polynomial,
 }
 
+/// The polynomial gait's parameters, checked before any polynomial is fitted: finite,
+/// the lengths and T_c positive, x_hip not negative, T_c in its range, no span beyond
+/// what the legs reach, and 0 < T_F < T_c.
+fn check_params(p: &GaitParams, model: &BipedModel) -> Result<(), ParamError> {
+    let finite = [
+        ("step_length_m", p.step_length_m),
+        ("step_period_s", p.step_period_s),
+        ("max_clearance_m", p.max_clearance_m),
+        ("max_clearance_time_s", p.max_clearance_time_s),
+        ("max_clearance_x_m", p.max_clearance_x_m),
+        ("hip_half_travel_m", p.hip_half_travel_m),
+        ("hip_height_m", p.hip_height_m),
+    ];
+    for (name, v) in finite {
+        if !v.is_finite() {
+            return Err(ParamError::not_finite(format!("gait.{name}"), v));
+        }
+    }
+    let positive = [
+        ("step_length_m", p.step_length_m),
+        ("step_period_s", p.step_period_s),
+        ("max_clearance_m", p.max_clearance_m),
+        ("hip_height_m", p.hip_height_m),
+    ];
+    for (name, v) in positive {
+        Range::above(0.0).check(&format!("gait.{name}"), v, "")?;
+    }
+    Range::at_least(0.0)
+        .in_unit("m")
+        .check("gait.hip_half_travel_m", p.hip_half_travel_m, "")?;
+    let (lo, hi) = STEP_PERIOD_RANGE_S;
+    Range::between(lo, hi).in_unit("s").check(
+        "gait.step_period_s",
+        p.step_period_s,
+        "T_c; the paper uses 1",
+    )?;
+    // Spans no leg can reach are refused before any polynomial is fitted (their
+    // fits would overflow); the reachable ones are checked along the path below.
+    let leg = model.links[0].length_m + model.links[1].length_m;
+    for (name, v, max) in [
+        ("hip_half_travel_m", p.hip_half_travel_m, leg),
+        ("step_length_m", p.step_length_m, 2.0 * leg),
+        ("hip_height_m", p.hip_height_m, leg),
+        ("max_clearance_m", p.max_clearance_m, leg),
+        ("max_clearance_x_m", p.max_clearance_x_m, 2.0 * leg),
+    ] {
+        if v.abs() > max {
+            return Err(ParamError::unusable(
+                format!("gait.{name}"),
+                format!(
+                    "unreachable: {v} m is more than the legs can span ({max:.4} m, with \
+                     legs of {leg:.4} m)"
+                ),
+            ));
+        }
+    }
+    let tc = p.step_period_s;
+    let tf = p.max_clearance_time_s;
+    if !(tf > 0.0 && tf < tc) {
+        return Err(ParamError::inconsistent(
+            "gait.max_clearance_time_s",
+            "gait.step_period_s",
+            format!("T_F must lie strictly between 0 and T_c = {tc} s (got {tf})"),
+        ));
+    }
+    Ok(())
+}
+
 impl Gait {
     fn paths(&self) -> &PolynomialPaths {
         match &self.shape {
@@ -36,78 +104,14 @@ impl Gait {
     }
 
     /// Fits the polynomials and checks conditions 1 and 2 of Section III along the gait.
-    #[expect(
-        clippy::too_many_lines,
-        reason = "one screen's layout in order; to split into its parts (issue 35.4)"
-    )]
     pub(super) fn polynomial_gait(
         params: GaitParams,
         model: &BipedModel,
     ) -> Result<Self, ParamError> {
         let p = &params;
-        let finite = [
-            ("step_length_m", p.step_length_m),
-            ("step_period_s", p.step_period_s),
-            ("max_clearance_m", p.max_clearance_m),
-            ("max_clearance_time_s", p.max_clearance_time_s),
-            ("max_clearance_x_m", p.max_clearance_x_m),
-            ("hip_half_travel_m", p.hip_half_travel_m),
-            ("hip_height_m", p.hip_height_m),
-        ];
-        for (name, v) in finite {
-            if !v.is_finite() {
-                return Err(ParamError::not_finite(format!("gait.{name}"), v));
-            }
-        }
-        let positive = [
-            ("step_length_m", p.step_length_m),
-            ("step_period_s", p.step_period_s),
-            ("max_clearance_m", p.max_clearance_m),
-            ("hip_height_m", p.hip_height_m),
-        ];
-        for (name, v) in positive {
-            Range::above(0.0).check(&format!("gait.{name}"), v, "")?;
-        }
-        Range::at_least(0.0).in_unit("m").check(
-            "gait.hip_half_travel_m",
-            p.hip_half_travel_m,
-            "",
-        )?;
-        let (lo, hi) = STEP_PERIOD_RANGE_S;
-        Range::between(lo, hi).in_unit("s").check(
-            "gait.step_period_s",
-            p.step_period_s,
-            "T_c; the paper uses 1",
-        )?;
-        // Spans no leg can reach are refused before any polynomial is fitted (their
-        // fits would overflow); the reachable ones are checked along the path below.
-        let leg = model.links[0].length_m + model.links[1].length_m;
-        for (name, v, max) in [
-            ("hip_half_travel_m", p.hip_half_travel_m, leg),
-            ("step_length_m", p.step_length_m, 2.0 * leg),
-            ("hip_height_m", p.hip_height_m, leg),
-            ("max_clearance_m", p.max_clearance_m, leg),
-            ("max_clearance_x_m", p.max_clearance_x_m, 2.0 * leg),
-        ] {
-            if v.abs() > max {
-                return Err(ParamError::unusable(
-                    format!("gait.{name}"),
-                    format!(
-                        "unreachable: {v} m is more than the legs can span ({max:.4} m, with \
-                         legs of {leg:.4} m)"
-                    ),
-                ));
-            }
-        }
+        check_params(p, model)?;
         let tc = p.step_period_s;
         let tf = p.max_clearance_time_s;
-        if !(tf > 0.0 && tf < tc) {
-            return Err(ParamError::inconsistent(
-                "gait.max_clearance_time_s",
-                "gait.step_period_s",
-                format!("T_F must lie strictly between 0 and T_c = {tc} s (got {tf})"),
-            ));
-        }
         let half = p.step_length_m / 2.0;
         // (bounded T_c and spans: the end conditions always determine the cubics)
         let cubic = |field: &str, from: f64, to: f64| {

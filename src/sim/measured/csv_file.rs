@@ -40,34 +40,8 @@ fn error(line: Option<usize>, column: Option<&str>, message: impl Into<String>) 
 /// Parses and checks a gait file's bytes. `cycle_s` given by the caller (the command
 /// line's `--cycle-s`) wins over the file's `# cycle_s = …` line; one of them must be
 /// there.
-#[expect(
-    clippy::too_many_lines,
-    reason = "one screen's layout in order; to split into its parts (issue 35.4)"
-)]
 pub fn parse_gait_csv(bytes: &[u8], cycle_s: Option<f64>) -> Result<GaitTable, GaitFileError> {
-    if bytes.iter().all(u8::is_ascii_whitespace) {
-        return Err(error(
-            None,
-            None,
-            "the file is empty: a gait file is a CSV with a header \
-            (cycle_pct,hip_flexion_deg,knee_flexion_deg) and one row per sample",
-        ));
-    }
-    let line_of = |offset: usize| 1 + bytes[..offset].iter().filter(|&&b| b == b'\n').count();
-    if let Some(at) = bytes.iter().position(|&b| b == 0) {
-        return Err(error(
-            Some(line_of(at)),
-            None,
-            "this is a binary file (a NUL byte), not a CSV text file",
-        ));
-    }
-    let text = std::str::from_utf8(bytes).map_err(|e| {
-        error(
-            Some(line_of(e.valid_up_to())),
-            None,
-            "not UTF-8 text: a gait file is a CSV text file",
-        )
-    })?;
+    let text = gait_text(bytes)?;
     let mut file_cycle_s = None;
     let mut header: Option<(usize, Vec<&'static str>)> = None;
     let mut table = GaitTable::default();
@@ -130,29 +104,61 @@ pub fn parse_gait_csv(bytes: &[u8], cycle_s: Option<f64>) -> Result<GaitTable, G
             "no header line: the first line that is not a comment must name the columns (cycle_pct,hip_flexion_deg,knee_flexion_deg)",
         ));
     }
-    let cycle_s = match (cycle_s, file_cycle_s) {
-        (Some(v), _) => {
-            check_cycle_s(v).map_err(|m| error(None, Some("--cycle-s"), m))?;
-            v
-        }
-        (None, Some((line, v))) => {
-            check_cycle_s(v).map_err(|m| error(Some(line), None, m))?;
-            v
-        }
-        (None, None) => {
-            return Err(error(
-                None,
-                None,
-                "no cycle time: give --cycle-s SECONDS, or put `# cycle_s = 1.05` on the file's first line",
-            ));
-        }
-    };
+    let cycle_s = chosen_cycle_s(cycle_s, file_cycle_s)?;
     table.cycle_s = cycle_s;
     table.check().map_err(|d| {
         let line = d.row.and_then(|r| row_lines.get(r).copied());
         error(line, Some(d.column), d.message)
     })?;
     Ok(table)
+}
+
+/// A gait file's bytes as text: refused when empty, binary (a NUL byte) or not UTF-8,
+/// with the line where.
+fn gait_text(bytes: &[u8]) -> Result<&str, GaitFileError> {
+    if bytes.iter().all(u8::is_ascii_whitespace) {
+        return Err(error(
+            None,
+            None,
+            "the file is empty: a gait file is a CSV with a header \
+            (cycle_pct,hip_flexion_deg,knee_flexion_deg) and one row per sample",
+        ));
+    }
+    let line_of = |offset: usize| 1 + bytes[..offset].iter().filter(|&&b| b == b'\n').count();
+    if let Some(at) = bytes.iter().position(|&b| b == 0) {
+        return Err(error(
+            Some(line_of(at)),
+            None,
+            "this is a binary file (a NUL byte), not a CSV text file",
+        ));
+    }
+    std::str::from_utf8(bytes).map_err(|e| {
+        error(
+            Some(line_of(e.valid_up_to())),
+            None,
+            "not UTF-8 text: a gait file is a CSV text file",
+        )
+    })
+}
+
+/// The cycle time: the caller's (`--cycle-s`) over the file's `# cycle_s` line (with
+/// that line), checked; refused where neither gives one.
+fn chosen_cycle_s(given: Option<f64>, in_file: Option<(usize, f64)>) -> Result<f64, GaitFileError> {
+    match (given, in_file) {
+        (Some(v), _) => {
+            check_cycle_s(v).map_err(|m| error(None, Some("--cycle-s"), m))?;
+            Ok(v)
+        }
+        (None, Some((line, v))) => {
+            check_cycle_s(v).map_err(|m| error(Some(line), None, m))?;
+            Ok(v)
+        }
+        (None, None) => Err(error(
+            None,
+            None,
+            "no cycle time: give --cycle-s SECONDS, or put `# cycle_s = 1.05` on the file's first line",
+        )),
+    }
 }
 
 fn read_header(line: usize, fields: &[&str]) -> Result<Vec<&'static str>, GaitFileError> {

@@ -119,10 +119,6 @@ impl GaitTable {
     /// [`MIN_SAMPLES`] and at most [`MAX_SAMPLES`]; `cycle_pct` increasing within 0 to
     /// 100; angles finite within ±180°; 0 % and 100 %, where both are given, within
     /// 1° of each other in every angle.
-    #[expect(
-        clippy::too_many_lines,
-        reason = "one screen's layout in order; to split into its parts (issue 35.4)"
-    )]
     pub fn check(&self) -> Result<(), TableDefect> {
         let defect = |column, row, message: String| TableDefect {
             column,
@@ -154,62 +150,7 @@ impl GaitTable {
             if column.is_empty() && !required {
                 continue;
             }
-            if column.len() != n {
-                return Err(defect(
-                    name,
-                    None,
-                    format!("has {} samples but cycle_pct has {n}", column.len()),
-                ));
-            }
-            for (i, &v) in column.iter().enumerate() {
-                if !v.is_finite() {
-                    return Err(defect(
-                        name,
-                        Some(i),
-                        format!("must be a finite number (got {v})"),
-                    ));
-                }
-                if name == "cycle_pct" {
-                    if !(0.0..=100.0).contains(&v) {
-                        return Err(defect(
-                            name,
-                            Some(i),
-                            format!("must be from 0 to 100 % of the cycle (got {v})"),
-                        ));
-                    }
-                    if i > 0 && v <= column[i - 1] {
-                        return Err(defect(
-                            name,
-                            Some(i),
-                            format!(
-                                "must increase from sample to sample (got {v} after {})",
-                                column[i - 1]
-                            ),
-                        ));
-                    }
-                } else if v.abs() > MAX_ANGLE_DEG {
-                    return Err(defect(
-                        name,
-                        Some(i),
-                        format!("must be within ±{MAX_ANGLE_DEG}° (got {v})"),
-                    ));
-                }
-            }
-            if name != "cycle_pct" && self.has_both_ends() {
-                let gap = column[n - 1] - column[0];
-                if gap.abs() > END_AGREEMENT_DEG {
-                    return Err(defect(
-                        name,
-                        Some(n - 1),
-                        format!(
-                            "100 % and 0 % are both heel strike, so they must agree within \
-                             {END_AGREEMENT_DEG}° (got {} at 100 % and {} at 0 %, {gap:+.3}°)",
-                            column[n - 1],
-                            column[0]
-                        ),
-                    ));
-                }
-            }
+            self.check_column(name, column, n)?;
         }
         // the largest gap between samples, the one across heel strike included
         let pct = &self.cycle_pct;
@@ -228,6 +169,79 @@ impl GaitTable {
                     pct[after]
                 ),
             ));
+        }
+        Ok(())
+    }
+
+    /// Checks the column `name` of `n` samples: its length, each value finite, the
+    /// cycle's percentages from 0 to 100 and increasing, the angles within ±180°, and
+    /// the heel strikes at 0 % and 100 % agreeing.
+    fn check_column(
+        &self,
+        name: &'static str,
+        column: &[f64],
+        n: usize,
+    ) -> Result<(), TableDefect> {
+        let defect = |column, row, message: String| TableDefect {
+            column,
+            row,
+            message,
+        };
+        if column.len() != n {
+            return Err(defect(
+                name,
+                None,
+                format!("has {} samples but cycle_pct has {n}", column.len()),
+            ));
+        }
+        for (i, &v) in column.iter().enumerate() {
+            if !v.is_finite() {
+                return Err(defect(
+                    name,
+                    Some(i),
+                    format!("must be a finite number (got {v})"),
+                ));
+            }
+            if name == "cycle_pct" {
+                if !(0.0..=100.0).contains(&v) {
+                    return Err(defect(
+                        name,
+                        Some(i),
+                        format!("must be from 0 to 100 % of the cycle (got {v})"),
+                    ));
+                }
+                if i > 0 && v <= column[i - 1] {
+                    return Err(defect(
+                        name,
+                        Some(i),
+                        format!(
+                            "must increase from sample to sample (got {v} after {})",
+                            column[i - 1]
+                        ),
+                    ));
+                }
+            } else if v.abs() > MAX_ANGLE_DEG {
+                return Err(defect(
+                    name,
+                    Some(i),
+                    format!("must be within ±{MAX_ANGLE_DEG}° (got {v})"),
+                ));
+            }
+        }
+        if name != "cycle_pct" && self.has_both_ends() {
+            let gap = column[n - 1] - column[0];
+            if gap.abs() > END_AGREEMENT_DEG {
+                return Err(defect(
+                    name,
+                    Some(n - 1),
+                    format!(
+                        "100 % and 0 % are both heel strike, so they must agree within \
+                         {END_AGREEMENT_DEG}° (got {} at 100 % and {} at 0 %, {gap:+.3}°)",
+                        column[n - 1],
+                        column[0]
+                    ),
+                ));
+            }
         }
         Ok(())
     }
