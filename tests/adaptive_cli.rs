@@ -1,17 +1,10 @@
 //! The adaptive law through the command line, as a user runs it: a preset file with
 //! `kind = "adaptive"` and a pack, its CSV's estimate columns and its summary's
 //! `adaptive` section, checked against Table II computed here by hand.
-
-use std::process::Command;
+mod common;
+use common::gaitlab;
 
 use serde_json::Value;
-
-fn gaitlab(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_gaitlab"))
-        .args(args)
-        .output()
-        .expect("gaitlab runs")
-}
 
 const PACK: &str =
     "[controller]\nkind = \"adaptive\"\n\n[plant]\npayload_kg = 20.0\npayload_height_m = 0.3\n";

@@ -20,6 +20,7 @@
 )]
 
 mod common;
+use common::gaitlab;
 
 use std::io::Read;
 use std::path::{Path, PathBuf};
@@ -31,10 +32,6 @@ use gaitlab::sim::Config;
 
 const BIN: &str = env!("CARGO_BIN_EXE_gaitlab");
 const OLD: &[u8] = b"the previous file, which must survive\n";
-
-fn gaitlab(args: &[&str]) -> Output {
-    Command::new(BIN).args(args).output().expect("gaitlab runs")
-}
 
 /// The entries of `dir`, sorted.
 fn entries(dir: &Path) -> Vec<String> {

@@ -6,9 +6,10 @@
     clippy::unwrap_used,
     reason = "a test's helpers unwrap what the test must have; a failure is the test failing"
 )]
+mod common;
+use common::gaitlab;
 
 use std::path::Path;
-use std::process::Command;
 
 use serde_json::Value;
 
@@ -16,13 +17,6 @@ const DATA: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
     "/assets/gaits/schwartz2008-free.csv"
 );
-
-fn gaitlab(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_gaitlab"))
-        .args(args)
-        .output()
-        .expect("gaitlab runs")
-}
 
 fn text(out: &std::process::Output) -> String {
     format!(

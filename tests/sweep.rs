@@ -6,19 +6,13 @@
 )]
 
 mod common;
+use common::gaitlab;
 
 use std::path::Path;
-use std::process::{Command, Output};
+use std::process::Output;
 
 use gaitlab::sim::Config;
 use serde_json::Value;
-
-fn gaitlab(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_gaitlab"))
-        .args(args)
-        .output()
-        .expect("gaitlab runs")
-}
 
 fn ok(out: &Output) -> String {
     let stdout = String::from_utf8_lossy(&out.stdout).to_string();

@@ -8,23 +8,12 @@
 )]
 
 mod common;
+use common::{gaitlab, gaitlab_env};
 
 use std::path::Path;
-use std::process::{Command, Output};
+use std::process::Output;
 
 use serde_json::Value;
-
-fn gaitlab(args: &[&str]) -> Output {
-    gaitlab_env(args, &[])
-}
-
-fn gaitlab_env(args: &[&str], env: &[(&str, &str)]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_gaitlab"))
-        .args(args)
-        .envs(env.iter().copied())
-        .output()
-        .expect("gaitlab runs")
-}
 
 fn ok(out: &Output) -> String {
     let stdout = String::from_utf8_lossy(&out.stdout).to_string();

@@ -6,7 +6,7 @@
 use super::GaitlabApp;
 use super::save_paths::SaveContext;
 use super::window::WindowContext;
-use super::windows::Windows;
+use super::windows::{WindowId, Windows};
 
 impl GaitlabApp {
     /// The dock, when a docked window is open; what its windows ask is done after.
@@ -39,9 +39,10 @@ pub(super) fn show_dock(
     windows: &mut Windows,
     app: &mut WindowContext<'_>,
 ) -> Option<egui::Rect> {
-    let open: Vec<usize> = (0..Windows::COUNT)
-        .filter(|&k| {
-            let w = windows.get_mut(k);
+    let open: Vec<WindowId> = WindowId::ALL
+        .into_iter()
+        .filter(|&id| {
+            let w = windows.get_mut(id);
             w.docked() && w.is_open()
         })
         .collect();
@@ -54,7 +55,7 @@ pub(super) fn show_dock(
         .map(|&k| windows.get_mut(k).dock_width(width))
         .fold(super::layout::DOCK_MIN_PT, f32::max)
         .min(super::layout::dock_max(width));
-    let set = open.iter().fold(0u32, |m, &k| m | 1 << k);
+    let set = open.iter().fold(0u32, |m, &id| m | 1 << id as u32);
     let panel = egui::Panel::right(("dock", set))
         .resizable(true)
         .default_size(default)

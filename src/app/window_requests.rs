@@ -4,15 +4,15 @@
 use super::GaitlabApp;
 use super::save_paths::SaveContext;
 use super::window::{AppRequest, AppWindow, WindowContext};
-use super::windows::Windows;
+use super::windows::WindowId;
 use crate::app::sim_messages::Comparison;
 
 impl GaitlabApp {
     /// Draws every window, in order; what one asks is done before the next is drawn.
     pub(super) fn draw_windows(&mut self, ctx: &egui::Context) {
-        for k in 0..Windows::COUNT {
+        for id in WindowId::ALL {
             // only the paths window names files: the labels are read while it is open
-            let save = if k == 0 && self.windows.paths.is_open() {
+            let save = if id == WindowId::Paths && self.windows.paths.is_open() {
                 self.save_context()
             } else {
                 SaveContext::default()
@@ -26,7 +26,7 @@ impl GaitlabApp {
                 history: &mut self.runs.history,
                 requests: Vec::new(),
             };
-            self.windows.get_mut(k).ui(ctx, &mut app);
+            self.windows.get_mut(id).ui(ctx, &mut app);
             let requests = app.requests;
             self.apply_requests(ctx, requests);
         }

@@ -33,10 +33,45 @@ pub(super) struct Windows {
     pub tune: TuneWindow,
 }
 
-impl Windows {
-    /// How many windows there are.
-    pub const COUNT: usize = 9;
+/// Which window, in the order they are drawn (the later ones on top).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub(super) enum WindowId {
+    /// File > Paths.
+    Paths,
+    /// Help > What am I looking at.
+    Help,
+    /// Help > Lessons.
+    Lessons,
+    /// Help > User guide.
+    Guide,
+    /// Tools > Run history.
+    History,
+    /// File > Export animation.
+    Animation,
+    /// Paper > Generate report.
+    Report,
+    /// Tools > Gain map.
+    GainMap,
+    /// Tools > Auto-tune.
+    Tune,
+}
 
+impl WindowId {
+    /// Every window, in the order they are drawn.
+    pub const ALL: [WindowId; 9] = [
+        WindowId::Paths,
+        WindowId::Help,
+        WindowId::Lessons,
+        WindowId::Guide,
+        WindowId::History,
+        WindowId::Animation,
+        WindowId::Report,
+        WindowId::GainMap,
+        WindowId::Tune,
+    ];
+}
+
+impl Windows {
     /// The windows: `lessons`, the history saved to and
     /// loaded from `history_folder`, the others closed.
     pub(super) fn new(lessons: LessonsWindow, history_folder: String) -> Self {
@@ -53,18 +88,18 @@ impl Windows {
         }
     }
 
-    /// Window `k` in the order they are drawn (the later ones on top).
-    pub(super) fn get_mut(&mut self, k: usize) -> &mut dyn AppWindow {
-        match k {
-            0 => &mut self.paths,
-            1 => &mut self.help,
-            2 => &mut self.lessons,
-            3 => &mut self.guide,
-            4 => &mut self.history,
-            5 => &mut self.animation,
-            6 => &mut self.report,
-            7 => &mut self.gain_map,
-            _ => &mut self.tune,
+    /// Window `id`.
+    pub(super) fn get_mut(&mut self, id: WindowId) -> &mut dyn AppWindow {
+        match id {
+            WindowId::Paths => &mut self.paths,
+            WindowId::Help => &mut self.help,
+            WindowId::Lessons => &mut self.lessons,
+            WindowId::Guide => &mut self.guide,
+            WindowId::History => &mut self.history,
+            WindowId::Animation => &mut self.animation,
+            WindowId::Report => &mut self.report,
+            WindowId::GainMap => &mut self.gain_map,
+            WindowId::Tune => &mut self.tune,
         }
     }
 }

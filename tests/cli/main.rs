@@ -1,6 +1,9 @@
 //! The headless command line, run as a user would. The tests are in submodules: the
 //! commands' outputs, the flags' limits, the ground reaction and feasible steps, and the
 //! help, manual, completions and guide generated from the code.
+#[path = "../common/mod.rs"]
+mod common;
+use common::gaitlab;
 
 use std::process::Command;
 
@@ -10,10 +13,3 @@ mod commands;
 mod feasibility;
 mod flag_limits;
 mod help_and_docs;
-
-fn gaitlab(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_gaitlab"))
-        .args(args)
-        .output()
-        .expect("gaitlab runs")
-}

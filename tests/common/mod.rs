@@ -5,6 +5,7 @@
 )]
 
 use std::io::Write;
+use std::process::{Command, Output};
 use std::time::{Duration, Instant};
 
 /// Polls `f` every 5 ms until it holds; panics after `timeout`.
@@ -83,4 +84,19 @@ pub fn gaitlab_interrupted(
     // SAFETY: a signal to our own child.
     unsafe { libc::kill(child.id() as i32, libc::SIGINT) };
     child.wait_with_output().expect("gaitlab ends")
+}
+
+/// Runs the `gaitlab` binary with `args` and waits for it: the one helper every CLI
+/// test runs it through.
+pub fn gaitlab(args: &[&str]) -> Output {
+    gaitlab_env(args, &[])
+}
+
+/// [`gaitlab`] with `env` set.
+pub fn gaitlab_env(args: &[&str], env: &[(&str, &str)]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_gaitlab"))
+        .args(args)
+        .envs(env.iter().copied())
+        .output()
+        .expect("gaitlab runs")
 }
