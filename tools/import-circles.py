@@ -3,10 +3,14 @@
 
 DIR is a crate's source root (the folder of its lib.rs or of the root crate's src/).
 A file imports another when it names it by path (`crate::a::b`, `super::b`, or a
-module inside `use crate::{...}` / `use super::{...}`); the test modules at the end of a
+module inside `use crate::{...}` / `use super::{...}`), when it names an item of its
+parent (`super::GaitlabApp`: the parent's file), and when a parent names a child of its
+own by the child's name (`panels::UiSettings` in the folder's mod.rs); so a parent and a
+child that name each other are a circle. The test modules at the end of a
 file (`#[cfg(test)]`) and the tests/ and benches/ folders are left out, and so are the
 folders of other crates nested in DIR (a Cargo.toml of their own). Prints each circle
-(a strongly connected set of two or more files) and exits 1 when there is one.
+(a strongly connected set of two or more files) and exits 1 when there is one between
+siblings (with --strict, also when one runs through a parent and its children).
 """
 import os
 import re
@@ -32,8 +36,9 @@ def modules(root):
     return found
 
 
-def edges(mods):
+def edges(mods, parents):
     out = {m: set() for m in mods}
+    ident = r"[A-Za-z_][A-Za-z0-9_]*"
     for m, text in mods.items():
         parent = "::".join(m.split("::")[:-1])
 
@@ -44,17 +49,26 @@ def edges(mods):
                 if c in mods and c != m and c != "":
                     out[m].add(c)
                     return
+            # an item of `base` itself (a type, a function, a constant): its file
+            if parents and base in mods and base != m and base != "":
+                out[m].add(base)
 
-        for p in re.findall(r"\bcrate::([a-z_]+(?:::[a-z_]+)*)", text):
+        for p in re.findall(r"\bcrate::(" + ident + r"(?:::" + ident + r")*)", text):
             add(p, "")
-        for p in re.findall(r"\bsuper::([a-z_]+(?:::[a-z_]+)*)", text):
+        for p in re.findall(r"\bsuper::(" + ident + r"(?:::" + ident + r")*)", text):
             add(p, parent)
         for group in re.findall(r"\bcrate::\{([^}]*)\}", text):
-            for p in re.findall(r"\b([a-z_]+)\b", group):
+            for p in re.findall(r"\b(" + ident + r")\b", group):
                 add(p, "")
         for group in re.findall(r"\bsuper::\{([^}]*)\}", text):
-            for p in re.findall(r"\b([a-z_]+)\b", group):
+            for p in re.findall(r"\b(" + ident + r")\b", group):
                 add(p, parent)
+        # a child named by its own name (`child::Item`), not as a path's later part
+        names = re.findall(r"(?<![:\w])([a-z_][a-z0-9_]*)::", text) if parents else []
+        for name in set(names):
+            child = f"{m}::{name}" if m else name
+            if child in mods and child != m:
+                out[m].add(child)
     return out
 
 
@@ -91,13 +105,23 @@ def circles(graph):
     return found
 
 
+# --strict: a parent and a child that name each other fail too (they are reported
+# either way; the app's rooms, issue 35, untangle them)
+strict = "--strict" in sys.argv[1:]
 status = 0
-for root in sys.argv[1:]:
+for root in [a for a in sys.argv[1:] if a != "--strict"]:
     mods = modules(root)
-    found = circles(edges(mods))
+    found = circles(edges(mods, parents=False))
     for c in found:
         print(f"{root}: circle: {' <-> '.join(c)}")
         status = 1
-    if not found:
+    nested = [c for c in circles(edges(mods, parents=True)) if c not in found]
+    for c in nested:
+        print(f"{root}: circle through a parent and its children: {' <-> '.join(c)}")
+        if strict:
+            status = 1
+    if not found and not nested:
         print(f"{root}: no import circle between its {len(mods)} files")
+    elif not found:
+        print(f"{root}: no circle between sibling files; {len(nested)} through a parent")
 sys.exit(status)

@@ -56,6 +56,7 @@ mod run_samples;
 pub mod sample_ring;
 pub mod save_paths;
 mod script;
+pub use script::MAX_BENCH_FRAMES;
 mod shortcuts;
 mod sim_link;
 pub mod sim_messages;

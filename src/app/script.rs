@@ -10,7 +10,11 @@ use super::sim_thread::RunStatus;
 /// Frame times kept (the oldest half is dropped beyond this): a benchmark's frames, and
 /// as many again while `--bench-while` waits for its tool's first job to end (each of
 /// its phases counts its own frames).
-const MAX_FRAME_TIMES: usize = 2 * crate::cli::MAX_BENCH_FRAMES;
+const MAX_FRAME_TIMES: usize = 2 * MAX_BENCH_FRAMES;
+
+/// Most frames `--bench-frames` may render (the command line refuses more): the app's
+/// own limit, which the command line takes (the app names nothing of the CLI's).
+pub const MAX_BENCH_FRAMES: usize = 10_000;
 
 impl GaitlabApp {
     /// Records the time since the previous frame.

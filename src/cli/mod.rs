@@ -34,8 +34,9 @@ mod tune;
 pub const MAX_STEPS: usize = 1_000_000;
 /// Most simulated seconds a flag may ask for (`render --time`, `app --script-seconds`).
 pub const MAX_SIM_SECONDS: f64 = 3600.0;
-/// Most frames `--bench-frames` may render.
-pub const MAX_BENCH_FRAMES: usize = 10_000;
+/// Most frames `--bench-frames` may render: the app's limit.
+#[cfg(feature = "gui")]
+pub use crate::app::MAX_BENCH_FRAMES;
 
 /// A lab for the walking of a five-link lower-limb exoskeleton (Kumar & Hote).
 #[derive(Parser, Debug)]

@@ -43,7 +43,7 @@ fn the_guides_key_reference_is_generated_from_the_code() {
 #[test]
 fn the_app_without_a_display_says_what_to_do() {
     for args in [&["app"][..], &[][..], &["app", "--preset", "case2-smc"][..]] {
-        let out = Command::new(env!("CARGO_BIN_EXE_gaitlab"))
+        let out = std::process::Command::new(env!("CARGO_BIN_EXE_gaitlab"))
             .args(args)
             .env_remove("DISPLAY")
             .env_remove("WAYLAND_DISPLAY")

@@ -5,8 +5,6 @@
 mod common;
 use common::gaitlab;
 
-use std::process::Command;
-
 use serde_json::Value;
 
 mod commands;
