@@ -13,8 +13,8 @@ use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
 
 use gaitlab::app::AppError;
-use gaitlab::app::gain_map::{self, GainMapState, JobState, MapAction, MapJob, MapSpec};
-use gaitlab::app::tune_window::{TuneAction, TuneJob, TuneSpec, TuneState, tune_ui};
+use gaitlab::app::tools::gain_map::{self, GainMapState, JobState, MapAction, MapJob, MapSpec};
+use gaitlab::app::tools::tune::{TuneAction, TuneJob, TuneSpec, TuneState, tune_ui};
 use gaitlab::sim::Config;
 use gaitlab::sweep::{self, Status};
 use gaitlab::tune::Tuning;

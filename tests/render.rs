@@ -305,7 +305,7 @@ fn a_gif_clip_has_its_frames_and_is_deterministic() {
 /// asked for (the overlays that are on); Cancel stops it and writes nothing.
 #[test]
 fn the_apps_animation_export_writes_the_clip_and_can_be_cancelled() {
-    use gaitlab::app::animation::{AnimationForm, AnimationJob};
+    use gaitlab::app::windows::animation::{AnimationForm, AnimationJob};
     use gaitlab::render::Overlays;
     let config = Config::preset("case2-smc").unwrap();
     let overlays = Overlays {

@@ -7,7 +7,7 @@ use common::wait_until;
 
 use std::time::{Duration, Instant};
 
-use gaitlab::app::sim_thread::{SimCommand, SimHandle, Speed};
+use gaitlab::app::sim_link::thread::{SimCommand, SimHandle, Speed};
 use gaitlab::sim::Config;
 
 /// At 1× the simulated time tracks the wall clock, and dropping the handle stops and

@@ -41,6 +41,8 @@ def edges(mods, parents):
     ident = r"[A-Za-z_][A-Za-z0-9_]*"
     for m, text in mods.items():
         parent = "::".join(m.split("::")[:-1])
+        # a visibility (`pub(in crate::app)`) says who may see an item, not what is used
+        text = re.sub(r"\bpub\(in [^)]*\)", "pub", text)
 
         def add(path, base):
             parts = path.split("::")

@@ -4,6 +4,9 @@
 
 use crate::render::ViewControl;
 
+/// Lane spacing when the compared bipeds are drawn in lanes, m.
+pub const LANE_M: f64 = 2.1;
+
 /// The window's layout from one frame to the next.
 pub(super) struct Layout {
     /// The viewport's camera.

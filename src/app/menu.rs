@@ -1,14 +1,15 @@
 //! The menu bar (File, Paper, View, Tools, Help) and the report it can generate on a background
 //! thread, with its progress window.
 
-use crate::app::sim_messages::{Comparison, OwnGait};
+use crate::app::sim_link::messages::{Comparison, OwnGait};
 use std::path::PathBuf;
 
 use crate::sim::{Config, ControllerKind};
 
-use super::save_paths::FileAction;
-use super::window::AppWindow;
-use super::{GaitlabApp, apply_theme};
+use crate::app::GaitlabApp;
+use crate::app::files::save_paths::FileAction;
+use crate::app::style::apply_theme;
+use crate::app::windows::window::AppWindow;
 
 impl GaitlabApp {
     /// Starts `gaitlab reproduce` into `out` on a background thread.
@@ -30,8 +31,10 @@ impl GaitlabApp {
                         .close_behavior(egui::PopupCloseBehavior::CloseOnClickOutside),
                 )
                 .ui(ui, |ui| self.view_menu(ui));
-            ui.menu_button("Tools", |ui| self.tools_menu(ui));
-            ui.menu_button("Help", |ui| self.help_menu(ui));
+            ui.menu_button("Tools", |ui| {
+                tools_menu(ui, &mut self.windows, &self.link.config)
+            });
+            ui.menu_button("Help", |ui| help_menu(ui, &mut self.windows));
         });
     }
 
@@ -137,7 +140,9 @@ impl GaitlabApp {
             c.plant.payload_height_m = 0.3;
             c.simulation.steps = 20;
             self.load_config(c.clone(), "CTC vs SMC vs Adaptive with a 20 kg pack");
-            self.set_comparisons(Comparison::laws(super::controls::three_laws(&c.controller)));
+            self.set_comparisons(Comparison::laws(crate::app::panels::controls::three_laws(
+                &c.controller,
+            )));
             self.settings.third_plot = 4;
         }
         if ui
@@ -199,7 +204,7 @@ impl GaitlabApp {
             &mut ov.ground_reaction,
             "Ground reaction and centre of pressure",
         )
-        .on_hover_text(FEASIBILITY_HELP);
+        .on_hover_text(crate::app::plots::controls::FEASIBILITY_HELP);
         ui.checkbox(&mut ov.joint_angles, "Joint angles (arcs with values)")
             .on_hover_text(
                 "Each q_i as an arc at its joint, from its reference direction to the link, \
@@ -225,7 +230,7 @@ impl GaitlabApp {
             let r = ui
                 .add(
                     egui::DragValue::new(&mut self.settings.ui_scale)
-                        .range(super::panels::UI_SCALE_RANGE)
+                        .range(crate::app::panels::UI_SCALE_RANGE)
                         .speed(0.005)
                         .fixed_decimals(2),
                 )
@@ -251,12 +256,6 @@ impl GaitlabApp {
         }
     }
 }
-
-/// What the ground-reaction overlay shows, in two sentences.
-pub const FEASIBILITY_HELP: &str = "The arrow is the force the ground must exert on the stance foot (F = M a_com − M g): \
-a real foot can only push, and only within friction (|F_x| ≤ μ F_y), so the arrow turns red when it pulls or leans too far. \
-The dot is the centre of pressure the ankle torque needs (x_cop = −τ_ankle / F_y), and the bar is the sole: \
-outside it, red, a real foot would tip over its heel or toe (the model's foot is pinned; this says whether it needs to be).";
 
 /// The presenter's high-contrast look: black text, stronger strokes (on the light theme).
 pub fn apply_presenter(ctx: &egui::Context, on: bool) {
@@ -285,6 +284,62 @@ pub fn flat_windows(ctx: &egui::Context) {
         ctx.style_mut_of(theme, |style| {
             style.visuals.window_shadow = egui::Shadow::NONE
         });
+    }
+}
+
+/// The Help menu: the help page, the lessons, the user guide, and the shortcuts listed.
+fn help_menu(ui: &mut egui::Ui, windows: &mut crate::app::windows::Windows) {
+    if ui.button("What am I looking at?  (F1)").clicked() {
+        windows.help.set_open(true);
+    }
+    if ui.button("Lessons  (L)").clicked() {
+        windows.lessons.set_open(true);
+    }
+    if ui
+        .button("User guide")
+        .on_hover_text(
+            "The whole guide, its pages beside the biped (the book mdbook builds from docs/)",
+        )
+        .clicked()
+    {
+        windows.guide.show(None);
+    }
+    ui.separator();
+    ui.label(egui::RichText::new("Shortcuts").strong());
+    for (key, what) in crate::app::windows::help::SHORTCUTS {
+        ui.label(format!("{key}: {what}"));
+    }
+}
+
+/// The Tools menu: the gain map and auto-tune (their ranges from `config`, the
+/// configuration being edited), and the run history.
+fn tools_menu(
+    ui: &mut egui::Ui,
+    windows: &mut crate::app::windows::Windows,
+    config: &crate::sim::Config,
+) {
+    if ui
+        .button("Gain map...")
+        .on_hover_text("Sweep one or two keys over a grid and see a metric as a heat map")
+        .clicked()
+    {
+        windows.gain_map.follow_law(config);
+        windows.gain_map.open = true;
+    }
+    if ui
+        .button("Auto-tune...")
+        .on_hover_text("A particle swarm searches gains for the lowest weighted metrics")
+        .clicked()
+    {
+        windows.tune.show(config);
+    }
+    ui.separator();
+    if ui
+        .button("Run history...  (H)")
+        .on_hover_text("Every closed run: A/B overlay, parameter diff, metric deltas, restore")
+        .clicked()
+    {
+        windows.history.set_open(true);
     }
 }
 

@@ -1,113 +1,66 @@
 //! The desktop app: a control panel on the left, the GPU stick figure in the middle,
 //! live plots below, a status bar. The simulation runs on its own thread
-//! ([`sim_thread`]); the UI only reads what it publishes.
+//! ([`sim_link::thread`]); the UI only reads what it publishes.
 //!
-//! [`GaitlabApp`] is built here and lays out each frame; its state is grouped by job:
-//! `sim_link` (the simulation thread, the configuration, what was sent and read),
-//! `recording` (the recent samples, the runs), `layout` (camera, viewport, panels),
-//! `automation` (scripted run, frame benchmark, soak) and `windows` (every window,
-//! each behind the one trait of `window`, what they ask done by `window_requests`).
-//! Its other jobs live in their own modules: `state` (start options, what is
-//! remembered), `sync` (to and from the simulation thread), `view_input` (what the
-//! viewport is given), `files` (screenshots, CSV, presets; `save_paths` names the
-//! files, `paths_window` asks for them without a file dialog), `menu` (menu bar),
-//! `report_window` (the report), `controls` (left panel; `panels` draws each
-//! section), `status` (status bar), `tools` (the gain map and auto-tune windows, whose
-//! run row is `job_controls`), `timeline`, `history` (run history), `lessons`,
-//! `animation` (GIF export), `shortcuts` and `script` (scripted run, frame benchmark).
+//! [`GaitlabApp`] is built here and lays out each frame. The folders are its rooms:
+//! `sim_link` (the simulation thread, its worker and messages, the sample ring, and
+//! `sync`, what is pulled and pushed each frame), `recording` (the recent samples, the
+//! runs, the history), `viewport` (the stick figure, what it is given, its texts),
+//! `plots` (the plots panel, its series, controls, ticks and timeline), `panels` (the
+//! left panel, one file per section), `windows` (every window behind the one trait of
+//! `windows::window`, the dock, what they ask done), `tools` (the gain map and
+//! auto-tune on background jobs), `automation` (scripted run, frame benchmark, soak),
+//! `files` (screenshots, CSV, presets, where they go) and `style` (colours, fonts,
+//! numbers as text). At the top: `state` (start options, what is remembered), `layout`,
+//! `menu`, `shortcuts`, `status` and `status_message`, `error`.
 
-pub mod animation;
-mod automation;
-mod axis_ticks;
-pub mod background_job;
-pub mod bench_while;
-mod colors;
+pub mod automation;
 mod error;
-pub use error::{AppError, AppResult};
-mod comparison_table;
-mod controls;
-mod dock;
-mod files;
-mod fonts;
-pub mod gain_map;
-mod guide;
-mod guide_pages;
-mod hardware_plots;
-mod help;
-pub mod history;
-pub mod history_window;
-mod job_controls;
+pub mod files;
 pub mod layout;
-pub mod lessons;
 mod menu;
-mod metric_text;
-mod number_text;
 pub mod panels;
-pub mod paths_window;
-pub mod plot_buffer;
-pub mod plot_controls;
-mod plot_series;
-pub mod plot_values;
 pub mod plots;
-mod plots_panel;
-mod recording;
-mod report_window;
-mod run_samples;
-pub mod sample_ring;
-pub mod save_paths;
-mod script;
-pub use script::MAX_BENCH_FRAMES;
+pub mod recording;
 mod shortcuts;
-mod sim_link;
-pub mod sim_messages;
-pub mod sim_thread;
-mod sim_worker;
-pub mod soak;
+pub mod sim_link;
+mod start;
 mod state;
 mod status;
 mod status_message;
-mod sync;
-pub mod timeline;
-mod tools;
-pub mod tune_window;
-mod view_input;
+mod style;
+pub mod tools;
 pub mod viewport;
-mod viewport_room;
-mod viewport_ruler;
-mod viewport_text;
-mod window;
-mod window_requests;
-mod windows;
+pub mod windows;
+pub use automation::script::MAX_BENCH_FRAMES;
+pub use error::{AppError, AppResult};
 
-use crate::app::sim_messages::Comparison;
+use crate::app::sim_link::messages::Comparison;
 use std::time::Instant;
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 
-use crate::render::pipeline::StickRenderer;
-use crate::sim::{Config, ControllerKind};
+use crate::sim::Config;
 
 use automation::Automation;
 use files::PendingShot;
+use files::save_paths::SaveContext;
 use layout::Layout;
-use lessons::LessonsWindow;
 use panels::UiSettings;
 use plots::PlotBuffer;
 use recording::{Recording, Runs};
 use sim_link::SimLink;
-use sim_thread::{RunStatus, SimCommand, SimHandle, Speed};
+use sim_link::thread::RunStatus;
 use state::Persisted;
-use windows::Windows;
+use windows::dock::show_dock;
+use windows::lessons::LessonsWindow;
+use windows::window::{AppRequest, AppWindow, WindowContext};
+use windows::{WindowId, Windows};
 
+pub use automation::script::print_frame_stats;
 pub use files::{ShotKind, save_color_image};
-pub use script::print_frame_stats;
+pub use start::run_app;
 pub use state::{AppOptions, StartView};
-
-/// Lane spacing when the compared bipeds are drawn in lanes, m.
-pub const LANE_M: f64 = 2.1;
-
-/// Steps used when "endless" is on.
-const ENDLESS_STEPS: usize = 1_000_000;
 
 /// The gaitlab window.
 pub struct GaitlabApp {
@@ -130,7 +83,7 @@ pub struct GaitlabApp {
     automation: Automation,
     playing: bool,
     /// The timeline's cursor.
-    timeline: timeline::Timeline,
+    timeline: plots::timeline::Timeline,
     /// The windows: lessons, history, tools, export, help, paths, report.
     windows: Windows,
     /// The gait panel's measured-gait view (its overlay and what it worked out), and
@@ -155,15 +108,15 @@ impl GaitlabApp {
                 .filter(|c| c.validate().is_ok())
                 .unwrap_or_default(),
         };
-        let settings = start_settings(&options, persisted.ui, scripted);
+        let settings = start::start_settings(&options, persisted.ui, scripted);
         if settings.endless {
-            config.simulation.steps = ENDLESS_STEPS;
+            config.simulation.steps = sim_link::ENDLESS_STEPS;
         }
-        install_renderer(cc)?;
-        let (sim, comparisons) = start_sim(cc, &config, &settings, &options)?;
-        cc.egui_ctx.set_fonts(fonts::definitions());
+        start::install_renderer(cc)?;
+        let (sim, comparisons) = start::start_sim(cc, &config, &settings, &options)?;
+        cc.egui_ctx.set_fonts(style::fonts::definitions());
         cc.egui_ctx.set_zoom_factor(settings.ui_scale);
-        let soak = options.soak.clone().map(soak::Soak::new);
+        let soak = options.soak.clone().map(automation::soak::Soak::new);
         let lessons = match &options.lessons {
             Some(l) => l.clone(),
             None => crate::lessons::builtin()?,
@@ -177,7 +130,7 @@ impl GaitlabApp {
             recording: Recording::new(),
             runs: Runs {
                 history: Default::default(),
-                segment: history::Segment::new(config, 0),
+                segment: recording::history::Segment::new(config, 0),
             },
             layout: Layout::default(),
             message: startup_note
@@ -195,7 +148,7 @@ impl GaitlabApp {
                 persist: !scripted,
             },
             playing: true,
-            timeline: timeline::Timeline::new(),
+            timeline: plots::timeline::Timeline::new(),
             windows: Windows::new(
                 LessonsWindow::new(lessons, start_lesson.is_some()),
                 export_dir.join("gaitlab-history").display().to_string(),
@@ -375,138 +328,6 @@ impl GaitlabApp {
     }
 }
 
-/// The UI settings a start uses: the remembered ones (the defaults for a scripted run),
-/// with what the command line asks.
-fn start_settings(options: &AppOptions, remembered: UiSettings, scripted: bool) -> UiSettings {
-    let mut settings = if scripted {
-        UiSettings::default()
-    } else {
-        remembered
-    };
-    if options.max_speed || options.soak.is_some() {
-        settings.max_speed = true;
-    }
-    if options.soak.is_some() {
-        settings.endless = true;
-    }
-    if options.lanes {
-        settings.lanes = true;
-    }
-    for view in &options.views {
-        match view {
-            StartView::OnePlotPerJoint => settings.per_joint_plots = true,
-            StartView::Presenter if !settings.presenter => {
-                settings.presenter = true;
-                settings.presenter_switched();
-            }
-            StartView::Presenter => {}
-        }
-    }
-    settings
-}
-
-/// The stick figure's renderer, in egui-wgpu's callback resources.
-fn install_renderer(cc: &eframe::CreationContext<'_>) -> Result<()> {
-    let render_state = cc
-        .wgpu_render_state
-        .as_ref()
-        .context("gaitlab needs the wgpu renderer")?;
-    render_state
-        .renderer
-        .write()
-        .callback_resources
-        .insert(StickRenderer::new(
-            &render_state.device,
-            render_state.target_format,
-        ));
-    let info = render_state.adapter.get_info();
-    log::info!(
-        "wgpu adapter: {:?} {} ({:?})",
-        info.backend,
-        info.name,
-        info.device_type
-    );
-    Ok(())
-}
-
-/// The simulation thread on `config`, at the settings' speed, with the comparisons the
-/// command line asks (a soak compares both SMC laws unless told otherwise).
-fn start_sim(
-    cc: &eframe::CreationContext<'_>,
-    config: &Config,
-    settings: &UiSettings,
-    options: &AppOptions,
-) -> Result<(SimHandle, Vec<Comparison>)> {
-    let ctx = cc.egui_ctx.clone();
-    let sim = SimHandle::spawn(config.clone(), true, move || ctx.request_repaint())?;
-    let speed = if settings.max_speed {
-        Speed::AsFastAsPossible
-    } else {
-        Speed::Factor(settings.speed)
-    };
-    sim.send(SimCommand::SetSpeed(speed));
-    // a soak walks without stopping whatever the saved settings say
-    if settings.pause_at_step && options.soak.is_none() {
-        sim.send(SimCommand::PauseAtStepChange(true));
-    }
-    let mut compare = options.compare.clone();
-    if options.soak.is_some() && compare.is_empty() {
-        compare = vec![ControllerKind::SmcSign, ControllerKind::SmcBoundaryLayer];
-    }
-    let comparisons: Vec<Comparison> = compare
-        .iter()
-        .map(|&kind| {
-            let mut c = config.controller;
-            c.kind = kind;
-            Comparison::law(kind.label(), c)
-        })
-        .collect();
-    if !comparisons.is_empty() {
-        sim.send(SimCommand::SetComparisons(comparisons.clone()));
-    }
-    Ok((sim, comparisons))
-}
-
-fn apply_theme(ctx: &egui::Context, dark: bool) {
-    ctx.set_theme(if dark {
-        egui::Theme::Dark
-    } else {
-        egui::Theme::Light
-    });
-}
-
-/// Opens the window and runs until it closes.
-pub fn run_app(options: AppOptions) -> Result<()> {
-    let native = eframe::NativeOptions {
-        viewport: egui::ViewportBuilder::default()
-            .with_inner_size(options.window_size.unwrap_or([1280.0, 800.0]))
-            .with_min_inner_size([800.0, 500.0])
-            .with_title("gaitlab: five-link exoskeleton walking lab"),
-        renderer: eframe::Renderer::Wgpu,
-        // dithering costs a software rasterizer about 6% of a frame and buys nothing
-        // on flat UI colours
-        dithering: false,
-        ..Default::default()
-    };
-    let result = eframe::run_native(
-        "gaitlab",
-        native,
-        Box::new(move |cc| {
-            apply_theme(&cc.egui_ctx, true);
-            let app = GaitlabApp::new(cc, options)
-                .map_err(|e| -> Box<dyn std::error::Error + Send + Sync> { e.into() })?;
-            apply_theme(&cc.egui_ctx, app.settings.dark);
-            menu::apply_presenter(&cc.egui_ctx, app.settings.presenter);
-            Ok(Box::new(app))
-        }),
-    );
-    result.map_err(|e| anyhow::anyhow!("the window could not run: {e}"))?;
-    if let Some(why) = soak::SOAK_FAILURE.get() {
-        anyhow::bail!("the soak failed: {why}");
-    }
-    Ok(())
-}
-
 /// The initial sample of the paper's default case, at time `t_s`: what the app's unit
 /// tests build their samples from.
 #[cfg(test)]
@@ -518,16 +339,101 @@ pub(crate) fn test_sample(t_s: f64) -> crate::sim::Sample {
     s
 }
 
-/// The plant's first moments μⱼ with leg A and with leg B on the ground (zero where
-/// the plant does not build: the panels say why).
-fn plant_first_moments(config: &crate::sim::Config) -> [[f64; crate::sim::N]; 2] {
-    let lengths = config.model.links().map(|k| k.length_m);
-    let mut out = [[0.0; crate::sim::N]; 2];
-    for (leg, plant) in [config.plant, config.plant.relabeled()].iter().enumerate() {
-        if let Ok(p) = plant.build(&config.model) {
-            let p = crate::sim::regressor::physical_parameters(&p);
-            out[leg] = crate::sim::regressor::base_parameters(&lengths, &p).first_moment;
+impl GaitlabApp {
+    /// The dock, when a docked window is open; what its windows ask is done after.
+    /// Drawn before the plots and the viewport, it spans the window's height at the
+    /// right and the viewport keeps the rest.
+    pub(in crate::app) fn dock(&mut self, ui: &mut egui::Ui) {
+        let ctx = ui.ctx().clone();
+        let save = SaveContext::default();
+        let mut app = WindowContext {
+            area: self.layout.windows_area,
+            config: &self.link.config,
+            settings: &self.settings,
+            export_dir: &self.export_dir,
+            save: &save,
+            history: &mut self.runs.history,
+            requests: Vec::new(),
+        };
+        show_dock(ui, &mut self.windows, &mut app);
+        let requests = app.requests;
+        self.apply_requests(&ctx, requests);
+    }
+}
+
+impl GaitlabApp {
+    /// Draws every window, in order; what one asks is done before the next is drawn.
+    pub(in crate::app) fn draw_windows(&mut self, ctx: &egui::Context) {
+        for id in WindowId::ALL {
+            // only the paths window names files: the labels are read while it is open
+            let save = if id == WindowId::Paths && self.windows.paths.is_open() {
+                self.save_context()
+            } else {
+                SaveContext::default()
+            };
+            let mut app = WindowContext {
+                area: self.layout.windows_area,
+                config: &self.link.config,
+                settings: &self.settings,
+                export_dir: &self.export_dir,
+                save: &save,
+                history: &mut self.runs.history,
+                requests: Vec::new(),
+            };
+            self.windows.get_mut(id).ui(ctx, &mut app);
+            let requests = app.requests;
+            self.apply_requests(ctx, requests);
         }
     }
-    out
+
+    /// Does what the windows asked, in order.
+    pub(in crate::app) fn apply_requests(
+        &mut self,
+        ctx: &egui::Context,
+        requests: Vec<AppRequest>,
+    ) {
+        for r in requests {
+            match r {
+                AppRequest::Say(text, error) => self.say(text, error),
+                AppRequest::LoadConfig(config, what) => self.load_config(*config, &what),
+                AppRequest::SetConfig(config) => {
+                    self.link.config = *config;
+                    self.send_config_if_valid();
+                }
+                AppRequest::Play => self.set_playing(true),
+                AppRequest::ThirdPlot(k) => self.settings.third_plot = k,
+                AppRequest::Endless(on) => self.settings.endless = on,
+                AppRequest::Compare(kinds) => {
+                    let list = kinds
+                        .iter()
+                        .map(|&kind| {
+                            let mut c = self.link.config.controller;
+                            c.kind = kind;
+                            (kind.label().to_string(), c)
+                        })
+                        .collect();
+                    self.settings.open_live_table = !kinds.is_empty();
+                    self.set_comparisons(Comparison::laws(list));
+                }
+                AppRequest::CompareClocks(rates) => {
+                    let list = crate::app::panels::controls::clock_comparisons(
+                        &self.link.config.controller,
+                        &rates,
+                    );
+                    self.settings.open_live_table = !rates.is_empty();
+                    self.set_comparisons(Comparison::laws(list));
+                }
+                AppRequest::Perform(request) => self.perform(ctx, &request),
+            }
+        }
+    }
+
+    /// Loads lesson `i` (0-based): its configuration, its third plot, and walks.
+    pub(in crate::app) fn start_lesson(&mut self, ctx: &egui::Context, i: usize) {
+        let mut requests = Vec::new();
+        self.windows
+            .lessons
+            .start(i, self.settings.endless, &mut requests);
+        self.apply_requests(ctx, requests);
+    }
 }

@@ -6,9 +6,9 @@
 use egui::{Key, KeyboardShortcut, Modifiers};
 
 use super::GaitlabApp;
-use super::save_paths::FileAction;
-use super::sim_thread::SimCommand;
-use super::window::AppWindow;
+use crate::app::files::save_paths::FileAction;
+use crate::app::sim_link::thread::SimCommand;
+use crate::app::windows::window::AppWindow;
 
 impl GaitlabApp {
     pub(super) fn shortcuts(&mut self, ctx: &egui::Context) {
@@ -73,7 +73,7 @@ impl GaitlabApp {
         let by = if shift {
             step_s
         } else {
-            super::timeline::KEY_STEP_S
+            crate::app::plots::timeline::KEY_STEP_S
         };
         let request = if home {
             self.timeline.to_start(range);
@@ -86,7 +86,7 @@ impl GaitlabApp {
             self.timeline.to_end();
             None
         };
-        if let Some(super::timeline::TimelineRequest::Advance(dt)) = request
+        if let Some(crate::app::plots::timeline::TimelineRequest::Advance(dt)) = request
             && !shift
         {
             let rk4 = self

@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use crate::sim::Config;
 
-use super::panels::UiSettings;
+use crate::app::panels::UiSettings;
 
 /// The storage key of the remembered state.
 const STORAGE_KEY: &str = "gaitlab";
@@ -30,8 +30,8 @@ pub struct AppOptions {
     /// The window's inner size at start, points (default 1280 x 800).
     pub window_size: Option<[f32; 2]>,
     /// With `bench_frames`: after as many idle frames, as many again with this tool
-    /// kept running ([`super::bench_while`]).
-    pub bench_while: Option<super::bench_while::BenchTool>,
+    /// kept running ([`crate::app::automation::bench_while`]).
+    pub bench_while: Option<crate::app::automation::bench_while::BenchTool>,
     /// Simulation speed for benchmarks: as fast as possible.
     pub max_speed: bool,
     /// Start from this configuration (before `preset`).
@@ -41,7 +41,7 @@ pub struct AppOptions {
     /// Compared bipeds in lanes.
     pub lanes: bool,
     /// A soak: maximum speed, comparisons on, memory, frames and the lock measured.
-    pub soak: Option<super::soak::SoakOptions>,
+    pub soak: Option<crate::app::automation::soak::SoakOptions>,
     /// The lessons, when read from a folder (default: the built-in ones).
     pub lessons: Option<Vec<crate::lessons::Lesson>>,
     /// Open on this lesson (0-based) and start it.
@@ -115,7 +115,7 @@ impl Persisted {
         let ui = &mut self.ui;
         let mut reset = Vec::new();
         let in_range = |v: f64, lo: f64, hi: f64| v.is_finite() && (lo..=hi).contains(&v);
-        let scales = super::panels::UI_SCALE_RANGE;
+        let scales = crate::app::panels::UI_SCALE_RANGE;
         if !in_range(
             ui.ui_scale as f64,
             *scales.start() as f64,
@@ -124,7 +124,7 @@ impl Persisted {
             ui.ui_scale = defaults.ui_scale;
             reset.push("ui_scale");
         }
-        if !in_range(ui.plot_window_s, 1.0, super::plots::MAX_WINDOW_S) {
+        if !in_range(ui.plot_window_s, 1.0, crate::app::plots::MAX_WINDOW_S) {
             ui.plot_window_s = defaults.plot_window_s;
             reset.push("plot_window_s");
         }

@@ -4,7 +4,7 @@
 use egui::{Color32, RichText};
 
 use super::GaitlabApp;
-use super::sim_thread::RunStatus;
+use crate::app::sim_link::thread::RunStatus;
 
 impl GaitlabApp {
     pub(super) fn status_bar(&mut self, ui: &mut egui::Ui, fps: f64) {
@@ -20,7 +20,7 @@ impl GaitlabApp {
                 };
                 // the time shown: the cursor's while scrubbing or replaying
                 let (t, what) =
-                    super::timeline::shown_time(s.map_or(0.0, |s| s.t_s), &self.timeline);
+                    crate::app::plots::timeline::shown_time(s.map_or(0.0, |s| s.t_s), &self.timeline);
                 let t_text = if what == "live" {
                     format!("t = {t:8.3} s")
                 } else {

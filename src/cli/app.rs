@@ -222,18 +222,20 @@ pub(crate) fn app(args: AppArgs) -> Result<ExitCode> {
             .collect(),
         window_size: args.window_size,
         bench_while: args.bench_while.map(|t| match t {
-            BenchTool::GainMap => crate::app::bench_while::BenchTool::GainMap,
-            BenchTool::AutoTune => crate::app::bench_while::BenchTool::AutoTune,
+            BenchTool::GainMap => crate::app::automation::bench_while::BenchTool::GainMap,
+            BenchTool::AutoTune => crate::app::automation::bench_while::BenchTool::AutoTune,
         }),
         max_speed: args.max_speed,
-        soak: args.soak_hours.map(|hours| crate::app::soak::SoakOptions {
-            hours,
-            report: args.soak_report,
-            strict_frames: args.soak_strict_frames,
-            judge_from: args.soak_judge_from,
-            max_rss_growth_mb: args.soak_rss_limit_mb,
-            max_lock_ms: args.soak_lock_limit_ms,
-        }),
+        soak: args
+            .soak_hours
+            .map(|hours| crate::app::automation::soak::SoakOptions {
+                hours,
+                report: args.soak_report,
+                strict_frames: args.soak_strict_frames,
+                judge_from: args.soak_judge_from,
+                max_rss_growth_mb: args.soak_rss_limit_mb,
+                max_lock_ms: args.soak_lock_limit_ms,
+            }),
     })?;
     Ok(ExitCode::SUCCESS)
 }

@@ -7,7 +7,7 @@ use super::*;
 /// the lesson on the page, whose configuration is its preset with its changes.
 #[test]
 fn the_lesson_page_turns_and_starts_the_lesson_shown() {
-    use gaitlab::app::lessons::{LessonAction, lesson_ui};
+    use gaitlab::app::windows::lessons::{LessonAction, lesson_ui};
     let all = gaitlab::lessons::builtin().unwrap();
     let n = all.len();
     let mut harness = Harness::new_ui_state(
@@ -68,7 +68,7 @@ fn the_lesson_page_turns_and_starts_the_lesson_shown() {
 /// tests/lessons.rs).
 #[test]
 fn the_lesson_folder_row_opens_a_teachers_folder() {
-    use gaitlab::app::lessons::{LessonAction, lesson_folder_ui};
+    use gaitlab::app::windows::lessons::{LessonAction, lesson_folder_ui};
     let mut harness = Harness::new_ui_state(
         |ui, state: &mut (String, Vec<LessonAction>)| {
             if let Some(a) = lesson_folder_ui(ui, &mut state.0) {

@@ -15,7 +15,7 @@ use egui_kittest::kittest::Queryable;
 
 use gaitlab::app::panels::{self, check_edit};
 use gaitlab::app::plots::PlotBuffer;
-use gaitlab::app::sim_thread::{Comparison, RunStatus, SimCommand, SimHandle, Speed};
+use gaitlab::app::sim_link::thread::{Comparison, RunStatus, SimCommand, SimHandle, Speed};
 use gaitlab::sim::{self, Config, ControllerKind};
 
 mod gait_panel;

@@ -4,15 +4,15 @@ use super::*;
 
 /// The paths window's form with what it accepted.
 type FormState = (
-    gaitlab::app::paths_window::PathsForm,
-    gaitlab::app::save_paths::SaveContext,
-    Vec<gaitlab::app::paths_window::PathRequest>,
+    gaitlab::app::windows::paths::PathsForm,
+    gaitlab::app::files::save_paths::SaveContext,
+    Vec<gaitlab::app::windows::paths::PathRequest>,
 );
 
 fn paths_form_harness(state: FormState) -> Harness<'static, FormState> {
     Harness::new_ui_state(
         |ui, (form, ctx, accepted): &mut FormState| {
-            if let Some(r) = gaitlab::app::paths_window::paths_form_ui(ui, form, ctx) {
+            if let Some(r) = gaitlab::app::windows::paths::paths_form_ui(ui, form, ctx) {
                 accepted.push(r);
             }
         },
@@ -25,8 +25,8 @@ fn paths_form_harness(state: FormState) -> Harness<'static, FormState> {
 /// folder is refused in words.
 #[test]
 fn the_paths_window_takes_a_file_path_and_asks_before_overwriting() {
-    use gaitlab::app::paths_window::{PathRequest, PathsForm};
-    use gaitlab::app::save_paths::{FileAction, SaveContext};
+    use gaitlab::app::files::save_paths::{FileAction, SaveContext};
+    use gaitlab::app::windows::paths::{PathRequest, PathsForm};
     let dir = tempfile::tempdir().unwrap();
     let ctx = SaveContext {
         main_label: "CTC".into(),
@@ -118,8 +118,8 @@ fn the_paths_window_takes_a_file_path_and_asks_before_overwriting() {
 /// any of them.
 #[test]
 fn compare_mode_exports_one_csv_per_run() {
-    use gaitlab::app::paths_window::PathsForm;
-    use gaitlab::app::save_paths::{self, FileAction, SaveContext};
+    use gaitlab::app::files::save_paths::{self, FileAction, SaveContext};
+    use gaitlab::app::windows::paths::PathsForm;
     let mut config = Config::default();
     config.simulation.steps = 1;
     let handle = SimHandle::spawn(config.clone(), false, || {}).unwrap();

@@ -359,7 +359,7 @@ fn cases() -> impl Iterator<Item = (f32, bool, usize)> {
 #[test]
 fn every_plot_reads_three_ticks_at_every_size_and_scale() {
     use gaitlab::app::layout::{controls_width, plots_height};
-    use gaitlab::app::timeline::{Timeline, timeline_ui};
+    use gaitlab::app::plots::timeline::{Timeline, timeline_ui};
     let mut config = Config::preset("case1").unwrap();
     config.simulation.steps = 3;
     let out = sim::run(&config).unwrap();

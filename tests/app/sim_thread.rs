@@ -307,7 +307,7 @@ fn a_compared_run_walks_its_own_gait() {
     handle.send(SimCommand::SetComparisons(vec![Comparison {
         label: "the paper's gait".into(),
         controller: person.controller,
-        gait: Some(gaitlab::app::sim_thread::OwnGait::of(&paper)),
+        gait: Some(gaitlab::app::sim_link::thread::OwnGait::of(&paper)),
     }]));
     wait_until("the comparison track", Duration::from_secs(5), || {
         handle.read_since(u64::MAX).0.tracks.len() == 1

@@ -7,7 +7,7 @@ use super::*;
 /// asks to go back to the running simulation.
 #[test]
 fn the_timeline_row_scrubs_replays_and_goes_live() {
-    use gaitlab::app::timeline::{Timeline, TimelineRequest, timeline_ui};
+    use gaitlab::app::plots::timeline::{Timeline, TimelineRequest, timeline_ui};
     let mut harness = Harness::new_ui_state(
         |ui, state: &mut (Timeline, bool, Option<TimelineRequest>)| {
             let (t, playing, req) = state;
@@ -49,7 +49,7 @@ fn the_timeline_row_scrubs_replays_and_goes_live() {
     harness.run();
     assert_eq!(live_at(&harness), replaying, "Live stays where it was");
     // the time shown is the cursor's, and says so
-    use gaitlab::app::timeline::shown_time;
+    use gaitlab::app::plots::timeline::shown_time;
     assert_eq!(shown_time(70.0, &harness.state().0), (25.5, "scrubbed"));
     harness.state_mut().0.replay = true;
     assert_eq!(shown_time(70.0, &harness.state().0), (25.5, "replay"));
@@ -65,8 +65,8 @@ fn the_timeline_row_scrubs_replays_and_goes_live() {
 /// parameter diff and metric deltas, and Restore / Re-run name the entry.
 #[test]
 fn the_history_holds_two_runs_against_each_other() {
-    use gaitlab::app::history::{History, Segment};
-    use gaitlab::app::history_window::{HistoryAction, HistoryView, history_ui};
+    use gaitlab::app::recording::history::{History, Segment};
+    use gaitlab::app::windows::history::{HistoryAction, HistoryView, history_ui};
     let mut history = History::default();
     for phi in [1.0, 3.0] {
         let mut c = Config::preset("case2-smc").unwrap();

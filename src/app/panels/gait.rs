@@ -81,7 +81,7 @@ pub fn gait_ui(
         if ui
             .button(format!(
                 "Set x_hip = {} m",
-                crate::app::number_text::compact(d.hip_half_travel_m, 6)
+                crate::app::style::number_text::compact(d.hip_half_travel_m, 6)
             ))
             .on_hover_text(format!("gait.hip_half_travel_m = {}", d.hip_half_travel_m))
             .clicked()
@@ -184,8 +184,8 @@ fn shown_error(error: Option<&str>, periodic: bool, gait: &GaitParams) -> Option
         Some(why) if periodic => Some(format!(
             "L_SL (gait.step_length_m) = {} m: the periodic lock sets x_hip = L_SL/4 = {} m, \
              and x_hip {why}",
-            crate::app::number_text::compact(gait.step_length_m, 6),
-            crate::app::number_text::compact(gait.hip_half_travel_m, 6),
+            crate::app::style::number_text::compact(gait.step_length_m, 6),
+            crate::app::style::number_text::compact(gait.hip_half_travel_m, 6),
         )),
         _ => Some(e.to_string()),
     }

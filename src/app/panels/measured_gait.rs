@@ -213,7 +213,7 @@ fn curves_plot(ui: &mut Ui, w: &Worked, overlay: bool, leg_a_pct: Option<f64>) {
         }
     });
     let table = w.key.0.table.as_ref();
-    crate::app::plot_series::labelled_plot(
+    crate::app::plots::series::labelled_plot(
         "measured gait curves",
         "cycle of leg A [%]",
         "angle [°]",

@@ -4,6 +4,8 @@
 //! (`widgets`), the check before a configuration is sent (`check`) and the UI's own
 //! settings (`settings`).
 
+pub(super) mod controls;
+
 mod check;
 mod controller;
 mod disturbance;
