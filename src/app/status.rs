@@ -36,8 +36,14 @@ impl GaitlabApp {
                     l.applied.simulation.integrator.label(),
                     l.applied.controller.label(),
                 ));
-                if let Some(note) = &l.pending_note {
-                    ui.label(RichText::new(note).color(Color32::from_rgb(230, 180, 60)));
+                // what waits in amber, what the simulation refused in red
+                for change in &l.pending {
+                    let color = if change.is_refusal() {
+                        Color32::from_rgb(235, 80, 80)
+                    } else {
+                        Color32::from_rgb(230, 180, 60)
+                    };
+                    ui.label(RichText::new(change.to_string()).color(color));
                 }
             }
             if let Some(m) = &self.message

@@ -1,6 +1,7 @@
 //! The background simulation thread: gains, steps, divergence, lock-step comparison, pauses.
 
 use super::*;
+use gaitlab::app::sim_link::thread::{PendingChange, Shared, pending_text};
 
 #[test]
 fn sim_thread_applies_gains_at_once_steps_and_pauses_on_divergence() {
@@ -27,8 +28,8 @@ fn sim_thread_applies_gains_at_once_steps_and_pauses_on_divergence() {
         handle
             .read_since(u64::MAX)
             .0
-            .pending_note
-            .is_some_and(|n| n.contains("next step"))
+            .pending
+            .contains(&PendingChange::NextStep)
     });
     // ... and the next step walks it: the desired swing foot peaks at the old H_F in
     // the step under way and at the new one in the next
@@ -44,7 +45,7 @@ fn sim_thread_applies_gains_at_once_steps_and_pauses_on_divergence() {
     handle.send(SimCommand::Play(false));
     let (shared, samples) = handle.read_since(0);
     assert_eq!(shared.applied.gait.max_clearance_m, 0.08);
-    assert!(shared.pending_note.is_none(), "{:?}", shared.pending_note);
+    assert!(shared.pending.is_empty(), "{:?}", shared.pending);
     let peak = |step: usize| {
         let heights: Vec<f64> = samples
             .iter()
@@ -226,8 +227,8 @@ fn a_hardware_change_restarts_the_run_on_its_clock() {
         handle
             .read_since(u64::MAX)
             .0
-            .pending_note
-            .is_some_and(|n| n.contains("restarted"))
+            .pending
+            .contains(&PendingChange::HardwareRestarted)
     });
     let mut continuous = sampled.controller;
     continuous.rate_hz = 0.0;
@@ -342,4 +343,82 @@ fn a_compared_run_walks_its_own_gait() {
         recorded[n - 1].q,
         "two gaits, two bipeds"
     );
+}
+
+/// Each part of a configuration the simulation refuses comes back as a refusal that
+/// names the part and says why, and the run keeps the old value of that part (issue
+/// 35.3: before, `let _ =` dropped them); a compared run that cannot be built is said,
+/// not left out in silence.
+#[test]
+fn every_refused_change_comes_back_as_a_refusal_and_the_run_keeps_the_old_value() {
+    let config = Config::default();
+    let handle = SimHandle::spawn(config.clone(), false, || {}).unwrap();
+    let refusal_of = |part: &str| {
+        let part = part.to_string();
+        move |shared: &Shared| {
+            shared.pending.iter().find_map(|p| match p {
+                PendingChange::Refused { part: q, why } if *q == part => Some(why.clone()),
+                _ => None,
+            })
+        }
+    };
+    type Edit = fn(&mut Config);
+    let cases: [(&str, Edit, &str); 6] = [
+        ("controller", |c| c.controller.kp[1] = -1.0, "kp[1]"),
+        (
+            "disturbance",
+            |c| c.disturbance.amplitude_nm = -4.0,
+            "amplitude",
+        ),
+        (
+            "actuators",
+            |c| c.actuators.torque_limit_nm[2] = -1.0,
+            "torque_limit",
+        ),
+        ("run limits", |c| c.simulation.steps = 0, "steps"),
+        ("model/gait", |c| c.model.shank.mass_kg = -2.0, "mass"),
+        ("hardware", |c| c.actuators.bandwidth_hz = -5.0, "bandwidth"),
+    ];
+    for (part, edit, names) in cases {
+        let mut bad = config.clone();
+        edit(&mut bad);
+        handle.send(SimCommand::SetConfig(Box::new(bad.clone())));
+        let find = refusal_of(part);
+        wait_until(part, Duration::from_secs(5), || {
+            find(&handle.read_since(u64::MAX).0).is_some()
+        });
+        let shared = handle.read_since(u64::MAX).0;
+        let why = find(&shared).unwrap();
+        assert!(why.contains(names), "{part}: {why}");
+        let text = pending_text(&shared.pending).unwrap();
+        assert!(text.contains(&format!("{part} not applied: ")), "{text}");
+        assert_eq!(shared.requested, bad, "{part}: what was asked is kept");
+        assert_eq!(shared.applied.controller, config.controller, "{part}");
+        assert_eq!(shared.applied.disturbance, config.disturbance, "{part}");
+        // the same edit sent again is refused again (the old value still runs)
+        assert_eq!(
+            shared.pending.iter().filter(|p| p.is_refusal()).count(),
+            1,
+            "{part}"
+        );
+    }
+    // a good configuration clears them
+    handle.send(SimCommand::SetConfig(Box::new(config.clone())));
+    wait_until("no refusal", Duration::from_secs(5), || {
+        handle.read_since(u64::MAX).0.pending.is_empty()
+    });
+    // a compared run whose law cannot be built is said with its name
+    let mut bad_law = config.controller;
+    bad_law.lambda[0] = -3.0;
+    handle.send(SimCommand::SetComparisons(vec![
+        Comparison::law("good", config.controller),
+        Comparison::law("broken", bad_law),
+    ]));
+    let find = refusal_of("compared run broken");
+    wait_until("the broken run said", Duration::from_secs(5), || {
+        find(&handle.read_since(u64::MAX).0).is_some()
+    });
+    let shared = handle.read_since(u64::MAX).0;
+    assert_eq!(shared.tracks.len(), 1, "the good one runs");
+    assert_eq!(shared.tracks[0].label, "good");
 }

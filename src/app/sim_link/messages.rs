@@ -151,8 +151,9 @@ pub struct Shared {
     pub applied: Config,
     /// The last configuration the thread accepted (some parts wait for a step or reset).
     pub requested: Config,
-    /// A note about changes waiting for the next step or reset.
-    pub pending_note: Option<String>,
+    /// What the last configuration sent left waiting (for the next step, for a reset)
+    /// or refused: the status bar says each.
+    pub pending: Vec<PendingChange>,
     /// Resets so far (the UI clears its buffers when this changes).
     pub generation: u64,
     /// RK4 step in use, s.
@@ -161,6 +162,65 @@ pub struct Shared {
     pub running: MetricsAccumulator,
     /// Comparison runs (their `recorded` is left empty in [`SimHandle::read_since`]).
     pub tracks: Vec<Track>,
+}
+
+/// What a configuration sent to the simulation thread left waiting, or what it refused
+/// (a change the simulation refuses is kept out of the run and said, never dropped).
+#[derive(Clone, Debug, PartialEq)]
+pub enum PendingChange {
+    /// The model, gait or plant change waits for the next step (eq. 13's relabeling).
+    NextStep,
+    /// The time step, the integrator or the initial state wait for a reset.
+    OnReset,
+    /// The hardware (rate, delay, sensors, lag) changed: the run restarted on it.
+    HardwareRestarted,
+    /// The simulation refused this part (`part`: "controller", "disturbance", a
+    /// compared run's name and part, ...) for this reason; the run goes on without it.
+    Refused {
+        /// What was refused.
+        part: String,
+        /// Why, as the core's validated constructor says it.
+        why: String,
+    },
+}
+
+impl PendingChange {
+    /// A refusal of `part` for `why`.
+    pub fn refused(part: impl Into<String>, why: impl std::fmt::Display) -> Self {
+        Self::Refused {
+            part: part.into(),
+            why: why.to_string(),
+        }
+    }
+
+    /// Whether the simulation refused it.
+    pub fn is_refusal(&self) -> bool {
+        matches!(self, Self::Refused { .. })
+    }
+}
+
+impl std::fmt::Display for PendingChange {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::NextStep => f.write_str("model/gait changes apply from the next step"),
+            Self::OnReset => f.write_str("dt, the integrator and the initial state apply on reset"),
+            Self::HardwareRestarted => f.write_str(
+                "the hardware (rate, delay, sensors, lag) applies from the start: the run restarted",
+            ),
+            Self::Refused { part, why } => write!(f, "{part} not applied: {why}"),
+        }
+    }
+}
+
+/// The status bar's line for `pending`, in order, `; ` between; `None` when empty.
+pub fn pending_text(pending: &[PendingChange]) -> Option<String> {
+    (!pending.is_empty()).then(|| {
+        pending
+            .iter()
+            .map(ToString::to_string)
+            .collect::<Vec<_>>()
+            .join("; ")
+    })
 }
 
 /// What [`SimHandle::read_all`] returns.
@@ -185,7 +245,7 @@ pub(in crate::app) fn snapshot(guard: &Shared, seq: u64) -> (Shared, Pending) {
         real_time_factor: guard.real_time_factor,
         applied: guard.applied.clone(),
         requested: guard.requested.clone(),
-        pending_note: guard.pending_note.clone(),
+        pending: guard.pending.clone(),
         generation: guard.generation,
         dt_s: guard.dt_s,
         running: guard.running.clone(),

@@ -14,8 +14,8 @@ use crate::sim::{MetricsAccumulator, Sample};
 
 use crate::app::sim_link::messages::snapshot;
 pub use crate::app::sim_link::messages::{
-    Comparison, FrameRead, MAX_COMPARE_RECORDED, MAX_RECORDED, OwnGait, RunStatus, Shared,
-    SimCommand, Speed, Track,
+    Comparison, FrameRead, MAX_COMPARE_RECORDED, MAX_RECORDED, OwnGait, PendingChange, RunStatus,
+    Shared, SimCommand, Speed, Track, pending_text,
 };
 use crate::app::sim_link::worker::Worker;
 
@@ -52,7 +52,7 @@ impl SimHandle {
             real_time_factor: 0.0,
             applied: config.clone(),
             requested: config.clone(),
-            pending_note: None,
+            pending: Vec::new(),
             generation: 0,
             dt_s: sim.dt_s(),
             running: MetricsAccumulator::live(),

@@ -11,7 +11,8 @@ use arc_swap::ArcSwap;
 use crate::sim::{Config, ControllerParams, MetricsAccumulator, Sample, Simulation};
 
 use crate::app::sim_link::messages::{
-    MAX_COMPARE_RECORDED, MAX_RECORDED, OwnGait, RunStatus, Shared, SimCommand, Speed, Track,
+    Comparison, MAX_COMPARE_RECORDED, MAX_RECORDED, OwnGait, PendingChange, RunStatus, Shared,
+    SimCommand, Speed, Track,
 };
 use crate::app::sim_link::sample_ring::{HandoffStats, MAX_CHUNK, SampleRing, publish_timed};
 
@@ -184,63 +185,90 @@ impl Worker {
                 self.sync = None;
             }
             SimCommand::SetComparisons(list) => {
-                self.comparisons = list
-                    .into_iter()
-                    .filter_map(|run| {
-                        let c = comparison_config(&self.config, run.controller, run.gait.as_ref());
-                        Simulation::from_config(&c).ok().map(|sim| CompareRun {
-                            label: run.label,
-                            controller: run.controller,
-                            gait: run.gait,
-                            sim,
-                            outbox: Vec::new(),
-                            failed: None,
-                            running: MetricsAccumulator::live(),
-                        })
-                    })
-                    .collect();
-                self.reset();
+                self.set_comparisons(list);
             }
         }
     }
 
-    fn apply_config(&mut self, new: Config) {
+    /// Runs `list` beside the main run from a reset; a run that cannot be built is
+    /// said in the status bar (its name and why), not silently left out.
+    fn set_comparisons(&mut self, list: Vec<Comparison>) {
+        let mut refused = Vec::new();
+        self.comparisons = list
+            .into_iter()
+            .filter_map(|run| {
+                let c = comparison_config(&self.config, run.controller, run.gait.as_ref());
+                match Simulation::from_config(&c) {
+                    Ok(sim) => Some(CompareRun {
+                        label: run.label,
+                        controller: run.controller,
+                        gait: run.gait,
+                        sim,
+                        outbox: Vec::new(),
+                        failed: None,
+                        running: MetricsAccumulator::live(),
+                    }),
+                    Err(e) => {
+                        refused.push(PendingChange::refused(
+                            format!("compared run {}", run.label),
+                            e,
+                        ));
+                        None
+                    }
+                }
+            })
+            .collect();
+        self.reset();
+        self.shared.pending.extend(refused);
+    }
+
+    fn apply_config(&mut self, requested: Config) {
         // the controller's clock, its sensors and the actuators' lag are set when a
         // run starts: a change restarts the run (and its comparisons)
-        if hardware_changed(&new, &self.config) {
-            self.config = new;
+        if hardware_changed(&requested, &self.config) {
+            // refused before the restart: the run goes on as it was
+            if let Err(e) = Simulation::from_config(&requested) {
+                self.set_pending(&requested, vec![PendingChange::refused("hardware", e)]);
+                return;
+            }
+            self.config = requested.clone();
             self.reset();
-            self.set_note(vec![
-                "the hardware (rate, delay, sensors, lag) applies from the start: the run restarted",
-            ]);
+            self.set_pending(&requested, vec![PendingChange::HardwareRestarted]);
             return;
         }
+        // what the simulation accepts of `requested`: a refused part keeps its old value
+        let mut new = requested.clone();
+        let mut pending = Vec::new();
         // controller and disturbance: at once
-        let _ = self.sim.set_controller(new.controller);
-        let mut notes = Vec::new();
+        if let Err(e) = self.sim.set_controller(new.controller) {
+            pending.push(PendingChange::refused("controller", e));
+            new.controller = self.config.controller;
+        }
+        pending.extend(apply_shared_params(&mut self.sim, &mut new, &self.config));
         for c in &mut self.comparisons {
             // a comparison keeps its own controller and shares everything else
-            let (new, old) = (
+            let (mut shared, old) = (
                 comparison_config(&new, c.controller, c.gait.as_ref()),
                 comparison_config(&self.config, c.controller, c.gait.as_ref()),
             );
-            let _ = apply_shared_params(&mut c.sim, &new, &old);
-        }
-        if let Some(scheduled) = apply_shared_params(&mut self.sim, &new, &self.config) {
-            match scheduled {
-                Ok(()) => notes.push("model/gait changes apply from the next step"),
-                Err(_) => notes.push("model/gait invalid: not applied"),
-            }
+            let changes = apply_shared_params(&mut c.sim, &mut shared, &old);
+            pending.extend(changes.into_iter().filter_map(|change| match change {
+                PendingChange::Refused { part, why } => Some(PendingChange::Refused {
+                    part: format!("{} ({part})", c.label),
+                    why,
+                }),
+                _ => None,
+            }));
         }
         if new.simulation.dt_s != self.config.simulation.dt_s
             || new.simulation.integrator != self.config.simulation.integrator
             || new.simulation.initial_q_deg != self.config.simulation.initial_q_deg
             || new.simulation.initial_q_dot_radps != self.config.simulation.initial_q_dot_radps
         {
-            notes.push("dt, the integrator and the initial state apply on reset");
+            pending.push(PendingChange::OnReset);
         }
         self.config = new;
-        self.set_note(notes);
+        self.set_pending(&requested, pending);
         if matches!(self.status, RunStatus::Finished) && !self.sim.finished() {
             self.status = if self.playing {
                 RunStatus::Playing
@@ -250,16 +278,14 @@ impl Worker {
         }
     }
 
-    fn set_note(&mut self, notes: Vec<&str>) {
+    /// Publishes what was asked (`requested`), what runs now, and what waits or was
+    /// refused.
+    fn set_pending(&mut self, requested: &Config, pending: Vec<PendingChange>) {
         let guard = &mut self.shared;
-        guard.requested = self.config.clone();
+        guard.requested = requested.clone();
         guard.applied.controller = self.config.controller;
         guard.applied.disturbance = self.config.disturbance;
-        guard.pending_note = if notes.is_empty() {
-            None
-        } else {
-            Some(notes.join("; "))
-        };
+        guard.pending = pending;
     }
 
     fn reset(&mut self) {
@@ -269,11 +295,13 @@ impl Worker {
                 let config = self.config.clone();
                 for c in &mut self.comparisons {
                     let cc = comparison_config(&config, c.controller, c.gait.as_ref());
-                    if let Ok(s) = Simulation::from_config(&cc) {
-                        c.sim = s;
-                    }
                     c.outbox.clear();
                     c.failed = None;
+                    match Simulation::from_config(&cc) {
+                        Ok(s) => c.sim = s,
+                        // said in its row and the legend, not dropped
+                        Err(e) => c.failed = Some(format!("cannot start: {e}")),
+                    }
                 }
                 self.generation += 1;
                 self.outbox.clear();
@@ -312,7 +340,7 @@ impl Worker {
                 guard.first_seq = 0;
                 guard.latest = Some(first);
                 guard.generation = self.generation;
-                guard.pending_note = None;
+                guard.pending.clear();
                 guard.applied = self.config.clone();
                 guard.dt_s = self.sim.dt_s();
                 guard.running = self.running.clone();
@@ -455,13 +483,8 @@ impl Worker {
                 guard.status = self.status.clone();
             }
             guard.real_time_factor = rtf;
-            if !self.sim.has_pending_change()
-                && guard
-                    .pending_note
-                    .as_deref()
-                    .is_some_and(|n| n.starts_with("model/gait changes"))
-            {
-                guard.pending_note = None;
+            if !self.sim.has_pending_change() && guard.pending.contains(&PendingChange::NextStep) {
+                guard.pending.retain(|p| *p != PendingChange::NextStep);
                 guard.applied = self.config.clone();
             }
             guard.dt_s = self.sim.dt_s();
@@ -510,24 +533,41 @@ fn hardware_changed(new: &Config, old: &Config) -> bool {
 }
 
 /// Applies to `sim` what every run of a comparison shares: disturbance, actuators,
-/// run length at once; model, plant and gait from the next step. Returns the
-/// scheduling result when the model, gait or plant changed.
-fn apply_shared_params(
-    sim: &mut Simulation,
-    new: &Config,
-    old: &Config,
-) -> Option<Result<(), crate::sim::ParamError>> {
-    // the UI validated `new` before sending it: these cannot fail
-    let _ = sim.set_disturbance(new.disturbance);
-    let _ = sim.set_actuators(new.actuators);
-    let _ = sim.set_run_limits(new.simulation.steps, new.simulation.max_joint_speed_radps);
-    if new.model == old.model && new.gait == old.gait && new.plant == old.plant {
-        return None;
+/// run length at once; model, plant and gait from the next step. Returns what waits
+/// for the next step and what the simulation refused; a refused part of `new` is set
+/// back to `old`'s, so that `new` is what runs.
+fn apply_shared_params(sim: &mut Simulation, new: &mut Config, old: &Config) -> Vec<PendingChange> {
+    let mut out = Vec::new();
+    if let Err(e) = sim.set_disturbance(new.disturbance) {
+        out.push(PendingChange::refused("disturbance", e));
+        new.disturbance = old.disturbance;
     }
-    Some(
-        new.model
-            .build()
-            .and_then(|m| new.gait.build(&m))
-            .and_then(|g| sim.schedule_next_step(new.model, new.plant, g)),
-    )
+    if let Err(e) = sim.set_actuators(new.actuators) {
+        out.push(PendingChange::refused("actuators", e));
+        new.actuators = old.actuators;
+    }
+    let limits = (new.simulation.steps, new.simulation.max_joint_speed_radps);
+    if let Err(e) = sim.set_run_limits(limits.0, limits.1) {
+        out.push(PendingChange::refused("run limits", e));
+        new.simulation.steps = old.simulation.steps;
+        new.simulation.max_joint_speed_radps = old.simulation.max_joint_speed_radps;
+    }
+    if new.model == old.model && new.gait == old.gait && new.plant == old.plant {
+        return out;
+    }
+    let scheduled = new
+        .model
+        .build()
+        .and_then(|m| new.gait.build(&m))
+        .and_then(|g| sim.schedule_next_step(new.model, new.plant, g));
+    match scheduled {
+        Ok(()) => out.push(PendingChange::NextStep),
+        Err(e) => {
+            out.push(PendingChange::refused("model/gait", e));
+            new.model = old.model;
+            new.gait = old.gait.clone();
+            new.plant = old.plant;
+        }
+    }
+    out
 }
