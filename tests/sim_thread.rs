@@ -44,7 +44,7 @@ fn sim_thread_keeps_real_time_and_stops_cleanly() {
     let mut harness = egui_kittest::Harness::new_ui_state(
         move |ui, settings: &mut gaitlab::app::panels::UiSettings| {
             let b = buffer.lock().unwrap();
-            gaitlab::app::plots::plots_ui(ui, &b, None, &[], settings);
+            gaitlab::app::plots::plots_ui(ui, &b, None, &[], settings, &Default::default());
         },
         gaitlab::app::panels::UiSettings::default(),
     );

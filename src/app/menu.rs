@@ -2,6 +2,7 @@
 //! thread, with its progress window.
 
 use crate::app::sim_link::messages::{Comparison, OwnGait};
+use crate::app::status_message::MessageKind;
 use std::path::PathBuf;
 
 use crate::sim::{Config, ControllerKind};
@@ -15,7 +16,7 @@ impl GaitlabApp {
     /// Starts `gaitlab reproduce` into `out` on a background thread.
     pub fn start_report(&mut self, ctx: &egui::Context, out: PathBuf) {
         if let Err(e) = self.windows.report.start(ctx, out) {
-            self.say(e.to_string(), true);
+            self.say(e.to_string(), MessageKind::Error);
         }
     }
 
@@ -96,7 +97,7 @@ impl GaitlabApp {
             if ui.button(label).clicked() {
                 match Config::preset(name) {
                     Ok(c) => self.load_config(c, label),
-                    Err(e) => self.say(e.to_string(), true),
+                    Err(e) => self.say(e.to_string(), MessageKind::Error),
                 }
             }
         }
@@ -186,10 +187,10 @@ impl GaitlabApp {
                 );
                 self.settings.lanes = true;
                 self.set_comparisons(vec![paper]);
-                self.gait_view.0.overlay_paper = true;
-                self.gait_view.1 = true;
+                self.gait_panel.view.overlay_paper = true;
+                self.gait_panel.open_next_frame = true;
             }
-            Err(e) => self.say(e, true),
+            Err(e) => self.say(e, MessageKind::Error),
         }
     }
 

@@ -38,6 +38,8 @@ pub use error::{AppError, AppResult};
 use crate::app::sim_link::messages::Comparison;
 use std::time::Instant;
 
+use status_message::MessageKind;
+
 use anyhow::Result;
 
 use crate::sim::Config;
@@ -86,9 +88,18 @@ pub struct GaitlabApp {
     timeline: plots::timeline::Timeline,
     /// The windows: lessons, history, tools, export, help, paths, report.
     windows: Windows,
-    /// The gait panel's measured-gait view (its overlay and what it worked out), and
-    /// whether to open the panel on the next frame.
-    gait_view: (panels::GaitView, bool),
+    /// The gait panel's measured-gait view, and whether it opens on the next frame.
+    gait_panel: GaitPanel,
+    /// What the plots are drawn against this frame.
+    plot_context: plots::PlotContext,
+}
+
+/// The gait panel as the app keeps it between frames.
+struct GaitPanel {
+    /// The measured-gait view: its overlay and what it worked out.
+    view: panels::GaitView,
+    /// Open the panel on the next frame (a measured gait was loaded, or asked for).
+    open_next_frame: bool,
 }
 
 impl GaitlabApp {
@@ -153,7 +164,11 @@ impl GaitlabApp {
                 LessonsWindow::new(lessons, start_lesson.is_some()),
                 export_dir.join("gaitlab-history").display().to_string(),
             ),
-            gait_view: (panels::GaitView::default(), measured_gait),
+            plot_context: plots::PlotContext::default(),
+            gait_panel: GaitPanel {
+                view: panels::GaitView::default(),
+                open_next_frame: measured_gait,
+            },
         };
         if let Some(i) = start_lesson {
             app.start_lesson(&cc.egui_ctx, i);
@@ -162,18 +177,13 @@ impl GaitlabApp {
     }
 
     /// Logs `text` and shows it in the status bar for a while.
-    pub(super) fn say(&mut self, text: impl Into<String>, error: bool) {
+    pub(super) fn say(&mut self, text: impl Into<String>, kind: MessageKind) {
         let text = text.into();
-        if error {
-            log::error!("{text}");
-        } else {
+        if matches!(kind, MessageKind::Information) {
             log::info!("{text}");
-        }
-        let kind = if error {
-            status_message::MessageKind::Error
         } else {
-            status_message::MessageKind::Information
-        };
+            log::error!("{text}");
+        }
         self.message = Some(status_message::StatusMessage::new(text, kind));
     }
 
@@ -220,8 +230,8 @@ impl eframe::App for GaitlabApp {
         }
         for result in self.finish_screenshots() {
             match result {
-                Ok(p) => self.say(format!("saved {}", p.display()), false),
-                Err(e) => self.say(format!("screenshot failed: {e:#}"), true),
+                Ok(p) => self.say(format!("saved {}", p.display()), MessageKind::Information),
+                Err(e) => self.say(format!("screenshot failed: {e:#}"), MessageKind::Error),
             }
         }
         let fps = self.fps();
@@ -394,7 +404,7 @@ impl GaitlabApp {
     ) {
         for r in requests {
             match r {
-                AppRequest::Say(text, error) => self.say(text, error),
+                AppRequest::Say { text, kind } => self.say(text, kind),
                 AppRequest::LoadConfig(config, what) => self.load_config(*config, &what),
                 AppRequest::SetConfig(config) => {
                     self.link.config = *config;

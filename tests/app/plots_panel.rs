@@ -18,7 +18,7 @@ fn the_plots_receive_data_and_stay_bounded() {
     // and the plot panel draws them
     let mut harness = Harness::new_ui_state(
         move |ui, settings: &mut panels::UiSettings| {
-            gaitlab::app::plots::plots_ui(ui, &buffer, None, &[], settings);
+            gaitlab::app::plots::plots_ui(ui, &buffer, None, &[], settings, &Default::default());
         },
         panels::UiSettings::default(),
     );
@@ -52,7 +52,14 @@ fn compared_runs_are_told_apart_by_line_style_and_per_joint_plots_draw() {
             };
             let main = view("SMC boundary layer", &a);
             let others = [view("CTC", &b)];
-            gaitlab::app::plots::plots_ui(ui, &a, Some(&main), &others, settings);
+            gaitlab::app::plots::plots_ui(
+                ui,
+                &a,
+                Some(&main),
+                &others,
+                settings,
+                &Default::default(),
+            );
         },
         panels::UiSettings::default(),
     );
@@ -85,7 +92,14 @@ fn the_plots_panel_fits_its_width() {
         let mut harness = Harness::new_ui_state(
             move |ui, (settings, right): &mut (panels::UiSettings, f32)| {
                 *right = ui.max_rect().right();
-                gaitlab::app::plots::plots_ui(ui, &buffer, None, &[], settings);
+                gaitlab::app::plots::plots_ui(
+                    ui,
+                    &buffer,
+                    None,
+                    &[],
+                    settings,
+                    &Default::default(),
+                );
             },
             (panels::UiSettings::default(), 0.0),
         );
@@ -147,7 +161,14 @@ fn a_short_plots_panel_folds_its_controls() {
         buffer.extend(out.samples.iter().copied());
         let mut harness = Harness::new_ui_state(
             move |ui, settings: &mut panels::UiSettings| {
-                gaitlab::app::plots::plots_ui(ui, &buffer, None, &[], settings);
+                gaitlab::app::plots::plots_ui(
+                    ui,
+                    &buffer,
+                    None,
+                    &[],
+                    settings,
+                    &Default::default(),
+                );
             },
             panels::UiSettings::default(),
         );
@@ -397,7 +418,14 @@ fn every_plot_reads_three_ticks_at_every_size_and_scale() {
                                 let others: Vec<_> =
                                     (0..compared).map(|k| view(format!("run {k}"))).collect();
                                 let main = (compared > 0).then_some(&main);
-                                gaitlab::app::plots::plots_ui(ui, &buffer, main, &others, settings);
+                                gaitlab::app::plots::plots_ui(
+                                    ui,
+                                    &buffer,
+                                    main,
+                                    &others,
+                                    settings,
+                                    &Default::default(),
+                                );
                             });
                         },
                         settings,

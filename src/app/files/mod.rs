@@ -4,6 +4,7 @@
 
 pub mod save_paths;
 
+use crate::app::status_message::MessageKind;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 
@@ -89,9 +90,12 @@ impl GaitlabApp {
                 match export::write_atomically(&path, text.as_bytes()) {
                     Ok(()) => self.say(
                         format!("saved the plot's data to {}", path.display()),
-                        false,
+                        MessageKind::Information,
                     ),
-                    Err(e) => self.say(format!("cannot save the plot's data: {e:#}"), true),
+                    Err(e) => self.say(
+                        format!("cannot save the plot's data: {e:#}"),
+                        MessageKind::Error,
+                    ),
                 }
             }
         }
@@ -234,12 +238,15 @@ impl GaitlabApp {
                 self.request_screenshot(ctx, ShotKind::Viewport, path.clone())
             }
             FileAction::Csv => match self.export_csvs(&path) {
-                Ok(written) => self.say(save_paths::csv_note(&written), false),
-                Err(e) => self.say(format!("CSV export failed: {e:#}"), true),
+                Ok(written) => self.say(save_paths::csv_note(&written), MessageKind::Information),
+                Err(e) => self.say(format!("CSV export failed: {e:#}"), MessageKind::Error),
             },
             FileAction::SavePreset => match self.save_preset(&path) {
-                Ok(()) => self.say(format!("saved preset {}", path.display()), false),
-                Err(e) => self.say(format!("{e:#}"), true),
+                Ok(()) => self.say(
+                    format!("saved preset {}", path.display()),
+                    MessageKind::Information,
+                ),
+                Err(e) => self.say(format!("{e:#}"), MessageKind::Error),
             },
             FileAction::OpenPreset => {
                 self.open_preset_file(&path);
@@ -289,8 +296,11 @@ impl GaitlabApp {
     /// says how it went.
     pub(super) fn csv_to(&mut self, path: &Path) {
         match self.export_csv(path) {
-            Ok(n) => self.say(format!("wrote {n} rows to {}", path.display()), false),
-            Err(e) => self.say(format!("CSV export failed: {e:#}"), true),
+            Ok(n) => self.say(
+                format!("wrote {n} rows to {}", path.display()),
+                MessageKind::Information,
+            ),
+            Err(e) => self.say(format!("CSV export failed: {e:#}"), MessageKind::Error),
         }
     }
 
@@ -314,7 +324,12 @@ impl GaitlabApp {
         use crate::sim::measured::parse_gait_csv;
         let bytes = match std::fs::read(path) {
             Ok(b) => b,
-            Err(e) => return self.say(format!("cannot read {}: {e}", path.display()), true),
+            Err(e) => {
+                return self.say(
+                    format!("cannot read {}: {e}", path.display()),
+                    MessageKind::Error,
+                );
+            }
         };
         let (table, note) = match parse_gait_csv(&bytes, None) {
             Err(e) if e.message.starts_with("no cycle time") => (
@@ -327,7 +342,12 @@ impl GaitlabApp {
         };
         let mut table = match table {
             Ok(t) => t,
-            Err(e) => return self.say(format!("cannot import {}: {e}", path.display()), true),
+            Err(e) => {
+                return self.say(
+                    format!("cannot import {}: {e}", path.display()),
+                    MessageKind::Error,
+                );
+            }
         };
         if table.source.is_empty() {
             table.source = path
@@ -338,9 +358,12 @@ impl GaitlabApp {
         match self.link.config.walking_table(&table) {
             Ok(c) => {
                 self.load_config(c, &format!("the gait of {}{note}", path.display()));
-                self.gait_view.1 = true;
+                self.gait_panel.open_next_frame = true;
             }
-            Err(e) => self.say(format!("cannot walk {}: {e}", path.display()), true),
+            Err(e) => self.say(
+                format!("cannot walk {}: {e}", path.display()),
+                MessageKind::Error,
+            ),
         }
     }
 
@@ -350,7 +373,7 @@ impl GaitlabApp {
             .and_then(|b| Config::from_toml_bytes(&b).map_err(anyhow::Error::from))
         {
             Ok(c) => self.load_config(c, &path.display().to_string()),
-            Err(e) => self.say(format!("cannot load preset: {e:#}"), true),
+            Err(e) => self.say(format!("cannot load preset: {e:#}"), MessageKind::Error),
         }
     }
 }

@@ -2,6 +2,7 @@
 //! and presets. The parameter editors themselves live in [`crate::app::panels`].
 
 use crate::app::sim_link::messages::Comparison;
+use crate::app::status_message::MessageKind;
 use egui::RichText;
 
 use crate::sim::gait::GaitSource;
@@ -45,7 +46,7 @@ impl GaitlabApp {
                 ui.small("A sample rate, a delay, sensors and a motor lag: what the paper's continuous laws leave out. Changes restart the run.");
                 changed |= panels::hardware_ui(ui, &mut self.link.config);
             });
-        let open_gait = std::mem::take(&mut self.gait_view.1);
+        let open_gait = std::mem::take(&mut self.gait_panel.open_next_frame);
         let leg_a_pct = self.leg_a_cycle_pct();
         egui::CollapsingHeader::new(RichText::new("Gait").strong())
             .default_open(false)
@@ -57,7 +58,7 @@ impl GaitlabApp {
                     changed |= panels::measured_gait_ui(
                         ui,
                         &mut self.link.config,
-                        &mut self.gait_view.0,
+                        &mut self.gait_panel.view,
                         leg_a_pct,
                     );
                 } else {
@@ -76,7 +77,7 @@ impl GaitlabApp {
                     let mut config = self.link.config.clone();
                     match config.start_on_gait() {
                         Ok(()) => self.load_config(config, "the gait, from its start"),
-                        Err(e) => self.say(format!("not applied: {e}"), true),
+                        Err(e) => self.say(format!("not applied: {e}"), MessageKind::Error),
                     }
                     changed = false;
                 }
@@ -324,7 +325,7 @@ impl GaitlabApp {
                 {
                     match Config::preset(name) {
                         Ok(c) => self.load_config(c, name),
-                        Err(e) => self.say(e.to_string(), true),
+                        Err(e) => self.say(e.to_string(), MessageKind::Error),
                     }
                 }
             }

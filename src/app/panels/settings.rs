@@ -47,29 +47,8 @@ pub struct UiSettings {
     pub per_joint_plots: bool,
     /// The plots' share of the window's height (0.2 to 0.7).
     pub plots_fraction: f32,
-    /// The foot the feasibility plot judges against (the running configuration's,
-    /// set by the app each frame; not saved).
-    #[serde(skip)]
-    pub foot: crate::sim::FeasibilityParams,
-    /// The actuators the torque-speed plot draws the envelope of (the running
-    /// configuration's, set by the app each frame; not saved).
-    #[serde(skip)]
-    pub actuators: crate::sim::ActuatorParams,
     /// The UI scale and theme before presenter mode, given back when it is switched off.
     pub before_presenter: Option<(f32, bool)>,
-    /// The plant's first moments μⱼ (kg·m, θ order) with leg A and with leg B on the
-    /// ground, that the estimates plot draws dashed (set by the app each frame; not
-    /// saved).
-    #[serde(skip)]
-    pub plant_first_moments: [[f64; N]; 2],
-    /// The model's link lengths, m, that turn an estimate into first moments (set by
-    /// the app each frame; not saved).
-    #[serde(skip)]
-    pub link_lengths_m: [f64; N],
-    /// The timeline's cursor, drawn on every plot while scrubbing (set by the app
-    /// each frame; not saved).
-    #[serde(skip)]
-    pub time_cursor: Option<f64>,
     /// Unfold the live table on the next frame (a lesson that compares runs asks it;
     /// not saved).
     #[serde(skip)]
@@ -100,17 +79,10 @@ impl Default for UiSettings {
             periodic_gait: true,
             per_joint_plots: false,
             plots_fraction: 0.4,
-            time_cursor: None,
             pause_at_step: false,
             presenter: false,
-            foot: Default::default(),
-            actuators: Default::default(),
             open_live_table: false,
             before_presenter: None,
-            plant_first_moments: [[0.0; N]; 2],
-            link_lengths_m: crate::sim::ModelParams::default()
-                .links()
-                .map(|k| k.length_m),
         }
     }
 }

@@ -55,6 +55,59 @@ pub fn panel_scroll<R>(ui: &mut Ui, contents: impl FnOnce(&mut Ui) -> R) -> R {
         .inner
 }
 
+/// What the plots are drawn against in a frame, from the configuration being edited
+/// and the timeline (passed to [`plots_ui`], never saved with the settings).
+#[derive(Clone, Debug)]
+pub struct PlotContext {
+    /// The sole the feasibility plot draws the centre of pressure against.
+    pub foot: crate::sim::FeasibilityParams,
+    /// The actuators the torque-speed plot draws the envelope of.
+    pub actuators: crate::sim::ActuatorParams,
+    /// The plant's first moments μⱼ with leg A and with leg B on the ground, that the
+    /// estimates plot holds the adaptive law's estimates against (zero where the plant
+    /// does not build).
+    pub plant_first_moments: [[f64; N]; 2],
+    /// The model's link lengths, m, that turn an estimate into first moments.
+    pub link_lengths_m: [f64; N],
+    /// The timeline's cursor, drawn on every plot while scrubbing.
+    pub time_cursor: Option<f64>,
+    /// The model and plant the first moments are of (they are worked out again only
+    /// when these change, not every frame).
+    moments_of: Option<(crate::sim::ModelParams, crate::sim::PlantParams)>,
+}
+
+impl Default for PlotContext {
+    /// The paper's default case's, no cursor; the first moments worked out on the first
+    /// [`PlotContext::update`].
+    fn default() -> Self {
+        Self {
+            foot: Default::default(),
+            actuators: Default::default(),
+            plant_first_moments: [[0.0; N]; 2],
+            link_lengths_m: crate::sim::ModelParams::default()
+                .links()
+                .map(|k| k.length_m),
+            time_cursor: None,
+            moments_of: None,
+        }
+    }
+}
+
+impl PlotContext {
+    /// This frame's context: `config`'s sole, actuators and links, and the cursor.
+    pub fn update(&mut self, config: &crate::sim::Config, time_cursor: Option<f64>) {
+        self.foot = config.feasibility;
+        self.actuators = config.actuators;
+        self.link_lengths_m = config.model.links().map(|k| k.length_m);
+        self.time_cursor = time_cursor;
+        let of = (config.model, config.plant);
+        if self.moments_of != Some(of) {
+            self.plant_first_moments = plant_first_moments(config);
+            self.moments_of = Some(of);
+        }
+    }
+}
+
 /// The plots panel; with compared runs, their curves are overlaid in their colours and
 /// a live table compares them.
 pub fn plots_ui(
@@ -63,6 +116,7 @@ pub fn plots_ui(
     main: Option<&TrackView<'_>>,
     others: &[TrackView<'_>],
     settings: &mut UiSettings,
+    context: &PlotContext,
 ) -> Option<PlotFileRequest> {
     // the panel keeps its size only if its contents fill it: they are laid out in
     // what is left, and a panel shrinks to its contents
@@ -117,6 +171,7 @@ pub fn plots_ui(
             JointLayout::Shared
         },
         height: height - title_h,
+        context,
     };
     let mut out = None;
     // sideways to the plots past the edge; the panel scrolls down to what is below
@@ -201,6 +256,8 @@ struct PlotRow<'a> {
     overlay: &'a [(String, Color32, Vec<&'a Sample>)],
     layout: JointLayout,
     height: f32,
+    /// What the plots are drawn against this frame.
+    context: &'a PlotContext,
 }
 
 impl PlotRow<'_> {
@@ -224,7 +281,7 @@ impl PlotRow<'_> {
             self.height,
             self.overlay,
             self.layout,
-            settings.time_cursor,
+            self.context.time_cursor,
             out,
         );
     }
@@ -239,7 +296,7 @@ fn third_plot(
     settings: &UiSettings,
     out: &mut Option<PlotFileRequest>,
 ) {
-    let cursor = settings.time_cursor;
+    let (context, cursor) = (row.context, row.context.time_cursor);
     match settings.third_plot {
         0 => tracking_plot(ui, row, settings.tracking_joint.min(N - 1), cursor),
         1 => {
@@ -258,18 +315,18 @@ fn third_plot(
             ui,
             row.points,
             settings.tracking_joint,
-            &settings.actuators,
+            &context.actuators,
             row.height,
         ),
         4 => estimates_plot(
             ui,
             learning_run(row.points, row.overlay),
-            &settings.plant_first_moments,
-            &settings.link_lengths_m,
+            &context.plant_first_moments,
+            &context.link_lengths_m,
             cursor,
             row.height,
         ),
-        3 => feasibility_plot(ui, row, &settings.foot, cursor),
+        3 => feasibility_plot(ui, row, &context.foot, cursor),
         _ => {
             ui.add(egui::Label::new("Disturbance τ_dist (eq. 50)").truncate());
             let value = |s: &Sample, i: usize| s.disturbance[i];
@@ -432,4 +489,18 @@ fn estimates_plot(
             );
         }
     });
+}
+
+/// The plant's first moments μⱼ with leg A and with leg B on the ground (zero where
+/// the plant does not build: the panels say why).
+fn plant_first_moments(config: &crate::sim::Config) -> [[f64; crate::sim::N]; 2] {
+    let lengths = config.model.links().map(|k| k.length_m);
+    let mut out = [[0.0; crate::sim::N]; 2];
+    for (leg, plant) in [config.plant, config.plant.relabeled()].iter().enumerate() {
+        if let Ok(p) = plant.build(&config.model) {
+            let p = crate::sim::regressor::physical_parameters(&p);
+            out[leg] = crate::sim::regressor::base_parameters(&lengths, &p).first_moment;
+        }
+    }
+    out
 }

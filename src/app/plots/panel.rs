@@ -59,11 +59,8 @@ impl GaitlabApp {
             },
             color: colors::run_color(0, self.settings.dark),
         });
-        self.settings.foot = self.link.config.feasibility;
-        self.settings.actuators = self.link.config.actuators;
-        self.settings.plant_first_moments = plant_first_moments(&self.link.config);
-        self.settings.link_lengths_m = self.link.config.model.links().map(|k| k.length_m);
-        self.settings.time_cursor = self.timeline.cursor;
+        self.plot_context
+            .update(&self.link.config, self.timeline.cursor);
         let Some(t) = self.timeline.cursor else {
             return plots::plots_ui(
                 ui,
@@ -71,6 +68,7 @@ impl GaitlabApp {
                 main.as_ref(),
                 &others,
                 &mut self.settings,
+                &self.plot_context,
             );
         };
         // scrubbing: the plots show the window around the cursor, from the timeline
@@ -96,20 +94,13 @@ impl GaitlabApp {
             .zip(&track_bufs)
             .map(|(o, b)| plots::TrackView { buffer: b, ..o })
             .collect();
-        plots::plots_ui(ui, &main_buf, main.as_ref(), &others, &mut self.settings)
+        plots::plots_ui(
+            ui,
+            &main_buf,
+            main.as_ref(),
+            &others,
+            &mut self.settings,
+            &self.plot_context,
+        )
     }
-}
-
-/// The plant's first moments μⱼ with leg A and with leg B on the ground (zero where
-/// the plant does not build: the panels say why).
-fn plant_first_moments(config: &crate::sim::Config) -> [[f64; crate::sim::N]; 2] {
-    let lengths = config.model.links().map(|k| k.length_m);
-    let mut out = [[0.0; crate::sim::N]; 2];
-    for (leg, plant) in [config.plant, config.plant.relabeled()].iter().enumerate() {
-        if let Ok(p) = plant.build(&config.model) {
-            let p = crate::sim::regressor::physical_parameters(&p);
-            out[leg] = crate::sim::regressor::base_parameters(&lengths, &p).first_moment;
-        }
-    }
-    out
 }

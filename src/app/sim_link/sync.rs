@@ -2,6 +2,7 @@
 //! samples, and sending it edited parameters, play/pause and comparisons.
 
 use crate::app::sim_link::messages::Comparison;
+use crate::app::status_message::MessageKind;
 use crate::sim::Config;
 
 use crate::app::recording::run_samples::RunSamples;
@@ -99,11 +100,11 @@ impl GaitlabApp {
     /// Takes `config` as the edited parameters, applies it and resets the run.
     pub(in crate::app) fn load_config(&mut self, config: Config, what: &str) {
         // a measured gait shows its curves: the Gait panel opens
-        self.gait_view.1 |= config.gait.measured_source();
+        self.gait_panel.open_next_frame |= config.gait.measured_source();
         self.link.config = config;
         self.send_config_if_valid();
         self.link.sim.send(SimCommand::Reset);
-        self.say(format!("loaded {what}"), false);
+        self.say(format!("loaded {what}"), MessageKind::Information);
     }
 
     /// Closes the run being recorded into the history (if long enough to keep) and

@@ -3,6 +3,7 @@
 //! overlays that are on (ground reaction, joint arcs and torques), with a progress bar
 //! and Cancel. The clip is the same `gaitlab render --gif` writes.
 
+use crate::app::status_message::MessageKind;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::{Arc, Mutex};
@@ -243,9 +244,9 @@ impl AppWindow for AnimationWindow {
                 match outcome {
                     Ok(bytes) => app.say(
                         format!("animation: {} ({} kB)", path.display(), bytes / 1024),
-                        false,
+                        MessageKind::Information,
                     ),
-                    Err(e) => app.say(format!("animation not written: {e}"), true),
+                    Err(e) => app.say(format!("animation not written: {e}"), MessageKind::Error),
                 }
             } else {
                 let done = job.done.load(Ordering::Relaxed);
@@ -317,7 +318,10 @@ impl AppWindow for AnimationWindow {
         };
         let checked = self.form.check(app.config, palette, &app.settings.overlays);
         match checked {
-            Err(e) => app.say(format!("cannot export the animation: {e}"), true),
+            Err(e) => app.say(
+                format!("cannot export the animation: {e}"),
+                MessageKind::Error,
+            ),
             Ok((opts, run)) => {
                 let repaint = ctx.clone();
                 match AnimationJob::start(run, opts, path, move || repaint.request_repaint()) {
@@ -325,7 +329,7 @@ impl AppWindow for AnimationWindow {
                         self.job = Some(job);
                         self.open = false;
                     }
-                    Err(e) => app.say(format!("cannot start the export: {e}"), true),
+                    Err(e) => app.say(format!("cannot start the export: {e}"), MessageKind::Error),
                 }
             }
         }

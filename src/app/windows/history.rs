@@ -2,6 +2,7 @@
 //! picks, Restore and Re-run, the A/B parameter diff, metric deltas and overlay, and
 //! Save / Load of a folder ([`crate::app::recording::history`] holds the runs and the files).
 
+use crate::app::status_message::MessageKind;
 use crate::sim::N;
 
 use crate::app::recording::history::{Entry, History, METRICS, config_diff, load_dir, save_dir};
@@ -321,14 +322,23 @@ impl AppWindow for HistoryWindow {
                     app.requests.push(AppRequest::Play);
                 } else {
                     app.requests.push(AppRequest::SetConfig(Box::new(config)));
-                    app.say(format!("restored the parameters of run #{id}"), false);
+                    app.say(
+                        format!("restored the parameters of run #{id}"),
+                        MessageKind::Information,
+                    );
                 }
             }
             Some(HistoryAction::Save) => {
                 let dir = std::path::PathBuf::from(self.view.folder.trim());
                 match save_dir(&dir, app.history.entries()) {
-                    Ok(n) => app.say(format!("saved {n} runs to {}", dir.display()), false),
-                    Err(e) => app.say(format!("cannot save the history: {e:#}"), true),
+                    Ok(n) => app.say(
+                        format!("saved {n} runs to {}", dir.display()),
+                        MessageKind::Information,
+                    ),
+                    Err(e) => app.say(
+                        format!("cannot save the history: {e:#}"),
+                        MessageKind::Error,
+                    ),
                 }
             }
             Some(HistoryAction::Load) => {
@@ -340,9 +350,15 @@ impl AppWindow for HistoryWindow {
                             let id = app.history.next_id();
                             app.history.push(Entry { id, ..e });
                         }
-                        app.say(format!("loaded {n} runs from {}", dir.display()), false);
+                        app.say(
+                            format!("loaded {n} runs from {}", dir.display()),
+                            MessageKind::Information,
+                        );
                     }
-                    Err(e) => app.say(format!("cannot load the history: {e:#}"), true),
+                    Err(e) => app.say(
+                        format!("cannot load the history: {e:#}"),
+                        MessageKind::Error,
+                    ),
                 }
             }
             Some(HistoryAction::Clear) => {

@@ -2,6 +2,7 @@
 //! "Start this lesson" loads its configuration, picks its third plot and walks from
 //! the start; Previous / Next turn the page without touching the run.
 
+use crate::app::status_message::MessageKind;
 use crate::lessons::Lesson;
 
 use crate::app::windows::window::{AppRequest, AppWindow, WindowContext};
@@ -163,10 +164,10 @@ impl LessonsWindow {
                 });
                 out.push(AppRequest::Play);
             }
-            Err(e) => out.push(AppRequest::Say(
-                format!("cannot start lesson {}: {e}", i + 1),
-                true,
-            )),
+            Err(e) => out.push(AppRequest::Say {
+                text: format!("cannot start lesson {}: {e}", i + 1),
+                kind: MessageKind::Error,
+            }),
         }
     }
 }
@@ -207,18 +208,21 @@ impl AppWindow for LessonsWindow {
                         let n = l.len();
                         self.lessons = l;
                         self.index = 0;
-                        app.say(format!("{n} lessons from {}", dir.display()), false);
+                        app.say(
+                            format!("{n} lessons from {}", dir.display()),
+                            MessageKind::Information,
+                        );
                     }
-                    Err(e) => app.say(format!("cannot open the lessons: {e}"), true),
+                    Err(e) => app.say(format!("cannot open the lessons: {e}"), MessageKind::Error),
                 }
             }
             Some(LessonAction::BuiltIn) => match crate::lessons::builtin() {
                 Ok(l) => {
                     self.lessons = l;
                     self.index = 0;
-                    app.say("the built-in lessons", false);
+                    app.say("the built-in lessons", MessageKind::Information);
                 }
-                Err(e) => app.say(format!("{e}"), true),
+                Err(e) => app.say(format!("{e}"), MessageKind::Error),
             },
             None => {}
         }

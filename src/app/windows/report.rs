@@ -1,6 +1,7 @@
 //! The report (Paper > Generate report) being generated on a background thread, and
 //! its progress window ([`ReportWindow`]).
 
+use crate::app::status_message::MessageKind;
 use std::path::PathBuf;
 use std::sync::{Arc, Mutex};
 
@@ -90,9 +91,9 @@ impl AppWindow for ReportWindow {
             match done {
                 Ok(n) => app.say(
                     format!("report: {n} files in {} (open report.html)", out.display()),
-                    false,
+                    MessageKind::Information,
                 ),
-                Err(e) => app.say(format!("report failed: {e}"), true),
+                Err(e) => app.say(format!("report failed: {e}"), MessageKind::Error),
             }
             return;
         }

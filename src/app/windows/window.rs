@@ -2,6 +2,7 @@
 //! itself from what the app lends it for the frame ([`WindowContext`]); what it asks
 //! of the app ([`AppRequest`]) the app does right after, in order.
 
+use crate::app::status_message::MessageKind;
 use std::path::Path;
 
 use crate::sim::Config;
@@ -58,17 +59,25 @@ pub(in crate::app) struct WindowContext<'a> {
 }
 
 impl WindowContext<'_> {
-    /// Asks the app to show `text` in the status bar (an error when `error`).
-    pub fn say(&mut self, text: impl Into<String>, error: bool) {
-        self.requests.push(AppRequest::Say(text.into(), error));
+    /// Asks the app to show `text` in the status bar, as `kind` says.
+    pub fn say(&mut self, text: impl Into<String>, kind: MessageKind) {
+        self.requests.push(AppRequest::Say {
+            text: text.into(),
+            kind,
+        });
     }
 }
 
 /// What a window asks the app to do.
 #[derive(Clone, Debug, PartialEq)]
 pub(in crate::app) enum AppRequest {
-    /// Show this in the status bar (an error when true).
-    Say(String, bool),
+    /// Show this in the status bar.
+    Say {
+        /// What to say.
+        text: String,
+        /// Whether it is information or an error.
+        kind: MessageKind,
+    },
     /// Load this configuration and reset, with a note for the status bar.
     LoadConfig(Box<Config>, String),
     /// Edit the configuration to this one (applied as an edit, no reset).
