@@ -109,6 +109,26 @@ pub fn control_torque(
     (command, tau)
 }
 
+/// One instant of the closed loop as an integrator's stage reads it (the arguments
+/// every stage function shares): the global time (for the disturbance, eq. 50), the
+/// reference there, the joint state, the error integral ∫e (the integral term of
+/// eq. 42) and the adaptive law's estimate p̂ (read only by that law).
+#[derive(Clone, Copy, Debug)]
+pub struct StageInput<'a> {
+    /// Global time, s.
+    pub t_s: f64,
+    /// The desired trajectory at `t_s`.
+    pub r: &'a Reference,
+    /// Relative joint angles q, rad.
+    pub q: &'a [f64; N],
+    /// Their rates q̇, rad/s.
+    pub q_dot: &'a [f64; N],
+    /// The error integral ∫e, rad·s.
+    pub e_int: &'a [f64; N],
+    /// The adaptive law's estimate p̂ (ignored by the other laws).
+    pub estimate: &'a [f64; NUM_PARAMS],
+}
+
 /// sin θ and cos θ of the absolute angles of `q` (eq. 6): the loop's trigonometry,
 /// taken once per evaluation.
 #[inline]
@@ -299,7 +319,14 @@ impl ClosedLoop {
         e_int: &[f64; N],
     ) -> Evaluation {
         let estimate = self.initial_estimate();
-        self.evaluate_with_estimate(t_s, r, q, q_dot, e_int, &estimate)
+        self.evaluate_with_estimate(&StageInput {
+            t_s,
+            r,
+            q,
+            q_dot,
+            e_int,
+            estimate: &estimate,
+        })
     }
 
     /// The adaptive law's initial estimate p̂(0): the controller model's parameters.
@@ -310,15 +337,15 @@ impl ClosedLoop {
     /// [`Self::evaluate`] with the adaptive law's estimate p̂ (read only by that law).
     // (t, q, q̇, ∫e, p̂, ref) => τ, τ_dist, τ_f, D, Cθ̇ + G, p̂̇
     #[inline]
-    pub fn evaluate_with_estimate(
-        &self,
-        t_s: f64,
-        r: &Reference,
-        q: &[f64; N],
-        q_dot: &[f64; N],
-        e_int: &[f64; N],
-        estimate: &[f64; NUM_PARAMS],
-    ) -> Evaluation {
+    pub fn evaluate_with_estimate(&self, input: &StageInput<'_>) -> Evaluation {
+        let StageInput {
+            t_s,
+            r,
+            q,
+            q_dot,
+            e_int,
+            estimate,
+        } = *input;
         let (sin, cos) = trig(q);
         let theta_dot = coords::theta_from_q(q_dot);
         let (command, mut tau, estimate_rate, plant) = if self.controller.kind
@@ -379,18 +406,13 @@ impl ClosedLoop {
     #[inline]
     pub fn stage_derivative(
         &self,
-        t_s: f64,
-        r: &Reference,
-        q: &[f64; N],
-        q_dot: &[f64; N],
-        e_int: &[f64; N],
-        estimate: &[f64; NUM_PARAMS],
+        input: &StageInput<'_>,
     ) -> Result<([f64; N], [bool; N], [f64; NUM_PARAMS]), SimError> {
         if self.exact_inverse_dynamics() {
-            let (q_ddot, sat) = self.stage_accelerations(t_s, r, q, q_dot, e_int)?;
+            let (q_ddot, sat) = self.stage_accelerations(input)?;
             return Ok((q_ddot, sat, [0.0; NUM_PARAMS]));
         }
-        let ev = self.evaluate_with_estimate(t_s, r, q, q_dot, e_int, estimate);
+        let ev = self.evaluate_with_estimate(input);
         Ok((self.accelerations(&ev)?, ev.saturated, ev.estimate_rate))
     }
 
@@ -417,12 +439,16 @@ impl ClosedLoop {
     #[inline]
     pub fn stage_accelerations(
         &self,
-        t_s: f64,
-        r: &Reference,
-        q: &[f64; N],
-        q_dot: &[f64; N],
-        e_int: &[f64; N],
+        input: &StageInput<'_>,
     ) -> Result<([f64; N], [bool; N]), SimError> {
+        let StageInput {
+            t_s,
+            r,
+            q,
+            q_dot,
+            e_int,
+            ..
+        } = *input;
         if !self.lean_stages() {
             let ev = self.evaluate(t_s, r, q, q_dot, e_int);
             return Ok((self.accelerations(&ev)?, ev.saturated));
@@ -551,8 +577,16 @@ mod tests {
                     let ev = lp.evaluate(0.37, &r, &q, &qd, &[0.01; N]);
                     let fast = lp.accelerations(&ev).unwrap();
                     let slow = lp.accelerations_general(&ev).unwrap();
+                    let estimate = lp.initial_estimate();
                     let (lean, sat) = lp
-                        .stage_accelerations(0.37, &r, &q, &qd, &[0.01; N])
+                        .stage_accelerations(&StageInput {
+                            t_s: 0.37,
+                            r: &r,
+                            q: &q,
+                            q_dot: &qd,
+                            e_int: &[0.01; N],
+                            estimate: &estimate,
+                        })
                         .unwrap();
                     assert_eq!(lean, fast, "the lean stage is the shortcut, bit for bit");
                     assert_eq!(sat, [false; N]);

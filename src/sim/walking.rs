@@ -14,7 +14,7 @@
 
 use std::sync::Arc;
 
-use super::closed_loop::{ClosedLoop, Evaluation};
+use super::closed_loop::{ClosedLoop, Evaluation, StageInput};
 use super::config::ValidConfig;
 use super::controller::adaptive::EstimateLaw;
 use super::controller::{ControllerParams, tracking_error};
@@ -138,9 +138,14 @@ impl Simulation {
         let r = self.reference.at(half_index);
         let t = self.time();
         // written in place: the evaluation is large
-        self.current.ev =
-            self.lp
-                .evaluate_with_estimate(t, &r, &s.q, &s.q_dot, &s.error_integral, &s.estimate);
+        self.current.ev = self.lp.evaluate_with_estimate(&StageInput {
+            t_s: t,
+            r: &r,
+            q: &s.q,
+            q_dot: &s.q_dot,
+            e_int: &s.error_integral,
+            estimate: &s.estimate,
+        });
         self.current.q_ddot = self.lp.accelerations(&self.current.ev);
     }
 
@@ -480,7 +485,14 @@ impl Simulation {
                 let r = reference.at(i0 + c);
                 let t = s.step_start_s + (i0 + c) as f64 * 0.5 * h;
                 let (qdd, sat, est_rate) = lp
-                    .stage_derivative(t, &r, &q, &qd, &ei, &est)
+                    .stage_derivative(&StageInput {
+                        t_s: t,
+                        r: &r,
+                        q: &q,
+                        q_dot: &qd,
+                        e_int: &ei,
+                        estimate: &est,
+                    })
                     .map_err(|e| failure::blame_singular(e, x, at))?;
                 for (acc, now) in saturated.iter_mut().zip(sat) {
                     *acc |= now;

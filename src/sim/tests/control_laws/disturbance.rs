@@ -1,6 +1,7 @@
 //! The disturbance of eq. (50): its torque, its bounds, and one set during a run.
 
 use super::*;
+use gaitlab_sim::closed_loop::StageInput;
 
 /// Eq. (50) with the paper's Case 2 values: τ_dist,i = 10 sin(6πt) sgn(q̇ᵢ), sgn(0) = 0;
 /// nothing when disabled; nothing on a deselected joint.
@@ -85,7 +86,14 @@ fn a_disturbance_set_later_acts_by_its_torque() {
         assert_eq!(ev0.disturbance, [0.0; N]);
         let a0 = l.accelerations(&ev0).unwrap();
         let s0 = l
-            .stage_accelerations(t, &r, &q, &q_dot, &[0.0; N])
+            .stage_accelerations(&StageInput {
+                t_s: t,
+                r: &r,
+                q: &q,
+                q_dot: &q_dot,
+                e_int: &[0.0; N],
+                estimate: &l.initial_estimate(),
+            })
             .unwrap()
             .0;
         let d_q = model().dynamics_q(&q, &q_dot).mass_matrix;
@@ -108,9 +116,16 @@ fn a_disturbance_set_later_acts_by_its_torque() {
                 ("evaluate", l.accelerations(&ev).unwrap(), a0),
                 (
                     "stage",
-                    l.stage_accelerations(t, &r, &q, &q_dot, &[0.0; N])
-                        .unwrap()
-                        .0,
+                    l.stage_accelerations(&StageInput {
+                        t_s: t,
+                        r: &r,
+                        q: &q,
+                        q_dot: &q_dot,
+                        e_int: &[0.0; N],
+                        estimate: &l.initial_estimate(),
+                    })
+                    .unwrap()
+                    .0,
                     s0,
                 ),
             ] {

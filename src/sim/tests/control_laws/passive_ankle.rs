@@ -1,6 +1,7 @@
 //! The passive ankle: collocated partial feedback linearization and zero ankle torque.
 
 use super::*;
+use gaitlab_sim::closed_loop::StageInput;
 
 /// Collocated partial feedback linearization: for D_q a + h with τ₀ = 0, the passive
 /// ankle's acceleration solves row 0 of eq. (7), Σⱼ D_q,0j aⱼ + h₀ = 0, and the other
@@ -76,7 +77,14 @@ fn passive_ankle_loop_has_zero_ankle_torque_and_tracks_the_actuated_joints() {
         assert_eq!(tau, ev.tau);
         assert_eq!(cmd, ev.command);
         let lean = l
-            .stage_accelerations(0.1, &r, &q, &q_dot, &[0.0; N])
+            .stage_accelerations(&StageInput {
+                t_s: 0.1,
+                r: &r,
+                q: &q,
+                q_dot: &q_dot,
+                e_int: &[0.0; N],
+                estimate: &l.initial_estimate(),
+            })
             .unwrap()
             .0;
         assert_all_close("stage q̈", &lean, &qdd, 1e-9);

@@ -1,6 +1,7 @@
 //! The plant moves by its own equations of motion, and replaced models are rechecked.
 
 use super::*;
+use gaitlab_sim::closed_loop::StageInput;
 
 fn payload_plant() -> PlantParams {
     PlantParams {
@@ -97,7 +98,16 @@ fn the_plant_obeys_its_own_equations_of_motion() {
                     &want,
                     1e-9,
                 );
-                let (stage, sat) = l.stage_accelerations(t, &r, &q, &q_dot, &e_int).unwrap();
+                let (stage, sat) = l
+                    .stage_accelerations(&StageInput {
+                        t_s: t,
+                        r: &r,
+                        q: &q,
+                        q_dot: &q_dot,
+                        e_int: &e_int,
+                        estimate: &l.initial_estimate(),
+                    })
+                    .unwrap();
                 assert_all_close(&format!("{what} stage q̈"), &stage, &want, 1e-9);
                 assert_eq!(sat, ev.saturated, "{what}");
                 let energy = plant.total_energy_q(&q, &q_dot);
