@@ -67,6 +67,8 @@
 //!   run ([`SimError`]), the state ([`SimState`], [`Sample`]) and the walking
 //!   [`Simulation`];
 //! - whole runs: [`mod@run`] (streaming), [`compare`] (lock step), [`metrics`];
+//! - heel strike with a rigid impact: [`impact`] (the extended model's D_e, the
+//!   impact map);
 //! - could a real foot hold it: [`feasibility`] (ground reaction, friction, centre of
 //!   pressure).
 #![warn(missing_docs)]
@@ -90,6 +92,7 @@ pub mod gait;
 pub mod gait_check;
 mod gait_tolerances;
 pub mod hardware_stats;
+pub mod impact;
 pub mod integrator;
 pub mod keys;
 mod leg_ik;
