@@ -29,6 +29,10 @@ pub struct Summary {
     pub metrics: Metrics,
     /// The state at the end of each completed step.
     pub step_ends: Vec<StepEnd>,
+    /// Each heel strike's impact: the ground's impulse and the kinetic energy it took
+    /// (`ground.heel_strike = "impact"` only; left out otherwise).
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub impacts: Vec<crate::sim::impact::HeelStrikeImpact>,
     /// Total mechanical energy at the first and last samples, J.
     pub energy_start_j: f64,
     /// See `energy_start_j`.
@@ -143,6 +147,7 @@ impl Summary {
             let _ = stats.on_sample(s);
         }
         stats.step_ends = out.step_ends.clone();
+        stats.impacts = out.impacts.clone();
         Self::from_stats(config, &stats, out.error.as_ref(), out.dt_s)
     }
 
@@ -164,6 +169,7 @@ impl Summary {
             duration_s: last.map(|s| s.t_s).unwrap_or(0.0),
             metrics: stats.metrics.metrics(),
             step_ends: stats.step_ends.clone(),
+            impacts: stats.impacts.clone(),
             energy_start_j: first.map(|s| s.energy_j).unwrap_or(f64::NAN),
             energy_end_j: last.map(|s| s.energy_j).unwrap_or(f64::NAN),
             hip_x_start_m: first.map(|s| s.hip_world[0]).unwrap_or(f64::NAN),

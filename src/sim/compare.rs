@@ -30,6 +30,7 @@ pub fn run_in_lock_step(configs: &[Config]) -> Result<Vec<RunOutput>, ParamError
         .map(|(r, e)| RunOutput {
             samples: r.samples,
             step_ends: r.step_ends,
+            impacts: r.impacts,
             error: e.error,
             dt_s: e.dt_s,
         })

@@ -48,6 +48,10 @@ pub struct Config {
     /// [`super::sensors`]).
     #[serde(skip_serializing_if = "SensorParams::is_exact")]
     pub sensors: SensorParams,
+    /// The ground: what heel strike does (default: each gait's own, as before;
+    /// [`super::ground`]).
+    #[serde(skip_serializing_if = "super::ground::GroundParams::is_default")]
+    pub ground: super::ground::GroundParams,
 }
 
 /// The presets shipped in `assets/presets/`, by name.

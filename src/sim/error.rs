@@ -52,6 +52,25 @@ pub enum SimError {
         /// Hip height in the stance frame, m.
         hip_height_m: f64,
     },
+    /// Heel strike with an impact (`ground.heel_strike = "impact"`) would drive the
+    /// old stance foot into the ground: an impact of double support, which the
+    /// single-support model cannot take ([`super::impact`]).
+    #[error(
+        "heel strike at t = {t_s:.4} s (end of step {step_number}): after the impact the old stance foot \
+         would move down at {down_mps:.4} m/s, into the ground; that is a double-support impact, which this \
+         model cannot take: use ground.heel_strike = \"reset\" or \"carry\", or a gait that lands with \
+         the body moving forward",
+        step_number = .step + 1,
+        down_mps = -.stance_ankle_rate_mps
+    )]
+    DoubleSupport {
+        /// Global time of the heel strike, s.
+        t_s: f64,
+        /// The step that ended (0-based).
+        step: usize,
+        /// The old stance ankle's vertical rate just after the impact, m/s (< 0).
+        stance_ankle_rate_mps: f64,
+    },
     /// A failure right after a joint's torque hit its actuator limit.
     #[error(
         "the {joint} (q{index}) torque was saturated at its {limit_nm} N·m limit when the run failed \

@@ -128,6 +128,23 @@ impl ImpactOutcome {
     }
 }
 
+/// One heel strike with an impact, as a run reports it (the summary's `impacts`).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct HeelStrikeImpact {
+    /// The step that ended there (0-based).
+    pub step: usize,
+    /// Global time, s.
+    pub t_s: f64,
+    /// The ground's impulse on the landing foot (F_x, F_y), N·s.
+    pub impulse_ns: [f64; 2],
+    /// Kinetic energy just before the impact, J.
+    pub kinetic_energy_before_j: f64,
+    /// Kinetic energy the impact took, J.
+    pub kinetic_energy_lost_j: f64,
+    /// The old stance ankle's velocity just after (ẋ_a⁺, ẏ_a⁺), m/s: ẏ_a⁺ ≥ 0, it lifts.
+    pub stance_ankle_velocity_mps: [f64; 2],
+}
+
 /// The impact map: the swing tip of `model` at `theta` strikes the ground plastically
 /// with the biped pinned at its stance ankle and moving at `theta_dot` (the module
 /// doc's 9×9 system). `None` where the system is singular (the tip's Jacobian loses

@@ -340,6 +340,11 @@ pub const KEYS: &[KeyDoc] = &[
         "Hz",
         "cutoff of the first-order filter on differenced rates, at most rate_hz/2 (0: no filter)",
     ),
+    key(
+        "ground.heel_strike",
+        "",
+        "what heel strike does to q̇: \"reset\" (q̇ = 0, the paper's), \"carry\" (eq. 13 on q̇, a measured gait's) or \"impact\" (a rigid, plastic impact of the swing tip); left out: the gait's own",
+    ),
 ];
 
 /// The documentation of `key`, if it is one.

@@ -91,6 +91,7 @@ pub mod feasibility;
 pub mod gait;
 pub mod gait_check;
 mod gait_tolerances;
+pub mod ground;
 pub mod hardware_stats;
 pub mod impact;
 pub mod integrator;

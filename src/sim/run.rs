@@ -8,6 +8,7 @@ use std::io;
 use super::config::{Config, ValidConfig};
 use super::error::{ParamError, SimError};
 use super::feasibility::{FeasibilityParams, FeasibilitySummary};
+use super::impact::HeelStrikeImpact;
 use super::metrics::{Metrics, MetricsAccumulator};
 use super::state::{Sample, StepEnd};
 use super::walking::Simulation;
@@ -18,6 +19,11 @@ pub trait SampleSink {
     fn on_sample(&mut self, sample: &Sample) -> io::Result<()>;
     /// The end of a walking step, after its last sample and before relabeling.
     fn on_step_end(&mut self, _end: &StepEnd) -> io::Result<()> {
+        Ok(())
+    }
+    /// A heel strike's impact (`ground.heel_strike = "impact"`), after the sample
+    /// just after it.
+    fn on_impact(&mut self, _impact: &HeelStrikeImpact) -> io::Result<()> {
         Ok(())
     }
     /// True when the sink has all it needs: the run stops there, normally.
@@ -33,6 +39,9 @@ impl<S: SampleSink + ?Sized> SampleSink for &mut S {
     fn on_step_end(&mut self, end: &StepEnd) -> io::Result<()> {
         (**self).on_step_end(end)
     }
+    fn on_impact(&mut self, impact: &HeelStrikeImpact) -> io::Result<()> {
+        (**self).on_impact(impact)
+    }
     fn done(&self) -> bool {
         (**self).done()
     }
@@ -46,6 +55,10 @@ impl<A: SampleSink, B: SampleSink> SampleSink for (A, B) {
     fn on_step_end(&mut self, end: &StepEnd) -> io::Result<()> {
         self.0.on_step_end(end)?;
         self.1.on_step_end(end)
+    }
+    fn on_impact(&mut self, impact: &HeelStrikeImpact) -> io::Result<()> {
+        self.0.on_impact(impact)?;
+        self.1.on_impact(impact)
     }
     fn done(&self) -> bool {
         self.0.done() && self.1.done()
@@ -88,6 +101,9 @@ pub fn run_streaming(valid: &ValidConfig, sink: &mut impl SampleSink) -> io::Res
                 samples += 1;
                 if let Some(end) = end {
                     sink.on_step_end(&end)?;
+                }
+                if let Some(impact) = sim.take_impact() {
+                    sink.on_impact(&impact)?;
                 }
             }
             Err(e) => {
@@ -137,6 +153,9 @@ pub fn run_in_lock_step_streaming<S: SampleSink>(
                     if let Some(e) = step_end {
                         sink.on_step_end(&e)?;
                     }
+                    if let Some(impact) = sim.take_impact() {
+                        sink.on_impact(&impact)?;
+                    }
                 }
                 Err(e) => end.error = Some(e),
             }
@@ -163,6 +182,8 @@ pub struct RunStats {
     pub last: Option<Sample>,
     /// The state at the end of each completed step.
     pub step_ends: Vec<StepEnd>,
+    /// Each heel strike's impact (`ground.heel_strike = "impact"` only).
+    pub impacts: Vec<HeelStrikeImpact>,
     /// What a sampled run asks of its motors (samples of a sampled run only; judged
     /// against the default envelope unless set, [`Self::for_config`]).
     pub hardware: super::hardware_stats::HardwareStats,
@@ -206,6 +227,10 @@ impl SampleSink for RunStats {
         self.step_ends.push(*end);
         Ok(())
     }
+    fn on_impact(&mut self, impact: &HeelStrikeImpact) -> io::Result<()> {
+        self.impacts.push(*impact);
+        Ok(())
+    }
 }
 
 /// Keeps every sample: for short runs (tests, the report's figures).
@@ -215,6 +240,8 @@ pub struct Recorder {
     pub samples: Vec<Sample>,
     /// The step ends, in order.
     pub step_ends: Vec<StepEnd>,
+    /// The heel strikes' impacts, in order (`ground.heel_strike = "impact"` only).
+    pub impacts: Vec<HeelStrikeImpact>,
 }
 
 impl SampleSink for Recorder {
@@ -226,6 +253,10 @@ impl SampleSink for Recorder {
         self.step_ends.push(*end);
         Ok(())
     }
+    fn on_impact(&mut self, impact: &HeelStrikeImpact) -> io::Result<()> {
+        self.impacts.push(*impact);
+        Ok(())
+    }
 }
 
 /// A whole run kept in memory.
@@ -235,6 +266,8 @@ pub struct RunOutput {
     pub samples: Vec<Sample>,
     /// The state at the end of each completed step.
     pub step_ends: Vec<StepEnd>,
+    /// The heel strikes' impacts (`ground.heel_strike = "impact"` only).
+    pub impacts: Vec<HeelStrikeImpact>,
     /// Why the run stopped early, if it did.
     pub error: Option<SimError>,
     /// The integrator step used, s.
@@ -286,6 +319,7 @@ pub fn run(config: &Config) -> Result<RunOutput, ParamError> {
     let mut rec = Recorder {
         samples: Vec::with_capacity(total),
         step_ends: Vec::new(),
+        impacts: Vec::new(),
     };
     #[expect(
         clippy::expect_used,
@@ -295,6 +329,7 @@ pub fn run(config: &Config) -> Result<RunOutput, ParamError> {
     Ok(RunOutput {
         samples: rec.samples,
         step_ends: rec.step_ends,
+        impacts: rec.impacts,
         error: end.error,
         dt_s: end.dt_s,
     })

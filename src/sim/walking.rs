@@ -23,6 +23,8 @@ use super::disturbance::DisturbanceParams;
 use super::error::{ParamError, SimError};
 use super::failure::{self, At};
 use super::gait::Gait;
+use super::ground::{GroundParams, HeelStrike};
+use super::impact::{self, HeelStrikeImpact};
 use super::integrator::{StateVector, pack, unpack};
 use super::model::{BipedModel, ModelParams, N, Pose};
 use super::params::{SimParams, substeps_per_step};
@@ -66,6 +68,10 @@ pub struct Simulation {
     /// The controller on a clock, its sensors and actuators (None: the paper's
     /// continuous law; [`super::sampled`]).
     sampled: Option<SampledLoop>,
+    /// What heel strike does (`ground.heel_strike`; `None`: each gait's own).
+    ground: GroundParams,
+    /// The last heel strike's impact, until a run takes it ([`Self::take_impact`]).
+    last_impact: Option<HeelStrikeImpact>,
 }
 
 impl Simulation {
@@ -107,6 +113,8 @@ impl Simulation {
                 q_ddot: Ok([0.0; N]),
             },
             sampled: valid.sampled().map(|spec| SampledLoop::new(*spec)),
+            ground: config.ground,
+            last_impact: None,
         };
         sim.refresh();
         // τ_a(0) = τ_in(0): the actuators start at the first command
@@ -448,7 +456,12 @@ impl Simulation {
             return Ok(None);
         }
         if self.state.substep >= self.substeps_per_step {
-            self.relabel();
+            let impact = self.heel_strike() == HeelStrike::Impact;
+            self.relabel()?;
+            if impact {
+                // the impact is an instant: its own sample, at the time of the one before
+                return Ok(None);
+            }
         }
         if self.sampled.is_some() {
             return self.advance_sampled();
@@ -650,7 +663,15 @@ impl Simulation {
 
     /// End of step: eq. (13) on q, q̇ = 0 (eq. 13 on q̇ for a measured gait), ∫e = 0, clock restarted, stance foot moved;
     /// per-leg plant values follow the physical legs; scheduled changes take over.
-    fn relabel(&mut self) {
+    fn relabel(&mut self) -> Result<(), SimError> {
+        let heel_strike = self.heel_strike();
+        let rates_after = match heel_strike {
+            HeelStrike::Reset => [0.0; N],
+            // eq. (13) is linear, so it maps q̇ as it maps q: a measured gait's rates
+            // at heel strike are not zero
+            HeelStrike::Carry => coords::relabel(&self.state.q_dot),
+            HeelStrike::Impact => coords::relabel(&coords::q_from_theta(&self.impact()?)),
+        };
         let tip = self.pose().swing_tip;
         self.state.step_start_s += self.gait().period();
         let new_stance_leg = 1 - self.state.stance_leg;
@@ -686,17 +707,10 @@ impl Simulation {
                 self.lp.set_models(model, plant);
             }
         }
-        let keep_rates = self.gait().keeps_rates_at_switch();
         let s = &mut self.state;
         s.stance_x_m += tip[0];
         s.q = coords::relabel(&s.q);
-        // eq. (13) is linear, so it maps q̇ as it maps q: a measured gait's rates at heel
-        // strike are not zero (no impact map, see `Gait::keeps_rates_at_switch`)
-        s.q_dot = if keep_rates {
-            coords::relabel(&s.q_dot)
-        } else {
-            [0.0; N]
-        };
+        s.q_dot = rates_after;
         s.error_integral = [0.0; N];
         s.estimate = regressor::relabel(&s.estimate);
         s.step += 1;
@@ -706,5 +720,49 @@ impl Simulation {
             hw.relabel();
         }
         self.refresh();
+        Ok(())
+    }
+
+    /// What heel strike does now: `ground.heel_strike`, else the gait's own
+    /// ([`Gait::keeps_rates_at_switch`]).
+    fn heel_strike(&self) -> HeelStrike {
+        self.ground
+            .heel_strike_for(self.gait().keeps_rates_at_switch())
+    }
+
+    /// The rigid impact of the swing tip on the plant ([`super::impact`]) at the state
+    /// now (the step's end): θ̇⁺, old labels, recorded for [`Self::take_impact`]; an
+    /// error where the old stance foot would not leave the ground.
+    fn impact(&mut self) -> Result<[f64; N], SimError> {
+        let s = &self.state;
+        let theta = coords::theta_from_q(&s.q);
+        let theta_dot = coords::theta_from_q(&s.q_dot);
+        let t_s = self.time();
+        // D_e is positive definite wherever D is; the system fails only on a state
+        // that is no longer finite
+        let out = impact::impact_map(&self.lp.plant, &theta, &theta_dot)
+            .ok_or(SimError::SingularInertia { pivot: 0 })?;
+        if !out.stance_foot_lifts() {
+            return Err(SimError::DoubleSupport {
+                t_s,
+                step: s.step,
+                stance_ankle_rate_mps: out.stance_ankle_velocity[1],
+            });
+        }
+        self.last_impact = Some(HeelStrikeImpact {
+            step: s.step,
+            t_s,
+            impulse_ns: out.impulse,
+            kinetic_energy_before_j: out.kinetic_energy_before,
+            kinetic_energy_lost_j: out.energy_lost(),
+            stance_ankle_velocity_mps: out.stance_ankle_velocity,
+        });
+        Ok(out.theta_dot)
+    }
+
+    /// The heel strike impact since the last call, if there was one (runs with
+    /// `ground.heel_strike = "impact"`; the run loops hand it to their sink).
+    pub fn take_impact(&mut self) -> Option<HeelStrikeImpact> {
+        self.last_impact.take()
     }
 }

@@ -81,6 +81,9 @@ pub enum Status {
     SingularInertia,
     /// A failure right after a torque hit its limit ([`SimError::Saturated`]).
     Saturated,
+    /// Heel strike with an impact that the old stance foot cannot leave
+    /// ([`SimError::DoubleSupport`]).
+    DoubleSupport,
     /// The cell's configuration does not validate (its metrics are empty).
     Invalid,
 }
@@ -94,6 +97,7 @@ impl Status {
             Self::Fell => "fell",
             Self::SingularInertia => "singular-inertia",
             Self::Saturated => "saturated",
+            Self::DoubleSupport => "double-support",
             Self::Invalid => "invalid",
         }
     }
@@ -106,6 +110,7 @@ impl Status {
             Some(SimError::Fell { .. }) => Self::Fell,
             Some(SimError::SingularInertia { .. }) => Self::SingularInertia,
             Some(SimError::Saturated { .. }) => Self::Saturated,
+            Some(SimError::DoubleSupport { .. }) => Self::DoubleSupport,
             Some(SimError::Adaptive { .. } | SimError::Sampled { .. }) => {
                 unreachable!("root() unwraps the advice")
             }

@@ -160,7 +160,9 @@ fn the_key_reference_lists_every_key_once() {
         "the listed defaults are the defaults"
     );
     let mut written = Vec::new();
-    for config in [Config::default(), measured, sampled] {
+    let mut impact = Config::default();
+    impact.ground.heel_strike = Some(gaitlab_sim::ground::HeelStrike::Impact);
+    for config in [Config::default(), measured, sampled, impact] {
         let table: toml::Table = toml::from_str(&toml::to_string(&config).unwrap()).unwrap();
         walk(&table, "", &mut written);
     }
