@@ -760,6 +760,11 @@ impl Simulation {
         Ok(out.theta_dot)
     }
 
+    /// What heel strike does from the next one on (`ground.heel_strike`).
+    pub fn set_ground(&mut self, ground: GroundParams) {
+        self.ground = ground;
+    }
+
     /// The heel strike impact since the last call, if there was one (runs with
     /// `ground.heel_strike = "impact"`; the run loops hand it to their sink).
     pub fn take_impact(&mut self) -> Option<HeelStrikeImpact> {

@@ -20,6 +20,7 @@ use gaitlab::sim::{self, Config, ControllerKind};
 
 mod gait_panel;
 mod hardware_panel;
+mod heel_strike_panel;
 mod lesson_window;
 mod parameter_panels;
 mod paths_window;

@@ -422,3 +422,22 @@ fn every_refused_change_comes_back_as_a_refusal_and_the_run_keeps_the_old_value(
     assert_eq!(shared.tracks.len(), 1, "the good one runs");
     assert_eq!(shared.tracks[0].label, "good");
 }
+
+/// The ground's heel strike applies from the next heel strike on: Case 2 under an
+/// impact stops at its first with the double-support reason, said as the run's status.
+#[test]
+fn the_heel_strike_chosen_applies_at_the_next_heel_strike() {
+    let mut config = Config::preset("case2-ctc").unwrap();
+    config.simulation.steps = 3;
+    let handle = SimHandle::spawn(config.clone(), false, || {}).unwrap();
+    config.ground.heel_strike = Some(gaitlab::sim::ground::HeelStrike::Impact);
+    handle.send(SimCommand::SetConfig(Box::new(config)));
+    handle.send(SimCommand::SetSpeed(Speed::AsFastAsPossible));
+    handle.send(SimCommand::Play(true));
+    wait_until("the double-support stop", Duration::from_secs(30), || {
+        matches!(&handle.read_since(u64::MAX).0.status,
+            RunStatus::Failed(m) if m.contains("double-support impact"))
+    });
+    let shared = handle.read_since(u64::MAX).0;
+    assert!((shared.latest.unwrap().t_s - 1.0).abs() < 1e-9);
+}

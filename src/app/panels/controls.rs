@@ -72,6 +72,8 @@ impl GaitlabApp {
                         Some(&self.link.last_sent.gait),
                     );
                 }
+                let keeps_rates = self.link.config.gait.source == GaitSource::Table;
+                changed |= panels::heel_strike_ui(ui, &mut self.link.config.ground, keeps_rates);
                 // another gait or another step time: walked from its start
                 if switched || self.link.config.gait.period_s() != period {
                     let mut config = self.link.config.clone();

@@ -533,7 +533,7 @@ fn hardware_changed(new: &Config, old: &Config) -> bool {
 }
 
 /// Applies to `sim` what every run of a comparison shares: disturbance, actuators,
-/// run length at once; model, plant and gait from the next step. Returns what waits
+/// run length and the ground at once; model, plant and gait from the next step. Returns what waits
 /// for the next step and what the simulation refused; a refused part of `new` is set
 /// back to `old`'s, so that `new` is what runs.
 fn apply_shared_params(sim: &mut Simulation, new: &mut Config, old: &Config) -> Vec<PendingChange> {
@@ -546,6 +546,8 @@ fn apply_shared_params(sim: &mut Simulation, new: &mut Config, old: &Config) -> 
         out.push(PendingChange::refused("actuators", e));
         new.actuators = old.actuators;
     }
+    // read at the next heel strike
+    sim.set_ground(new.ground);
     let limits = (new.simulation.steps, new.simulation.max_joint_speed_radps);
     if let Err(e) = sim.set_run_limits(limits.0, limits.1) {
         out.push(PendingChange::refused("run limits", e));

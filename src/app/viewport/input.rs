@@ -1,6 +1,7 @@
 //! What the viewport is given each frame, from the latest published state: the figure
 //! input (postures, paths, trail, companions), the HUD lines and the run labels.
 
+use crate::sim::ground::HeelStrike;
 use anyhow::Result;
 
 use crate::render::stick::world_pose;
@@ -189,7 +190,10 @@ impl GaitlabApp {
                     self.shown_sample().as_ref(),
                     &HudGait {
                         step_period_s: l.applied.gait.period_s(),
-                        keeps_rates: l.applied.gait.measured_source(),
+                        heel_strike: l
+                            .applied
+                            .ground
+                            .heel_strike_for(l.applied.gait.measured_source()),
                     },
                     timeline,
                     compact,
@@ -255,8 +259,9 @@ pub enum HudMode {
 pub struct HudGait {
     /// T_c, s.
     pub step_period_s: f64,
-    /// Whether the rates carry across the switch (a measured gait) or are reset.
-    pub keeps_rates: bool,
+    /// What heel strike does to the rates: reset, carried (a measured gait) or an
+    /// impact (`ground.heel_strike`).
+    pub heel_strike: HeelStrike,
 }
 
 /// A joint error in degrees for the HUD, 7 characters: three decimals, and below
@@ -301,10 +306,10 @@ pub fn hud_lines(
         hud.push(if compact {
             "relabeled (eq. 13)".into()
         } else {
-            if gait.keeps_rates {
-                "relabeled (eq. 13): legs swap, speed kept".into()
-            } else {
-                "relabeled (eq. 13): legs swap, speed reset".into()
+            match gait.heel_strike {
+                HeelStrike::Carry => "relabeled (eq. 13): legs swap, speed kept".into(),
+                HeelStrike::Reset => "relabeled (eq. 13): legs swap, speed reset".into(),
+                HeelStrike::Impact => "relabeled (eq. 13) after a foot impact".into(),
             }
         });
     }
@@ -325,7 +330,7 @@ mod tests {
 
     const PAPER: HudGait = HudGait {
         step_period_s: 1.0,
-        keeps_rates: false,
+        heel_strike: HeelStrike::Reset,
     };
 
     /// An error too small for three decimals reads in two significant digits, never
@@ -351,11 +356,20 @@ mod tests {
         s.step = 3;
         let measured = HudGait {
             step_period_s: 1.0,
-            keeps_rates: true,
+            heel_strike: HeelStrike::Carry,
         };
         assert_eq!(
             hud_lines(Some(&s), &measured, HudMode::Live, false)[2],
             "relabeled (eq. 13): legs swap, speed kept"
+        );
+        // and a rigid foot's impact says so
+        let impact = HudGait {
+            step_period_s: 1.0,
+            heel_strike: HeelStrike::Impact,
+        };
+        assert_eq!(
+            hud_lines(Some(&s), &impact, HudMode::Live, false)[2],
+            "relabeled (eq. 13) after a foot impact"
         );
     }
 

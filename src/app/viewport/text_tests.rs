@@ -249,7 +249,7 @@ fn painted_shifted(
     shown.error = [-6.6e-5, -8.5e-5, 1.9e-5, 5.1e-5, 8.5e-5];
     let gait = crate::app::viewport::input::HudGait {
         step_period_s: 1.0,
-        keeps_rates: false,
+        heel_strike: crate::sim::ground::HeelStrike::Reset,
     };
     let compact = size.x < crate::app::viewport::input::COMPACT_HUD_BELOW;
     let hud = crate::app::viewport::input::hud_lines(

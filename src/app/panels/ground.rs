@@ -1,0 +1,91 @@
+//! The heel strike choice of the Gait section: what the ground does to the joint rates
+//! at heel strike (`ground.heel_strike`, [`crate::sim::ground`]).
+
+use crate::sim::ground::{GroundParams, HeelStrike};
+
+/// The choices in the order shown, `None` the gait's own.
+const CHOICES: [Option<HeelStrike>; 4] = [
+    None,
+    Some(HeelStrike::Reset),
+    Some(HeelStrike::Carry),
+    Some(HeelStrike::Impact),
+];
+
+/// What a choice is called, for a gait whose own is `own`.
+fn choice_text(choice: Option<HeelStrike>, own: HeelStrike) -> String {
+    match choice {
+        None => format!("the gait's own ({})", own.label()),
+        Some(HeelStrike::Reset) => "reset: q̇ = 0 (the paper's)".into(),
+        Some(HeelStrike::Carry) => "carry: eq. 13 on q̇".into(),
+        Some(HeelStrike::Impact) => "impact: a rigid foot lands".into(),
+    }
+}
+
+/// What each choice does, in a sentence.
+fn choice_help(choice: Option<HeelStrike>) -> &'static str {
+    match choice {
+        None => "reset for the paper's polynomial gait, carry for a measured one",
+        Some(HeelStrike::Reset) => "the rates are set to zero at the switch, as in the paper",
+        Some(HeelStrike::Carry) => {
+            "the rates are relabeled like the angles (eq. 13), with no impact"
+        }
+        Some(HeelStrike::Impact) => {
+            "a plastic, non-slipping impact of the swing foot: the rates jump, kinetic energy is lost \
+             (the summary lists each impact); a run stops where the old stance foot would be \
+             driven into the ground (double support)"
+        }
+    }
+}
+
+/// The heel strike combo; true when the choice changed. `keeps_rates`: whether the
+/// gait carries its rates across the switch (a measured gait).
+pub fn heel_strike_ui(ui: &mut egui::Ui, ground: &mut GroundParams, keeps_rates: bool) -> bool {
+    let own = GroundParams::default().heel_strike_for(keeps_rates);
+    let mut changed = false;
+    ui.horizontal(|ui| {
+        egui::ComboBox::from_id_salt("heel strike")
+            .selected_text(choice_text(ground.heel_strike, own))
+            .show_ui(ui, |ui| {
+                for choice in CHOICES {
+                    if ui
+                        .selectable_label(ground.heel_strike == choice, choice_text(choice, own))
+                        .on_hover_text(choice_help(choice))
+                        .clicked()
+                        && ground.heel_strike != choice
+                    {
+                        ground.heel_strike = choice;
+                        changed = true;
+                    }
+                }
+            })
+            .response
+            .on_hover_text(choice_help(ground.heel_strike));
+        ui.label("heel strike");
+    });
+    changed
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_choice_is_named_and_explained() {
+        assert_eq!(
+            choice_text(None, HeelStrike::Carry),
+            "the gait's own (carry)"
+        );
+        assert_eq!(
+            choice_text(None, HeelStrike::Reset),
+            "the gait's own (reset)"
+        );
+        let texts: Vec<String> = CHOICES
+            .iter()
+            .map(|&c| choice_text(c, HeelStrike::Reset))
+            .collect();
+        for (i, a) in texts.iter().enumerate() {
+            assert!(texts[i + 1..].iter().all(|b| b != a), "{a} twice");
+        }
+        assert!(choice_help(Some(HeelStrike::Impact)).contains("double support"));
+    }
+}
