@@ -155,3 +155,64 @@ fn the_papers_gait_under_an_impact_stops_at_a_double_support_impact() {
         "the same walk up to the heel strike"
     );
 }
+
+/// Every run loop hands the impacts on: a streamed run to its statistics, through a
+/// pair of sinks and a borrowed one, and runs in lock step each to its own sink.
+#[test]
+fn every_run_loop_hands_the_impacts_to_its_sinks() {
+    use gaitlab_sim::run::{Recorder, RunStats, run_in_lock_step_streaming, run_streaming};
+    let config = with(person(), HeelStrike::Impact);
+    let valid = config.validated().unwrap();
+    let mut pair = (Recorder::default(), RunStats::for_config(&config));
+    let mut borrowed = &mut pair;
+    run_streaming(&valid, &mut borrowed).unwrap();
+    assert_eq!(pair.0.impacts.len(), 2);
+    assert_eq!(pair.0.impacts, pair.1.impacts);
+    let mut sinks = [RunStats::for_config(&config), RunStats::for_config(&config)];
+    let plain = person().validated().unwrap();
+    run_in_lock_step_streaming(&[valid, plain], &mut sinks).unwrap();
+    assert_eq!(sinks[0].impacts, pair.1.impacts);
+    assert!(sinks[1].impacts.is_empty(), "carried: no impact");
+}
+
+/// A simulation told mid-run to hit the ground with an impact does so from the next
+/// heel strike on.
+#[test]
+fn the_ground_set_mid_run_applies_at_the_next_heel_strike() {
+    let config = person();
+    let mut sim = gaitlab_sim::Simulation::from_config(&config).unwrap();
+    sim.set_ground(GroundParams {
+        heel_strike: Some(HeelStrike::Impact),
+    });
+    let mut impacts = Vec::new();
+    while !sim.finished() {
+        sim.advance().unwrap();
+        impacts.extend(sim.take_impact());
+    }
+    assert_eq!(impacts.len(), 2);
+    assert!(impacts.iter().all(|i| i.kinetic_energy_lost_j > 1.0));
+}
+
+/// The angular momentum is the real one: a biped turning as one rigid body about its
+/// stance ankle has H = I ω about it, that is 2T/ω with T its kinetic energy (every
+/// link turns counter-clockwise at ω when θ̇ⱼ = −sⱼ ω).
+#[test]
+fn the_angular_momentum_of_a_rigid_turn_is_twice_the_energy_over_the_rate() {
+    let model = Config::default().model.build().unwrap();
+    let theta = [0.2, 0.1, -0.05, 0.3, 0.1];
+    let omega = 0.7;
+    let theta_dot: [f64; 5] = std::array::from_fn(|j| -gaitlab_sim::model::UP[j] * omega);
+    let h = angular_momentum_about(&model, &theta, &theta_dot, [0.0, 0.0], [0.0, 0.0]);
+    let t = model.kinetic_energy(&theta, &theta_dot);
+    assert!(
+        (h - 2.0 * t / omega).abs() < 1e-12 * h.abs(),
+        "{h} vs {}",
+        2.0 * t / omega
+    );
+    // about another point, moving: H_p = H_a + (p_a − p) × P with P the momentum
+    let moving = angular_momentum_about(&model, &theta, &theta_dot, [0.5, 0.0], [0.0, 1.0]);
+    assert!(
+        (moving - h).abs() > 1.0,
+        "the ankle's motion counts: {moving} vs {h}"
+    );
+}
