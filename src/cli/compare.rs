@@ -94,6 +94,7 @@ pub(crate) fn compare(args: CompareArgs) -> Result<ExitCode> {
                     feasibility: false,
                     estimates: config.controller.kind == sim::ControllerKind::Adaptive,
                     hardware: config.controller.is_sampled(),
+                    foot: false,
                 };
                 Some(export::CsvSink::with(file, columns)?)
             }

@@ -67,7 +67,8 @@ pub(crate) fn run(args: RunArgs) -> Result<ExitCode> {
     // streamed: the CSV is written as the run goes, the summary accumulates online
     let (stats, end) =
         export::run_to_files_with(&valid, args.csv.as_deref(), args.effort, args.feasibility)?;
-    let mut summary = Summary::from_stats(&config, &stats, end.error.as_ref(), end.dt_s);
+    let mut summary = Summary::from_stats(&config, &stats, end.error.as_ref(), end.dt_s)
+        .with_ground(&config, &stats, end.ground_end);
     if args.feasibility {
         summary.feasibility = Some(export::FeasibilityReport::from_stats(&stats));
     }
@@ -77,6 +78,16 @@ pub(crate) fn run(args: RunArgs) -> Result<ExitCode> {
     }
     if let Some(f) = &summary.feasibility {
         print_feasibility(f);
+    }
+    if let Some(g) = &summary.ground {
+        match g.fell_at_s {
+            Some(_) => println!("foot on the ground: {}", summary.outcome),
+            None => println!("foot on the ground: it held every step"),
+        }
+        println!(
+            "  the sole limited the ankle torque in {} of {} samples",
+            g.limited_samples, summary.metrics.samples
+        );
     }
     if let Some(check) = &summary.gait {
         println!("measured gait, with the stance ankle pinned:");

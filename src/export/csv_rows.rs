@@ -32,6 +32,7 @@ fn row_values(s: &Sample, columns: Columns, mut put: impl FnMut(f64)) {
         feasibility,
         estimates,
         hardware,
+        foot,
     } = columns;
     put(s.t_s);
     for v in [
@@ -64,6 +65,11 @@ fn row_values(s: &Sample, columns: Columns, mut put: impl FnMut(f64)) {
         for x in [g.force_n[0], g.force_n[1], g.friction_ratio(), g.cop_x_m] {
             put(x);
         }
+        if foot {
+            put(f64::from(u8::from(
+                s.sole != crate::sim::foot::SoleContact::Holds,
+            )));
+        }
     }
     if estimates {
         s.estimate.iter().for_each(|&x| put(x));
@@ -92,6 +98,9 @@ pub struct Columns {
     pub estimates: bool,
     /// The [`hardware_header`] columns (a sampled controller's run).
     pub hardware: bool,
+    /// With `feasibility`, the `foot_limited` column (1 where the sole limited the
+    /// ankle torque: a run with `ground.contact = "foot"`).
+    pub foot: bool,
 }
 
 /// Extra columns of a sampled controller's run ([`crate::sim::sampled`]):
@@ -157,6 +166,9 @@ impl<W: Write> CsvSink<W> {
         }
         if columns.feasibility {
             header.extend(FEASIBILITY_HEADER.iter().map(|s| s.to_string()));
+            if columns.foot {
+                header.push("foot_limited".into());
+            }
         }
         if columns.estimates {
             header.extend(estimate_header());
@@ -193,6 +205,7 @@ impl<W: Write> CsvSink<W> {
                 feasibility,
                 estimates,
                 hardware: false,
+                foot: false,
             },
         )
     }

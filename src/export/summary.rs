@@ -58,8 +58,56 @@ pub struct Summary {
     /// asked of the motors (sampled runs only; [`crate::sim::sampled`]).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub hardware: Option<HardwareReport>,
+    /// How a foot on the ground held (`ground.contact = "foot"` only).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub ground: Option<GroundReport>,
     /// The parameters used.
     pub config: Config,
+}
+
+/// The summary's `ground` section: a run with a foot (`ground.contact = "foot"`).
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct GroundReport {
+    /// `"foot"`.
+    pub contact: &'static str,
+    /// Whether the run ended on the ground: the biped fell, or its foot lifted or
+    /// slipped.
+    pub fell: bool,
+    /// When, s (`None`: it walked every step).
+    pub fell_at_s: Option<f64>,
+    /// What the ground could not give first: `tip-toe`, `tip-heel`, `slip`, `lift`
+    /// (`None`: nothing, or the biped did not fall).
+    pub cause: Option<crate::sim::ground::FallCause>,
+    /// Samples in which the sole limited the ankle torque.
+    pub limited_samples: u64,
+}
+
+impl Summary {
+    /// With a foot (`ground.contact = "foot"`): the `ground` section, from the run's
+    /// statistics and how the ground ended it; a run the ground ended is not completed
+    /// and its outcome says why (it is a result, not an error: exit 0).
+    pub fn with_ground(
+        mut self,
+        config: &Config,
+        stats: &RunStats,
+        end: Option<crate::sim::ground::GroundEnd>,
+    ) -> Self {
+        if config.ground.contact != crate::sim::ground::Contact::Foot {
+            return self;
+        }
+        if let Some(end) = end {
+            self.completed = false;
+            self.outcome = end.to_string();
+        }
+        self.ground = Some(GroundReport {
+            contact: "foot",
+            fell: end.is_some(),
+            fell_at_s: end.map(|e| e.t_s),
+            cause: end.and_then(|e| e.cause),
+            limited_samples: stats.foot_limited_samples,
+        });
+        self
+    }
 }
 
 /// The hardware part of a summary: the clock, the sensors and the actuators the run
@@ -148,7 +196,11 @@ impl Summary {
         }
         stats.step_ends = out.step_ends.clone();
         stats.impacts = out.impacts.clone();
-        Self::from_stats(config, &stats, out.error.as_ref(), out.dt_s)
+        Self::from_stats(config, &stats, out.error.as_ref(), out.dt_s).with_ground(
+            config,
+            &stats,
+            out.ground_end,
+        )
     }
 
     /// Builds the summary of a streamed run from its statistics.
@@ -170,6 +222,7 @@ impl Summary {
             metrics: stats.metrics.metrics(),
             step_ends: stats.step_ends.clone(),
             impacts: stats.impacts.clone(),
+            ground: None,
             energy_start_j: first.map(|s| s.energy_j).unwrap_or(f64::NAN),
             energy_end_j: last.map(|s| s.energy_j).unwrap_or(f64::NAN),
             hip_x_start_m: first.map(|s| s.hip_world[0]).unwrap_or(f64::NAN),
@@ -221,6 +274,7 @@ pub fn run_to_files_with(
                 feasibility,
                 estimates: valid.config().controller.kind == ControllerKind::Adaptive,
                 hardware: valid.config().controller.is_sampled(),
+                foot: valid.config().ground.contact == crate::sim::ground::Contact::Foot,
             };
             let mut sink = (CsvSink::with(file, columns)?, &mut stats);
             let end = crate::sim::run_streaming(valid, &mut sink)

@@ -18,6 +18,8 @@ use super::coords;
 use super::disturbance::DisturbanceParams;
 use super::dynamics::{EomTerms, solve_spd};
 use super::error::SimError;
+use super::feasibility::FeasibilityParams;
+use super::foot::{self, SoleContact};
 use super::gait::Reference;
 use super::model::{BipedModel, N};
 use super::plant::{ActuatorParams, PlantParams};
@@ -46,6 +48,9 @@ pub struct Evaluation {
     pub theta_dot: [f64; N],
     /// The adaptive law's p̂̇ (zero for the other laws).
     pub estimate_rate: [f64; NUM_PARAMS],
+    /// What the sole gave the ankle (always [`SoleContact::Holds`] for the pinned
+    /// foot; [`super::foot`]).
+    pub sole: SoleContact,
 }
 
 /// The control law and the plant of one run.
@@ -72,6 +77,9 @@ pub struct ClosedLoop {
     rotor: Option<Matrix5<f64>>,
     /// The last two (t, A sin ωt) of the disturbance: RK4's stages meet each time twice.
     wave_memo: std::cell::Cell<[(f64, f64); 2]>,
+    /// The stance foot's sole where the foot is not pinned (`ground.contact = "foot"`):
+    /// the ankle torque is limited to it ([`super::foot`]).
+    foot: Option<FeasibilityParams>,
 }
 
 /// τ of the control law on a model, before the actuator limits: the law's commanded
@@ -164,6 +172,7 @@ impl ClosedLoop {
             actuators,
             rotor,
             wave_memo: std::cell::Cell::new([(f64::NAN, 0.0); 2]),
+            foot: None,
         }
     }
 
@@ -285,7 +294,7 @@ impl ClosedLoop {
     ) -> Evaluation {
         let (sin, cos) = trig(q);
         let theta_dot = coords::theta_from_q(q_dot);
-        Evaluation {
+        let mut ev = Evaluation {
             command,
             tau,
             saturated,
@@ -296,6 +305,44 @@ impl ClosedLoop {
             cos,
             theta_dot,
             estimate_rate: [0.0; NUM_PARAMS],
+            sole: SoleContact::Holds,
+        };
+        self.limit_to_sole(&mut ev);
+        ev
+    }
+
+    /// The stance sole where the foot is not pinned.
+    pub fn foot(&self) -> Option<&FeasibilityParams> {
+        self.foot.as_ref()
+    }
+
+    /// A sole for the stance foot (`Some`: `ground.contact = "foot"`), or the paper's
+    /// pinned foot (`None`).
+    pub fn set_foot(&mut self, foot: Option<FeasibilityParams>) {
+        self.foot = foot;
+    }
+
+    /// With a foot: the ankle torque of `ev` limited to its sole ([`foot`]), and what
+    /// the sole gave. Where the plant cannot be solved the torque is left as it is
+    /// (the step fails on that anyway).
+    #[inline]
+    fn limit_to_sole(&self, ev: &mut Evaluation) {
+        let Some(sole) = &self.foot else {
+            return;
+        };
+        if let Ok(limit) = foot::limit_ankle_torque(
+            sole,
+            &self.plant,
+            &ev.plant,
+            &ev.sin,
+            &ev.cos,
+            &ev.theta_dot,
+            &ev.tau,
+            &ev.disturbance,
+            &ev.friction,
+        ) {
+            ev.tau[0] = limit.tau0_nm;
+            ev.sole = limit.contact;
         }
     }
 
@@ -375,7 +422,7 @@ impl ClosedLoop {
             (command, tau, [0.0; NUM_PARAMS], plant)
         };
         let saturated = self.actuators.apply(&mut tau);
-        Evaluation {
+        let mut ev = Evaluation {
             command,
             tau,
             saturated,
@@ -386,7 +433,10 @@ impl ClosedLoop {
             cos,
             theta_dot,
             estimate_rate,
-        }
+            sole: SoleContact::Holds,
+        };
+        self.limit_to_sole(&mut ev);
+        ev
     }
 
     /// Whether the applied torque is the model's inverse dynamics of the command (less
@@ -421,6 +471,7 @@ impl ClosedLoop {
     #[inline]
     fn lean_stages(&self) -> bool {
         self.plant_is_model
+            && self.foot.is_none()
             && self.exact_inverse_dynamics()
             && self.controller.ankle_actuated
             && self
@@ -477,6 +528,7 @@ impl ClosedLoop {
     #[inline]
     pub fn accelerations(&self, ev: &Evaluation) -> Result<[f64; N], SimError> {
         let shortcut = self.plant_is_model
+            && self.foot.is_none()
             && self.exact_inverse_dynamics()
             && self.controller.ankle_actuated
             && !ev.saturated.iter().any(|&s| s);
@@ -534,6 +586,7 @@ impl Evaluation {
             cos: [1.0; N],
             theta_dot: [0.0; N],
             estimate_rate: [0.0; NUM_PARAMS],
+            sole: SoleContact::Holds,
         }
     }
 }

@@ -31,6 +31,7 @@ pub fn run_in_lock_step(configs: &[Config]) -> Result<Vec<RunOutput>, ParamError
             samples: r.samples,
             step_ends: r.step_ends,
             impacts: r.impacts,
+            ground_end: e.ground_end,
             error: e.error,
             dt_s: e.dt_s,
         })

@@ -31,6 +31,80 @@ impl HeelStrike {
     }
 }
 
+/// What holds the stance foot.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Contact {
+    /// Pinned to the ground, whatever it takes: the paper's.
+    #[default]
+    Pinned,
+    /// A sole on the ground (`feasibility.heel_m`, `toe_m`, `friction_coefficient`):
+    /// the ankle torque limited to what keeps the centre of pressure under it
+    /// ([`super::foot`]); the run ends when the biped falls, the foot lifts or slips.
+    Foot,
+}
+
+impl Contact {
+    /// Whether it is the paper's pinned foot (then a written preset leaves it out).
+    pub fn is_pinned(&self) -> bool {
+        *self == Self::Pinned
+    }
+
+    /// The name a preset file gives it.
+    pub fn label(self) -> &'static str {
+        match self {
+            Self::Pinned => "pinned",
+            Self::Foot => "foot",
+        }
+    }
+}
+
+/// What the ground could not give first, in a run with a foot that ended on it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum FallCause {
+    /// The ankle was held at the toe's edge first: the biped tipped forward.
+    TipToe,
+    /// The ankle was held at the heel's edge first: the biped tipped back.
+    TipHeel,
+    /// The foot needed more friction than μ.
+    Slip,
+    /// The ground would have had to pull: the foot lifted.
+    Lift,
+}
+
+/// How the ground ended a run with a foot (`ground.contact = "foot"`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct GroundEnd {
+    /// When, s.
+    pub t_s: f64,
+    /// Whether the hip fell below half the leg's length or the torso past 60° from
+    /// upright; false where the foot slipped or lifted before.
+    pub fell: bool,
+    /// What the ground could not give first (`None`: it gave everything, and the
+    /// biped fell all the same).
+    pub cause: Option<FallCause>,
+}
+
+impl std::fmt::Display for GroundEnd {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "the biped fell at t = {:.4} s", self.t_s)?;
+        match self.cause {
+            Some(FallCause::TipToe) => {
+                f.write_str(": the sole could not give the ankle torque, at its toe")
+            }
+            Some(FallCause::TipHeel) => {
+                f.write_str(": the sole could not give the ankle torque, at its heel")
+            }
+            Some(FallCause::Slip) => f.write_str(": the ground could not give the friction"),
+            Some(FallCause::Lift) => {
+                f.write_str(": the ground would have had to pull (the foot lifted)")
+            }
+            None => Ok(()),
+        }
+    }
+}
+
 /// The `[ground]` table. Left out of a preset, every run is as before: each gait's own
 /// heel strike.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -40,6 +114,9 @@ pub struct GroundParams {
     /// the paper's polynomial gait and `carry` for a measured one.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub heel_strike: Option<HeelStrike>,
+    /// What holds the stance foot: pinned (the paper's, the default) or a foot.
+    #[serde(skip_serializing_if = "Contact::is_pinned")]
+    pub contact: Contact,
 }
 
 impl GroundParams {
@@ -71,6 +148,7 @@ mod tests {
         assert_eq!(g.heel_strike_for(true), HeelStrike::Carry);
         let impact = GroundParams {
             heel_strike: Some(HeelStrike::Impact),
+            ..GroundParams::default()
         };
         assert!(!impact.is_default());
         assert_eq!(impact.heel_strike_for(false), HeelStrike::Impact);
@@ -79,5 +157,20 @@ mod tests {
         assert_eq!(back, impact);
         assert_eq!(HeelStrike::Carry.label(), "carry");
         assert!(toml::from_str::<GroundParams>("heel_strike = \"bounce\"").is_err());
+        let foot: GroundParams = toml::from_str("contact = \"foot\"").unwrap();
+        assert_eq!(foot.contact, Contact::Foot);
+        assert!(!foot.is_default());
+        assert!(Contact::Pinned.is_pinned() && !Contact::Foot.is_pinned());
+        assert_eq!(Contact::Foot.label(), "foot");
+        let end = GroundEnd {
+            t_s: 0.25,
+            fell: false,
+            cause: Some(FallCause::Slip),
+        };
+        assert_eq!(
+            end.to_string(),
+            "the biped fell at t = 0.2500 s: the ground could not give the friction"
+        );
+        assert_eq!(toml::to_string(&foot).unwrap().trim(), "contact = \"foot\"");
     }
 }

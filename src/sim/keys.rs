@@ -345,6 +345,11 @@ pub const KEYS: &[KeyDoc] = &[
         "",
         "what heel strike does to q̇: \"reset\" (q̇ = 0, the paper's), \"carry\" (eq. 13 on q̇, a measured gait's) or \"impact\" (a rigid, plastic impact of the swing tip); left out: the gait's own",
     ),
+    key(
+        "ground.contact",
+        "",
+        "\"pinned\" (the paper's foot, held whatever it takes) or \"foot\" (a sole from feasibility.heel_m to toe_m with friction μ: the ankle torque limited to keep the centre of pressure under it; the run ends when the biped falls)",
+    ),
 ];
 
 /// The documentation of `key`, if it is one.

@@ -88,6 +88,7 @@ mod error;
 pub mod estimates;
 mod failure;
 pub mod feasibility;
+pub mod foot;
 pub mod gait;
 pub mod gait_check;
 mod gait_tolerances;

@@ -8,6 +8,8 @@ use std::io;
 use super::config::{Config, ValidConfig};
 use super::error::{ParamError, SimError};
 use super::feasibility::{FeasibilityParams, FeasibilitySummary};
+use super::foot::SoleContact;
+use super::ground::GroundEnd;
 use super::impact::HeelStrikeImpact;
 use super::metrics::{Metrics, MetricsAccumulator};
 use super::state::{Sample, StepEnd};
@@ -84,6 +86,9 @@ pub struct RunEnd {
     pub dt_s: f64,
     /// Samples handed to the sink.
     pub samples: usize,
+    /// How the ground ended the run (`ground.contact = "foot"`), if it did: a result,
+    /// not an error.
+    pub ground_end: Option<GroundEnd>,
 }
 
 /// Runs a validated configuration for its `simulation.steps`, handing each sample to
@@ -116,6 +121,7 @@ pub fn run_streaming(valid: &ValidConfig, sink: &mut impl SampleSink) -> io::Res
         error,
         dt_s: sim.dt_s(),
         samples,
+        ground_end: sim.ground_end(),
     })
 }
 
@@ -134,6 +140,7 @@ pub fn run_in_lock_step_streaming<S: SampleSink>(
             error: None,
             dt_s: s.dt_s(),
             samples: 1,
+            ground_end: None,
         })
         .collect();
     for (sim, sink) in sims.iter().zip(sinks.iter_mut()) {
@@ -156,6 +163,7 @@ pub fn run_in_lock_step_streaming<S: SampleSink>(
                     if let Some(impact) = sim.take_impact() {
                         sink.on_impact(&impact)?;
                     }
+                    end.ground_end = sim.ground_end();
                 }
                 Err(e) => end.error = Some(e),
             }
@@ -184,6 +192,8 @@ pub struct RunStats {
     pub step_ends: Vec<StepEnd>,
     /// Each heel strike's impact (`ground.heel_strike = "impact"` only).
     pub impacts: Vec<HeelStrikeImpact>,
+    /// Samples in which the sole limited the ankle torque (`ground.contact = "foot"`).
+    pub foot_limited_samples: u64,
     /// What a sampled run asks of its motors (samples of a sampled run only; judged
     /// against the default envelope unless set, [`Self::for_config`]).
     pub hardware: super::hardware_stats::HardwareStats,
@@ -216,6 +226,9 @@ impl SampleSink for RunStats {
             .add(&s.ground_reaction(), s.t_s, &self.feasibility_params);
         if s.hardware.is_some() {
             self.hardware.add(s);
+        }
+        if s.sole != SoleContact::Holds {
+            self.foot_limited_samples += 1;
         }
         if self.first.is_none() {
             self.first = Some(*s);
@@ -268,6 +281,8 @@ pub struct RunOutput {
     pub step_ends: Vec<StepEnd>,
     /// The heel strikes' impacts (`ground.heel_strike = "impact"` only).
     pub impacts: Vec<HeelStrikeImpact>,
+    /// How the ground ended the run (`ground.contact = "foot"`), if it did.
+    pub ground_end: Option<GroundEnd>,
     /// Why the run stopped early, if it did.
     pub error: Option<SimError>,
     /// The integrator step used, s.
@@ -330,6 +345,7 @@ pub fn run(config: &Config) -> Result<RunOutput, ParamError> {
         samples: rec.samples,
         step_ends: rec.step_ends,
         impacts: rec.impacts,
+        ground_end: end.ground_end,
         error: end.error,
         dt_s: end.dt_s,
     })

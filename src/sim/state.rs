@@ -84,6 +84,9 @@ pub struct Sample {
     /// The centre of pressure a flat stance foot needs, m from the stance ankle,
     /// positive forward ([`super::feasibility`]).
     pub cop_x_m: f64,
+    /// What the sole gave the ankle (`ground.contact = "foot"`; always holds for the
+    /// pinned foot): whether the foot limited the ankle torque ([`super::foot`]).
+    pub sole: super::foot::SoleContact,
     /// The adaptive law's estimate p̂ ([`SimState::estimate`]).
     pub estimate: [f64; NUM_PARAMS],
     /// A sampled controller's measurement and command (None: the continuous law;

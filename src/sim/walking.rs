@@ -22,8 +22,10 @@ use super::coords;
 use super::disturbance::DisturbanceParams;
 use super::error::{ParamError, SimError};
 use super::failure::{self, At};
+use super::feasibility::FeasibilityParams;
+use super::foot::SoleContact;
 use super::gait::Gait;
-use super::ground::{GroundParams, HeelStrike};
+use super::ground::{Contact, FallCause, GroundEnd, GroundParams, HeelStrike};
 use super::impact::{self, HeelStrikeImpact};
 use super::integrator::{StateVector, pack, unpack};
 use super::model::{BipedModel, ModelParams, N, Pose};
@@ -72,6 +74,10 @@ pub struct Simulation {
     ground: GroundParams,
     /// The last heel strike's impact, until a run takes it ([`Self::take_impact`]).
     last_impact: Option<HeelStrikeImpact>,
+    /// With a foot: the first edge the sole gave the ankle (the cause of a fall).
+    first_limit: Option<SoleContact>,
+    /// With a foot: how the ground ended the run, once it did.
+    ground_end: Option<GroundEnd>,
 }
 
 impl Simulation {
@@ -115,7 +121,15 @@ impl Simulation {
             sampled: valid.sampled().map(|spec| SampledLoop::new(*spec)),
             ground: config.ground,
             last_impact: None,
+            first_limit: None,
+            ground_end: None,
         };
+        sim.lp.set_foot(
+            sim.ground
+                .contact
+                .eq(&Contact::Foot)
+                .then_some(config.feasibility),
+        );
         sim.refresh();
         // τ_a(0) = τ_in(0): the actuators start at the first command
         if let Some(lag) = sim.sampled.as_ref().map(SampledLoop::lag_rate)
@@ -287,7 +301,9 @@ impl Simulation {
 
     /// Whether the requested number of steps has been walked.
     pub fn finished(&self) -> bool {
-        self.state.step + 1 >= self.params.steps && self.state.substep >= self.substeps_per_step
+        self.ground_end.is_some()
+            || (self.state.step + 1 >= self.params.steps
+                && self.state.substep >= self.substeps_per_step)
     }
 
     /// The plant's joint positions in the stance frame.
@@ -427,6 +443,13 @@ impl Simulation {
     /// and more remain. Returns the step's end record when this step completed one.
     /// Does nothing once [`Self::finished`].
     pub fn advance(&mut self) -> Result<Option<StepEnd>, SimError> {
+        let end = self.advance_advised()?;
+        self.check_ground();
+        Ok(end)
+    }
+
+    /// [`Self::advance`] with its failures advised, before the ground's checks.
+    fn advance_advised(&mut self) -> Result<Option<StepEnd>, SimError> {
         let adaptive = self.lp.controller.kind == super::ControllerKind::Adaptive;
         let clock = self
             .sampled
@@ -761,8 +784,65 @@ impl Simulation {
     }
 
     /// What heel strike does from the next one on (`ground.heel_strike`).
-    pub fn set_ground(&mut self, ground: GroundParams) {
+    pub fn set_ground(&mut self, ground: GroundParams, sole: FeasibilityParams) {
         self.ground = ground;
+        let foot = (ground.contact == Contact::Foot).then_some(sole);
+        if self.lp.foot() != foot.as_ref() {
+            self.lp.set_foot(foot);
+            self.refresh();
+        }
+    }
+
+    /// How the ground ended the run (`ground.contact = "foot"`), if it did.
+    pub fn ground_end(&self) -> Option<GroundEnd> {
+        self.ground_end
+    }
+
+    /// With a foot, after an integrator step: whether the ground ends the run there
+    /// (module doc of [`super::foot`]): the foot lifts (no ankle torque keeps the
+    /// ground pushing, or the normal force is not up), it slips (|F_x| > μ F_y), or
+    /// the biped falls (its hip below half the leg's length, or its torso more than
+    /// 60° from upright); the cause is what the ground could not give first (an edge
+    /// of the sole, else the slip or the lift).
+    fn check_ground(&mut self) {
+        let Some(sole) = self.lp.foot().copied() else {
+            return;
+        };
+        if self.ground_end.is_some() {
+            return;
+        }
+        let contact = self.current.ev.sole;
+        if matches!(contact, SoleContact::Heel | SoleContact::Toe) && self.first_limit.is_none() {
+            self.first_limit = Some(contact);
+        }
+        let sample = self.sample();
+        let [fx, fy] = sample.grf_n;
+        let cause = if contact == SoleContact::Lifts || fy.is_nan() || fy <= 0.0 {
+            Some(FallCause::Lift)
+        } else if fx.abs() > sole.friction_coefficient * fy {
+            Some(FallCause::Slip)
+        } else {
+            None
+        };
+        let links = self.lp.plant.links;
+        let leg = links[0].length_m + links[1].length_m;
+        let torso = coords::theta_from_q(&self.state.q)[2];
+        let fell = sample.pose.hip[1] < 0.5 * leg || torso.abs() > 60f64.to_radians();
+        if cause.is_none() && !fell {
+            return;
+        }
+        let first = match self.first_limit {
+            Some(SoleContact::Toe) => Some(FallCause::TipToe),
+            Some(SoleContact::Heel) => Some(FallCause::TipHeel),
+            _ => None,
+        };
+        self.ground_end = Some(GroundEnd {
+            t_s: sample.t_s,
+            fell: fell && cause.is_none(),
+            // what the ground could not give first: an edge of the sole given before
+            // the slip or the lift that ended the run
+            cause: first.or(cause),
+        });
     }
 
     /// The heel strike impact since the last call, if there was one (runs with

@@ -9,6 +9,7 @@ fn panel(config: Config) -> Harness<'static, Config> {
         |ui, config: &mut Config| {
             let keeps = config.gait.measured_source();
             panels::heel_strike_ui(ui, &mut config.ground, keeps);
+            panels::contact_ui(ui, &mut config.ground);
         },
         config,
     )
@@ -42,4 +43,19 @@ fn the_heel_strike_choice_sets_the_ground_and_the_run_follows_it() {
     harness.run();
     assert_eq!(harness.state().ground.heel_strike, None);
     assert_eq!(harness.state(), &Config::default());
+    // a foot on the ground: Case 2 cannot keep its gait on it, and the run says so
+    harness.get_by_value("pinned (the paper's)").click();
+    harness.run();
+    harness.get_by_label("a foot on the ground").click();
+    harness.run();
+    assert_eq!(harness.state().ground.contact, sim::ground::Contact::Foot);
+    let mut config = Config::preset("case2-smc").unwrap();
+    config.ground = harness.state().ground;
+    config.simulation.steps = 2;
+    let out = sim::run::run(&config).unwrap();
+    let end = out.ground_end.expect("it falls");
+    assert!(
+        end.to_string().starts_with("the biped fell at t = "),
+        "{end}"
+    );
 }

@@ -74,6 +74,7 @@ impl GaitlabApp {
                 }
                 let keeps_rates = self.link.config.gait.source == GaitSource::Table;
                 changed |= panels::heel_strike_ui(ui, &mut self.link.config.ground, keeps_rates);
+                changed |= panels::contact_ui(ui, &mut self.link.config.ground);
                 // another gait or another step time: walked from its start
                 if switched || self.link.config.gait.period_s() != period {
                     let mut config = self.link.config.clone();

@@ -1,7 +1,7 @@
 //! The heel strike choice of the Gait section: what the ground does to the joint rates
 //! at heel strike (`ground.heel_strike`, [`crate::sim::ground`]).
 
-use crate::sim::ground::{GroundParams, HeelStrike};
+use crate::sim::ground::{Contact, GroundParams, HeelStrike};
 
 /// The choices in the order shown, `None` the gait's own.
 const CHOICES: [Option<HeelStrike>; 4] = [
@@ -61,6 +61,43 @@ pub fn heel_strike_ui(ui: &mut egui::Ui, ground: &mut GroundParams, keeps_rates:
             .response
             .on_hover_text(choice_help(ground.heel_strike));
         ui.label("heel strike");
+    });
+    changed
+}
+
+/// What each stance foot is called.
+fn contact_text(contact: Contact) -> &'static str {
+    match contact {
+        Contact::Pinned => "pinned (the paper's)",
+        Contact::Foot => "a foot on the ground",
+    }
+}
+
+/// The stance foot's choice: pinned, or a sole on the ground; true when it changed.
+pub fn contact_ui(ui: &mut egui::Ui, ground: &mut GroundParams) -> bool {
+    let mut changed = false;
+    ui.horizontal(|ui| {
+        egui::ComboBox::from_id_salt("stance foot")
+            .selected_text(contact_text(ground.contact))
+            .show_ui(ui, |ui| {
+                for contact in [Contact::Pinned, Contact::Foot] {
+                    if ui
+                        .selectable_label(ground.contact == contact, contact_text(contact))
+                        .clicked()
+                        && ground.contact != contact
+                    {
+                        ground.contact = contact;
+                        changed = true;
+                    }
+                }
+            })
+            .response
+            .on_hover_text(
+                "A foot on the ground: the sole of the feasibility table (heel, toe, μ); \
+                 the ankle torque is limited to keep the centre of pressure under it, and \
+                 the run ends when the biped falls, or its foot slips or lifts",
+            );
+        ui.label("stance foot");
     });
     changed
 }

@@ -357,7 +357,11 @@ impl Worker {
     fn advance_one(&mut self) -> bool {
         if self.sim.finished() {
             self.playing = false;
-            self.status = RunStatus::Finished;
+            // a foot that could not hold the biped ended it: said beside the figure
+            self.status = match self.sim.ground_end() {
+                Some(end) => RunStatus::Failed(end.to_string()),
+                None => RunStatus::Finished,
+            };
             return false;
         }
         // the comparison runs take the same step (lock step)
@@ -547,7 +551,7 @@ fn apply_shared_params(sim: &mut Simulation, new: &mut Config, old: &Config) -> 
         new.actuators = old.actuators;
     }
     // read at the next heel strike
-    sim.set_ground(new.ground);
+    sim.set_ground(new.ground, new.feasibility);
     let limits = (new.simulation.steps, new.simulation.max_joint_speed_radps);
     if let Err(e) = sim.set_run_limits(limits.0, limits.1) {
         out.push(PendingChange::refused("run limits", e));

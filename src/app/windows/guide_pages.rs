@@ -33,6 +33,7 @@ pub const PAGES: &[GuidePage] = &[
     page!("The robustness lab", "robustness.md"),
     page!("The controller on a computer", "hardware.md"),
     page!("Could a real foot hold it?", "feasibility.md"),
+    page!("The real ground: impacts and a foot", "ground.md"),
     page!("A person's gait", "measured-gait.md"),
     page!("Reproducing the paper", "reproducing.md"),
     page!("Headless and batch work", "headless.md"),

@@ -25,6 +25,7 @@ fn person() -> Config {
 fn with(mut config: Config, heel_strike: HeelStrike) -> Config {
     config.ground = GroundParams {
         heel_strike: Some(heel_strike),
+        ..GroundParams::default()
     };
     config
 }
@@ -181,9 +182,13 @@ fn every_run_loop_hands_the_impacts_to_its_sinks() {
 fn the_ground_set_mid_run_applies_at_the_next_heel_strike() {
     let config = person();
     let mut sim = gaitlab_sim::Simulation::from_config(&config).unwrap();
-    sim.set_ground(GroundParams {
-        heel_strike: Some(HeelStrike::Impact),
-    });
+    sim.set_ground(
+        GroundParams {
+            heel_strike: Some(HeelStrike::Impact),
+            ..GroundParams::default()
+        },
+        config.feasibility,
+    );
     let mut impacts = Vec::new();
     while !sim.finished() {
         sim.advance().unwrap();

@@ -54,6 +54,7 @@ impl Simulation {
             energy_j: self.lp.energy(ev),
             grf_n: ground.force_n,
             cop_x_m: ground.cop_x_m,
+            sole: ev.sole,
             estimate: s.estimate,
             hardware: self.sampled.as_ref().map(|hw| hw.sample()),
         }

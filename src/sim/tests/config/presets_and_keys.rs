@@ -162,6 +162,7 @@ fn the_key_reference_lists_every_key_once() {
     let mut written = Vec::new();
     let mut impact = Config::default();
     impact.ground.heel_strike = Some(gaitlab_sim::ground::HeelStrike::Impact);
+    impact.ground.contact = gaitlab_sim::ground::Contact::Foot;
     for config in [Config::default(), measured, sampled, impact] {
         let table: toml::Table = toml::from_str(&toml::to_string(&config).unwrap()).unwrap();
         walk(&table, "", &mut written);
