@@ -138,6 +138,8 @@ impl Config {
         self.disturbance.validate()?;
         self.feasibility.validate()?;
         self.simulation.validate(gait.period())?;
+        self.ground
+            .validate(&self.feasibility, gait.reference(0.0).swing_tip[1])?;
         let sampled = self.sampled_spec(gait.period())?;
         Ok(ValidConfig {
             sampled,

@@ -119,7 +119,52 @@ pub struct GroundParams {
     pub contact: Contact,
 }
 
+/// The shortest sole a foot on the ground takes, m (heel to toe).
+pub const MIN_SOLE_M: f64 = 0.01;
+
+/// How far under the ground the swing tip may start, m, with a foot on the ground.
+pub const MAX_START_BELOW_M: f64 = 0.001;
+
 impl GroundParams {
+    /// With a foot (`contact = "foot"`): refuses a sole shorter than [`MIN_SOLE_M`]
+    /// (`feasibility.heel_m` + `toe_m`), and a gait whose swing tip starts
+    /// (`swing_tip_start_m`, its height at t = 0) more than [`MAX_START_BELOW_M`] under
+    /// the ground. The pinned foot takes anything.
+    pub fn validate(
+        &self,
+        sole: &super::feasibility::FeasibilityParams,
+        swing_tip_start_m: f64,
+    ) -> Result<(), super::error::ParamError> {
+        use super::error::ParamError;
+        if self.contact != Contact::Foot {
+            return Ok(());
+        }
+        let length = sole.heel_m + sole.toe_m;
+        if !(length >= MIN_SOLE_M) {
+            return Err(ParamError::inconsistent(
+                "feasibility.toe_m",
+                "ground.contact",
+                format!(
+                    "a foot on the ground needs a sole of at least {} cm, heel to toe (heel_m + toe_m = {length} m); \
+                     lengthen it or set ground.contact = \"pinned\"",
+                    MIN_SOLE_M * 100.0
+                ),
+            ));
+        }
+        if !(swing_tip_start_m >= -MAX_START_BELOW_M) {
+            return Err(ParamError::inconsistent(
+                "gait",
+                "ground.contact",
+                format!(
+                    "with a foot on the ground the gait's swing foot must start on or above it, but it starts \
+                     {:.1} mm under it; lift the gait's swing path or set ground.contact = \"pinned\"",
+                    -swing_tip_start_m * 1000.0
+                ),
+            ));
+        }
+        Ok(())
+    }
+
     /// Whether it is the default (the key left out): then a written preset leaves the
     /// table out.
     pub fn is_default(&self) -> bool {
@@ -139,6 +184,39 @@ impl GroundParams {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_foot_refuses_a_short_sole_and_a_gait_that_starts_underground() {
+        use crate::feasibility::FeasibilityParams;
+        let pinned = GroundParams::default();
+        let short = FeasibilityParams {
+            heel_m: 0.002,
+            toe_m: 0.005,
+            ..FeasibilityParams::default()
+        };
+        assert!(
+            pinned.validate(&short, -0.5).is_ok(),
+            "the pinned foot takes anything"
+        );
+        let foot = GroundParams {
+            contact: Contact::Foot,
+            ..GroundParams::default()
+        };
+        let e = foot.validate(&short, 0.0).unwrap_err().to_string();
+        assert!(e.contains("feasibility.toe_m") && e.contains("1 cm"), "{e}");
+        let sole = FeasibilityParams::default();
+        assert!(foot.validate(&sole, 0.0).is_ok());
+        assert!(foot.validate(&sole, -0.000_9).is_ok());
+        let e = foot.validate(&sole, -0.002).unwrap_err().to_string();
+        assert!(e.contains("2.0 mm under"), "{e}");
+        assert!(foot.validate(&sole, f64::NAN).is_err());
+        let edge = FeasibilityParams {
+            heel_m: 0.004,
+            toe_m: 0.006,
+            ..FeasibilityParams::default()
+        };
+        assert!(foot.validate(&edge, 0.0).is_ok(), "1 cm is enough");
+    }
 
     #[test]
     fn each_gait_keeps_its_own_heel_strike_unless_told() {

@@ -94,3 +94,25 @@ fn the_longest_feasible_step_stands_and_a_longer_one_does_not() {
     assert!(check_search(0.1, f64::INFINITY, 0.01, 0.001).is_err());
     assert!(check_search(0.1, 0.2, -0.01, 0.001).is_err());
 }
+
+/// The longest feasible step's gait walks ten steps on a foot (`ground.contact =
+/// "foot"`): the search judged it against the same sole, and on it no sample is
+/// limited and the biped does not fall (issue 32.4).
+#[test]
+fn the_feasible_step_walks_ten_steps_on_a_foot() {
+    let mut config = preset("case1");
+    config.simulation.steps = 2;
+    let found = longest_feasible_step(&config, 0.02, 0.4, 0.02, 0.002).unwrap();
+    let mut best = periodic_gait_config(&config, found.longest_m.unwrap()).unwrap();
+    best.simulation.steps = 10;
+    best.ground.contact = sim::ground::Contact::Foot;
+    let out = sim::run(&best).unwrap();
+    assert!(out.error.is_none(), "{:?}", out.error);
+    assert!(out.ground_end.is_none(), "{:?}", out.ground_end);
+    assert_eq!(out.samples.last().unwrap().step, 9);
+    assert!(
+        out.samples
+            .iter()
+            .all(|s| s.sole == sim::foot::SoleContact::Holds)
+    );
+}
