@@ -140,7 +140,7 @@ impl GroundParams {
             return Ok(());
         }
         let length = sole.heel_m + sole.toe_m;
-        if !(length >= MIN_SOLE_M) {
+        if length.is_nan() || length < MIN_SOLE_M {
             return Err(ParamError::inconsistent(
                 "feasibility.toe_m",
                 "ground.contact",
@@ -151,7 +151,7 @@ impl GroundParams {
                 ),
             ));
         }
-        if !(swing_tip_start_m >= -MAX_START_BELOW_M) {
+        if swing_tip_start_m.is_nan() || swing_tip_start_m < -MAX_START_BELOW_M {
             return Err(ParamError::inconsistent(
                 "gait",
                 "ground.contact",
