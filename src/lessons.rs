@@ -42,7 +42,7 @@ pub const THIRD_PLOTS: [&str; 7] = [
 ];
 
 /// The lessons shipped with gaitlab, in order: file name and text.
-pub const BUILTIN: [(&str, &str); 10] = [
+pub const BUILTIN: [(&str, &str); 13] = [
     ("1-ctc.toml", include_str!("../assets/lessons/1-ctc.toml")),
     (
         "2-disturbance.toml",
@@ -73,6 +73,18 @@ pub const BUILTIN: [(&str, &str); 10] = [
     (
         "10-real-controller.toml",
         include_str!("../assets/lessons/10-real-controller.toml"),
+    ),
+    (
+        "11-foot-falls.toml",
+        include_str!("../assets/lessons/11-foot-falls.toml"),
+    ),
+    (
+        "12-gait-that-stands.toml",
+        include_str!("../assets/lessons/12-gait-that-stands.toml"),
+    ),
+    (
+        "13-heel-strike.toml",
+        include_str!("../assets/lessons/13-heel-strike.toml"),
     ),
 ];
 

@@ -421,3 +421,91 @@ fn lesson_10_sign_on_a_clock_chatters_and_the_layer_fixes_it() {
     let smooth_continuous = rms_total(&at(0.0, 0.0, 0.0, layer));
     assert!((rms_total(&smooth) / smooth_continuous - 1.0).abs() < 0.03);
 }
+
+/// Lesson 11: the paper's gait on a real foot stops at once, at the heel's edge, with
+/// the ankle torque the heel gives against what the pinned foot gave; a 1.4 m sole
+/// holds it.
+#[test]
+fn lesson_11_the_papers_gait_tips_at_the_heel_at_once_and_a_long_sole_holds_it() {
+    let l = lesson(11);
+    let mut c = l.config().unwrap();
+    c.simulation.steps = 4;
+    assert_eq!(c.ground.contact, sim::ground::Contact::Foot);
+    let out = sim::run(&c).unwrap();
+    assert!(out.error.is_none(), "{:?}", out.error);
+    let end = out.ground_end.expect("it falls");
+    assert!((end.t_s - 0.019).abs() < 0.002, "{}", end.t_s);
+    assert_eq!(end.cause, Some(sim::ground::FallCause::TipHeel));
+    assert!(end.to_string().contains("at its heel"));
+    let mut pinned = c.clone();
+    pinned.ground.contact = sim::ground::Contact::Pinned;
+    let pinned = run(&pinned);
+    let (asked, given) = (pinned.samples[0].tau[0], out.samples[0].tau[0]);
+    assert!(
+        (asked - 390.0).abs() < 10.0 && (given - 90.0).abs() < 10.0,
+        "{asked} {given}"
+    );
+    let mut long = c.clone();
+    long.feasibility.heel_m = 0.7;
+    long.feasibility.toe_m = 0.7;
+    let out = sim::run(&long).unwrap();
+    assert!(out.ground_end.is_none(), "{:?}", out.ground_end);
+}
+
+/// Lesson 12: the feasible step walks on the foot, never limited; a 0.3 m step falls
+/// at the toe within half a second.
+#[test]
+fn lesson_12_the_feasible_step_stands_and_a_longer_one_falls_at_the_toe() {
+    let l = lesson(12);
+    let mut c = l.config().unwrap();
+    c.simulation.steps = 10;
+    let out = run(&c);
+    assert!(out.ground_end.is_none(), "{:?}", out.ground_end);
+    assert!(
+        out.samples
+            .iter()
+            .all(|s| s.sole == sim::foot::SoleContact::Holds)
+    );
+    c.gait.step_length_m = 0.3;
+    c.gait.hip_half_travel_m = 0.075;
+    let out = sim::run(&c).unwrap();
+    let end = out.ground_end.expect("it falls");
+    assert!(end.t_s < 0.5, "{}", end.t_s);
+    assert_eq!(end.cause, Some(sim::ground::FallCause::TipToe));
+}
+
+/// Lesson 13: a person's gait with a rigid heel strike loses about 18 of its 40 J of
+/// kinetic energy at each one, under an impulse of about 43 N·s up and 15 N·s back;
+/// the paper's gait, at rest at heel strike, stops at a double-support impact under
+/// CTC, and loses a few mJ under the boundary layer.
+#[test]
+fn lesson_13_each_heel_strike_takes_about_18_joules() {
+    let l = lesson(13);
+    let mut c = l.config().unwrap();
+    c.simulation.steps = 4;
+    let out = run(&c);
+    assert_eq!(out.impacts.len(), 3);
+    for i in &out.impacts {
+        assert!((i.kinetic_energy_before_j - 40.0).abs() < 2.0, "{i:?}");
+        assert!((i.kinetic_energy_lost_j - 18.0).abs() < 1.0, "{i:?}");
+        assert!((i.impulse_ns[1] - 43.0).abs() < 2.5 && (i.impulse_ns[0] + 15.0).abs() < 1.5);
+    }
+    let mut paper = Config::preset("case2-ctc").unwrap();
+    paper.ground = c.ground;
+    paper.simulation.steps = 2;
+    let out = sim::run(&paper).unwrap();
+    assert!(matches!(
+        out.error,
+        Some(sim::SimError::DoubleSupport { .. })
+    ));
+    let mut layer = Config::preset("case2-smc").unwrap();
+    layer.ground = c.ground;
+    layer.simulation.steps = 4;
+    let out = run(&layer);
+    assert_eq!(out.impacts.len(), 3);
+    assert!(
+        out.impacts
+            .iter()
+            .all(|i| i.kinetic_energy_lost_j > 0.0 && i.kinetic_energy_lost_j < 0.01)
+    );
+}
