@@ -139,7 +139,7 @@ fn the_guides_facts_are_the_codes() {
     };
     let words = [
         "zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten",
-        "eleven", "twelve",
+        "eleven", "twelve", "thirteen",
     ];
     let n = gaitlab::lessons::BUILTIN.len();
     let teaching = read("teaching.md");
