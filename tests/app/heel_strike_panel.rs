@@ -8,8 +8,7 @@ fn panel(config: Config) -> Harness<'static, Config> {
     Harness::new_ui_state(
         |ui, config: &mut Config| {
             let keeps = config.gait.measured_source();
-            panels::heel_strike_ui(ui, &mut config.ground, keeps);
-            panels::contact_ui(ui, &mut config.ground);
+            panels::ground_ui(ui, config, keeps);
         },
         config,
     )

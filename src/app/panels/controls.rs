@@ -72,9 +72,6 @@ impl GaitlabApp {
                         Some(&self.link.last_sent.gait),
                     );
                 }
-                let keeps_rates = self.link.config.gait.source == GaitSource::Table;
-                changed |= panels::heel_strike_ui(ui, &mut self.link.config.ground, keeps_rates);
-                changed |= panels::contact_ui(ui, &mut self.link.config.ground);
                 // another gait or another step time: walked from its start
                 if switched || self.link.config.gait.period_s() != period {
                     let mut config = self.link.config.clone();
@@ -84,6 +81,12 @@ impl GaitlabApp {
                     }
                     changed = false;
                 }
+            });
+        egui::CollapsingHeader::new(RichText::new("Ground").strong())
+            .default_open(false)
+            .show(ui, |ui| {
+                let keeps_rates = self.link.config.gait.source == GaitSource::Table;
+                changed |= panels::ground_ui(ui, &mut self.link.config, keeps_rates);
             });
         egui::CollapsingHeader::new(RichText::new("Model (Table II)").strong())
             .default_open(false)

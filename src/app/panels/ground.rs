@@ -1,5 +1,5 @@
-//! The heel strike choice of the Gait section: what the ground does to the joint rates
-//! at heel strike (`ground.heel_strike`, [`crate::sim::ground`]).
+//! The Ground section: what holds the stance foot, what heel strike does to the joint
+//! rates, the sole and the floor (`[ground]`, `[feasibility]`, [`crate::sim::ground`]).
 
 use crate::sim::ground::{Contact, GroundParams, HeelStrike};
 
@@ -98,6 +98,45 @@ pub fn contact_ui(ui: &mut egui::Ui, ground: &mut GroundParams) -> bool {
                  the run ends when the biped falls, or its foot slips or lifts",
             );
         ui.label("stance foot");
+    });
+    changed
+}
+
+/// The Ground section: what holds the stance foot, what heel strike does, and the
+/// sole and floor a foot stands on (`[ground]`, `[feasibility]`); true when any
+/// changed. `keeps_rates`: whether the gait carries its rates across the switch.
+pub fn ground_ui(ui: &mut egui::Ui, config: &mut crate::sim::Config, keeps_rates: bool) -> bool {
+    let mut changed = contact_ui(ui, &mut config.ground);
+    changed |= heel_strike_ui(ui, &mut config.ground, keeps_rates);
+    let sole = &mut config.feasibility;
+    changed |= super::number(
+        ui,
+        "heel",
+        &mut sole.heel_m,
+        0.0..=1.0,
+        "m",
+        "feasibility.heel_m: the sole behind the ankle (a foot needs heel + toe of 1 cm at least)",
+    );
+    changed |= super::number(
+        ui,
+        "toe",
+        &mut sole.toe_m,
+        0.0..=1.0,
+        "m",
+        "feasibility.toe_m: the sole ahead of the ankle",
+    );
+    changed |= super::number(
+        ui,
+        "μ",
+        &mut sole.friction_coefficient,
+        0.05..=2.0,
+        "",
+        "feasibility.friction_coefficient: friction between sole and floor (0.6: rubber on concrete)",
+    );
+    ui.small(if config.ground.contact == Contact::Foot {
+        "The ankle torque is limited to keep the centre of pressure on the sole; the run ends when the biped falls."
+    } else {
+        "The sole and floor the feasibility overlay judges the pinned foot against."
     });
     changed
 }

@@ -22,7 +22,7 @@ pub use check::{EditCheck, check_edit, panel_symbol, refusal_text};
 pub use controller::gains_ui;
 pub use disturbance::disturbance_ui;
 pub use gait::gait_ui;
-pub use ground::{contact_ui, heel_strike_ui};
+pub use ground::{contact_ui, ground_ui, heel_strike_ui};
 pub use hardware::{hardware_ui, rate_label};
 pub use measured_gait::{CURVE_COLORS, GaitView, gait_source_ui, measured_gait_ui};
 pub use model::model_ui;

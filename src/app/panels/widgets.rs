@@ -45,7 +45,11 @@ pub fn number_marked(
         let r = ui
             .add(
                 egui::Slider::new(value, range)
-                    .text(format!("{label} [{unit}]"))
+                    .text(if unit.is_empty() {
+                        label.to_string()
+                    } else {
+                        format!("{label} [{unit}]")
+                    })
                     .clamping(egui::SliderClamping::Never),
             )
             .on_hover_text(tip);
