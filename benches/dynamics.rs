@@ -77,6 +77,9 @@ fn benches(c: &mut Criterion) {
             })
         });
         group.finish();
+        if preset == "case1" {
+            foot_against_pinned(c);
+        }
         // the whole `gaitlab run` path over ten simulated seconds (set-up included)
         let mut ten = config.clone();
         ten.simulation.steps = 10;
@@ -102,6 +105,31 @@ fn benches(c: &mut Criterion) {
         });
         group.finish();
     }
+}
+
+/// One integrator step with a foot on the ground (`ground.contact = "foot"`: the sole's
+/// limit at every stage, the ground's checks after the step) against the pinned foot,
+/// on the gait that stands (Lesson 12: the longest feasible step of Case 1).
+fn foot_against_pinned(c: &mut Criterion) {
+    let lesson = &gaitlab::lessons::builtin().unwrap()[11];
+    let mut config = lesson.config().unwrap();
+    config.simulation.steps = sim::params::MAX_STEPS;
+    let mut group = c.benchmark_group("rk4 step, feasible gait (case1)");
+    for contact in [sim::ground::Contact::Pinned, sim::ground::Contact::Foot] {
+        config.ground.contact = contact;
+        let walker = sim::Simulation::from_config(&config).unwrap();
+        group.bench_function(contact.label(), |b| {
+            let mut s = walker.clone();
+            b.iter_custom(|iters| {
+                let start = std::time::Instant::now();
+                for _ in 0..iters {
+                    black_box(s.advance().unwrap());
+                }
+                start.elapsed()
+            })
+        });
+    }
+    group.finish();
 }
 
 criterion_group!(dynamics, benches);

@@ -815,8 +815,22 @@ impl Simulation {
         if matches!(contact, SoleContact::Heel | SoleContact::Toe) && self.first_limit.is_none() {
             self.first_limit = Some(contact);
         }
-        let sample = self.sample();
-        let [fx, fy] = sample.grf_n;
+        // what the sample would say of the ground and the hip, without the rest of it
+        let ev = &self.current.ev;
+        let theta_ddot = match &self.current.q_ddot {
+            Ok(q_ddot) => coords::theta_from_q(q_ddot),
+            Err(_) => [f64::NAN; N],
+        };
+        let ground = super::feasibility::ground_reaction_from_trig(
+            &self.lp.plant,
+            &ev.sin,
+            &ev.cos,
+            &ev.theta_dot,
+            &theta_ddot,
+            ev.tau[0] + ev.disturbance[0] + ev.friction[0],
+        );
+        let hip_height = self.lp.plant.pose_from_trig(&ev.sin, &ev.cos).hip[1];
+        let [fx, fy] = ground.force_n;
         let cause = if contact == SoleContact::Lifts || fy.is_nan() || fy <= 0.0 {
             Some(FallCause::Lift)
         } else if fx.abs() > sole.friction_coefficient * fy {
@@ -827,7 +841,7 @@ impl Simulation {
         let links = self.lp.plant.links;
         let leg = links[0].length_m + links[1].length_m;
         let torso = coords::theta_from_q(&self.state.q)[2];
-        let fell = sample.pose.hip[1] < 0.5 * leg || torso.abs() > 60f64.to_radians();
+        let fell = hip_height < 0.5 * leg || torso.abs() > 60f64.to_radians();
         if cause.is_none() && !fell {
             return;
         }
@@ -837,7 +851,7 @@ impl Simulation {
             _ => None,
         };
         self.ground_end = Some(GroundEnd {
-            t_s: sample.t_s,
+            t_s: self.time(),
             fell: fell && cause.is_none(),
             // what the ground could not give first: an edge of the sole given before
             // the slip or the lift that ended the run
