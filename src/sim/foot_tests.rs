@@ -44,7 +44,8 @@ fn reaction(
 
 /// Over many states and torques: where the law's ankle torque keeps the centre of
 /// pressure on the sole it is kept; where not, the limited one puts the centre of
-/// pressure exactly on the edge it names (to 1e-12 m), and the normal force is up.
+/// pressure on the edge it names (to 1e-10 m, on the sole's side), and the normal
+/// force is up.
 #[test]
 fn the_limited_ankle_torque_puts_the_centre_of_pressure_on_the_sole_or_its_edge() {
     let plant = BipedModel::paper();
@@ -83,7 +84,9 @@ fn the_limited_ankle_torque_puts_the_centre_of_pressure_on_the_sole_or_its_edge(
             }
             SoleContact::Heel => {
                 assert!(g.force_n[1] > 0.0);
-                assert!((g.cop_x_m + sole.heel_m).abs() < 1e-12, "{}", g.cop_x_m);
+                // on the edge, taken 1e-12 of the torque inside
+                assert!((g.cop_x_m + sole.heel_m).abs() < 1e-10, "{}", g.cop_x_m);
+                assert!(g.cop_x_m >= -sole.heel_m, "{}", g.cop_x_m);
                 assert!(
                     before.force_n[1] <= 0.0 || before.cop_x_m < -sole.heel_m,
                     "the law's was behind the heel: {}",
@@ -93,7 +96,8 @@ fn the_limited_ankle_torque_puts_the_centre_of_pressure_on_the_sole_or_its_edge(
             }
             SoleContact::Toe => {
                 assert!(g.force_n[1] > 0.0);
-                assert!((g.cop_x_m - sole.toe_m).abs() < 1e-12, "{}", g.cop_x_m);
+                assert!((g.cop_x_m - sole.toe_m).abs() < 1e-10, "{}", g.cop_x_m);
+                assert!(g.cop_x_m <= sole.toe_m, "{}", g.cop_x_m);
                 assert!(before.force_n[1] <= 0.0 || before.cop_x_m > sole.toe_m);
                 seen[2] += 1;
             }
