@@ -380,11 +380,11 @@ impl SampledLoop {
             self.velocity_estimate = p.q_dot_est;
             self.last = Some(p);
         }
-        let a = self.active_index();
-        while self.first_in_flight < a && self.in_flight.len() > 1 {
-            self.in_flight.pop_front();
-            self.first_in_flight += 1;
-        }
+        // the commands before the active one are done acting; the newest stays
+        let done = (self.active_index().saturating_sub(self.first_in_flight) as usize)
+            .min(self.in_flight.len().saturating_sub(1));
+        self.in_flight.drain(..done);
+        self.first_in_flight += done as u64;
         committed
     }
 

@@ -5,6 +5,7 @@
 //! element with `[i]`), and the table deserialized back ([`from_table`]), so every
 //! numeric field of [`Config`] can be set without a list of them here.
 
+use crate::error::StudyError;
 use gaitlab_sim::Config;
 
 /// A numeric field of the configuration found by its path ([`resolve`]).
@@ -178,7 +179,11 @@ pub fn close_keys(config: &Config, key: &str) -> Vec<String> {
 
 /// Finds `key` (`controller.k`, `controller.lambda[3]`) in `table`, the TOML of
 /// `config`: an unknown or non-numeric key is refused with the closest valid keys.
-pub fn resolve(table: &toml::Table, config: &Config, key: &str) -> Result<FieldPath, String> {
+pub fn resolve(table: &toml::Table, config: &Config, key: &str) -> Result<FieldPath, StudyError> {
+    resolve_text(table, config, key).map_err(StudyError::Key)
+}
+
+fn resolve_text(table: &toml::Table, config: &Config, key: &str) -> Result<FieldPath, String> {
     let unknown = |why: &str| {
         format!(
             "{why}; close valid keys: {} (an array without [i] sets every element)",
@@ -262,7 +267,11 @@ pub fn set(table: &mut toml::Table, path: &FieldPath, v: f64) {
 }
 
 /// The configuration a table describes (not yet validated); the message is toml's.
-pub fn from_table(table: toml::Table) -> Result<Config, String> {
+pub fn from_table(table: toml::Table) -> Result<Config, StudyError> {
+    from_table_text(table).map_err(StudyError::Config)
+}
+
+fn from_table_text(table: toml::Table) -> Result<Config, String> {
     toml::Value::Table(table)
         .try_into::<Config>()
         .map_err(|e| e.message().trim().to_string())
@@ -404,5 +413,5 @@ pub fn with_fields<'a>(
     for (p, v) in values {
         set(&mut t, p, v);
     }
-    from_table(t)
+    from_table_text(t)
 }

@@ -4,6 +4,8 @@
 //! A record is kept as its line (no newline), so that a merge of parts can interleave
 //! them verbatim.
 
+use crate::error::StudyError;
+
 /// The line (no newline) of one record of `fields`.
 pub fn line<I, T>(fields: I) -> String
 where
@@ -21,7 +23,11 @@ where
 }
 
 /// The fields of one line (a record without its newline).
-pub fn fields(line: &str) -> Result<Vec<String>, String> {
+pub fn fields(line: &str) -> Result<Vec<String>, StudyError> {
+    fields_text(line).map_err(StudyError::Csv)
+}
+
+fn fields_text(line: &str) -> Result<Vec<String>, String> {
     let mut reader = csv::ReaderBuilder::new()
         .has_headers(false)
         .flexible(true)

@@ -8,7 +8,8 @@
 //!   (`gaitlab feasible`);
 //! - [`config_keys`] sets a configuration's fields by their path in the preset file, as
 //!   the sweep and the tuner do; [`flag_error`] is the error they give, naming the flag
-//!   to blame; [`csv_record`] writes and reads their CSV records.
+//!   to blame; [`csv_record`] writes and reads their CSV records; [`error`] is what a
+//!   study refuses, by kind ([`error::StudyError`]).
 #![warn(missing_docs)]
 // A library a run depends on must not panic on what it is given: unwrap and expect are
 // refused outside tests; an invariant says why where it allows one.
@@ -16,6 +17,7 @@
 
 pub mod config_keys;
 pub mod csv_record;
+pub mod error;
 pub mod feasible_step;
 pub mod flag_error;
 pub mod sweep;

@@ -1,5 +1,7 @@
 //! One axis of a sweep (`--x` or `--y`: `KEY=FROM:TO:N`) and the grid's size limits.
 
+use crate::error::StudyError;
+
 /// Most points on one axis.
 pub const MAX_POINTS: usize = 1000;
 /// Most cells of one sweep.
@@ -21,7 +23,11 @@ pub struct Axis {
 impl Axis {
     /// Parses `KEY=FROM:TO:N` (the key is checked against a configuration later, by
     /// [`Sweep::new`](super::Sweep::new)).
-    pub fn parse(s: &str) -> Result<Self, String> {
+    pub fn parse(s: &str) -> Result<Self, StudyError> {
+        Self::parse_text(s).map_err(|m| StudyError::spec("axis", m))
+    }
+
+    fn parse_text(s: &str) -> Result<Self, String> {
         let form = "must be KEY=FROM:TO:N, e.g. controller.k=0:40:32";
         let (key, range) = s.split_once('=').ok_or_else(|| form.to_string())?;
         let key = key.trim();

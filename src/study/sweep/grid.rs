@@ -1,6 +1,7 @@
 //! The grid of a sweep: one or two axes over numeric fields of the base
 //! configuration, the configuration of each cell, and its CSV row.
 
+use crate::error::StudyError;
 use std::fmt::Write as _;
 
 use super::columns::{METRICS, Status};
@@ -44,7 +45,9 @@ impl Sweep {
                 flag: which.flag(),
                 message,
             };
-            let path = resolve(&table, base, &axis.key).map_err(err)?;
+            let path = resolve(&table, base, &axis.key)
+                .map_err(String::from)
+                .map_err(err)?;
             if path.is_integer() {
                 for v in axis.values() {
                     if v.fract() != 0.0 || !(0.0..=9.0e15).contains(&v) {
@@ -101,7 +104,7 @@ impl Sweep {
         ] {
             let cell = iy * nx + ix;
             let bad = |message: String| SweepError { flag, message };
-            let config = sweep.config(cell).map_err(bad)?;
+            let config = sweep.config(cell).map_err(String::from).map_err(bad)?;
             config.validated().map_err(|e| {
                 bad(format!(
                     "the cell at {} is not a valid configuration: {e}",
@@ -154,7 +157,11 @@ impl Sweep {
 
     /// The configuration of a cell (not yet validated): the base with the swept fields
     /// set.
-    pub fn config(&self, cell: usize) -> Result<Config, String> {
+    pub fn config(&self, cell: usize) -> Result<Config, StudyError> {
+        self.config_text(cell).map_err(StudyError::Config)
+    }
+
+    fn config_text(&self, cell: usize) -> Result<Config, String> {
         let (x, y) = self.values(cell);
         let fields = std::iter::once((&self.x.1, x))
             .chain(self.y.as_ref().zip(y).map(|((_, path), y)| (path, y)));
@@ -166,7 +173,11 @@ impl Sweep {
     /// made from the validated base where there is one, so that what the swept fields
     /// leave alone (the model, the gait, the plant, the reference table) is built once
     /// for the whole map.
-    pub fn validated(&self, cell: usize) -> Result<ValidConfig, String> {
+    pub fn validated(&self, cell: usize) -> Result<ValidConfig, StudyError> {
+        self.validated_text(cell).map_err(StudyError::Config)
+    }
+
+    fn validated_text(&self, cell: usize) -> Result<ValidConfig, String> {
         let config = self.config(cell)?;
         match &self.base_valid {
             Some(base) => base.with_config(config),

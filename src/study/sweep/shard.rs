@@ -1,6 +1,7 @@
 //! Shards: part K of N of a sweep, the comment line that names it, the CSV text of a
 //! sweep or a part, and the merge of the parts into the unsharded CSV.
 
+use crate::error::StudyError;
 use std::fmt::Write as _;
 
 use super::axis::{Axis, MAX_CELLS};
@@ -20,7 +21,11 @@ impl Shard {
     pub const ALL: Self = Self { k: 1, n: 1 };
 
     /// Parses `K/N`, 1 ≤ K ≤ N ≤ [`MAX_CELLS`].
-    pub fn parse(s: &str) -> Result<Self, String> {
+    pub fn parse(s: &str) -> Result<Self, StudyError> {
+        Self::parse_text(s).map_err(|m| StudyError::spec("shard", m))
+    }
+
+    fn parse_text(s: &str) -> Result<Self, String> {
         let form =
             format!("must be K/N with 1 <= K <= N <= {MAX_CELLS} (part K of N, counted from 1)");
         let (k, n) = s.split_once('/').ok_or_else(|| form.clone())?;
@@ -96,7 +101,12 @@ impl PartInfo {
     }
 
     /// The axes the line names.
-    pub fn axes(&self) -> Result<(Axis, Option<Axis>), String> {
+    pub fn axes(&self) -> Result<(Axis, Option<Axis>), StudyError> {
+        self.axes_text()
+            .map_err(|m| StudyError::spec("map line", m))
+    }
+
+    fn axes_text(&self) -> Result<(Axis, Option<Axis>), String> {
         Ok((
             Axis::parse(&self.x)?,
             self.y.as_deref().map(Axis::parse).transpose()?,
@@ -132,7 +142,11 @@ pub fn csv_text(
 /// The parts of a sharded sweep joined: exactly the unsharded CSV. `parts` are (name,
 /// text). Refuses parts of different sweeps, a missing or repeated part or cell, an
 /// interrupted part, and rows in the wrong part.
-pub fn merge(parts: &[(String, String)]) -> Result<Merged, String> {
+pub fn merge(parts: &[(String, String)]) -> Result<Merged, StudyError> {
+    merge_text(parts).map_err(StudyError::Merge)
+}
+
+fn merge_text(parts: &[(String, String)]) -> Result<Merged, String> {
     let mut first: Option<(PartInfo, String)> = None;
     let mut rows: Vec<Option<&str>> = Vec::new();
     let mut seen_parts = Vec::new();

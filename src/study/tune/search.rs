@@ -1,6 +1,7 @@
 //! The checked tuning problem and its search: argmin's particle swarm over the unit
 //! box, each generation's runs in parallel and logged in particle order.
 
+use crate::error::StudyError;
 use std::fmt::Write as _;
 use std::sync::Mutex;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
@@ -66,7 +67,8 @@ impl Tuning {
             if keys[..i].contains(key) {
                 return Err(err("--params", format!("'{key}' is given twice")));
             }
-            let path = config_keys::resolve(&table, base, key).map_err(|m| err("--params", m))?;
+            let path =
+                config_keys::resolve(&table, base, key).map_err(|m| err("--params", m.into()))?;
             if path.is_integer() {
                 return Err(err(
                     "--params",
@@ -112,8 +114,11 @@ impl Tuning {
                 } else {
                     "--params"
                 };
-                let valid = config_keys::from_table(t)
-                    .and_then(|c| c.validated().map(|_| ()).map_err(|e| e.to_string()));
+                let valid = config_keys::from_table(t).and_then(|c| {
+                    c.validated()
+                        .map(|_| ())
+                        .map_err(|e| StudyError::Config(e.to_string()))
+                });
                 if let Err(e) = valid {
                     return Err(err(
                         flag,
@@ -163,7 +168,11 @@ impl Tuning {
 
     /// The configuration with the fields at `values` (set in `--params` order; not
     /// yet validated).
-    pub fn config(&self, values: &[f64]) -> Result<Config, String> {
+    pub fn config(&self, values: &[f64]) -> Result<Config, StudyError> {
+        self.config_text(values).map_err(StudyError::Config)
+    }
+
+    fn config_text(&self, values: &[f64]) -> Result<Config, String> {
         let fields = self
             .params
             .iter()
@@ -174,7 +183,7 @@ impl Tuning {
 
     /// Runs the configuration at `values`; None when `stop` cut it short.
     pub fn evaluate(&self, index: usize, values: &[f64], stop: &AtomicBool) -> Option<Evaluation> {
-        self.evaluate_config(index, values, self.config(values), stop)
+        self.evaluate_config(index, values, self.config_text(values), stop)
     }
 
     /// Runs the base configuration itself (`values` empty, `index` 0): for the
@@ -348,7 +357,12 @@ impl Tuning {
     /// The tuned preset: comment lines saying how it was found, then the whole
     /// configuration (its floats in shortest round-trip form, so that reading it back
     /// gives this configuration bit for bit).
-    pub fn preset_text(&self, best: &Evaluation, source: &str) -> Result<String, String> {
+    pub fn preset_text(&self, best: &Evaluation, source: &str) -> Result<String, StudyError> {
+        self.preset_text_of(best, source)
+            .map_err(StudyError::Config)
+    }
+
+    fn preset_text_of(&self, best: &Evaluation, source: &str) -> Result<String, String> {
         let config = self.config(&best.values)?;
         let mut s = format!(
             "# gaitlab tune: the best of {} evaluations (seed {}), from {source} with simulation.steps = {}\n",

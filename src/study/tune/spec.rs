@@ -3,6 +3,7 @@
 //! and each field's map between its range and the swarm's unit coordinate.
 
 use crate::config_keys::{self, FieldPath};
+use crate::error::StudyError;
 use crate::sweep::METRICS;
 use gaitlab_sim::Config;
 
@@ -28,7 +29,11 @@ pub struct Objective {
 impl Objective {
     /// Parses `METRIC=WEIGHT[,METRIC=WEIGHT...]`: known metrics, each once, finite
     /// weights ≥ 0, at least one above 0.
-    pub fn parse(s: &str) -> Result<Self, String> {
+    pub fn parse(s: &str) -> Result<Self, StudyError> {
+        Self::parse_text(s).map_err(|m| StudyError::spec("objective", m))
+    }
+
+    fn parse_text(s: &str) -> Result<Self, String> {
         let names = || METRICS.map(|m| m.0).join(", ");
         let mut terms: Vec<(usize, f64)> = Vec::new();
         for term in s.split(',') {
@@ -91,7 +96,11 @@ pub struct Bound {
 
 impl Bound {
     /// Parses `KEY=LO:HI` with finite LO < HI (the key is checked later).
-    pub fn parse(s: &str) -> Result<Self, String> {
+    pub fn parse(s: &str) -> Result<Self, StudyError> {
+        Self::parse_text(s).map_err(|m| StudyError::spec("bound", m))
+    }
+
+    fn parse_text(s: &str) -> Result<Self, String> {
         let form = "must be KEY=LO:HI, e.g. controller.k=1:100";
         let (key, range) = s.split_once('=').ok_or_else(|| form.to_string())?;
         let key = key.trim();
@@ -118,7 +127,11 @@ impl Bound {
 }
 
 /// `--budget`: 1 to [`MAX_BUDGET`] evaluations.
-pub fn parse_budget(s: &str) -> Result<usize, String> {
+pub fn parse_budget(s: &str) -> Result<usize, StudyError> {
+    parse_budget_text(s).map_err(|m| StudyError::spec("budget", m))
+}
+
+fn parse_budget_text(s: &str) -> Result<usize, String> {
     match s.parse::<usize>() {
         Ok(v) if (1..=MAX_BUDGET).contains(&v) => Ok(v),
         _ => Err(format!(
@@ -200,9 +213,9 @@ impl Param {
 /// value of 0.
 pub fn default_range(base: &Config, key: &str) -> Result<(f64, f64), TuneError> {
     let table = config_keys::to_table(base);
-    let path = config_keys::resolve(&table, base, key).map_err(|message| TuneError {
+    let path = config_keys::resolve(&table, base, key).map_err(|e| TuneError {
         flag: "--params",
-        message,
+        message: e.into(),
     })?;
     default_bounds(key, &path.values(&table))
 }
