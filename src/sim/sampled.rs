@@ -542,4 +542,15 @@ mod tests {
         // twice is the identity on the knees and hips
         assert_eq!(relabel_torque(&relabel_torque(&tau))[1..], tau[1..]);
     }
+
+    /// A period is a whole number of steps to 1e-6 of a step per step: 4 ms at 1 ms
+    /// within 4e-6 of 4 steps, not beyond.
+    #[test]
+    fn whole_steps_allows_a_millionth_of_a_step_per_step() {
+        assert_eq!(whole_steps(0.004, 0.001), Some(4));
+        assert_eq!(whole_steps(0.004_000_002, 0.001), Some(4));
+        assert_eq!(whole_steps(0.004_000_004_5, 0.001), None);
+        assert_eq!(whole_steps(0.0005, 0.001), None);
+        assert_eq!(whole_steps(0.0, 0.001), Some(0));
+    }
 }
