@@ -67,11 +67,7 @@ pub(crate) fn run(args: RunArgs) -> Result<ExitCode> {
     // streamed: the CSV is written as the run goes, the summary accumulates online
     let (stats, end) =
         export::run_to_files_with(&valid, args.csv.as_deref(), args.effort, args.feasibility)?;
-    let mut summary = Summary::from_stats(&config, &stats, end.error.as_ref(), end.dt_s)
-        .with_ground(&config, &stats, end.ground_end);
-    if args.feasibility {
-        summary.feasibility = Some(export::FeasibilityReport::from_stats(&stats));
-    }
+    let summary = Summary::of_run(&config, &stats, &end, args.feasibility);
     print_table(&config, &summary);
     if let Some(h) = &summary.hardware {
         print_hardware(h);

@@ -103,6 +103,92 @@ pub struct Columns {
     pub foot: bool,
 }
 
+impl Columns {
+    /// The columns of a run of `config`: the estimates of an adaptive law, the hardware
+    /// of a sampled one, `foot_limited` on a foot; `effort` and `feasibility` as asked
+    /// (`--effort`, `--feasibility`).
+    pub fn for_run(config: &crate::sim::Config, effort: bool, feasibility: bool) -> Self {
+        Self {
+            effort,
+            feasibility,
+            estimates: config.controller.kind == crate::sim::ControllerKind::Adaptive,
+            hardware: config.controller.is_sampled(),
+            foot: config.ground.contact == crate::sim::ground::Contact::Foot,
+        }
+    }
+
+    /// The names of the columns, in the CSV's order: [`csv_header`], then each group
+    /// asked for.
+    pub fn header(self) -> Vec<String> {
+        let mut header = csv_header();
+        if self.effort {
+            header.extend(effort_header());
+        }
+        if self.feasibility {
+            header.extend(FEASIBILITY_HEADER.iter().map(|s| s.to_string()));
+            if self.foot {
+                header.push("foot_limited".into());
+            }
+        }
+        if self.estimates {
+            header.extend(estimate_header());
+        }
+        if self.hardware {
+            header.extend(hardware_header());
+        }
+        header
+    }
+}
+
+/// A run's columns in memory, one `Vec<f64>` per CSV column in [`Columns::header`]
+/// order (`step` as a float, exactly): the values the CSV's rows hold, bit for bit
+/// (the CSV writes each in its shortest round-trip form). Keeps one sample in `every`
+/// (the first, then every `every`-th).
+#[derive(Clone, Debug)]
+pub struct ColumnSink {
+    columns: Columns,
+    values: Vec<Vec<f64>>,
+    every: usize,
+    seen: usize,
+}
+
+impl ColumnSink {
+    /// An empty sink for these columns, keeping one sample in `every` (1: all; 0 is
+    /// taken as 1).
+    pub fn new(columns: Columns, every: usize) -> Self {
+        Self {
+            columns,
+            values: vec![Vec::new(); columns.header().len()],
+            every: every.max(1),
+            seen: 0,
+        }
+    }
+
+    /// The column names and their values.
+    pub fn into_columns(self) -> (Vec<String>, Vec<Vec<f64>>) {
+        (self.columns.header(), self.values)
+    }
+}
+
+impl SampleSink for ColumnSink {
+    fn on_sample(&mut self, s: &Sample) -> std::io::Result<()> {
+        let keep = self.seen.is_multiple_of(self.every);
+        self.seen += 1;
+        if keep {
+            let (values, mut k) = (&mut self.values, 0);
+            row_values(s, self.columns, |x| {
+                values[k].push(x);
+                k += 1;
+                if k == 1 {
+                    values[k].push(s.step as f64);
+                    k += 1;
+                }
+            });
+        }
+        Ok(())
+    }
+}
+
 /// Extra columns of a sampled controller's run ([`crate::sim::sampled`]):
 /// `q_meas0..4` (the measured angles of the latest control instant, rad),
 /// `qdot_est0..4` (the rates the law read there, rad/s) and `tau_cmd0..4` (the law's
@@ -160,22 +246,7 @@ impl<W: Write> CsvSink<W> {
     /// [`Self::with_all_columns`], then the [`hardware_header`] ones when
     /// `columns.hardware` (a sampled controller's run).
     pub fn with(out: W, columns: Columns) -> std::io::Result<Self> {
-        let mut header = csv_header();
-        if columns.effort {
-            header.extend(effort_header());
-        }
-        if columns.feasibility {
-            header.extend(FEASIBILITY_HEADER.iter().map(|s| s.to_string()));
-            if columns.foot {
-                header.push("foot_limited".into());
-            }
-        }
-        if columns.estimates {
-            header.extend(estimate_header());
-        }
-        if columns.hardware {
-            header.extend(hardware_header());
-        }
+        let header = columns.header();
         // every field is a column name or a number: none needs quotes, so the writer
         // need not look for what would
         let mut out = csv::WriterBuilder::new()

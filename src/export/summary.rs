@@ -241,6 +241,22 @@ impl Summary {
         }
     }
 
+    /// The summary `gaitlab run --summary` writes of a streamed run (its ground
+    /// section, and its feasibility section when `feasibility`).
+    pub fn of_run(
+        config: &Config,
+        stats: &RunStats,
+        end: &crate::sim::RunEnd,
+        feasibility: bool,
+    ) -> Self {
+        let mut summary = Self::from_stats(config, stats, end.error.as_ref(), end.dt_s)
+            .with_ground(config, stats, end.ground_end);
+        if feasibility {
+            summary.feasibility = Some(FeasibilityReport::from_stats(stats));
+        }
+        summary
+    }
+
     /// Pretty JSON.
     pub fn to_json(&self) -> String {
         serde_json::to_string_pretty(self).expect("a summary always serializes")
@@ -269,13 +285,7 @@ pub fn run_to_files_with(
     match csv {
         Some(path) => {
             let file = AtomicFile::create(path)?;
-            let columns = super::Columns {
-                effort,
-                feasibility,
-                estimates: valid.config().controller.kind == ControllerKind::Adaptive,
-                hardware: valid.config().controller.is_sampled(),
-                foot: valid.config().ground.contact == crate::sim::ground::Contact::Foot,
-            };
+            let columns = super::Columns::for_run(valid.config(), effort, feasibility);
             let mut sink = (CsvSink::with(file, columns)?, &mut stats);
             let end = crate::sim::run_streaming(valid, &mut sink)
                 .with_context(|| format!("writing CSV {}", path.display()))?;
