@@ -8,12 +8,14 @@
 //! Ctrl+C with `KeyboardInterrupt`; a panic comes back as a `RuntimeError`, never as an
 //! abort.
 
+mod compare;
 mod errors;
 mod input;
 mod interrupt;
 mod model;
 mod run;
 mod sweep;
+mod tune;
 
 use pyo3::prelude::*;
 
@@ -68,6 +70,8 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sweep::sweep_cells, m)?)?;
     m.add_function(wrap_pyfunction!(sweep::merge_parts, m)?)?;
     m.add_function(wrap_pyfunction!(model::model, m)?)?;
+    m.add_function(wrap_pyfunction!(tune::tune, m)?)?;
+    m.add_function(wrap_pyfunction!(compare::compare, m)?)?;
     let py = m.py();
     m.add("ConfigError", py.get_type::<errors::ConfigError>())?;
     m.add("SimulationError", py.get_type::<errors::SimulationError>())?;

@@ -28,6 +28,8 @@ __all__ = [
     "Map",
     "Run",
     "SimulationError",
+    "Tuned",
+    "compare",
     "keys",
     "model",
     "preset",
@@ -35,6 +37,7 @@ __all__ = [
     "resolve_config",
     "run",
     "sweep",
+    "tune",
 ]
 
 Config = Union[str, "os.PathLike[str]", Mapping[str, Any], None]
@@ -344,3 +347,98 @@ def model(
             preset=preset,
         )
     )
+
+
+class Tuned:
+    """A search's result, as ``gaitlab tune`` writes it: the convergence CSV and the
+    tuned preset."""
+
+    def __init__(self, params: Sequence[str], csv_text: str, preset_text: Optional[str], best: Optional[Tuple[int, float, List[float]]]):
+        self.params: List[str] = list(params)
+        self.csv_text = csv_text
+        self.preset_text: Optional[str] = preset_text
+        self.best: Optional[Dict[str, Any]] = None
+        if best is not None:
+            index, objective, values = best
+            self.best = {"index": index, "objective": objective, "values": dict(zip(self.params, values))}
+
+    def to_csv(self) -> str:
+        """The convergence CSV, the text ``gaitlab tune --csv`` writes."""
+        return self.csv_text
+
+    def column(self, name: str) -> np.ndarray:
+        """One column of the convergence CSV over the evaluations (empty: NaN)."""
+        lines = self.csv_text.splitlines()
+        i = lines[0].split(",").index(name)
+        fields = [line.split(",")[i] for line in lines[1:]]
+        return np.array([float(f) if f else np.nan for f in fields])
+
+    def __repr__(self) -> str:
+        return f"Tuned(params={self.params!r}, best={self.best!r})"
+
+
+def tune(
+    config: Config = None,
+    *,
+    preset: Optional[str] = None,
+    overrides: Overrides = None,
+    params: Sequence[str],
+    bounds: Sequence[str] = (),
+    objective: str = "rms_e=1",
+    budget: int = 200,
+    seed: int = 0,
+    steps: Optional[int] = None,
+) -> Tuned:
+    """Tunes ``params`` (dotted keys) as ``gaitlab tune`` does: a particle swarm over
+    ``bounds`` (``KEY=LO:HI``) for the lowest ``objective`` (``METRIC=WEIGHT,...``) in
+    ``budget`` evaluations from ``seed``. Returns the convergence CSV and the tuned
+    preset's TOML (``preset_text``; None when no evaluation was feasible), the CLI's
+    texts for the same arguments.
+    """
+    csv_text, preset_text, best = _native.tune(
+        _config_arg(config),
+        preset=preset,
+        overrides=_overrides(overrides),
+        steps=steps,
+        params=list(params),
+        bounds=list(bounds),
+        objective=objective,
+        budget=budget,
+        seed=seed,
+    )
+    return Tuned(params, csv_text, preset_text, best)
+
+
+def _compare_item(item: Config, i: int) -> Tuple[str, Tuple[str, Any]]:
+    if isinstance(item, str) and item in _native.presets():
+        return item, ("preset", item)
+    if isinstance(item, os.PathLike) or (isinstance(item, str) and os.path.exists(item)):
+        return os.path.splitext(os.path.basename(os.fspath(item)))[0], ("config", _config_arg(item))
+    return f"run {i + 1}", ("config", _config_arg(item))
+
+
+def compare(
+    *configs: Config,
+    labels: Optional[Sequence[str]] = None,
+    steps: Optional[int] = None,
+    every: int = 1,
+    effort: bool = False,
+) -> Dict[str, Run]:
+    """Runs two or more configurations in lock step on one clock, as ``gaitlab
+    compare`` does, and returns each ``Run`` by its label.
+
+    Each configuration is a preset's name, a path, TOML text or a dict; its label is
+    the preset's name, the file's stem, or ``run N`` (or ``labels``). A run that
+    diverges stops there (its ``error`` says why) while the others go on.
+    """
+    items = [_compare_item(c, i) for i, c in enumerate(configs)]
+    names = list(labels) if labels is not None else [label for label, _ in items]
+    if len(names) != len(items):
+        raise ConfigError(f"labels: {len(names)} labels for {len(items)} configurations")
+    if len(set(names)) != len(names):
+        raise ConfigError(f"labels: two runs share a label ({names}); give labels=")
+    out = _native.compare([spec for _, spec in items], steps=steps, every=every, effort=effort)
+    return {
+        label: Run(n, arrays, json.loads(summary), error)
+        for label, (n, arrays, summary, error) in zip(names, out)
+    }

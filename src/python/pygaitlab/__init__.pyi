@@ -15,6 +15,8 @@ __all__ = [
     "Map",
     "Run",
     "SimulationError",
+    "Tuned",
+    "compare",
     "keys",
     "model",
     "preset",
@@ -22,6 +24,7 @@ __all__ = [
     "resolve_config",
     "run",
     "sweep",
+    "tune",
 ]
 
 Config = Union[str, os.PathLike[str], Mapping[str, Any], None]
@@ -127,3 +130,39 @@ def _sweep_part(
     k: int,
     n: int,
 ) -> Tuple[str, str]: ...
+
+class Tuned:
+    params: List[str]
+    csv_text: str
+    preset_text: Optional[str]
+    best: Optional[Dict[str, Any]]
+    def __init__(
+        self,
+        params: Sequence[str],
+        csv_text: str,
+        preset_text: Optional[str],
+        best: Optional[Tuple[int, float, List[float]]],
+    ) -> None: ...
+    def to_csv(self) -> str: ...
+    def column(self, name: str) -> _Array: ...
+
+def tune(
+    config: Config = None,
+    *,
+    preset: Optional[str] = None,
+    overrides: Overrides = None,
+    params: Sequence[str],
+    bounds: Sequence[str] = (),
+    objective: str = "rms_e=1",
+    budget: int = 200,
+    seed: int = 0,
+    steps: Optional[int] = None,
+) -> Tuned: ...
+def _compare_item(item: Config, i: int) -> Tuple[str, Tuple[str, Any]]: ...
+def compare(
+    *configs: Config,
+    labels: Optional[Sequence[str]] = None,
+    steps: Optional[int] = None,
+    every: int = 1,
+    effort: bool = False,
+) -> Dict[str, Run]: ...

@@ -15,6 +15,8 @@ __all__ = [
     "sweep_cells",
     "merge_parts",
     "model",
+    "tune",
+    "compare",
     "ConfigError",
     "SimulationError",
 ]
@@ -78,3 +80,23 @@ def model(
     config: _Config = None,
     preset: Optional[str] = None,
 ) -> Dict[str, npt.NDArray[np.float64]]: ...
+def tune(
+    config: _Config = None,
+    *,
+    preset: Optional[str] = None,
+    overrides: Optional[Mapping[str, float]] = None,
+    steps: Optional[int] = None,
+    params: List[str],
+    bounds: List[str] = ...,
+    objective: str = ...,
+    budget: int = ...,
+    seed: int = 0,
+    source: Optional[str] = None,
+) -> Tuple[str, Optional[str], Optional[Tuple[int, float, List[float]]]]: ...
+def compare(
+    configs: List[Tuple[str, Any]],
+    *,
+    steps: Optional[int] = None,
+    every: int = 1,
+    effort: bool = False,
+) -> List[Tuple[List[str], List[npt.NDArray[np.float64]], str, Optional[str]]]: ...
