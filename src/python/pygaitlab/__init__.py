@@ -113,13 +113,15 @@ class Run:
     """
 
     def __init__(self, names: Sequence[str], arrays: Sequence[np.ndarray], summary: Dict[str, Any], error: Optional[str]):
-        self.columns: Dict[str, np.ndarray] = dict(zip(names, arrays))
+        # one n x columns array; each column and each joint group a view of it
+        self._matrix = np.column_stack(arrays) if arrays else np.empty((0, len(names)))
+        self.columns: Dict[str, np.ndarray] = {
+            name: self._matrix[:, i] for i, name in enumerate(names)
+        }
         self.summary: Dict[str, Any] = summary
         self.error: Optional[str] = error
-        n = len(arrays[0]) if arrays else 0
-        self._matrix = np.column_stack(arrays) if arrays else np.empty((0, 0))
         self._index = {name: i for i, name in enumerate(names)}
-        self.n_samples: int = n
+        self.n_samples: int = self._matrix.shape[0]
 
     def _joints(self, prefix: str) -> np.ndarray:
         first = self._index[f"{prefix}0"]

@@ -196,3 +196,10 @@ def test_the_gil_is_released_while_a_run_computes():
     # two runs in two threads on two cores: clearly less than twice one run's time
     # (with the GIL held they would take twice as long, or more)
     assert two < 1.6 * one, f"one run {one:.3f} s, two at once {two:.3f} s"
+
+
+def test_the_joint_groups_are_views_of_the_columns():
+    run = pygaitlab.run(preset="case1", steps=1)
+    assert np.shares_memory(run.q, run.columns["q0"])
+    assert np.array_equal(run.q[:, 2], run.columns["q2"])
+    assert np.array_equal(run.e, run.q - run.q_des)
