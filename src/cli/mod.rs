@@ -274,27 +274,42 @@ impl std::error::Error for UsageError {}
 
 /// A preset by name, else a TOML file, else Case 1.
 pub(crate) fn load_config(preset: Option<&str>, path: Option<&PathBuf>) -> Result<Config> {
+    load_valid(preset, path).map(|v| v.config().clone())
+}
+
+/// [`load_config`], keeping what its checks built (the model, the gait), so that a
+/// command that changes only run fields builds them once ([`sim::ValidConfig::with_config`]).
+pub(crate) fn load_valid(
+    preset: Option<&str>,
+    path: Option<&PathBuf>,
+) -> Result<sim::ValidConfig> {
+    let preset_source = |name: &str| {
+        sim::config::preset_source(name).ok_or_else(|| sim::ConfigError::UnknownPreset(name.into()))
+    };
     match (preset, path) {
-        (Some(name), _) => Ok(Config::preset(name)?),
+        (Some(name), _) => Ok(sim::ValidConfig::from_toml_str(preset_source(name)?)?),
         (None, Some(path)) => {
             let bytes =
                 std::fs::read(path).with_context(|| format!("cannot read {}", path.display()))?;
-            Config::from_toml_bytes(&bytes).with_context(|| format!("in {}", path.display()))
+            sim::ValidConfig::from_toml_bytes(&bytes)
+                .with_context(|| format!("in {}", path.display()))
         }
-        (None, None) => Ok(Config::preset("case1")?),
+        (None, None) => Ok(sim::ValidConfig::from_toml_str(preset_source("case1")?)?),
     }
 }
 
 /// Says on stderr when the configuration's gait does not repeat from step to step
 /// (the reference would jump at every step change), with the key and value that fix it.
 pub(crate) fn warn_if_not_periodic(config: &Config, what: &str) {
-    let defect = config
-        .model
-        .build()
-        .and_then(|m| config.gait.build(&m))
-        .ok()
-        .and_then(|g| g.periodicity_defect());
-    if let Some(d) = defect {
+    let gait = config.model.build().and_then(|m| config.gait.build(&m));
+    if let Ok(gait) = gait {
+        warn_if_gait_not_periodic(&gait, what);
+    }
+}
+
+/// [`warn_if_not_periodic`] of a gait already built.
+pub(crate) fn warn_if_gait_not_periodic(gait: &sim::Gait, what: &str) {
+    if let Some(d) = gait.periodicity_defect() {
         eprintln!("warning: {what}: {d}");
     }
 }

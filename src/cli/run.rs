@@ -6,7 +6,7 @@ use std::process::ExitCode;
 
 use anyhow::{Context, Result};
 
-use super::load_config;
+use super::load_valid;
 use crate::export::{self, Summary};
 use crate::sim::{Config, JOINT_NAMES, N, ValidConfig};
 
@@ -44,21 +44,25 @@ pub(crate) struct RunArgs {
 
 /// The configuration the command runs, its flags applied, validated.
 pub(crate) fn configure(args: &RunArgs) -> Result<(Config, ValidConfig)> {
-    let mut config = load_config(args.preset.as_deref(), args.config.as_ref())?;
+    let base = load_valid(args.preset.as_deref(), args.config.as_ref())?;
+    let mut config = base.config().clone();
     if let Some(steps) = args.steps {
         config.simulation.steps = steps;
     }
     if let Some(dt) = args.dt {
         config.simulation.dt_s = dt;
     }
-    let valid = config.validated().context("invalid parameters")?;
+    // the model and the gait as the file's checks built them: only run fields changed
+    let valid = base
+        .with_config(config.clone())
+        .context("invalid parameters")?;
     Ok((config, valid))
 }
 
 /// Runs the command; exit code 2 when the run stopped early (diverged or fell).
 pub(crate) fn run(args: RunArgs) -> Result<ExitCode> {
     let (config, valid) = configure(&args)?;
-    super::warn_if_not_periodic(&config, "run");
+    super::warn_if_gait_not_periodic(valid.gait(), "run");
     // an output that cannot be written is refused before the run, not after it
     let summary_file = match &args.summary {
         Some(path) => Some(export::AtomicFile::create(path).context("cannot write the summary")?),

@@ -229,7 +229,12 @@ impl Summary {
             hip_x_end_m: last.map(|s| s.hip_world[0]).unwrap_or(f64::NAN),
             joints: crate::sim::JOINT_NAMES,
             feasibility: None,
-            gait: crate::sim::gait_check::GaitCheck::of_measured(config),
+            // only a measured gait is checked: a polynomial one need not be built again
+            gait: if config.gait.source.is_polynomial() {
+                None
+            } else {
+                crate::sim::gait_check::GaitCheck::of_measured(config)
+            },
             adaptive: match (first, last) {
                 (Some(a), Some(b)) if config.controller.kind == ControllerKind::Adaptive => {
                     crate::sim::estimates::EstimateReport::new(config, a, b).ok()

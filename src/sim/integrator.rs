@@ -84,14 +84,21 @@ impl<const S: usize> Tableau<S> {
             k[i] = f(self.c_half_steps[i], &x)?;
         }
         let scale = h / self.b_denominator;
-        Ok(std::array::from_fn(|m| {
-            let mut sum = 0.0;
-            for (j, kj) in k.iter().enumerate() {
-                let b = self.b_numerators[j];
-                sum += if b == 1.0 { kj[m] } else { b * kj[m] };
+        // Σⱼ bⱼ kⱼ stage by stage over the whole vector (each element's sum in the
+        // order j = 0, 1, ...; written as loops over arrays, not a closure per element,
+        // so that the compiler keeps it in vector registers wherever `f` is inlined)
+        let mut sum = [0.0; STATE_LEN];
+        for (j, kj) in k.iter().enumerate() {
+            let b = self.b_numerators[j];
+            if b == 1.0 {
+                sum.iter_mut().zip(kj).for_each(|(s, k)| *s += k);
+            } else {
+                sum.iter_mut().zip(kj).for_each(|(s, k)| *s += b * k);
             }
-            x0[m] + scale * sum
-        }))
+        }
+        let mut x1 = *x0;
+        x1.iter_mut().zip(&sum).for_each(|(x, s)| *x += scale * s);
+        Ok(x1)
     }
 }
 
