@@ -20,7 +20,7 @@ pub fn build(
     overrides: Option<&Bound<'_, PyDict>>,
     steps: Option<usize>,
 ) -> PyResult<ValidConfig> {
-    let mut c = match (config, preset) {
+    let base = match (config, preset) {
         (Some(_), Some(_)) => {
             return Err(config_error(
                 "give a config or a preset, not both".into(),
@@ -29,9 +29,10 @@ pub fn build(
             ));
         }
         (Some(c), None) => from_python(c)?,
-        (None, Some(name)) => Config::preset(name).map_err(|e| from_config(&e))?,
-        (None, None) => Config::preset("case1").map_err(|e| from_config(&e))?,
+        (None, Some(name)) => preset_valid(name)?,
+        (None, None) => preset_valid("case1")?,
     };
+    let mut c = base.config().clone();
     if let Some(o) = overrides {
         for (key, value) in o.iter() {
             let key: String = key.extract().map_err(|_| {
@@ -57,7 +58,16 @@ pub fn build(
         }
         c.simulation.steps = steps;
     }
-    c.validated().map_err(|e| from_param(&e))
+    // what the changed fields leave alone (the model, the gait) is not built again
+    base.with_config(c).map_err(|e| from_param(&e))
+}
+
+/// A built-in preset, validated.
+fn preset_valid(name: &str) -> PyResult<ValidConfig> {
+    let source = gaitlab_sim::config::preset_source(name).ok_or_else(|| {
+        from_config(&gaitlab_sim::ConfigError::UnknownPreset(name.into()))
+    })?;
+    ValidConfig::from_toml_str(source).map_err(|e| from_config(&e))
 }
 
 /// `config` with the numeric field `key` (`controller.kp`, `controller.lambda[3]`) set.
@@ -69,8 +79,8 @@ fn set(config: &Config, key: &str, value: f64) -> PyResult<Config> {
         .map_err(|e| config_error(format!("{key}: {e}"), Some(key.to_string()), None))
 }
 
-/// A configuration from TOML text or a dict of tables.
-fn from_python(config: &Bound<'_, PyAny>) -> PyResult<Config> {
+/// A configuration from TOML text or a dict of tables, validated.
+fn from_python(config: &Bound<'_, PyAny>) -> PyResult<ValidConfig> {
     let text = if let Ok(s) = config.cast::<PyString>() {
         s.extract::<String>()?
     } else if let Ok(d) = config.cast::<PyDict>() {
@@ -83,7 +93,7 @@ fn from_python(config: &Bound<'_, PyAny>) -> PyResult<Config> {
             None,
         ));
     };
-    Config::from_toml_str(&text).map_err(|e| from_config(&e))
+    ValidConfig::from_toml_str(&text).map_err(|e| from_config(&e))
 }
 
 fn table_of(d: &Bound<'_, PyDict>, path: &str) -> PyResult<toml::Table> {
