@@ -279,10 +279,7 @@ pub(crate) fn load_config(preset: Option<&str>, path: Option<&PathBuf>) -> Resul
 
 /// [`load_config`], keeping what its checks built (the model, the gait), so that a
 /// command that changes only run fields builds them once ([`sim::ValidConfig::with_config`]).
-pub(crate) fn load_valid(
-    preset: Option<&str>,
-    path: Option<&PathBuf>,
-) -> Result<sim::ValidConfig> {
+pub(crate) fn load_valid(preset: Option<&str>, path: Option<&PathBuf>) -> Result<sim::ValidConfig> {
     let preset_source = |name: &str| {
         sim::config::preset_source(name).ok_or_else(|| sim::ConfigError::UnknownPreset(name.into()))
     };

@@ -64,9 +64,8 @@ pub fn build(
 
 /// A built-in preset, validated.
 fn preset_valid(name: &str) -> PyResult<ValidConfig> {
-    let source = gaitlab_sim::config::preset_source(name).ok_or_else(|| {
-        from_config(&gaitlab_sim::ConfigError::UnknownPreset(name.into()))
-    })?;
+    let source = gaitlab_sim::config::preset_source(name)
+        .ok_or_else(|| from_config(&gaitlab_sim::ConfigError::UnknownPreset(name.into())))?;
     ValidConfig::from_toml_str(source).map_err(|e| from_config(&e))
 }
 

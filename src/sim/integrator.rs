@@ -67,6 +67,20 @@ impl<const S: usize> Tableau<S> {
         x0: &StateVector,
         k1: &StateVector,
         h: f64,
+        f: impl FnMut(usize, &StateVector) -> Result<StateVector, E>,
+    ) -> Result<StateVector, E> {
+        self.step_leading(x0, k1, h, STATE_LEN, f)
+    }
+
+    /// [`Self::step`] where only the first `len` elements of the state can change (the
+    /// derivative of the others is zero: [`integrated_len`]); the rest are `x0`'s.
+    #[inline]
+    pub fn step_leading<E>(
+        &self,
+        x0: &StateVector,
+        k1: &StateVector,
+        h: f64,
+        len: usize,
         mut f: impl FnMut(usize, &StateVector) -> Result<StateVector, E>,
     ) -> Result<StateVector, E> {
         let mut k = [[0.0; STATE_LEN]; S];
@@ -76,7 +90,7 @@ impl<const S: usize> Tableau<S> {
             for j in 0..i {
                 let a = self.a[i][j];
                 if a != 0.0 {
-                    for (xm, km) in x.iter_mut().zip(&k[j]) {
+                    for (xm, km) in x[..len].iter_mut().zip(&k[j][..len]) {
                         *xm += h * (a * km);
                     }
                 }
@@ -91,13 +105,16 @@ impl<const S: usize> Tableau<S> {
         for (j, kj) in k.iter().enumerate() {
             let b = self.b_numerators[j];
             if b == 1.0 {
-                sum.iter_mut().zip(kj).for_each(|(s, k)| *s += k);
+                sum[..len].iter_mut().zip(kj).for_each(|(s, k)| *s += k);
             } else {
-                sum.iter_mut().zip(kj).for_each(|(s, k)| *s += b * k);
+                sum[..len].iter_mut().zip(kj).for_each(|(s, k)| *s += b * k);
             }
         }
         let mut x1 = *x0;
-        x1.iter_mut().zip(&sum).for_each(|(x, s)| *x += scale * s);
+        x1[..len]
+            .iter_mut()
+            .zip(&sum)
+            .for_each(|(x, s)| *x += scale * s);
         Ok(x1)
     }
 }
@@ -162,8 +179,23 @@ impl Integrator {
         h: f64,
         f: impl FnMut(usize, &StateVector) -> Result<StateVector, E>,
     ) -> Result<StateVector, E> {
+        self.step_leading(x0, k1, h, STATE_LEN, f)
+    }
+
+    /// [`Self::step`] where only the first `len` elements can change
+    /// ([`integrated_len`]): RK4 skips the others' stage sums (the explicit Euler
+    /// step is one sum, kept whole).
+    #[inline]
+    pub fn step_leading<E>(
+        self,
+        x0: &StateVector,
+        k1: &StateVector,
+        h: f64,
+        len: usize,
+        f: impl FnMut(usize, &StateVector) -> Result<StateVector, E>,
+    ) -> Result<StateVector, E> {
         match self {
-            Self::Rk4 => RK4.step(x0, k1, h, f),
+            Self::Rk4 => RK4.step_leading(x0, k1, h, len, f),
             Self::SemiImplicitEuler => Ok(std::array::from_fn(|m| match m / N {
                 // q₁ = q₀ + h q̇₁ with q̇₁ = q̇₀ + h q̈₀
                 0 => x0[m] + h * (x0[N + m] + h * k1[N + m]),
@@ -171,6 +203,14 @@ impl Integrator {
             })),
         }
     }
+}
+
+/// How many leading elements of the state vector a law's run integrates: q, q̇ and ∫e
+/// (3N) for every law; the estimates p̂ too only under the adaptive law, the one law
+/// that moves them (the others' p̂ rates are zero and their p̂ is not read back). A
+/// step over 3N elements instead of all of them skips half the stage sums.
+pub fn integrated_len(adaptive: bool) -> usize {
+    if adaptive { STATE_LEN } else { 3 * N }
 }
 
 /// The integrated state as the integrator's vector: q, q̇, ∫e and p̂, one after the
@@ -202,6 +242,29 @@ pub(crate) fn unpack(x: &StateVector) -> ([f64; N], [f64; N], [f64; N], [f64; NU
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_law_integrates_q_rates_and_error_integral_and_only_the_adaptive_one_its_estimates() {
+        assert_eq!(integrated_len(false), 15);
+        assert_eq!(integrated_len(true), STATE_LEN);
+    }
+
+    #[test]
+    fn a_leading_step_changes_the_leading_elements_as_the_whole_step_and_keeps_the_rest() {
+        let x0: StateVector = std::array::from_fn(|m| 0.5 + m as f64);
+        let f = |_: usize, x: &StateVector| -> Result<StateVector, ()> {
+            Ok(std::array::from_fn(|m| -0.3 * x[m] + m as f64))
+        };
+        let k1 = f(0, &x0).unwrap();
+        let whole = RK4.step(&x0, &k1, 0.01, f).unwrap();
+        for len in [0, 7, 15, STATE_LEN] {
+            let part = Integrator::Rk4
+                .step_leading(&x0, &k1, 0.01, len, f)
+                .unwrap();
+            assert_eq!(part[..len], whole[..len], "len {len}");
+            assert_eq!(part[len..], x0[len..], "len {len}");
+        }
+    }
 
     #[test]
     fn rk4_tableau_is_consistent() {

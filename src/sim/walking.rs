@@ -27,7 +27,7 @@ use super::foot::SoleContact;
 use super::gait::Gait;
 use super::ground::{Contact, FallCause, GroundEnd, GroundParams, HeelStrike};
 use super::impact::{self, HeelStrikeImpact};
-use super::integrator::{StateVector, pack, unpack};
+use super::integrator::{StateVector, integrated_len, pack, unpack};
 use super::model::{BipedModel, ModelParams, N, Pose};
 use super::params::{SimParams, substeps_per_step};
 use super::plant::{ActuatorParams, PlantParams};
@@ -511,12 +511,13 @@ impl Simulation {
             &self.current.ev.estimate_rate,
         );
         let mut saturated = self.current.ev.saturated;
+        let adaptive = self.lp.controller.kind == super::ControllerKind::Adaptive;
         let lp = &self.lp;
         let reference = &self.reference;
         let x1 = self
             .params
             .integrator
-            .step(&x0, &k1, h, |c, x| {
+            .step_leading(&x0, &k1, h, integrated_len(adaptive), |c, x| {
                 let (q, qd, ei, est) = unpack(x);
                 let r = reference.at(i0 + c);
                 let t = s.step_start_s + (i0 + c) as f64 * 0.5 * h;
@@ -600,6 +601,7 @@ impl Simulation {
             .clone()
             .map_err(|e| failure::blame_singular(e, &x0, at));
         let q_ddot0 = q_ddot0.map_err(|e| self.blame_saturation(e))?;
+        // the sampled loop moves no estimate: p̂'s rates are zero, its lanes not summed
         let no_rate = [0.0; regressor::NUM_PARAMS];
         let k1 = pack(&s.q_dot, &q_ddot0, &lag_rate_of(&tau_a0), &no_rate);
         let command = self.current.ev.command;
@@ -607,7 +609,7 @@ impl Simulation {
         let x1 = self
             .params
             .integrator
-            .step(&x0, &k1, h, |c, x| {
+            .step_leading(&x0, &k1, h, integrated_len(false), |c, x| {
                 let (q, qd, ta, _) = unpack(x);
                 let t = s.step_start_s + (i0 + c) as f64 * 0.5 * h;
                 let applied = if lag > 0.0 { ta } else { tau_in };
