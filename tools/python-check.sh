@@ -12,6 +12,16 @@ python3 -m venv "$venv"
 "$venv/bin/pip" install -q --upgrade pip
 "$venv/bin/pip" install -q pytest pandas "dask[distributed]" mypy matplotlib
 CARGO_TARGET_DIR="$root/target" "$venv/bin/pip" install -q "$root/src/python"
+# the wheel: one for every CPython from 3.9 (the stable ABI), from the same build
+"$venv/bin/pip" install -q "maturin>=1.9,<2"
+CARGO_TARGET_DIR="$root/target" "$venv/bin/maturin" build --release -q \
+  -m "$root/src/python/Cargo.toml" --out "$work/wheels" 2>&1 | tail -n 2
+wheel="$(ls "$work/wheels"/pygaitlab-*.whl)"
+echo "wheel: $(basename "$wheel")"
+case "$(basename "$wheel")" in
+  *-cp39-abi3-*) ;;
+  *) echo "the wheel is not abi3 from CPython 3.9: $wheel" >&2; exit 1 ;;
+esac
 # outside the source folder, so that `import pygaitlab` is the installed package
 cd "$work"
 echo "stubtest: $("$venv/bin/python" -m mypy.stubtest pygaitlab 2>&1 | tail -n1)"
