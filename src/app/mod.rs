@@ -35,7 +35,7 @@ pub mod windows;
 pub use automation::script::MAX_BENCH_FRAMES;
 pub use error::{AppError, AppResult};
 
-use crate::app::sim_link::messages::Comparison;
+use crate::app::sim_link::messages::{Comparison, SimCommand};
 use std::time::Instant;
 
 use status_message::MessageKind;
@@ -177,6 +177,25 @@ impl GaitlabApp {
     }
 
     /// Logs `text` and shows it in the status bar for a while.
+    /// Pushes the main run's hip (the viewport's Ctrl+drag) and says so.
+    fn push_hip(&mut self, impulse: [f64; 2]) {
+        self.link.sim.send(SimCommand::PushHip(impulse));
+        let [x, y] = impulse;
+        let way = match (x.abs() >= y.abs(), x >= 0.0, y >= 0.0) {
+            (true, true, _) => "forward",
+            (true, false, _) => "backward",
+            (false, _, true) => "up",
+            (false, _, false) => "down",
+        };
+        self.say(
+            format!(
+                "pushed the hip: {:.1} N·s {way} ({x:+.1}, {y:+.1} N·s); Ctrl+drag from the hip pushes",
+                x.hypot(y)
+            ),
+            MessageKind::Information,
+        );
+    }
+
     pub(super) fn say(&mut self, text: impl Into<String>, kind: MessageKind) {
         let text = text.into();
         if matches!(kind, MessageKind::Information) {
@@ -274,8 +293,9 @@ impl eframe::App for GaitlabApp {
         // no fill: the viewport's background is the frame's clear colour (clear_color)
         let central =
             egui::Frame::central_panel(&ctx.global_style()).fill(egui::Color32::TRANSPARENT);
+        let mut push = None;
         egui::CentralPanel::default().frame(central).show(ui, |ui| {
-            self.layout.viewport_rect = viewport::viewport_ui(
+            let drawn = viewport::viewport_ui(
                 ui,
                 &input,
                 &self.settings,
@@ -283,9 +303,13 @@ impl eframe::App for GaitlabApp {
                 &hud,
                 warning.as_deref(),
                 &labels,
-            )
-            .rect;
+            );
+            self.layout.viewport_rect = drawn.rect;
+            push = drawn.push;
         });
+        if let Some(impulse) = push {
+            self.push_hip(impulse);
+        }
         parts[2] = timed(t);
         let t = Instant::now();
         self.draw_windows(&ctx);

@@ -52,7 +52,7 @@ use super::model::{BipedModel, N, UP};
 pub const EXTENDED: usize = N + 2;
 
 /// e′ⱼ = ∂eⱼ/∂θⱼ = (cos θⱼ, −sⱼ sin θⱼ), with eⱼ = (sin θⱼ, sⱼ cos θⱼ).
-fn direction_rates(theta: &[f64; N]) -> [[f64; 2]; N] {
+pub(crate) fn direction_rates(theta: &[f64; N]) -> [[f64; 2]; N] {
     std::array::from_fn(|j| [theta[j].cos(), -UP[j] * theta[j].sin()])
 }
 

@@ -106,6 +106,7 @@ mod param_error;
 pub mod params;
 pub mod plant;
 pub mod poly;
+pub mod push;
 mod reference;
 pub mod reference_table;
 pub mod regressor;
@@ -134,4 +135,4 @@ pub use run::{
 pub use sampled::{HardwareSample, SampledSpec};
 pub use sensors::{SensorParams, VelocityEstimate};
 pub use state::{Sample, SimState, StepEnd};
-pub use walking::Simulation;
+pub use walking::{HipPush, MAX_PUSH_NS, Simulation};

@@ -36,7 +36,10 @@ use super::regressor;
 use super::sampled::SampledLoop;
 use super::state::{SimState, StepEnd};
 
+mod push;
 mod sample;
+
+pub use push::{HipPush, MAX_PUSH_NS};
 
 /// Model, plant and gait that take over at the next relabeling. The plant's per-leg
 /// values are given as in a preset: for the labeling of step 0 (leg A on the ground).

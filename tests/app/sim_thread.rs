@@ -441,3 +441,49 @@ fn the_heel_strike_chosen_applies_at_the_next_heel_strike() {
     let shared = handle.read_since(u64::MAX).0;
     assert!((shared.latest.unwrap().t_s - 1.0).abs() < 1e-9);
 }
+
+/// The viewport's Ctrl+drag push reaches the simulation: the next step's rates are
+/// the pushed ones (against the same run unpushed, from the same state, the forward
+/// rate of the stance leg's links jumps), and a push the simulation refuses comes back
+/// as a refusal that names it.
+#[test]
+fn a_push_reaches_the_simulation_and_a_bad_one_is_refused() {
+    let config = Config::default();
+    let pushed = SimHandle::spawn(config.clone(), false, || {}).unwrap();
+    let calm = SimHandle::spawn(config.clone(), false, || {}).unwrap();
+    for handle in [&pushed, &calm] {
+        for _ in 0..5 {
+            handle.send(SimCommand::Step);
+        }
+        wait_until("five steps", Duration::from_secs(5), || {
+            handle.read_since(0).1.len() == 6
+        });
+    }
+    pushed.send(SimCommand::PushHip([20.0, 0.0]));
+    for handle in [&pushed, &calm] {
+        handle.send(SimCommand::Step);
+        wait_until("the sixth step", Duration::from_secs(5), || {
+            handle.read_since(0).1.len() == 7
+        });
+    }
+    let (a, b) = (
+        pushed.read_since(u64::MAX).0.latest.unwrap(),
+        calm.read_since(u64::MAX).0.latest.unwrap(),
+    );
+    assert_eq!(a.t_s, b.t_s);
+    // a forward push at the hip tips the stance shank forward: θ₁ = q₀ turns faster
+    assert!(
+        a.q_dot[0] > b.q_dot[0] + 0.1,
+        "pushed {:?} vs calm {:?}",
+        a.q_dot,
+        b.q_dot
+    );
+    pushed.send(SimCommand::PushHip([f64::NAN, 0.0]));
+    wait_until("the push's refusal", Duration::from_secs(5), || {
+        pushed.read_since(u64::MAX).0.pending.iter().any(|p| {
+            matches!(p, PendingChange::Refused { part, why } if part == "push" && why.contains("push.impulse_ns[0]"))
+        })
+    });
+    let text = pending_text(&pushed.read_since(u64::MAX).0.pending).unwrap();
+    assert!(text.contains("push not applied: "), "{text}");
+}

@@ -30,6 +30,9 @@ pub enum SimCommand {
     SetSpeed(Speed),
     /// Pause at every step change (right after the relabeling of eq. 13), or not.
     PauseAtStepChange(bool),
+    /// Push the main run's hip with this impulse now (N·s, x forward, y up: the
+    /// viewport's Ctrl+drag); a push the simulation refuses comes back as a refusal.
+    PushHip([f64; 2]),
     /// Run these beside the main one, in lock step, on the same disturbance and plant
     /// (and gait, unless a run has its own); an empty list ends the comparison. Resets
     /// every run.

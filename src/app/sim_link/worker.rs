@@ -187,6 +187,11 @@ impl Worker {
             SimCommand::SetComparisons(list) => {
                 self.set_comparisons(list);
             }
+            SimCommand::PushHip(impulse) => {
+                if let Err(e) = self.sim.push_hip(impulse) {
+                    self.shared.pending.push(PendingChange::refused("push", e));
+                }
+            }
         }
     }
 

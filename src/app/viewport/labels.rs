@@ -198,7 +198,7 @@ pub(in crate::app) fn add_hint(
     let (rect, screen) = (at.rect, at.screen);
     let color = at.text.gamma_multiply(0.7);
     let hint = at.galley(
-        "wheel: zoom · drag: pan · double-click: reset view".to_string(),
+        "wheel: zoom · drag: pan · Ctrl+drag: push the hip · double-click: reset view".to_string(),
         egui::FontId::proportional(RulerLayout::HINT_SIZE),
         color,
     );

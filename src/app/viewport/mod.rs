@@ -108,7 +108,10 @@ pub fn viewport_ui(
     // the framing leaves the ground's distance labels their room, however short the
     // viewport (presenter mode at 1024x640)
     view.floor_px = f64::from(RulerLayout::ROOM);
-    steer(ui, &response, rect, view, lanes_m);
+    // Ctrl+drag pushes the hip instead of panning
+    if !ui.input(|i| i.modifiers.command) {
+        steer(ui, &response, rect, view, lanes_m);
+    }
     let thickness = if settings.presenter {
         crate::app::panels::PRESENTER_LINES
     } else {
@@ -185,7 +188,16 @@ pub fn viewport_ui(
     }
     labels::add_hint(&mut layer, &at, input, ruler.hint_below);
     layer.paint(&painter, rect);
-    Drawn { rect, links }
+    let to_world_map = camera.pixels_to_world(size);
+    let to_world = |p: Pos2| {
+        let w = to_world_map.transform_point2(DVec2::new(
+            f64::from(p.x - rect.left()),
+            f64::from(p.y - rect.top()),
+        ));
+        [w.x, w.y]
+    };
+    let push = push_gesture(ui, &response, &at, input, &to_world);
+    Drawn { rect, links, push }
 }
 
 /// What the viewport's texts are placed with: its rect, the world-to-screen map, the
@@ -374,4 +386,55 @@ pub struct Drawn {
     pub rect: Rect,
     /// The bipeds' links on the screen, which the corner texts keep off.
     pub links: Vec<room::Link>,
+    /// A push the user gave the hip this frame (Ctrl+drag released), N·s.
+    pub push: Option<[f64; 2]>,
+}
+
+/// N·s of push per metre of Ctrl+drag, from the hip to the pointer: a quarter metre
+/// gives 15 N·s, which Case 1's law catches.
+pub const PUSH_NS_PER_M: f64 = 60.0;
+
+/// The impulse of a Ctrl+drag from the hip to `pointer` (world, m): along the drag,
+/// [`PUSH_NS_PER_M`] a metre, at most the simulation's [`crate::sim::MAX_PUSH_NS`].
+pub fn push_impulse(hip: [f64; 2], pointer: [f64; 2]) -> [f64; 2] {
+    let d = [pointer[0] - hip[0], pointer[1] - hip[1]];
+    let size = PUSH_NS_PER_M * d[0].hypot(d[1]);
+    let scale = if size > crate::sim::MAX_PUSH_NS {
+        crate::sim::MAX_PUSH_NS / size
+    } else {
+        1.0
+    };
+    [PUSH_NS_PER_M * d[0] * scale, PUSH_NS_PER_M * d[1] * scale]
+}
+
+/// The Ctrl+drag push: while it lasts, an arrow from the main biped's hip to the
+/// pointer with the impulse it will give; when released, that impulse.
+fn push_gesture(
+    ui: &Ui,
+    response: &egui::Response,
+    at: &Placing<'_>,
+    input: &FigureInput,
+    to_world: &dyn Fn(Pos2) -> [f64; 2],
+) -> Option<[f64; 2]> {
+    let ctrl = ui.input(|i| i.modifiers.command);
+    let hip = input.actual.as_ref()?.pose.hip;
+    let pointer = response
+        .interact_pointer_pos()
+        .or_else(|| ui.input(|i| i.pointer.latest_pos()))?;
+    if !ctrl || !(response.dragged() || response.drag_stopped()) {
+        return None;
+    }
+    let impulse = push_impulse(hip, to_world(pointer));
+    let from = (at.screen)(hip);
+    let color = Color32::from_rgb(250, 170, 40);
+    at.painter
+        .arrow(from, pointer - from, egui::Stroke::new(3.0, color));
+    at.painter.text(
+        pointer + egui::vec2(8.0, -8.0),
+        egui::Align2::LEFT_BOTTOM,
+        format!("push {:.1} N·s", impulse[0].hypot(impulse[1])),
+        egui::FontId::proportional(14.0),
+        color,
+    );
+    response.drag_stopped().then_some(impulse)
 }

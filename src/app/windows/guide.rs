@@ -119,7 +119,15 @@ pub fn blocks(markdown: &str) -> Vec<Block> {
             continue;
         }
         if code {
-            out.push(Block::Code(line.to_string()));
+            // mdBook's include of a file the app does not carry: name it
+            let line = match trimmed
+                .strip_prefix("{{#include ")
+                .and_then(|r| r.strip_suffix("}}"))
+            {
+                Some(file) => format!("# (the file {}: in the book, in full)", file.trim()),
+                None => line.to_string(),
+            };
+            out.push(Block::Code(line));
             continue;
         }
         if trimmed.is_empty() || trimmed.starts_with("<!--") {
@@ -286,6 +294,18 @@ mod tests {
             );
             assert!(p.text.starts_with("# "), "{} has a title", p.file);
         }
+    }
+
+    #[test]
+    fn an_included_file_is_named_not_shown_as_a_directive() {
+        let b = blocks("```python\n{{#include ../notebooks/tuning.py}}\nx = 1\n```\n");
+        assert_eq!(
+            b,
+            vec![
+                Block::Code("# (the file ../notebooks/tuning.py: in the book, in full)".into()),
+                Block::Code("x = 1".into()),
+            ]
+        );
     }
 
     #[test]

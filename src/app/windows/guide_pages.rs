@@ -37,6 +37,7 @@ pub const PAGES: &[GuidePage] = &[
     page!("A person's gait", "measured-gait.md"),
     page!("Reproducing the paper", "reproducing.md"),
     page!("Headless and batch work", "headless.md"),
+    page!("Python and notebooks", "python.md"),
     page!("Presets and the preset format", "reference/presets.md"),
     page!("Every preset key", "reference/keys.md"),
     page!("CSV columns", "reference/csv.md"),

@@ -4,7 +4,7 @@
 use crate::app::windows::window::{AppWindow, WindowContext};
 
 /// The shortcuts, as the Help window lists them.
-pub const SHORTCUTS: [(&str, &str); 12] = [
+pub const SHORTCUTS: [(&str, &str); 13] = [
     ("Space", "play / pause"),
     (
         "Left / Right",
@@ -29,6 +29,11 @@ pub const SHORTCUTS: [(&str, &str); 12] = [
     (
         "mouse wheel / drag",
         "zoom / pan the view; double-click resets it",
+    ),
+    (
+        "Ctrl+drag",
+        "push the biped's hip: an arrow from the hip to the pointer, 60 N·s a metre of \
+         drag (at most 200 N·s), given on release",
     ),
     (
         "hover",
