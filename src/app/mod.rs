@@ -187,10 +187,15 @@ impl GaitlabApp {
             (false, _, true) => "up",
             (false, _, false) => "down",
         };
+        let size = x.hypot(y);
+        let clamped = if size >= crate::sim::MAX_PUSH_NS * (1.0 - 1e-12) {
+            " (the most the lab gives: a longer drag is clamped to it)"
+        } else {
+            ""
+        };
         self.say(
             format!(
-                "pushed the hip: {:.1} N·s {way} ({x:+.1}, {y:+.1} N·s); Ctrl+drag from the hip pushes",
-                x.hypot(y)
+                "pushed the hip: {size:.1} N·s {way} ({x:+.1}, {y:+.1} N·s){clamped}; Ctrl+drag from the hip pushes"
             ),
             MessageKind::Information,
         );

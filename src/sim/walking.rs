@@ -826,13 +826,15 @@ impl Simulation {
             Ok(q_ddot) => coords::theta_from_q(q_ddot),
             Err(_) => [f64::NAN; N],
         };
+        // only the force is read here (the sole's edges are the evaluation's, `sole`):
+        // the ankle torque, which moves only the centre of pressure, is not needed
         let ground = super::feasibility::ground_reaction_from_trig(
             &self.lp.plant,
             &ev.sin,
             &ev.cos,
             &ev.theta_dot,
             &theta_ddot,
-            ev.tau[0] + ev.disturbance[0] + ev.friction[0],
+            0.0,
         );
         let hip_height = self.lp.plant.pose_from_trig(&ev.sin, &ev.cos).hip[1];
         let [fx, fy] = ground.force_n;

@@ -438,3 +438,29 @@ fn push_gesture(
     );
     response.drag_stopped().then_some(impulse)
 }
+
+#[cfg(test)]
+mod push_tests {
+    use super::*;
+
+    /// A drag gives PUSH_NS_PER_M a metre along it, clamped to the simulation's most.
+    #[test]
+    fn a_drag_gives_its_length_in_newton_seconds_up_to_the_most() {
+        let p = push_impulse([1.0, 0.8], [1.25, 0.8]);
+        assert!((p[0] - 15.0).abs() < 1e-12 && p[1] == 0.0, "{p:?}");
+        let p = push_impulse([0.0, 1.0], [-0.1, 0.9]);
+        assert!(
+            (p[0] + 6.0).abs() < 1e-12 && (p[1] + 6.0).abs() < 1e-12,
+            "{p:?}"
+        );
+        let far = push_impulse([0.0, 0.0], [30.0, 40.0]);
+        assert!(
+            (far[0].hypot(far[1]) - crate::sim::MAX_PUSH_NS).abs() < 1e-9,
+            "{far:?}"
+        );
+        assert!(
+            (far[1] / far[0] - 4.0 / 3.0).abs() < 1e-12,
+            "along the drag: {far:?}"
+        );
+    }
+}

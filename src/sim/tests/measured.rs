@@ -522,3 +522,19 @@ fn every_column_passes_through_its_samples() {
     }
     assert_eq!(measured.column_at("no_such_column", 10.0), None);
 }
+
+/// The cycle's percent at local step time t: the stance leg at 50 t / T_c (0 at heel
+/// strike, 50 at the switch), the swing leg half a cycle ahead of it.
+#[test]
+fn the_stance_and_the_swing_leg_are_half_a_cycle_apart() {
+    let gait = gait_of(&schwartz_config());
+    let m = gait.measured().unwrap();
+    let tc = m.period();
+    assert_eq!(m.cycle_pct_at(0.0), (0.0, 50.0));
+    let (stance, swing) = m.cycle_pct_at(0.5 * tc);
+    assert_relative_eq!(stance, 25.0, max_relative = 1e-15);
+    assert_relative_eq!(swing, 75.0, max_relative = 1e-15);
+    let (stance, swing) = m.cycle_pct_at(tc);
+    assert_relative_eq!(stance, 50.0, max_relative = 1e-15);
+    assert_relative_eq!(swing, 100.0, max_relative = 1e-15);
+}
