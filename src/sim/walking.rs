@@ -872,3 +872,50 @@ impl Simulation {
         self.last_impact.take()
     }
 }
+
+#[cfg(test)]
+mod ground_tests {
+    use super::*;
+
+    /// A ground that would have to pull (F_y ≤ 0) ends the run as a lift even where
+    /// the sole's clamp held the ankle (the integrated state's accelerations are what
+    /// the check reads), and one that pushes with room to spare does not.
+    #[test]
+    fn a_ground_that_would_pull_is_a_lift_whatever_the_sole_said() {
+        let mut config = crate::Config::default();
+        config.ground.contact = Contact::Foot;
+        let mut sim = Simulation::from_config(&config).expect("case 1 on a foot validates");
+        sim.check_ground();
+        assert_eq!(sim.ground_end(), None, "the start stands");
+        // accelerations that throw the centre of mass down faster than gravity
+        let ev = &sim.current.ev;
+        let pulling = [1.0, -1.0]
+            .into_iter()
+            .flat_map(|sign| (0..N).map(move |j| (sign, j)))
+            .map(|(sign, j)| {
+                let mut q_ddot = [0.0; N];
+                q_ddot[j] = sign * 2000.0;
+                q_ddot
+            })
+            .find(|q_ddot| {
+                let f = crate::feasibility::ground_reaction_from_trig(
+                    &sim.lp.plant,
+                    &ev.sin,
+                    &ev.cos,
+                    &ev.theta_dot,
+                    &coords::theta_from_q(q_ddot),
+                    0.0,
+                );
+                f.force_n[1] < 0.0
+            })
+            .expect("some joint's acceleration pulls the ground");
+        // no edge of the sole was given before: the lift is the first thing refused
+        sim.first_limit = None;
+        sim.current.ev.sole = SoleContact::Holds;
+        sim.current.q_ddot = Ok(pulling);
+        sim.check_ground();
+        let end = sim.ground_end().expect("the ground cannot pull");
+        assert_eq!(end.cause, Some(FallCause::Lift));
+        assert!(!end.fell);
+    }
+}

@@ -237,3 +237,27 @@ fn format_number(v: f64) -> String {
     let s = s.trim_end_matches('0').trim_end_matches('.');
     if s == "-0" { "0".into() } else { s.into() }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A field is a finite number: a number that is not finite is refused where it is
+    /// read, with its value (the table's own check says the same later, for tables
+    /// made in code).
+    #[test]
+    fn a_field_is_a_finite_number() {
+        assert_eq!(parse_number("12.5"), Ok(12.5));
+        for (field, shown) in [("inf", "inf"), ("NaN", "NaN"), ("-inf", "-inf")] {
+            assert_eq!(
+                parse_number(field),
+                Err(format!("must be a finite number (got {shown})"))
+            );
+        }
+        assert_eq!(
+            parse_number(""),
+            Err("empty: every sample needs a number".into())
+        );
+        assert_eq!(parse_number("x1"), Err("not a number ('x1')".into()));
+    }
+}

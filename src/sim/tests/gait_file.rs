@@ -207,3 +207,34 @@ fn bad_files_are_refused_with_the_line_and_the_column() {
     let e = parse_gait_csv(text.as_bytes(), Some(-1.0)).unwrap_err();
     assert_eq!(e.column.as_deref(), Some("--cycle-s"));
 }
+
+/// A sample that parses as a number but is not finite (inf, NaN) is refused as such,
+/// with the value, before any other check reads it.
+#[test]
+fn a_sample_that_is_not_finite_is_refused_as_such() {
+    let rows: Vec<String> = (0..25)
+        .map(|i| {
+            let p = 4.0 * i as f64;
+            format!(
+                "{p},{},{}",
+                20.0 * (p / 15.9).sin(),
+                30.0 + 25.0 * (p / 15.9).cos()
+            )
+        })
+        .collect();
+    for (bad, shown) in [("inf", "inf"), ("NaN", "NaN"), ("-inf", "-inf")] {
+        let mut rows = rows.clone();
+        rows[4] = format!("16,1,{bad}");
+        let text = format!(
+            "# cycle_s = 1.1\ncycle_pct,hip_flexion_deg,knee_flexion_deg\n{}\n",
+            rows.join("\n")
+        );
+        let err = parse_gait_csv(text.as_bytes(), None)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            err.contains(&format!("must be a finite number (got {shown})")),
+            "{bad}: {err}"
+        );
+    }
+}
